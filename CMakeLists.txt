@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(sinew VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SINEW_BUILD_TESTS "Build the unit and CLI tests" ON)
+option(SINEW_BUILD_BENCH "Build the google-benchmark suites" ON)
+
+find_package(glm REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+endif()
+
+# Core: rig, state, solver, clips. Depends on glm only: no XML, no files, no GL.
+add_library(sinew_core
+  src/core/math.cpp
+  src/core/diagnostics.cpp
+  src/core/rig.cpp
+  src/core/solver.cpp
+  src/core/clip.cpp
+  src/core/skeleton.cpp)
+target_include_directories(sinew_core PUBLIC include)
+target_link_libraries(sinew_core PUBLIC glm::glm)
+target_compile_definitions(sinew_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+
+# IO: XML readers for skeletons and clips (pugixml), the edge between files and the core.
+add_library(sinew_io
+  src/io/text.cpp
+  src/io/xml.cpp)
+target_link_libraries(sinew_io PUBLIC sinew_core PRIVATE pugixml::pugixml)
+
+add_subdirectory(apps/sinew)
+
+if(SINEW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SINEW_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,47 @@
+// Shared pieces of the sinew command line: error reporting, exit codes, argument parsing.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "sinew/diagnostics.hpp"
+#include "sinew/rig.hpp"
+
+namespace sinew::cli {
+
+// Exit status (README, docs/cli.md): 0 success, 2 bad input, 1 anything else.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+// Thrown for bad arguments; main() prints "sinew: error: MESSAGE" and exits 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Thrown with the diagnostics of a bad input file; main() prints them and exits 2.
+struct InputError : std::runtime_error {
+  explicit InputError(Diagnostics d) : std::runtime_error("bad input"), diagnostics(std::move(d)) {}
+  Diagnostics diagnostics;
+};
+
+// Prints each diagnostic to stderr as FILE:LINE:COL: error: MESSAGE (or sinew: error: ...).
+void print_diagnostics(const Diagnostics& diagnostics);
+
+// Parses a finite number given to option, within [lo, hi], or throws UsageError.
+double number_arg(const std::string& option, const std::string& text, double lo, double hi);
+
+// Loads and compiles a skeleton, or throws InputError.
+std::shared_ptr<const Rig> load_rig_or_throw(const std::string& path);
+
+// The subcommands: each registers itself on app and returns the function that runs it.
+using Runner = std::function<int()>;
+Runner add_validate(CLI::App& app);
+Runner add_info(CLI::App& app);
+Runner add_pose(CLI::App& app);
+
+}  // namespace sinew::cli

@@ -1,0 +1,108 @@
+// sinew info FILE: the bone tree, tendons and muscles of a skeleton, or the tracks of a clip.
+#include <algorithm>
+#include <cstdio>
+
+#include "cli.hpp"
+#include "sinew/xml.hpp"
+
+namespace sinew::cli {
+namespace {
+
+constexpr int kMaxIndent = 24;  // deeper levels print their depth instead of more spaces
+
+void print_rig(const Rig& rig, const std::string& path) {
+  std::printf("skeleton '%s' (%s): %d bones, %d tendons, %d muscles\n", rig.name.c_str(),
+              path.c_str(), rig.bone_count(), rig.tendon_count(), rig.muscle_count());
+
+  // Children lists as ranges, then a depth-first walk with an explicit stack (chains may be deep).
+  const int n = rig.bone_count();
+  std::vector<int> child_count(n + 1, 0), child_start(n + 1, 0), children(n);
+  for (int b = 0; b < n; ++b) ++child_count[rig.bone_parent[b] + 1];
+  for (int i = 1; i <= n; ++i) child_start[i] = child_start[i - 1] + child_count[i - 1];
+  std::vector<int> fill = child_start;
+  for (int b = 0; b < n; ++b) children[fill[rig.bone_parent[b] + 1]++] = b;
+  std::printf("\nbones (length, model units):\n");
+  std::vector<std::pair<int, int>> stack;  // (bone, depth)
+  for (int k = child_count[0] - 1; k >= 0; --k) stack.emplace_back(children[child_start[0] + k], 0);
+  while (!stack.empty()) {
+    const auto [b, depth] = stack.back();
+    stack.pop_back();
+    const int indent = 2 + 2 * std::min(depth, kMaxIndent);
+    const std::string deep = depth > kMaxIndent ? "[depth " + std::to_string(depth) + "] " : "";
+    const int t = rig.bone_tendon[b];
+    std::printf("%*s%s%s  %.4g%s%s\n", indent, "", deep.c_str(), rig.bone_id[b].c_str(),
+                rig.bone_length[b], t >= 0 ? "  joint " : "", t >= 0 ? rig.tendon_id[t].c_str() : "");
+    for (int k = child_count[b + 1] - 1; k >= 0; --k)
+      stack.emplace_back(children[child_start[b + 1] + k], depth + 1);
+  }
+
+  std::printf("\ntendons (angles in degrees, lengths in model units):\n");
+  for (int t = 0; t < rig.tendon_count(); ++t) {
+    const Vec3& a = rig.tendon_axis[t];
+    std::printf("  %s: %s -> %s  rest %.4g  limits [%.4g, %.4g]  length rest %.4g range [%.4g, "
+                "%.4g]  axis (%.3g %.3g %.3g)\n",
+                rig.tendon_id[t].c_str(), rig.bone_id[rig.tendon_start[t]].c_str(),
+                rig.bone_id[rig.tendon_end[t]].c_str(), rig.tendon_rest_angle[t] * kRadToDeg,
+                rig.tendon_min_angle[t] * kRadToDeg, rig.tendon_max_angle[t] * kRadToDeg,
+                rig.tendon_rest_length[t], rig.tendon_min_length[t], rig.tendon_max_length[t], a.x,
+                a.y, a.z);
+  }
+
+  std::printf("\nmuscles:\n");
+  for (int m = 0; m < rig.muscle_count(); ++m) {
+    std::printf("  %s: %s  bone %s  tendon %s  radius %.3g  bulge %.3g  activation %.3g s  "
+                "deactivation %.3g s\n",
+                rig.muscle_id[m].c_str(), rig.muscle_sign[m] > 0 ? "flex" : "extend",
+                rig.bone_id[rig.muscle_bone[m]].c_str(), rig.tendon_id[rig.muscle_tendon[m]].c_str(),
+                rig.muscle_radius[m], rig.muscle_bulge[m], rig.muscle_activation_time[m],
+                rig.muscle_deactivation_time[m]);
+  }
+}
+
+void print_clip(const ClipDesc& clip, const std::string& path) {
+  double last = 0.0;
+  for (const TrackDesc& t : clip.tracks)
+    if (!t.keys.empty()) last = std::max(last, t.keys.back().time.value);
+  const double duration = clip.duration.value.value_or(last);
+  std::printf("animation '%s' (%s): %zu tracks, %g s%s\n", clip.name.value.c_str(), path.c_str(),
+              clip.tracks.size(), duration, clip.loop.value ? ", loops" : "");
+  static const char* kInterp[] = {"linear", "step", "smooth"};
+  for (const TrackDesc& t : clip.tracks) {
+    double lo = 1.0, hi = 0.0;
+    for (const KeyDesc& k : t.keys) lo = std::min(lo, k.value.value), hi = std::max(hi, k.value.value);
+    std::printf("  %s: %zu keys, %s, %g to %g s, values %g to %g\n", t.muscle.value.c_str(),
+                t.keys.size(), kInterp[static_cast<int>(t.interpolation.value)],
+                t.keys.front().time.value, t.keys.back().time.value, lo, hi);
+  }
+}
+
+}  // namespace
+
+Runner add_info(CLI::App& app) {
+  auto file = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand(
+      "info", "Print a skeleton's bone tree, tendons (rest angle, limits, rest length and range) "
+              "and muscles, or a clip's tracks.");
+  cmd->add_option("file", *file, "Skeleton or animation XML file")->required();
+  return [file] {
+    Result<std::string> text = read_text_file(*file);
+    if (!text) throw InputError(text.errors());
+    Result<std::string> root = xml_root_name(text.value(), *file);
+    if (!root) throw InputError(root.errors());
+    if (root.value() == "animation") {
+      Result<ClipDesc> clip = parse_clip_xml(text.value(), *file);
+      if (!clip) throw InputError(clip.errors());
+      if (Diagnostics e = check_clip(clip.value()); !e.empty()) throw InputError(e);
+      print_clip(clip.value(), *file);
+      return kExitOk;
+    }
+    Result<SkeletonDesc> desc = parse_skeleton_xml(text.value(), *file);
+    if (!desc) throw InputError(desc.errors());
+    Result<std::shared_ptr<const Rig>> rig = compile(desc.value());
+    if (!rig) throw InputError(rig.errors());
+    print_rig(*rig.value(), *file);
+    return kExitOk;
+  };
+}
+
+}  // namespace sinew::cli

@@ -1,0 +1,187 @@
+// sinew pose MODEL.xml ...: runs the update loop and prints the pose as JSON.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "sinew/skeleton.hpp"
+#include "sinew/text.hpp"
+#include "sinew/xml.hpp"
+
+namespace sinew::cli {
+namespace {
+
+constexpr double kMaxUpdates = 1e7;  // more would take minutes: refuse rather than hang
+
+struct PoseArgs {
+  std::string model;
+  std::vector<std::string> sets;
+  std::string animation;
+  std::string time, fps, translate, rotate, scale, steps, dt;
+};
+
+nlohmann::ordered_json vec(const Vec3& v) { return {v.x, v.y, v.z}; }
+
+nlohmann::ordered_json pose_json(const Skeleton& sk) {
+  const Rig& rig = sk.rig();
+  const double s = sk.body_transform().scale;
+  nlohmann::ordered_json out;
+  out["skeleton"] = rig.name;
+  nlohmann::ordered_json& bones = out["bones"] = nlohmann::ordered_json::array();
+  for (int b = 0; b < rig.bone_count(); ++b) {
+    const BoneSegment& seg = sk.bones()[b];
+    bones.push_back({{"id", rig.bone_id[b]},
+                     {"start", vec(seg.start)},
+                     {"end", vec(seg.end)},
+                     {"length", glm::length(seg.end - seg.start)}});
+  }
+  nlohmann::ordered_json& tendons = out["tendons"] = nlohmann::ordered_json::array();
+  for (int t = 0; t < rig.tendon_count(); ++t) {
+    tendons.push_back({{"id", rig.tendon_id[t]},
+                       {"length", s * sk.tendon_length(t)},
+                       {"target", s * sk.state().target[t]},
+                       {"rest", s * rig.tendon_rest_length[t]},
+                       {"angle", sk.joint_angle(t) * kRadToDeg}});
+  }
+  nlohmann::ordered_json& muscles = out["muscles"] = nlohmann::ordered_json::array();
+  for (int m = 0; m < rig.muscle_count(); ++m) {
+    const Ellipsoid& e = sk.muscles()[m];
+    muscles.push_back({{"id", rig.muscle_id[m]},
+                       {"bone", rig.bone_id[rig.muscle_bone[m]]},
+                       {"contraction", sk.state().command[m]},
+                       {"activation", sk.state().activation[m]},
+                       {"center", vec(e.center)},
+                       {"rotation", {e.rotation.w, e.rotation.x, e.rotation.y, e.rotation.z}},
+                       {"radii", vec(e.radii)}});
+  }
+  return out;
+}
+
+// Prints an object whose members are scalars or arrays of objects, one array element a line:
+// valid JSON that stays readable for skeletons with many bones.
+void print_json_table(std::ostream& os, const nlohmann::ordered_json& j) {
+  os << "{";
+  bool first = true;
+  for (const auto& [key, value] : j.items()) {
+    os << (first ? "" : ",") << "\n " << nlohmann::json(key).dump() << ": ";
+    first = false;
+    if (!value.is_array() || value.empty()) {
+      os << value.dump();
+      continue;
+    }
+    os << "[";
+    for (std::size_t i = 0; i < value.size(); ++i) os << (i ? ",\n  " : "\n  ") << value[i].dump();
+    os << "\n ]";
+  }
+  os << "\n}\n";
+}
+
+BodyTransform body_from(const PoseArgs& a) {
+  BodyTransform body;
+  if (!a.translate.empty()) {
+    const std::optional<Vec3> t = text::parse_vec3(a.translate);
+    if (!t) throw UsageError("--translate '" + a.translate + "' is not three finite numbers X,Y,Z");
+    body.translation = *t;
+  }
+  if (!a.rotate.empty()) {
+    double r[4];
+    if (!text::parse_numbers(a.rotate, r)) {
+      throw UsageError("--rotate '" + a.rotate + "' is not four finite numbers X,Y,Z,DEGREES");
+    }
+    const Vec3 axis(r[0], r[1], r[2]);
+    if (glm::length(axis) < 1e-12) throw UsageError("--rotate axis must not be zero");
+    body.rotation = axis_angle(glm::normalize(axis), r[3] * kDegToRad);
+  }
+  if (!a.scale.empty()) {
+    body.scale = number_arg("--scale", a.scale, 0.0, 1e12);
+    if (!(body.scale > 0.0)) throw UsageError("--scale must be > 0");
+  }
+  return body;
+}
+
+int run_pose(const PoseArgs& a) {
+  // Arguments first, so that a bad one fails before any file is read.
+  const bool animated = !a.animation.empty();
+  if (!animated && (!a.time.empty() || !a.fps.empty())) {
+    throw UsageError("--time and --fps play a clip: give --animation CLIP.xml too");
+  }
+  if (animated && (!a.steps.empty() || !a.dt.empty())) {
+    throw UsageError("--steps and --dt apply without a clip; with --animation use --time and --fps");
+  }
+  if (animated && a.time.empty()) throw UsageError("--animation needs --time T (seconds)");
+  const BodyTransform body = body_from(a);
+  long long updates = 1;
+  double dt = 1.0 / 60.0;
+  double end_time = 0.0;
+  if (animated) {
+    end_time = number_arg("--time", a.time, 0.0, 1e9);
+    const double fps = a.fps.empty() ? 60.0 : number_arg("--fps", a.fps, 1e-6, 1e6);
+    if (!(fps > 0.0)) throw UsageError("--fps must be > 0");
+    const double n = std::max(1.0, std::ceil(end_time * fps - 1e-9));
+    if (n > kMaxUpdates) {
+      throw UsageError("--time " + a.time + " at --fps " + std::to_string(fps) + " needs " +
+                       std::to_string(static_cast<long long>(n)) +
+                       " updates; lower one of them (at most 10000000 updates)");
+    }
+    updates = static_cast<long long>(n);
+    dt = end_time / n;  // the last update lands on --time exactly
+  } else {
+    if (!a.steps.empty()) {
+      const double n = number_arg("--steps", a.steps, 0.0, kMaxUpdates);
+      if (n != std::floor(n)) throw UsageError("--steps '" + a.steps + "' is not a whole number");
+      updates = static_cast<long long>(n);
+    }
+    if (!a.dt.empty()) dt = number_arg("--dt", a.dt, 0.0, 1e6);
+  }
+  std::vector<std::pair<std::string, double>> sets;
+  for (const std::string& s : a.sets) {
+    const std::size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--set '" + s + "' must be MUSCLE=C");
+    sets.emplace_back(s.substr(0, eq), number_arg("--set " + s.substr(0, eq), s.substr(eq + 1), 0.0, 1.0));
+  }
+
+  Skeleton sk(load_rig_or_throw(a.model));
+  if (animated) {
+    Result<std::shared_ptr<const Clip>> clip = load_clip(a.animation, sk.rig());
+    if (!clip) throw InputError(clip.errors());
+    (void)sk.play(clip.value());  // compiled against this rig: cannot fail
+  }
+  for (const auto& [id, c] : sets) {
+    if (Status st = sk.contract(id, c); !st) throw UsageError("--set: " + st.errors().front().message);
+  }
+  (void)sk.set_body_transform(body);  // checked above
+  for (long long i = 0; i < updates; ++i) sk.update(dt);
+  print_json_table(std::cout, pose_json(sk));
+  std::cout.flush();
+  if (!std::cout) throw std::runtime_error("cannot write the pose to standard output");
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_pose(CLI::App& app) {
+  auto a = std::make_shared<PoseArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "pose",
+      "Run the update loop and print the pose as JSON (world space; lengths in world units, "
+      "angles in degrees). With --animation the clip plays from 0 to --time at --fps updates a "
+      "second and the last update samples the clip at --time; otherwise --steps updates of --dt "
+      "seconds run.");
+  cmd->add_option("model", a->model, "Skeleton XML file")->required();
+  cmd->add_option("--set", a->sets, "Contraction command MUSCLE=C with C in [0, 1]; overrides the "
+                                    "clip for that muscle (repeatable)");
+  cmd->add_option("--animation", a->animation, "Animation clip XML file to play");
+  cmd->add_option("--time", a->time, "Play time T in seconds at which to print the pose");
+  cmd->add_option("--fps", a->fps, "Updates per second while playing a clip (default 60)");
+  cmd->add_option("--translate", a->translate, "Body translation X,Y,Z (world units)");
+  cmd->add_option("--rotate", a->rotate, "Body rotation X,Y,Z,DEG: axis and angle in degrees");
+  cmd->add_option("--scale", a->scale, "Uniform body scale (> 0)");
+  cmd->add_option("--steps", a->steps, "Updates to run without a clip (default 1)");
+  cmd->add_option("--dt", a->dt, "Seconds per update without a clip (default 1/60)");
+  return [a] { return run_pose(*a); };
+}
+
+}  // namespace sinew::cli

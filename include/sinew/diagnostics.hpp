@@ -1,0 +1,84 @@
+// The two error channels: bad data comes back as Diagnostics in a Result; a broken invariant is a
+// bug and goes to an assert handler that the application may replace.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sinew {
+
+// A place in a source file; line and column start at 1, 0 means unknown.
+struct SourceLoc {
+  int line = 0;
+  int column = 0;
+};
+
+// One problem with the input: where it is and what to do about it.
+struct Diagnostic {
+  std::string file;     // source name as given by the caller ("" when not from a file)
+  SourceLoc loc;        // position in that file
+  std::string message;  // says what is wrong and how to fix it
+};
+
+using Diagnostics = std::vector<Diagnostic>;
+
+// "FILE:LINE:COL: error: MESSAGE", dropping the parts that are unknown.
+std::string format(const Diagnostic& d);
+
+// A value or the diagnostics explaining why there is none.
+template <class T>
+class [[nodiscard]] Result {
+ public:
+  Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(Diagnostics errors) : errors_(std::move(errors)) {}  // NOLINT
+  Result(Diagnostic error) : errors_{std::move(error)} {}     // NOLINT
+
+  bool ok() const { return value_.has_value(); }
+  explicit operator bool() const { return ok(); }
+  T& value() & { return *value_; }
+  const T& value() const& { return *value_; }
+  T&& value() && { return std::move(*value_); }
+  T* operator->() { return &*value_; }
+  const T* operator->() const { return &*value_; }
+  const Diagnostics& errors() const { return errors_; }
+
+ private:
+  std::optional<T> value_;
+  Diagnostics errors_;
+};
+
+// Success, or the diagnostics of a failed call.
+class [[nodiscard]] Status {
+ public:
+  Status() = default;
+  Status(Diagnostic error) : errors_{std::move(error)} {}  // NOLINT
+  bool ok() const { return errors_.empty(); }
+  explicit operator bool() const { return ok(); }
+  const Diagnostics& errors() const { return errors_; }
+
+ private:
+  Diagnostics errors_;
+};
+
+// The nearest of candidates to name by edit distance, for "did you mean" hints; up to max_count,
+// best first, and only those close enough to be plausible.
+std::vector<std::string> nearest_names(const std::string& name,
+                                       const std::vector<std::string>& candidates,
+                                       std::size_t max_count = 3);
+
+// " (did you mean 'a' or 'b'?)" or "" when nothing is close.
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
+
+// Called when an invariant of the library breaks (a bug, not bad data). The default handler
+// writes the message to stderr and aborts; applications may install their own. The handler must
+// not return normally if the caller is to be protected from the broken state.
+using AssertHandler = void (*)(const char* condition, const char* file, int line);
+void set_assert_handler(AssertHandler handler);
+[[noreturn]] void assert_failed(const char* condition, const char* file, int line);
+
+}  // namespace sinew
+
+#define SINEW_ASSERT(cond) \
+  ((cond) ? static_cast<void>(0) : ::sinew::assert_failed(#cond, __FILE__, __LINE__))

@@ -1,0 +1,82 @@
+// The compiled rig: an immutable, flat, validated form of a SkeletonDesc that the solver trusts.
+// One rig serves any number of characters; per-character data lives in State (solver.hpp).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "sinew/description.hpp"
+#include "sinew/diagnostics.hpp"
+#include "sinew/math.hpp"
+
+namespace sinew {
+
+// Maps IDs to indices, once, at the edge.
+class IdIndex {
+ public:
+  void add(const std::string& id, int index) { map_.emplace(id, index); }
+  // The index of id, or -1.
+  int find(std::string_view id) const {
+    const auto it = map_.find(std::string(id));
+    return it == map_.end() ? -1 : it->second;
+  }
+
+ private:
+  std::unordered_map<std::string, int> map_;
+};
+
+struct Rig {
+  std::string name;
+
+  // Bones, in declaration order: parent[i] < i, so a forward loop visits parents first.
+  std::vector<std::string> bone_id;       // (bones)
+  std::vector<int> bone_parent;           // (bones) parent bone, -1 for a root
+  std::vector<int> bone_tendon;           // (bones) the tendon whose end bone it is, or -1 (rigid)
+  std::vector<Vec3> bone_rest_start;      // (bones) model units
+  std::vector<Vec3> bone_rest_end;        // (bones) model units
+  std::vector<double> bone_length;        // (bones) model units, > 0
+  std::vector<Quat> bone_rest_frame;      // (bones) shortest arc from +x to the rest direction
+
+  // Tendons, in declaration order.
+  std::vector<std::string> tendon_id;     // (tendons)
+  std::vector<int> tendon_start;          // (tendons) parent bone
+  std::vector<int> tendon_end;            // (tendons) child bone, rotated by this tendon
+  std::vector<Vec3> tendon_axis;          // (tendons) unit hinge axis, rest pose, model frame
+  std::vector<double> tendon_a;           // (tendons) joint to origin, model units
+  std::vector<double> tendon_b;           // (tendons) joint to insertion, model units
+  std::vector<double> tendon_origin;      // (tendons) attachment fraction on the start bone
+  std::vector<double> tendon_insertion;   // (tendons) attachment fraction on the end bone
+  std::vector<double> tendon_rest_angle;  // (tendons) radians, in [min, max]
+  std::vector<double> tendon_min_angle;   // (tendons) radians
+  std::vector<double> tendon_max_angle;   // (tendons) radians
+  std::vector<double> tendon_rest_length; // (tendons) d(rest angle), model units
+  std::vector<double> tendon_min_length;  // (tendons) d(min angle), model units
+  std::vector<double> tendon_max_length;  // (tendons) d(max angle), model units
+  std::vector<int> tendon_muscle_start;   // (tendons) range into tendon_muscles
+  std::vector<int> tendon_muscle_count;   // (tendons)
+  std::vector<int> tendon_muscles;        // (muscles) muscle indices grouped by tendon
+
+  // Muscles, in declaration order.
+  std::vector<std::string> muscle_id;     // (muscles)
+  std::vector<int> muscle_bone;           // (muscles) the bone it is drawn over
+  std::vector<int> muscle_tendon;         // (muscles) the tendon it pulls
+  std::vector<double> muscle_sign;        // (muscles) +1 flexes, -1 extends
+  std::vector<double> muscle_radius;      // (muscles) relaxed radius, model units
+  std::vector<double> muscle_bulge;       // (muscles) radius gain per unit activation
+  std::vector<double> muscle_activation_time;    // (muscles) seconds, 0 = instant
+  std::vector<double> muscle_deactivation_time;  // (muscles) seconds, 0 = instant
+
+  IdIndex bone_index, tendon_index, muscle_index;
+
+  int bone_count() const { return static_cast<int>(bone_id.size()); }
+  int tendon_count() const { return static_cast<int>(tendon_id.size()); }
+  int muscle_count() const { return static_cast<int>(muscle_id.size()); }
+};
+
+// Checks every rule of the format and builds the rig, or returns every error found.
+Result<std::shared_ptr<const Rig>> compile(const SkeletonDesc& desc);
+
+}  // namespace sinew

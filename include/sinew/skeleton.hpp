@@ -1,0 +1,71 @@
+// The paper's Skeleton: the one forward-facing class. It owns one character's state over a
+// shared rig, takes muscle commands by ID, plays a clip and updates in the paper's order.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sinew/clip.hpp"
+#include "sinew/diagnostics.hpp"
+#include "sinew/rig.hpp"
+#include "sinew/solver.hpp"
+
+namespace sinew {
+
+class Skeleton {
+ public:
+  explicit Skeleton(std::shared_ptr<const Rig> rig);
+
+  // Reads a skeleton XML file, or XML text (source names it in diagnostics). Defined in sinew_io.
+  static Result<Skeleton> load(const std::string& path);
+  static Result<Skeleton> parse(std::string_view xml, const std::string& source = "<string>");
+
+  const Rig& rig() const { return *rig_; }
+  const std::shared_ptr<const Rig>& shared_rig() const { return rig_; }
+
+  // Sets a muscle's contraction command c in [0, 1]; it holds over any clip until released.
+  Status contract(std::string_view muscle, double c = 1.0);
+  Status contract(int muscle, double c = 1.0);
+  // Gives the muscle back to the clip (or relaxes it when no clip plays).
+  Status release(std::string_view muscle);
+  void release(int muscle);
+  void release_all();
+
+  // Plays a clip compiled for this skeleton's rig from play time start (seconds).
+  Status play(std::shared_ptr<const Clip> clip, double start = 0.0);
+  void stop();
+  const Clip* clip() const { return clip_.get(); }
+  double time() const { return time_; }  // seconds of play time
+
+  // Places the whole body in the world (scale > 0, finite values, unit rotation).
+  Status set_body_transform(const BodyTransform& body);
+  const BodyTransform& body_transform() const { return body_; }
+
+  // Advances play time by dt seconds (>= 0), samples the clip, and runs the paper's update.
+  void update(double dt);
+
+  const State& state() const { return state_; }
+  std::span<const BoneSegment> bones() const { return bones_; }    // world space
+  std::span<const Ellipsoid> muscles() const { return muscles_; }  // world space
+  double joint_angle(int tendon) const { return sinew::joint_angle(*rig_, state_, tendon); }
+  double tendon_length(int tendon) const { return sinew::tendon_length(*rig_, state_, tendon); }
+
+ private:
+  Status unknown_muscle(std::string_view muscle) const;
+  void refresh_outputs();
+
+  std::shared_ptr<const Rig> rig_;
+  State state_;
+  std::vector<double> override_value_;  // (muscles) command set by contract()
+  std::vector<char> overridden_;        // (muscles) 1 while contract() holds the muscle
+  std::shared_ptr<const Clip> clip_;
+  double time_ = 0.0;
+  BodyTransform body_;
+  std::vector<BoneSegment> bones_;      // (bones) world space, refreshed by update()
+  std::vector<Ellipsoid> muscles_;      // (muscles) world space, refreshed by update()
+};
+
+}  // namespace sinew

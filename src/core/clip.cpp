@@ -1,0 +1,122 @@
+#include "sinew/clip.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <unordered_map>
+
+namespace sinew {
+namespace {
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+}  // namespace
+
+Diagnostics check_clip(const ClipDesc& d) {
+  Diagnostics errors;
+  auto error = [&](SourceLoc loc, std::string msg) { errors.push_back({d.source, loc, std::move(msg)}); };
+  if (d.name.value.empty()) error(d.name.loc, "the animation needs a name: add name=\"...\"");
+  double last = 0.0;
+  std::unordered_map<std::string, SourceLoc> seen;
+  for (const TrackDesc& tr : d.tracks) {
+    if (tr.muscle.value.empty()) {
+      error(tr.muscle.loc, "a track needs a muscle id: add muscle=\"...\"");
+    } else if (auto [it, fresh] = seen.emplace(tr.muscle.value, tr.muscle.loc); !fresh) {
+      error(tr.muscle.loc, "muscle '" + tr.muscle.value + "' already has a track (line " +
+                               std::to_string(it->second.line) + "); merge the two tracks");
+    }
+    if (tr.keys.empty()) {
+      error(tr.loc, "track for muscle '" + tr.muscle.value + "' has no keys; add <key time=\"0\" value=\"0\"/>");
+      continue;
+    }
+    for (std::size_t k = 0; k < tr.keys.size(); ++k) {
+      const KeyDesc& key = tr.keys[k];
+      const double t = key.time.value, v = key.value.value;
+      if (!std::isfinite(t) || t < 0) {
+        error(key.time.loc, "key time is " + num(t) + "; it must be a finite number of seconds >= 0");
+      } else if (k > 0 && !(t > tr.keys[k - 1].time.value)) {
+        error(key.time.loc, "key time " + num(t) + " is not after the previous key's " +
+                                num(tr.keys[k - 1].time.value) + "; keys must be in increasing time");
+      }
+      if (!std::isfinite(v) || v < 0 || v > 1) {
+        error(key.value.loc, "key value is " + num(v) + "; a contraction must lie in [0, 1]");
+      }
+      if (std::isfinite(t)) last = std::max(last, t);
+    }
+  }
+  if (d.duration.value) {
+    const double dur = *d.duration.value;
+    if (!std::isfinite(dur) || dur < 0) {
+      error(d.duration.loc, "duration is " + num(dur) + "; it must be a finite number of seconds >= 0");
+    } else if (dur < last) {
+      error(d.duration.loc, "duration " + num(dur) + " ends before the last key at " + num(last) +
+                                "; lengthen it or remove the later keys");
+    }
+  }
+  return errors;
+}
+
+Result<std::shared_ptr<const Clip>> compile_clip(const ClipDesc& d, const Rig& rig) {
+  Diagnostics errors = check_clip(d);
+  Clip clip;
+  clip.name = d.name.value;
+  clip.loop = d.loop.value;
+  double last = 0.0;
+  for (const TrackDesc& tr : d.tracks) {
+    const int m = rig.muscle_index.find(tr.muscle.value);
+    if (m < 0 && !tr.muscle.value.empty()) {
+      errors.push_back({d.source, tr.muscle.loc,
+                        "skeleton '" + rig.name + "' has no muscle '" + tr.muscle.value + "'" +
+                            did_you_mean(tr.muscle.value, rig.muscle_id)});
+    }
+    if (!errors.empty()) continue;
+    clip.track_muscle.push_back(m);
+    clip.track_interpolation.push_back(tr.interpolation.value);
+    clip.track_key_start.push_back(static_cast<int>(clip.key_time.size()));
+    clip.track_key_count.push_back(static_cast<int>(tr.keys.size()));
+    for (const KeyDesc& k : tr.keys) {
+      clip.key_time.push_back(k.time.value);
+      clip.key_value.push_back(k.value.value);
+      last = std::max(last, k.time.value);
+    }
+  }
+  if (!errors.empty()) return errors;
+  clip.duration = d.duration.value ? *d.duration.value : last;
+  return std::shared_ptr<const Clip>(std::make_shared<Clip>(std::move(clip)));
+}
+
+double clip_time(const Clip& clip, double t) {
+  if (!clip.loop || !(clip.duration > 0.0)) return t;
+  const double w = std::fmod(t, clip.duration);
+  return w < 0.0 ? w + clip.duration : w;
+}
+
+double sample_track(const Clip& clip, int track, double t) {
+  const int first = clip.track_key_start[track];
+  const int count = clip.track_key_count[track];
+  const double* time = clip.key_time.data() + first;
+  const double* value = clip.key_value.data() + first;
+  if (t <= time[0]) return value[0];
+  if (t >= time[count - 1]) return value[count - 1];
+  // The first key after t; keys are few, and binary search keeps long tracks cheap.
+  const int hi = static_cast<int>(std::upper_bound(time, time + count, t) - time);
+  const int lo = hi - 1;
+  const double u = (t - time[lo]) / (time[hi] - time[lo]);
+  switch (clip.track_interpolation[track]) {
+    case Interpolation::step: return value[lo];
+    case Interpolation::smooth: return value[lo] + (value[hi] - value[lo]) * (u * u * (3.0 - 2.0 * u));
+    case Interpolation::linear: break;
+  }
+  return value[lo] + (value[hi] - value[lo]) * u;
+}
+
+void sample_clip(const Clip& clip, double t, std::span<double> commands) {
+  const double local = clip_time(clip, t);
+  for (int k = 0; k < clip.track_count(); ++k) commands[clip.track_muscle[k]] = sample_track(clip, k, local);
+}
+
+}  // namespace sinew

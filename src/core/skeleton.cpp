@@ -1,0 +1,110 @@
+#include "sinew/skeleton.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sinew {
+
+Skeleton::Skeleton(std::shared_ptr<const Rig> rig) : rig_(std::move(rig)) {
+  SINEW_ASSERT(rig_ != nullptr);
+  state_ = make_state(*rig_);
+  override_value_.assign(rig_->muscle_count(), 0.0);
+  overridden_.assign(rig_->muscle_count(), 0);
+  bones_.resize(rig_->bone_count());
+  muscles_.resize(rig_->muscle_count());
+  refresh_outputs();
+}
+
+Status Skeleton::unknown_muscle(std::string_view muscle) const {
+  const std::string id(muscle);
+  return Diagnostic{"", {}, "skeleton '" + rig_->name + "' has no muscle '" + id + "'" +
+                                did_you_mean(id, rig_->muscle_id)};
+}
+
+Status Skeleton::contract(std::string_view muscle, double c) {
+  const int m = rig_->muscle_index.find(muscle);
+  if (m < 0) return unknown_muscle(muscle);
+  return contract(m, c);
+}
+
+Status Skeleton::contract(int muscle, double c) {
+  SINEW_ASSERT(muscle >= 0 && muscle < rig_->muscle_count());
+  if (!(c >= 0.0 && c <= 1.0)) {
+    return Diagnostic{"", {}, "contraction of muscle '" + rig_->muscle_id[muscle] + "' is " +
+                                  std::to_string(c) + "; it must lie in [0, 1]"};
+  }
+  override_value_[muscle] = c;
+  overridden_[muscle] = 1;
+  return {};
+}
+
+Status Skeleton::release(std::string_view muscle) {
+  const int m = rig_->muscle_index.find(muscle);
+  if (m < 0) return unknown_muscle(muscle);
+  release(m);
+  return {};
+}
+
+void Skeleton::release(int muscle) {
+  SINEW_ASSERT(muscle >= 0 && muscle < rig_->muscle_count());
+  overridden_[muscle] = 0;
+}
+
+void Skeleton::release_all() { std::fill(overridden_.begin(), overridden_.end(), 0); }
+
+Status Skeleton::play(std::shared_ptr<const Clip> clip, double start) {
+  SINEW_ASSERT(clip != nullptr);
+  for (int m : clip->track_muscle) {
+    if (m < 0 || m >= rig_->muscle_count()) {
+      return Diagnostic{"", {}, "clip '" + clip->name + "' was compiled for another skeleton than '" +
+                                    rig_->name + "'; compile it against this skeleton's rig"};
+    }
+  }
+  if (!(start >= 0.0 && std::isfinite(start))) {
+    return Diagnostic{"", {}, "clip start time must be a finite number of seconds >= 0"};
+  }
+  clip_ = std::move(clip);
+  time_ = start;
+  return {};
+}
+
+void Skeleton::stop() { clip_.reset(); }
+
+Status Skeleton::set_body_transform(const BodyTransform& body) {
+  const Vec3& t = body.translation;
+  const Quat& q = body.rotation;
+  const double qn = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  if (!(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.z))) {
+    return Diagnostic{"", {}, "body translation must be three finite numbers"};
+  }
+  if (!(std::abs(qn - 1.0) < 1e-6)) {
+    return Diagnostic{"", {}, "body rotation must be a unit quaternion (its length is " +
+                                  std::to_string(qn) + ")"};
+  }
+  if (!(body.scale > 0.0 && std::isfinite(body.scale))) {
+    return Diagnostic{"", {}, "body scale must be a finite number > 0"};
+  }
+  body_ = body;
+  refresh_outputs();
+  return {};
+}
+
+void Skeleton::update(double dt) {
+  SINEW_ASSERT(dt >= 0.0 && std::isfinite(dt));
+  time_ += dt;
+  std::fill(state_.command.begin(), state_.command.end(), 0.0);
+  if (clip_) sample_clip(*clip_, time_, state_.command);
+  for (int m = 0; m < rig_->muscle_count(); ++m) {
+    if (overridden_[m]) state_.command[m] = override_value_[m];
+  }
+  // The paper's order: tendons, then bones, then muscles.
+  sinew::update(*rig_, state_, dt);
+  refresh_outputs();
+}
+
+void Skeleton::refresh_outputs() {
+  bone_segments(*rig_, state_, body_, bones_);
+  muscle_ellipsoids(*rig_, state_, body_, muscles_);
+}
+
+}  // namespace sinew
