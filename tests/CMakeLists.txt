@@ -1,2 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+add_executable(sinew_tests
+  core/math_test.cpp
+  core/rig_test.cpp
+  core/solver_test.cpp
+  core/clip_test.cpp
+  core/skeleton_test.cpp
+  io/text_test.cpp
+  io/xml_test.cpp
+  models_test.cpp)
+target_include_directories(sinew_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sinew_tests PRIVATE sinew_io GTest::gmock GTest::gtest_main)
+target_compile_definitions(sinew_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+gtest_discover_tests(sinew_tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(cli)

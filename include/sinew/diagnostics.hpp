@@ -62,8 +62,8 @@ class [[nodiscard]] Status {
   Diagnostics errors_;
 };
 
-// The nearest of candidates to name by edit distance, for "did you mean" hints; up to max_count,
-// best first, and only those close enough to be plausible.
+// The candidates nearest to name by edit distance, for "did you mean" hints: up to max_count of
+// those tied for the smallest distance, and none unless that distance is plausible.
 std::vector<std::string> nearest_names(const std::string& name,
                                        const std::vector<std::string>& candidates,
                                        std::size_t max_count = 3);

@@ -20,7 +20,7 @@ constexpr double kAngleSlack = 1e-6;         // degrees, rest angle vs limits
 
 std::string vec_str(const Vec3& v) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%g %g %g", v.x, v.y, v.z);
+  std::snprintf(buf, sizeof buf, "%g %g %g", v.x + 0.0, v.y + 0.0, v.z + 0.0);  // no "-0"
   return buf;
 }
 

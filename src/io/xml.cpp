@@ -26,7 +26,7 @@ class Document {
         buffer_.data(), buffer_.size(), pugi::parse_default, pugi::encoding_utf8);
     if (!r) {
       if (r.status == pugi::status_no_document_element) {
-        error({}, "the file has no XML element; expected a <skeleton> or <animation> document");
+        error({1, 1}, "the file has no XML element; expected a <skeleton> or <animation> document");
       } else {
         error(lines_.at(static_cast<std::size_t>(r.offset)),
               std::string("malformed XML: ") + r.description());
@@ -54,6 +54,12 @@ class Document {
     return l;
   }
   SourceLoc loc(pugi::xml_attribute a) const { return loc_of(a.name()); }
+  // A text node's position is that of its first non-blank character.
+  SourceLoc text_loc(pugi::xml_node n) const {
+    const char* p = n.value();
+    while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
+    return loc_of(p);
+  }
   SourceLoc value_loc(pugi::xml_attribute a) const {
     const SourceLoc l = loc_of(a.value());
     return l.line > 0 ? l : loc(a);
@@ -64,7 +70,7 @@ class Document {
     pugi::xml_node root;
     for (pugi::xml_node n : doc_.children()) {
       if (n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) {
-        error(loc_of(n.value()), "unexpected text outside the root element");
+        error(text_loc(n), "unexpected text outside the root element");
       } else if (n.type() == pugi::node_element) {
         if (root) {
           error(loc(n), "a second root element <" + std::string(n.name()) +
@@ -204,7 +210,7 @@ class Element {
         doc_.error(doc_.loc(c), "<" + std::string(node_.name()) + "> takes no child elements; found <" +
                                     c.name() + ">");
       } else if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
-        doc_.error(doc_.loc_of(c.value()), "unexpected text inside <" + std::string(node_.name()) + ">");
+        doc_.error(doc_.text_loc(c), "unexpected text inside <" + std::string(node_.name()) + ">");
       }
     }
   }
@@ -221,7 +227,7 @@ void for_each_child(Document& doc, pugi::xml_node node, std::initializer_list<co
   const std::vector<std::string> names = names_of(known);
   for (pugi::xml_node c : node.children()) {
     if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
-      doc.error(doc.loc_of(c.value()), "unexpected text inside <" + std::string(node.name()) + ">");
+      doc.error(doc.text_loc(c), "unexpected text inside <" + std::string(node.name()) + ">");
       continue;
     }
     if (c.type() != pugi::node_element) continue;

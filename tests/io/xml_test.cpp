@@ -1,0 +1,214 @@
+#include "sinew/xml.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "sinew/solver.hpp"
+#include "test_util.hpp"
+
+namespace sinew {
+namespace {
+
+// Line 1 opens the skeleton and line 2 declares root bone "a" (0,0,0)-(0,1,0), so each case's
+// own lines start at line 3.
+std::string skeleton(const std::string& body) {
+  return "<skeleton name=\"s\" version=\"1\">\n<bone id=\"a\" start=\"0 0 0\" end=\"0 1 0\"/>\n" + body +
+         "\n</skeleton>\n";
+}
+
+struct BadInput {
+  const char* name;
+  std::string xml;
+  int line;
+  const char* message;  // a regular expression the first diagnostic must contain
+};
+
+class BadSkeletonTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadSkeletonTest, ReportsWhereAndHowToFix) {
+  const BadInput& c = GetParam();
+  const Diagnostics errors = test::errors_of(c.xml);
+  ASSERT_FALSE(errors.empty()) << c.name << " was accepted";
+  const Diagnostic& d = errors.front();
+  EXPECT_EQ(d.file, "test.xml");
+  EXPECT_EQ(d.loc.line, c.line) << format(d);
+  EXPECT_GT(d.loc.column, 0) << format(d);
+  EXPECT_THAT(d.message, ::testing::ContainsRegex(c.message)) << format(d);
+}
+
+const std::string kB = "<bone id=\"b\" parent=\"a\" end=\"0 2 0\"/>\n";  // straight child of a
+
+INSTANTIATE_TEST_SUITE_P(
+    Skeleton, BadSkeletonTest,
+    ::testing::Values(
+        BadInput{"not_xml", "this is not xml", 1, "no XML element"},
+        BadInput{"malformed_xml", "<skeleton name=\"s\" version=\"1\">\n<bone id=\"a\"\n</skeleton>", 3, "malformed XML"},
+        BadInput{"wrong_root", "<skelton name=\"s\" version=\"1\"/>", 1, "expected root element <skeleton>, found <skelton>"},
+        BadInput{"two_roots", "<skeleton name=\"s\" version=\"1\"/>\n<skeleton name=\"t\" version=\"1\"/>", 2, "second root element"},
+        BadInput{"missing_version", "<skeleton name=\"s\">\n</skeleton>", 1, "needs version=\"1\""},
+        BadInput{"unsupported_version", "<skeleton name=\"s\" version=\"2\">\n</skeleton>", 1, "version=\"2\" is not supported"},
+        BadInput{"missing_name", "<skeleton version=\"1\">\n</skeleton>", 1, "needs name="},
+        BadInput{"unknown_element", skeleton("<bonee id=\"b\"/>"), 3, "unknown element <bonee>.*did you mean 'bone'"},
+        BadInput{"unknown_attribute", skeleton("<bone id=\"b\" parent=\"a\" edn=\"0 2 0\"/>"), 3, "unknown attribute 'edn' on <bone> \\(did you mean 'end'\\?\\)"},
+        BadInput{"repeated_attribute", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 2 0\" end=\"0 3 0\"/>"), 3, "given twice"},
+        BadInput{"text_inside", skeleton("hello"), 3, "unexpected text"},
+        BadInput{"child_element", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 2 0\"><x/></bone>"), 3, "takes no child elements"},
+        BadInput{"missing_end", skeleton("<bone id=\"b\" parent=\"a\"/>"), 3, "<bone> needs end=\"x y z\""},
+        BadInput{"missing_id", skeleton("<bone parent=\"a\" end=\"0 2 0\"/>"), 3, "<bone> needs id="},
+        BadInput{"empty_id", skeleton("<bone id=\"\" parent=\"a\" end=\"0 2 0\"/>"), 3, "id must not be empty"},
+        BadInput{"non_numeric_vector", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 two 0\"/>"), 3, "end=\"0 two 0\" is not a vector"},
+        BadInput{"nan_vector", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 nan 0\"/>"), 3, "not a vector"},
+        BadInput{"infinite_vector", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 inf 0\"/>"), 3, "not a vector"},
+        BadInput{"short_vector", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 2\"/>"), 3, "three finite numbers"},
+        BadInput{"long_vector", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 2 0 1\"/>"), 3, "three finite numbers"},
+        BadInput{"non_numeric_number", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\" min_angle=\"ten\"/>"), 4, "min_angle=\"ten\" is not a finite number"},
+        BadInput{"infinite_number", skeleton(kB + "<muscle id=\"m\" bone=\"a\" tendon=\"t\" radius=\"inf\"/>"), 4, "radius=\"inf\" is not a finite number"},
+        BadInput{"duplicate_bone", skeleton("<bone id=\"a\" start=\"1 0 0\" end=\"1 1 0\"/>"), 3, "duplicate bone id 'a', first declared \\(line 2\\)"},
+        BadInput{"duplicate_tendon", skeleton(kB + "<bone id=\"c\" parent=\"b\" end=\"0 3 0\"/>\n<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<tendon id=\"t\" start=\"b\" end=\"c\" axis=\"1 0 0\"/>"), 6, "duplicate tendon id 't'"},
+        BadInput{"duplicate_muscle", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"t\"/>\n<muscle id=\"m\" bone=\"b\" tendon=\"t\"/>"), 6, "duplicate muscle id 'm'"},
+        BadInput{"unknown_parent", skeleton("<bone id=\"b\" parent=\"aa\" end=\"0 2 0\"/>"), 3, "unknown parent bone 'aa' \\(did you mean 'a'\\?\\)"},
+        BadInput{"later_parent", skeleton("<bone id=\"b\" parent=\"c\" end=\"0 2 0\"/>\n<bone id=\"c\" parent=\"a\" end=\"0 3 0\"/>"), 3, "'c' is declared later \\(line 4\\)"},
+        BadInput{"own_parent", skeleton("<bone id=\"b\" parent=\"b\" end=\"0 2 0\"/>"), 3, "its own parent"},
+        BadInput{"parent_cycle", skeleton("<bone id=\"b\" parent=\"c\" end=\"0 2 0\"/>\n<bone id=\"c\" parent=\"b\" end=\"0 3 0\"/>"), 3, "parent cycle: b -> c -> b"},
+        BadInput{"root_without_start", skeleton("<bone id=\"b\" end=\"0 2 0\"/>"), 3, "root bone 'b' needs start="},
+        BadInput{"child_start_not_parent_end", skeleton("<bone id=\"b\" parent=\"a\" start=\"0 1.1 0\" end=\"0 2 0\"/>"), 3, "starts at \\(0 1.1 0\\) but its parent 'a' ends at \\(0 1 0\\)"},
+        BadInput{"zero_length", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 1 0\"/>"), 3, "zero length"},
+        BadInput{"tendon_unknown_bone", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"bb\" axis=\"1 0 0\"/>"), 4, "unknown bone 'bb'.*did you mean 'b'"},
+        BadInput{"tendon_not_parent_child", skeleton(kB + "<bone id=\"c\" parent=\"a\" end=\"1 1 0\"/>\n<tendon id=\"t\" start=\"b\" end=\"c\"/>"), 5, "'c' is a child of 'a'; a tendon's end bone must be a child of its start bone"},
+        BadInput{"tendon_reversed", skeleton(kB + "<tendon id=\"t\" start=\"b\" end=\"a\" axis=\"1 0 0\"/>"), 4, "'a' is a root bone"},
+        BadInput{"two_tendons_one_pair", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<tendon id=\"u\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>"), 5, "already joined by tendon 't' \\(line 4\\)"},
+        BadInput{"straight_without_axis", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\"/>"), 4, "straight in the rest pose.*add axis="},
+        BadInput{"folded_without_axis", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 0.5 0\"/>\n<tendon id=\"t\" start=\"a\" end=\"b\" min_angle=\"0\"/>"), 4, "folded in the rest pose.*add axis="},
+        BadInput{"zero_axis", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"0 0 0\"/>"), 4, "axis must be a nonzero vector"},
+        BadInput{"non_perpendicular_axis", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 1 0\"/>"), 4, "not perpendicular to bone 'a'"},
+        BadInput{"backwards_axis", skeleton("<bone id=\"b\" parent=\"a\" end=\"1 2 0\"/>\n<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"0 0 1\"/>"), 4, "would bend the joint backwards.*use \"0 0 -1\""},
+        BadInput{"min_out_of_range", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\" min_angle=\"-5\"/>"), 4, "min_angle is -5; it must lie in \\[0, 180\\]"},
+        BadInput{"max_out_of_range", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\" max_angle=\"190\"/>"), 4, "max_angle is 190"},
+        BadInput{"limits_wrong_way", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\" min_angle=\"170\" max_angle=\"90\"/>"), 4, "min_angle \\(170\\) must be less than max_angle \\(90\\)"},
+        BadInput{"rest_outside_limits", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\" max_angle=\"150\"/>"), 4, "rest angle is 180 degrees, outside its limits \\[0, 150\\]"},
+        BadInput{"origin_out_of_range", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\" origin=\"1\"/>"), 4, "origin is 1; it must lie in \\[0, 1\\)"},
+        BadInput{"insertion_out_of_range", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\" insertion=\"0\"/>"), 4, "insertion is 0; it must lie in \\(0, 1\\]"},
+        BadInput{"muscle_off_its_tendon", skeleton(kB + "<bone id=\"c\" parent=\"b\" end=\"0 3 0\"/>\n<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"c\" tendon=\"t\"/>"), 6, "on bone 'c', which tendon 't' does not span"},
+        BadInput{"muscle_unknown_tendon", skeleton(kB + "<tendon id=\"elbow\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"elbo\"/>"), 5, "unknown tendon 'elbo'.*did you mean 'elbow'"},
+        BadInput{"zero_radius", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"t\" radius=\"0\"/>"), 5, "radius is 0; it must be > 0"},
+        BadInput{"negative_bulge", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"t\" bulge=\"-1\"/>"), 5, "bulge is -1; it must be >= 0"},
+        BadInput{"negative_activation_time", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"t\" activation_time=\"-0.1\"/>"), 5, "activation_time is -0.1"},
+        BadInput{"negative_deactivation_time", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"t\" deactivation_time=\"-2\"/>"), 5, "deactivation_time is -2"},
+        BadInput{"unknown_action", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"t\" action=\"flexx\"/>"), 5, "action=\"flexx\" is not one of flex, extend \\(did you mean 'flex'\\?\\)"}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+TEST(XmlErrors, ColumnsPointAtTheValue) {
+  const Diagnostics e = test::errors_of(skeleton("<bone id=\"b\" parent=\"a\" end=\"0 x 0\"/>"));
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].loc.line, 3);
+  EXPECT_EQ(e[0].loc.column, 30);  // the first character inside end="..."
+}
+
+TEST(XmlErrors, ReportsEveryErrorNotOnlyTheFirst) {
+  const Diagnostics parse = test::errors_of(skeleton(
+      "<bone id=\"b\" parent=\"a\" end=\"0 x 0\"/>\n<bone id=\"c\" prent=\"a\" end=\"0 3 0\"/>\n<muscel/>"));
+  ASSERT_EQ(parse.size(), 3u);
+  EXPECT_EQ(parse[0].loc.line, 3);
+  EXPECT_EQ(parse[1].loc.line, 4);
+  EXPECT_EQ(parse[2].loc.line, 5);
+  const Diagnostics semantic = test::errors_of(skeleton(
+      kB + "<tendon id=\"t\" start=\"a\" end=\"b\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"q\" radius=\"-1\"/>"));
+  ASSERT_EQ(semantic.size(), 3u);  // missing axis, unknown tendon, bad radius
+}
+
+class TempFile {
+ public:
+  explicit TempFile(const std::string& content, const std::string& name = "sinew_test.xml")
+      : path_((std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + name)).string()) {
+    std::ofstream(path_, std::ios::binary) << content;
+  }
+  ~TempFile() { std::filesystem::remove(path_); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+TEST(XmlFiles, MissingFile) {
+  const auto r = load_rig("/nonexistent/dir/model.xml");
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.errors().front().message, ::testing::HasSubstr("cannot open '/nonexistent/dir/model.xml'"));
+}
+
+TEST(XmlFiles, DirectoryIsNotAFile) {
+  const auto r = load_rig(std::filesystem::temp_directory_path().string());
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.errors().front().message, ::testing::HasSubstr("is a directory"));
+}
+
+TEST(XmlFiles, UnreadableFile) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root reads files whatever their mode";
+  TempFile f(test::kArmXml);
+  std::filesystem::permissions(f.path(), std::filesystem::perms::none);
+  const auto r = load_rig(f.path());
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.errors().front().message, ::testing::HasSubstr("cannot open"));
+}
+
+TEST(XmlFiles, EmptyAndBinaryFiles) {
+  TempFile empty("");
+  const auto e = load_rig(empty.path());
+  ASSERT_FALSE(e.ok());
+  EXPECT_EQ(e.errors().front().file, empty.path());
+  EXPECT_THAT(e.errors().front().message, ::testing::HasSubstr("empty"));
+  TempFile binary(std::string("\x7f" "ELF\0\0\x01", 7), "binary.xml");
+  const auto b = load_rig(binary.path());
+  ASSERT_FALSE(b.ok());
+  EXPECT_THAT(b.errors().front().message, ::testing::HasSubstr("NUL bytes"));
+}
+
+TEST(XmlFiles, LoadsFromAFileWithItsName) {
+  TempFile f(test::kArmXml);
+  const auto r = load_rig(f.path());
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.value()->name, "arm");
+  TempFile bad(skeleton("<bone id=\"b\" parent=\"zz\" end=\"0 2 0\"/>"), "bad.xml");
+  const auto e = load_rig(bad.path());
+  ASSERT_FALSE(e.ok());
+  EXPECT_EQ(format(e.errors().front()).rfind(bad.path() + ":3:", 0), 0u) << format(e.errors().front());
+}
+
+TEST(XmlScale, HundredThousandBonesLoad) {
+  std::string xml = "<skeleton name=\"wide\" version=\"1\">\n<bone id=\"root\" start=\"0 0 0\" end=\"0 1 0\"/>\n";
+  for (int i = 0; i < 100000; ++i) {
+    xml += "<bone id=\"b" + std::to_string(i) + "\" parent=\"root\" end=\"" + std::to_string(i % 100) +
+           " 2 " + std::to_string(i / 100) + "\"/>\n";
+  }
+  xml += "</skeleton>\n";
+  const auto rig = test::rig_from(xml);
+  ASSERT_TRUE(rig);
+  EXPECT_EQ(rig->bone_count(), 100001);
+}
+
+TEST(XmlScale, ChainHundredThousandDeepLoadsAndUpdates) {
+  std::string xml = "<skeleton name=\"deep\" version=\"1\">\n<bone id=\"b0\" start=\"0 0 0\" end=\"0 1 0\"/>\n";
+  const int n = 100000;
+  for (int i = 1; i < n; ++i) {
+    xml += "<bone id=\"b" + std::to_string(i) + "\" parent=\"b" + std::to_string(i - 1) + "\" end=\"0 " +
+           std::to_string(i + 1) + " 0\"/>\n";
+    if (i % 1000 == 0) {
+      xml += "<tendon id=\"t" + std::to_string(i) + "\" start=\"b" + std::to_string(i - 1) + "\" end=\"b" +
+             std::to_string(i) + "\" axis=\"1 0 0\"/>\n";
+    }
+  }
+  xml += "</skeleton>\n";
+  const auto rig = test::rig_from(xml);
+  ASSERT_TRUE(rig);
+  EXPECT_EQ(rig->bone_count(), n);
+  State s = make_state(*rig);
+  update(*rig, s, 0.01);
+  EXPECT_NEAR(s.end[n - 1].y, n, 1e-6);
+}
+
+}  // namespace
+}  // namespace sinew

@@ -1,0 +1,98 @@
+// Helpers shared by the tests: inline rigs and the bundled models.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "sinew/clip.hpp"
+#include "sinew/rig.hpp"
+#include "sinew/xml.hpp"
+
+namespace sinew::test {
+
+// Compiles XML text or fails the test with the diagnostics.
+inline std::shared_ptr<const Rig> rig_from(const std::string& xml) {
+  Result<SkeletonDesc> desc = parse_skeleton_xml(xml, "test.xml");
+  if (!desc) {
+    ADD_FAILURE() << format(desc.errors().front());
+    return nullptr;
+  }
+  Result<std::shared_ptr<const Rig>> rig = compile(desc.value());
+  if (!rig) {
+    ADD_FAILURE() << format(rig.errors().front());
+    return nullptr;
+  }
+  return rig.value();
+}
+
+// All diagnostics of parsing and compiling XML text (empty when it is valid).
+inline Diagnostics errors_of(const std::string& xml) {
+  Result<SkeletonDesc> desc = parse_skeleton_xml(xml, "test.xml");
+  if (!desc) return desc.errors();
+  Result<std::shared_ptr<const Rig>> rig = compile(desc.value());
+  return rig ? Diagnostics{} : rig.errors();
+}
+
+inline std::string models_dir() { return SINEW_MODELS_DIR; }
+
+// Every bundled skeleton (models/*.xml).
+inline std::vector<std::string> bundled_models() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(models_dir())) {
+    if (e.path().extension() == ".xml") out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Every bundled clip (models/clips/*.xml).
+inline std::vector<std::string> bundled_clips() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(models_dir() + "/clips")) {
+    if (e.path().extension() == ".xml") out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+inline std::shared_ptr<const Rig> load_or_fail(const std::string& path) {
+  Result<std::shared_ptr<const Rig>> rig = load_rig(path);
+  if (!rig) {
+    ADD_FAILURE() << format(rig.errors().front());
+    return nullptr;
+  }
+  return rig.value();
+}
+
+// The paper's arm: upper arm hanging straight down, forearm in line, elbow hinge about -x.
+inline const char* kArmXml = R"(<skeleton name="arm" version="1">
+  <bone id="upper" start="0 1.5 0" end="0 1.2 0"/>
+  <bone id="fore" parent="upper" end="0 0.9 0"/>
+  <tendon id="elbow" start="upper" end="fore" axis="-1 0 0" min_angle="30" max_angle="180"/>
+  <muscle id="biceps" bone="upper" tendon="elbow" radius="0.04"/>
+  <muscle id="triceps" bone="upper" tendon="elbow" action="extend"/>
+</skeleton>)";
+
+// A bent three-bone chain with two hinges and a branch, to exercise carried axes.
+inline const char* kChainXml = R"(<skeleton name="chain" version="1">
+  <bone id="a" start="0 0 0" end="0 1 0"/>
+  <bone id="b" parent="a" end="0.6 1.8 0"/>
+  <bone id="c" parent="b" end="0.6 2.6 0.5"/>
+  <bone id="d" parent="b" end="1.4 1.8 0"/>
+  <tendon id="ab" start="a" end="b" min_angle="20" max_angle="180"/>
+  <tendon id="bc" start="b" end="c" min_angle="5" max_angle="175"/>
+  <tendon id="bd" start="b" end="d" min_angle="10" max_angle="170" origin="0.2" insertion="0.9"/>
+  <muscle id="ab_f" bone="a" tendon="ab"/>
+  <muscle id="ab_e" bone="b" tendon="ab" action="extend"/>
+  <muscle id="bc_f" bone="b" tendon="bc" activation_time="0.1" deactivation_time="0.3"/>
+  <muscle id="bc_e" bone="c" tendon="bc" action="extend"/>
+  <muscle id="bd_f" bone="d" tendon="bd" bulge="2"/>
+</skeleton>)";
+
+}  // namespace sinew::test
