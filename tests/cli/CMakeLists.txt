@@ -1,1 +1,93 @@
+# CLI tests: exit status and messages of the sinew binary, checked with regular expressions.
+set(M ${PROJECT_SOURCE_DIR}/models)
+set(D ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# sinew_cli_test(NAME EXIT status [STDOUT regex] [STDERR regex] [NO_STDOUT] ARGS args...)
+function(sinew_cli_test name)
+  cmake_parse_arguments(T "NO_STDOUT" "EXIT;STDOUT;STDERR" "ARGS" ${ARGN})
+  list(JOIN T_ARGS "|" joined)
+  set(defs -DARGS=$<TARGET_FILE:sinew>|${joined} -DEXIT=${T_EXIT})
+  if(DEFINED T_STDOUT)
+    list(APPEND defs "-DSTDOUT=${T_STDOUT}")
+  endif()
+  if(DEFINED T_STDERR)
+    list(APPEND defs "-DSTDERR=${T_STDERR}")
+  endif()
+  if(T_NO_STDOUT)
+    list(APPEND defs -DNO_STDOUT=1)
+  endif()
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+# Help and usage.
+sinew_cli_test(help EXIT 0 STDOUT "validate.*info.*pose" ARGS --help)
+sinew_cli_test(pose_help EXIT 0 STDOUT "--animation.*--time.*--fps" ARGS pose --help)
+sinew_cli_test(no_command EXIT 2 STDERR "sinew: error: .*subcommand" ARGS)
+sinew_cli_test(unknown_command EXIT 2 STDERR "sinew: error:" ARGS frobnicate)
+sinew_cli_test(unknown_option EXIT 2 STDERR "sinew: error: .*--bogus" ARGS pose ${M}/arm.xml --bogus)
+
+# validate
+sinew_cli_test(validate_models EXIT 0 STDOUT "ok .*arm.xml: skeleton 'arm'.*ok .*dog.xml: skeleton 'dog'.*ok .*human.xml: skeleton 'human', [0-9]+ bones"
+  ARGS validate ${M}/arm.xml ${M}/dog.xml ${M}/human.xml)
+sinew_cli_test(validate_clip_against_skeleton EXIT 0 STDOUT "ok .*wave.xml: animation 'wave', [0-9]+ tracks.*against"
+  ARGS validate --skeleton ${M}/human.xml ${M}/clips/wave.xml)
+sinew_cli_test(validate_clip_alone EXIT 0 STDOUT "muscle ids not checked" ARGS validate ${M}/clips/wave.xml)
+sinew_cli_test(validate_clip_wrong_skeleton EXIT 2 STDERR "wave.xml:[0-9]+:[0-9]+: error: skeleton 'arm' has no muscle"
+  ARGS validate --skeleton ${M}/arm.xml ${M}/clips/wave.xml)
+sinew_cli_test(validate_reports_every_error EXIT 2
+  STDERR "many_errors.xml:4:35: error: end=.0 x 0. is not a vector.*many_errors.xml:5:16: error: unknown attribute .parnet.*many_errors.xml:6:3: error: unknown element <muscel>"
+  ARGS validate ${D}/many_errors.xml)
+sinew_cli_test(validate_good_and_bad EXIT 2 STDOUT "ok .*arm.xml" STDERR "many_errors.xml"
+  ARGS validate ${M}/arm.xml ${D}/many_errors.xml)
+sinew_cli_test(validate_missing_file EXIT 2 STDERR "^sinew: error: cannot open '/no/such.xml': No such file or directory"
+  ARGS validate /no/such.xml)
+sinew_cli_test(validate_empty_file EXIT 2 STDERR "empty.xml: error: the file is empty" ARGS validate ${D}/empty.xml)
+sinew_cli_test(validate_not_xml EXIT 2 STDERR "not_xml.xml:[0-9]+:[0-9]+: error: malformed XML" ARGS validate ${D}/not_xml.xml)
+sinew_cli_test(validate_wrong_root EXIT 2 STDERR "neither <skeleton> nor <animation>" ARGS validate ${D}/wrong_root.xml)
+sinew_cli_test(validate_unknown_attribute EXIT 2
+  STDERR "bad_attribute.xml:3:39: error: unknown attribute .lenght. on <bone>; it takes id, parent, start, end"
+  ARGS validate ${D}/bad_attribute.xml)
+
+# info
+sinew_cli_test(info_human EXIT 0 STDOUT "skeleton 'human'.*bones.*pelvis.*tendons.*rest .*limits.*muscles"
+  ARGS info ${M}/human.xml)
+sinew_cli_test(info_clip EXIT 0 STDOUT "animation 'wave'" ARGS info ${M}/clips/wave.xml)
+sinew_cli_test(info_bad EXIT 2 STDERR "many_errors.xml:4:" ARGS info ${D}/many_errors.xml)
+
+# pose
+sinew_cli_test(pose_arm EXIT 0 STDOUT "\"skeleton\": \"arm\".*\"bones\": .*\"tendons\": .*\"muscles\": "
+  ARGS pose ${M}/arm.xml --set biceps=1)
+sinew_cli_test(pose_animation EXIT 0 STDOUT "\"skeleton\": \"human\""
+  ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time 1.5 --fps 30)
+sinew_cli_test(pose_unknown_muscle EXIT 2 NO_STDOUT STDERR "sinew: error: --set: skeleton 'arm' has no muscle 'bicep' \\(did you mean 'biceps'\\?\\)"
+  ARGS pose ${M}/arm.xml --set bicep=1)
+sinew_cli_test(pose_set_out_of_range EXIT 2 NO_STDOUT STDERR "--set biceps 1.5 is out of range; give a value in .0, 1."
+  ARGS pose ${M}/arm.xml --set biceps=1.5)
+sinew_cli_test(pose_set_malformed EXIT 2 STDERR "--set 'biceps' must be MUSCLE=C" ARGS pose ${M}/arm.xml --set biceps)
+sinew_cli_test(pose_set_nan EXIT 2 STDERR "--set biceps 'nan' is not a finite number" ARGS pose ${M}/arm.xml --set biceps=nan)
+sinew_cli_test(pose_time_nan EXIT 2 STDERR "--time 'nan' is not a finite number"
+  ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time nan)
+sinew_cli_test(pose_time_negative EXIT 2 STDERR "--time -1 is out of range"
+  ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time -1)
+sinew_cli_test(pose_fps_zero EXIT 2 STDERR "--fps 0 is out of range"
+  ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time 1 --fps 0)
+sinew_cli_test(pose_too_many_updates EXIT 2 STDERR "needs [0-9]+ updates"
+  ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time 1e8 --fps 1000)
+sinew_cli_test(pose_time_without_clip EXIT 2 STDERR "give --animation" ARGS pose ${M}/arm.xml --time 1)
+sinew_cli_test(pose_clip_without_time EXIT 2 STDERR "--animation needs --time" ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml)
+sinew_cli_test(pose_steps_fraction EXIT 2 STDERR "--steps '2.5' is not a whole number" ARGS pose ${M}/arm.xml --steps 2.5)
+sinew_cli_test(pose_translate_short EXIT 2 STDERR "--translate '1,2' is not three finite numbers" ARGS pose ${M}/arm.xml --translate 1,2)
+sinew_cli_test(pose_rotate_zero_axis EXIT 2 STDERR "--rotate axis must not be zero" ARGS pose ${M}/arm.xml --rotate 0,0,0,90)
+sinew_cli_test(pose_scale_zero EXIT 2 STDERR "--scale must be > 0" ARGS pose ${M}/arm.xml --scale 0)
+sinew_cli_test(pose_bad_model EXIT 2 NO_STDOUT STDERR "many_errors.xml:4:[0-9]+: error:" ARGS pose ${D}/many_errors.xml)
+sinew_cli_test(pose_bad_clip EXIT 2 NO_STDOUT STDERR "bad_clip.xml:3:[0-9]+: error: key time 0.5 is not after"
+  ARGS pose ${M}/arm.xml --animation ${D}/bad_clip.xml --time 1)
+
+# JSON content of `sinew pose`, compared with the library's own update loop.
+add_executable(sinew_cli_json_test cli_json_test.cpp)
+target_link_libraries(sinew_cli_json_test PRIVATE sinew_io nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(sinew_cli_json_test PRIVATE SINEW_BIN="$<TARGET_FILE:sinew>"
+                                                      SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+add_dependencies(sinew_cli_json_test sinew)
+gtest_discover_tests(sinew_cli_json_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

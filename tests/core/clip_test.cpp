@@ -92,6 +92,8 @@ struct BadClip {
   const char* message;  // a regular expression
 };
 
+void PrintTo(const BadClip& c, std::ostream* os) { *os << c.name; }
+
 class BadClipTest : public ::testing::TestWithParam<BadClip> {};
 
 TEST_P(BadClipTest, ReportsWhereAndHowToFix) {

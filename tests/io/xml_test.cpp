@@ -28,6 +28,8 @@ struct BadInput {
   const char* message;  // a regular expression the first diagnostic must contain
 };
 
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
 class BadSkeletonTest : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(BadSkeletonTest, ReportsWhereAndHowToFix) {
@@ -144,6 +146,13 @@ TEST(XmlFiles, DirectoryIsNotAFile) {
   const auto r = load_rig(std::filesystem::temp_directory_path().string());
   ASSERT_FALSE(r.ok());
   EXPECT_THAT(r.errors().front().message, ::testing::HasSubstr("is a directory"));
+}
+
+TEST(XmlFiles, PathThroughAFileCannotBeOpened) {
+  TempFile f(test::kArmXml);
+  const auto r = load_rig(f.path() + "/model.xml");
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.errors().front().message, ::testing::HasSubstr("cannot open"));
 }
 
 TEST(XmlFiles, UnreadableFile) {

@@ -1,0 +1,3 @@
+<skeleton name="x" version="1">
+  <bone id="a" start="0 0 0" end="0 1 0">
+</skeleton>

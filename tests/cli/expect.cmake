@@ -1,0 +1,26 @@
+# Runs one command and checks its exit status and output, for the CLI tests.
+#   cmake -DARGS=<args separated by |> -DEXIT=<status> [-DSTDOUT=<regex>] [-DSTDERR=<regex>]
+#         [-DNO_STDOUT=1] -P expect.cmake
+string(REPLACE "|" ";" argv "${ARGS}")
+execute_process(COMMAND ${argv} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
+                TIMEOUT 120)
+set(ok TRUE)
+if(NOT "${status}" STREQUAL "${EXIT}")
+  message("exit status ${status}, expected ${EXIT}")
+  set(ok FALSE)
+endif()
+if(DEFINED STDOUT AND NOT out MATCHES "${STDOUT}")
+  message("stdout does not match: ${STDOUT}")
+  set(ok FALSE)
+endif()
+if(DEFINED STDERR AND NOT err MATCHES "${STDERR}")
+  message("stderr does not match: ${STDERR}")
+  set(ok FALSE)
+endif()
+if(NO_STDOUT AND NOT out STREQUAL "")
+  message("expected nothing on stdout")
+  set(ok FALSE)
+endif()
+if(NOT ok)
+  message(FATAL_ERROR "command: ${argv}\n--- stdout ---\n${out}\n--- stderr ---\n${err}")
+endif()
