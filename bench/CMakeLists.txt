@@ -1,1 +1,4 @@
-
+find_package(benchmark REQUIRED)
+add_executable(sinew_bench bench_update.cpp)
+target_link_libraries(sinew_bench PRIVATE sinew_io benchmark::benchmark)
+target_compile_definitions(sinew_bench PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -29,6 +29,11 @@ struct InputError : std::runtime_error {
   Diagnostics diagnostics;
 };
 
+// "1 bone", "2 bones".
+inline std::string count(long long n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 // Prints each diagnostic to stderr as FILE:LINE:COL: error: MESSAGE (or sinew: error: ...).
 void print_diagnostics(const Diagnostics& diagnostics);
 

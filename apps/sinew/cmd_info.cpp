@@ -11,8 +11,9 @@ namespace {
 constexpr int kMaxIndent = 24;  // deeper levels print their depth instead of more spaces
 
 void print_rig(const Rig& rig, const std::string& path) {
-  std::printf("skeleton '%s' (%s): %d bones, %d tendons, %d muscles\n", rig.name.c_str(),
-              path.c_str(), rig.bone_count(), rig.tendon_count(), rig.muscle_count());
+  std::printf("skeleton '%s' (%s): %s, %s, %s\n", rig.name.c_str(), path.c_str(),
+              count(rig.bone_count(), "bone").c_str(), count(rig.tendon_count(), "tendon").c_str(),
+              count(rig.muscle_count(), "muscle").c_str());
 
   // Children lists as ranges, then a depth-first walk with an explicit stack (chains may be deep).
   const int n = rig.bone_count();
@@ -64,14 +65,15 @@ void print_clip(const ClipDesc& clip, const std::string& path) {
   for (const TrackDesc& t : clip.tracks)
     if (!t.keys.empty()) last = std::max(last, t.keys.back().time.value);
   const double duration = clip.duration.value.value_or(last);
-  std::printf("animation '%s' (%s): %zu tracks, %g s%s\n", clip.name.value.c_str(), path.c_str(),
-              clip.tracks.size(), duration, clip.loop.value ? ", loops" : "");
+  std::printf("animation '%s' (%s): %s, %g s%s\n", clip.name.value.c_str(), path.c_str(),
+              count(static_cast<long long>(clip.tracks.size()), "track").c_str(), duration,
+              clip.loop.value ? ", loops" : "");
   static const char* kInterp[] = {"linear", "step", "smooth"};
   for (const TrackDesc& t : clip.tracks) {
     double lo = 1.0, hi = 0.0;
     for (const KeyDesc& k : t.keys) lo = std::min(lo, k.value.value), hi = std::max(hi, k.value.value);
-    std::printf("  %s: %zu keys, %s, %g to %g s, values %g to %g\n", t.muscle.value.c_str(),
-                t.keys.size(), kInterp[static_cast<int>(t.interpolation.value)],
+    std::printf("  %s: %s, %s, %g to %g s, values %g to %g\n", t.muscle.value.c_str(),
+                count(static_cast<long long>(t.keys.size()), "key").c_str(), kInterp[static_cast<int>(t.interpolation.value)],
                 t.keys.front().time.value, t.keys.back().time.value, lo, hi);
   }
 }

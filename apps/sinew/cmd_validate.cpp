@@ -35,9 +35,10 @@ bool validate_file(const std::string& path, const Rig* rig, const std::string& r
       print_diagnostics(r.errors());
       return false;
     }
-    std::printf("ok %s: skeleton '%s', %d bones, %d tendons, %d muscles\n", path.c_str(),
-                r.value()->name.c_str(), r.value()->bone_count(), r.value()->tendon_count(),
-                r.value()->muscle_count());
+    const Rig& rig_ok = *r.value();
+    std::printf("ok %s: skeleton '%s', %s, %s, %s\n", path.c_str(), rig_ok.name.c_str(),
+                count(rig_ok.bone_count(), "bone").c_str(), count(rig_ok.tendon_count(), "tendon").c_str(),
+                count(rig_ok.muscle_count(), "muscle").c_str());
     return true;
   }
   if (root.value() == "animation") {
@@ -54,9 +55,10 @@ bool validate_file(const std::string& path, const Rig* rig, const std::string& r
         print_diagnostics(clip.errors());
         return false;
       }
-      std::printf("ok %s: animation '%s', %d tracks, %zu keys, %g s%s, against %s\n", path.c_str(),
-                  clip.value()->name.c_str(), clip.value()->track_count(), keys,
-                  clip.value()->duration, clip.value()->loop ? ", loops" : "", rig_path.c_str());
+      std::printf("ok %s: animation '%s', %s, %s, %g s%s, against %s\n", path.c_str(),
+                  clip.value()->name.c_str(), count(clip.value()->track_count(), "track").c_str(),
+                  count(static_cast<long long>(keys), "key").c_str(), clip.value()->duration,
+                  clip.value()->loop ? ", loops" : "", rig_path.c_str());
       return true;
     }
     const Diagnostics errors = check_clip(desc.value());
@@ -64,9 +66,10 @@ bool validate_file(const std::string& path, const Rig* rig, const std::string& r
       print_diagnostics(errors);
       return false;
     }
-    std::printf("ok %s: animation '%s', %zu tracks, %zu keys (muscle ids not checked: pass "
-                "--skeleton FILE)\n",
-                path.c_str(), desc.value().name.value.c_str(), desc.value().tracks.size(), keys);
+    std::printf("ok %s: animation '%s', %s, %s (muscle ids not checked: pass --skeleton FILE)\n",
+                path.c_str(), desc.value().name.value.c_str(),
+                count(static_cast<long long>(desc.value().tracks.size()), "track").c_str(),
+                count(static_cast<long long>(keys), "key").c_str());
     return true;
   }
   print_diagnostics({{path, {}, "root element <" + root.value() +

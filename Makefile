@@ -1,0 +1,33 @@
+# The two commands of the README, over the CMake presets. Each installs what is missing first.
+#   make run    builds and runs the main job
+#   make test   builds and runs every test
+# Also: make build, make bench, make asan (tests under AddressSanitizer/UBSan), make clean.
+
+SINEW := build/release/apps/sinew/sinew
+
+.PHONY: run test build deps bench asan clean
+
+deps:
+	@bash scripts/install-deps.sh
+
+build: deps
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release
+
+run: build
+	$(SINEW) info models/human.xml
+	$(SINEW) pose models/human.xml --animation models/clips/wave.xml --time 1.25
+
+test: build
+	ctest --preset release -j2
+
+bench: build
+	build/release/bench/sinew_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+asan: deps
+	@cmake --preset debug >/dev/null
+	@cmake --build --preset debug
+	ctest --preset debug -j2
+
+clean:
+	rm -rf build
