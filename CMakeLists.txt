@@ -38,6 +38,9 @@ target_link_libraries(sinew_io PUBLIC sinew_core PRIVATE pugixml::pugixml)
 
 add_subdirectory(apps/sinew)
 
+add_executable(sinew_quickstart examples/quickstart.cpp)
+target_link_libraries(sinew_quickstart PRIVATE sinew_io)
+
 if(SINEW_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

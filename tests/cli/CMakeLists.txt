@@ -91,3 +91,9 @@ target_compile_definitions(sinew_cli_json_test PRIVATE SINEW_BIN="$<TARGET_FILE:
                                                       SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 add_dependencies(sinew_cli_json_test sinew)
 gtest_discover_tests(sinew_cli_json_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# The README's library example runs and prints what it promises.
+add_test(NAME example.quickstart COMMAND ${CMAKE_COMMAND}
+  "-DARGS=$<TARGET_FILE:sinew_quickstart>|${PROJECT_SOURCE_DIR}/models" -DEXIT=0
+  "-DSTDOUT=elbow at 35.0 degrees.*left hand is at height 2\\.[0-9][0-9] m"
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
