@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SINEW_BUILD_TESTS "Build the unit and CLI tests" ON)
 option(SINEW_BUILD_BENCH "Build the google-benchmark suites" ON)
+option(SINEW_FUZZ "Build the libFuzzer targets (needs clang; see scripts/fuzz.sh)" OFF)
 
 find_package(glm REQUIRED)
 find_package(pugixml REQUIRED)
@@ -16,6 +17,12 @@ find_package(CLI11 REQUIRED)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+endif()
+
+if(SINEW_FUZZ)
+  # Everything instrumented, so the fuzzer sees coverage inside the libraries too.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Core: rig, state, solver, clips. Depends on glm only: no XML, no files, no GL.
@@ -44,6 +51,11 @@ target_link_libraries(sinew_quickstart PRIVATE sinew_io)
 if(SINEW_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SINEW_FUZZ)
+  add_executable(sinew_fuzz_xml tests/fuzz/fuzz_xml.cpp)
+  target_link_libraries(sinew_fuzz_xml PRIVATE sinew_io)
+  target_link_options(sinew_fuzz_xml PRIVATE -fsanitize=fuzzer)
 endif()
 if(SINEW_BUILD_BENCH)
   add_subdirectory(bench)

@@ -39,7 +39,7 @@ void print_rig(const Rig& rig, const std::string& path) {
 
   std::printf("\ntendons (angles in degrees, lengths in model units):\n");
   for (int t = 0; t < rig.tendon_count(); ++t) {
-    const Vec3& a = rig.tendon_axis[t];
+    const Vec3 a = rig.tendon_axis[t] + Vec3(0.0);  // + 0 prints -0 as 0
     std::printf("  %s: %s -> %s  rest %.4g  limits [%.4g, %.4g]  length rest %.4g range [%.4g, "
                 "%.4g]  axis (%.3g %.3g %.3g)\n",
                 rig.tendon_id[t].c_str(), rig.bone_id[rig.tendon_start[t]].c_str(),

@@ -32,6 +32,14 @@ std::string num_str(double x) {
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
+// Coordinates beyond this would overflow the squares and products of the solver.
+constexpr double kMaxCoordinate = 1e9;  // model units
+
+bool in_range(const Vec3& v) {
+  return finite(v) && std::abs(v.x) <= kMaxCoordinate && std::abs(v.y) <= kMaxCoordinate &&
+         std::abs(v.z) <= kMaxCoordinate;
+}
+
 class Compiler {
  public:
   explicit Compiler(const SkeletonDesc& d) : d_(d) {}
@@ -106,12 +114,12 @@ class Compiler {
           good = false;
         }
       }
-      if (b.start.value && !finite(*b.start.value)) {
-        error(b.start.loc, "start must be three finite numbers");
+      if (b.start.value && !in_range(*b.start.value)) {
+        error(b.start.loc, "start must be three finite numbers within +-1e9 model units");
         good = false;
       }
-      if (!finite(b.end.value)) {
-        error(b.end.loc, "end must be three finite numbers");
+      if (!in_range(b.end.value)) {
+        error(b.end.loc, "end must be three finite numbers within +-1e9 model units");
         good = false;
       }
       const double length = glm::length(b.end.value - start);

@@ -265,7 +265,7 @@ Result<std::string> read_text_file(const std::string& path) {
   std::string text = ss.str();
   if (text.empty()) return Diagnostic{path, {}, "the file is empty; expected an XML document"};
   if (text.find('\0') != std::string::npos) {
-    return Diagnostic{path, {}, "the file contains NUL bytes; it is not an XML text file"};
+    return Diagnostic{path, {}, "the file contains NUL bytes; it is not a UTF-8 XML text file (binary, or UTF-16?)"};
   }
   return text;
 }

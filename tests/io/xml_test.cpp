@@ -70,6 +70,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"long_vector", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 2 0 1\"/>"), 3, "three finite numbers"},
         BadInput{"non_numeric_number", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\" min_angle=\"ten\"/>"), 4, "min_angle=\"ten\" is not a finite number"},
         BadInput{"infinite_number", skeleton(kB + "<muscle id=\"m\" bone=\"a\" tendon=\"t\" radius=\"inf\"/>"), 4, "radius=\"inf\" is not a finite number"},
+        BadInput{"huge_coordinate", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 1e200 0\"/>"), 3, "within \\+-1e9 model units"},
         BadInput{"duplicate_bone", skeleton("<bone id=\"a\" start=\"1 0 0\" end=\"1 1 0\"/>"), 3, "duplicate bone id 'a', first declared \\(line 2\\)"},
         BadInput{"duplicate_tendon", skeleton(kB + "<bone id=\"c\" parent=\"b\" end=\"0 3 0\"/>\n<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<tendon id=\"t\" start=\"b\" end=\"c\" axis=\"1 0 0\"/>"), 6, "duplicate tendon id 't'"},
         BadInput{"duplicate_muscle", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"t\"/>\n<muscle id=\"m\" bone=\"b\" tendon=\"t\"/>"), 6, "duplicate muscle id 'm'"},
