@@ -1,5 +1,8 @@
 // The editable description of a skeleton and of a clip: names, strings and values as written,
 // each with the place it came from. A reader (XML or code) fills it in; compile() checks it.
+// A reader marks an element `broken` when it already reported an error in it: compile() then
+// checks nothing more of that element, and references to it are not errors, so one mistake is
+// reported once.
 #pragma once
 
 #include <optional>
@@ -27,6 +30,7 @@ struct BoneDesc {
   Attr<std::optional<Vec3>> start;      // model units; required for roots, implied for children
   Attr<Vec3> end;                       // model units
   SourceLoc loc;                        // the element
+  bool broken = false;
 };
 
 struct TendonDesc {
@@ -39,6 +43,7 @@ struct TendonDesc {
   Attr<double> origin{0.5};             // fraction along the start bone, from its start, [0, 1)
   Attr<double> insertion{0.5};          // fraction along the end bone, from the joint, (0, 1]
   SourceLoc loc;
+  bool broken = false;
 };
 
 struct MuscleDesc {
@@ -51,11 +56,12 @@ struct MuscleDesc {
   Attr<double> activation_time{0.0};    // seconds, time constant while contracting
   Attr<double> deactivation_time{0.0};  // seconds, time constant while relaxing
   SourceLoc loc;
+  bool broken = false;
 };
 
 struct SkeletonDesc {
   std::string source;                   // file name for diagnostics, may be ""
-  Attr<std::string> name;
+  Attr<std::string> name;               // its loc is the root element's when name is missing
   std::vector<BoneDesc> bones;          // parents before children
   std::vector<TendonDesc> tendons;
   std::vector<MuscleDesc> muscles;
@@ -65,6 +71,7 @@ struct KeyDesc {
   Attr<double> time;                    // seconds
   Attr<double> value;                   // contraction command in [0, 1]
   SourceLoc loc;
+  bool broken = false;
 };
 
 struct TrackDesc {
@@ -72,6 +79,7 @@ struct TrackDesc {
   Attr<Interpolation> interpolation{Interpolation::linear};
   std::vector<KeyDesc> keys;            // strictly increasing time
   SourceLoc loc;
+  bool broken = false;
 };
 
 struct ClipDesc {

@@ -1,6 +1,8 @@
 // Geometry of the paper's solver: the law of cosines, its inverse, and rotations.
 #pragma once
 
+#include <optional>
+
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
@@ -31,6 +33,10 @@ Quat axis_angle(const Vec3& unit_axis, double angle);
 // The shortest-arc rotation taking unit vector from onto unit vector to. Antiparallel vectors
 // turn by pi about an axis perpendicular to from (deterministic choice).
 Quat shortest_arc(const Vec3& from, const Vec3& to);
+
+// v scaled to unit length, or nullopt when v is zero or not finite. Exact for any magnitude:
+// it divides by the largest component first, so neither 1e200 nor 1e-200 overflows.
+std::optional<Vec3> safe_normalize(const Vec3& v);
 
 // A unit vector perpendicular to v (v need not be unit, must be nonzero).
 Vec3 any_perpendicular(const Vec3& v);

@@ -39,6 +39,14 @@ Quat axis_angle(const Vec3& unit_axis, double angle) {
   return Quat(std::cos(h), unit_axis.x * s, unit_axis.y * s, unit_axis.z * s);
 }
 
+std::optional<Vec3> safe_normalize(const Vec3& v) {
+  if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))) return std::nullopt;
+  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (m == 0.0) return std::nullopt;
+  const Vec3 w = v / m;  // largest component is now +-1
+  return w / glm::length(w);
+}
+
 Vec3 any_perpendicular(const Vec3& v) {
   // Cross with the coordinate axis least aligned with v.
   const Vec3 a = std::abs(v.x) <= std::abs(v.y) && std::abs(v.x) <= std::abs(v.z) ? Vec3(1, 0, 0)

@@ -14,9 +14,12 @@ namespace {
 // Tolerances of the format (docs/format.md).
 constexpr double kJoinTolerance = 1e-6;      // a child's start vs its parent's end, model units
 constexpr double kStraightTolerance = 1e-3;  // |u x v| / (|u||v|) below this is straight
-constexpr double kAxisTolerance = 1e-3;      // |dot(axis, bone direction)| allowed
-constexpr double kMinLength = 1e-9;          // shorter bones are zero-length
+constexpr double kAxisTolerance = 1e-3;      // |dot(axis, bone direction)| allowed; also the
+                                             // distance a given axis may lie from the implied one
+constexpr double kMinLength = 1e-9;          // shorter bones are zero-length, model units
+constexpr double kMaxCoordinate = 1e9;       // beyond this the solver's products could overflow
 constexpr double kAngleSlack = 1e-6;         // degrees, rest angle vs limits
+constexpr int kMaxSuggestions = 64;          // "did you mean" searches per compile; then plain
 
 std::string vec_str(const Vec3& v) {
   char buf[96];
@@ -30,14 +33,19 @@ std::string num_str(double x) {
   return buf;
 }
 
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-// Coordinates beyond this would overflow the squares and products of the solver.
-constexpr double kMaxCoordinate = 1e9;  // model units
-
 bool in_range(const Vec3& v) {
-  return finite(v) && std::abs(v.x) <= kMaxCoordinate && std::abs(v.y) <= kMaxCoordinate &&
-         std::abs(v.z) <= kMaxCoordinate;
+  for (int i = 0; i < 3; ++i) {
+    if (!(std::abs(v[i]) <= kMaxCoordinate)) return false;  // also false for NaN
+  }
+  return true;
+}
+
+double angle_between(const Vec3& a, const Vec3& b) {
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+std::string line_of(SourceLoc loc) {
+  return loc.line > 0 ? " (line " + std::to_string(loc.line) + ")" : "";
 }
 
 class Compiler {
@@ -51,6 +59,7 @@ class Compiler {
     tendons();
     muscles();
     if (!errors_.empty()) return errors_;
+    straighten();
     group_muscles_by_tendon();
     return std::shared_ptr<const Rig>(std::make_shared<Rig>(std::move(rig_)));
   }
@@ -60,8 +69,11 @@ class Compiler {
     errors_.push_back({d_.source, loc, std::move(message)});
   }
 
-  static std::string line_of(SourceLoc loc) {
-    return loc.line > 0 ? " (line " + std::to_string(loc.line) + ")" : "";
+  // " (did you mean ...?)", for the first few unknown names only: each search scans every ID.
+  std::string suggest(const std::string& name, const std::vector<std::string>& ids) {
+    if (suggestions_left_ <= 0) return "";
+    --suggestions_left_;
+    return did_you_mean(name, ids);
   }
 
   void bones() {
@@ -72,30 +84,32 @@ class Compiler {
     std::unordered_map<std::string, SourceLoc> seen;
     for (std::size_t k = 0; k < d_.bones.size(); ++k) {
       const BoneDesc& b = d_.bones[k];
-      bool good = true;
       if (b.id.value.empty()) {
-        error(b.id.loc, "a bone needs a non-empty id");
-        good = false;
-      } else if (auto [it, fresh] = seen.emplace(b.id.value, b.id.loc); !fresh) {
+        if (!b.broken) error(b.id.loc, "a bone needs a non-empty id");
+        continue;
+      }
+      if (auto [it, fresh] = seen.emplace(b.id.value, b.id.loc); !fresh) {
         error(b.id.loc, "duplicate bone id '" + b.id.value + "', first declared" +
                             line_of(it->second) + "; bone ids must be unique");
-        continue;  // keep the first one as the referent
+        continue;  // the first one stays the referent
       }
+      // A bone whose geometry is unknown (its own error, or its parent's) is kept so that
+      // references to it resolve, but nothing geometric is checked or derived from it.
+      bool good = !b.broken;
       int parent = -1;
       if (!b.parent.value.empty()) {
         if (b.parent.value == b.id.value) {
           error(b.parent.loc, "bone '" + b.id.value + "' is its own parent");
           good = false;
-        } else {
-          parent = rig_.bone_index.find(b.parent.value);
-          if (parent < 0) {
-            report_bad_parent(k);
-            good = false;
-          }
+        } else if ((parent = rig_.bone_index.find(b.parent.value)) < 0) {
+          report_bad_parent(b);
+          good = false;
+        } else if (!bone_good_[parent]) {
+          good = false;
         }
       }
       Vec3 start{0.0};
-      if (parent < 0 && b.parent.value.empty()) {
+      if (good && parent < 0) {
         if (!b.start.value) {
           error(b.loc, "root bone '" + b.id.value +
                            "' needs start=\"x y z\" (or a parent=\"...\" to start from)");
@@ -103,9 +117,9 @@ class Compiler {
         } else {
           start = *b.start.value;
         }
-      } else if (parent >= 0) {
+      } else if (good) {
         start = rig_.bone_rest_end[parent];
-        if (b.start.value && glm::length(*b.start.value - start) > kJoinTolerance) {
+        if (b.start.value && !(glm::length(*b.start.value - start) <= kJoinTolerance)) {
           error(b.start.loc, "bone '" + b.id.value + "' starts at (" + vec_str(*b.start.value) +
                                  ") but its parent '" + b.parent.value + "' ends at (" +
                                  vec_str(start) +
@@ -114,72 +128,92 @@ class Compiler {
           good = false;
         }
       }
-      if (b.start.value && !in_range(*b.start.value)) {
+      if (good && b.start.value && !in_range(*b.start.value)) {
         error(b.start.loc, "start must be three finite numbers within +-1e9 model units");
         good = false;
       }
-      if (!in_range(b.end.value)) {
+      if (good && !in_range(b.end.value)) {
         error(b.end.loc, "end must be three finite numbers within +-1e9 model units");
         good = false;
       }
-      const double length = glm::length(b.end.value - start);
+      const double length = good ? glm::length(b.end.value - start) : 0.0;
       if (good && !(length > kMinLength)) {
         error(b.end.loc, "bone '" + b.id.value + "' has zero length: its end (" +
                              vec_str(b.end.value) + ") equals its start; move the end");
         good = false;
       }
-      if (b.id.value.empty()) continue;
-      const int index = rig_.bone_count();
-      rig_.bone_index.add(b.id.value, index);
+      rig_.bone_index.add(b.id.value, rig_.bone_count());
       rig_.bone_id.push_back(b.id.value);
       rig_.bone_parent.push_back(parent);
       rig_.bone_tendon.push_back(-1);
       rig_.bone_rest_start.push_back(start);
-      rig_.bone_rest_end.push_back(b.end.value);
-      rig_.bone_length.push_back(good ? length : 0.0);
+      rig_.bone_rest_end.push_back(good ? b.end.value : start);
+      rig_.bone_length.push_back(length);
       rig_.bone_rest_frame.push_back(
           good ? shortest_arc(Vec3(1, 0, 0), (b.end.value - start) / length) : Quat(1, 0, 0, 0));
       bone_good_.push_back(good);
+      straighten_.emplace_back(1, 0, 0, 0);
     }
   }
 
   // The parent is unknown or declared later: say which, and name a cycle if there is one.
-  void report_bad_parent(std::size_t k) {
-    const BoneDesc& b = d_.bones[k];
-    std::unordered_map<std::string, std::string> parent_of;
-    for (const BoneDesc& x : d_.bones) parent_of.emplace(x.id.value, x.parent.value);
-    if (parent_of.count(b.parent.value) == 0) {
+  void report_bad_parent(const BoneDesc& b) {
+    if (parent_of_.empty()) {
+      for (const BoneDesc& x : d_.bones) parent_of_.emplace(x.id.value, x.parent.value);
+    }
+    if (parent_of_.count(b.parent.value) == 0) {
       error(b.parent.loc, "unknown parent bone '" + b.parent.value + "'" +
-                              did_you_mean(b.parent.value, all_bone_ids_));
+                              suggest(b.parent.value, all_bone_ids_));
       return;
     }
     // Walk up from the parent; coming back to this bone is a cycle.
     std::string chain = b.id.value;
     std::string at = b.parent.value;
-    for (std::size_t steps = 0; steps <= d_.bones.size() && !at.empty(); ++steps) {
+    for (int steps = 0; steps < 16 && !at.empty(); ++steps) {
       chain += " -> " + at;
       if (at == b.id.value) {
         error(b.parent.loc, "parent cycle: " + chain + "; a bone cannot be its own ancestor");
         return;
       }
-      const auto it = parent_of.find(at);
-      if (it == parent_of.end()) break;
+      const auto it = parent_of_.find(at);
+      if (it == parent_of_.end()) break;
       at = it->second;
-      if (chain.size() > 400) break;  // long chains: the plain message below is enough
     }
     error(b.parent.loc, "parent bone '" + b.parent.value + "' is declared later" +
                             line_of(bone_decl_.at(b.parent.value)) +
                             "; declare a parent before its children");
   }
 
+  int lookup_bone(const Attr<std::string>& ref, const std::string& what) {
+    if (ref.value.empty()) {
+      error(ref.loc, what + " needs a bone id");
+      return -1;
+    }
+    const int i = rig_.bone_index.find(ref.value);
+    if (i < 0) {
+      error(ref.loc, "unknown bone '" + ref.value + "' in " + what + suggest(ref.value, all_bone_ids_));
+    }
+    return i;
+  }
+
+  bool check_range(const Attr<double>& x, double lo, double hi, bool lo_closed, bool hi_closed,
+                   const std::string& what) {
+    const double v = x.value;
+    const bool ok = std::isfinite(v) && (lo_closed ? v >= lo : v > lo) &&
+                    (hi_closed ? v <= hi : v < hi);
+    if (!ok) {
+      error(x.loc, what + " is " + num_str(v) + "; it must lie in " + (lo_closed ? "[" : "(") +
+                       num_str(lo) + ", " + num_str(hi) + (hi_closed ? "]" : ")"));
+    }
+    return ok;
+  }
+
   void tendons() {
-    std::vector<std::string> ids;
-    for (const TendonDesc& t : d_.tendons) ids.push_back(t.id.value);
     std::unordered_map<std::string, SourceLoc> seen;
     std::map<std::pair<int, int>, const TendonDesc*> pairs;
     for (const TendonDesc& t : d_.tendons) {
       if (t.id.value.empty()) {
-        error(t.id.loc, "a tendon needs a non-empty id");
+        if (!t.broken) error(t.id.loc, "a tendon needs a non-empty id");
         continue;
       }
       if (auto [it, fresh] = seen.emplace(t.id.value, t.id.loc); !fresh) {
@@ -187,11 +221,12 @@ class Compiler {
                             line_of(it->second) + "; tendon ids must be unique");
         continue;
       }
+      tendon_ok_.emplace(t.id.value, false);
+      if (t.broken) continue;
       const std::string name = "tendon '" + t.id.value + "'";
-      bool good = true;
       const int s = lookup_bone(t.start, name + " start");
       const int e = lookup_bone(t.end, name + " end");
-      good = s >= 0 && e >= 0;
+      bool good = s >= 0 && e >= 0;
       if (good && rig_.bone_parent[e] != s) {
         const int p = rig_.bone_parent[e];
         error(t.end.loc, name + " joins '" + t.start.value + "' and '" + t.end.value +
@@ -219,94 +254,74 @@ class Compiler {
                                    num_str(t.max_angle.value) + ")");
         good = false;
       }
-      if (t.axis.value && (!finite(*t.axis.value) || glm::length(*t.axis.value) < 1e-12)) {
+      std::optional<Vec3> given;
+      if (t.axis.value && !(given = safe_normalize(*t.axis.value))) {
         error(t.axis.loc, name + " axis must be a nonzero vector of three finite numbers");
         good = false;
       }
-      if (!good || !bone_good_[s] || !bone_good_[e]) {
-        tendon_ok_.emplace(t.id.value, false);
-        continue;
-      }
-      add_tendon(t, s, e);
+      if (good && bone_good_[s] && bone_good_[e]) add_tendon(t, s, e, given);
     }
   }
 
-  int lookup_bone(const Attr<std::string>& ref, const std::string& what) {
-    if (ref.value.empty()) {
-      error(ref.loc, what + " needs a bone id");
-      return -1;
-    }
-    const int i = rig_.bone_index.find(ref.value);
-    if (i < 0) error(ref.loc, "unknown bone '" + ref.value + "' in " + what +
-                                  did_you_mean(ref.value, all_bone_ids_));
-    return i;
-  }
-
-  bool check_range(const Attr<double>& x, double lo, double hi, bool lo_closed, bool hi_closed,
-                   const std::string& what) {
-    const double v = x.value;
-    const bool ok = std::isfinite(v) && (lo_closed ? v >= lo : v > lo) &&
-                    (hi_closed ? v <= hi : v < hi);
-    if (!ok) {
-      error(x.loc, what + " is " + num_str(v) + "; it must lie in " + (lo_closed ? "[" : "(") +
-                       num_str(lo) + ", " + num_str(hi) + (hi_closed ? "]" : ")"));
-    }
-    return ok;
-  }
-
-  void add_tendon(const TendonDesc& t, int s, int e) {
+  void add_tendon(const TendonDesc& t, int s, int e, const std::optional<Vec3>& given) {
     const std::string name = "tendon '" + t.id.value + "'";
     const Vec3 joint = rig_.bone_rest_start[e];
-    const Vec3 u = rig_.bone_rest_start[s] - joint;
-    const Vec3 v = rig_.bone_rest_end[e] - joint;
-    const Vec3 un = glm::normalize(u), vn = glm::normalize(v);
+    const Vec3 un = glm::normalize(rig_.bone_rest_start[s] - joint);
+    const Vec3 vn = glm::normalize(rig_.bone_rest_end[e] - joint);
     const Vec3 cross = glm::cross(un, vn);
     const bool straight = glm::length(cross) < kStraightTolerance;
-    const double rest = angle_between(un, vn);
-    bool good = true;
+    double rest = angle_between(un, vn);
     Vec3 axis{0.0};
     if (straight) {
-      if (!t.axis.value) {
-        error(t.loc, name + " joins bones that are " + (glm::dot(un, vn) < 0 ? "straight" : "folded") +
+      const bool folded = glm::dot(un, vn) > 0;
+      if (!given) {
+        error(t.loc, name + " joins bones that are " + (folded ? "folded" : "straight") +
                          " in the rest pose, so its hinge axis is ambiguous: add axis=\"x y z\" "
                          "perpendicular to both bones (for example \"" +
                          vec_str(any_perpendicular(vn)) + "\")");
-        good = false;
-      } else {
-        axis = glm::normalize(*t.axis.value);
-        good = check_perpendicular(t, axis, un, t.start.value) &&
-               check_perpendicular(t, axis, vn, t.end.value);
-        // Exactly perpendicular to the end bone, so a turn about it moves the angle exactly.
-        axis = glm::normalize(axis - glm::dot(axis, vn) * vn);
+        return;
       }
+      if (!check_perpendicular(t, *given, un, t.start.value) ||
+          !check_perpendicular(t, *given, vn, t.end.value)) {
+        return;
+      }
+      // Within the tolerance the joint is taken as exactly straight (or folded): the child and
+      // its subtree turn onto the line of the parent (at most 0.06 degrees, see straighten()),
+      // and the axis is made exactly perpendicular to that line. A turn about it then moves the
+      // joint angle by exactly the turn, whichever side the tiny bend was on.
+      straighten_[e] = shortest_arc(vn, folded ? un : -un);
+      axis = glm::normalize(*given - glm::dot(*given, un) * un);
+      rest = folded ? 0.0 : kPi;
     } else {
       axis = -glm::normalize(cross);
-      if (t.axis.value) {
-        const Vec3 given = glm::normalize(*t.axis.value);
-        if (!check_perpendicular(t, given, un, t.start.value) ||
-            !check_perpendicular(t, given, vn, t.end.value)) {
-          good = false;
-        } else if (glm::dot(given, axis) < 0) {
+      if (given) {
+        if (!check_perpendicular(t, *given, un, t.start.value) ||
+            !check_perpendicular(t, *given, vn, t.end.value)) {
+          return;
+        }
+        if (glm::dot(*given, axis) < 0) {
           error(t.axis.loc, name + " axis (" + vec_str(*t.axis.value) +
                                 ") would bend the joint backwards: flexion must continue the "
                                 "rest bend; use \"" + vec_str(axis) + "\" or leave axis out");
-          good = false;
+          return;
+        }
+        if (glm::length(*given - axis) > kAxisTolerance) {
+          error(t.axis.loc, name + " axis (" + vec_str(*t.axis.value) +
+                                ") is not the hinge axis the bent rest pose implies (" +
+                                vec_str(axis) + "); use that or leave axis out");
+          return;
         }
       }
     }
     const double lo = t.min_angle.value * kDegToRad, hi = t.max_angle.value * kDegToRad;
     const double rest_deg = rest * kRadToDeg;
     if (rest_deg < t.min_angle.value - kAngleSlack || rest_deg > t.max_angle.value + kAngleSlack) {
-      char buf[160];
+      char buf[32];
       std::snprintf(buf, sizeof buf, "%.4g", rest_deg);
       error(rest_deg < t.min_angle.value ? t.min_angle.loc : t.max_angle.loc,
             name + " rest angle is " + buf + " degrees, outside its limits [" +
                 num_str(t.min_angle.value) + ", " + num_str(t.max_angle.value) +
                 "]; widen the limits or change the rest pose");
-      good = false;
-    }
-    if (!good) {
-      tendon_ok_.emplace(t.id.value, false);
       return;
     }
     const double clamped_rest = std::clamp(rest, lo, hi);
@@ -314,7 +329,7 @@ class Compiler {
     const double b = t.insertion.value * rig_.bone_length[e];
     const int index = rig_.tendon_count();
     rig_.tendon_index.add(t.id.value, index);
-    tendon_ok_.emplace(t.id.value, true);
+    tendon_ok_[t.id.value] = true;
     rig_.bone_tendon[e] = index;
     rig_.tendon_id.push_back(t.id.value);
     rig_.tendon_start.push_back(s);
@@ -332,10 +347,6 @@ class Compiler {
     rig_.tendon_max_length.push_back(side_by_angle(a, b, hi));
   }
 
-  static double angle_between(const Vec3& a, const Vec3& b) {
-    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
-  }
-
   bool check_perpendicular(const TendonDesc& t, const Vec3& axis, const Vec3& dir,
                            const std::string& bone) {
     const double d = glm::dot(axis, dir);
@@ -348,13 +359,38 @@ class Compiler {
     return false;
   }
 
+  // Applies the turns that make nearly straight joints exactly straight: forward kinematics
+  // over the rest pose, parents first, so each subtree turns rigidly about its joint. Tendon
+  // axes live in their start bone's frame and turn with it.
+  void straighten() {
+    const int n = rig_.bone_count();
+    std::vector<Quat> turn(n);
+    bool any = false;
+    for (int b = 0; b < n; ++b) {
+      const int p = rig_.bone_parent[b];
+      turn[b] = p < 0 ? straighten_[b] : glm::normalize(turn[p] * straighten_[b]);
+      any |= turn[b] != Quat(1, 0, 0, 0);
+    }
+    if (!any) return;
+    for (int b = 0; b < n; ++b) {
+      const int p = rig_.bone_parent[b];
+      const Vec3 offset = rig_.bone_rest_end[b] - rig_.bone_rest_start[b];
+      if (p >= 0) rig_.bone_rest_start[b] = rig_.bone_rest_end[p];
+      rig_.bone_rest_end[b] = rig_.bone_rest_start[b] + turn[b] * offset;
+      rig_.bone_rest_frame[b] = glm::normalize(turn[b] * rig_.bone_rest_frame[b]);
+    }
+    for (int t = 0; t < rig_.tendon_count(); ++t) {
+      rig_.tendon_axis[t] = glm::normalize(turn[rig_.tendon_start[t]] * rig_.tendon_axis[t]);
+    }
+  }
+
   void muscles() {
     std::vector<std::string> tendon_ids;
     for (const TendonDesc& t : d_.tendons) tendon_ids.push_back(t.id.value);
     std::unordered_map<std::string, SourceLoc> seen;
     for (const MuscleDesc& m : d_.muscles) {
       if (m.id.value.empty()) {
-        error(m.id.loc, "a muscle needs a non-empty id");
+        if (!m.broken) error(m.id.loc, "a muscle needs a non-empty id");
         continue;
       }
       if (auto [it, fresh] = seen.emplace(m.id.value, m.id.loc); !fresh) {
@@ -362,6 +398,7 @@ class Compiler {
                             line_of(it->second) + "; muscle ids must be unique");
         continue;
       }
+      if (m.broken) continue;
       const std::string name = "muscle '" + m.id.value + "'";
       bool good = true;
       const int bone = lookup_bone(m.bone, name + " bone");
@@ -372,13 +409,11 @@ class Compiler {
         good = false;
       } else if (tk == tendon_ok_.end()) {
         error(m.tendon.loc, "unknown tendon '" + m.tendon.value + "' in " + name +
-                                did_you_mean(m.tendon.value, tendon_ids));
+                                suggest(m.tendon.value, tendon_ids));
         good = false;
-      } else if (!tk->second) {
-        good = false;  // the tendon's own error is reported already
-      } else {
+      } else if (tk->second) {
         tendon = rig_.tendon_index.find(m.tendon.value);
-      }
+      }  // else the tendon's own error is reported already
       if (bone >= 0 && tendon >= 0 && bone != rig_.tendon_start[tendon] &&
           bone != rig_.tendon_end[tendon]) {
         error(m.bone.loc, name + " is on bone '" + m.bone.value + "', which tendon '" +
@@ -395,11 +430,8 @@ class Compiler {
       good &= non_negative(m.bulge, name + " bulge");
       good &= non_negative(m.activation_time, name + " activation_time");
       good &= non_negative(m.deactivation_time, name + " deactivation_time");
-      if (!good || bone < 0 || tendon < 0) {
-        continue;
-      }
-      const int index = rig_.muscle_count();
-      rig_.muscle_index.add(m.id.value, index);
+      if (!good || bone < 0 || tendon < 0) continue;
+      rig_.muscle_index.add(m.id.value, rig_.muscle_count());
       rig_.muscle_id.push_back(m.id.value);
       rig_.muscle_bone.push_back(bone);
       rig_.muscle_tendon.push_back(tendon);
@@ -432,10 +464,13 @@ class Compiler {
   const SkeletonDesc& d_;
   Rig rig_;
   Diagnostics errors_;
+  int suggestions_left_ = kMaxSuggestions;
   std::vector<std::string> all_bone_ids_;
   std::unordered_map<std::string, SourceLoc> bone_decl_;
-  std::vector<bool> bone_good_;
-  std::unordered_map<std::string, bool> tendon_ok_;
+  std::unordered_map<std::string, std::string> parent_of_;  // built on the first bad parent
+  std::vector<bool> bone_good_;                             // (bones) geometry known and valid
+  std::vector<Quat> straighten_;                            // (bones) turn onto a straight joint
+  std::unordered_map<std::string, bool> tendon_ok_;         // declared tendon ids -> compiled
 };
 
 }  // namespace
