@@ -7,7 +7,7 @@
 int main(int argc, char** argv) {
   const std::string models = argc > 1 ? argv[1] : "models";
 
-  sinew::Result<sinew::Skeleton> arm = sinew::Skeleton::load(models + "/arm.xml");
+  sinew::Result<sinew::Skeleton> arm = sinew::load_skeleton(models + "/arm.xml");
   if (!arm) {
     for (const sinew::Diagnostic& d : arm.errors()) std::fprintf(stderr, "%s\n", sinew::format(d).c_str());
     return 2;
@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
               arm->joint_angle(0) * sinew::kRadToDeg, arm->bones()[1].end.x, arm->bones()[1].end.y,
               arm->bones()[1].end.z);
 
-  sinew::Result<sinew::Skeleton> human = sinew::Skeleton::load(models + "/human.xml");
+  sinew::Result<sinew::Skeleton> human = sinew::load_skeleton(models + "/human.xml");
   if (!human) return 2;
   auto wave = sinew::load_clip(models + "/clips/wave.xml", human->rig());
   if (!wave) return 2;

@@ -18,12 +18,7 @@ namespace sinew::test {
 
 // Compiles XML text or fails the test with the diagnostics.
 inline std::shared_ptr<const Rig> rig_from(const std::string& xml) {
-  Result<SkeletonDesc> desc = parse_skeleton_xml(xml, "test.xml");
-  if (!desc) {
-    ADD_FAILURE() << format(desc.errors().front());
-    return nullptr;
-  }
-  Result<std::shared_ptr<const Rig>> rig = compile(desc.value());
+  Result<std::shared_ptr<const Rig>> rig = compile_skeleton_xml(xml, "test.xml");
   if (!rig) {
     ADD_FAILURE() << format(rig.errors().front());
     return nullptr;
@@ -33,9 +28,7 @@ inline std::shared_ptr<const Rig> rig_from(const std::string& xml) {
 
 // All diagnostics of parsing and compiling XML text (empty when it is valid).
 inline Diagnostics errors_of(const std::string& xml) {
-  Result<SkeletonDesc> desc = parse_skeleton_xml(xml, "test.xml");
-  if (!desc) return desc.errors();
-  Result<std::shared_ptr<const Rig>> rig = compile(desc.value());
+  Result<std::shared_ptr<const Rig>> rig = compile_skeleton_xml(xml, "test.xml");
   return rig ? Diagnostics{} : rig.errors();
 }
 

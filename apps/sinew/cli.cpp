@@ -8,18 +8,21 @@
 namespace sinew::cli {
 
 void print_diagnostics(const Diagnostics& diagnostics) {
+  // format() escapes control characters, so each diagnostic is one line.
   for (const Diagnostic& d : diagnostics) {
     const std::string line = d.file.empty() ? "sinew: " + format(d) : format(d);
     std::fprintf(stderr, "%s\n", line.c_str());
   }
 }
 
-double number_arg(const std::string& option, const std::string& text, double lo, double hi) {
+double number_arg(const std::string& option, const std::string& text, double lo, double hi,
+                  bool lo_open) {
   const std::optional<double> v = text::parse_number(text);
   if (!v) throw UsageError(option + " '" + text + "' is not a finite number");
-  if (*v < lo || *v > hi) {
+  if ((lo_open ? *v <= lo : *v < lo) || *v > hi) {
     char buf[128];
-    std::snprintf(buf, sizeof buf, " is out of range; give a value in [%g, %g]", lo, hi);
+    std::snprintf(buf, sizeof buf, " is out of range; give a value in %s%g, %g]", lo_open ? "(" : "[",
+                  lo, hi);
     throw UsageError(option + " " + text + buf);
   }
   return *v;

@@ -13,7 +13,7 @@
 
 namespace sinew::cli {
 
-// Exit status (README, docs/cli.md): 0 success, 2 bad input, 1 anything else.
+// Exit status (README): 0 success, 2 bad input, 1 anything else.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
@@ -37,8 +37,10 @@ inline std::string count(long long n, const std::string& noun) {
 // Prints each diagnostic to stderr as FILE:LINE:COL: error: MESSAGE (or sinew: error: ...).
 void print_diagnostics(const Diagnostics& diagnostics);
 
-// Parses a finite number given to option, within [lo, hi], or throws UsageError.
-double number_arg(const std::string& option, const std::string& text, double lo, double hi);
+// Parses a finite number given to option, within [lo, hi] (or (lo, hi] when lo_open), or throws
+// UsageError.
+double number_arg(const std::string& option, const std::string& text, double lo, double hi,
+                  bool lo_open = false);
 
 // Loads and compiles a skeleton, or throws InputError.
 std::shared_ptr<const Rig> load_rig_or_throw(const std::string& path);

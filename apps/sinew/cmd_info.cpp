@@ -85,22 +85,23 @@ Runner add_info(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "info", "Print a skeleton's bone tree, tendons (rest angle, limits, rest length and range) "
               "and muscles, or a clip's tracks.");
-  cmd->add_option("file", *file, "Skeleton or animation XML file")->required();
+  cmd->add_option("file", *file, "Skeleton or animation XML file")->required()->type_name("FILE");
   return [file] {
     Result<std::string> text = read_text_file(*file);
     if (!text) throw InputError(text.errors());
-    Result<std::string> root = xml_root_name(text.value(), *file);
+    Result<RootElement> root = xml_root(text.value(), *file);
     if (!root) throw InputError(root.errors());
-    if (root.value() == "animation") {
-      Result<ClipDesc> clip = parse_clip_xml(text.value(), *file);
+    if (root->name == "animation") {
+      Result<ClipDesc> clip = check_clip_xml(text.value(), *file);
       if (!clip) throw InputError(clip.errors());
-      if (Diagnostics e = check_clip(clip.value()); !e.empty()) throw InputError(e);
       print_clip(clip.value(), *file);
       return kExitOk;
     }
-    Result<SkeletonDesc> desc = parse_skeleton_xml(text.value(), *file);
-    if (!desc) throw InputError(desc.errors());
-    Result<std::shared_ptr<const Rig>> rig = compile(desc.value());
+    if (root->name != "skeleton") {
+      throw InputError({{*file, root->loc, "root element <" + root->name +
+                                              "> is neither <skeleton> nor <animation>"}});
+    }
+    Result<std::shared_ptr<const Rig>> rig = compile_skeleton_xml(text.value(), *file);
     if (!rig) throw InputError(rig.errors());
     print_rig(*rig.value(), *file);
     return kExitOk;

@@ -14,13 +14,18 @@
 namespace sinew::cli {
 namespace {
 
-constexpr double kMaxUpdates = 1e7;  // more would take minutes: refuse rather than hang
+// Updates times bones: about 10 s on one core of the development machine; refuse more rather
+// than look hung.
+constexpr double kMaxBoneUpdates = 1e8;
 
 struct PoseArgs {
   std::string model;
   std::vector<std::string> sets;
   std::string animation;
   std::string time, fps, translate, rotate, scale, steps, dt;
+  CLI::App* cmd = nullptr;
+
+  bool given(const char* option) const { return cmd->count(option) > 0; }
 };
 
 nlohmann::ordered_json vec(const Vec3& v) { return {v.x, v.y, v.z}; }
@@ -36,7 +41,7 @@ nlohmann::ordered_json pose_json(const Skeleton& sk) {
     bones.push_back({{"id", rig.bone_id[b]},
                      {"start", vec(seg.start)},
                      {"end", vec(seg.end)},
-                     {"length", glm::length(seg.end - seg.start)}});
+                     {"length", s * rig.bone_length[b]}});
   }
   nlohmann::ordered_json& tendons = out["tendons"] = nlohmann::ordered_json::array();
   for (int t = 0; t < rig.tendon_count(); ++t) {
@@ -81,79 +86,82 @@ void print_json_table(std::ostream& os, const nlohmann::ordered_json& j) {
 
 BodyTransform body_from(const PoseArgs& a) {
   BodyTransform body;
-  if (!a.translate.empty()) {
+  if (a.given("--translate")) {
     const std::optional<Vec3> t = text::parse_vec3(a.translate);
     if (!t) throw UsageError("--translate '" + a.translate + "' is not three finite numbers X,Y,Z");
     body.translation = *t;
   }
-  if (!a.rotate.empty()) {
+  if (a.given("--rotate")) {
     double r[4];
     if (!text::parse_numbers(a.rotate, r)) {
       throw UsageError("--rotate '" + a.rotate + "' is not four finite numbers X,Y,Z,DEGREES");
     }
-    const Vec3 axis(r[0], r[1], r[2]);
-    if (glm::length(axis) < 1e-12) throw UsageError("--rotate axis must not be zero");
-    body.rotation = axis_angle(glm::normalize(axis), r[3] * kDegToRad);
+    const std::optional<Vec3> axis = safe_normalize(Vec3(r[0], r[1], r[2]));
+    if (!axis) throw UsageError("--rotate axis must not be zero");
+    if (!(std::abs(r[3]) <= 1e6)) throw UsageError("--rotate angle must lie in [-1e6, 1e6] degrees");
+    body.rotation = axis_angle(*axis, r[3] * kDegToRad);
   }
-  if (!a.scale.empty()) {
-    body.scale = number_arg("--scale", a.scale, 0.0, 1e12);
-    if (!(body.scale > 0.0)) throw UsageError("--scale must be > 0");
-  }
+  if (a.given("--scale")) body.scale = number_arg("--scale", a.scale, 0.0, 1e12, true);
   return body;
 }
 
 int run_pose(const PoseArgs& a) {
   // Arguments first, so that a bad one fails before any file is read.
-  const bool animated = !a.animation.empty();
-  if (!animated && (!a.time.empty() || !a.fps.empty())) {
+  const bool animated = a.given("--animation");
+  if (!animated && (a.given("--time") || a.given("--fps"))) {
     throw UsageError("--time and --fps play a clip: give --animation CLIP.xml too");
   }
-  if (animated && (!a.steps.empty() || !a.dt.empty())) {
+  if (animated && (a.given("--steps") || a.given("--dt"))) {
     throw UsageError("--steps and --dt apply without a clip; with --animation use --time and --fps");
   }
-  if (animated && a.time.empty()) throw UsageError("--animation needs --time T (seconds)");
+  if (animated && !a.given("--time")) throw UsageError("--animation needs --time T (seconds)");
   const BodyTransform body = body_from(a);
   long long updates = 1;
-  double dt = 1.0 / 60.0;
-  double end_time = 0.0;
+  double dt = 1.0 / 60.0, fps = 60.0, end_time = 0.0;
   if (animated) {
     end_time = number_arg("--time", a.time, 0.0, 1e9);
-    const double fps = a.fps.empty() ? 60.0 : number_arg("--fps", a.fps, 1e-6, 1e6);
-    if (!(fps > 0.0)) throw UsageError("--fps must be > 0");
-    const double n = std::max(1.0, std::ceil(end_time * fps - 1e-9));
-    if (n > kMaxUpdates) {
-      throw UsageError("--time " + a.time + " at --fps " + std::to_string(fps) + " needs " +
-                       std::to_string(static_cast<long long>(n)) +
-                       " updates; lower one of them (at most 10000000 updates)");
-    }
-    updates = static_cast<long long>(n);
-    dt = end_time / n;  // the last update lands on --time exactly
+    if (a.given("--fps")) fps = number_arg("--fps", a.fps, 0.0, 1e6, true);
+    updates = static_cast<long long>(std::max(1.0, std::ceil(std::min(end_time * fps, 2 * kMaxBoneUpdates) - 1e-9)));
   } else {
-    if (!a.steps.empty()) {
-      const double n = number_arg("--steps", a.steps, 0.0, kMaxUpdates);
+    if (a.given("--steps")) {
+      const double n = number_arg("--steps", a.steps, 0.0, 2 * kMaxBoneUpdates);
       if (n != std::floor(n)) throw UsageError("--steps '" + a.steps + "' is not a whole number");
       updates = static_cast<long long>(n);
     }
-    if (!a.dt.empty()) dt = number_arg("--dt", a.dt, 0.0, 1e6);
+    if (a.given("--dt")) dt = number_arg("--dt", a.dt, 0.0, 1e6);
   }
   std::vector<std::pair<std::string, double>> sets;
   for (const std::string& s : a.sets) {
-    const std::size_t eq = s.find('=');
+    const std::size_t eq = s.rfind('=');
     if (eq == std::string::npos || eq == 0) throw UsageError("--set '" + s + "' must be MUSCLE=C");
     sets.emplace_back(s.substr(0, eq), number_arg("--set " + s.substr(0, eq), s.substr(eq + 1), 0.0, 1.0));
   }
 
   Skeleton sk(load_rig_or_throw(a.model));
+  const double work = static_cast<double>(updates) * std::max(1, sk.rig().bone_count());
+  if (work > kMaxBoneUpdates) {
+    throw UsageError("that is " + std::to_string(updates) + " updates of " +
+                     count(sk.rig().bone_count(), "bone") +
+                     ", more than 100000000 bone updates; lower " +
+                     (animated ? "--time or --fps" : "--steps"));
+  }
   if (animated) {
     Result<std::shared_ptr<const Clip>> clip = load_clip(a.animation, sk.rig());
     if (!clip) throw InputError(clip.errors());
-    (void)sk.play(clip.value());  // compiled against this rig: cannot fail
+    if (Status st = sk.play(clip.value()); !st) throw UsageError(st.errors().front().message);
   }
   for (const auto& [id, c] : sets) {
     if (Status st = sk.contract(id, c); !st) throw UsageError("--set: " + st.errors().front().message);
   }
-  (void)sk.set_body_transform(body);  // checked above
-  for (long long i = 0; i < updates; ++i) sk.update(dt);
+  if (Status st = sk.set_body_transform(body); !st) throw UsageError(st.errors().front().message);
+  if (animated) {
+    // A viewer's loop at fps: update i lands on i / fps; the last lands on --time exactly.
+    for (long long i = 1; i <= updates; ++i) {
+      sk.advance_to(i == updates ? end_time : std::min(end_time, static_cast<double>(i) / fps));
+    }
+  } else {
+    for (long long i = 0; i < updates; ++i) sk.update(dt);
+  }
   print_json_table(std::cout, pose_json(sk));
   std::cout.flush();
   if (!std::cout) throw std::runtime_error("cannot write the pose to standard output");
@@ -164,23 +172,29 @@ int run_pose(const PoseArgs& a) {
 
 Runner add_pose(CLI::App& app) {
   auto a = std::make_shared<PoseArgs>();
-  CLI::App* cmd = app.add_subcommand(
+  CLI::App* cmd = a->cmd = app.add_subcommand(
       "pose",
       "Run the update loop and print the pose as JSON (world space; lengths in world units, "
       "angles in degrees). With --animation the clip plays from 0 to --time at --fps updates a "
       "second and the last update samples the clip at --time; otherwise --steps updates of --dt "
       "seconds run.");
-  cmd->add_option("model", a->model, "Skeleton XML file")->required();
-  cmd->add_option("--set", a->sets, "Contraction command MUSCLE=C with C in [0, 1]; overrides the "
-                                    "clip for that muscle (repeatable)");
-  cmd->add_option("--animation", a->animation, "Animation clip XML file to play");
-  cmd->add_option("--time", a->time, "Play time T in seconds at which to print the pose");
-  cmd->add_option("--fps", a->fps, "Updates per second while playing a clip (default 60)");
-  cmd->add_option("--translate", a->translate, "Body translation X,Y,Z (world units)");
-  cmd->add_option("--rotate", a->rotate, "Body rotation X,Y,Z,DEG: axis and angle in degrees");
-  cmd->add_option("--scale", a->scale, "Uniform body scale (> 0)");
-  cmd->add_option("--steps", a->steps, "Updates to run without a clip (default 1)");
-  cmd->add_option("--dt", a->dt, "Seconds per update without a clip (default 1/60)");
+  cmd->add_option("model", a->model, "Skeleton XML file")->required()->type_name("MODEL.xml");
+  cmd->add_option("--set", a->sets, "Contraction command C in [0, 1] for a muscle; overrides the "
+                                    "clip for that muscle (repeatable)")
+      ->type_name("MUSCLE=C");
+  cmd->add_option("--animation", a->animation, "Animation clip XML file to play; needs --time")
+      ->type_name("CLIP.xml");
+  cmd->add_option("--time", a->time, "Play time in seconds, in [0, 1e9], at which to print the pose")
+      ->type_name("T");
+  cmd->add_option("--fps", a->fps, "Updates per second while playing a clip, in (0, 1e6] (default 60)")
+      ->type_name("F");
+  cmd->add_option("--translate", a->translate, "Body translation (world units)")->type_name("X,Y,Z");
+  cmd->add_option("--rotate", a->rotate, "Body rotation: axis and angle in degrees")->type_name("X,Y,Z,DEG");
+  cmd->add_option("--scale", a->scale, "Uniform body scale, in (0, 1e12]")->type_name("S");
+  cmd->add_option("--steps", a->steps, "Updates to run without a clip (default 1)")->type_name("N");
+  cmd->add_option("--dt", a->dt, "Seconds per update without a clip, in [0, 1e6] (default 1/60)")
+      ->type_name("S");
+  cmd->footer("At most 1e8 bone updates (updates times bones) are run; more is refused.");
   return [a] { return run_pose(*a); };
 }
 

@@ -1,20 +1,49 @@
 // sinew: the command-line tool over the library. Every subcommand uses only the public API.
 #include <cstdio>
+#include <cstdlib>
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <exception>
 
 #include "cli.hpp"
 
+namespace {
+
+// A broken invariant inside the library is a bug: say so and exit with status 1, not abort.
+[[noreturn]] void on_assert(const char* condition, const char* file, int line) {
+  std::fprintf(stderr, "sinew: error: internal error (please report): '%s' failed at %s:%d\n",
+               condition, file, line);
+  std::fflush(stderr);
+  std::_Exit(sinew::cli::kExitFailure);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace sinew::cli;
+  sinew::set_assert_handler(on_assert);
   CLI::App app{"sinew: muscle-driven skeleton animation.\n"
                "Skeletons and clips are XML (docs/format.md). Exit status: 0 success, 2 bad input "
                "(files, content or arguments), 1 anything else.",
                "sinew"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "sinew 0.1.0");
-  const Runner validate = add_validate(app);
-  const Runner info = add_info(app);
-  const Runner pose = add_pose(app);
+  const std::vector<std::pair<std::string, Runner>> commands = {
+      {"validate", add_validate(app)}, {"info", add_info(app)}, {"pose", add_pose(app)}};
+
+  // An unknown first word is a mistyped command, not a stray argument.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const auto& [name, run] : commands) names.push_back(name);
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      std::fprintf(stderr, "sinew: error: unknown command '%s'%s; the commands are %s (see sinew --help)\n",
+                   argv[1], sinew::did_you_mean(argv[1], names).c_str(), list.c_str());
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -24,17 +53,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "sinew: error: %s\nrun 'sinew --help' for usage\n", e.what());
+    const std::string cmd = argc > 1 && argv[1][0] != '-' ? std::string(" ") + argv[1] : "";
+    std::fprintf(stderr, "sinew: error: %s\nrun 'sinew%s --help' for usage\n", e.what(), cmd.c_str());
     return kExitBadInput;
   }
+  int status = kExitFailure;
   try {
-    for (CLI::App* sub : app.get_subcommands()) {
-      const std::string name = sub->get_name();
-      if (name == "validate") return validate();
-      if (name == "info") return info();
-      if (name == "pose") return pose();
+    for (const auto& [name, run] : commands) {
+      if (app.got_subcommand(name)) status = run();
     }
-    return kExitFailure;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "sinew: error: %s\n", e.what());
     return kExitBadInput;
@@ -45,4 +72,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sinew: error: %s\n", e.what());
     return kExitFailure;
   }
+  // Output that did not reach its destination (a full disk, a closed pipe) is a failure.
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::fprintf(stderr, "sinew: error: cannot write to standard output: %s\n", std::strerror(errno));
+    return kExitFailure;
+  }
+  return status;
 }

@@ -37,14 +37,16 @@ class [[nodiscard]] Result {
 
   bool ok() const { return value_.has_value(); }
   explicit operator bool() const { return ok(); }
-  T& value() & { return *value_; }
-  const T& value() const& { return *value_; }
-  T&& value() && { return std::move(*value_); }
-  T* operator->() { return &*value_; }
-  const T* operator->() const { return &*value_; }
+  // The value; asking for it after an error is a bug.
+  T& value() & { return checked(); }
+  const T& value() const& { return const_cast<Result*>(this)->checked(); }
+  T&& value() && { return std::move(checked()); }
+  T* operator->() { return &checked(); }
+  const T* operator->() const { return &const_cast<Result*>(this)->checked(); }
   const Diagnostics& errors() const { return errors_; }
 
  private:
+  T& checked();
   std::optional<T> value_;
   Diagnostics errors_;
 };
@@ -82,3 +84,9 @@ void set_assert_handler(AssertHandler handler);
 
 #define SINEW_ASSERT(cond) \
   ((cond) ? static_cast<void>(0) : ::sinew::assert_failed(#cond, __FILE__, __LINE__))
+
+template <class T>
+T& sinew::Result<T>::checked() {
+  SINEW_ASSERT(value_.has_value());
+  return *value_;
+}

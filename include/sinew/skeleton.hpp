@@ -1,5 +1,6 @@
 // The paper's Skeleton: the one forward-facing class. It owns one character's state over a
 // shared rig, takes muscle commands by ID, plays a clip and updates in the paper's order.
+// Loading one from XML is the IO edge's job: load_skeleton() and parse_skeleton() in xml.hpp.
 #pragma once
 
 #include <memory>
@@ -18,10 +19,6 @@ namespace sinew {
 class Skeleton {
  public:
   explicit Skeleton(std::shared_ptr<const Rig> rig);
-
-  // Reads a skeleton XML file, or XML text (source names it in diagnostics). Defined in sinew_io.
-  static Result<Skeleton> load(const std::string& path);
-  static Result<Skeleton> parse(std::string_view xml, const std::string& source = "<string>");
 
   const Rig& rig() const { return *rig_; }
   const std::shared_ptr<const Rig>& shared_rig() const { return rig_; }
@@ -46,6 +43,9 @@ class Skeleton {
 
   // Advances play time by dt seconds (>= 0), samples the clip, and runs the paper's update.
   void update(double dt);
+  // The same, advancing play time to t (>= time()) exactly: frame times taken from a clock or a
+  // frame counter (i / fps) land on t with no rounding accumulated over many updates.
+  void advance_to(double t);
 
   const State& state() const { return state_; }
   std::span<const BoneSegment> bones() const { return bones_; }    // world space
@@ -55,6 +55,7 @@ class Skeleton {
 
  private:
   Status unknown_muscle(std::string_view muscle) const;
+  void step(double dt, double new_time);
   void refresh_outputs();
 
   std::shared_ptr<const Rig> rig_;

@@ -13,7 +13,8 @@
 
 namespace sinew::text {
 
-// Turns byte offsets into 1-based line and column (columns count UTF-8 characters).
+// Turns byte offsets into 1-based line and column (columns count UTF-8 characters; lines end
+// at LF, CRLF or CR; a leading byte order mark takes no column).
 class LineIndex {
  public:
   explicit LineIndex(std::string_view text);
@@ -22,7 +23,12 @@ class LineIndex {
  private:
   std::string_view text_;
   std::vector<std::size_t> line_starts_;
+  mutable std::size_t last_line_ = 0, last_offset_ = 0;  // the previous answer, to go on from
+  mutable int last_column_ = 1;
 };
+
+// The offset of the first byte that is not valid UTF-8, or nullopt when all of s is.
+std::optional<std::size_t> invalid_utf8(std::string_view s);
 
 // A finite decimal number with optional surrounding whitespace, or nullopt.
 std::optional<double> parse_number(std::string_view s);

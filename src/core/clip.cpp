@@ -23,7 +23,9 @@ Diagnostics check_clip(const ClipDesc& d) {
   double last = 0.0;
   std::unordered_map<std::string, SourceLoc> seen;
   for (const TrackDesc& tr : d.tracks) {
-    if (tr.muscle.value.empty()) {
+    if (tr.broken) {
+      // Its reading error is reported already; its keys are still checked below.
+    } else if (tr.muscle.value.empty()) {
       error(tr.muscle.loc, "a track needs a muscle id: add muscle=\"...\"");
     } else if (auto [it, fresh] = seen.emplace(tr.muscle.value, tr.muscle.loc); !fresh) {
       error(tr.muscle.loc, "muscle '" + tr.muscle.value + "' already has a track (line " +
@@ -33,19 +35,21 @@ Diagnostics check_clip(const ClipDesc& d) {
       error(tr.loc, "track for muscle '" + tr.muscle.value + "' has no keys; add <key time=\"0\" value=\"0\"/>");
       continue;
     }
-    for (std::size_t k = 0; k < tr.keys.size(); ++k) {
-      const KeyDesc& key = tr.keys[k];
+    const KeyDesc* previous = nullptr;  // the last key read without errors
+    for (const KeyDesc& key : tr.keys) {
+      if (key.broken) continue;
       const double t = key.time.value, v = key.value.value;
       if (!std::isfinite(t) || t < 0) {
         error(key.time.loc, "key time is " + num(t) + "; it must be a finite number of seconds >= 0");
-      } else if (k > 0 && !(t > tr.keys[k - 1].time.value)) {
+      } else if (previous != nullptr && !(t > previous->time.value)) {
         error(key.time.loc, "key time " + num(t) + " is not after the previous key's " +
-                                num(tr.keys[k - 1].time.value) + "; keys must be in increasing time");
+                                num(previous->time.value) + "; keys must be in increasing time");
       }
       if (!std::isfinite(v) || v < 0 || v > 1) {
         error(key.value.loc, "key value is " + num(v) + "; a contraction must lie in [0, 1]");
       }
       if (std::isfinite(t)) last = std::max(last, t);
+      previous = &key;
     }
   }
   if (d.duration.value) {
@@ -66,12 +70,13 @@ Result<std::shared_ptr<const Clip>> compile_clip(const ClipDesc& d, const Rig& r
   clip.name = d.name.value;
   clip.loop = d.loop.value;
   double last = 0.0;
+  int suggestions_left = 64;  // each "did you mean" scans every muscle ID
   for (const TrackDesc& tr : d.tracks) {
     const int m = rig.muscle_index.find(tr.muscle.value);
-    if (m < 0 && !tr.muscle.value.empty()) {
+    if (m < 0 && !tr.broken && !tr.muscle.value.empty()) {
       errors.push_back({d.source, tr.muscle.loc,
                         "skeleton '" + rig.name + "' has no muscle '" + tr.muscle.value + "'" +
-                            did_you_mean(tr.muscle.value, rig.muscle_id)});
+                            (suggestions_left-- > 0 ? did_you_mean(tr.muscle.value, rig.muscle_id) : "")});
     }
     if (!errors.empty()) continue;
     clip.track_muscle.push_back(m);

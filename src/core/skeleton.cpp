@@ -35,6 +35,7 @@ Status Skeleton::contract(int muscle, double c) {
   }
   override_value_[muscle] = c;
   overridden_[muscle] = 1;
+  state_.command[muscle] = c;  // visible at once; the activation follows at the next update
   return {};
 }
 
@@ -91,7 +92,16 @@ Status Skeleton::set_body_transform(const BodyTransform& body) {
 
 void Skeleton::update(double dt) {
   SINEW_ASSERT(dt >= 0.0 && std::isfinite(dt));
-  time_ += dt;
+  step(dt, time_ + dt);
+}
+
+void Skeleton::advance_to(double t) {
+  SINEW_ASSERT(t >= time_ && std::isfinite(t));
+  step(t - time_, t);
+}
+
+void Skeleton::step(double dt, double new_time) {
+  time_ = new_time;
   std::fill(state_.command.begin(), state_.command.end(), 0.0);
   if (clip_) sample_clip(*clip_, time_, state_.command);
   for (int m = 0; m < rig_->muscle_count(); ++m) {

@@ -3,26 +3,76 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 namespace sinew::text {
 
 LineIndex::LineIndex(std::string_view text) : text_(text) {
-  line_starts_.push_back(0);
+  // A UTF-8 byte order mark is not a character: line 1 starts after it.
+  line_starts_.push_back(text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0);
   for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\n') line_starts_.push_back(i + 1);
+    // LF, CRLF and a lone CR each end a line.
+    if (text[i] == '\n' || (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'))) {
+      line_starts_.push_back(i + 1);
+    }
   }
 }
 
 SourceLoc LineIndex::at(std::size_t offset) const {
   offset = std::min(offset, text_.size());
   const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
-  const std::size_t line = static_cast<std::size_t>(it - line_starts_.begin());
-  const std::size_t start = line_starts_[line - 1];
+  const std::size_t line = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - line_starts_.begin()));
+  const std::size_t start = std::min(line_starts_[line - 1], offset);
+  // Readers ask in increasing order: continue from the last answer on the same line, so a
+  // file written on one long line costs linear time, not quadratic.
+  std::size_t from = start;
   int column = 1;
-  for (std::size_t i = start; i < offset; ++i) {
+  if (last_line_ == line && last_offset_ <= offset && last_offset_ >= start) {
+    from = last_offset_;
+    column = last_column_;
+  }
+  for (std::size_t i = from; i < offset; ++i) {
     if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;  // skip continuations
   }
+  last_line_ = line;
+  last_offset_ = offset;
+  last_column_ = column;
   return {static_cast<int>(line), column};
+}
+
+std::optional<std::size_t> invalid_utf8(std::string_view s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned c = p[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+    if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      if (c == 0xE0) lo = 0xA0;       // no overlong forms
+      if (c == 0xED) hi = 0x9F;       // no surrogates
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;       // nothing above U+10FFFF
+    } else {
+      return i;
+    }
+    if (i + len > n || p[i + 1] < lo || p[i + 1] > hi) return i;
+    for (std::size_t k = 2; k < len; ++k) {
+      if ((p[i + k] & 0xC0) != 0x80) return i;
+    }
+    i += len;
+  }
+  return std::nullopt;
 }
 
 namespace {
@@ -45,7 +95,14 @@ std::optional<double> take_number(std::string_view& s) {
   }
   double value = 0.0;
   const auto [ptr, ec] = std::from_chars(first, last, value, std::chars_format::general);
-  if (ec != std::errc() || !std::isfinite(value)) return std::nullopt;
+  if (ec == std::errc::result_out_of_range) {
+    // Too small reads as zero (as strtod rounds it); too large stays an error.
+    const std::string digits(first, ptr);
+    value = std::strtod(digits.c_str(), nullptr);
+    if (std::abs(value) > 1.0) return std::nullopt;
+  } else if (ec != std::errc() || !std::isfinite(value)) {
+    return std::nullopt;
+  }
   s.remove_prefix(static_cast<std::size_t>(ptr - s.data()));
   return value;
 }
@@ -56,7 +113,7 @@ std::optional<double> parse_number(std::string_view s) {
   s = trim(s);
   const std::optional<double> v = take_number(s);
   if (!v || !s.empty()) return std::nullopt;
-  return v;
+  return *v + 0.0;  // "-0" reads as 0
 }
 
 bool parse_numbers(std::string_view s, std::span<double> out) {
@@ -72,7 +129,7 @@ bool parse_numbers(std::string_view s, std::span<double> out) {
     }
     const std::optional<double> v = take_number(s);
     if (!v) return false;
-    out[i] = *v;
+    out[i] = *v + 0.0;
   }
   return s.empty();
 }

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <sstream>
 
 #include <pugixml.hpp>
 
@@ -16,28 +16,57 @@
 namespace sinew {
 namespace {
 
+constexpr std::size_t kMaxFileBytes = std::size_t{256} << 20;  // larger inputs are refused
+
+// What a malformed document most likely needs, by pugixml's status.
+std::string xml_hint(pugi::xml_parse_status status) {
+  switch (status) {
+    case pugi::status_end_element_mismatch:
+      return "a closing tag does not match the element it closes, or an element is never closed; "
+             "check that each <element> has its </element> or ends with />";
+    case pugi::status_unrecognized_tag:
+    case pugi::status_bad_start_element:
+      return "an element is cut short; check for a missing '>' or '/>' or a stray '<' "
+             "(write &lt; for '<' inside a value)";
+    case pugi::status_bad_attribute:
+      return "an attribute is malformed; write name=\"value\", with both quotes";
+    case pugi::status_bad_end_element:
+      return "a closing tag is malformed; write </name>";
+    case pugi::status_bad_comment:
+      return "a comment is not closed; end it with -->";
+    default:
+      return "check the XML syntax here";
+  }
+}
+
 // A parsed XML document with the means to turn its pointers back into source positions.
 class Document {
  public:
-  Document(std::string_view text, std::string source)
-      : source_(std::move(source)), buffer_(text), lines_(text) {
+  Document(std::string_view text, std::string source, Diagnostics& errors)
+      : source_(std::move(source)), buffer_(text), lines_(text), errors_(errors) {
+    if (const std::optional<std::size_t> bad = text::invalid_utf8(text)) {
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "0x%02X", static_cast<unsigned char>(text[*bad]));
+      error(lines_.at(*bad), std::string("byte ") + buf +
+                                 " is not UTF-8; sinew reads UTF-8 files: save the file as UTF-8");
+      return;
+    }
     // In-place parsing keeps every name and value at its original offset in buffer_.
     const pugi::xml_parse_result r = doc_.load_buffer_inplace(
         buffer_.data(), buffer_.size(), pugi::parse_default, pugi::encoding_utf8);
-    if (!r) {
-      if (r.status == pugi::status_no_document_element) {
-        error({1, 1}, "the file has no XML element; expected a <skeleton> or <animation> document");
-      } else {
-        error(lines_.at(static_cast<std::size_t>(r.offset)),
-              std::string("malformed XML: ") + r.description());
-      }
+    if (r) {
+      parsed_ = true;
+    } else if (r.status == pugi::status_no_document_element) {
+      error({1, 1}, "the file has no XML element; expected a <skeleton> or <animation> document");
+    } else {
+      error(lines_.at(static_cast<std::size_t>(r.offset)),
+            std::string("malformed XML (") + r.description() + "): " + xml_hint(r.status));
     }
   }
 
-  bool parsed() const { return errors_.empty(); }
-  std::string root_name() const { return doc_.document_element().name(); }
-  Diagnostics& errors() { return errors_; }
+  bool parsed() const { return parsed_; }
   const std::string& source() const { return source_; }
+  std::size_t error_count() const { return errors_.size(); }
 
   void error(SourceLoc loc, std::string message) {
     errors_.push_back({source_, loc, std::move(message)});
@@ -65,8 +94,8 @@ class Document {
     return l.line > 0 ? l : loc(a);
   }
 
-  // The single root element, checked to be called name.
-  pugi::xml_node root(const char* name) {
+  // The single root element (null after reporting when there is none or several).
+  pugi::xml_node root() {
     pugi::xml_node root;
     for (pugi::xml_node n : doc_.children()) {
       if (n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) {
@@ -74,18 +103,23 @@ class Document {
       } else if (n.type() == pugi::node_element) {
         if (root) {
           error(loc(n), "a second root element <" + std::string(n.name()) +
-                            ">; a file holds one <" + name + "> element");
-        } else {
-          root = n;
+                            ">; a file holds one root element");
+          return {};
         }
+        root = n;
       }
     }
-    if (root && std::strcmp(root.name(), name) != 0) {
-      error(loc(root), "expected root element <" + std::string(name) + ">, found <" +
-                           root.name() + ">");
+    return root;
+  }
+
+  // The root element, checked to be called name.
+  pugi::xml_node root(const char* name) {
+    pugi::xml_node r = root();
+    if (r && std::strcmp(r.name(), name) != 0) {
+      error(loc(r), "expected root element <" + std::string(name) + ">, found <" + r.name() + ">");
       return {};
     }
-    return root;
+    return r;
   }
 
  private:
@@ -93,12 +127,9 @@ class Document {
   std::string buffer_;       // parsed in place: names and values keep their offsets
   text::LineIndex lines_;    // over the caller's unmodified text
   pugi::xml_document doc_;
-  Diagnostics errors_;
+  Diagnostics& errors_;
+  bool parsed_ = false;
 };
-
-std::vector<std::string> names_of(std::initializer_list<const char*> list) {
-  return std::vector<std::string>(list.begin(), list.end());
-}
 
 std::string join(const std::vector<std::string>& names) {
   std::string out;
@@ -106,12 +137,21 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
+// Whether an ID is one printable word: no spaces or control characters.
+bool plain_id(const char* s) {
+  for (; *s != '\0'; ++s) {
+    const auto c = static_cast<unsigned char>(*s);
+    if (c <= 0x20 || c == 0x7F) return false;
+  }
+  return true;
+}
+
 // Reads one element's attributes against its schema, reporting unknown, repeated, missing and
-// malformed ones.
+// malformed ones; broken() tells whether any were reported.
 class Element {
  public:
   Element(Document& doc, pugi::xml_node node, std::initializer_list<const char*> known)
-      : doc_(doc), node_(node), known_(names_of(known)) {
+      : doc_(doc), node_(node), known_(known.begin(), known.end()), first_error_(doc.error_count()) {
     const std::string tag = node.name();
     std::vector<std::string> seen;
     for (pugi::xml_attribute a : node.attributes()) {
@@ -127,6 +167,7 @@ class Element {
   }
 
   SourceLoc loc() const { return doc_.loc(node_); }
+  bool broken() const { return doc_.error_count() > first_error_; }
 
   pugi::xml_attribute attr(const char* name, bool required, const char* example) {
     pugi::xml_attribute a = node_.attribute(name);
@@ -136,18 +177,36 @@ class Element {
     return a;
   }
 
+  // An ID (or a reference to one): a non-empty word.
   Attr<std::string> id(const char* name, bool required) {
     Attr<std::string> out;
     out.loc = loc();
     if (pugi::xml_attribute a = attr(name, required, "...")) {
       out.value = a.value();
       out.loc = doc_.value_loc(a);
-      if (out.value.empty()) doc_.error(out.loc, std::string(name) + " must not be empty");
+      if (out.value.empty()) {
+        doc_.error(out.loc, std::string(name) + " must not be empty");
+      } else if (!plain_id(a.value())) {
+        doc_.error(out.loc, std::string(name) + "=\"" + out.value +
+                                "\" contains a space or control character; IDs are single words");
+      }
+    }
+    return out;
+  }
+
+  // A free-form name: any text.
+  Attr<std::string> text(const char* name) {
+    Attr<std::string> out;
+    out.loc = loc();
+    if (pugi::xml_attribute a = attr(name, false, "")) {
+      out.value = a.value();
+      out.loc = doc_.value_loc(a);
     }
     return out;
   }
 
   void number(Attr<double>& out, const char* name, bool required = false) {
+    out.loc = loc();
     if (pugi::xml_attribute a = attr(name, required, "0")) {
       out.loc = doc_.value_loc(a);
       if (const auto v = text::parse_number(a.value())) {
@@ -155,21 +214,16 @@ class Element {
       } else {
         doc_.error(out.loc, std::string(name) + "=\"" + a.value() + "\" is not a finite number");
       }
-    } else {
-      out.loc = loc();
     }
   }
 
   void optional_number(Attr<std::optional<double>>& out, const char* name) {
-    out.loc = loc();
-    if (pugi::xml_attribute a = attr(name, false, "0")) {
-      out.loc = doc_.value_loc(a);
-      if (const auto v = text::parse_number(a.value())) {
-        out.value = *v;
-      } else {
-        doc_.error(out.loc, std::string(name) + "=\"" + a.value() + "\" is not a finite number");
-      }
+    Attr<double> n;
+    if (node_.attribute(name)) {
+      number(n, name);
+      out.value = n.value;
     }
+    out.loc = n.loc.line > 0 ? n.loc : loc();
   }
 
   void vector(Attr<std::optional<Vec3>>& out, const char* name, bool required) {
@@ -203,15 +257,24 @@ class Element {
                             did_you_mean(a.value(), names));
   }
 
-  // Elements that take no children: anything inside is an error.
-  void no_children() {
+  // Visits the element children, reporting text and elements not in known.
+  template <class F>
+  void children(std::initializer_list<const char*> known, F&& f) {
+    const std::vector<std::string> names(known.begin(), known.end());
     for (pugi::xml_node c : node_.children()) {
-      if (c.type() == pugi::node_element) {
-        doc_.error(doc_.loc(c), "<" + std::string(node_.name()) + "> takes no child elements; found <" +
-                                    c.name() + ">");
-      } else if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+      if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
         doc_.error(doc_.text_loc(c), "unexpected text inside <" + std::string(node_.name()) + ">");
+        continue;
       }
+      if (c.type() != pugi::node_element) continue;
+      const std::string tag = c.name();
+      if (std::find(names.begin(), names.end(), tag) == names.end()) {
+        doc_.error(doc_.loc(c), "unknown element <" + tag + "> in <" + node_.name() + ">" +
+                                    (names.empty() ? "; it takes no child elements"
+                                                   : did_you_mean(tag, names) + "; it takes " + join(names)));
+        continue;
+      }
+      f(c, tag);
     }
   }
 
@@ -219,31 +282,12 @@ class Element {
   Document& doc_;
   pugi::xml_node node_;
   std::vector<std::string> known_;
+  std::size_t first_error_;
 };
-
-// Visits the element children of node, reporting text and elements not in known.
-template <class F>
-void for_each_child(Document& doc, pugi::xml_node node, std::initializer_list<const char*> known, F&& f) {
-  const std::vector<std::string> names = names_of(known);
-  for (pugi::xml_node c : node.children()) {
-    if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
-      doc.error(doc.text_loc(c), "unexpected text inside <" + std::string(node.name()) + ">");
-      continue;
-    }
-    if (c.type() != pugi::node_element) continue;
-    const std::string tag = c.name();
-    if (std::find(names.begin(), names.end(), tag) == names.end()) {
-      doc.error(doc.loc(c), "unknown element <" + tag + "> in <" + node.name() + ">" +
-                                did_you_mean(tag, names) + "; it takes " + join(names));
-      continue;
-    }
-    f(c, tag);
-  }
-}
 
 void read_version(Document& doc, Element& e) {
   if (pugi::xml_attribute a = e.attr("version", true, "1")) {
-    if (text::parse_number(a.value()) != 1.0) {
+    if (std::strcmp(a.value(), "1") != 0) {
       doc.error(doc.value_loc(a), "version=\"" + std::string(a.value()) +
                                       "\" is not supported; this sinew reads version=\"1\"");
     }
@@ -259,34 +303,45 @@ Result<std::string> read_text_file(const std::string& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return Diagnostic{"", {}, "cannot open '" + path + "': " + std::strerror(errno)};
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read in chunks up to the cap: devices and pipes have no size to ask for.
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) {
+      return Diagnostic{path, {1, 1}, "the file is larger than 256 MiB; sinew reads smaller files"};
+    }
+  }
   if (in.bad()) return Diagnostic{"", {}, "cannot read '" + path + "': " + std::strerror(errno)};
-  std::string text = ss.str();
-  if (text.empty()) return Diagnostic{path, {}, "the file is empty; expected an XML document"};
-  if (text.find('\0') != std::string::npos) {
-    return Diagnostic{path, {}, "the file contains NUL bytes; it is not a UTF-8 XML text file (binary, or UTF-16?)"};
+  if (text.empty()) return Diagnostic{path, {1, 1}, "the file is empty; expected an XML document"};
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    return Diagnostic{path, text::LineIndex(text).at(nul),
+                      "the file contains NUL bytes; it is not a UTF-8 XML text file (binary, or UTF-16?)"};
   }
   return text;
 }
 
-Result<std::string> xml_root_name(std::string_view text, const std::string& source) {
-  Document doc(text, source);
-  if (!doc.parsed()) return std::move(doc.errors());
-  return doc.root_name();
+Result<RootElement> xml_root(std::string_view text, const std::string& source) {
+  Diagnostics errors;
+  Document doc(text, source, errors);
+  if (!doc.parsed()) return errors;
+  pugi::xml_node root = doc.root();
+  if (!root) return errors;
+  return RootElement{root.name(), doc.loc(root)};
 }
 
-Result<SkeletonDesc> parse_skeleton_xml(std::string_view text, const std::string& source) {
-  Document doc(text, source);
-  if (!doc.parsed()) return std::move(doc.errors());
+std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::string& source,
+                                              Diagnostics& errors) {
+  Document doc(text, source, errors);
+  if (!doc.parsed()) return std::nullopt;
+  pugi::xml_node root = doc.root("skeleton");
+  if (!root) return std::nullopt;
   SkeletonDesc desc;
   desc.source = source;
-  pugi::xml_node root = doc.root("skeleton");
-  if (!root) return std::move(doc.errors());
   Element top(doc, root, {"name", "version"});
-  desc.name = top.id("name", true);
+  desc.name = top.text("name");  // compile() reports a missing name
   read_version(doc, top);
-  for_each_child(doc, root, {"bone", "tendon", "muscle"}, [&](pugi::xml_node n, const std::string& tag) {
+  top.children({"bone", "tendon", "muscle"}, [&](pugi::xml_node n, const std::string& tag) {
     if (tag == "bone") {
       Element e(doc, n, {"id", "parent", "start", "end"});
       BoneDesc b;
@@ -298,7 +353,8 @@ Result<SkeletonDesc> parse_skeleton_xml(std::string_view text, const std::string
       e.vector(end, "end", true);
       b.end.loc = end.loc;
       b.end.value = end.value.value_or(Vec3(0.0));
-      e.no_children();
+      e.children({}, [](pugi::xml_node, const std::string&) {});
+      b.broken = e.broken();
       desc.bones.push_back(std::move(b));
     } else if (tag == "tendon") {
       Element e(doc, n, {"id", "start", "end", "axis", "min_angle", "max_angle", "origin", "insertion"});
@@ -312,7 +368,8 @@ Result<SkeletonDesc> parse_skeleton_xml(std::string_view text, const std::string
       e.number(t.max_angle, "max_angle");
       e.number(t.origin, "origin");
       e.number(t.insertion, "insertion");
-      e.no_children();
+      e.children({}, [](pugi::xml_node, const std::string&) {});
+      t.broken = e.broken();
       desc.tendons.push_back(std::move(t));
     } else {
       Element e(doc, n, {"id", "bone", "tendon", "action", "radius", "bulge", "activation_time",
@@ -327,74 +384,127 @@ Result<SkeletonDesc> parse_skeleton_xml(std::string_view text, const std::string
       e.number(m.bulge, "bulge");
       e.number(m.activation_time, "activation_time");
       e.number(m.deactivation_time, "deactivation_time");
-      e.no_children();
+      e.children({}, [](pugi::xml_node, const std::string&) {});
+      m.broken = e.broken();
       desc.muscles.push_back(std::move(m));
     }
   });
-  if (!doc.errors().empty()) return std::move(doc.errors());
   return desc;
 }
 
-Result<ClipDesc> parse_clip_xml(std::string_view text, const std::string& source) {
-  Document doc(text, source);
-  if (!doc.parsed()) return std::move(doc.errors());
+std::optional<ClipDesc> read_clip_xml(std::string_view text, const std::string& source,
+                                      Diagnostics& errors) {
+  Document doc(text, source, errors);
+  if (!doc.parsed()) return std::nullopt;
+  pugi::xml_node root = doc.root("animation");
+  if (!root) return std::nullopt;
   ClipDesc desc;
   desc.source = source;
-  pugi::xml_node root = doc.root("animation");
-  if (!root) return std::move(doc.errors());
   Element top(doc, root, {"name", "duration", "loop"});
   desc.loc = top.loc();
-  desc.name = top.id("name", true);
+  desc.name = top.text("name");  // check_clip() reports a missing name
   top.optional_number(desc.duration, "duration");
   top.choice(desc.loop, "loop", {{"true", true}, {"false", false}});
-  for_each_child(doc, root, {"track"}, [&](pugi::xml_node n, const std::string&) {
+  top.children({"track"}, [&](pugi::xml_node n, const std::string&) {
     Element e(doc, n, {"muscle", "interpolation"});
     TrackDesc track;
     track.loc = e.loc();
     track.muscle = e.id("muscle", true);
     e.choice(track.interpolation, "interpolation",
              {{"linear", Interpolation::linear}, {"step", Interpolation::step}, {"smooth", Interpolation::smooth}});
-    for_each_child(doc, n, {"key"}, [&](pugi::xml_node k, const std::string&) {
+    track.broken = e.broken();
+    e.children({"key"}, [&](pugi::xml_node k, const std::string&) {
       Element ke(doc, k, {"time", "value"});
       KeyDesc key;
       key.loc = ke.loc();
       ke.number(key.time, "time", true);
       ke.number(key.value, "value", true);
-      ke.no_children();
+      ke.children({}, [](pugi::xml_node, const std::string&) {});
+      key.broken = ke.broken();
       track.keys.push_back(key);
     });
     desc.tracks.push_back(std::move(track));
   });
-  if (!doc.errors().empty()) return std::move(doc.errors());
   return desc;
+}
+
+namespace {
+
+// Diagnostics in file order, as a reader of the file meets them.
+Diagnostics sorted(Diagnostics d) {
+  std::stable_sort(d.begin(), d.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return std::pair(a.loc.line, a.loc.column) < std::pair(b.loc.line, b.loc.column);
+  });
+  return d;
+}
+
+}  // namespace
+
+Result<std::shared_ptr<const Rig>> compile_skeleton_xml(std::string_view text, const std::string& source) {
+  Diagnostics errors;
+  std::optional<SkeletonDesc> desc = read_skeleton_xml(text, source, errors);
+  if (!desc) return errors;
+  Result<std::shared_ptr<const Rig>> rig = compile(*desc);
+  if (errors.empty()) return rig;
+  errors.insert(errors.end(), rig.errors().begin(), rig.errors().end());
+  return sorted(std::move(errors));
+}
+
+Result<ClipDesc> check_clip_xml(std::string_view text, const std::string& source) {
+  Diagnostics errors;
+  std::optional<ClipDesc> desc = read_clip_xml(text, source, errors);
+  if (!desc) return errors;
+  Diagnostics more = check_clip(*desc);
+  errors.insert(errors.end(), more.begin(), more.end());
+  if (errors.empty()) return std::move(*desc);
+  return sorted(std::move(errors));
+}
+
+Result<std::shared_ptr<const Clip>> compile_clip_xml(std::string_view text, const std::string& source,
+                                                     const Rig& rig) {
+  Diagnostics errors;
+  std::optional<ClipDesc> desc = read_clip_xml(text, source, errors);
+  if (!desc) return errors;
+  Result<std::shared_ptr<const Clip>> clip = compile_clip(*desc, rig);
+  if (errors.empty()) return clip;
+  errors.insert(errors.end(), clip.errors().begin(), clip.errors().end());
+  return sorted(std::move(errors));
+}
+
+Result<SkeletonDesc> parse_skeleton_xml(std::string_view text, const std::string& source) {
+  Diagnostics errors;
+  std::optional<SkeletonDesc> desc = read_skeleton_xml(text, source, errors);
+  if (!errors.empty()) return errors;
+  return std::move(*desc);
+}
+
+Result<ClipDesc> parse_clip_xml(std::string_view text, const std::string& source) {
+  Diagnostics errors;
+  std::optional<ClipDesc> desc = read_clip_xml(text, source, errors);
+  if (!errors.empty()) return errors;
+  return std::move(*desc);
 }
 
 Result<std::shared_ptr<const Rig>> load_rig(const std::string& path) {
   Result<std::string> text = read_text_file(path);
   if (!text) return text.errors();
-  Result<SkeletonDesc> desc = parse_skeleton_xml(text.value(), path);
-  if (!desc) return desc.errors();
-  return compile(desc.value());
+  return compile_skeleton_xml(text.value(), path);
 }
 
 Result<std::shared_ptr<const Clip>> load_clip(const std::string& path, const Rig& rig) {
   Result<std::string> text = read_text_file(path);
   if (!text) return text.errors();
-  Result<ClipDesc> desc = parse_clip_xml(text.value(), path);
-  if (!desc) return desc.errors();
-  return compile_clip(desc.value(), rig);
+  return compile_clip_xml(text.value(), path, rig);
 }
 
-Result<Skeleton> Skeleton::load(const std::string& path) {
+Result<Skeleton> load_skeleton(const std::string& path) {
   Result<std::shared_ptr<const Rig>> rig = load_rig(path);
   if (!rig) return rig.errors();
   return Skeleton(rig.value());
 }
 
-Result<Skeleton> Skeleton::parse(std::string_view xml, const std::string& source) {
-  Result<SkeletonDesc> desc = parse_skeleton_xml(xml, source);
-  if (!desc) return desc.errors();
-  Result<std::shared_ptr<const Rig>> rig = compile(desc.value());
+Result<Skeleton> parse_skeleton(std::string_view xml, const std::string& source) {
+  Result<std::shared_ptr<const Rig>> rig = compile_skeleton_xml(xml, source);
   if (!rig) return rig.errors();
   return Skeleton(rig.value());
 }

@@ -42,7 +42,7 @@ sinew_cli_test(validate_good_and_bad EXIT 2 STDOUT "ok .*arm.xml" STDERR "many_e
   ARGS validate ${M}/arm.xml ${D}/many_errors.xml)
 sinew_cli_test(validate_missing_file EXIT 2 STDERR "^sinew: error: cannot open '/no/such.xml': No such file or directory"
   ARGS validate /no/such.xml)
-sinew_cli_test(validate_empty_file EXIT 2 STDERR "empty.xml: error: the file is empty" ARGS validate ${D}/empty.xml)
+sinew_cli_test(validate_empty_file EXIT 2 STDERR "empty.xml:1:1: error: the file is empty" ARGS validate ${D}/empty.xml)
 sinew_cli_test(validate_not_xml EXIT 2 STDERR "not_xml.xml:[0-9]+:[0-9]+: error: malformed XML" ARGS validate ${D}/not_xml.xml)
 sinew_cli_test(validate_wrong_root EXIT 2 STDERR "neither <skeleton> nor <animation>" ARGS validate ${D}/wrong_root.xml)
 sinew_cli_test(validate_unknown_attribute EXIT 2
@@ -72,14 +72,14 @@ sinew_cli_test(pose_time_negative EXIT 2 STDERR "--time -1 is out of range"
   ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time -1)
 sinew_cli_test(pose_fps_zero EXIT 2 STDERR "--fps 0 is out of range"
   ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time 1 --fps 0)
-sinew_cli_test(pose_too_many_updates EXIT 2 STDERR "needs [0-9]+ updates"
-  ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time 1e8 --fps 1000)
+sinew_cli_test(pose_too_many_updates EXIT 2 STDERR "that is 10000000 updates of 25 bones, more than 100000000 bone updates; lower --time or --fps"
+  ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time 1e5 --fps 100)
 sinew_cli_test(pose_time_without_clip EXIT 2 STDERR "give --animation" ARGS pose ${M}/arm.xml --time 1)
 sinew_cli_test(pose_clip_without_time EXIT 2 STDERR "--animation needs --time" ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml)
 sinew_cli_test(pose_steps_fraction EXIT 2 STDERR "--steps '2.5' is not a whole number" ARGS pose ${M}/arm.xml --steps 2.5)
 sinew_cli_test(pose_translate_short EXIT 2 STDERR "--translate '1,2' is not three finite numbers" ARGS pose ${M}/arm.xml --translate 1,2)
 sinew_cli_test(pose_rotate_zero_axis EXIT 2 STDERR "--rotate axis must not be zero" ARGS pose ${M}/arm.xml --rotate 0,0,0,90)
-sinew_cli_test(pose_scale_zero EXIT 2 STDERR "--scale must be > 0" ARGS pose ${M}/arm.xml --scale 0)
+sinew_cli_test(pose_scale_zero EXIT 2 STDERR "--scale 0 is out of range; give a value in .0, 1e.12." ARGS pose ${M}/arm.xml --scale 0)
 sinew_cli_test(pose_bad_model EXIT 2 NO_STDOUT STDERR "many_errors.xml:4:[0-9]+: error:" ARGS pose ${D}/many_errors.xml)
 sinew_cli_test(pose_bad_clip EXIT 2 NO_STDOUT STDERR "bad_clip.xml:3:[0-9]+: error: key time 0.5 is not after"
   ARGS pose ${M}/arm.xml --animation ${D}/bad_clip.xml --time 1)

@@ -68,14 +68,15 @@ TEST(CliPose, SchemaInDocumentOrder) {
 TEST(CliPose, MatchesTheLibraryPlayingAClip) {
   const double T = 1.3, fps = 30;
   const nlohmann::json j = pose(kModels + "/human.xml --animation " + kModels + "/clips/wave.xml --time 1.3 --fps 30");
-  Result<Skeleton> sk = Skeleton::load(kModels + "/human.xml");
+  Result<Skeleton> sk = load_skeleton(kModels + "/human.xml");
   ASSERT_TRUE(sk.ok());
   const auto clip = load_clip(kModels + "/clips/wave.xml", sk->rig());
   ASSERT_TRUE(clip.ok());
   ASSERT_TRUE(sk->play(clip.value()).ok());
+  // A viewer's loop at fps: update i at i / fps, the last one at T.
   const int n = static_cast<int>(std::ceil(T * fps - 1e-9));
-  for (int i = 0; i < n; ++i) sk->update(T / n);
-  EXPECT_NEAR(sk->time(), T, 1e-12);
+  for (int i = 1; i <= n; ++i) sk->advance_to(i == n ? T : i / fps);
+  EXPECT_EQ(sk->time(), T);
   double moved = 0.0;
   for (int b = 0; b < sk->rig().bone_count(); ++b) {
     EXPECT_NEAR(glm::length(vec(j["bones"][b]["end"]) - sk->bones()[b].end), 0.0, 1e-12);
@@ -89,6 +90,29 @@ TEST(CliPose, MatchesTheLibraryPlayingAClip) {
   for (int t = 0; t < sk->rig().tendon_count(); ++t) {
     EXPECT_NEAR(j["tendons"][t]["length"].get<double>(), j["tendons"][t]["target"].get<double>(), 1e-9);
   }
+}
+
+// A step key exactly at T, and a looping clip at T = its duration: the last update must sample the
+// clip at T itself, whatever the frame rate.
+TEST(CliPose, LastUpdateSamplesTheClipAtT) {
+  const std::string dir = ::testing::TempDir();
+  const std::string step = dir + "/sinew_step.xml", loop = dir + "/sinew_loop.xml";
+  std::FILE* f = std::fopen(step.c_str(), "w");
+  std::fputs(R"(<animation name="s"><track muscle="biceps" interpolation="step">
+    <key time="0" value="0"/><key time="1" value="1"/></track></animation>)", f);
+  std::fclose(f);
+  f = std::fopen(loop.c_str(), "w");
+  std::fputs(R"(<animation name="l" loop="true"><track muscle="biceps">
+    <key time="0" value="0.25"/><key time="0.7" value="1"/></track></animation>)", f);
+  std::fclose(f);
+  for (const char* fps : {"7", "10", "30", "60", "1000"}) {
+    const nlohmann::json a = pose(kModels + "/arm.xml --animation " + step + " --time 1 --fps " + fps);
+    EXPECT_EQ(a["muscles"][0]["contraction"].get<double>(), 1.0) << "fps " << fps;
+    const nlohmann::json b = pose(kModels + "/arm.xml --animation " + loop + " --time 0.7 --fps " + fps);
+    EXPECT_EQ(b["muscles"][0]["contraction"].get<double>(), 0.25) << "fps " << fps;  // wrapped to 0
+  }
+  std::remove(step.c_str());
+  std::remove(loop.c_str());
 }
 
 TEST(CliPose, SetFlexesTheArmToItsLimit) {

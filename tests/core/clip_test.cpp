@@ -10,12 +10,7 @@ namespace sinew {
 namespace {
 
 std::shared_ptr<const Clip> clip_from(const std::string& xml, const Rig& rig) {
-  Result<ClipDesc> desc = parse_clip_xml(xml, "clip.xml");
-  if (!desc) {
-    ADD_FAILURE() << format(desc.errors().front());
-    return nullptr;
-  }
-  Result<std::shared_ptr<const Clip>> clip = compile_clip(desc.value(), rig);
+  Result<std::shared_ptr<const Clip>> clip = compile_clip_xml(xml, "clip.xml", rig);
   if (!clip) {
     ADD_FAILURE() << format(clip.errors().front());
     return nullptr;
@@ -24,9 +19,7 @@ std::shared_ptr<const Clip> clip_from(const std::string& xml, const Rig& rig) {
 }
 
 Diagnostics clip_errors(const std::string& xml, const Rig& rig) {
-  Result<ClipDesc> desc = parse_clip_xml(xml, "clip.xml");
-  if (!desc) return desc.errors();
-  Result<std::shared_ptr<const Clip>> clip = compile_clip(desc.value(), rig);
+  Result<std::shared_ptr<const Clip>> clip = compile_clip_xml(xml, "clip.xml", rig);
   return clip ? Diagnostics{} : clip.errors();
 }
 

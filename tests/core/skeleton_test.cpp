@@ -21,7 +21,7 @@ std::shared_ptr<const Clip> curl_clip(const Rig& rig) {
 }
 
 TEST(Skeleton, ParseContractUpdate) {
-  Result<Skeleton> sk = Skeleton::parse(test::kArmXml);
+  Result<Skeleton> sk = parse_skeleton(test::kArmXml);
   ASSERT_TRUE(sk.ok()) << format(sk.errors().front());
   ASSERT_TRUE(sk->contract("biceps", 1.0).ok());
   sk->update(1.0 / 60);
@@ -32,7 +32,7 @@ TEST(Skeleton, ParseContractUpdate) {
 }
 
 TEST(Skeleton, UnknownMuscleSuggestsTheNearest) {
-  Result<Skeleton> sk = Skeleton::parse(test::kArmXml);
+  Result<Skeleton> sk = parse_skeleton(test::kArmXml);
   ASSERT_TRUE(sk.ok());
   const Status st = sk->contract("bicep", 1.0);
   ASSERT_FALSE(st.ok());
@@ -42,7 +42,7 @@ TEST(Skeleton, UnknownMuscleSuggestsTheNearest) {
 }
 
 TEST(Skeleton, ClipDrivesAndContractOverridesUntilReleased) {
-  Result<Skeleton> sk = Skeleton::parse(test::kArmXml);
+  Result<Skeleton> sk = parse_skeleton(test::kArmXml);
   ASSERT_TRUE(sk.ok());
   ASSERT_TRUE(sk->play(curl_clip(sk->rig())).ok());
   sk->update(0.5);  // the update samples the clip at the new play time
@@ -60,7 +60,7 @@ TEST(Skeleton, ClipDrivesAndContractOverridesUntilReleased) {
 }
 
 TEST(Skeleton, OutputsFollowTheBodyTransform) {
-  Result<Skeleton> sk = Skeleton::parse(test::kArmXml);
+  Result<Skeleton> sk = parse_skeleton(test::kArmXml);
   ASSERT_TRUE(sk.ok());
   BodyTransform body;
   body.translation = Vec3(0, 0, 5);
@@ -76,7 +76,7 @@ TEST(Skeleton, OutputsFollowTheBodyTransform) {
 }
 
 TEST(Skeleton, OneRigServesManyCharacters) {
-  Result<Skeleton> a = Skeleton::parse(test::kArmXml);
+  Result<Skeleton> a = parse_skeleton(test::kArmXml);
   ASSERT_TRUE(a.ok());
   Skeleton b(a->shared_rig());
   ASSERT_TRUE(a->contract("biceps").ok());

@@ -11,9 +11,11 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   if (text.find('\0') != std::string_view::npos) return 0;  // read_text_file rejects these
-  sinew::Result<sinew::SkeletonDesc> desc = sinew::parse_skeleton_xml(text, "fuzz.xml");
+  sinew::Diagnostics errors;
+  std::optional<sinew::SkeletonDesc> desc = sinew::read_skeleton_xml(text, "fuzz.xml", errors);
   if (desc) {
-    sinew::Result<std::shared_ptr<const sinew::Rig>> rig = sinew::compile(desc.value());
+    // Compiled even after reading errors, as validate does, to reach the broken-element paths.
+    sinew::Result<std::shared_ptr<const sinew::Rig>> rig = sinew::compile(*desc);
     if (rig) {
       const sinew::Rig& r = *rig.value();
       sinew::State s = sinew::make_state(r);
@@ -22,9 +24,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (const sinew::Vec3& p : s.end) {
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) __builtin_trap();
       }
+      std::vector<sinew::Ellipsoid> muscles(r.muscle_count());
+      sinew::muscle_ellipsoids(r, s, sinew::BodyTransform{}, muscles);
+      for (const sinew::Ellipsoid& e : muscles) {
+        if (!std::isfinite(e.radii.y) || !std::isfinite(e.rotation.w) || !std::isfinite(e.center.x)) __builtin_trap();
+      }
     }
   }
-  sinew::Result<sinew::ClipDesc> clip = sinew::parse_clip_xml(text, "fuzz.xml");
-  if (clip) (void)sinew::check_clip(clip.value());
+  sinew::Diagnostics clip_errors;
+  if (std::optional<sinew::ClipDesc> clip = sinew::read_clip_xml(text, "fuzz.xml", clip_errors)) {
+    (void)sinew::check_clip(*clip);
+  }
   return 0;
 }

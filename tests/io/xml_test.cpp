@@ -25,22 +25,32 @@ struct BadInput {
   const char* name;
   std::string xml;
   int line;
-  const char* message;  // a regular expression the first diagnostic must contain
+  const char* message;  // a regular expression one diagnostic, on that line, must contain
+  std::size_t count = 1;  // diagnostics expected in all: a mistake is reported once
 };
 
 void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
 
 class BadSkeletonTest : public ::testing::TestWithParam<BadInput> {};
 
+std::string all(const Diagnostics& errors) {
+  std::string out;
+  for (const Diagnostic& d : errors) out += format(d) + "\n";
+  return out;
+}
+
 TEST_P(BadSkeletonTest, ReportsWhereAndHowToFix) {
   const BadInput& c = GetParam();
   const Diagnostics errors = test::errors_of(c.xml);
   ASSERT_FALSE(errors.empty()) << c.name << " was accepted";
-  const Diagnostic& d = errors.front();
-  EXPECT_EQ(d.file, "test.xml");
-  EXPECT_EQ(d.loc.line, c.line) << format(d);
-  EXPECT_GT(d.loc.column, 0) << format(d);
-  EXPECT_THAT(d.message, ::testing::ContainsRegex(c.message)) << format(d);
+  EXPECT_EQ(errors.size(), c.count) << all(errors);
+  const auto match = std::find_if(errors.begin(), errors.end(), [&](const Diagnostic& d) {
+    return ::testing::Matches(::testing::ContainsRegex(c.message))(d.message);
+  });
+  ASSERT_NE(match, errors.end()) << "no diagnostic matches " << c.message << "\n" << all(errors);
+  EXPECT_EQ(match->file, "test.xml");
+  EXPECT_EQ(match->loc.line, c.line) << format(*match);
+  EXPECT_GT(match->loc.column, 0) << format(*match);
 }
 
 const std::string kB = "<bone id=\"b\" parent=\"a\" end=\"0 2 0\"/>\n";  // straight child of a
@@ -54,9 +64,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"two_roots", "<skeleton name=\"s\" version=\"1\"/>\n<skeleton name=\"t\" version=\"1\"/>", 2, "second root element"},
         BadInput{"missing_version", "<skeleton name=\"s\">\n</skeleton>", 1, "needs version=\"1\""},
         BadInput{"unsupported_version", "<skeleton name=\"s\" version=\"2\">\n</skeleton>", 1, "version=\"2\" is not supported"},
-        BadInput{"missing_name", "<skeleton version=\"1\">\n</skeleton>", 1, "needs name="},
+        BadInput{"missing_name", "<skeleton version=\"1\">\n</skeleton>", 1, "the skeleton needs a name"},
         BadInput{"unknown_element", skeleton("<bonee id=\"b\"/>"), 3, "unknown element <bonee>.*did you mean 'bone'"},
-        BadInput{"unknown_attribute", skeleton("<bone id=\"b\" parent=\"a\" edn=\"0 2 0\"/>"), 3, "unknown attribute 'edn' on <bone> \\(did you mean 'end'\\?\\)"},
+        BadInput{"unknown_attribute", skeleton("<bone id=\"b\" parent=\"a\" edn=\"0 2 0\"/>"), 3, "unknown attribute 'edn' on <bone> \\(did you mean 'end'\\?\\)", 2},
         BadInput{"repeated_attribute", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 2 0\" end=\"0 3 0\"/>"), 3, "given twice"},
         BadInput{"text_inside", skeleton("hello"), 3, "unexpected text"},
         BadInput{"child_element", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 2 0\"><x/></bone>"), 3, "takes no child elements"},
