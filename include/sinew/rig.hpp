@@ -18,14 +18,18 @@ namespace sinew {
 class IdIndex {
  public:
   void add(const std::string& id, int index) { map_.emplace(id, index); }
-  // The index of id, or -1.
+  // The index of id, or -1. Looks up a string_view without copying it.
   int find(std::string_view id) const {
-    const auto it = map_.find(std::string(id));
+    const auto it = map_.find(id);
     return it == map_.end() ? -1 : it->second;
   }
 
  private:
-  std::unordered_map<std::string, int> map_;
+  struct Hash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  std::unordered_map<std::string, int, Hash, std::equal_to<>> map_;
 };
 
 struct Rig {

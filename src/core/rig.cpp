@@ -20,16 +20,19 @@ constexpr double kMinLength = 1e-9;          // shorter bones are zero-length, m
 constexpr double kMaxCoordinate = 1e9;       // beyond this the solver's products could overflow
 constexpr double kAngleSlack = 1e-6;         // degrees, rest angle vs limits
 constexpr int kMaxSuggestions = 64;          // "did you mean" searches per compile; then plain
+constexpr double kMinAttachment = 1e-6;      // attachments closer to the joint (as a fraction of
+                                             // the bone) make the law of cosines ill-conditioned
+constexpr double kMaxBulge = 1e3;            // radius gain per unit activation
 
 std::string vec_str(const Vec3& v) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%g %g %g", v.x + 0.0, v.y + 0.0, v.z + 0.0);  // no "-0"
+  std::snprintf(buf, sizeof buf, "%.10g %.10g %.10g", v.x + 0.0, v.y + 0.0, v.z + 0.0);  // no "-0"
   return buf;
 }
 
 std::string num_str(double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
+  std::snprintf(buf, sizeof buf, "%.10g", x);  // enough digits that limits never print alike
   return buf;
 }
 
@@ -139,7 +142,8 @@ class Compiler {
       const double length = good ? glm::length(b.end.value - start) : 0.0;
       if (good && !(length > kMinLength)) {
         error(b.end.loc, "bone '" + b.id.value + "' has zero length: its end (" +
-                             vec_str(b.end.value) + ") equals its start; move the end");
+                             vec_str(b.end.value) + ") is within 1e-9 of its start (" +
+                             vec_str(start) + "); move the end");
         good = false;
       }
       rig_.bone_index.add(b.id.value, rig_.bone_count());
@@ -208,6 +212,13 @@ class Compiler {
     return ok;
   }
 
+  bool attachment_clear_of_joint(const Attr<double>& x, double fraction_from_joint, const std::string& what) {
+    if (fraction_from_joint >= kMinAttachment) return true;
+    error(x.loc, what + " is " + num_str(x.value) + ", within 1e-6 of the bone's length from the "
+                     "joint; the tendon needs some lever: move it away from the joint");
+    return false;
+  }
+
   void tendons() {
     std::unordered_map<std::string, SourceLoc> seen;
     std::map<std::pair<int, int>, const TendonDesc*> pairs;
@@ -244,8 +255,10 @@ class Compiler {
           good = false;
         }
       }
-      good &= check_range(t.origin, 0.0, 1.0, true, false, name + " origin");
-      good &= check_range(t.insertion, 0.0, 1.0, false, true, name + " insertion");
+      good &= check_range(t.origin, 0.0, 1.0, true, false, name + " origin") &&
+              attachment_clear_of_joint(t.origin, 1.0 - t.origin.value, name + " origin");
+      good &= check_range(t.insertion, 0.0, 1.0, false, true, name + " insertion") &&
+              attachment_clear_of_joint(t.insertion, t.insertion.value, name + " insertion");
       good &= check_range(t.min_angle, 0.0, 180.0, true, true, name + " min_angle");
       good &= check_range(t.max_angle, 0.0, 180.0, true, true, name + " max_angle");
       if (good && !(t.min_angle.value < t.max_angle.value)) {
@@ -423,11 +436,16 @@ class Compiler {
                               "'); put the muscle on one of those bones");
         good = false;
       }
-      if (!(std::isfinite(m.radius.value) && m.radius.value > 0)) {
-        error(m.radius.loc, name + " radius is " + num_str(m.radius.value) + "; it must be > 0");
+      if (!(m.radius.value > 0 && m.radius.value <= kMaxCoordinate)) {
+        error(m.radius.loc, name + " radius is " + num_str(m.radius.value) +
+                                "; it must be > 0 and at most 1e9 model units");
         good = false;
       }
       good &= non_negative(m.bulge, name + " bulge");
+      if (m.bulge.value > kMaxBulge) {
+        error(m.bulge.loc, name + " bulge is " + num_str(m.bulge.value) + "; it must be at most 1000");
+        good = false;
+      }
       good &= non_negative(m.activation_time, name + " activation_time");
       good &= non_negative(m.deactivation_time, name + " deactivation_time");
       if (!good || bone < 0 || tendon < 0) continue;

@@ -45,8 +45,12 @@ void solve_tendons(const Rig& rig, State& state) {
       net += rig.muscle_sign[m] * state.activation[m];
     }
     state.target[t] = tendon_target(rig, t, net);
-    const double wanted = std::clamp(angle_by_sides(rig.tendon_a[t], rig.tendon_b[t], state.target[t]),
-                                     rig.tendon_min_angle[t], rig.tendon_max_angle[t]);
+    // Relaxed (or balanced) muscles hold the rest angle exactly, not its round trip through
+    // the law of cosines.
+    const double wanted =
+        net == 0.0 ? rig.tendon_rest_angle[t]
+                   : std::clamp(angle_by_sides(rig.tendon_a[t], rig.tendon_b[t], state.target[t]),
+                                rig.tendon_min_angle[t], rig.tendon_max_angle[t]);
     // The paper turns the end bone by (current - wanted) each update. Rotations are stored, not
     // applied to world points, so the current angle is exactly rest - flexion, and that turn
     // lands on flexion = rest - wanted whatever the earlier path: set it in closed form.

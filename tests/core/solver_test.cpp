@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "sinew/skeleton.hpp"
 #include "test_util.hpp"
 
 namespace sinew {
@@ -27,8 +28,25 @@ const char* kFoldXml = R"(<skeleton name="fold" version="1">
   <muscle id="e2" bone="b" tendon="bc" action="extend"/>
 </skeleton>)";
 
+// Forearms a hair off straight (under the 1e-3 tolerance), on either side of the given axis.
+std::string nearly_straight(const char* bend_z, const char* axis) {
+  return std::string(R"(<skeleton name="near" version="1">
+  <bone id="upper" start="0 1.5 0" end="0 1.2 0"/>
+  <bone id="fore" parent="upper" end="0 0.9 )") + bend_z + R"("/>
+  <bone id="hand" parent="fore" end="0 0.7 0.05"/>
+  <tendon id="elbow" start="upper" end="fore" axis=")" + axis + R"(" min_angle="30"/>
+  <tendon id="wrist" start="fore" end="hand" min_angle="100"/>
+  <muscle id="biceps" bone="upper" tendon="elbow"/>
+  <muscle id="flexor" bone="fore" tendon="wrist"/>
+  <muscle id="extensor" bone="fore" tendon="wrist" action="extend"/>
+</skeleton>)";
+}
+
 std::vector<std::shared_ptr<const Rig>> all_rigs() {
-  std::vector<std::shared_ptr<const Rig>> rigs = {rig_from(kArmXml), rig_from(kChainXml), rig_from(kFoldXml)};
+  std::vector<std::shared_ptr<const Rig>> rigs = {rig_from(kArmXml), rig_from(kChainXml), rig_from(kFoldXml),
+                                                  rig_from(nearly_straight("0.00027", "1 0 0")),
+                                                  rig_from(nearly_straight("0.00027", "-1 0 0")),
+                                                  rig_from(nearly_straight("-0.00027", "1 0 0"))};
   for (const std::string& path : test::bundled_models()) rigs.push_back(test::load_or_fail(path));
   return rigs;
 }
@@ -97,6 +115,22 @@ TEST(Solver, EveryTendonSitsAtItsClampedTargetAfterOneUpdate) {
   }
 }
 
+TEST(Solver, NearlyStraightJointsAreMadeExactlyStraight) {
+  for (const double z : {0.00027, -0.00027}) {
+    const auto rig = rig_from(nearly_straight(z > 0 ? "0.00027" : "-0.00027", "1 0 0"));
+    ASSERT_TRUE(rig);
+    EXPECT_DOUBLE_EQ(rig->tendon_rest_angle[0], kPi);
+    // The forearm turned onto the line of the upper arm: by at most its bend, keeping its length.
+    const Vec3 fore_end = rig->bone_rest_end[1];
+    EXPECT_NEAR(fore_end.z, 0.0, 1e-15);
+    EXPECT_NEAR(fore_end.y, 1.2 - std::hypot(0.3, 0.00027), 1e-12);
+    // The hand kept its angle to the forearm: the wrist joint is unchanged.
+    EXPECT_NEAR(rig->tendon_rest_angle[1],
+                std::acos(glm::dot(glm::normalize(Vec3(0, 0.3, -z)), glm::normalize(Vec3(0, -0.2, 0.05 - z)))),
+                1e-12);
+  }
+}
+
 TEST(Solver, TargetRuleBetweenLimits) {
   const auto rig = rig_from(kArmXml);
   ASSERT_TRUE(rig);
@@ -150,6 +184,32 @@ TEST(Solver, PathIndependence) {
       for (int b = 0; b < rig->bone_count(); ++b) {
         ASSERT_NEAR(glm::length(walked.end[b] - fresh.end[b]), 0.0, tol) << rig->name << " " << rig->bone_id[b];
       }
+    }
+  }
+}
+
+// The same through the public update loop: random commands and step sizes, then the last
+// commands held long enough for every activation to settle, against a fresh skeleton.
+TEST(Solver, PathIndependenceThroughUpdate) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (const auto& rig : all_rigs()) {
+    ASSERT_TRUE(rig);
+    double lo = 1e300, hi = -1e300;
+    for (const Vec3& p : rig->bone_rest_end) lo = std::min({lo, p.x, p.y, p.z}), hi = std::max({hi, p.x, p.y, p.z});
+    const double tol = 1e-5 * (hi - lo);
+    Skeleton walked(rig), fresh(rig);
+    std::vector<double> last;
+    for (int step = 0; step < 300; ++step) {
+      last = random_activations(*rig, rng);
+      for (int m = 0; m < rig->muscle_count(); ++m) ASSERT_TRUE(walked.contract(m, last[m]).ok());
+      walked.update(u(rng) * 0.05);
+    }
+    for (int m = 0; m < rig->muscle_count(); ++m) ASSERT_TRUE(fresh.contract(m, last[m]).ok());
+    walked.update(1000.0);  // exp(-1000 / tau) underflows for every time constant of the models
+    fresh.update(1000.0);
+    for (int b = 0; b < rig->bone_count(); ++b) {
+      ASSERT_NEAR(glm::length(walked.bones()[b].end - fresh.bones()[b].end), 0.0, tol) << rig->name;
     }
   }
 }
@@ -248,6 +308,7 @@ TEST(Solver, BodyTransformAppliesToEveryOutput) {
     EXPECT_NEAR(glm::length(bones[b].end - bones[b].start), 2.5 * rig->bone_length[b], 1e-12);
   }
   for (int k = 0; k < rig->muscle_count(); ++k) {
+    EXPECT_NEAR(glm::length(m[k].center - body.point(m0[k].center)), 0.0, 1e-12);
     EXPECT_NEAR(glm::length(m[k].radii - 2.5 * m0[k].radii), 0.0, 1e-12);
     const Vec3 dir = glm::normalize(bones[rig->muscle_bone[k]].end - bones[rig->muscle_bone[k]].start);
     EXPECT_NEAR(glm::length(m[k].rotation * Vec3(1, 0, 0) - dir), 0.0, 1e-12);

@@ -80,6 +80,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"long_vector", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 2 0 1\"/>"), 3, "three finite numbers"},
         BadInput{"non_numeric_number", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\" min_angle=\"ten\"/>"), 4, "min_angle=\"ten\" is not a finite number"},
         BadInput{"infinite_number", skeleton(kB + "<muscle id=\"m\" bone=\"a\" tendon=\"t\" radius=\"inf\"/>"), 4, "radius=\"inf\" is not a finite number"},
+        BadInput{"huge_backwards_axis", skeleton("<bone id=\"b\" parent=\"a\" end=\"1 2 0\"/>\n<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"0 0 1e200\"/>"), 4, "would bend the joint backwards"},
+        BadInput{"axis_not_the_implied_one", skeleton("<bone id=\"b\" parent=\"a\" end=\"0.0015 2 0\"/>\n<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"-0.5 0 -1\"/>"), 4, "is not the hinge axis the bent rest pose implies \\(0 0 -1\\)"},
+        BadInput{"radius_too_big", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"t\" radius=\"1e300\"/>"), 5, "at most 1e9 model units"},
+        BadInput{"bulge_too_big", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"t\" bulge=\"1e308\"/>"), 5, "bulge is 1e\\+308; it must be at most 1000"},
+        BadInput{"origin_on_the_joint", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\" origin=\"0.9999999999\"/>"), 4, "within 1e-6 of the bone's length from the joint"},
+        BadInput{"insertion_on_the_joint", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\" insertion=\"5e-324\"/>"), 4, "insertion is 4.940656458e-324, within 1e-6"},
+        BadInput{"id_with_space", skeleton("<bone id=\"b c\" parent=\"a\" end=\"0 2 0\"/>"), 3, "contains a space or control character"},
+        BadInput{"id_with_newline", skeleton("<bone id=\"b&#10;x.xml:1:1: error: fake\" parent=\"a\" end=\"0 2 0\"/>"), 3, "contains a space or control character"},
+        BadInput{"not_utf8", "<skeleton name=\"s\xff\" version=\"1\">\n</skeleton>", 1, "byte 0xFF is not UTF-8"},
+        BadInput{"limits_that_print_alike", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\" min_angle=\"90.0000001\" max_angle=\"90\"/>"), 4, "min_angle \\(90.0000001\\) must be less than max_angle \\(90\\)"},
+        BadInput{"reading_and_compiling_errors_together", skeleton(kB + "<bone id=\"c\" parent=\"b\" end=\"0 3 0\" colour=\"red\"/>\n<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"t\" radius=\"-1\"/>"), 6, "radius is -1", 2},
         BadInput{"huge_coordinate", skeleton("<bone id=\"b\" parent=\"a\" end=\"0 1e200 0\"/>"), 3, "within \\+-1e9 model units"},
         BadInput{"duplicate_bone", skeleton("<bone id=\"a\" start=\"1 0 0\" end=\"1 1 0\"/>"), 3, "duplicate bone id 'a', first declared \\(line 2\\)"},
         BadInput{"duplicate_tendon", skeleton(kB + "<bone id=\"c\" parent=\"b\" end=\"0 3 0\"/>\n<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<tendon id=\"t\" start=\"b\" end=\"c\" axis=\"1 0 0\"/>"), 6, "duplicate tendon id 't'"},
@@ -114,6 +125,51 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"negative_deactivation_time", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"t\" deactivation_time=\"-2\"/>"), 5, "deactivation_time is -2"},
         BadInput{"unknown_action", skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"1 0 0\"/>\n<muscle id=\"m\" bone=\"a\" tendon=\"t\" action=\"flexx\"/>"), 5, "action=\"flexx\" is not one of flex, extend \\(did you mean 'flex'\\?\\)"}),
     [](const auto& p) { return std::string(p.param.name); });
+
+TEST(XmlErrors, ExtremeAxesAreNormalisedExactly) {
+  for (const char* axis : {"1e200 0 0", "1e-200 0 0", "-3e-310 0 0"}) {
+    const auto rig = test::rig_from(skeleton(kB + "<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"" + axis + "\"/>"));
+    ASSERT_TRUE(rig) << axis;
+    EXPECT_NEAR(std::abs(rig->tendon_axis[0].x), 1.0, 1e-15) << axis;
+    State s = make_state(*rig);
+    s.activation.assign(rig->muscle_count(), 0.0);
+    update(*rig, s, 0.0);
+    EXPECT_TRUE(std::isfinite(s.end[1].x) && std::isfinite(s.end[1].y)) << axis;
+  }
+}
+
+TEST(XmlErrors, ErrorsComeInFileOrder) {
+  const Diagnostics e = test::errors_of(skeleton(
+      "<bone id=\"b\" parent=\"zz\" end=\"0 2 0\"/>\n<bone id=\"c\" parent=\"a\" end=\"0 x 0\"/>"));
+  ASSERT_EQ(e.size(), 2u);  // a compile error on line 3, a reading error on line 4
+  EXPECT_EQ(e[0].loc.line, 3);
+  EXPECT_EQ(e[1].loc.line, 4);
+}
+
+TEST(XmlErrors, ByteOrderMarkAndLineEndings) {
+  const std::string body = "<skeleton name=\"s\" version=\"1\"><bone id=\"a\" start=\"0 0 0\" end=\"0 x 0\"/></skeleton>";
+  const Diagnostics plain = test::errors_of(body);
+  const Diagnostics bom = test::errors_of("\xEF\xBB\xBF" + body);
+  ASSERT_EQ(plain.size(), 1u);
+  ASSERT_EQ(bom.size(), 1u);
+  EXPECT_EQ(plain[0].loc.column, bom[0].loc.column);
+  for (const char* eol : {"\n", "\r\n", "\r"}) {
+    const Diagnostics e = test::errors_of(std::string("<skeleton name=\"s\" version=\"1\">") + eol +
+                                          "<bone id=\"a\" start=\"0 0 0\" end=\"0 1 0\"/>" + eol +
+                                          "<bone id=\"b\" parent=\"zz\" end=\"0 2 0\"/>" + eol + "</skeleton>");
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].loc.line, 3);
+    EXPECT_EQ(e[0].loc.column, 22);
+  }
+}
+
+TEST(XmlErrors, ControlCharactersAreEscapedInMessages) {
+  const Diagnostic d{"f.xml", {2, 3}, "id 'a\nf.xml:1:1: error: fake\x1b[31m'"};
+  const std::string line = format(d);
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  EXPECT_EQ(line.find('\x1b'), std::string::npos);
+  EXPECT_THAT(line, ::testing::HasSubstr("\\x0a"));
+}
 
 TEST(XmlErrors, ColumnsPointAtTheValue) {
   const Diagnostics e = test::errors_of(skeleton("<bone id=\"b\" parent=\"a\" end=\"0 x 0\"/>"));
@@ -208,6 +264,40 @@ TEST(XmlScale, HundredThousandBonesLoad) {
   const auto rig = test::rig_from(xml);
   ASSERT_TRUE(rig);
   EXPECT_EQ(rig->bone_count(), 100001);
+}
+
+TEST(XmlScale, HundredThousandBonesOnOneLine) {
+  std::string xml = "<skeleton name=\"line\" version=\"1\"><bone id=\"b0\" start=\"0 0 0\" end=\"0 1 0\"/>";
+  for (int i = 1; i < 100000; ++i) {
+    xml += "<bone id=\"b" + std::to_string(i) + "\" parent=\"b" + std::to_string(i - 1) + "\" end=\"0 " +
+           std::to_string(i + 1) + " 0\"/>";
+  }
+  xml += "<bone id=\"last\" parent=\"b99999\" end=\"0 x 0\"/></skeleton>";
+  const Diagnostics e = test::errors_of(xml);  // one error, at the end of a 5 MB line
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].loc.line, 1);
+  EXPECT_EQ(static_cast<std::size_t>(e[0].loc.column), xml.find("0 x 0") + 1);
+}
+
+TEST(XmlScale, HundredThousandParentsDeclaredLater) {
+  // Children first: every bone but the last names a parent declared after it.
+  const int n = 100000;
+  std::string xml = "<skeleton name=\"reversed\" version=\"1\">\n";
+  for (int i = n - 1; i >= 1; --i) {
+    xml += "<bone id=\"b" + std::to_string(i) + "\" parent=\"b" + std::to_string(i - 1) + "\" end=\"0 " +
+           std::to_string(i + 1) + " 0\"/>\n";
+  }
+  xml += "<bone id=\"b0\" start=\"0 0 0\" end=\"0 1 0\"/>\n</skeleton>\n";
+  const Diagnostics e = test::errors_of(xml);
+  ASSERT_EQ(e.size(), static_cast<std::size_t>(n - 1));
+  EXPECT_THAT(e.front().message, ::testing::HasSubstr("is declared later"));
+}
+
+TEST(XmlScale, HugeUnknownIdGetsNoSuggestionButAnError) {
+  const std::string id(60000, 'q');
+  const Diagnostics e = test::errors_of(skeleton("<bone id=\"b\" parent=\"" + id + "\" end=\"0 2 0\"/>"));
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_THAT(e[0].message, ::testing::HasSubstr("unknown parent bone"));
 }
 
 TEST(XmlScale, ChainHundredThousandDeepLoadsAndUpdates) {
