@@ -13,6 +13,6 @@ add_executable(sinew_tests
 target_include_directories(sinew_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_tests PRIVATE sinew_io GTest::gmock GTest::gtest_main)
 target_compile_definitions(sinew_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-gtest_discover_tests(sinew_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(sinew_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 add_subdirectory(cli)

@@ -23,8 +23,7 @@ class LineIndex {
  private:
   std::string_view text_;
   std::vector<std::size_t> line_starts_;
-  mutable std::size_t last_line_ = 0, last_offset_ = 0;  // the previous answer, to go on from
-  mutable int last_column_ = 1;
+  std::vector<int> checkpoint_columns_;  // column of every 4096th byte within its line
 };
 
 // The offset of the first byte that is not valid UTF-8, or nullopt when all of s is.

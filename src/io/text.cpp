@@ -8,13 +8,26 @@
 
 namespace sinew::text {
 
+namespace {
+
+constexpr std::size_t kCheckpointBytes = 4096;
+
+bool is_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+
+}  // namespace
+
 LineIndex::LineIndex(std::string_view text) : text_(text) {
   // A UTF-8 byte order mark is not a character: line 1 starts after it.
-  line_starts_.push_back(text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0);
+  const std::size_t first = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  line_starts_.push_back(first);
+  int column = 1;
   for (std::size_t i = 0; i < text.size(); ++i) {
+    if (i % kCheckpointBytes == 0) checkpoint_columns_.push_back(column);
+    if (i >= first && !is_continuation(text[i])) ++column;
     // LF, CRLF and a lone CR each end a line.
     if (text[i] == '\n' || (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'))) {
       line_starts_.push_back(i + 1);
+      column = 1;
     }
   }
 }
@@ -23,21 +36,18 @@ SourceLoc LineIndex::at(std::size_t offset) const {
   offset = std::min(offset, text_.size());
   const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
   const std::size_t line = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - line_starts_.begin()));
-  const std::size_t start = std::min(line_starts_[line - 1], offset);
-  // Readers ask in increasing order: continue from the last answer on the same line, so a
-  // file written on one long line costs linear time, not quadratic.
-  std::size_t from = start;
+  std::size_t from = std::min(line_starts_[line - 1], offset);
   int column = 1;
-  if (last_line_ == line && last_offset_ <= offset && last_offset_ >= start) {
-    from = last_offset_;
-    column = last_column_;
+  // Start from the last checkpoint inside this line, so a long line costs at most a few
+  // thousand bytes of counting per position, in any order of asking.
+  const std::size_t checkpoint = offset / kCheckpointBytes * kCheckpointBytes;
+  if (checkpoint > from && checkpoint / kCheckpointBytes < checkpoint_columns_.size()) {
+    from = checkpoint;
+    column = checkpoint_columns_[checkpoint / kCheckpointBytes];
   }
   for (std::size_t i = from; i < offset; ++i) {
-    if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;  // skip continuations
+    if (!is_continuation(text_[i])) ++column;
   }
-  last_line_ = line;
-  last_offset_ = offset;
-  last_column_ = column;
   return {static_cast<int>(line), column};
 }
 
