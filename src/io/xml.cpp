@@ -51,9 +51,10 @@ class Document {
                                  " is not UTF-8; sinew reads UTF-8 files: save the file as UTF-8");
       return;
     }
-    // In-place parsing keeps every name and value at its original offset in buffer_.
+    // In-place parsing keeps every name and value at its original offset in buffer_. Fragment
+    // mode keeps text outside the root element, so that it can be reported.
     const pugi::xml_parse_result r = doc_.load_buffer_inplace(
-        buffer_.data(), buffer_.size(), pugi::parse_default, pugi::encoding_utf8);
+        buffer_.data(), buffer_.size(), pugi::parse_default | pugi::parse_fragment, pugi::encoding_utf8);
     if (r) {
       parsed_ = true;
     } else if (r.status == pugi::status_no_document_element) {
@@ -96,20 +97,22 @@ class Document {
 
   // The single root element (null after reporting when there is none or several).
   pugi::xml_node root() {
-    pugi::xml_node root;
+    pugi::xml_node root = doc_.find_child([](pugi::xml_node n) { return n.type() == pugi::node_element; });
+    if (!root) {
+      error({1, 1}, "the file has no XML element; expected a <skeleton> or <animation> document");
+      return {};
+    }
+    bool single = true;
     for (pugi::xml_node n : doc_.children()) {
       if (n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) {
         error(text_loc(n), "unexpected text outside the root element");
-      } else if (n.type() == pugi::node_element) {
-        if (root) {
-          error(loc(n), "a second root element <" + std::string(n.name()) +
-                            ">; a file holds one root element");
-          return {};
-        }
-        root = n;
+      } else if (n.type() == pugi::node_element && n != root && single) {
+        error(loc(n), "a second root element <" + std::string(n.name()) +
+                          ">; a file holds one root element");
+        single = false;
       }
     }
-    return root;
+    return single ? root : pugi::xml_node();
   }
 
   // The root element, checked to be called name.

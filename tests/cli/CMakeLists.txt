@@ -24,7 +24,7 @@ endfunction()
 sinew_cli_test(help EXIT 0 STDOUT "validate.*info.*pose" ARGS --help)
 sinew_cli_test(pose_help EXIT 0 STDOUT "--animation.*--time.*--fps" ARGS pose --help)
 sinew_cli_test(no_command EXIT 2 STDERR "sinew: error: .*subcommand" ARGS)
-sinew_cli_test(unknown_command EXIT 2 STDERR "sinew: error:" ARGS frobnicate)
+sinew_cli_test(unknown_command EXIT 2 STDERR "sinew: error: unknown command 'psoe' \\(did you mean 'pose'\\?\\); the commands are validate, info, pose" ARGS psoe)
 sinew_cli_test(unknown_option EXIT 2 STDERR "sinew: error: .*--bogus" ARGS pose ${M}/arm.xml --bogus)
 
 # validate
@@ -48,6 +48,10 @@ sinew_cli_test(validate_wrong_root EXIT 2 STDERR "neither <skeleton> nor <animat
 sinew_cli_test(validate_unknown_attribute EXIT 2
   STDERR "bad_attribute.xml:3:39: error: unknown attribute .lenght. on <bone>; it takes id, parent, start, end"
   ARGS validate ${D}/bad_attribute.xml)
+
+sinew_cli_test(validate_not_utf8 EXIT 2 STDERR "latin1.xml:1:20: error: byte 0xE9 is not UTF-8" ARGS validate ${D}/latin1.xml)
+sinew_cli_test(validate_wrong_root_position EXIT 2 STDERR "wrong_root.xml:2:1: error: root element <rig> is neither"
+  ARGS validate ${D}/wrong_root.xml)
 
 # info
 sinew_cli_test(info_human EXIT 0 STDOUT "skeleton 'human'.*bones.*pelvis.*tendons.*rest .*limits.*muscles"
@@ -79,10 +83,18 @@ sinew_cli_test(pose_clip_without_time EXIT 2 STDERR "--animation needs --time" A
 sinew_cli_test(pose_steps_fraction EXIT 2 STDERR "--steps '2.5' is not a whole number" ARGS pose ${M}/arm.xml --steps 2.5)
 sinew_cli_test(pose_translate_short EXIT 2 STDERR "--translate '1,2' is not three finite numbers" ARGS pose ${M}/arm.xml --translate 1,2)
 sinew_cli_test(pose_rotate_zero_axis EXIT 2 STDERR "--rotate axis must not be zero" ARGS pose ${M}/arm.xml --rotate 0,0,0,90)
+sinew_cli_test(pose_rotate_tiny_axis EXIT 0 STDOUT "\"skeleton\": \"arm\"" ARGS pose ${M}/arm.xml --rotate 1e-200,0,0,90)
+sinew_cli_test(pose_rotate_huge_axis EXIT 0 STDOUT "\"skeleton\": \"arm\"" ARGS pose ${M}/arm.xml --rotate 1e200,0,0,90)
 sinew_cli_test(pose_scale_zero EXIT 2 STDERR "--scale 0 is out of range; give a value in .0, 1e.12." ARGS pose ${M}/arm.xml --scale 0)
 sinew_cli_test(pose_bad_model EXIT 2 NO_STDOUT STDERR "many_errors.xml:4:[0-9]+: error:" ARGS pose ${D}/many_errors.xml)
 sinew_cli_test(pose_bad_clip EXIT 2 NO_STDOUT STDERR "bad_clip.xml:3:[0-9]+: error: key time 0.5 is not after"
   ARGS pose ${M}/arm.xml --animation ${D}/bad_clip.xml --time 1)
+
+# Output that cannot be written is a failure (exit 1), not a silent success.
+add_test(NAME cli.output_to_full_disk COMMAND sh -c "$<TARGET_FILE:sinew> info ${M}/human.xml > /dev/full")
+set_tests_properties(cli.output_to_full_disk PROPERTIES WILL_FAIL TRUE LABELS cli)
+add_test(NAME cli.output_to_full_disk_message COMMAND sh -c "$<TARGET_FILE:sinew> validate ${M}/arm.xml > /dev/full; test $? -eq 1")
+set_tests_properties(cli.output_to_full_disk_message PROPERTIES LABELS cli)
 
 # JSON content of `sinew pose`, compared with the library's own update loop.
 add_executable(sinew_cli_json_test cli_json_test.cpp)

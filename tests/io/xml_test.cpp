@@ -62,6 +62,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"malformed_xml", "<skeleton name=\"s\" version=\"1\">\n<bone id=\"a\"\n</skeleton>", 3, "malformed XML"},
         BadInput{"wrong_root", "<skelton name=\"s\" version=\"1\"/>", 1, "expected root element <skeleton>, found <skelton>"},
         BadInput{"two_roots", "<skeleton name=\"s\" version=\"1\"/>\n<skeleton name=\"t\" version=\"1\"/>", 2, "second root element"},
+        BadInput{"text_outside_root", "stray\n<skeleton name=\"s\" version=\"1\"/>\ntext", 1, "unexpected text outside the root element", 2},
         BadInput{"missing_version", "<skeleton name=\"s\">\n</skeleton>", 1, "needs version=\"1\""},
         BadInput{"unsupported_version", "<skeleton name=\"s\" version=\"2\">\n</skeleton>", 1, "version=\"2\" is not supported"},
         BadInput{"missing_name", "<skeleton version=\"1\">\n</skeleton>", 1, "the skeleton needs a name"},

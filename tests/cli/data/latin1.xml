@@ -1,0 +1,2 @@
+<skeleton name="café" version="1">
+</skeleton>
