@@ -8,11 +8,11 @@ SINEW := build/release/apps/sinew/sinew
 .PHONY: run test build deps bench asan clean
 
 deps:
-	@bash scripts/install-deps.sh
+	@bash scripts/install-deps.sh >&2
 
 build: deps
-	@cmake --preset release >/dev/null
-	@cmake --build --preset release
+	@cmake --preset release >&2
+	@cmake --build --preset release >&2
 
 run: build
 	$(SINEW) info models/human.xml
