@@ -11,7 +11,7 @@ namespace {
 constexpr int kMaxIndent = 24;  // deeper levels print their depth instead of more spaces
 
 void print_rig(const Rig& rig, const std::string& path) {
-  std::printf("skeleton '%s' (%s): %s, %s, %s\n", rig.name.c_str(), path.c_str(),
+  std::printf("skeleton '%s' (%s): %s, %s, %s\n", escape_controls(rig.name).c_str(), path.c_str(),
               count(rig.bone_count(), "bone").c_str(), count(rig.tendon_count(), "tendon").c_str(),
               count(rig.muscle_count(), "muscle").c_str());
 
@@ -65,7 +65,7 @@ void print_clip(const ClipDesc& clip, const std::string& path) {
   for (const TrackDesc& t : clip.tracks)
     if (!t.keys.empty()) last = std::max(last, t.keys.back().time.value);
   const double duration = clip.duration.value.value_or(last);
-  std::printf("animation '%s' (%s): %s, %g s%s\n", clip.name.value.c_str(), path.c_str(),
+  std::printf("animation '%s' (%s): %s, %g s%s\n", escape_controls(clip.name.value).c_str(), path.c_str(),
               count(static_cast<long long>(clip.tracks.size()), "track").c_str(), duration,
               clip.loop.value ? ", loops" : "");
   static const char* kInterp[] = {"linear", "step", "smooth"};

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -14,9 +15,9 @@
 namespace sinew::cli {
 namespace {
 
-// Updates times bones: about 10 s on one core of the development machine; refuse more rather
-// than look hung.
-constexpr double kMaxBoneUpdates = 1e8;
+// Updates times the rig's elements (bones, tendons, muscles, clip tracks): a few seconds on one
+// core of the development machine. More is refused rather than left to look hung.
+constexpr double kMaxWork = 2e8;
 
 struct PoseArgs {
   std::string model;
@@ -67,21 +68,27 @@ nlohmann::ordered_json pose_json(const Skeleton& sk) {
 
 // Prints an object whose members are scalars or arrays of objects, one array element a line:
 // valid JSON that stays readable for skeletons with many bones.
-void print_json_table(std::ostream& os, const nlohmann::ordered_json& j) {
+std::string json_table(const nlohmann::ordered_json& j) {
+  // Text is valid UTF-8 by the readers' checks; replace rather than throw should one slip by.
+  auto dump = [](const nlohmann::ordered_json& v) {
+    return v.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+  };
+  std::ostringstream os;
   os << "{";
   bool first = true;
   for (const auto& [key, value] : j.items()) {
-    os << (first ? "" : ",") << "\n " << nlohmann::json(key).dump() << ": ";
+    os << (first ? "" : ",") << "\n " << dump(key) << ": ";
     first = false;
     if (!value.is_array() || value.empty()) {
-      os << value.dump();
+      os << dump(value);
       continue;
     }
     os << "[";
-    for (std::size_t i = 0; i < value.size(); ++i) os << (i ? ",\n  " : "\n  ") << value[i].dump();
+    for (std::size_t i = 0; i < value.size(); ++i) os << (i ? ",\n  " : "\n  ") << dump(value[i]);
     os << "\n ]";
   }
   os << "\n}\n";
+  return os.str();
 }
 
 BodyTransform body_from(const PoseArgs& a) {
@@ -121,10 +128,10 @@ int run_pose(const PoseArgs& a) {
   if (animated) {
     end_time = number_arg("--time", a.time, 0.0, 1e9);
     if (a.given("--fps")) fps = number_arg("--fps", a.fps, 0.0, 1e6, true);
-    updates = static_cast<long long>(std::max(1.0, std::ceil(std::min(end_time * fps, 2 * kMaxBoneUpdates) - 1e-9)));
+    updates = static_cast<long long>(std::max(1.0, std::ceil(std::min(end_time * fps, 1e15) - 1e-9)));
   } else {
     if (a.given("--steps")) {
-      const double n = number_arg("--steps", a.steps, 0.0, 2 * kMaxBoneUpdates);
+      const double n = number_arg("--steps", a.steps, 0.0, 1e15);
       if (n != std::floor(n)) throw UsageError("--steps '" + a.steps + "' is not a whole number");
       updates = static_cast<long long>(n);
     }
@@ -138,17 +145,22 @@ int run_pose(const PoseArgs& a) {
   }
 
   Skeleton sk(load_rig_or_throw(a.model));
-  const double work = static_cast<double>(updates) * std::max(1, sk.rig().bone_count());
-  if (work > kMaxBoneUpdates) {
-    throw UsageError("that is " + std::to_string(updates) + " updates of " +
-                     count(sk.rig().bone_count(), "bone") +
-                     ", more than 100000000 bone updates; lower " +
-                     (animated ? "--time or --fps" : "--steps"));
-  }
+  const Rig& rig = sk.rig();
+  std::shared_ptr<const Clip> clip;
   if (animated) {
-    Result<std::shared_ptr<const Clip>> clip = load_clip(a.animation, sk.rig());
-    if (!clip) throw InputError(clip.errors());
-    if (Status st = sk.play(clip.value()); !st) throw UsageError(st.errors().front().message);
+    Result<std::shared_ptr<const Clip>> loaded = load_clip(a.animation, rig);
+    if (!loaded) throw InputError(loaded.errors());
+    clip = loaded.value();
+  }
+  const int elements = 1 + rig.bone_count() + rig.tendon_count() + rig.muscle_count() +
+                       (clip ? clip->track_count() : 0);
+  if (static_cast<double>(updates) * elements > kMaxWork) {
+    throw UsageError("that is " + std::to_string(updates) + " updates of a rig of " +
+                     std::to_string(elements) + " elements (bones, tendons, muscles, tracks), more "
+                     "than 2e8 element updates; lower " + (animated ? "--time or --fps" : "--steps"));
+  }
+  if (clip) {
+    if (Status st = sk.play(clip); !st) throw UsageError(st.errors().front().message);
   }
   for (const auto& [id, c] : sets) {
     if (Status st = sk.contract(id, c); !st) throw UsageError("--set: " + st.errors().front().message);
@@ -162,7 +174,9 @@ int run_pose(const PoseArgs& a) {
   } else {
     for (long long i = 0; i < updates; ++i) sk.update(dt);
   }
-  print_json_table(std::cout, pose_json(sk));
+  // Built whole before any of it is written, so a failure leaves no half-written JSON.
+  const std::string json = json_table(pose_json(sk));
+  std::cout << json;
   std::cout.flush();
   if (!std::cout) throw std::runtime_error("cannot write the pose to standard output");
   return kExitOk;
@@ -194,7 +208,8 @@ Runner add_pose(CLI::App& app) {
   cmd->add_option("--steps", a->steps, "Updates to run without a clip (default 1)")->type_name("N");
   cmd->add_option("--dt", a->dt, "Seconds per update without a clip, in [0, 1e6] (default 1/60)")
       ->type_name("S");
-  cmd->footer("At most 1e8 bone updates (updates times bones) are run; more is refused.");
+  cmd->footer("At most 2e8 element updates (updates times the rig's bones, tendons, muscles and "
+              "clip tracks) are run; more is refused.");
   return [a] { return run_pose(*a); };
 }
 

@@ -38,7 +38,7 @@ bool validate_file(const std::string& path, const Rig* rig, const std::string& r
       return false;
     }
     const Rig& ok = *r.value();
-    std::printf("ok %s: skeleton '%s', %s, %s, %s\n", path.c_str(), ok.name.c_str(),
+    std::printf("ok %s: skeleton '%s', %s, %s, %s\n", path.c_str(), escape_controls(ok.name).c_str(),
                 count(ok.bone_count(), "bone").c_str(), count(ok.tendon_count(), "tendon").c_str(),
                 count(ok.muscle_count(), "muscle").c_str());
     return true;
@@ -51,7 +51,7 @@ bool validate_file(const std::string& path, const Rig* rig, const std::string& r
         return false;
       }
       const Clip& c = *clip.value();
-      std::printf("ok %s: animation '%s', %s, %s, %g s%s, against %s\n", path.c_str(), c.name.c_str(),
+      std::printf("ok %s: animation '%s', %s, %s, %g s%s, against %s\n", path.c_str(), escape_controls(c.name).c_str(),
                   count(c.track_count(), "track").c_str(),
                   count(static_cast<long long>(c.key_time.size()), "key").c_str(), c.duration,
                   c.loop ? ", loops" : "", rig_path.c_str());
@@ -63,7 +63,7 @@ bool validate_file(const std::string& path, const Rig* rig, const std::string& r
       return false;
     }
     std::printf("ok %s: animation '%s', %s, %s (muscle ids not checked: pass --skeleton FILE)\n",
-                path.c_str(), desc->name.value.c_str(),
+                path.c_str(), escape_controls(desc->name.value).c_str(),
                 count(static_cast<long long>(desc->tracks.size()), "track").c_str(),
                 count(static_cast<long long>(key_count(desc->tracks)), "key").c_str());
     return true;

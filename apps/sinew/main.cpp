@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <exception>
 
@@ -23,6 +24,7 @@ namespace {
 int main(int argc, char** argv) {
   using namespace sinew::cli;
   sinew::set_assert_handler(on_assert);
+  std::signal(SIGPIPE, SIG_IGN);  // a closed pipe is a write error (exit 1), not a kill
   CLI::App app{"sinew: muscle-driven skeleton animation.\n"
                "Skeletons and clips are XML (docs/format.md). Exit status: 0 success, 2 bad input "
                "(files, content or arguments), 1 anything else.",
@@ -35,12 +37,15 @@ int main(int argc, char** argv) {
   // An unknown first word is a mistyped command, not a stray argument.
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;
-    for (const auto& [name, run] : commands) names.push_back(name);
+    std::string list;
+    for (const auto& [name, run] : commands) {
+      names.push_back(name);
+      list += (list.empty() ? "" : ", ") + name;
+    }
     if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
-      std::string list;
-      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
       std::fprintf(stderr, "sinew: error: unknown command '%s'%s; the commands are %s (see sinew --help)\n",
-                   argv[1], sinew::did_you_mean(argv[1], names).c_str(), list.c_str());
+                   sinew::escape_controls(argv[1]).c_str(), sinew::did_you_mean(argv[1], names).c_str(),
+                   list.c_str());
       return kExitBadInput;
     }
   }
@@ -68,6 +73,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     print_diagnostics(e.diagnostics);
     return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "sinew: error: out of memory\n");
+    return kExitFailure;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sinew: error: %s\n", e.what());
     return kExitFailure;

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -65,13 +66,31 @@ class [[nodiscard]] Status {
 };
 
 // The candidates nearest to name by edit distance, for "did you mean" hints: up to max_count of
-// those tied for the smallest distance, and none unless that distance is plausible.
+// those tied for the smallest distance, and none unless that distance is plausible. When budget
+// is given it bounds the work (in edit-distance cells) and is used up; past it nothing is found.
 std::vector<std::string> nearest_names(const std::string& name,
                                        const std::vector<std::string>& candidates,
-                                       std::size_t max_count = 3);
+                                       std::size_t max_count = 3, std::size_t* budget = nullptr);
 
 // " (did you mean 'a' or 'b'?)" or "" when nothing is close.
 std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
+
+// did_you_mean with a bounded total cost, for checks that may meet many unknown names in a big
+// file: once its budget is spent, hints are left out and the errors stay.
+class Suggester {
+ public:
+  std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
+
+ private:
+  std::size_t budget_ = 50'000'000;  // edit-distance cells: well under a second
+};
+
+// A number for a message: enough digits that two different values never print alike.
+std::string format_number(double x);
+
+// s with control characters (C0, DEL and C1) shown as \xNN, so that text from a file prints as
+// one harmless line.
+std::string escape_controls(std::string_view s);
 
 // Called when an invariant of the library breaks (a bug, not bad data). The default handler
 // writes the message to stderr and aborts; applications may install their own. The handler must

@@ -8,11 +8,7 @@
 namespace sinew {
 namespace {
 
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
+std::string num(double x) { return format_number(x); }
 
 }  // namespace
 
@@ -70,13 +66,13 @@ Result<std::shared_ptr<const Clip>> compile_clip(const ClipDesc& d, const Rig& r
   clip.name = d.name.value;
   clip.loop = d.loop.value;
   double last = 0.0;
-  int suggestions_left = 64;  // each "did you mean" scans every muscle ID
+  Suggester suggester;  // each "did you mean" scans every muscle ID
   for (const TrackDesc& tr : d.tracks) {
     const int m = rig.muscle_index.find(tr.muscle.value);
     if (m < 0 && !tr.broken && !tr.muscle.value.empty()) {
       errors.push_back({d.source, tr.muscle.loc,
                         "skeleton '" + rig.name + "' has no muscle '" + tr.muscle.value + "'" +
-                            (suggestions_left-- > 0 ? did_you_mean(tr.muscle.value, rig.muscle_id) : "")});
+                            suggester.did_you_mean(tr.muscle.value, rig.muscle_id)});
     }
     if (!errors.empty()) continue;
     clip.track_muscle.push_back(m);

@@ -19,17 +19,37 @@ std::string format(const Diagnostic& d) {
   out += "error: ";
   // Control characters from the input (an ID with a newline, an escape sequence) are shown
   // escaped, so a message is one line and cannot pose as another.
-  for (const char ch : d.message) {
-    const auto c = static_cast<unsigned char>(ch);
+  out += escape_controls(d.message);
+  return out;
+}
+
+std::string escape_controls(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    unsigned code = 0x100;  // none
     if (c < 0x20 || c == 0x7F) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
+      code = c;
+    } else if (c == 0xC2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) >= 0x80 &&
+               static_cast<unsigned char>(s[i + 1]) <= 0x9F) {
+      code = static_cast<unsigned char>(s[++i]);  // U+0080..U+009F, the C1 controls
+    }
+    if (code == 0x100) {
+      out += s[i];
     } else {
-      out += ch;
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", code);
+      out += buf;
     }
   }
   return out;
+}
+
+std::string format_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x + 0.0);  // + 0 prints -0 as 0
+  return buf;
 }
 
 namespace {
@@ -62,7 +82,7 @@ constexpr std::size_t kMaxSuggestedLength = 128;
 
 std::vector<std::string> nearest_names(const std::string& name,
                                        const std::vector<std::string>& candidates,
-                                       std::size_t max_count) {
+                                       std::size_t max_count, std::size_t* budget) {
   // Plausible: within a third of the longer name's length (at least 2 edits). Only the closest
   // of those are named, so a near miss is not drowned by far ones.
   std::vector<std::pair<std::size_t, const std::string*>> scored;
@@ -72,6 +92,14 @@ std::vector<std::string> nearest_names(const std::string& name,
     const std::size_t limit = std::max<std::size_t>(2, std::max(name.size(), c.size()) / 3);
     const std::size_t gap = name.size() > c.size() ? name.size() - c.size() : c.size() - name.size();
     if (gap > limit || gap > best || c.size() > kMaxSuggestedLength) continue;  // too far anyway
+    if (budget != nullptr) {
+      const std::size_t cost = (name.size() + 1) * (c.size() + 1);
+      if (cost > *budget) {
+        *budget = 0;
+        return {};
+      }
+      *budget -= cost;
+    }
     const std::size_t d = edit_distance(name, c);
     if (d > limit || d > best) continue;
     best = d;
@@ -85,8 +113,9 @@ std::vector<std::string> nearest_names(const std::string& name,
   return out;
 }
 
-std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates) {
-  const std::vector<std::string> near = nearest_names(name, candidates);
+namespace {
+
+std::string hint(const std::vector<std::string>& near) {
   if (near.empty()) return "";
   std::string out = " (did you mean ";
   for (std::size_t i = 0; i < near.size(); ++i) {
@@ -94,6 +123,16 @@ std::string did_you_mean(const std::string& name, const std::vector<std::string>
     out += "'" + near[i] + "'";
   }
   return out + "?)";
+}
+
+}  // namespace
+
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates) {
+  return hint(nearest_names(name, candidates));
+}
+
+std::string Suggester::did_you_mean(const std::string& name, const std::vector<std::string>& candidates) {
+  return budget_ == 0 ? "" : hint(nearest_names(name, candidates, 3, &budget_));
 }
 
 namespace {

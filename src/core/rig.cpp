@@ -19,7 +19,6 @@ constexpr double kAxisTolerance = 1e-3;      // |dot(axis, bone direction)| allo
 constexpr double kMinLength = 1e-9;          // shorter bones are zero-length, model units
 constexpr double kMaxCoordinate = 1e9;       // beyond this the solver's products could overflow
 constexpr double kAngleSlack = 1e-6;         // degrees, rest angle vs limits
-constexpr int kMaxSuggestions = 64;          // "did you mean" searches per compile; then plain
 constexpr double kMinAttachment = 1e-6;      // attachments closer to the joint (as a fraction of
                                              // the bone) make the law of cosines ill-conditioned
 constexpr double kMaxBulge = 1e3;            // radius gain per unit activation
@@ -30,11 +29,7 @@ std::string vec_str(const Vec3& v) {
   return buf;
 }
 
-std::string num_str(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", x);  // enough digits that limits never print alike
-  return buf;
-}
+std::string num_str(double x) { return format_number(x); }
 
 bool in_range(const Vec3& v) {
   for (int i = 0; i < 3; ++i) {
@@ -72,11 +67,9 @@ class Compiler {
     errors_.push_back({d_.source, loc, std::move(message)});
   }
 
-  // " (did you mean ...?)", for the first few unknown names only: each search scans every ID.
+  // " (did you mean ...?)" within a bounded budget: each search scans every ID.
   std::string suggest(const std::string& name, const std::vector<std::string>& ids) {
-    if (suggestions_left_ <= 0) return "";
-    --suggestions_left_;
-    return did_you_mean(name, ids);
+    return suggester_.did_you_mean(name, ids);
   }
 
   void bones() {
@@ -101,15 +94,15 @@ class Compiler {
       bool good = !b.broken;
       int parent = -1;
       if (!b.parent.value.empty()) {
-        if (b.parent.value == b.id.value) {
-          error(b.parent.loc, "bone '" + b.id.value + "' is its own parent");
-          good = false;
-        } else if ((parent = rig_.bone_index.find(b.parent.value)) < 0) {
-          report_bad_parent(b);
-          good = false;
-        } else if (!bone_good_[parent]) {
-          good = false;
+        parent = b.parent.value == b.id.value ? -1 : rig_.bone_index.find(b.parent.value);
+        if (parent < 0 && !b.broken) {
+          if (b.parent.value == b.id.value) {
+            error(b.parent.loc, "bone '" + b.id.value + "' is its own parent");
+          } else {
+            report_bad_parent(b);
+          }
         }
+        if (parent < 0 || !bone_good_[parent]) good = false;
       }
       Vec3 start{0.0};
       if (good && parent < 0) {
@@ -238,6 +231,7 @@ class Compiler {
       const int s = lookup_bone(t.start, name + " start");
       const int e = lookup_bone(t.end, name + " end");
       bool good = s >= 0 && e >= 0;
+      if (good && !bone_good_[e]) good = false;  // its own error (or its parent's) says enough
       if (good && rig_.bone_parent[e] != s) {
         const int p = rig_.bone_parent[e];
         error(t.end.loc, name + " joins '" + t.start.value + "' and '" + t.end.value +
@@ -283,7 +277,9 @@ class Compiler {
     const Vec3 vn = glm::normalize(rig_.bone_rest_end[e] - joint);
     const Vec3 cross = glm::cross(un, vn);
     const bool straight = glm::length(cross) < kStraightTolerance;
+    const double lo = t.min_angle.value * kDegToRad, hi = t.max_angle.value * kDegToRad;
     double rest = angle_between(un, vn);
+    bool good = true;
     Vec3 axis{0.0};
     if (straight) {
       const bool folded = glm::dot(un, vn) > 0;
@@ -292,51 +288,52 @@ class Compiler {
                          " in the rest pose, so its hinge axis is ambiguous: add axis=\"x y z\" "
                          "perpendicular to both bones (for example \"" +
                          vec_str(any_perpendicular(vn)) + "\")");
-        return;
+        good = false;
+      } else if (!check_perpendicular(t, *given, un, t.start.value) ||
+                 !check_perpendicular(t, *given, vn, t.end.value)) {
+        good = false;
+      } else {
+        axis = glm::normalize(*given - glm::dot(*given, un) * un);
+        // Within the tolerance the joint is taken as exactly straight (or folded), when its
+        // limits allow that: the child and its subtree turn onto the line of the parent (at most
+        // 0.06 degrees, see straighten()), so that a turn about the axis moves the joint angle
+        // by exactly the turn, whichever side the tiny bend was on.
+        const double exact = folded ? 0.0 : kPi;
+        if (exact >= lo - kAngleSlack * kDegToRad && exact <= hi + kAngleSlack * kDegToRad) {
+          straighten_[e] = shortest_arc(vn, folded ? un : -un);
+          rest = exact;
+        }
       }
-      if (!check_perpendicular(t, *given, un, t.start.value) ||
-          !check_perpendicular(t, *given, vn, t.end.value)) {
-        return;
-      }
-      // Within the tolerance the joint is taken as exactly straight (or folded): the child and
-      // its subtree turn onto the line of the parent (at most 0.06 degrees, see straighten()),
-      // and the axis is made exactly perpendicular to that line. A turn about it then moves the
-      // joint angle by exactly the turn, whichever side the tiny bend was on.
-      straighten_[e] = shortest_arc(vn, folded ? un : -un);
-      axis = glm::normalize(*given - glm::dot(*given, un) * un);
-      rest = folded ? 0.0 : kPi;
     } else {
       axis = -glm::normalize(cross);
       if (given) {
         if (!check_perpendicular(t, *given, un, t.start.value) ||
             !check_perpendicular(t, *given, vn, t.end.value)) {
-          return;
-        }
-        if (glm::dot(*given, axis) < 0) {
+          good = false;
+        } else if (glm::dot(*given, axis) < 0) {
           error(t.axis.loc, name + " axis (" + vec_str(*t.axis.value) +
                                 ") would bend the joint backwards: flexion must continue the "
                                 "rest bend; use \"" + vec_str(axis) + "\" or leave axis out");
-          return;
-        }
-        if (glm::length(*given - axis) > kAxisTolerance) {
+          good = false;
+        } else if (glm::length(*given - axis) > kAxisTolerance) {
           error(t.axis.loc, name + " axis (" + vec_str(*t.axis.value) +
                                 ") is not the hinge axis the bent rest pose implies (" +
                                 vec_str(axis) + "); use that or leave axis out");
-          return;
+          good = false;
         }
       }
     }
-    const double lo = t.min_angle.value * kDegToRad, hi = t.max_angle.value * kDegToRad;
     const double rest_deg = rest * kRadToDeg;
     if (rest_deg < t.min_angle.value - kAngleSlack || rest_deg > t.max_angle.value + kAngleSlack) {
       char buf[32];
-      std::snprintf(buf, sizeof buf, "%.4g", rest_deg);
+      std::snprintf(buf, sizeof buf, "%.10g", rest_deg);
       error(rest_deg < t.min_angle.value ? t.min_angle.loc : t.max_angle.loc,
             name + " rest angle is " + buf + " degrees, outside its limits [" +
                 num_str(t.min_angle.value) + ", " + num_str(t.max_angle.value) +
                 "]; widen the limits or change the rest pose");
-      return;
+      good = false;
     }
+    if (!good) return;
     const double clamped_rest = std::clamp(rest, lo, hi);
     const double a = (1.0 - t.origin.value) * rig_.bone_length[s];
     const double b = t.insertion.value * rig_.bone_length[e];
@@ -482,7 +479,7 @@ class Compiler {
   const SkeletonDesc& d_;
   Rig rig_;
   Diagnostics errors_;
-  int suggestions_left_ = kMaxSuggestions;
+  Suggester suggester_;
   std::vector<std::string> all_bone_ids_;
   std::unordered_map<std::string, SourceLoc> bone_decl_;
   std::unordered_map<std::string, std::string> parent_of_;  // built on the first bad parent

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -16,7 +17,7 @@
 namespace sinew {
 namespace {
 
-constexpr std::size_t kMaxFileBytes = std::size_t{256} << 20;  // larger inputs are refused
+constexpr std::size_t kMaxFileBytes = std::size_t{64} << 20;  // larger inputs are refused
 
 // What a malformed document most likely needs, by pugixml's status.
 std::string xml_hint(pugi::xml_parse_status status) {
@@ -39,6 +40,19 @@ std::string xml_hint(pugi::xml_parse_status status) {
   }
 }
 
+// The offset of a character reference to code point 0 (&#0; or &#x0;), or npos.
+std::size_t nul_reference(std::string_view text) {
+  for (std::size_t at = text.find("&#"); at != std::string_view::npos; at = text.find("&#", at + 2)) {
+    std::size_t i = at + 2;
+    const bool hex = i < text.size() && (text[i] == 'x' || text[i] == 'X');
+    if (hex) ++i;
+    const std::size_t digits = i;
+    while (i < text.size() && text[i] == '0') ++i;
+    if (i > digits && i < text.size() && text[i] == ';') return at;
+  }
+  return std::string_view::npos;
+}
+
 // A parsed XML document with the means to turn its pointers back into source positions.
 class Document {
  public:
@@ -49,6 +63,10 @@ class Document {
       std::snprintf(buf, sizeof buf, "0x%02X", static_cast<unsigned char>(text[*bad]));
       error(lines_.at(*bad), std::string("byte ") + buf +
                                  " is not UTF-8; sinew reads UTF-8 files: save the file as UTF-8");
+      return;
+    }
+    if (const std::size_t nul = nul_reference(text); nul != std::string_view::npos) {
+      error(lines_.at(nul), "the character reference here stands for NUL, which XML does not allow");
       return;
     }
     // In-place parsing keeps every name and value at its original offset in buffer_. Fragment
@@ -140,11 +158,14 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
-// Whether an ID is one printable word: no spaces or control characters.
+// Whether an ID is one printable word: no spaces or control characters (C0, DEL, C1).
 bool plain_id(const char* s) {
   for (; *s != '\0'; ++s) {
     const auto c = static_cast<unsigned char>(*s);
     if (c <= 0x20 || c == 0x7F) return false;
+    if (c == 0xC2 && static_cast<unsigned char>(s[1]) >= 0x80 && static_cast<unsigned char>(s[1]) <= 0x9F) {
+      return false;
+    }
   }
   return true;
 }
@@ -154,23 +175,30 @@ bool plain_id(const char* s) {
 class Element {
  public:
   Element(Document& doc, pugi::xml_node node, std::initializer_list<const char*> known)
-      : doc_(doc), node_(node), known_(known.begin(), known.end()), first_error_(doc.error_count()) {
+      : doc_(doc), node_(node), known_(known.begin(), known.end()) {
     const std::string tag = node.name();
-    std::vector<std::string> seen;
+    std::vector<bool> seen(known_.size(), false);
     for (pugi::xml_attribute a : node.attributes()) {
       const std::string name = a.name();
-      if (std::find(known_.begin(), known_.end(), name) == known_.end()) {
-        doc_.error(doc_.loc(a), "unknown attribute '" + name + "' on <" + tag + ">" +
-                                    did_you_mean(name, known_) + "; it takes " + join(known_));
-      } else if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
+      const auto k = std::find(known_.begin(), known_.end(), name);
+      if (k == known_.end()) {
+        const std::string hint = did_you_mean(name, known_);
+        // A near miss ("prent") is probably the attribute meant, so its value counts as missing.
+        typo_ |= !hint.empty();
+        doc_.error(doc_.loc(a), "unknown attribute '" + name + "' on <" + tag + ">" + hint +
+                                    "; it takes " + join(known_));
+      } else if (seen[k - known_.begin()]) {
         doc_.error(doc_.loc(a), "attribute '" + name + "' is given twice on <" + tag + ">");
+      } else {
+        seen[k - known_.begin()] = true;
       }
-      seen.push_back(name);
     }
+    first_error_ = doc.error_count();  // other unknown or repeated attributes leave the values usable
   }
 
   SourceLoc loc() const { return doc_.loc(node_); }
-  bool broken() const { return doc_.error_count() > first_error_; }
+  // Whether a value read so far was missing or malformed.
+  bool broken() const { return typo_ || doc_.error_count() > first_error_; }
 
   pugi::xml_attribute attr(const char* name, bool required, const char* example) {
     pugi::xml_attribute a = node_.attribute(name);
@@ -189,6 +217,8 @@ class Element {
       out.loc = doc_.value_loc(a);
       if (out.value.empty()) {
         doc_.error(out.loc, std::string(name) + " must not be empty");
+      } else if (text::invalid_utf8(out.value)) {
+        doc_.error(out.loc, std::string(name) + " holds a character reference that is not a Unicode character");
       } else if (!plain_id(a.value())) {
         doc_.error(out.loc, std::string(name) + "=\"" + out.value +
                                 "\" contains a space or control character; IDs are single words");
@@ -204,6 +234,9 @@ class Element {
     if (pugi::xml_attribute a = attr(name, false, "")) {
       out.value = a.value();
       out.loc = doc_.value_loc(a);
+      if (text::invalid_utf8(out.value)) {
+        doc_.error(out.loc, std::string(name) + " holds a character reference that is not a Unicode character");
+      }
     }
     return out;
   }
@@ -221,12 +254,12 @@ class Element {
   }
 
   void optional_number(Attr<std::optional<double>>& out, const char* name) {
-    Attr<double> n;
-    if (node_.attribute(name)) {
-      number(n, name);
-      out.value = n.value;
-    }
-    out.loc = n.loc.line > 0 ? n.loc : loc();
+    out.loc = loc();
+    if (!node_.attribute(name)) return;
+    Attr<double> n{std::nan("")};
+    number(n, name);
+    out.loc = n.loc;
+    if (!std::isnan(n.value)) out.value = n.value;  // unset when malformed (reported already)
   }
 
   void vector(Attr<std::optional<Vec3>>& out, const char* name, bool required) {
@@ -285,7 +318,8 @@ class Element {
   Document& doc_;
   pugi::xml_node node_;
   std::vector<std::string> known_;
-  std::size_t first_error_;
+  std::size_t first_error_ = 0;
+  bool typo_ = false;
 };
 
 void read_version(Document& doc, Element& e) {
@@ -312,7 +346,7 @@ Result<std::string> read_text_file(const std::string& path) {
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     text.append(chunk, static_cast<std::size_t>(in.gcount()));
     if (text.size() > kMaxFileBytes) {
-      return Diagnostic{path, {1, 1}, "the file is larger than 256 MiB; sinew reads smaller files"};
+      return Diagnostic{path, {1, 1}, "the file is larger than 64 MiB; sinew reads smaller files"};
     }
   }
   if (in.bad()) return Diagnostic{"", {}, "cannot read '" + path + "': " + std::strerror(errno)};
@@ -356,8 +390,8 @@ std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::
       e.vector(end, "end", true);
       b.end.loc = end.loc;
       b.end.value = end.value.value_or(Vec3(0.0));
-      e.children({}, [](pugi::xml_node, const std::string&) {});
       b.broken = e.broken();
+      e.children({}, [](pugi::xml_node, const std::string&) {});
       desc.bones.push_back(std::move(b));
     } else if (tag == "tendon") {
       Element e(doc, n, {"id", "start", "end", "axis", "min_angle", "max_angle", "origin", "insertion"});
@@ -371,8 +405,8 @@ std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::
       e.number(t.max_angle, "max_angle");
       e.number(t.origin, "origin");
       e.number(t.insertion, "insertion");
-      e.children({}, [](pugi::xml_node, const std::string&) {});
       t.broken = e.broken();
+      e.children({}, [](pugi::xml_node, const std::string&) {});
       desc.tendons.push_back(std::move(t));
     } else {
       Element e(doc, n, {"id", "bone", "tendon", "action", "radius", "bulge", "activation_time",
@@ -387,8 +421,8 @@ std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::
       e.number(m.bulge, "bulge");
       e.number(m.activation_time, "activation_time");
       e.number(m.deactivation_time, "deactivation_time");
-      e.children({}, [](pugi::xml_node, const std::string&) {});
       m.broken = e.broken();
+      e.children({}, [](pugi::xml_node, const std::string&) {});
       desc.muscles.push_back(std::move(m));
     }
   });
@@ -413,17 +447,17 @@ std::optional<ClipDesc> read_clip_xml(std::string_view text, const std::string& 
     TrackDesc track;
     track.loc = e.loc();
     track.muscle = e.id("muscle", true);
+    track.broken = e.broken();  // only the muscle matters to the checks that follow
     e.choice(track.interpolation, "interpolation",
              {{"linear", Interpolation::linear}, {"step", Interpolation::step}, {"smooth", Interpolation::smooth}});
-    track.broken = e.broken();
     e.children({"key"}, [&](pugi::xml_node k, const std::string&) {
       Element ke(doc, k, {"time", "value"});
       KeyDesc key;
       key.loc = ke.loc();
       ke.number(key.time, "time", true);
       ke.number(key.value, "value", true);
-      ke.children({}, [](pugi::xml_node, const std::string&) {});
       key.broken = ke.broken();
+      ke.children({}, [](pugi::xml_node, const std::string&) {});
       track.keys.push_back(key);
     });
     desc.tracks.push_back(std::move(track));
@@ -443,49 +477,47 @@ Diagnostics sorted(Diagnostics d) {
 
 }  // namespace
 
-Result<std::shared_ptr<const Rig>> compile_skeleton_xml(std::string_view text, const std::string& source) {
+// Reads a description, then checks it with next; every error of both, in file order. Errors
+// are only merged when reading found some: compiling a clean read needs no sorting.
+template <class Desc, class Out, class Next>
+Result<Out> read_then(std::optional<Desc> (*read)(std::string_view, const std::string&, Diagnostics&),
+                      std::string_view text, const std::string& source, Next next) {
   Diagnostics errors;
-  std::optional<SkeletonDesc> desc = read_skeleton_xml(text, source, errors);
+  std::optional<Desc> desc = read(text, source, errors);
   if (!desc) return errors;
-  Result<std::shared_ptr<const Rig>> rig = compile(*desc);
-  if (errors.empty()) return rig;
-  errors.insert(errors.end(), rig.errors().begin(), rig.errors().end());
+  Result<Out> out = next(*desc);
+  if (errors.empty()) return out;
+  if (!out) errors.insert(errors.end(), out.errors().begin(), out.errors().end());
   return sorted(std::move(errors));
 }
 
+Result<std::shared_ptr<const Rig>> compile_skeleton_xml(std::string_view text, const std::string& source) {
+  return read_then<SkeletonDesc, std::shared_ptr<const Rig>>(
+      read_skeleton_xml, text, source, [](const SkeletonDesc& d) { return compile(d); });
+}
+
 Result<ClipDesc> check_clip_xml(std::string_view text, const std::string& source) {
-  Diagnostics errors;
-  std::optional<ClipDesc> desc = read_clip_xml(text, source, errors);
-  if (!desc) return errors;
-  Diagnostics more = check_clip(*desc);
-  errors.insert(errors.end(), more.begin(), more.end());
-  if (errors.empty()) return std::move(*desc);
-  return sorted(std::move(errors));
+  return read_then<ClipDesc, ClipDesc>(read_clip_xml, text, source, [](ClipDesc& d) -> Result<ClipDesc> {
+    Diagnostics e = check_clip(d);
+    if (e.empty()) return std::move(d);
+    return e;
+  });
 }
 
 Result<std::shared_ptr<const Clip>> compile_clip_xml(std::string_view text, const std::string& source,
                                                      const Rig& rig) {
-  Diagnostics errors;
-  std::optional<ClipDesc> desc = read_clip_xml(text, source, errors);
-  if (!desc) return errors;
-  Result<std::shared_ptr<const Clip>> clip = compile_clip(*desc, rig);
-  if (errors.empty()) return clip;
-  errors.insert(errors.end(), clip.errors().begin(), clip.errors().end());
-  return sorted(std::move(errors));
+  return read_then<ClipDesc, std::shared_ptr<const Clip>>(
+      read_clip_xml, text, source, [&rig](const ClipDesc& d) { return compile_clip(d, rig); });
 }
 
 Result<SkeletonDesc> parse_skeleton_xml(std::string_view text, const std::string& source) {
-  Diagnostics errors;
-  std::optional<SkeletonDesc> desc = read_skeleton_xml(text, source, errors);
-  if (!errors.empty()) return errors;
-  return std::move(*desc);
+  return read_then<SkeletonDesc, SkeletonDesc>(read_skeleton_xml, text, source,
+                                               [](SkeletonDesc& d) -> Result<SkeletonDesc> { return std::move(d); });
 }
 
 Result<ClipDesc> parse_clip_xml(std::string_view text, const std::string& source) {
-  Diagnostics errors;
-  std::optional<ClipDesc> desc = read_clip_xml(text, source, errors);
-  if (!errors.empty()) return errors;
-  return std::move(*desc);
+  return read_then<ClipDesc, ClipDesc>(read_clip_xml, text, source,
+                                       [](ClipDesc& d) -> Result<ClipDesc> { return std::move(d); });
 }
 
 Result<std::shared_ptr<const Rig>> load_rig(const std::string& path) {

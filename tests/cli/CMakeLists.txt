@@ -76,7 +76,7 @@ sinew_cli_test(pose_time_negative EXIT 2 STDERR "--time -1 is out of range"
   ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time -1)
 sinew_cli_test(pose_fps_zero EXIT 2 STDERR "--fps 0 is out of range"
   ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time 1 --fps 0)
-sinew_cli_test(pose_too_many_updates EXIT 2 STDERR "that is 10000000 updates of 25 bones, more than 100000000 bone updates; lower --time or --fps"
+sinew_cli_test(pose_too_many_updates EXIT 2 STDERR "that is 10000000 updates of a rig of [0-9]+ elements .*more than 2e8 element updates; lower --time or --fps"
   ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time 1e5 --fps 100)
 sinew_cli_test(pose_time_without_clip EXIT 2 STDERR "give --animation" ARGS pose ${M}/arm.xml --time 1)
 sinew_cli_test(pose_clip_without_time EXIT 2 STDERR "--animation needs --time" ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml)

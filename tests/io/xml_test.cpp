@@ -191,6 +191,50 @@ TEST(XmlErrors, ReportsEveryErrorNotOnlyTheFirst) {
   ASSERT_EQ(semantic.size(), 3u);  // missing axis, unknown tendon, bad radius
 }
 
+TEST(XmlErrors, AHarmlessReadingErrorHidesNothingElse) {
+  // An unknown attribute that is no near miss leaves the bone checked: its zero-length child and
+  // the straight joint without an axis are still reported.
+  const Diagnostics e = test::errors_of(skeleton(
+      kB + "<bone id=\"c\" parent=\"b\" end=\"0 2 0\" colour=\"red\"/>\n<tendon id=\"t\" start=\"a\" end=\"b\"/>"));
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_THAT(e[0].message, ::testing::HasSubstr("zero length"));  // file order: end= comes first
+  EXPECT_THAT(e[1].message, ::testing::HasSubstr("unknown attribute 'colour'"));
+  EXPECT_THAT(e[2].message, ::testing::HasSubstr("add axis="));
+}
+
+TEST(XmlErrors, OneMistakeOneError) {
+  for (const std::string& body : {
+           std::string("<bone id=\"b\" parent=\"p q\" end=\"0 2 0\"/>"),          // bad reference
+           std::string("<bone id=\"b\" prent=\"a\" end=\"0 2 0\"/>"),             // near-miss name
+           std::string("<bone id=\"c\" parent=\"b\" end=\"0 2 0\"/>\n<bone id=\"b\" parent=\"a\" end=\"0 1.5 0\"/>\n"
+                       "<tendon id=\"t\" start=\"b\" end=\"c\" axis=\"1 0 0\"/>")}) {  // later parent
+    const Diagnostics e = test::errors_of(skeleton(body));
+    EXPECT_EQ(e.size(), 1u) << body << "\n" << all(e);
+  }
+}
+
+TEST(XmlErrors, AxisAndLimitErrorsTogether) {
+  const Diagnostics e = test::errors_of(skeleton(
+      "<bone id=\"b\" parent=\"a\" end=\"1 2 0\"/>\n<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"0 0 1\" max_angle=\"90\"/>"));
+  ASSERT_EQ(e.size(), 2u) << all(e);
+}
+
+TEST(XmlErrors, NearlyStraightJointWithLimitsShortOfStraight) {
+  // 0.046 degrees off straight, limits ending at 179.96: valid, kept as measured.
+  const auto rig = test::rig_from(skeleton(
+      "<bone id=\"b\" parent=\"a\" end=\"0.0008 2 0\"/>\n<tendon id=\"t\" start=\"a\" end=\"b\" axis=\"0 0 1\" max_angle=\"179.96\"/>"));
+  ASSERT_TRUE(rig);
+  EXPECT_NEAR(rig->tendon_rest_angle[0] * kRadToDeg, 180 - std::atan(0.0008) * kRadToDeg, 1e-9);
+}
+
+TEST(XmlErrors, CharacterReferencesMustBeCharacters) {
+  for (const char* name : {"a&#0;b", "a&#x0000;b", "a&#xD800;b", "a&#x110000;b"}) {
+    const Diagnostics e = test::errors_of("<skeleton name=\"" + std::string(name) + "\" version=\"1\"/>");
+    ASSERT_FALSE(e.empty()) << name;
+    EXPECT_EQ(e[0].loc.line, 1) << name;
+  }
+}
+
 class TempFile {
  public:
   explicit TempFile(const std::string& content, const std::string& name = "sinew_test.xml")
