@@ -15,8 +15,8 @@ build: deps
 	@cmake --build --preset release >&2
 
 run: build
-	$(SINEW) info models/human.xml
-	$(SINEW) pose models/human.xml --animation models/clips/wave.xml --time 1.25
+	@$(SINEW) info models/human.xml
+	@$(SINEW) pose models/human.xml --animation models/clips/wave.xml --time 1.25
 
 test: build
 	ctest --preset release -j2

@@ -80,7 +80,7 @@ Runner add_validate(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "validate",
       "Check skeleton and animation files: prints an 'ok' line with its counts for each valid "
-      "file, and every error found in the others. Exit 0 when all are valid, 2 otherwise.");
+      "file, and every error found in the others. Exit 0 when all are valid, 2 when any is not.");
   cmd->add_option("files", args->files, "Skeleton or animation XML files")->required()->type_name("FILE");
   args->skeleton_option =
       cmd->add_option("--skeleton", args->skeleton, "Skeleton to check the clips' muscle ids against")

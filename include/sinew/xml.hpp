@@ -15,7 +15,7 @@
 
 namespace sinew {
 
-// The whole content of a file; a missing, unreadable, empty, binary or huge (> 256 MiB) file is
+// The whole content of a file; a missing, unreadable, empty, binary or huge (> 64 MiB) file is
 // an error naming it.
 Result<std::string> read_text_file(const std::string& path);
 
