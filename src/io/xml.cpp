@@ -293,6 +293,11 @@ class Element {
                             did_you_mean(a.value(), names));
   }
 
+  // Reports any child element or text of an element that takes none.
+  void no_children() {
+    children({}, [](pugi::xml_node, const std::string&) {});
+  }
+
   // Visits the element children, reporting text and elements not in known.
   template <class F>
   void children(std::initializer_list<const char*> known, F&& f) {
@@ -391,7 +396,7 @@ std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::
       b.end.loc = end.loc;
       b.end.value = end.value.value_or(Vec3(0.0));
       b.broken = e.broken();
-      e.children({}, [](pugi::xml_node, const std::string&) {});
+      e.no_children();
       desc.bones.push_back(std::move(b));
     } else if (tag == "tendon") {
       Element e(doc, n, {"id", "start", "end", "axis", "min_angle", "max_angle", "origin", "insertion"});
@@ -406,7 +411,7 @@ std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::
       e.number(t.origin, "origin");
       e.number(t.insertion, "insertion");
       t.broken = e.broken();
-      e.children({}, [](pugi::xml_node, const std::string&) {});
+      e.no_children();
       desc.tendons.push_back(std::move(t));
     } else {
       Element e(doc, n, {"id", "bone", "tendon", "action", "radius", "bulge", "activation_time",
@@ -422,7 +427,7 @@ std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::
       e.number(m.activation_time, "activation_time");
       e.number(m.deactivation_time, "deactivation_time");
       m.broken = e.broken();
-      e.children({}, [](pugi::xml_node, const std::string&) {});
+      e.no_children();
       desc.muscles.push_back(std::move(m));
     }
   });
@@ -457,7 +462,7 @@ std::optional<ClipDesc> read_clip_xml(std::string_view text, const std::string& 
       ke.number(key.time, "time", true);
       ke.number(key.value, "value", true);
       key.broken = ke.broken();
-      ke.children({}, [](pugi::xml_node, const std::string&) {});
+      ke.no_children();
       track.keys.push_back(key);
     });
     desc.tracks.push_back(std::move(track));
