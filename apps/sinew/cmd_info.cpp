@@ -89,21 +89,13 @@ Runner add_info(CLI::App& app) {
   return [file] {
     Result<std::string> text = read_text_file(*file);
     if (!text) throw InputError(text.errors());
-    Result<RootElement> root = xml_root(text.value(), *file);
-    if (!root) throw InputError(root.errors());
-    if (root->name == "animation") {
-      Result<ClipDesc> clip = check_clip_xml(text.value(), *file);
-      if (!clip) throw InputError(clip.errors());
-      print_clip(clip.value(), *file);
-      return kExitOk;
+    Result<CheckedXml> checked = check_xml(text.value(), *file);
+    if (!checked) throw InputError(checked.errors());
+    if (checked->rig) {
+      print_rig(*checked->rig, *file);
+    } else {
+      print_clip(*checked->clip, *file);
     }
-    if (root->name != "skeleton") {
-      throw InputError({{*file, root->loc, "root element <" + root->name +
-                                              "> is neither <skeleton> nor <animation>"}});
-    }
-    Result<std::shared_ptr<const Rig>> rig = compile_skeleton_xml(text.value(), *file);
-    if (!rig) throw InputError(rig.errors());
-    print_rig(*rig.value(), *file);
     return kExitOk;
   };
 }

@@ -26,51 +26,28 @@ bool validate_file(const std::string& path, const Rig* rig, const std::string& r
     print_diagnostics(text.errors());
     return false;
   }
-  Result<RootElement> root = xml_root(text.value(), path);
-  if (!root) {
-    print_diagnostics(root.errors());
+  Result<CheckedXml> checked = check_xml(text.value(), path, rig);
+  if (!checked) {
+    print_diagnostics(checked.errors());
     return false;
   }
-  if (root->name == "skeleton") {
-    Result<std::shared_ptr<const Rig>> r = compile_skeleton_xml(text.value(), path);
-    if (!r) {
-      print_diagnostics(r.errors());
-      return false;
-    }
-    const Rig& ok = *r.value();
-    std::printf("ok %s: skeleton '%s', %s, %s, %s\n", path.c_str(), escape_controls(ok.name).c_str(),
-                count(ok.bone_count(), "bone").c_str(), count(ok.tendon_count(), "tendon").c_str(),
-                count(ok.muscle_count(), "muscle").c_str());
-    return true;
-  }
-  if (root->name == "animation") {
-    if (rig != nullptr) {
-      Result<std::shared_ptr<const Clip>> clip = compile_clip_xml(text.value(), path, *rig);
-      if (!clip) {
-        print_diagnostics(clip.errors());
-        return false;
-      }
-      const Clip& c = *clip.value();
-      std::printf("ok %s: animation '%s', %s, %s, %g s%s, against %s\n", path.c_str(), escape_controls(c.name).c_str(),
-                  count(c.track_count(), "track").c_str(),
-                  count(static_cast<long long>(c.key_time.size()), "key").c_str(), c.duration,
-                  c.loop ? ", loops" : "", rig_path.c_str());
-      return true;
-    }
-    Result<ClipDesc> desc = check_clip_xml(text.value(), path);
-    if (!desc) {
-      print_diagnostics(desc.errors());
-      return false;
-    }
+  if (const auto& r = checked->rig) {
+    std::printf("ok %s: skeleton '%s', %s, %s, %s\n", path.c_str(), escape_controls(r->name).c_str(),
+                count(r->bone_count(), "bone").c_str(), count(r->tendon_count(), "tendon").c_str(),
+                count(r->muscle_count(), "muscle").c_str());
+  } else if (const auto& c = checked->bound) {
+    std::printf("ok %s: animation '%s', %s, %s, %g s%s, against %s\n", path.c_str(),
+                escape_controls(c->name).c_str(), count(c->track_count(), "track").c_str(),
+                count(static_cast<long long>(c->key_time.size()), "key").c_str(), c->duration,
+                c->loop ? ", loops" : "", rig_path.c_str());
+  } else {
+    const ClipDesc& d = *checked->clip;
     std::printf("ok %s: animation '%s', %s, %s (muscle ids not checked: pass --skeleton FILE)\n",
-                path.c_str(), escape_controls(desc->name.value).c_str(),
-                count(static_cast<long long>(desc->tracks.size()), "track").c_str(),
-                count(static_cast<long long>(key_count(desc->tracks)), "key").c_str());
-    return true;
+                path.c_str(), escape_controls(d.name.value).c_str(),
+                count(static_cast<long long>(d.tracks.size()), "track").c_str(),
+                count(static_cast<long long>(key_count(d.tracks)), "key").c_str());
   }
-  print_diagnostics({{path, root->loc, "root element <" + root->name +
-                                           "> is neither <skeleton> nor <animation>"}});
-  return false;
+  return true;
 }
 
 }  // namespace

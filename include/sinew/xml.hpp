@@ -19,13 +19,6 @@ namespace sinew {
 // an error naming it.
 Result<std::string> read_text_file(const std::string& path);
 
-// A document's root element, for dispatching on its kind.
-struct RootElement {
-  std::string name;  // "skeleton", "animation", ...
-  SourceLoc loc;
-};
-Result<RootElement> xml_root(std::string_view text, const std::string& source);
-
 // Reads a <skeleton> document into a description. Errors go to errors, and elements with errors
 // are marked broken, so compile() can still find the others. nullopt when the document cannot be
 // read at all (not UTF-8, malformed XML, another root element).
@@ -41,12 +34,20 @@ Result<ClipDesc> parse_clip_xml(std::string_view text, const std::string& source
 // Reads and compiles a skeleton: every reading and compiling error, in file order.
 Result<std::shared_ptr<const Rig>> compile_skeleton_xml(std::string_view text, const std::string& source);
 
-// Reads and checks a clip without a skeleton (muscle IDs are not checked).
-Result<ClipDesc> check_clip_xml(std::string_view text, const std::string& source);
-
 // Reads, checks and binds a clip to rig's muscles.
 Result<std::shared_ptr<const Clip>> compile_clip_xml(std::string_view text, const std::string& source,
                                                      const Rig& rig);
+
+// What a skeleton or clip document holds once checked by check_xml().
+struct CheckedXml {
+  std::shared_ptr<const Rig> rig;     // a <skeleton>, compiled
+  std::optional<ClipDesc> clip;       // an <animation>, checked
+  std::shared_ptr<const Clip> bound;  // an <animation> bound to the rig given to check_xml()
+};
+
+// Reads a skeleton or an animation document, whichever it holds, in one parse, and checks it: a
+// skeleton is compiled; a clip is checked, and bound to rig when one is given.
+Result<CheckedXml> check_xml(std::string_view text, const std::string& source, const Rig* rig = nullptr);
 
 // The same from files.
 Result<std::shared_ptr<const Rig>> load_rig(const std::string& path);

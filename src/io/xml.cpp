@@ -363,21 +363,9 @@ Result<std::string> read_text_file(const std::string& path) {
   return text;
 }
 
-Result<RootElement> xml_root(std::string_view text, const std::string& source) {
-  Diagnostics errors;
-  Document doc(text, source, errors);
-  if (!doc.parsed()) return errors;
-  pugi::xml_node root = doc.root();
-  if (!root) return errors;
-  return RootElement{root.name(), doc.loc(root)};
-}
+namespace {
 
-std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::string& source,
-                                              Diagnostics& errors) {
-  Document doc(text, source, errors);
-  if (!doc.parsed()) return std::nullopt;
-  pugi::xml_node root = doc.root("skeleton");
-  if (!root) return std::nullopt;
+SkeletonDesc read_skeleton_body(Document& doc, pugi::xml_node root, const std::string& source) {
   SkeletonDesc desc;
   desc.source = source;
   Element top(doc, root, {"name", "version"});
@@ -434,12 +422,7 @@ std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::
   return desc;
 }
 
-std::optional<ClipDesc> read_clip_xml(std::string_view text, const std::string& source,
-                                      Diagnostics& errors) {
-  Document doc(text, source, errors);
-  if (!doc.parsed()) return std::nullopt;
-  pugi::xml_node root = doc.root("animation");
-  if (!root) return std::nullopt;
+ClipDesc read_clip_body(Document& doc, pugi::xml_node root, const std::string& source) {
   ClipDesc desc;
   desc.source = source;
   Element top(doc, root, {"name", "duration", "loop"});
@@ -470,8 +453,6 @@ std::optional<ClipDesc> read_clip_xml(std::string_view text, const std::string& 
   return desc;
 }
 
-namespace {
-
 // Diagnostics in file order, as a reader of the file meets them.
 Diagnostics sorted(Diagnostics d) {
   std::stable_sort(d.begin(), d.end(), [](const Diagnostic& a, const Diagnostic& b) {
@@ -480,10 +461,66 @@ Diagnostics sorted(Diagnostics d) {
   return d;
 }
 
+// The result of checking a description, with the reading errors found before it merged in.
+template <class Out>
+Result<Out> merge(Diagnostics reading, Result<Out> checked) {
+  if (reading.empty()) return checked;
+  if (!checked) reading.insert(reading.end(), checked.errors().begin(), checked.errors().end());
+  return sorted(std::move(reading));
+}
+
 }  // namespace
 
-// Reads a description, then checks it with next; every error of both, in file order. Errors
-// are only merged when reading found some: compiling a clean read needs no sorting.
+std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::string& source,
+                                              Diagnostics& errors) {
+  Document doc(text, source, errors);
+  if (!doc.parsed()) return std::nullopt;
+  pugi::xml_node root = doc.root("skeleton");
+  if (!root) return std::nullopt;
+  return read_skeleton_body(doc, root, source);
+}
+
+std::optional<ClipDesc> read_clip_xml(std::string_view text, const std::string& source,
+                                      Diagnostics& errors) {
+  Document doc(text, source, errors);
+  if (!doc.parsed()) return std::nullopt;
+  pugi::xml_node root = doc.root("animation");
+  if (!root) return std::nullopt;
+  return read_clip_body(doc, root, source);
+}
+
+Result<CheckedXml> check_xml(std::string_view text, const std::string& source, const Rig* rig) {
+  Diagnostics errors;
+  Document doc(text, source, errors);
+  if (!doc.parsed()) return errors;
+  pugi::xml_node root = doc.root();
+  if (!root) return errors;
+  const std::string kind = root.name();
+  CheckedXml out;
+  if (kind == "skeleton") {
+    SkeletonDesc desc = read_skeleton_body(doc, root, source);
+    Result<std::shared_ptr<const Rig>> compiled = merge(std::move(errors), compile(desc));
+    if (!compiled) return compiled.errors();
+    out.rig = compiled.value();
+  } else if (kind == "animation") {
+    ClipDesc desc = read_clip_body(doc, root, source);
+    if (rig != nullptr) {
+      Result<std::shared_ptr<const Clip>> bound = merge(std::move(errors), compile_clip(desc, *rig));
+      if (!bound) return bound.errors();
+      out.bound = bound.value();
+    } else {
+      Diagnostics more = check_clip(desc);
+      Result<ClipDesc> checked = more.empty() ? Result<ClipDesc>(desc) : Result<ClipDesc>(more);
+      checked = merge(std::move(errors), std::move(checked));
+      if (!checked) return checked.errors();
+    }
+    out.clip = std::move(desc);
+  } else {
+    return Diagnostic{source, doc.loc(root), "root element <" + kind + "> is neither <skeleton> nor <animation>"};
+  }
+  return out;
+}
+// Reads a description, then checks it with next; every error of both, in file order.
 template <class Desc, class Out, class Next>
 Result<Out> read_then(std::optional<Desc> (*read)(std::string_view, const std::string&, Diagnostics&),
                       std::string_view text, const std::string& source, Next next) {
@@ -491,22 +528,12 @@ Result<Out> read_then(std::optional<Desc> (*read)(std::string_view, const std::s
   std::optional<Desc> desc = read(text, source, errors);
   if (!desc) return errors;
   Result<Out> out = next(*desc);
-  if (errors.empty()) return out;
-  if (!out) errors.insert(errors.end(), out.errors().begin(), out.errors().end());
-  return sorted(std::move(errors));
+  return merge(std::move(errors), std::move(out));
 }
 
 Result<std::shared_ptr<const Rig>> compile_skeleton_xml(std::string_view text, const std::string& source) {
   return read_then<SkeletonDesc, std::shared_ptr<const Rig>>(
       read_skeleton_xml, text, source, [](const SkeletonDesc& d) { return compile(d); });
-}
-
-Result<ClipDesc> check_clip_xml(std::string_view text, const std::string& source) {
-  return read_then<ClipDesc, ClipDesc>(read_clip_xml, text, source, [](ClipDesc& d) -> Result<ClipDesc> {
-    Diagnostics e = check_clip(d);
-    if (e.empty()) return std::move(d);
-    return e;
-  });
 }
 
 Result<std::shared_ptr<const Clip>> compile_clip_xml(std::string_view text, const std::string& source,

@@ -172,6 +172,29 @@ TEST(XmlErrors, ControlCharactersAreEscapedInMessages) {
   EXPECT_THAT(line, ::testing::HasSubstr("\\x0a"));
 }
 
+TEST(CheckXml, DispatchesOnTheRootElement) {
+  const auto skel = check_xml(test::kArmXml, "arm.xml");
+  ASSERT_TRUE(skel.ok());
+  ASSERT_TRUE(skel->rig);
+  EXPECT_EQ(skel->rig->name, "arm");
+  const std::string clip = R"(<animation name="c"><track muscle="biceps"><key time="0" value="1"/></track></animation>)";
+  const auto alone = check_xml(clip, "c.xml");
+  ASSERT_TRUE(alone.ok());
+  EXPECT_FALSE(alone->rig);
+  EXPECT_FALSE(alone->bound);
+  ASSERT_TRUE(alone->clip);
+  EXPECT_EQ(alone->clip->tracks.size(), 1u);
+  const auto bound = check_xml(clip, "c.xml", skel->rig.get());
+  ASSERT_TRUE(bound.ok());
+  ASSERT_TRUE(bound->bound);
+  EXPECT_EQ(bound->bound->track_muscle, (std::vector<int>{0}));
+  const auto other = check_xml("<!-- x -->\n  <rig/>", "r.xml");
+  ASSERT_FALSE(other.ok());
+  EXPECT_EQ(other.errors()[0].loc.line, 2);
+  EXPECT_EQ(other.errors()[0].loc.column, 3);
+  EXPECT_THAT(other.errors()[0].message, ::testing::HasSubstr("neither <skeleton> nor <animation>"));
+}
+
 TEST(XmlErrors, ColumnsPointAtTheValue) {
   const Diagnostics e = test::errors_of(skeleton("<bone id=\"b\" parent=\"a\" end=\"0 x 0\"/>"));
   ASSERT_EQ(e.size(), 1u);
