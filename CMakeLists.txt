@@ -32,7 +32,8 @@ add_library(sinew_core
   src/core/rig.cpp
   src/core/solver.cpp
   src/core/clip.cpp
-  src/core/skeleton.cpp)
+  src/core/skeleton.cpp
+  src/core/draw.cpp)
 target_include_directories(sinew_core PUBLIC include)
 target_link_libraries(sinew_core PUBLIC glm::glm)
 target_compile_definitions(sinew_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)

@@ -7,6 +7,7 @@ add_executable(sinew_tests
   core/solver_test.cpp
   core/clip_test.cpp
   core/skeleton_test.cpp
+  core/draw_test.cpp
   io/text_test.cpp
   io/xml_test.cpp
   models_test.cpp)

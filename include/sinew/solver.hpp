@@ -53,6 +53,13 @@ inline double joint_angle(const Rig& rig, const State& state, int tendon) {
   return rig.tendon_rest_angle[tendon] - state.flexion[tendon];
 }
 
+// Where a tendon attaches: on its start bone (origin) and its end bone (insertion), model units.
+struct TendonPoints {
+  Vec3 origin{0.0};
+  Vec3 insertion{0.0};
+};
+TendonPoints tendon_attachments(const Rig& rig, const State& state, int tendon);
+
 // Current tendon length measured between its attachment points, model units.
 double tendon_length(const Rig& rig, const State& state, int tendon);
 
@@ -62,6 +69,9 @@ struct Ellipsoid {
   Quat rotation{1, 0, 0, 0};  // takes local +x to the bone's world direction
   Vec3 radii{0.0};            // world units: (half the bone length, r, r)
 };
+
+// The ellipsoid of one muscle, in world space.
+Ellipsoid muscle_ellipsoid(const Rig& rig, const State& state, const BodyTransform& body, int muscle);
 
 // One ellipsoid a muscle, in world space. out.size() must equal rig.muscle_count().
 void muscle_ellipsoids(const Rig& rig, const State& state, const BodyTransform& body,

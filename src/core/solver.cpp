@@ -77,25 +77,31 @@ void update(const Rig& rig, State& state, double dt) {
   update_bones(rig, state);
 }
 
-double tendon_length(const Rig& rig, const State& state, int t) {
+TendonPoints tendon_attachments(const Rig& rig, const State& state, int t) {
   const int s = rig.tendon_start[t], e = rig.tendon_end[t];
-  const double o = rig.tendon_origin[t], i = rig.tendon_insertion[t];
-  const Vec3 origin = state.start[s] + o * (state.end[s] - state.start[s]);
-  const Vec3 insertion = state.start[e] + i * (state.end[e] - state.start[e]);
-  return glm::length(insertion - origin);
+  return {state.start[s] + rig.tendon_origin[t] * (state.end[s] - state.start[s]),
+          state.start[e] + rig.tendon_insertion[t] * (state.end[e] - state.start[e])};
+}
+
+double tendon_length(const Rig& rig, const State& state, int t) {
+  const TendonPoints p = tendon_attachments(rig, state, t);
+  return glm::length(p.insertion - p.origin);
+}
+
+Ellipsoid muscle_ellipsoid(const Rig& rig, const State& state, const BodyTransform& body, int m) {
+  const int b = rig.muscle_bone[m];
+  const double r = rig.muscle_radius[m] * (1.0 + rig.muscle_bulge[m] * state.activation[m]);
+  Ellipsoid e;
+  e.center = body.point(0.5 * (state.start[b] + state.end[b]));
+  e.rotation = glm::normalize(body.rotation * state.rotation[b] * rig.bone_rest_frame[b]);
+  e.radii = body.scale * Vec3(0.5 * rig.bone_length[b], r, r);
+  return e;
 }
 
 void muscle_ellipsoids(const Rig& rig, const State& state, const BodyTransform& body,
                        std::span<Ellipsoid> out) {
   SINEW_ASSERT(out.size() == static_cast<std::size_t>(rig.muscle_count()));
-  for (int m = 0; m < rig.muscle_count(); ++m) {
-    const int b = rig.muscle_bone[m];
-    const double r = rig.muscle_radius[m] * (1.0 + rig.muscle_bulge[m] * state.activation[m]);
-    Ellipsoid& e = out[m];
-    e.center = body.point(0.5 * (state.start[b] + state.end[b]));
-    e.rotation = glm::normalize(body.rotation * state.rotation[b] * rig.bone_rest_frame[b]);
-    e.radii = body.scale * Vec3(0.5 * rig.bone_length[b], r, r);
-  }
+  for (int m = 0; m < rig.muscle_count(); ++m) out[m] = muscle_ellipsoid(rig, state, body, m);
 }
 
 void bone_segments(const Rig& rig, const State& state, const BodyTransform& body,

@@ -31,6 +31,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     }
   }
+  // The one-parse path of validate and info, with and without a rig to bind clips to.
+  sinew::Result<sinew::CheckedXml> checked = sinew::check_xml(text, "fuzz.xml");
+  if (checked && checked->rig) {
+    static const std::string kClip =
+        "<animation name=\"c\"><track muscle=\"m\"><key time=\"0\" value=\"1\"/></track></animation>";
+    (void)sinew::check_xml(kClip, "clip.xml", checked->rig.get());
+  }
   sinew::Diagnostics clip_errors;
   if (std::optional<sinew::ClipDesc> clip = sinew::read_clip_xml(text, "fuzz.xml", clip_errors)) {
     (void)sinew::check_clip(*clip);
