@@ -1,0 +1,129 @@
+// The options that pose a skeleton (muscle commands, a clip and a time, the body transform) and
+// the update loop that applies them: shared by `sinew pose` and `sinew render`.
+#include "posing.hpp"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "sinew/text.hpp"
+#include "sinew/xml.hpp"
+
+namespace sinew::cli {
+namespace {
+
+// Updates times the rig's elements (bones, tendons, muscles, clip tracks): a few seconds on one
+// core of the development machine. More is refused rather than left to look hung.
+constexpr double kMaxWork = 2e8;
+
+}  // namespace
+
+void add_pose_options(CLI::App* cmd, PoseArgs& a) {
+  a.cmd = cmd;
+  cmd->add_option("model", a.model, "Skeleton XML file")->required()->type_name("MODEL.xml");
+  cmd->add_option("--set", a.sets, "Contraction command C in [0, 1] for a muscle; overrides the "
+                                    "clip for that muscle (repeatable)")
+      ->type_name("MUSCLE=C");
+  cmd->add_option("--animation", a.animation, "Animation clip XML file to play; needs --time")
+      ->type_name("CLIP.xml");
+  cmd->add_option("--time", a.time, "Play time in seconds, in [0, 1e9], of the pose")
+      ->type_name("T");
+  cmd->add_option("--fps", a.fps, "Updates per second while playing a clip, in (0, 1e6] (default 60)")
+      ->type_name("F");
+  cmd->add_option("--translate", a.translate, "Body translation (world units)")->type_name("X,Y,Z");
+  cmd->add_option("--rotate", a.rotate, "Body rotation: axis and angle in degrees")->type_name("X,Y,Z,DEG");
+  cmd->add_option("--scale", a.scale, "Uniform body scale, in (0, 1e12]")->type_name("S");
+  cmd->add_option("--steps", a.steps, "Updates to run without a clip (default 1)")->type_name("N");
+  cmd->add_option("--dt", a.dt, "Seconds per update without a clip, in [0, 1e6] (default 1/60)")
+      ->type_name("S");
+  cmd->footer("At most 2e8 element updates (updates times the rig's bones, tendons, muscles and "
+              "clip tracks) are run; more is refused.");
+}
+
+BodyTransform body_from(const PoseArgs& a) {
+  BodyTransform body;
+  if (a.given("--translate")) {
+    const std::optional<Vec3> t = text::parse_vec3(a.translate);
+    if (!t) throw UsageError("--translate '" + a.translate + "' is not three finite numbers X,Y,Z");
+    body.translation = *t;
+  }
+  if (a.given("--rotate")) {
+    double r[4];
+    if (!text::parse_numbers(a.rotate, r)) {
+      throw UsageError("--rotate '" + a.rotate + "' is not four finite numbers X,Y,Z,DEGREES");
+    }
+    const std::optional<Vec3> axis = safe_normalize(Vec3(r[0], r[1], r[2]));
+    if (!axis) throw UsageError("--rotate axis must not be zero");
+    if (!(std::abs(r[3]) <= 1e6)) throw UsageError("--rotate angle must lie in [-1e6, 1e6] degrees");
+    body.rotation = axis_angle(*axis, r[3] * kDegToRad);
+  }
+  if (a.given("--scale")) body.scale = number_arg("--scale", a.scale, 0.0, 1e12, true);
+  return body;
+}
+
+Skeleton posed_skeleton(const PoseArgs& a) {
+  // Arguments first, so that a bad one fails before any file is read.
+  const bool animated = a.given("--animation");
+  if (!animated && (a.given("--time") || a.given("--fps"))) {
+    throw UsageError("--time and --fps play a clip: give --animation CLIP.xml too");
+  }
+  if (animated && (a.given("--steps") || a.given("--dt"))) {
+    throw UsageError("--steps and --dt apply without a clip; with --animation use --time and --fps");
+  }
+  if (animated && !a.given("--time")) throw UsageError("--animation needs --time T (seconds)");
+  const BodyTransform body = body_from(a);
+  long long updates = 1;
+  double dt = 1.0 / 60.0, fps = 60.0, end_time = 0.0;
+  if (animated) {
+    end_time = number_arg("--time", a.time, 0.0, 1e9);
+    if (a.given("--fps")) fps = number_arg("--fps", a.fps, 0.0, 1e6, true);
+    updates = static_cast<long long>(std::max(1.0, std::ceil(std::min(end_time * fps, 1e15) - 1e-9)));
+  } else {
+    if (a.given("--steps")) {
+      const double n = number_arg("--steps", a.steps, 0.0, 1e15);
+      if (n != std::floor(n)) throw UsageError("--steps '" + a.steps + "' is not a whole number");
+      updates = static_cast<long long>(n);
+    }
+    if (a.given("--dt")) dt = number_arg("--dt", a.dt, 0.0, 1e6);
+  }
+  std::vector<std::pair<std::string, double>> sets;
+  for (const std::string& s : a.sets) {
+    const std::size_t eq = s.rfind('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--set '" + s + "' must be MUSCLE=C");
+    sets.emplace_back(s.substr(0, eq), number_arg("--set " + s.substr(0, eq), s.substr(eq + 1), 0.0, 1.0));
+  }
+
+  Skeleton sk(load_rig_or_throw(a.model));
+  const Rig& rig = sk.rig();
+  std::shared_ptr<const Clip> clip;
+  if (animated) {
+    Result<std::shared_ptr<const Clip>> loaded = load_clip(a.animation, rig);
+    if (!loaded) throw InputError(loaded.errors());
+    clip = loaded.value();
+  }
+  const int elements = 1 + rig.bone_count() + rig.tendon_count() + rig.muscle_count() +
+                       (clip ? clip->track_count() : 0);
+  if (static_cast<double>(updates) * elements > kMaxWork) {
+    throw UsageError("that is " + std::to_string(updates) + " updates of a rig of " +
+                     std::to_string(elements) + " elements (bones, tendons, muscles, tracks), more "
+                     "than 2e8 element updates; lower " + (animated ? "--time or --fps" : "--steps"));
+  }
+  if (clip) {
+    if (Status st = sk.play(clip); !st) throw UsageError(st.errors().front().message);
+  }
+  for (const auto& [id, c] : sets) {
+    if (Status st = sk.contract(id, c); !st) throw UsageError("--set: " + st.errors().front().message);
+  }
+  if (Status st = sk.set_body_transform(body); !st) throw UsageError(st.errors().front().message);
+  if (animated) {
+    // A viewer's loop at fps: update i lands on i / fps; the last lands on --time exactly.
+    for (long long i = 1; i <= updates; ++i) {
+      sk.advance_to(i == updates ? end_time : std::min(end_time, static_cast<double>(i) / fps));
+    }
+  } else {
+    for (long long i = 0; i < updates; ++i) sk.update(dt);
+  }
+  return sk;
+}
+
+}  // namespace sinew::cli
