@@ -14,6 +14,9 @@ find_package(glm REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -43,6 +46,11 @@ add_library(sinew_io
   src/io/text.cpp
   src/io/xml.cpp)
 target_link_libraries(sinew_io PUBLIC sinew_core PRIVATE pugixml::pugixml)
+
+# Render: the OpenGL 3.3 core renderer over the core's draw list; it draws into whatever context
+# the caller made and makes none itself.
+add_library(sinew_render src/render/renderer.cpp)
+target_link_libraries(sinew_render PUBLIC sinew_core PRIVATE PkgConfig::EPOXY)
 
 add_subdirectory(apps/sinew)
 

@@ -50,5 +50,6 @@ using Runner = std::function<int()>;
 Runner add_validate(CLI::App& app);
 Runner add_info(CLI::App& app);
 Runner add_pose(CLI::App& app);
+Runner add_render(CLI::App& app);
 
 }  // namespace sinew::cli

@@ -5,8 +5,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
+#include <epoxy/egl.h>
 #include <epoxy/gl.h>
 #include <png.h>
 #include <unistd.h>
@@ -111,7 +110,7 @@ Status write_png(const std::string& path, int width, int height, const std::vect
   if (f == nullptr) return Diagnostic{"", {}, "cannot write '" + path + "': " + std::strerror(errno)};
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
-  bool ok = png != nullptr && info != nullptr;
+  volatile bool ok = png != nullptr && info != nullptr;  // volatile: it outlives a longjmp
   if (ok && setjmp(png_jmpbuf(png)) != 0) ok = false;  // libpng reports errors by longjmp
   if (ok) {
     png_init_io(png, f);

@@ -21,7 +21,14 @@ function(sinew_cli_test name)
 endfunction()
 
 # Help and usage.
-sinew_cli_test(help EXIT 0 STDOUT "validate.*info.*pose" ARGS --help)
+sinew_cli_test(help EXIT 0 STDOUT "validate.*info.*pose.*render" ARGS --help)
+sinew_cli_test(render_help EXIT 0 STDOUT "--size.*--camera.*--layers" ARGS render --help)
+sinew_cli_test(render_bad_size EXIT 2 STDERR "sinew: error: --size '10x10' must be WxH, whole numbers of pixels from 16 to 8192"
+  ARGS render ${M}/arm.xml --size 10x10)
+sinew_cli_test(render_bad_extension EXIT 2 STDERR "sinew: error: -o 'x.bmp': this sinew writes .png images"
+  ARGS render ${M}/arm.xml -o x.bmp)
+sinew_cli_test(render_bad_layer EXIT 2 STDERR "--layers: unknown layer 'muscle' \\(did you mean 'muscles'\\?\\)"
+  ARGS render ${M}/arm.xml --layers muscle)
 sinew_cli_test(pose_help EXIT 0 STDOUT "--animation.*--time.*--fps" ARGS pose --help)
 sinew_cli_test(no_command EXIT 2 STDERR "sinew: error: .*subcommand" ARGS)
 sinew_cli_test(unknown_command EXIT 2 STDERR "sinew: error: unknown command 'psoe' \\(did you mean 'pose'\\?\\); the commands are validate, info, pose" ARGS psoe)
@@ -109,3 +116,15 @@ add_test(NAME example.quickstart COMMAND ${CMAKE_COMMAND}
   "-DARGS=$<TARGET_FILE:sinew_quickstart>|${PROJECT_SOURCE_DIR}/models" -DEXIT=0
   "-DSTDOUT=elbow at 35.0 degrees.*left hand is at height 2\\.[0-9][0-9] m"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+
+# `sinew render`, headless through EGL on the machine's Mesa.
+find_package(PNG REQUIRED)
+add_executable(sinew_render_test render_test.cpp)
+target_link_libraries(sinew_render_test PRIVATE PNG::PNG GTest::gtest_main)
+target_compile_definitions(sinew_render_test PRIVATE SINEW_BIN="$<TARGET_FILE:sinew>"
+                                                     SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+add_dependencies(sinew_render_test sinew)
+# Mesa's drivers keep a few allocations to process exit, which LeakSanitizer would report in the
+# sanitizer build; leak checking stays on for every other test.
+gtest_discover_tests(sinew_render_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS render TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

@@ -1,0 +1,104 @@
+// `sinew render`: images read back with libpng and measured, not compared with our own output.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <png.h>
+
+namespace {
+
+const std::string kModels = SINEW_MODELS_DIR;
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  const unsigned char* at(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
+};
+
+int run(const std::string& args) {
+  const int w = std::system((std::string(SINEW_BIN) + " " + args + " 2>/dev/null").c_str());
+  return WIFEXITED(w) ? WEXITSTATUS(w) : -1;
+}
+
+Image read_png(const std::string& path) {
+  Image img;
+  png_image p{};
+  p.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&p, path.c_str())) return img;
+  p.format = PNG_FORMAT_RGB;
+  img.width = static_cast<int>(p.width);
+  img.height = static_cast<int>(p.height);
+  img.rgb.resize(PNG_IMAGE_SIZE(p));
+  if (!png_image_finish_read(&p, nullptr, img.rgb.data(), 0, nullptr)) img = Image{};
+  return img;
+}
+
+Image render(const std::string& args, const std::string& name) {
+  const std::string out = ::testing::TempDir() + "/sinew_render_" + name + ".png";
+  EXPECT_EQ(run("render " + args + " -o " + out), 0) << args;
+  Image img = read_png(out);
+  std::filesystem::remove(out);
+  return img;
+}
+
+// The widest run of pixels that differ from the background, over all rows.
+int silhouette_width(const Image& img) {
+  const unsigned char* bg = img.at(0, 0);
+  int widest = 0;
+  for (int y = 0; y < img.height; ++y) {
+    int lo = img.width, hi = -1;
+    for (int x = 0; x < img.width; ++x) {
+      const unsigned char* p = img.at(x, y);
+      if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) > 30) lo = std::min(lo, x), hi = x;
+    }
+    widest = std::max(widest, hi - lo + 1);
+  }
+  return widest;
+}
+
+TEST(Render, HumanIsDrawnAndNotBlank) {
+  const Image img = render(kModels + "/human.xml --animation " + kModels + "/clips/wave.xml --time 1 --size 320x180", "human");
+  ASSERT_EQ(img.width, 320);
+  ASSERT_EQ(img.height, 180);
+  int distinct = 0;
+  const unsigned char* bg = img.at(0, 0);
+  for (int i = 0; i < img.width * img.height; ++i) {
+    const unsigned char* p = &img.rgb[i * 3];
+    distinct += (p[0] != bg[0] || p[1] != bg[1] || p[2] != bg[2]);
+  }
+  EXPECT_GT(distinct, img.width * img.height / 20);  // the body covers more than 5 %
+}
+
+TEST(Render, ContractedMuscleIsWider) {
+  // Seen from the side, only the muscles: the biceps' bulge widens the upper arm.
+  const std::string view = kModels + "/arm.xml --layers muscles --camera 90,0,1.2 --size 200x200";
+  const int relaxed = silhouette_width(render(view, "relaxed"));
+  const int contracted = silhouette_width(render(view + " --set biceps=1 --set triceps=1", "contracted"));
+  EXPECT_GT(relaxed, 5);
+  EXPECT_GT(contracted, relaxed * 3 / 2);  // radii double at full activation (bulge 1)
+}
+
+TEST(Render, ChangesWithAMuscleAndOnlyThen) {
+  const std::string view = kModels + "/arm.xml --size 160x120";
+  const Image a = render(view, "a"), b = render(view, "b");
+  const Image c = render(view + " --set biceps=0.5", "c");
+  ASSERT_FALSE(a.rgb.empty());
+  EXPECT_EQ(a.rgb, b.rgb);  // same input, same pixels
+  EXPECT_NE(a.rgb, c.rgb);
+}
+
+TEST(Render, BadArgumentsFailBeforeWriting) {
+  const std::string out = ::testing::TempDir() + "/sinew_never.png";
+  EXPECT_EQ(run("render " + kModels + "/arm.xml --size 10x10 -o " + out), 2);
+  EXPECT_EQ(run("render " + kModels + "/arm.xml -o " + ::testing::TempDir() + "/sinew_x.bmp"), 2);
+  EXPECT_EQ(run("render " + kModels + "/arm.xml -o /no/such/folder/x.png"), 2);
+  EXPECT_EQ(run("render " + kModels + "/arm.xml --layers muscle -o " + out), 2);
+  EXPECT_EQ(run("render " + kModels + "/arm.xml --set bicep=1 -o " + out), 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
