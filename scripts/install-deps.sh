@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libpugixml-dev libglm-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
-  libepoxy-dev libegl1-mesa-dev libgl1-mesa-dri libegl-mesa0 libpng-dev
+  libepoxy-dev libegl1-mesa-dev libgl1-mesa-dri libegl-mesa0 libpng-dev ffmpeg
 )
 
 missing=()

@@ -1,6 +1,10 @@
 // sinew render MODEL.xml ... -o OUT.png: poses a skeleton and draws it headless to a PNG.
+#include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+
+#include <unistd.h>
 
 #include "headless.hpp"
 #include "posing.hpp"
@@ -11,13 +15,99 @@
 namespace sinew::cli {
 namespace {
 
+constexpr double kMaxFrames = 100000;
+
 struct RenderArgs {
   PoseArgs pose;
   std::string output = "sinew.png";
   std::string size = "1280x720";
   std::string camera;
   std::string layers;
+  std::string start, end;
 };
+
+enum class Output { png, frames, mp4, gif };
+
+// What -o asks for: a .png, a frame pattern with one %d or %0Nd, an .mp4 or a .gif.
+Output output_kind(const std::string& out) {
+  const std::string ext = std::filesystem::path(out).extension().string();
+  if (ext == ".mp4") return Output::mp4;
+  if (ext == ".gif") return Output::gif;
+  if (ext != ".png") {
+    throw UsageError("-o '" + out + "': write a .png, a frame pattern such as frames/%04d.png, an .mp4 or a .gif");
+  }
+  const std::size_t pct = out.find('%');
+  if (pct == std::string::npos) return Output::png;
+  std::size_t i = pct + 1;
+  while (i < out.size() && std::isdigit(static_cast<unsigned char>(out[i]))) ++i;
+  if (i >= out.size() || out[i] != 'd' || out.find('%', i) != std::string::npos) {
+    throw UsageError("-o '" + out + "': a frame pattern takes one %d or %0Nd, as frames/%04d.png");
+  }
+  return Output::frames;
+}
+
+// The pattern's file name for frame i.
+std::string frame_path(const std::string& pattern, long long i) {
+  const std::size_t pct = pattern.find('%');
+  const std::size_t d = pattern.find('d', pct);
+  char buf[32];
+  const int width = pct + 1 < d ? std::atoi(pattern.substr(pct + 1, d - pct - 1).c_str()) : 0;
+  std::snprintf(buf, sizeof buf, "%0*lld", std::min(width, 20), i);
+  return pattern.substr(0, pct) + buf + pattern.substr(d + 1);
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Frames piped to ffmpeg as raw RGB, encoded into a temporary file renamed onto the output
+// when all went well.
+class Encoder {
+ public:
+  Encoder(const std::string& out, Output kind, int width, int height, double fps) : out_(out) {
+    const std::filesystem::path p(out);
+    tmp_ = (p.parent_path() / ("." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string())).string();
+    char geometry[64];
+    std::snprintf(geometry, sizeof geometry, "-s %dx%d -r %.9g", width, height, fps);
+    const std::string encode = kind == Output::mp4
+                                   ? "-c:v libx264 -pix_fmt yuv420p -crf 20"
+                                   : "-vf 'split[a][b];[a]palettegen[p];[b][p]paletteuse'";
+    const std::string cmd = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 " + std::string(geometry) +
+                            " -i - " + encode + " " + shell_quote(tmp_);
+    pipe_ = ::popen(cmd.c_str(), "w");
+    if (pipe_ == nullptr) throw std::runtime_error("cannot start ffmpeg");
+  }
+  ~Encoder() {
+    if (pipe_ != nullptr) ::pclose(pipe_);
+    std::error_code ec;
+    std::filesystem::remove(tmp_, ec);
+  }
+  void add(const std::vector<std::uint8_t>& rgb) {
+    if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_) != rgb.size()) throw std::runtime_error("ffmpeg stopped taking frames");
+  }
+  void finish() {
+    const int status = ::pclose(pipe_);
+    pipe_ = nullptr;
+    if (status != 0) throw std::runtime_error("ffmpeg could not write '" + out_ + "'");
+    std::filesystem::rename(tmp_, out_);
+  }
+
+ private:
+  std::string out_, tmp_;
+  std::FILE* pipe_ = nullptr;
+};
+
+// "\rframe 12/90" on a terminal; nothing when stderr is a file or a pipe.
+void progress(long long done, long long total) {
+  static const bool tty = ::isatty(2) != 0;
+  if (!tty || total < 2) return;
+  const int width = 30, filled = static_cast<int>(width * done / total);
+  std::fprintf(stderr, "\r[%s%s] frame %lld/%lld", std::string(filled, '#').c_str(),
+               std::string(width - filled, ' ').c_str(), done, total);
+  if (done == total) std::fprintf(stderr, "\n");
+}
 
 void parse_size(const std::string& text, int& width, int& height) {
   const std::size_t x = text.find('x');
@@ -63,8 +153,32 @@ int run_render(const RenderArgs& a) {
   if (!(camera[1] > -89.9 && camera[1] < 89.9) || camera[2] < 0) {
     throw UsageError("--camera pitch must lie in (-89.9, 89.9) degrees and the distance be >= 0 (0 frames the body)");
   }
-  if (std::filesystem::path(a.output).extension() != ".png") {
-    throw UsageError("-o '" + a.output + "': this sinew writes .png images (frame sequences, .mp4 and .gif are to come)");
+  const Output kind = output_kind(a.output);
+  const bool sequence = a.pose.cmd->count("--start") > 0 || a.pose.cmd->count("--end") > 0;
+  if (sequence != (kind != Output::png)) {
+    throw UsageError(sequence ? "--start and --end make many frames: write them to a pattern such as "
+                                "frames/%04d.png, an .mp4 or a .gif"
+                              : "-o '" + a.output + "' takes many frames: give --start T0 --end T1 (and --animation)");
+  }
+  double start = 0.0, end = 0.0, fps = 60.0;
+  long long frames = 1;
+  if (sequence) {
+    if (a.pose.cmd->count("--start") == 0 || a.pose.cmd->count("--end") == 0) throw UsageError("give both --start and --end");
+    if (a.pose.cmd->count("--animation") == 0) throw UsageError("--start and --end play a clip: give --animation CLIP.xml");
+    if (a.pose.cmd->count("--time") > 0) throw UsageError("--time is one frame; with --start and --end leave it out");
+    start = number_arg("--start", a.start, 0.0, 1e9);
+    end = number_arg("--end", a.end, start, 1e9);
+    if (a.pose.cmd->count("--fps") > 0) fps = number_arg("--fps", a.pose.fps, 0.0, 1e6, true);
+    const double n = std::floor((end - start) * fps + 1e-9) + 1;
+    if (n > kMaxFrames) throw UsageError("that is " + std::to_string(static_cast<long long>(n)) + " frames; at most 100000");
+    frames = static_cast<long long>(n);
+  }
+  if (kind == Output::mp4 && (width % 2 != 0 || height % 2 != 0)) {
+    throw UsageError("--size " + a.size + ": an .mp4 needs an even width and height");
+  }
+  if ((kind == Output::mp4 || kind == Output::gif) && std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+    throw std::runtime_error("ffmpeg is not installed, and it writes .mp4 and .gif: apt-get install ffmpeg "
+                             "(scripts/install-deps.sh does), or write frames/%04d.png");
   }
   // Fail on an unwritable output before any work.
   const std::filesystem::path dir = std::filesystem::path(a.output).parent_path();
@@ -72,9 +186,10 @@ int run_render(const RenderArgs& a) {
     throw UsageError("-o '" + a.output + "': the folder '" + dir.string() + "' does not exist");
   }
 
-  const Skeleton sk = posed_skeleton(a.pose);
+  Skeleton sk = sequence ? posed_skeleton(a.pose, a.start) : posed_skeleton(a.pose);
   DrawList list;
   build_draw_list(sk.rig(), sk.state(), sk.body_transform(), list);
+  // One camera for the whole sequence, framing the first frame.
   OrbitCamera cam = frame(list.bounds, double(width) / height, camera[0], camera[1]);
   if (camera[2] > 0) cam.distance = camera[2];
 
@@ -82,10 +197,24 @@ int run_render(const RenderArgs& a) {
   if (!gl) throw std::runtime_error(gl.errors().front().message);
   Result<std::unique_ptr<Renderer>> renderer = Renderer::create();
   if (!renderer) throw std::runtime_error(renderer.errors().front().message);
-  renderer.value()->draw(list, cam, width, height, options);
-  if (Status st = write_png(a.output, width, height, gl.value()->read_rgb()); !st) {
-    throw std::runtime_error(st.errors().front().message);
+  std::unique_ptr<Encoder> encoder;
+  if (kind == Output::mp4 || kind == Output::gif) encoder = std::make_unique<Encoder>(a.output, kind, width, height, fps);
+  for (long long i = 0; i < frames; ++i) {
+    if (i > 0) {
+      sk.advance_to(std::min(end, start + static_cast<double>(i) / fps));
+      build_draw_list(sk.rig(), sk.state(), sk.body_transform(), list);
+    }
+    renderer.value()->draw(list, cam, width, height, options);
+    const std::vector<std::uint8_t> rgb = gl.value()->read_rgb();
+    if (encoder) {
+      encoder->add(rgb);
+    } else {
+      const std::string path = kind == Output::frames ? frame_path(a.output, i) : a.output;
+      if (Status st = write_png(path, width, height, rgb); !st) throw std::runtime_error(st.errors().front().message);
+    }
+    progress(i + 1, frames);
   }
+  if (encoder) encoder->finish();
   return kExitOk;
 }
 
@@ -96,10 +225,16 @@ Runner add_render(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "render",
       "Pose a skeleton as `sinew pose` does and draw it headless (OpenGL through EGL, no window "
-      "or display needed) to a PNG image: muscles as ellipsoids coloured by activation, bones, "
-      "joints, tendons and a ground grid, framed by an orbit camera.");
+      "or display needed): muscles as ellipsoids coloured by activation, bones, joints, tendons "
+      "and a ground grid, framed by an orbit camera. One frame to a PNG, or a clip from --start "
+      "to --end at --fps to PNG frames, an MP4 or a GIF; a progress bar shows on a terminal.");
   add_pose_options(cmd, a->pose);
-  cmd->add_option("-o,--output", a->output, "Image to write (.png; default sinew.png)")->type_name("OUT.png");
+  cmd->add_option("-o,--output", a->output,
+                  "Output: a .png (one frame, default sinew.png), a frame pattern such as frames/%04d.png, "
+                  "an .mp4 or a .gif (many frames, through ffmpeg)")
+      ->type_name("OUT");
+  cmd->add_option("--start", a->start, "First frame's play time in seconds, for many frames (with --end)")->type_name("T0");
+  cmd->add_option("--end", a->end, "Last frame's play time in seconds; frames come at --fps (default 60)")->type_name("T1");
   cmd->add_option("--size", a->size, "Image size in pixels (default 1280x720)")->type_name("WxH");
   cmd->add_option("--camera", a->camera, "Orbit camera: yaw and pitch in degrees, distance in world units "
                                          "(0 frames the body; default 35,15,0)")

@@ -61,21 +61,23 @@ BodyTransform body_from(const PoseArgs& a) {
   return body;
 }
 
-Skeleton posed_skeleton(const PoseArgs& a) {
+Skeleton posed_skeleton(const PoseArgs& a, const std::optional<std::string>& time) {
+  const bool has_time = time.has_value() || a.given("--time");
+  const std::string& time_text = time ? *time : a.time;
   // Arguments first, so that a bad one fails before any file is read.
   const bool animated = a.given("--animation");
-  if (!animated && (a.given("--time") || a.given("--fps"))) {
+  if (!animated && (has_time || a.given("--fps"))) {
     throw UsageError("--time and --fps play a clip: give --animation CLIP.xml too");
   }
   if (animated && (a.given("--steps") || a.given("--dt"))) {
     throw UsageError("--steps and --dt apply without a clip; with --animation use --time and --fps");
   }
-  if (animated && !a.given("--time")) throw UsageError("--animation needs --time T (seconds)");
+  if (animated && !has_time) throw UsageError("--animation needs --time T (seconds)");
   const BodyTransform body = body_from(a);
   long long updates = 1;
   double dt = 1.0 / 60.0, fps = 60.0, end_time = 0.0;
   if (animated) {
-    end_time = number_arg("--time", a.time, 0.0, 1e9);
+    end_time = number_arg("--time", time_text, 0.0, 1e9);
     if (a.given("--fps")) fps = number_arg("--fps", a.fps, 0.0, 1e6, true);
     updates = static_cast<long long>(std::max(1.0, std::ceil(std::min(end_time * fps, 1e15) - 1e-9)));
   } else {

@@ -1,6 +1,7 @@
 // The options that pose a skeleton, shared by `sinew pose` and `sinew render`.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ BodyTransform body_from(const PoseArgs& args);
 // Loads the model and runs the update loop the options describe: with a clip, a viewer's loop
 // at --fps whose last update lands on --time; otherwise --steps updates of --dt. Throws
 // UsageError or InputError for bad arguments or files.
-Skeleton posed_skeleton(const PoseArgs& args);
+// time, when given, stands for --time (as text, checked the same way).
+Skeleton posed_skeleton(const PoseArgs& args, const std::optional<std::string>& time = std::nullopt);
 
 }  // namespace sinew::cli

@@ -2,6 +2,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -91,6 +92,59 @@ TEST(Render, ChangesWithAMuscleAndOnlyThen) {
   EXPECT_NE(a.rgb, c.rgb);
 }
 
+// Width, height and frame count of a video, as ffprobe (a tool we did not write) reads them.
+std::string probe(const std::string& path) {
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                          "stream=width,height,nb_read_frames -of csv=p=0 '" + path + "' 2>/dev/null";
+  std::string out;
+  if (std::FILE* p = ::popen(cmd.c_str(), "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+    ::pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+TEST(Render, FramePatternWritesEveryFrame) {
+  const std::string dir = ::testing::TempDir() + "/sinew_frames";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ASSERT_EQ(run("render " + kModels + "/human.xml --animation " + kModels +
+                "/clips/squat.xml --start 0 --end 1.6 --fps 5 --size 160x90 -o " + dir + "/f%03d.png"), 0);
+  // Frames at 0, 0.2, ..., 1.6 s: nine of them, numbered from 0.
+  std::vector<Image> frames;
+  for (int i = 0; i <= 8; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/f%03d.png", i);
+    frames.push_back(read_png(dir + name));
+    EXPECT_EQ(frames.back().width, 160) << name;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/f009.png"));
+  EXPECT_NE(frames.front().rgb, frames[4].rgb);  // the squat moves
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Render, VideosThroughFfmpeg) {
+  const std::string mp4 = ::testing::TempDir() + "/sinew_march.mp4", gif = ::testing::TempDir() + "/sinew_march.gif";
+  const std::string clip = " --animation " + kModels + "/clips/march.xml --start 0 --end 1 --fps 12 --size 160x90 -o ";
+  ASSERT_EQ(run("render " + kModels + "/human.xml" + clip + mp4), 0);
+  EXPECT_EQ(probe(mp4), "160,90,13");
+  ASSERT_EQ(run("render " + kModels + "/human.xml" + clip + gif), 0);
+  EXPECT_EQ(probe(gif), "160,90,13");
+  std::filesystem::remove(mp4);
+  std::filesystem::remove(gif);
+}
+
+TEST(Render, MissingFfmpegIsSaidPlainly) {
+  const std::string gif = ::testing::TempDir() + "/sinew_noffmpeg.gif";
+  const int w = std::system(("PATH=/nonexistent " + std::string(SINEW_BIN) + " render " + kModels +
+                             "/human.xml --animation " + kModels + "/clips/wave.xml --start 0 --end 1 -o " + gif +
+                             " 2>/dev/null").c_str());
+  EXPECT_EQ(WIFEXITED(w) ? WEXITSTATUS(w) : -1, 1);
+  EXPECT_FALSE(std::filesystem::exists(gif));
+}
+
 TEST(Render, BadArgumentsFailBeforeWriting) {
   const std::string out = ::testing::TempDir() + "/sinew_never.png";
   EXPECT_EQ(run("render " + kModels + "/arm.xml --size 10x10 -o " + out), 2);
@@ -99,6 +153,15 @@ TEST(Render, BadArgumentsFailBeforeWriting) {
   EXPECT_EQ(run("render " + kModels + "/arm.xml --layers muscle -o " + out), 2);
   EXPECT_EQ(run("render " + kModels + "/arm.xml --set bicep=1 -o " + out), 2);
   EXPECT_FALSE(std::filesystem::exists(out));
+  const std::string dir = ::testing::TempDir();
+  const std::string wave = " --animation " + kModels + "/clips/wave.xml ";
+  EXPECT_EQ(run("render " + kModels + "/human.xml" + wave + "--start 0 --end 1 -o " + dir + "/x.mp4 --size 161x90"), 2);
+  EXPECT_EQ(run("render " + kModels + "/human.xml" + wave + "--start 1 --end 0.5 -o " + dir + "/x.gif"), 2);
+  EXPECT_EQ(run("render " + kModels + "/human.xml --start 0 --end 1 -o " + dir + "/x.gif"), 2);  // no clip
+  EXPECT_EQ(run("render " + kModels + "/human.xml" + wave + "--start 0 --end 1 -o " + dir + "/x%d%d.png"), 2);
+  EXPECT_EQ(run("render " + kModels + "/human.xml" + wave + "--time 1 -o " + dir + "/x.gif"), 2);  // one frame
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.mp4"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.gif"));
 }
 
 }  // namespace
