@@ -25,7 +25,7 @@ sinew_cli_test(help EXIT 0 STDOUT "validate.*info.*pose.*render" ARGS --help)
 sinew_cli_test(render_help EXIT 0 STDOUT "--size.*--camera.*--layers" ARGS render --help)
 sinew_cli_test(render_bad_size EXIT 2 STDERR "sinew: error: --size '10x10' must be WxH, whole numbers of pixels from 16 to 8192"
   ARGS render ${M}/arm.xml --size 10x10)
-sinew_cli_test(render_bad_extension EXIT 2 STDERR "sinew: error: -o 'x.bmp': this sinew writes .png images"
+sinew_cli_test(render_bad_extension EXIT 2 STDERR "sinew: error: -o 'x.bmp': write a .png, a frame pattern such as frames/%04d.png, an .mp4 or a .gif"
   ARGS render ${M}/arm.xml -o x.bmp)
 sinew_cli_test(render_bad_layer EXIT 2 STDERR "--layers: unknown layer 'muscle' \\(did you mean 'muscles'\\?\\)"
   ARGS render ${M}/arm.xml --layers muscle)
