@@ -8,6 +8,10 @@ packages=(
   libpugixml-dev libglm-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libepoxy-dev libegl1-mesa-dev libgl1-mesa-dri libegl-mesa0 libpng-dev ffmpeg
+  # viewer: window, UI and the X server its smoke test runs under
+  libglfw3-dev libimgui-dev libstb-dev xvfb xauth
+  # exports and the tools that check them
+  libtinygltf-dev blender python3-numpy python3-venv python3-pip
 )
 
 missing=()
@@ -30,5 +34,7 @@ fi
 
 echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# Wait for another apt (a second build, an unattended upgrade) instead of failing on its lock.
+apt=(apt-get -o DPkg::Lock::Timeout=900 -qq)
+$sudo "${apt[@]}" update
+$sudo "${apt[@]}" install -y --no-install-recommends "${missing[@]}"
