@@ -72,6 +72,9 @@ struct Rig {
   std::vector<double> muscle_bulge;       // (muscles) radius gain per unit activation
   std::vector<double> muscle_activation_time;    // (muscles) seconds, 0 = instant
   std::vector<double> muscle_deactivation_time;  // (muscles) seconds, 0 = instant
+  std::vector<Vec3> muscle_side;          // (muscles) unit vector in the bone's rest frame (x along
+                                          // the bone) toward the side the muscle lies on: a flexor
+                                          // inside its joint's bend, an extensor outside
 
   IdIndex bone_index, tendon_index, muscle_index;
 

@@ -59,6 +59,7 @@ class Compiler {
     if (!errors_.empty()) return errors_;
     straighten();
     group_muscles_by_tendon();
+    muscle_sides();
     return std::shared_ptr<const Rig>(std::make_shared<Rig>(std::move(rig_)));
   }
 
@@ -462,6 +463,29 @@ class Compiler {
     if (std::isfinite(x.value) && x.value >= 0) return true;
     error(x.loc, what + " is " + num_str(x.value) + "; it must be >= 0");
     return false;
+  }
+
+  // Which side of its bone each muscle lies on, from the rest pose: the inside of its tendon's
+  // bend for a flexor, the outside for an extensor. On the child bone that is where flexion
+  // moves it (axis x child direction); on the parent, toward the child, or where flexion moves
+  // the child when the joint is straight. Flexor and extensor of one joint so sit apart.
+  void muscle_sides() {
+    rig_.muscle_side.assign(rig_.muscle_count(), Vec3(0.0));
+    for (int m = 0; m < rig_.muscle_count(); ++m) {
+      const int t = rig_.muscle_tendon[m], b = rig_.muscle_bone[m];
+      const int s = rig_.tendon_start[t], e = rig_.tendon_end[t];
+      const Vec3 u = glm::normalize(rig_.bone_rest_end[s] - rig_.bone_rest_start[s]);
+      const Vec3 v = glm::normalize(rig_.bone_rest_end[e] - rig_.bone_rest_start[e]);
+      const Vec3 moves = glm::cross(rig_.tendon_axis[t], v);  // d/dflexion of the child direction
+      Vec3 side = moves;
+      if (b == s) {
+        const Vec3 toward_child = v - glm::dot(v, u) * u;
+        side = glm::length(toward_child) > 1e-3 ? toward_child : moves - glm::dot(moves, u) * u;
+      }
+      const std::optional<Vec3> n = safe_normalize(side);
+      if (!n) continue;
+      rig_.muscle_side[m] = rig_.muscle_sign[m] * (glm::inverse(rig_.bone_rest_frame[b]) * *n);
+    }
   }
 
   void group_muscles_by_tendon() {

@@ -92,8 +92,10 @@ Ellipsoid muscle_ellipsoid(const Rig& rig, const State& state, const BodyTransfo
   const int b = rig.muscle_bone[m];
   const double r = rig.muscle_radius[m] * (1.0 + rig.muscle_bulge[m] * state.activation[m]);
   Ellipsoid e;
-  e.center = body.point(0.5 * (state.start[b] + state.end[b]));
-  e.rotation = glm::normalize(body.rotation * state.rotation[b] * rig.bone_rest_frame[b]);
+  const Quat frame = state.rotation[b] * rig.bone_rest_frame[b];
+  // Off the bone's axis by half its radius, to its side, so a flexor and its extensor both show.
+  e.center = body.point(0.5 * (state.start[b] + state.end[b]) + frame * (0.5 * r * rig.muscle_side[m]));
+  e.rotation = glm::normalize(body.rotation * frame);
   e.radii = body.scale * Vec3(0.5 * rig.bone_length[b], r, r);
   return e;
 }

@@ -276,14 +276,52 @@ TEST(Solver, MuscleEllipsoidsCoverTheirBones) {
   muscle_ellipsoids(*rig, s, BodyTransform{}, out);
   for (int m = 0; m < rig->muscle_count(); ++m) {
     const int b = rig->muscle_bone[m];
-    EXPECT_NEAR(glm::length(out[m].center - 0.5 * (s.start[b] + s.end[b])), 0.0, 1e-12);
     const Vec3 dir = glm::normalize(s.end[b] - s.start[b]);
     EXPECT_NEAR(glm::length(out[m].rotation * Vec3(1, 0, 0) - dir), 0.0, 1e-12);
     const double r = rig->muscle_radius[m] * (1 + rig->muscle_bulge[m] * s.activation[m]);
+    // Half its radius off the bone's middle, square to the bone: the bone stays inside it.
+    const Vec3 off = out[m].center - 0.5 * (s.start[b] + s.end[b]);
+    EXPECT_NEAR(glm::length(off), 0.5 * r, 1e-12);
+    EXPECT_NEAR(glm::dot(off, dir), 0.0, 1e-12);
     EXPECT_NEAR(out[m].radii.x, 0.5 * rig->bone_length[b], 1e-15);
     EXPECT_DOUBLE_EQ(out[m].radii.y, r);
     EXPECT_DOUBLE_EQ(out[m].radii.z, r);
   }
+}
+
+// Flexors lie inside their joint's bend and extensors outside, on either bone, so the two
+// ellipsoids of a joint never coincide.
+TEST(Solver, FlexorsSitInsideTheBendAndExtensorsOutside) {
+  int checked = 0, extensors = 0;
+  for (const auto& rig : all_rigs()) {
+    ASSERT_TRUE(rig);
+    for (int t = 0; t < rig->tendon_count(); ++t) {
+      // Bend this joint alone, halfway, by its flexors.
+      State s = make_state(*rig);
+      std::vector<double> a(rig->muscle_count(), 0.0);
+      for (int m = 0; m < rig->muscle_count(); ++m)
+        if (rig->muscle_tendon[m] == t && rig->muscle_sign[m] > 0) a[m] = 0.5;
+      set_activations(*rig, s, a);
+      const double angle = measured_angle(*rig, s, t);
+      if (angle < 0.02 || angle > kPi - 0.02) continue;  // no bend to be inside of
+      const Vec3 joint = s.start[rig->tendon_end[t]];
+      const int p = rig->tendon_start[t], c = rig->tendon_end[t];
+      const Vec3 inside = glm::normalize(glm::normalize(s.start[p] - joint) + glm::normalize(s.end[c] - joint));
+      std::vector<Ellipsoid> out(rig->muscle_count());
+      muscle_ellipsoids(*rig, s, BodyTransform{}, out);
+      for (int m = 0; m < rig->muscle_count(); ++m) {
+        if (rig->muscle_tendon[m] != t) continue;
+        const int b = rig->muscle_bone[m];
+        const Vec3 off = out[m].center - 0.5 * (s.start[b] + s.end[b]);
+        EXPECT_GT(rig->muscle_sign[m] * glm::dot(off, inside), 0.0)
+            << rig->name << " muscle " << rig->muscle_id[m] << " on tendon " << rig->tendon_id[t];
+        ++checked;
+        extensors += rig->muscle_sign[m] < 0;
+      }
+    }
+  }
+  EXPECT_GT(checked, 90);  // every muscle of every rig here but a few on straight joints
+  EXPECT_GT(extensors, 30);
 }
 
 TEST(Solver, BodyTransformAppliesToEveryOutput) {
