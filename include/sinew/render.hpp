@@ -16,6 +16,7 @@ struct RenderLayers {
   bool joints = true;
   bool tendons = true;
   bool grid = true;
+  bool shadows = true;  // soft blob shadows on the ground
 };
 
 struct RenderOptions {
@@ -31,7 +32,8 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Clears and draws one frame of width x height pixels into the bound framebuffer.
+  // Clears and draws one frame of width x height pixels into the bound framebuffer. The ground
+  // (grid and shadows) is the plane y = 0, or y = the list's lowest point when that is lower.
   void draw(const DrawList& list, const OrbitCamera& camera, int width, int height,
             const RenderOptions& options = {});
 

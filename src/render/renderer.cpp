@@ -65,6 +65,49 @@ out vec4 frag;
 void main() { frag = vec4(pow(line_color, vec3(1.0 / 2.2)), 1.0); }
 )";
 
+// Soft ground shadows, one blob a shape: a quad on the ground covering the ellipse the shape
+// casts along the shadow light, darkening by how deep inside that ellipse a point lies. Blobs
+// combine by GL_MIN, so where they overlap the ground is as dark as the darkest, not darker.
+const char* kShadowVertex = R"(#version 330 core
+layout(location = 0) in vec2 corner;       // the quad, (-1..1)^2
+layout(location = 1) in vec2 center;       // of the cast ellipse, ground (x, z)
+layout(location = 2) in vec3 inverse_cov;  // (a, b, c) of [[a, b], [b, c]]
+layout(location = 3) in vec2 extent;       // quad half-size, ground units
+layout(location = 4) in vec2 look;         // softness (edge width / radius), strength
+uniform mat4 view_projection;
+uniform float ground;
+out vec2 offset;
+flat out vec3 inv;
+flat out vec2 soft_strength;
+void main() {
+  offset = corner * extent;
+  inv = inverse_cov;
+  soft_strength = look;
+  gl_Position = view_projection * vec4(center.x + offset.x, ground, center.y + offset.y, 1.0);
+}
+)";
+
+const char* kShadowFragment = R"(#version 330 core
+in vec2 offset;
+flat in vec3 inv;
+flat in vec2 soft_strength;
+uniform vec3 ground_color;
+out vec4 frag;
+void main() {
+  float d = sqrt(max(offset.x * (inv.x * offset.x + inv.y * offset.y) +
+                     offset.y * (inv.y * offset.x + inv.z * offset.y), 0.0));
+  float s = 1.0 - smoothstep(1.0 - soft_strength.x, 1.0 + soft_strength.x, d);
+  frag = vec4(pow(ground_color * (1.0 - soft_strength.y * s), vec3(1.0 / 2.2)), 1.0);
+}
+)";
+
+struct Blob {
+  float center[2];
+  float inverse_cov[3];
+  float extent[2];
+  float look[2];
+};
+
 struct Instance {
   float center[3];
   float rotation[4];  // x, y, z, w
@@ -140,9 +183,46 @@ Vec3 muscle_color(double a) {
   return relaxed + std::clamp(a, 0.0, 1.0) * (contracted - relaxed);
 }
 
+// The shadow one ellipsoid casts on the ground y = ground along light (pointing up, towards
+// the light), faded and softened the higher it floats; r is the scene's size.
+Blob cast_blob(const Vec3& center, const Quat& rotation, const Vec3& radii, const Vec3& light, double ground,
+               double r) {
+  // Projection along the light onto the ground, as a linear map of (x, y, z) to ground (x, z).
+  const double kx = -light.x / light.y, kz = -light.z / light.y;
+  const glm::dmat3 rs = glm::mat3_cast(rotation) * glm::dmat3(glm::scale(glm::dmat4(1.0), radii));
+  double m[2][3];
+  for (int j = 0; j < 3; ++j) {
+    m[0][j] = rs[j][0] + kx * rs[j][1];
+    m[1][j] = rs[j][2] + kz * rs[j][1];
+  }
+  const double eps = 1e-6 * r * r;  // keeps a shape seen edge-on from the light invertible
+  const double a = m[0][0] * m[0][0] + m[0][1] * m[0][1] + m[0][2] * m[0][2] + eps;
+  const double b = m[0][0] * m[1][0] + m[0][1] * m[1][1] + m[0][2] * m[1][2];
+  const double c = m[1][0] * m[1][0] + m[1][1] * m[1][1] + m[1][2] * m[1][2] + eps;
+  const double det = a * c - b * b;
+  // How high the shape's lowest point floats above the ground, in scene sizes.
+  const double half_height = std::sqrt(rs[0][1] * rs[0][1] + rs[1][1] * rs[1][1] + rs[2][1] * rs[2][1]);
+  const double h = std::clamp((center.y - half_height - ground) / (2 * r), 0.0, 1.0);
+  const double soft = 0.35 + 0.55 * h;
+  const double lift = center.y - ground;
+  Blob blob;
+  blob.center[0] = static_cast<float>(center.x + kx * lift);
+  blob.center[1] = static_cast<float>(center.z + kz * lift);
+  blob.inverse_cov[0] = static_cast<float>(c / det);
+  blob.inverse_cov[1] = static_cast<float>(-b / det);
+  blob.inverse_cov[2] = static_cast<float>(a / det);
+  blob.extent[0] = static_cast<float>(std::sqrt(a) * (1 + soft));
+  blob.extent[1] = static_cast<float>(std::sqrt(c) * (1 + soft));
+  blob.look[0] = static_cast<float>(soft);
+  blob.look[1] = static_cast<float>(0.5 * (1 - h));
+  return blob;
+}
+
 }  // namespace
 
 struct Renderer::Gl {
+  GLuint shadow_program = 0, shadow_vao = 0, quad_vbo = 0, blob_vbo = 0;
+  std::vector<Blob> blobs;          // reused every frame
   GLuint mesh_program = 0, line_program = 0;
   GLuint mesh_vao = 0, sphere_vbo = 0, sphere_ibo = 0, instance_vbo = 0;
   GLuint line_vao = 0, line_vbo = 0;
@@ -151,6 +231,10 @@ struct Renderer::Gl {
   std::vector<LineVertex> lines;    // reused every frame
 
   ~Gl() {
+    glDeleteBuffers(1, &quad_vbo);
+    glDeleteBuffers(1, &blob_vbo);
+    glDeleteVertexArrays(1, &shadow_vao);
+    glDeleteProgram(shadow_program);
     glDeleteBuffers(1, &sphere_vbo);
     glDeleteBuffers(1, &sphere_ibo);
     glDeleteBuffers(1, &instance_vbo);
@@ -169,6 +253,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
   std::string log;
   g.mesh_program = link(kMeshVertex, kMeshFragment, log);
   g.line_program = link(kLineVertex, kLineFragment, log);
+  g.shadow_program = link(kShadowVertex, kShadowFragment, log);
   if (!log.empty()) return Diagnostic{"", {}, "the renderer's shaders do not build here: " + log};
 
   std::vector<float> vertices;
@@ -207,6 +292,26 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
                         reinterpret_cast<const void*>(offsetof(LineVertex, color)));
+
+  glGenVertexArrays(1, &g.shadow_vao);
+  glBindVertexArray(g.shadow_vao);
+  const float quad[8] = {-1, -1, 1, -1, -1, 1, 1, 1};
+  glGenBuffers(1, &g.quad_vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, g.quad_vbo);
+  glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  glGenBuffers(1, &g.blob_vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, g.blob_vbo);
+  const auto blob_field = [&](GLuint loc, GLint n, std::size_t offset) {
+    glEnableVertexAttribArray(loc);
+    glVertexAttribPointer(loc, n, GL_FLOAT, GL_FALSE, sizeof(Blob), reinterpret_cast<const void*>(offset));
+    glVertexAttribDivisor(loc, 1);
+  };
+  blob_field(1, 2, offsetof(Blob, center));
+  blob_field(2, 3, offsetof(Blob, inverse_cov));
+  blob_field(3, 2, offsetof(Blob, extent));
+  blob_field(4, 2, offsetof(Blob, look));
   glBindVertexArray(0);
   if (glGetError() != GL_NO_ERROR) return Diagnostic{"", {}, "the renderer's buffers could not be made"};
   return r;
@@ -229,6 +334,8 @@ void Renderer::draw(const DrawList& list, const OrbitCamera& camera, int width, 
   const glm::dmat4 proj = glm::perspective(camera.fov_y * kDegToRad, double(width) / height, near_plane, far_plane);
   const glm::dmat4 view = glm::lookAt(camera.eye(), camera.target, Vec3(0, 1, 0));
   const glm::mat4 vp(proj * view);
+  // The ground is y = 0, or just under the character when it hangs below that (the paper's arm).
+  const double ground = list.bounds.empty() ? 0.0 : std::min(0.0, list.bounds.lo.y);
 
   // Instances: muscles, then bones as thin ellipsoids, then joints as small spheres.
   g.instances.clear();
@@ -256,6 +363,33 @@ void Renderer::draw(const DrawList& list, const OrbitCamera& camera, int width, 
   if (options.layers.joints) {
     for (const Vec3& j : list.joints) push(j, Quat(1, 0, 0, 0), Vec3(joint_radius), Vec3(0.25, 0.35, 0.55));
   }
+  // Shadows first, on the ground under everything (no depth writes), when seen from above.
+  const std::size_t casters = g.instances.size() - (options.layers.joints ? list.joints.size() : 0);
+  if (options.layers.shadows && casters > 0 && camera.eye().y > ground) {
+    const Vec3 light = glm::normalize(Vec3(0.5, 1.0, 0.2));  // above, towards the key light
+    g.blobs.clear();
+    for (std::size_t i = 0; i < casters; ++i) {
+      const Instance& in = g.instances[i];
+      g.blobs.push_back(cast_blob(Vec3(in.center[0], in.center[1], in.center[2]),
+                                  Quat(in.rotation[3], in.rotation[0], in.rotation[1], in.rotation[2]),
+                                  Vec3(in.radii[0], in.radii[1], in.radii[2]), light, ground, r));
+    }
+    glUseProgram(g.shadow_program);
+    glUniformMatrix4fv(glGetUniformLocation(g.shadow_program, "view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
+    glUniform1f(glGetUniformLocation(g.shadow_program, "ground"), static_cast<float>(ground));
+    const glm::vec3 bg(options.background);
+    glUniform3fv(glGetUniformLocation(g.shadow_program, "ground_color"), 1, glm::value_ptr(bg));
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_MIN);
+    glBindVertexArray(g.shadow_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.blob_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.blobs.size() * sizeof(Blob)), g.blobs.data(), GL_STREAM_DRAW);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(g.blobs.size()));
+    glBlendEquation(GL_FUNC_ADD);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+  }
   if (!g.instances.empty()) {
     glUseProgram(g.mesh_program);
     glUniformMatrix4fv(glGetUniformLocation(g.mesh_program, "view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
@@ -268,7 +402,7 @@ void Renderer::draw(const DrawList& list, const OrbitCamera& camera, int width, 
     glDrawElementsInstanced(GL_TRIANGLES, g.sphere_indices, GL_UNSIGNED_INT, nullptr, static_cast<GLsizei>(g.instances.size()));
   }
 
-  // Lines: tendons, and a ground grid on y = 0 under the character.
+  // Lines: tendons, and a ground grid under the character.
   g.lines.clear();
   const auto line = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
     LineVertex va, vb;
@@ -285,8 +419,8 @@ void Renderer::draw(const DrawList& list, const OrbitCamera& camera, int width, 
     const double cx = std::round(list.bounds.center().x / step) * step, cz = std::round(list.bounds.center().z / step) * step;
     for (int i = -n; i <= n; ++i) {
       const Vec3 c = i == 0 ? Vec3(0.55) : Vec3(0.75);
-      line(Vec3(cx + i * step, 0, cz - n * step), Vec3(cx + i * step, 0, cz + n * step), c);
-      line(Vec3(cx - n * step, 0, cz + i * step), Vec3(cx + n * step, 0, cz + i * step), c);
+      line(Vec3(cx + i * step, ground, cz - n * step), Vec3(cx + i * step, ground, cz + n * step), c);
+      line(Vec3(cx - n * step, ground, cz + i * step), Vec3(cx + n * step, ground, cz + i * step), c);
     }
   }
   if (!g.lines.empty()) {
