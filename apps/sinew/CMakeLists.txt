@@ -6,3 +6,5 @@ target_link_libraries(sinew_headless PUBLIC sinew_core PRIVATE PkgConfig::EPOXY 
 add_executable(sinew main.cpp cli.cpp posing.cpp cmd_validate.cpp cmd_info.cpp cmd_pose.cpp cmd_render.cpp)
 target_link_libraries(sinew PRIVATE sinew_io sinew_render sinew_headless CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
+# Where `sinew render` and `sinew view` find the bundled human when no MODEL is given.
+target_compile_definitions(sinew PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

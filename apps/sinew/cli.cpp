@@ -1,6 +1,14 @@
 #include "cli.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "sinew/text.hpp"
 #include "sinew/xml.hpp"
@@ -32,6 +40,44 @@ std::shared_ptr<const Rig> load_rig_or_throw(const std::string& path) {
   Result<std::shared_ptr<const Rig>> rig = load_rig(path);
   if (!rig) throw InputError(rig.errors());
   return rig.value();
+}
+
+void check_output_writable(const std::string& option, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st)) throw UsageError(option + " '" + path + "' is a folder; give a file name in it");
+  if (fs::exists(st) && !fs::is_regular_file(st)) {
+    throw UsageError(option + " '" + path + "' is not a regular file; sinew replaces outputs whole, so give a file name");
+  }
+  const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  if (!fs::is_directory(dir, ec)) {
+    throw UsageError(option + " '" + path + "': the folder '" + dir.string() + "' does not exist");
+  }
+  const fs::path probe = dir / (".sinew-probe-" + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0) {
+    throw UsageError(option + " '" + path + "': cannot create files in '" + dir.string() + "': " + std::strerror(errno));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+std::string bundled_model(const std::string& name) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("SINEW_MODELS"); env != nullptr && *env != '\0') dirs.emplace_back(env);
+  dirs.emplace_back(SINEW_MODELS_DIR);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "share" / "sinew" / "models");
+  std::string looked;
+  for (const fs::path& d : dirs) {
+    if (fs::is_regular_file(d / name, ec)) return (d / name).string();
+    looked += (looked.empty() ? "" : ", ") + d.string();
+  }
+  throw UsageError("the bundled model '" + name + "' is not in " + looked +
+                   "; give MODEL.xml, or set SINEW_MODELS to the folder of sinew's models/");
 }
 
 }  // namespace sinew::cli

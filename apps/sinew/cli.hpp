@@ -45,6 +45,16 @@ double number_arg(const std::string& option, const std::string& text, double lo,
 // Loads and compiles a skeleton, or throws InputError.
 std::shared_ptr<const Rig> load_rig_or_throw(const std::string& path);
 
+// Throws UsageError unless a file can be created at path (for option, e.g. "-o"): its folder
+// exists and takes new files, and path is not a folder or a device. Outputs are then written
+// under a temporary name and renamed, so this is checked before any work.
+void check_output_writable(const std::string& option, const std::string& path);
+
+// The path of a bundled file (e.g. "human.xml", "clips/wave.xml") under the first models folder
+// found: $SINEW_MODELS, the source tree's models/ this binary was built from, then
+// ../share/sinew/models beside the binary. Throws UsageError naming where it looked.
+std::string bundled_model(const std::string& name);
+
 // The subcommands: each registers itself on app and returns the function that runs it.
 using Runner = std::function<int()>;
 Runner add_validate(CLI::App& app);

@@ -24,6 +24,7 @@ struct RenderArgs {
   std::string camera;
   std::string layers;
   std::string start, end;
+  bool verbose = false;
 };
 
 enum class Output { png, frames, mp4, gif };
@@ -121,7 +122,7 @@ void parse_size(const std::string& text, int& width, int& height) {
 }
 
 RenderLayers parse_layers(const std::string& text) {
-  RenderLayers l{false, false, false, false, false};
+  RenderLayers l{false, false, false, false, false, false};
   std::size_t at = 0;
   while (at <= text.size()) {
     const std::size_t comma = std::min(text.find(',', at), text.size());
@@ -131,17 +132,18 @@ RenderLayers parse_layers(const std::string& text) {
     else if (name == "joints") l.joints = true;
     else if (name == "tendons") l.tendons = true;
     else if (name == "grid") l.grid = true;
+    else if (name == "shadows") l.shadows = true;
     else {
-      const std::vector<std::string> names = {"muscles", "bones", "joints", "tendons", "grid"};
+      const std::vector<std::string> names = {"muscles", "bones", "joints", "tendons", "grid", "shadows"};
       throw UsageError("--layers: unknown layer '" + name + "'" + did_you_mean(name, names) +
-                       "; the layers are muscles, bones, joints, tendons, grid");
+                       "; the layers are muscles, bones, joints, tendons, grid, shadows");
     }
     at = comma + 1;
   }
   return l;
 }
 
-int run_render(const RenderArgs& a) {
+int run_render(RenderArgs& a) {
   int width = 0, height = 0;
   parse_size(a.size, width, height);
   RenderOptions options;
@@ -155,6 +157,7 @@ int run_render(const RenderArgs& a) {
   }
   const Output kind = output_kind(a.output);
   const bool sequence = a.pose.cmd->count("--start") > 0 || a.pose.cmd->count("--end") > 0;
+  use_bundled_defaults(a.pose, !sequence);
   if (sequence != (kind != Output::png)) {
     throw UsageError(sequence ? "--start and --end make many frames: write them to a pattern such as "
                                 "frames/%04d.png, an .mp4 or a .gif"
@@ -164,7 +167,7 @@ int run_render(const RenderArgs& a) {
   long long frames = 1;
   if (sequence) {
     if (a.pose.cmd->count("--start") == 0 || a.pose.cmd->count("--end") == 0) throw UsageError("give both --start and --end");
-    if (a.pose.cmd->count("--animation") == 0) throw UsageError("--start and --end play a clip: give --animation CLIP.xml");
+    if (!a.pose.given("--animation")) throw UsageError("--start and --end play a clip: give --animation CLIP.xml");
     if (a.pose.cmd->count("--time") > 0) throw UsageError("--time is one frame; with --start and --end leave it out");
     start = number_arg("--start", a.start, 0.0, 1e9);
     end = number_arg("--end", a.end, start, 1e9);
@@ -181,10 +184,7 @@ int run_render(const RenderArgs& a) {
                              "(scripts/install-deps.sh does), or write frames/%04d.png");
   }
   // Fail on an unwritable output before any work.
-  const std::filesystem::path dir = std::filesystem::path(a.output).parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir)) {
-    throw UsageError("-o '" + a.output + "': the folder '" + dir.string() + "' does not exist");
-  }
+  check_output_writable("-o", kind == Output::frames ? frame_path(a.output, 0) : a.output);
 
   Skeleton sk = sequence ? posed_skeleton(a.pose, a.start) : posed_skeleton(a.pose);
   DrawList list;
@@ -195,6 +195,7 @@ int run_render(const RenderArgs& a) {
 
   Result<std::unique_ptr<HeadlessGl>> gl = HeadlessGl::create(width, height);
   if (!gl) throw std::runtime_error(gl.errors().front().message);
+  if (a.verbose) std::fprintf(stderr, "sinew: OpenGL: %s\n", gl.value()->renderer_name().c_str());
   Result<std::unique_ptr<Renderer>> renderer = Renderer::create();
   if (!renderer) throw std::runtime_error(renderer.errors().front().message);
   std::unique_ptr<Encoder> encoder;
@@ -227,8 +228,9 @@ Runner add_render(CLI::App& app) {
       "Pose a skeleton as `sinew pose` does and draw it headless (OpenGL through EGL, no window "
       "or display needed): muscles as ellipsoids coloured by activation, bones, joints, tendons "
       "and a ground grid, framed by an orbit camera. One frame to a PNG, or a clip from --start "
-      "to --end at --fps to PNG frames, an MP4 or a GIF; a progress bar shows on a terminal.");
-  add_pose_options(cmd, a->pose);
+      "to --end at --fps to PNG frames, an MP4 or a GIF; a progress bar shows on a terminal. "
+      "With no MODEL it draws the bundled human (waving at 1.25 s unless told otherwise).");
+  add_pose_options(cmd, a->pose, true);
   cmd->add_option("-o,--output", a->output,
                   "Output: a .png (one frame, default sinew.png), a frame pattern such as frames/%04d.png, "
                   "an .mp4 or a .gif (many frames, through ffmpeg)")
@@ -239,8 +241,9 @@ Runner add_render(CLI::App& app) {
   cmd->add_option("--camera", a->camera, "Orbit camera: yaw and pitch in degrees, distance in world units "
                                          "(0 frames the body; default 35,15,0)")
       ->type_name("YAW,PITCH,DIST");
-  cmd->add_option("--layers", a->layers, "What to draw, of muscles,bones,joints,tendons,grid (default all)")
+  cmd->add_option("--layers", a->layers, "What to draw, of muscles,bones,joints,tendons,grid,shadows (default all)")
       ->type_name("LIST");
+  cmd->add_flag("-v,--verbose", a->verbose, "Say which OpenGL renderer drew (GL_RENDERER, GL_VERSION) on stderr");
   return [a] { return run_render(*a); };
 }
 

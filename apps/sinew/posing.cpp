@@ -18,9 +18,13 @@ constexpr double kMaxWork = 2e8;
 
 }  // namespace
 
-void add_pose_options(CLI::App* cmd, PoseArgs& a) {
+void add_pose_options(CLI::App* cmd, PoseArgs& a, bool model_optional) {
   a.cmd = cmd;
-  cmd->add_option("model", a.model, "Skeleton XML file")->required()->type_name("MODEL.xml");
+  CLI::Option* model = cmd->add_option(
+      "model", a.model,
+      model_optional ? "Skeleton XML file (default: the bundled human, waving at 1.25 s)" : "Skeleton XML file");
+  model->type_name("MODEL.xml");
+  if (!model_optional) model->required();
   cmd->add_option("--set", a.sets, "Contraction command C in [0, 1] for a muscle; overrides the "
                                     "clip for that muscle (repeatable)")
       ->type_name("MUSCLE=C");
@@ -38,6 +42,18 @@ void add_pose_options(CLI::App* cmd, PoseArgs& a) {
       ->type_name("S");
   cmd->footer("At most 2e8 element updates (updates times the rig's bones, tendons, muscles and "
               "clip tracks) are run; more is refused.");
+}
+
+void use_bundled_defaults(PoseArgs& a, bool one_frame) {
+  if (!a.model.empty()) return;
+  a.model = bundled_model("human.xml");
+  if (a.given("--animation") || !a.sets.empty()) return;
+  a.animation = bundled_model("clips/wave.xml");
+  a.defaulted.push_back("--animation");
+  if (one_frame && !a.given("--time")) {
+    a.time = "1.25";  // the arm high, biceps contracted: docs/images/human-wave.png
+    a.defaulted.push_back("--time");
+  }
 }
 
 BodyTransform body_from(const PoseArgs& a) {

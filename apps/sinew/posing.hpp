@@ -1,6 +1,7 @@
 // The options that pose a skeleton, shared by `sinew pose` and `sinew render`.
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,13 +18,20 @@ struct PoseArgs {
   std::string animation;
   std::string time, fps, translate, rotate, scale, steps, dt;
   CLI::App* cmd = nullptr;
+  std::vector<std::string> defaulted;  // options filled in by use_bundled_defaults()
 
-  bool given(const char* option) const { return cmd->count(option) > 0; }
+  bool given(const std::string& option) const {
+    return cmd->count(option) > 0 || std::find(defaulted.begin(), defaulted.end(), option) != defaulted.end();
+  }
 };
 
-// Registers MODEL.xml, --set, --animation, --time, --fps, --translate, --rotate, --scale,
-// --steps and --dt on cmd.
-void add_pose_options(CLI::App* cmd, PoseArgs& args);
+// Registers MODEL.xml (optional when model_optional), --set, --animation, --time, --fps,
+// --translate, --rotate, --scale, --steps and --dt on cmd.
+void add_pose_options(CLI::App* cmd, PoseArgs& args, bool model_optional = false);
+
+// With no MODEL: the bundled human; with no clip or muscle commands either, it waving (the
+// bundled wave clip) at --time 1.25 s unless one_frame is false or --time is given.
+void use_bundled_defaults(PoseArgs& args, bool one_frame);
 
 // The body transform the options give.
 BodyTransform body_from(const PoseArgs& args);
