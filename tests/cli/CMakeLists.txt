@@ -122,7 +122,8 @@ find_package(PNG REQUIRED)
 add_executable(sinew_render_test render_test.cpp)
 target_link_libraries(sinew_render_test PRIVATE PNG::PNG GTest::gtest_main)
 target_compile_definitions(sinew_render_test PRIVATE SINEW_BIN="$<TARGET_FILE:sinew>"
-                                                     SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+                                                     SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+                                                     SINEW_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 add_dependencies(sinew_render_test sinew)
 # Mesa's drivers keep a few allocations to process exit, which LeakSanitizer would report in the
 # sanitizer build; leak checking stays on for every other test.

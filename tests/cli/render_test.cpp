@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -162,6 +164,77 @@ TEST(Render, BadArgumentsFailBeforeWriting) {
   EXPECT_EQ(run("render " + kModels + "/human.xml" + wave + "--time 1 -o " + dir + "/x.gif"), 2);  // one frame
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.mp4"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.gif"));
+}
+
+// The golden images of tests/golden: each case rendered now against the committed picture,
+// with a tolerance for another Mesa or compiler: a mean difference under 1.5 levels of 255 and
+// under 0.5 % of pixels off by more than 32 in a channel. A moved limb, a lost layer or a wrong
+// colour fails both by far.
+TEST(Render, GoldenImages) {
+  const std::string golden = SINEW_GOLDEN_DIR;
+  std::ifstream cases(golden + "/cases.txt");
+  ASSERT_TRUE(cases) << golden << "/cases.txt";
+  std::ifstream made(golden + "/RENDERER");
+  std::string made_with;
+  std::getline(made, made_with);
+  const std::string log = ::testing::TempDir() + "/sinew_golden_renderer.txt";
+  int compared = 0;
+  for (std::string line; std::getline(cases, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t bar = line.find('|');
+    const std::string name = line.substr(0, bar);
+    const std::string out = ::testing::TempDir() + "/sinew_golden_" + name + ".png";
+    const std::string cmd = "cd '" + kModels + "' && " + std::string(SINEW_BIN) + " render " + line.substr(bar + 1) +
+                            " --verbose -o " + out + " 2>" + log;
+    const int w = std::system(cmd.c_str());
+    ASSERT_EQ(WIFEXITED(w) ? WEXITSTATUS(w) : -1, 0) << cmd;
+    std::stringstream renderer;
+    renderer << std::ifstream(log).rdbuf();
+    if (compared == 0) {
+      std::printf("drawn by %sgoldens made by %s\n", renderer.str().c_str(), made_with.c_str());
+      ::testing::Test::RecordProperty("renderer", renderer.str());
+    }
+    const Image now = read_png(out), want = read_png(golden + "/" + name + ".png");
+    std::filesystem::remove(out);
+    ASSERT_FALSE(want.rgb.empty()) << "no tests/golden/" << name << ".png: run scripts/update-goldens.sh";
+    ASSERT_EQ(now.width, want.width) << name;
+    ASSERT_EQ(now.height, want.height) << name;
+    double total = 0;
+    int far = 0;
+    for (std::size_t i = 0; i < now.rgb.size(); i += 3) {
+      int worst = 0;
+      for (int c = 0; c < 3; ++c) {
+        const int d = std::abs(now.rgb[i + c] - want.rgb[i + c]);
+        total += d;
+        worst = std::max(worst, d);
+      }
+      far += worst > 32;
+    }
+    const double pixels = now.width * now.height;
+    EXPECT_LT(total / (3 * pixels), 1.5) << name << " differs from tests/golden/" << name << ".png";
+    EXPECT_LT(far, 0.005 * pixels) << name << ": pixels far from tests/golden/" << name << ".png";
+    ++compared;
+  }
+  EXPECT_GE(compared, 5);
+}
+
+TEST(Render, NoModelDrawsTheBundledHumanWaving) {
+  const Image img = render("--size 192x108", "default");
+  const Image want = read_png(std::string(SINEW_GOLDEN_DIR) + "/human_wave.png");
+  ASSERT_FALSE(img.rgb.empty());
+  EXPECT_EQ(img.rgb, want.rgb);  // the same picture as the human_wave case, made this run
+}
+
+TEST(Render, OutputsThatCannotBeWrittenFailFirst) {
+  const std::string dir = ::testing::TempDir() + "/sinew_unwritable";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/folder.png");
+  EXPECT_EQ(run("render " + kModels + "/arm.xml -o " + dir + "/folder.png"), 2);  // a folder
+  EXPECT_TRUE(std::filesystem::is_directory(dir + "/folder.png"));
+  std::filesystem::create_symlink("/dev/null", dir + "/null.png");
+  EXPECT_EQ(run("render " + kModels + "/arm.xml -o " + dir + "/null.png"), 2);  // a device
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
