@@ -42,11 +42,14 @@ bool make_scene(Scene& s, benchmark::State& bench) {
   return true;
 }
 
+// Argument: 1 with ground shadows (the default look), 0 without, to price them in one run.
 void BM_RenderFrame(benchmark::State& bench) {
   Scene s;
   if (!make_scene(s, bench)) return;
+  sinew::RenderOptions options;
+  options.layers.shadows = bench.range(0) != 0;
   for (auto _ : bench) {
-    s.renderer->draw(s.list, s.camera, 1280, 720);
+    s.renderer->draw(s.list, s.camera, 1280, 720, options);
     benchmark::DoNotOptimize(s.gl->read_rgb().data());  // waits for the frame
   }
 }
@@ -64,6 +67,6 @@ void BM_RenderFramePng(benchmark::State& bench) {
 
 }  // namespace
 
-BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMillisecond)->UseRealTime();  // Mesa draws on its own threads
+BENCHMARK(BM_RenderFrame)->ArgName("shadows")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();  // Mesa draws on its own threads
 BENCHMARK(BM_RenderFramePng)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -203,7 +203,7 @@ Blob cast_blob(const Vec3& center, const Quat& rotation, const Vec3& radii, cons
   // How high the shape's lowest point floats above the ground, in scene sizes.
   const double half_height = std::sqrt(rs[0][1] * rs[0][1] + rs[1][1] * rs[1][1] + rs[2][1] * rs[2][1]);
   const double h = std::clamp((center.y - half_height - ground) / (2 * r), 0.0, 1.0);
-  const double soft = 0.35 + 0.55 * h;
+  const double soft = 0.3 + 0.4 * h;
   const double lift = center.y - ground;
   Blob blob;
   blob.center[0] = static_cast<float>(center.x + kx * lift);
@@ -370,9 +370,10 @@ void Renderer::draw(const DrawList& list, const OrbitCamera& camera, int width, 
     g.blobs.clear();
     for (std::size_t i = 0; i < casters; ++i) {
       const Instance& in = g.instances[i];
-      g.blobs.push_back(cast_blob(Vec3(in.center[0], in.center[1], in.center[2]),
+      const Blob blob = cast_blob(Vec3(in.center[0], in.center[1], in.center[2]),
                                   Quat(in.rotation[3], in.rotation[0], in.rotation[1], in.rotation[2]),
-                                  Vec3(in.radii[0], in.radii[1], in.radii[2]), light, ground, r));
+                                  Vec3(in.radii[0], in.radii[1], in.radii[2]), light, ground, r);
+      if (blob.look[1] > 0.04f) g.blobs.push_back(blob);  // fainter ones only cost fill
     }
     glUseProgram(g.shadow_program);
     glUniformMatrix4fv(glGetUniformLocation(g.shadow_program, "view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
