@@ -10,6 +10,7 @@ add_executable(sinew_tests
   core/draw_test.cpp
   io/text_test.cpp
   io/xml_test.cpp
+  io/xml_write_test.cpp
   models_test.cpp)
 target_include_directories(sinew_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_tests PRIVATE sinew_io GTest::gmock GTest::gtest_main)

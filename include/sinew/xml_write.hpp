@@ -1,0 +1,22 @@
+// Writing skeletons and clips as XML (docs/format.md), the inverse of xml.hpp's readers: what is
+// written reads back into the same description, every number exactly (shortest round-trip form).
+#pragma once
+
+#include <string>
+
+#include "sinew/description.hpp"
+#include "sinew/diagnostics.hpp"
+
+namespace sinew {
+
+// A <skeleton version="1"> document of desc: every attribute written, defaults included.
+std::string write_skeleton_xml(const SkeletonDesc& desc);
+
+// An <animation> document of desc.
+std::string write_clip_xml(const ClipDesc& desc);
+
+// Writes text to path atomically: a temporary file beside it, flushed, then renamed over path,
+// so a failure never leaves a partial file under the name. The error names path and the cause.
+Status write_text_file(const std::string& path, const std::string& text);
+
+}  // namespace sinew
