@@ -4,6 +4,8 @@
 #pragma once
 
 #include <limits>
+#include <optional>
+#include <optional>
 #include <vector>
 
 #include "sinew/math.hpp"
@@ -62,7 +64,24 @@ struct OrbitCamera {
   double fov_y = 40.0;      // degrees, vertical field of view
 
   Vec3 eye() const;
+
+  // A ray from origin along direction (unit length).
+  struct Ray {
+    Vec3 origin{0.0};
+    Vec3 direction{0.0, 0.0, -1.0};
+  };
+  // The ray from the eye through image point (x, y), both in [-1, 1] from the left and bottom
+  // edges to the right and top (normalised device coordinates), at aspect = width / height.
+  // Matches a view of lookAt(eye, target, +y) and perspective(fov_y), as the renderer draws.
+  Ray ray(double x, double y, double aspect) const;
 };
+
+// How far along ray (in units of its direction) it first meets the ellipsoid's surface, or
+// nullopt when it misses or the ellipsoid is behind; 0 when the origin is inside.
+std::optional<double> intersect(const OrbitCamera::Ray& ray, const Ellipsoid& e);
+
+// The muscle (its index in the rig) the ray meets first, or -1 when it meets none.
+int pick_muscle(const DrawList& list, const OrbitCamera::Ray& ray);
 
 // The camera that frames bounds at the given yaw and pitch: it looks at the centre from far
 // enough that the bounding sphere fits both fields of view at aspect (width / height).

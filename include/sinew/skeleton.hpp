@@ -30,6 +30,9 @@ class Skeleton {
   Status release(std::string_view muscle);
   void release(int muscle);
   void release_all();
+  // Whether contract() holds the muscle (over any clip), and the command it holds.
+  bool overridden(int muscle) const { return overridden_[muscle] != 0; }
+  double override_value(int muscle) const { return override_value_[muscle]; }
 
   // Plays a clip compiled for this skeleton's rig from play time start (seconds).
   Status play(std::shared_ptr<const Clip> clip, double start = 0.0);

@@ -63,6 +63,38 @@ Vec3 OrbitCamera::eye() const {
   return target + distance * Vec3(std::sin(y) * std::cos(p), std::sin(p), std::cos(y) * std::cos(p));
 }
 
+OrbitCamera::Ray OrbitCamera::ray(double x, double y, double aspect) const {
+  const Vec3 from = eye();
+  const Vec3 forward = glm::normalize(target - from);
+  const Vec3 right = glm::normalize(glm::cross(forward, Vec3(0, 1, 0)));
+  const Vec3 up = glm::cross(right, forward);
+  const double t = std::tan(0.5 * fov_y * kDegToRad);
+  return {from, glm::normalize(forward + (x * t * aspect) * right + (y * t) * up)};
+}
+
+std::optional<double> intersect(const OrbitCamera::Ray& ray, const Ellipsoid& e) {
+  // In the ellipsoid's frame, scaled to a unit sphere: |o + s d|^2 = 1.
+  const Quat inv = glm::conjugate(e.rotation);
+  const Vec3 o = (inv * (ray.origin - e.center)) / e.radii;
+  const Vec3 d = (inv * ray.direction) / e.radii;
+  const double a = glm::dot(d, d), b = glm::dot(o, d), c = glm::dot(o, o) - 1.0;
+  if (c <= 0) return 0.0;  // inside
+  const double disc = b * b - a * c;
+  if (disc < 0 || b >= 0 || a == 0) return std::nullopt;  // misses, or points away
+  // The nearer root, in the form that does not cancel: (-b - sqrt(disc)) / a = c / (-b + sqrt(disc)).
+  return c / (-b + std::sqrt(disc));
+}
+
+int pick_muscle(const DrawList& list, const OrbitCamera::Ray& ray) {
+  int best = -1;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const DrawMuscle& m : list.muscles) {
+    const std::optional<double> s = intersect(ray, m.shape);
+    if (s && *s < nearest) nearest = *s, best = m.muscle;
+  }
+  return best;
+}
+
 OrbitCamera frame(const Bounds& bounds, double aspect, double yaw, double pitch, double fov_y) {
   OrbitCamera cam;
   cam.yaw = yaw;

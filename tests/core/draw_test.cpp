@@ -4,6 +4,7 @@
 #include <random>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "test_util.hpp"
@@ -107,6 +108,69 @@ TEST(Camera, FrameFitsTheBoundsInView) {
       EXPECT_LE(std::abs(glm::dot(d, up)) / z, tan_y + 1e-12) << aspect;
     }
   }
+}
+
+// The ray through a point's projection (glm's perspective and lookAt, as the renderer draws)
+// passes through the point.
+TEST(Camera, RayThroughAProjectedPointMeetsIt) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 200; ++i) {
+    OrbitCamera cam;
+    cam.target = Vec3(u(rng), u(rng) + 1, u(rng));
+    cam.yaw = 180 * u(rng);
+    cam.pitch = 80 * u(rng);
+    cam.distance = 2 + u(rng);
+    cam.fov_y = 40 + 20 * u(rng);
+    const double aspect = 1.5 + u(rng);
+    const glm::dmat4 vp = glm::perspective(cam.fov_y * kDegToRad, aspect, 0.01, 100.0) *
+                          glm::lookAt(cam.eye(), cam.target, Vec3(0, 1, 0));
+    const Vec3 p = cam.target + 0.5 * Vec3(u(rng), u(rng), u(rng));
+    const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
+    const OrbitCamera::Ray ray = cam.ray(clip.x / clip.w, clip.y / clip.w, aspect);
+    EXPECT_NEAR(glm::length(ray.direction), 1.0, 1e-12);
+    const Vec3 to = p - ray.origin;
+    EXPECT_NEAR(glm::length(to - glm::dot(to, ray.direction) * ray.direction), 0.0, 1e-9);
+    EXPECT_GT(glm::dot(to, ray.direction), 0.0);
+  }
+}
+
+TEST(Pick, RayMeetsAnEllipsoidWhereItsSurfaceIs) {
+  Ellipsoid e;
+  e.center = Vec3(1, 2, 3);
+  e.rotation = glm::angleAxis(0.7, glm::normalize(Vec3(1, 2, 0.5)));
+  e.radii = Vec3(0.5, 0.1, 0.2);
+  // Along each axis of the ellipsoid, from outside: the hit is one radius short of the centre.
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3 local(0.0);
+    local[axis] = 1.0;
+    const Vec3 dir = e.rotation * local;
+    const OrbitCamera::Ray ray{e.center - 4.0 * dir, dir};
+    const std::optional<double> s = intersect(ray, e);
+    ASSERT_TRUE(s) << axis;
+    EXPECT_NEAR(*s, 4.0 - e.radii[axis], 1e-12) << axis;
+    EXPECT_FALSE(intersect({e.center + 4.0 * dir, dir}, e)) << axis;  // pointing away
+  }
+  // Just past the thinnest radius misses; just inside hits.
+  const Vec3 side = e.rotation * Vec3(0, 1, 0), along = e.rotation * Vec3(0, 0, 1);
+  EXPECT_FALSE(intersect({e.center + 1.001 * e.radii.y * side - 3.0 * along, along}, e));
+  EXPECT_TRUE(intersect({e.center + 0.999 * e.radii.y * side - 3.0 * along, along}, e));
+  EXPECT_EQ(intersect({e.center, along}, e), 0.0);  // from inside
+}
+
+TEST(Pick, TheNearestMuscleAlongTheRayIsPicked) {
+  const auto rig = test::load_or_fail(test::models_dir() + "/arm.xml");
+  ASSERT_TRUE(rig);
+  State s = make_state(*rig);
+  update(*rig, s, 0.0);
+  DrawList list;
+  build_draw_list(*rig, s, BodyTransform{}, list);
+  // The arm faces +z: the biceps sits in front (+z) of the upper arm, the triceps behind.
+  const int biceps = rig->muscle_index.find("biceps"), triceps = rig->muscle_index.find("triceps");
+  const Vec3 mid = 0.5 * (s.start[0] + s.end[0]);
+  EXPECT_EQ(pick_muscle(list, {mid + Vec3(0, 0, 5), Vec3(0, 0, -1)}), biceps);
+  EXPECT_EQ(pick_muscle(list, {mid - Vec3(0, 0, 5), Vec3(0, 0, 1)}), triceps);
+  EXPECT_EQ(pick_muscle(list, {mid + Vec3(5, 0, 5), Vec3(0, 0, -1)}), -1);
 }
 
 }  // namespace
