@@ -49,6 +49,9 @@ class Skeleton {
   // The same, advancing play time to t (>= time()) exactly: frame times taken from a clock or a
   // frame counter (i / fps) land on t with no rounding accumulated over many updates.
   void advance_to(double t);
+  // Runs the update for dt seconds (>= 0) of muscle time with play time held: a paused clip
+  // whose muscles still follow their commands.
+  void hold(double dt);
 
   const State& state() const { return state_; }
   std::span<const BoneSegment> bones() const { return bones_; }    // world space

@@ -100,6 +100,11 @@ void Skeleton::advance_to(double t) {
   step(t - time_, t);
 }
 
+void Skeleton::hold(double dt) {
+  SINEW_ASSERT(dt >= 0.0 && std::isfinite(dt));
+  step(dt, time_);
+}
+
 void Skeleton::step(double dt, double new_time) {
   time_ = new_time;
   std::fill(state_.command.begin(), state_.command.end(), 0.0);

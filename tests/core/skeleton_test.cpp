@@ -59,6 +59,26 @@ TEST(Skeleton, ClipDrivesAndContractOverridesUntilReleased) {
   EXPECT_DOUBLE_EQ(sk->state().command[0], 0.0);
 }
 
+TEST(Skeleton, HoldKeepsPlayTimeWhileMusclesMove) {
+  // A biceps with a 0.1 s time constant: held play time, but its activation follows e^(-t/tau).
+  Result<Skeleton> sk = parse_skeleton(R"(<skeleton name="arm" version="1">
+    <bone id="upper" start="0 0 0" end="0 -0.3 0"/>
+    <bone id="fore" parent="upper" end="0 -0.5659 0.0469"/>
+    <tendon id="elbow" start="upper" end="fore" min_angle="35"/>
+    <muscle id="biceps" bone="upper" tendon="elbow" activation_time="0.1"/>
+  </skeleton>)");
+  ASSERT_TRUE(sk.ok()) << format(sk.errors().front());
+  ASSERT_TRUE(sk->play(curl_clip(sk->rig()), 0.5).ok());
+  EXPECT_FALSE(sk->overridden(0));
+  sk->hold(0.1);
+  EXPECT_DOUBLE_EQ(sk->time(), 0.5);
+  EXPECT_DOUBLE_EQ(sk->state().command[0], 0.5);  // the clip sampled at the held time
+  EXPECT_NEAR(sk->state().activation[0], 0.5 * (1 - std::exp(-1.0)), 1e-12);
+  ASSERT_TRUE(sk->contract("biceps", 0.8).ok());
+  EXPECT_TRUE(sk->overridden(0));
+  EXPECT_DOUBLE_EQ(sk->override_value(0), 0.8);
+}
+
 TEST(Skeleton, OutputsFollowTheBodyTransform) {
   Result<Skeleton> sk = parse_skeleton(test::kArmXml);
   ASSERT_TRUE(sk.ok());
