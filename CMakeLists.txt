@@ -53,6 +53,12 @@ target_link_libraries(sinew_io PUBLIC sinew_core PRIVATE pugixml::pugixml)
 add_library(sinew_render src/render/renderer.cpp)
 target_link_libraries(sinew_render PUBLIC sinew_core PRIVATE PkgConfig::EPOXY)
 
+# The viewer's logic (no window): sessions, recording, reload, scripts; apps/viewer/viewer.cpp is
+# its GLFW + Dear ImGui front, linked into the sinew tool.
+add_library(sinew_viewer_session STATIC apps/viewer/session.cpp)
+target_include_directories(sinew_viewer_session PUBLIC apps/viewer)
+target_link_libraries(sinew_viewer_session PUBLIC sinew_io)
+
 add_subdirectory(apps/sinew)
 
 add_executable(sinew_quickstart examples/quickstart.cpp)

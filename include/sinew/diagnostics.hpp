@@ -57,6 +57,7 @@ class [[nodiscard]] Status {
  public:
   Status() = default;
   Status(Diagnostic error) : errors_{std::move(error)} {}  // NOLINT
+  Status(Diagnostics errors) : errors_(std::move(errors)) {}  // NOLINT: empty means success
   bool ok() const { return errors_.empty(); }
   explicit operator bool() const { return ok(); }
   const Diagnostics& errors() const { return errors_; }

@@ -1,0 +1,364 @@
+#include "session.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sinew/text.hpp"
+#include "sinew/xml.hpp"
+#include "sinew/xml_write.hpp"
+
+namespace sinew::viewer {
+
+FileStamp stamp(const std::string& path) {
+  FileStamp s;
+  std::error_code ec;
+  s.time = std::filesystem::last_write_time(path, ec);
+  if (ec) return s;
+  s.size = std::filesystem::file_size(path, ec);
+  s.exists = !ec;
+  return s;
+}
+
+// ---- Recorder
+
+void Recorder::start(const State& state) {
+  active_ = true;
+  time_ = 0.0;
+  muscles_ = static_cast<int>(state.command.size());
+  times_.assign(1, 0.0);
+  commands_.assign(state.command.begin(), state.command.end());
+}
+
+void Recorder::add(double dt, const State& state) {
+  if (!active_ || static_cast<int>(state.command.size()) != muscles_) return;
+  time_ += dt;
+  times_.push_back(time_);
+  commands_.insert(commands_.end(), state.command.begin(), state.command.end());
+}
+
+ClipDesc Recorder::finish(const Rig& rig, const std::string& name) {
+  active_ = false;
+  ClipDesc clip;
+  clip.name.value = name;
+  clip.duration.value = time_;
+  clip.loop.value = false;
+  const std::size_t frames = times_.size();
+  const auto value = [&](std::size_t f, int m) { return commands_[f * muscles_ + m]; };
+  for (int m = 0; m < muscles_ && m < rig.muscle_count(); ++m) {
+    bool used = false;
+    for (std::size_t f = 0; f < frames && !used; ++f) used = value(f, m) != 0.0;
+    if (!used) continue;
+    TrackDesc track;
+    track.muscle.value = rig.muscle_id[m];
+    track.interpolation.value = Interpolation::linear;
+    // Keep a frame unless it lies on the line through its kept predecessor and its successor;
+    // frames of equal time (updates of dt 0) keep only the last.
+    std::size_t last = 0;
+    const auto add_key = [&](std::size_t f) {
+      KeyDesc k;
+      k.time.value = times_[f];
+      k.value.value = value(f, m);
+      track.keys.push_back(k);
+      last = f;
+    };
+    add_key(0);
+    for (std::size_t f = 1; f < frames; ++f) {
+      if (times_[f] <= times_[last]) {
+        track.keys.back().value.value = value(f, m);
+        continue;
+      }
+      if (f + 1 < frames && times_[f + 1] > times_[f]) {
+        const double u = (times_[f] - times_[last]) / (times_[f + 1] - times_[last]);
+        const double on_line = value(last, m) + u * (value(f + 1, m) - value(last, m));
+        if (std::abs(on_line - value(f, m)) <= 1e-12) continue;
+      }
+      add_key(f);
+    }
+    clip.tracks.push_back(std::move(track));
+  }
+  times_.clear();
+  commands_.clear();
+  return clip;
+}
+
+// ---- Scripts
+
+namespace {
+
+struct ActionSpec {
+  const char* name;
+  int min_args, max_args;
+};
+constexpr ActionSpec kActions[] = {
+    {"contract", 1, 2}, {"release", 1, 1}, {"relax", 0, 0},  {"select", 1, 1},     {"click", 2, 2},
+    {"play", 0, 0},     {"pause", 0, 0},   {"seek", 1, 1},   {"speed", 1, 1},      {"loop", 1, 1},
+    {"record", 0, 0},   {"save", 1, 1},    {"screenshot", 1, 1}, {"quit", 0, 0}};
+
+}  // namespace
+
+Result<std::vector<ScriptStep>> parse_script(std::string_view text, const std::string& source) {
+  std::vector<ScriptStep> steps;
+  Diagnostics errors;
+  std::vector<std::string> names;
+  for (const ActionSpec& a : kActions) names.emplace_back(a.name);
+  int line_no = 0;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t nl = std::min(text.find('\n', at), text.size());
+    std::string_view line = text.substr(at, nl - at);
+    ++line_no;
+    // Words with their columns, up to a comment.
+    std::vector<std::pair<std::string, int>> words;
+    for (std::size_t i = 0; i < line.size();) {
+      if (line[i] == '#') break;
+      if (line[i] == ' ' || line[i] == '\t' || line[i] == '\r') {
+        ++i;
+        continue;
+      }
+      const std::size_t start = i;
+      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' && line[i] != '#') ++i;
+      words.emplace_back(std::string(line.substr(start, i - start)), static_cast<int>(start) + 1);
+    }
+    at = nl + 1;
+    if (words.empty()) continue;
+    const auto error = [&](int col, const std::string& message) {
+      errors.push_back({source, {line_no, col}, message});
+    };
+    const std::optional<double> frame = text::parse_number(words[0].first);
+    if (!frame || *frame < 0 || *frame != std::floor(*frame) || *frame > 1e12) {
+      error(words[0].second, "'" + words[0].first + "' is not a frame number; a step is FRAME ACTION [ARGS], as '10 contract biceps 1'");
+      continue;
+    }
+    if (words.size() < 2) {
+      error(words[0].second, "frame " + words[0].first + " has no action; the actions are contract, release, relax, "
+                             "select, click, play, pause, seek, speed, loop, record, save, screenshot, quit");
+      continue;
+    }
+    const std::string& action = words[1].first;
+    const ActionSpec* spec = nullptr;
+    for (const ActionSpec& a : kActions) {
+      if (action == a.name) spec = &a;
+    }
+    if (spec == nullptr) {
+      error(words[1].second, "unknown action '" + action + "'" + did_you_mean(action, names) +
+                                 "; the actions are contract, release, relax, select, click, play, pause, "
+                                 "seek, speed, loop, record, save, screenshot, quit");
+      continue;
+    }
+    const int nargs = static_cast<int>(words.size()) - 2;
+    if (nargs < spec->min_args || nargs > spec->max_args) {
+      error(words[1].second, "'" + action + "' takes " +
+                                 (spec->min_args == spec->max_args ? std::to_string(spec->min_args)
+                                                                   : std::to_string(spec->min_args) + " or " +
+                                                                         std::to_string(spec->max_args)) +
+                                 " argument" + (spec->max_args == 1 ? "" : "s") + ", not " + std::to_string(nargs));
+      continue;
+    }
+    ScriptStep step;
+    step.frame = static_cast<long long>(*frame);
+    step.action = action;
+    step.loc = {line_no, words[1].second};
+    bool good = true;
+    for (std::size_t w = 2; w < words.size(); ++w) {
+      step.args.push_back(words[w].first);
+      const bool numeric = (action == "contract" && w == 3) || action == "seek" || action == "speed" || action == "click";
+      if (numeric && !text::parse_number(words[w].first)) {
+        error(words[w].second, "'" + words[w].first + "' is not a number");
+        good = false;
+      }
+    }
+    if (action == "loop" && step.args[0] != "on" && step.args[0] != "off") {
+      error(words[2].second, "loop takes on or off, not '" + step.args[0] + "'");
+      good = false;
+    }
+    if (good) steps.push_back(std::move(step));
+  }
+  if (!errors.empty()) return errors;
+  std::stable_sort(steps.begin(), steps.end(), [](const ScriptStep& a, const ScriptStep& b) { return a.frame < b.frame; });
+  return steps;
+}
+
+// ---- Session
+
+Result<std::unique_ptr<Session>> Session::open(const std::string& model, const std::string& clip) {
+  Result<std::shared_ptr<const Rig>> rig = load_rig(model);
+  if (!rig) return rig.errors();
+  std::unique_ptr<Session> s(new Session(Skeleton(rig.value()), nullptr));
+  s->model_path_ = model;
+  s->clip_path_ = clip;
+  s->model_stamp_ = stamp(model);
+  if (!clip.empty()) {
+    s->clip_stamp_ = stamp(clip);
+    Result<std::shared_ptr<const Clip>> c = load_clip(clip, *rig.value());
+    if (!c) return c.errors();
+    s->clip_ = c.value();
+    s->loop = s->clip_->loop;
+    if (Status st = s->skeleton_.play(s->clip_); !st) return st.errors();
+  }
+  s->skeleton_.hold(0.0);
+  s->refresh();
+  return s;
+}
+
+void Session::refresh() { build_draw_list(skeleton_.rig(), skeleton_.state(), skeleton_.body_transform(), list_); }
+
+void Session::seek(double t) {
+  if (!clip_) return;
+  t = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, clip_->duration);
+  (void)skeleton_.play(clip_, t);  // a clip of this rig: cannot fail
+  skeleton_.hold(0.0);
+  refresh();
+}
+
+void Session::step(double dt) {
+  dt = std::isfinite(dt) && dt > 0 ? dt : 0.0;
+  double muscle_dt = dt;
+  if (clip_ && playing) {
+    muscle_dt = dt * speed;
+    const double end = clip_->duration, next = skeleton_.time() + muscle_dt;
+    if (end > 0 && next > end && loop && !clip_->loop) {
+      // Wrap a clip that holds its end: start it again where the overshoot lands.
+      (void)skeleton_.play(clip_, std::fmod(next, end));
+      skeleton_.hold(muscle_dt);
+    } else if (end > 0 && next >= end && !loop) {
+      skeleton_.advance_to(std::max(skeleton_.time(), end));  // stop on the last frame
+      playing = false;
+    } else {
+      skeleton_.update(muscle_dt);
+    }
+  } else {
+    skeleton_.hold(muscle_dt);
+  }
+  if (recorder.active()) recorder.add(muscle_dt, skeleton_.state());
+  refresh();
+}
+
+void Session::set_command(int muscle, double c) {
+  if (muscle < 0 || muscle >= rig().muscle_count()) return;
+  (void)skeleton_.contract(muscle, std::clamp(std::isfinite(c) ? c : 0.0, 0.0, 1.0));
+}
+
+void Session::release(int muscle) {
+  if (muscle >= 0 && muscle < rig().muscle_count()) skeleton_.release(muscle);
+}
+
+void Session::relax_all() { skeleton_.release_all(); }
+
+Status Session::set_body(const BodyTransform& body) {
+  Status st = skeleton_.set_body_transform(body);
+  refresh();
+  return st;
+}
+
+Status Session::open_clip(const std::string& path) {
+  Result<std::shared_ptr<const Clip>> c = load_clip(path, rig());
+  if (!c) {
+    errors_ = c.errors();
+    return c.errors();
+  }
+  errors_.clear();
+  clip_ = c.value();
+  clip_path_ = path;
+  clip_stamp_ = stamp(path);
+  loop = clip_->loop;
+  playing = true;
+  (void)skeleton_.play(clip_);
+  skeleton_.hold(0.0);
+  refresh();
+  return {};
+}
+
+bool Session::poll_files() {
+  const FileStamp model = stamp(model_path_);
+  const FileStamp clip = clip_path_.empty() ? FileStamp{} : stamp(clip_path_);
+  if (model == model_stamp_ && clip == clip_stamp_) return false;
+  model_stamp_ = model;
+  clip_stamp_ = clip;
+  return load(true).ok();
+}
+
+Status Session::load(bool keep_state) {
+  Result<std::shared_ptr<const Rig>> loaded = load_rig(model_path_);
+  if (!loaded) {
+    errors_ = loaded.errors();
+    return loaded.errors();
+  }
+  std::shared_ptr<const Clip> clip;
+  if (!clip_path_.empty()) {
+    Result<std::shared_ptr<const Clip>> c = load_clip(clip_path_, *loaded.value());
+    if (!c) {
+      errors_ = c.errors();
+      return c.errors();
+    }
+    clip = c.value();
+  }
+  errors_.clear();
+  // The new skeleton takes over what it can by ID: held muscles, the selection, the play head.
+  Skeleton next(loaded.value());
+  const Rig& old = rig();
+  const std::string selected_id = selected >= 0 ? old.muscle_id[selected] : "";
+  if (keep_state) {
+    for (int m = 0; m < old.muscle_count(); ++m) {
+      if (skeleton_.overridden(m)) (void)next.contract(old.muscle_id[m], skeleton_.override_value(m));
+    }
+    (void)next.set_body_transform(skeleton_.body_transform());
+  }
+  if (clip) (void)next.play(clip, std::min(skeleton_.time(), clip->duration));
+  if (recorder.active() && next.rig().muscle_count() != old.muscle_count()) (void)recorder.finish(old, "");
+  skeleton_ = std::move(next);
+  clip_ = clip;
+  selected = selected_id.empty() ? -1 : rig().muscle_index.find(selected_id);
+  skeleton_.hold(0.0);
+  refresh();
+  return {};
+}
+
+Status Session::save_recording(const std::string& path, const std::string& name) {
+  if (!recorder.active()) return Diagnostic{"", {}, "nothing is being recorded: start a recording first"};
+  const ClipDesc desc = recorder.finish(rig(), name);
+  if (Result<std::shared_ptr<const Clip>> check = compile_clip(desc, rig()); !check) return check.errors();
+  return write_text_file(path, write_clip_xml(desc));
+}
+
+Status Session::apply(const ScriptStep& step) {
+  const auto muscle = [&](const std::string& id, int& m) -> Status {
+    m = rig().muscle_index.find(id);
+    if (m >= 0) return {};
+    return Diagnostic{"", step.loc, "unknown muscle '" + id + "'" + did_you_mean(id, rig().muscle_id)};
+  };
+  const auto num = [&](std::size_t i) { return text::parse_number(step.args[i]).value_or(0.0); };
+  int m = -1;
+  const std::string& a = step.action;
+  if (a == "contract") {
+    if (Status st = muscle(step.args[0], m); !st) return st;
+    const double c = step.args.size() > 1 ? num(1) : 1.0;
+    if (!(c >= 0 && c <= 1)) return Diagnostic{"", step.loc, "contract takes a command in [0, 1], not " + step.args[1]};
+    set_command(m, c);
+  } else if (a == "release") {
+    if (Status st = muscle(step.args[0], m); !st) return st;
+    release(m);
+  } else if (a == "select") {
+    if (Status st = muscle(step.args[0], m); !st) return st;
+    selected = m;
+  } else if (a == "relax") {
+    relax_all();
+  } else if (a == "play" || a == "pause") {
+    playing = a == "play";
+  } else if (a == "seek") {
+    seek(num(0));
+  } else if (a == "speed") {
+    if (!(num(0) >= 0.05 && num(0) <= 8)) return Diagnostic{"", step.loc, "speed takes a value in [0.05, 8], not " + step.args[0]};
+    speed = num(0);
+  } else if (a == "loop") {
+    loop = step.args[0] == "on";
+  } else if (a == "record") {
+    start_recording();
+  } else if (a == "save") {
+    return save_recording(step.args[0]);
+  } else {
+    return Diagnostic{"", step.loc, "'" + a + "' needs the window"};
+  }
+  return {};
+}
+
+}  // namespace sinew::viewer

@@ -1,0 +1,132 @@
+// What the viewer does, without a window: the skeleton and its clip, the play head, muscle
+// overrides from sliders and keys, selection, recording into a clip, hot reload of the files,
+// and scripted input. apps/viewer/viewer.cpp puts a GLFW window and a Dear ImGui panel on it;
+// tests drive it directly.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sinew/clip.hpp"
+#include "sinew/description.hpp"
+#include "sinew/diagnostics.hpp"
+#include "sinew/draw.hpp"
+#include "sinew/skeleton.hpp"
+
+namespace sinew::viewer {
+
+// Enough of a file's identity to tell that it changed on disk.
+struct FileStamp {
+  bool exists = false;
+  std::filesystem::file_time_type time{};
+  std::uintmax_t size = 0;
+  bool operator==(const FileStamp&) const = default;
+};
+FileStamp stamp(const std::string& path);
+
+// Captures the commands a skeleton runs with, frame by frame, into a clip that replays them.
+class Recorder {
+ public:
+  bool active() const { return active_; }
+  double duration() const { return time_; }
+  // Starts a recording with the commands the state holds now, at time 0.
+  void start(const State& state);
+  // Adds the commands of the update that just ran for dt seconds of muscle time.
+  void add(double dt, const State& state);
+  // Stops and returns the clip: a linear track for every muscle that was ever commanded, keys
+  // only where the command's slope changes, so it plays back the same commands at the same times.
+  ClipDesc finish(const Rig& rig, const std::string& name);
+
+ private:
+  bool active_ = false;
+  double time_ = 0.0;
+  int muscles_ = 0;
+  std::vector<double> times_;     // (frames) seconds from the start
+  std::vector<double> commands_;  // (frames x muscles)
+};
+
+// One line of a viewer script: at frame N (counting from 0), do an action.
+struct ScriptStep {
+  long long frame = 0;
+  std::string action;             // one of kScriptActions
+  std::vector<std::string> args;
+  SourceLoc loc;                  // of the action word
+};
+inline constexpr const char* kScriptHelp =
+    "Viewer script: one step a line, FRAME ACTION [ARGS], frames counted from 0, '#' comments.\n"
+    "  contract MUSCLE [C]  hold a muscle at command C (default 1) over any clip\n"
+    "  release MUSCLE       give it back to the clip    relax   release every muscle\n"
+    "  select MUSCLE        select it                   click X Y   pick what is under pixel X Y\n"
+    "  play | pause         the clip                    seek T      move the play head to T s\n"
+    "  speed S              play speed, in [0.05, 8]    loop on|off\n"
+    "  record               start recording             save FILE.xml   stop and save the recording\n"
+    "  screenshot FILE.png  save the window's picture   quit        close the viewer";
+
+// Parses a script; every mistake is reported with its line and column.
+Result<std::vector<ScriptStep>> parse_script(std::string_view text, const std::string& source);
+
+class Session {
+ public:
+  // Loads the model and, when clip is not empty, the clip, and starts playing it.
+  static Result<std::unique_ptr<Session>> open(const std::string& model, const std::string& clip);
+
+  const Skeleton& skeleton() const { return skeleton_; }
+  const Rig& rig() const { return skeleton_.rig(); }
+  const Clip* clip() const { return clip_.get(); }
+  const std::string& model_path() const { return model_path_; }
+  const std::string& clip_path() const { return clip_path_; }
+  const DrawList& draw_list() const { return list_; }
+
+  // The play head. While paused the muscles still follow their commands.
+  bool playing = true;
+  double speed = 1.0;  // play seconds per wall-clock second
+  bool loop = true;    // wrap at the clip's end (else stop there), whatever the clip says
+  double time() const { return skeleton_.time(); }
+  void seek(double t);
+
+  // Advances one frame of dt wall-clock seconds: the play head, the update, the recording.
+  void step(double dt);
+
+  // Slider and key control of a muscle: holds it at command c over the clip until released.
+  void set_command(int muscle, double c);
+  void release(int muscle);
+  void relax_all();  // releases every muscle: back to the clip, or relaxed without one
+  int selected = -1;  // a muscle index, or -1
+
+  Status set_body(const BodyTransform& body);
+
+  // Opens another clip for the current model (and plays it from 0).
+  Status open_clip(const std::string& path);
+
+  // Reloads the model and clip when either file changed on disk since the last look; a broken
+  // file leaves the last good rig running and its errors in errors(). True when it reloaded.
+  bool poll_files();
+  const Diagnostics& errors() const { return errors_; }
+
+  Recorder recorder;
+  void start_recording() { recorder.start(skeleton_.state()); }
+  // Stops the recording and writes it to path as an animation XML file, atomically.
+  Status save_recording(const std::string& path, const std::string& name = "recording");
+
+  // Runs a session-level script step (everything but click, screenshot and quit, which need the
+  // window): false with an error when its muscle is unknown or its value is out of range.
+  Status apply(const ScriptStep& step);
+
+ private:
+  Session(Skeleton skeleton, std::shared_ptr<const Clip> clip) : skeleton_(std::move(skeleton)), clip_(std::move(clip)) {}
+  void refresh();
+  Status load(bool keep_state);
+
+  Skeleton skeleton_;
+  std::shared_ptr<const Clip> clip_;
+  std::string model_path_, clip_path_;
+  FileStamp model_stamp_, clip_stamp_;
+  Diagnostics errors_;
+  DrawList list_;
+};
+
+}  // namespace sinew::viewer

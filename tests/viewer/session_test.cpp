@@ -1,0 +1,278 @@
+// The viewer's logic without a window: overrides, selection, recording, reload and scripts.
+#include "session.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "sinew/xml.hpp"
+#include "test_util.hpp"
+
+namespace sinew::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+// An arm whose muscles take time to contract and relax, so a recording must replay the
+// activation history, not only the commands.
+const char* kSlowArm = R"(<skeleton name="arm" version="1">
+  <bone id="upper" start="0 0 0" end="0 -0.3 0"/>
+  <bone id="fore" parent="upper" end="0 -0.5659 0.0469"/>
+  <bone id="hand" parent="fore" end="0 -0.65 0.08"/>
+  <tendon id="elbow" start="upper" end="fore" min_angle="35"/>
+  <tendon id="wrist" start="fore" end="hand" min_angle="100"/>
+  <muscle id="biceps" bone="upper" tendon="elbow" activation_time="0.08" deactivation_time="0.15"/>
+  <muscle id="triceps" bone="upper" tendon="elbow" action="extend" radius="0.045"/>
+  <muscle id="flexor" bone="fore" tendon="wrist" activation_time="0.05"/>
+</skeleton>
+)";
+
+const char* kCurl = R"(<animation name="curl" loop="false">
+  <track muscle="biceps"><key time="0" value="0"/><key time="1" value="1"/></track>
+</animation>
+)";
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name) : path(fs::path(::testing::TempDir()) / name) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = path / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+};
+
+// Writes a file so that its stamp surely differs from the last write's (size or time).
+void rewrite(const std::string& path, const std::string& text) {
+  const auto before = fs::last_write_time(path);
+  std::ofstream(path) << text;
+  fs::last_write_time(path, before + std::chrono::seconds(1));
+}
+
+std::unique_ptr<Session> open_or_fail(const std::string& model, const std::string& clip = "") {
+  Result<std::unique_ptr<Session>> s = Session::open(model, clip);
+  if (!s) {
+    ADD_FAILURE() << format(s.errors().front());
+    return nullptr;
+  }
+  return std::move(s.value());
+}
+
+TEST(ViewerSession, SlidersOverrideTheClipUntilReleased) {
+  TempDir dir("sinew_viewer_override");
+  auto s = open_or_fail(dir.write("arm.xml", kSlowArm), dir.write("curl.xml", kCurl));
+  ASSERT_TRUE(s);
+  const int biceps = s->rig().muscle_index.find("biceps");
+  s->step(0.5);
+  EXPECT_DOUBLE_EQ(s->skeleton().state().command[biceps], 0.5);  // the clip's value at 0.5 s
+  s->set_command(biceps, 0.1);
+  s->step(0.25);
+  EXPECT_DOUBLE_EQ(s->skeleton().state().command[biceps], 0.1);
+  s->release(biceps);
+  s->step(0.125);
+  EXPECT_DOUBLE_EQ(s->skeleton().state().command[biceps], 0.875);
+  // Paused, play time stands but a slider still moves the muscle.
+  s->playing = false;
+  s->set_command(biceps, 0.3);
+  s->step(0.5);
+  EXPECT_DOUBLE_EQ(s->time(), 0.875);
+  EXPECT_DOUBLE_EQ(s->skeleton().state().command[biceps], 0.3);
+  s->relax_all();
+  s->step(0.1);
+  EXPECT_DOUBLE_EQ(s->skeleton().state().command[biceps], 0.875);  // back to the clip
+}
+
+TEST(ViewerSession, PlayHeadStopsOrWrapsAtTheEnd) {
+  TempDir dir("sinew_viewer_loop");
+  auto s = open_or_fail(dir.write("arm.xml", kSlowArm), dir.write("curl.xml", kCurl));
+  ASSERT_TRUE(s);
+  EXPECT_FALSE(s->loop);  // the clip's own setting
+  s->speed = 2.0;
+  s->step(0.4);
+  EXPECT_DOUBLE_EQ(s->time(), 0.8);
+  s->step(0.4);  // would pass the 1 s end
+  EXPECT_DOUBLE_EQ(s->time(), 1.0);
+  EXPECT_FALSE(s->playing);
+  s->loop = true;
+  s->playing = true;
+  s->seek(0.9);
+  s->step(0.1);  // 0.9 + 0.2 wraps to 0.1
+  EXPECT_NEAR(s->time(), 0.1, 1e-12);
+  s->seek(7);
+  EXPECT_DOUBLE_EQ(s->time(), 1.0);  // clamped to the clip
+}
+
+// Record slider motion, save it as XML, load it back and play it on a fresh skeleton: the same
+// motion, frame by frame.
+TEST(ViewerSession, RecordingPlaysBackTheSameMotion) {
+  TempDir dir("sinew_viewer_record");
+  const std::string model = dir.write("arm.xml", kSlowArm);
+  auto s = open_or_fail(model);
+  ASSERT_TRUE(s);
+  const int biceps = s->rig().muscle_index.find("biceps"), flexor = s->rig().muscle_index.find("flexor");
+  s->start_recording();
+  std::vector<double> dts;
+  std::vector<std::vector<Vec3>> ends;
+  for (int i = 0; i < 150; ++i) {
+    if (i == 5) s->set_command(biceps, 1.0);                  // a key held down
+    if (i > 20 && i < 60) s->set_command(flexor, (i - 20) / 40.0);  // a slider dragged
+    if (i == 70) s->release(biceps);                          // the key let go
+    if (i == 100) s->relax_all();
+    const double dt = i % 3 == 0 ? 1.0 / 50 : 1.0 / 70;       // uneven frames
+    s->step(dt);
+    dts.push_back(dt);
+    ends.emplace_back(s->skeleton().state().end);
+  }
+  const std::string out = (dir.path / "take.xml").string();
+  ASSERT_TRUE(s->save_recording(out));
+  EXPECT_FALSE(s->recorder.active());
+  // It validates, as `sinew validate` would check it.
+  Result<std::string> text = read_text_file(out);
+  ASSERT_TRUE(text);
+  Result<CheckedXml> checked = check_xml(text.value(), out, &s->rig());
+  ASSERT_TRUE(checked) << format(checked.errors().front());
+  ASSERT_TRUE(checked.value().bound);
+  EXPECT_EQ(checked.value().bound->track_count(), 2);  // the triceps was never commanded
+  // And it plays back the same motion.
+  Result<std::shared_ptr<const Rig>> rig = load_rig(model);
+  ASSERT_TRUE(rig);
+  Skeleton replay(rig.value());
+  ASSERT_TRUE(replay.play(checked.value().bound));
+  for (std::size_t i = 0; i < dts.size(); ++i) {
+    replay.update(dts[i]);
+    for (int b = 0; b < replay.rig().bone_count(); ++b) {
+      ASSERT_LT(glm::length(replay.state().end[b] - ends[i][b]), 1e-9) << "frame " << i << " bone " << b;
+    }
+  }
+  // Fewer keys than frames: a held command or a steady ramp needs only its ends.
+  std::size_t keys = 0;
+  for (const auto& t : checked.value().clip->tracks) keys += t.keys.size();
+  EXPECT_LT(keys, 60u);
+}
+
+TEST(ViewerSession, ClickingPicksTheMuscleUnderTheCursor) {
+  auto s = open_or_fail(test::models_dir() + "/arm.xml");
+  ASSERT_TRUE(s);
+  const DrawList& list = s->draw_list();
+  const OrbitCamera cam = frame(list.bounds, 1.0, 0, 0);  // from the front (+z)
+  // The middle of the upper arm, projected: straight ahead of a camera that looks at it.
+  const int biceps = s->rig().muscle_index.find("biceps");
+  const Vec3 centre = list.muscles[biceps].shape.center;
+  OrbitCamera at = cam;
+  at.target = centre;
+  EXPECT_EQ(pick_muscle(list, at.ray(0, 0, 1.0)), biceps);  // the flexor is in front
+  at.yaw = 180;  // from behind
+  EXPECT_EQ(pick_muscle(list, at.ray(0, 0, 1.0)), s->rig().muscle_index.find("triceps"));
+  EXPECT_EQ(pick_muscle(list, cam.ray(0.95, 0.95, 1.0)), -1);  // a corner: nothing
+}
+
+TEST(ViewerSession, HotReloadKeepsTheLastGoodRigAndReportsErrors) {
+  TempDir dir("sinew_viewer_reload");
+  const std::string model = dir.write("arm.xml", kSlowArm);
+  auto s = open_or_fail(model, dir.write("curl.xml", kCurl));
+  ASSERT_TRUE(s);
+  const int triceps = s->rig().muscle_index.find("triceps");
+  s->set_command(triceps, 0.4);
+  s->selected = triceps;
+  s->step(0.5);
+  EXPECT_FALSE(s->poll_files());  // nothing changed
+
+  // A fatter biceps: reloaded, with the held triceps, the selection and the play head kept.
+  std::string edited = kSlowArm;
+  edited.replace(edited.find("deactivation_time=\"0.15\""), 24, "deactivation_time=\"0.15\" radius=\"0.09\"");
+  rewrite(model, edited);
+  EXPECT_TRUE(s->poll_files());
+  EXPECT_TRUE(s->errors().empty());
+  EXPECT_DOUBLE_EQ(s->rig().muscle_radius[s->rig().muscle_index.find("biceps")], 0.09);
+  EXPECT_TRUE(s->skeleton().overridden(s->rig().muscle_index.find("triceps")));
+  EXPECT_EQ(s->selected, s->rig().muscle_index.find("triceps"));
+  EXPECT_DOUBLE_EQ(s->time(), 0.5);
+
+  // A broken file: errors with their line, and the last good rig runs on.
+  std::string broken = edited;
+  broken.replace(broken.find("min_angle=\"100\""), 15, "min_angle=\"abc\"");
+  rewrite(model, broken);
+  EXPECT_FALSE(s->poll_files());
+  ASSERT_FALSE(s->errors().empty());
+  EXPECT_EQ(s->errors().front().loc.line, 6);
+  EXPECT_NE(format(s->errors().front()).find("arm.xml:6:"), std::string::npos) << format(s->errors().front());
+  s->step(0.1);
+  EXPECT_DOUBLE_EQ(s->rig().muscle_radius[s->rig().muscle_index.find("biceps")], 0.09);
+
+  // Half-written XML (an editor mid-save) is just another broken file.
+  rewrite(model, std::string(kSlowArm).substr(0, 200));
+  EXPECT_FALSE(s->poll_files());
+  EXPECT_FALSE(s->errors().empty());
+
+  // A clip that names a muscle the model lacks is reported too; fixing both recovers.
+  rewrite(dir.path.string() + "/curl.xml", std::string(kCurl).replace(std::string(kCurl).find("biceps"), 6, "bicep"));
+  rewrite(model, kSlowArm);
+  EXPECT_FALSE(s->poll_files());
+  EXPECT_NE(format(s->errors().front()).find("did you mean 'biceps'"), std::string::npos) << format(s->errors().front());
+  rewrite(dir.path.string() + "/curl.xml", kCurl);
+  EXPECT_TRUE(s->poll_files());
+  EXPECT_TRUE(s->errors().empty());
+  EXPECT_DOUBLE_EQ(s->rig().muscle_radius[s->rig().muscle_index.find("biceps")], 0.05);
+}
+
+TEST(ViewerScript, ParsesStepsInFrameOrder) {
+  Result<std::vector<ScriptStep>> steps = parse_script(
+      "# warm up\n"
+      "10 contract biceps 0.5\n"
+      "2 select biceps   # first\n"
+      "\n"
+      "30 screenshot out.png\n"
+      "30 quit\n", "s.txt");
+  ASSERT_TRUE(steps) << format(steps.errors().front());
+  ASSERT_EQ(steps.value().size(), 4u);
+  EXPECT_EQ(steps.value()[0].action, "select");
+  EXPECT_EQ(steps.value()[1].frame, 10);
+  EXPECT_EQ(steps.value()[1].args, (std::vector<std::string>{"biceps", "0.5"}));
+  EXPECT_EQ(steps.value()[1].loc.line, 2);
+  EXPECT_EQ(steps.value()[1].loc.column, 4);
+  EXPECT_EQ(steps.value()[3].action, "quit");  // same frame: file order
+}
+
+TEST(ViewerScript, EveryMistakeIsReportedWithItsPlace) {
+  Result<std::vector<ScriptStep>> steps = parse_script(
+      "x contract biceps\n"
+      "5 contrct biceps\n"
+      "6 seek soon\n"
+      "7 release\n"
+      "8 loop maybe\n"
+      "-1 play\n"
+      "9\n", "s.txt");
+  ASSERT_FALSE(steps);
+  const Diagnostics& e = steps.errors();
+  ASSERT_EQ(e.size(), 7u);
+  EXPECT_EQ(format(e[0]), "s.txt:1:1: error: 'x' is not a frame number; a step is FRAME ACTION [ARGS], as '10 contract biceps 1'");
+  EXPECT_NE(format(e[1]).find("s.txt:2:3: error: unknown action 'contrct' (did you mean 'contract'?)"), std::string::npos) << format(e[1]);
+  EXPECT_EQ(format(e[2]), "s.txt:3:8: error: 'soon' is not a number");
+  EXPECT_EQ(format(e[3]), "s.txt:4:3: error: 'release' takes 1 argument, not 0");
+  EXPECT_EQ(format(e[4]), "s.txt:5:8: error: loop takes on or off, not 'maybe'");
+  EXPECT_EQ(e[5].loc.line, 6);
+  EXPECT_EQ(e[6].loc.line, 7);
+}
+
+TEST(ViewerScript, SessionStepsCheckTheirMuscles) {
+  auto s = open_or_fail(test::models_dir() + "/arm.xml");
+  ASSERT_TRUE(s);
+  Result<std::vector<ScriptStep>> steps = parse_script("0 contract bicep 1\n1 contract biceps 2\n2 contract biceps\n", "s.txt");
+  ASSERT_TRUE(steps);
+  const Status a = s->apply(steps.value()[0]);
+  ASSERT_FALSE(a);
+  EXPECT_NE(a.errors().front().message.find("did you mean 'biceps'"), std::string::npos);
+  EXPECT_FALSE(s->apply(steps.value()[1]));
+  EXPECT_TRUE(s->apply(steps.value()[2]));
+  s->step(1.0 / 60);
+  EXPECT_DOUBLE_EQ(s->skeleton().state().command[s->rig().muscle_index.find("biceps")], 1.0);
+}
+
+}  // namespace
+}  // namespace sinew::viewer
