@@ -1,5 +1,5 @@
 # The two commands of the README, over the CMake presets. Each installs what is missing first.
-#   make run    builds and runs the main job
+#   make run    builds and opens the viewer on the bundled human (headless picture without a display)
 #   make test   builds and runs every test
 # Also: make build, make bench, make asan (tests under AddressSanitizer/UBSan), make clean.
 
@@ -15,8 +15,12 @@ build: deps
 	@cmake --build --preset release >&2
 
 run: build
-	@$(SINEW) info models/human.xml
-	@$(SINEW) pose models/human.xml --animation models/clips/wave.xml --time 1.25
+	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
+	  $(SINEW) view; \
+	else \
+	  echo "make run: no display for the viewer (DISPLAY is not set); drawing sinew.png headless instead" >&2; \
+	  $(SINEW) info models/human.xml && $(SINEW) render -o sinew.png && echo "wrote sinew.png: the bundled human waving"; \
+	fi
 
 test: build
 	ctest --preset release -j2

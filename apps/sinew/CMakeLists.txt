@@ -3,8 +3,13 @@ add_library(sinew_headless STATIC headless.cpp)
 target_include_directories(sinew_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_headless PUBLIC sinew_core PRIVATE PkgConfig::EPOXY PNG::PNG)
 
-add_executable(sinew main.cpp cli.cpp posing.cpp cmd_validate.cpp cmd_info.cpp cmd_pose.cpp cmd_render.cpp)
-target_link_libraries(sinew PRIVATE sinew_io sinew_render sinew_headless CLI11::CLI11
-                                    nlohmann_json::nlohmann_json)
+# The viewer's window: GLFW and Dear ImGui (Debian's libimgui ships its GLFW and OpenGL3 backends).
+find_package(glfw3 REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_executable(sinew main.cpp cli.cpp posing.cpp cmd_validate.cpp cmd_info.cpp cmd_pose.cpp cmd_render.cpp
+                     cmd_view.cpp ${PROJECT_SOURCE_DIR}/apps/viewer/viewer.cpp)
+target_link_libraries(sinew PRIVATE sinew_io sinew_render sinew_headless sinew_viewer_session CLI11::CLI11
+                                    nlohmann_json::nlohmann_json glfw PkgConfig::IMGUI PkgConfig::EPOXY ${CMAKE_DL_LIBS})
 # Where `sinew render` and `sinew view` find the bundled human when no MODEL is given.
 target_compile_definitions(sinew PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

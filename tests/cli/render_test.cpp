@@ -237,4 +237,88 @@ TEST(Render, OutputsThatCannotBeWrittenFailFirst) {
   std::filesystem::remove_all(dir);
 }
 
+// `sinew view`, the real window under Xvfb (a virtual X server) for a few scripted frames.
+std::string run_output(const std::string& cmd, int& status) {
+  std::string out;
+  if (std::FILE* p = ::popen((cmd + " 2>&1").c_str(), "r")) {
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+    const int w = ::pclose(p);
+    status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
+  }
+  return out;
+}
+
+std::string write_text(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const std::string kXvfb = "xvfb-run -a -s '-screen 0 1280x720x24' ";
+
+TEST(Viewer, ScriptedFramesUnderXvfb) {
+  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing: scripts/install-deps.sh installs it";
+  const std::string dir = ::testing::TempDir();
+  const std::string shot = dir + "/sinew_view.png", take = dir + "/sinew_view_take.xml";
+  std::filesystem::remove(shot);
+  std::filesystem::remove(take);
+  // Select by clicking the middle of the body (the camera frames it there), record a contraction
+  // and a release, save the take and a screenshot.
+  const std::string script = write_text("sinew_view_script.txt",
+                                        "2 record\n"
+                                        "3 click 480 270\n"
+                                        "4 contract biceps 1\n"
+                                        "20 release biceps\n"
+                                        "30 save " + take + "\n"
+                                        "34 screenshot " + shot + "\n"
+                                        "35 quit\n");
+  int status = -1;
+  const std::string out = run_output(kXvfb + SINEW_BIN + " view " + kModels + "/arm.xml --size 960x540 --frames 100 --script " + script, status);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("frame 3: click 480 270 selects biceps"), std::string::npos) << out;  // in front, seen from the front
+  const Image img = read_png(shot);
+  ASSERT_EQ(img.width, 960) << out;
+  ASSERT_EQ(img.height, 540);
+  // Not blank: right of the panel, the arm's muscles (reddish, brighter red than green by far).
+  int muscle = 0;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = img.width * 2 / 5; x < img.width; ++x) muscle += img.at(x, y)[0] > img.at(x, y)[1] + 40;
+  }
+  EXPECT_GT(muscle, 500) << "the screenshot shows no muscle";
+  // The take validates against the arm and holds the biceps' contraction.
+  std::string validate = run_output(std::string(SINEW_BIN) + " validate --skeleton " + kModels + "/arm.xml " + take, status);
+  EXPECT_EQ(status, 0) << validate;
+  std::stringstream xml;
+  xml << std::ifstream(take).rdbuf();
+  EXPECT_NE(xml.str().find("muscle=\"biceps\""), std::string::npos) << xml.str();
+  EXPECT_NE(xml.str().find("value=\"1\""), std::string::npos) << xml.str();
+  std::filesystem::remove(shot);
+  std::filesystem::remove(take);
+}
+
+TEST(Viewer, NoDisplayPointsToRender) {
+  int status = -1;
+  const std::string out = run_output("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(SINEW_BIN) + " view " + kModels + "/arm.xml", status);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(out.find("no display"), std::string::npos) << out;
+  EXPECT_NE(out.find("sinew render"), std::string::npos) << out;
+}
+
+TEST(Viewer, BadScriptsAndFilesFailBeforeAWindow) {
+  int status = -1;
+  const std::string script = write_text("sinew_view_bad.txt", "1 contract biceps\n2 jump\n");
+  std::string out = run_output("env -u DISPLAY " + std::string(SINEW_BIN) + " view " + kModels + "/arm.xml --script " + script, status);
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(out.find("sinew_view_bad.txt:2:3: error: unknown action 'jump'"), std::string::npos) << out;
+  out = run_output("env -u DISPLAY " + std::string(SINEW_BIN) + " view " + kModels + "/nope.xml", status);
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(out.find("nope.xml"), std::string::npos) << out;
+  // A script naming a muscle the model lacks stops the run with its place.
+  const std::string typo = write_text("sinew_view_typo.txt", "1 contract bicep\n");
+  out = run_output(kXvfb + SINEW_BIN + " view " + kModels + "/arm.xml --size 320x180 --frames 10 --script " + typo, status);
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(out.find("sinew_view_typo.txt:1:3: error: unknown muscle 'bicep' (did you mean 'biceps'?)"), std::string::npos) << out;
+}
+
 }  // namespace
