@@ -44,8 +44,11 @@ target_compile_definitions(sinew_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPE
 # IO: XML readers for skeletons and clips (pugixml), the edge between files and the core.
 add_library(sinew_io
   src/io/text.cpp
-  src/io/xml.cpp)
-target_link_libraries(sinew_io PUBLIC sinew_core PRIVATE pugixml::pugixml)
+  src/io/xml.cpp
+  src/io/recording.cpp
+  src/io/gltf.cpp
+  src/io/bvh.cpp)
+target_link_libraries(sinew_io PUBLIC sinew_core PRIVATE pugixml::pugixml nlohmann_json::nlohmann_json)
 
 # Render: the OpenGL 3.3 core renderer over the core's draw list; it draws into whatever context
 # the caller made and makes none itself.
