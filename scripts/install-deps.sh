@@ -12,6 +12,7 @@ packages=(
   libglfw3-dev libimgui-dev libstb-dev xvfb xauth
   # exports and the tools that check them
   libtinygltf-dev blender python3-numpy python3-venv python3-pip
+  nodejs  # runs the glTF validator; npm comes with it or from scripts/install-export-tools.sh
 )
 
 missing=()

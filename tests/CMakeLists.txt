@@ -17,3 +17,13 @@ target_compile_definitions(sinew_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURC
 gtest_discover_tests(sinew_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 add_subdirectory(cli)
+
+# Exports read back by tools no one here wrote: tinygltf (C++), the Khronos glTF validator (npm)
+# and Blender (tests/export).
+find_package(TinyGLTF REQUIRED)
+add_executable(sinew_export_test io/export_test.cpp)
+target_include_directories(sinew_export_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sinew_export_test PRIVATE sinew_io TinyGLTF::TinyGLTF GTest::gtest_main)
+target_compile_definitions(sinew_export_test PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+gtest_discover_tests(sinew_export_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS export TIMEOUT 120)
+add_subdirectory(export)

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include <unistd.h>
+#include <unistd.h>  // getpid
 
 #include "posing.hpp"
 #include "sinew/export.hpp"
@@ -33,10 +33,15 @@ Format format_of(const std::string& out) {
   throw UsageError("-o '" + out + "': write a .gltf (glTF 2.0, buffer embedded), a .glb (binary glTF) or a .bvh");
 }
 
+// The temporary file beside path that an export is written to before it is renamed.
+std::string temp_name(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(::getpid()))).string();
+}
+
 // Writes to a temporary file beside path, then renames it: a failed export leaves no partial file.
 void write_atomic(const std::string& path, const std::string& bytes) {
-  const std::filesystem::path p(path);
-  const std::string tmp = (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(::getpid()))).string();
+  const std::string tmp = temp_name(path);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
   bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
@@ -68,7 +73,10 @@ int run_export(const ExportArgs& a) {
   // Argument checks that need no file come first, and the output's folder must take a file.
   double start = 0.0, end = -1.0;  // end < 0: the clip's duration, known once it is read
   if (pose.given("--start")) start = number_arg("--start", a.start, 0.0, 1e9);
-  if (pose.given("--end")) end = number_arg("--end", a.end, start, 1e9);
+  if (pose.given("--end")) {
+    end = number_arg("--end", a.end, 0.0, 1e9);
+    if (end < start) throw UsageError("--end " + a.end + " comes before --start " + a.start + ": give T0 <= T1");
+  }
   if (pose.given("--time")) start = end = number_arg("--time", pose.time, 0.0, 1e9);
   if (end >= 0 && std::floor((end - start) * fps + 1e-9) + 1 > kMaxFrames) {
     throw UsageError("that is more than 100000 frames; lower --fps or shorten --start..--end");
@@ -79,8 +87,13 @@ int run_export(const ExportArgs& a) {
     throw UsageError("-o '" + a.output + "': the folder '" + dir.string() + "' does not exist");
   }
   if (std::filesystem::is_directory(out)) throw UsageError("-o '" + a.output + "' is a folder; name a file in it");
-  if (::access(dir.c_str(), W_OK) != 0) {
-    throw UsageError("-o '" + a.output + "': the folder '" + dir.string() + "' is not writable");
+  // Try the temporary file now, so an unwritable place fails before any work.
+  const std::string tmp = temp_name(a.output);
+  if (std::FILE* probe = std::fopen(tmp.c_str(), "wb")) {
+    std::fclose(probe);
+    std::remove(tmp.c_str());
+  } else {
+    throw UsageError("-o '" + a.output + "': cannot write in '" + dir.string() + "': " + std::strerror(errno));
   }
 
   std::optional<std::string> first_time;
@@ -126,6 +139,10 @@ Runner add_export(CLI::App& app) {
       "bone, a scaled sphere per muscle and an animation; or BVH (.bvh) motion capture. The body "
       "transform options apply. See docs/export.md.");
   add_pose_options(cmd, a->pose);
+  // The shared options read a little differently here: a clip is sampled over a range.
+  cmd->get_option("--animation")->description("Animation clip XML file to sample from --start to --end");
+  cmd->get_option("--time")->description("Export the one frame at this play time, in [0, 1e9] seconds, instead of a range");
+  cmd->get_option("--fps")->description("Frames (and updates) per second while sampling a clip, in (0, 1e6] (default 60)");
   cmd->add_option("-o,--output", a->output, "Output: OUT.gltf, OUT.glb or OUT.bvh (written atomically)")
       ->type_name("OUT")
       ->required();

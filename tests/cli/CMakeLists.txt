@@ -128,3 +128,33 @@ add_dependencies(sinew_render_test sinew)
 # sanitizer build; leak checking stays on for every other test.
 gtest_discover_tests(sinew_render_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS render TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# export: bad arguments fail with exit 2 before any work, and leave no file behind.
+sinew_cli_test(export_help EXIT 0 STDOUT "glTF 2.0.*BVH.*--animation.*--fps.*OUT.gltf, OUT.glb or OUT.bvh.*--start.*--end" ARGS export --help)
+sinew_cli_test(export_bad_extension EXIT 2 STDERR "sinew: error: -o 'x.fbx': write a .gltf \\(glTF 2.0, buffer embedded\\), a .glb \\(binary glTF\\) or a .bvh"
+  ARGS export ${M}/arm.xml -o x.fbx)
+sinew_cli_test(export_no_output EXIT 2 STDERR "--output is required" ARGS export ${M}/arm.xml)
+sinew_cli_test(export_missing_folder EXIT 2 STDERR "-o '/no/such/dir/a.glb': the folder '/no/such/dir' does not exist"
+  ARGS export ${M}/arm.xml -o /no/such/dir/a.glb)
+sinew_cli_test(export_unwritable EXIT 2 STDERR "-o '/proc/a.glb': cannot write in '/proc'" ARGS export ${M}/arm.xml -o /proc/a.glb)
+sinew_cli_test(export_to_folder EXIT 2 STDERR "-o '/tmp/' is a folder|write a .gltf" ARGS export ${M}/arm.xml -o /tmp/)
+sinew_cli_test(export_fps_zero EXIT 2 STDERR "--fps 0 is out of range"
+  ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --fps 0 -o x.glb)
+sinew_cli_test(export_fps_nan EXIT 2 STDERR "--fps 'nan' is not a finite number"
+  ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --fps nan -o x.glb)
+sinew_cli_test(export_fps_without_clip EXIT 2 STDERR "--fps samples a clip: give --animation" ARGS export ${M}/arm.xml --fps 30 -o x.glb)
+sinew_cli_test(export_end_before_start EXIT 2 STDERR "--end 1 comes before --start 2"
+  ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --start 2 --end 1 -o x.glb)
+sinew_cli_test(export_start_negative EXIT 2 STDERR "--start -1 is out of range"
+  ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --start -1 -o x.glb)
+sinew_cli_test(export_range_without_clip EXIT 2 STDERR "--start and --end play a clip" ARGS export ${M}/arm.xml --end 1 -o x.bvh)
+sinew_cli_test(export_time_and_range EXIT 2 STDERR "--time exports one frame"
+  ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --time 1 --end 2 -o x.bvh)
+sinew_cli_test(export_too_many_frames EXIT 2 STDERR "more than 100000 frames"
+  ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --end 1e6 -o x.bvh)
+sinew_cli_test(export_bvh EXIT 0 STDOUT "wrote .*wave.bvh: 31 frames at 30 fps, 25 bones"
+  ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --fps 30 --end 1 -o ${CMAKE_CURRENT_BINARY_DIR}/wave.bvh)
+# A failed export (a clip for another skeleton) leaves neither the file nor a temporary one.
+add_test(NAME cli.export_failure_leaves_no_file COMMAND sh -c
+  "d=$(mktemp -d) && ! $<TARGET_FILE:sinew> export ${M}/arm.xml --animation ${M}/clips/wave.xml -o $d/a.glb 2>/dev/null && test -z \"$(ls -A $d)\" && rmdir $d")
+set_tests_properties(cli.export_failure_leaves_no_file PROPERTIES LABELS cli)

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Exports every bundled model (its rest pose) and every bundled clip (on
+# the model it is written for) as .gltf and .glb, then runs the Khronos validator over them all.
+#   validate.sh SINEW MODELS_DIR NODE_MODULES OUT_DIR
+set -euo pipefail
+sinew=$1 models=$2 modules=$3 out=$4
+rm -rf "$out" && mkdir -p "$out"
+files=()
+for model in "$models"/*.xml; do
+  name=$(basename "$model" .xml)
+  for ext in gltf glb; do
+    "$sinew" export "$model" -o "$out/$name.$ext" >/dev/null
+    files+=("$out/$name.$ext")
+  done
+done
+for clip in "$models"/clips/*.xml; do
+  name=$(basename "$clip" .xml)
+  model=""
+  for m in "$models"/*.xml; do
+    if "$sinew" validate --skeleton "$m" "$clip" >/dev/null 2>&1; then model=$m; break; fi
+  done
+  [ -n "$model" ] || { echo "no bundled model takes clip $clip" >&2; exit 1; }
+  for ext in gltf glb; do
+    "$sinew" export "$model" --animation "$clip" --fps 30 -o "$out/$name.$ext" >/dev/null
+    files+=("$out/$name.$ext")
+  done
+done
+node "$(dirname "$0")/validate.js" "$modules" "${files[@]}"
