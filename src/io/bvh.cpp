@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include <glm/mat3x3.hpp>
 
@@ -26,6 +27,21 @@ Vec3 euler_zxy(const Quat& q) {
 // Degrees, moved by whole turns to lie nearest the previous frame's, so curves do not jump.
 double unwrap(double degrees, double prev) {
   return degrees - 360.0 * std::round((degrees - prev) / 360.0);
+}
+
+// Of the two ZXY angle triples of one rotation, (z, x, y) and (z + 180, 180 - x, y + 180), the
+// one nearest the previous frame's (after unwrapping), degrees: a hinge bending past 90 degrees
+// about x keeps a smooth x curve instead of flipping z and y by 180.
+Vec3 nearest_euler(const Vec3& e, const Vec3& prev) {
+  const Vec3 flipped(e.x + 180.0, 180.0 - e.y, e.z + 180.0);
+  Vec3 best(0.0);
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const Vec3& c : {e, flipped}) {
+    const Vec3 u(unwrap(c.x, prev.x), unwrap(c.y, prev.y), unwrap(c.z, prev.z));
+    const double d = glm::length(u - prev);
+    if (d < best_distance) best = u, best_distance = d;
+  }
+  return best;
 }
 
 void offset(std::string& out, const std::string& indent, const Vec3& v) {
@@ -104,8 +120,7 @@ Result<std::string> export_bvh(const Recording& rec) {
     std::snprintf(line, sizeof line, "%.9g %.9g %.9g", root.x, root.y, root.z);
     out += line;
     for (int b : order) {
-      Vec3 e = euler_zxy(detail::local_rotation(rec, f, b)) * kRadToDeg;
-      for (int i = 0; i < 3; ++i) e[i] = unwrap(e[i], prev[b][i]);
+      const Vec3 e = nearest_euler(euler_zxy(detail::local_rotation(rec, f, b)) * kRadToDeg, prev[b]);
       prev[b] = e;
       std::snprintf(line, sizeof line, " %.9g %.9g %.9g", e.x, e.y, e.z);
       out += line;

@@ -122,13 +122,14 @@ void push(std::vector<float>& out, Quat q, Quat& prev) {
   out.insert(out.end(), {f.x, f.y, f.z, f.w});
 }
 
-// A unit sphere: positions, which are also the normals, and counter-clockwise triangles.
+// A unit sphere: positions, which are also the normals, and counter-clockwise triangles. The poles
+// lie on +-x, the ends of a muscle's ellipsoid, where the tessellation's seams show least.
 void sphere(std::vector<float>& positions, std::vector<std::uint16_t>& indices) {
   for (int i = 0; i <= kRings; ++i) {
     const double th = kPi * i / kRings;
     for (int j = 0; j <= kSegments; ++j) {
       const double ph = 2 * kPi * j / kSegments;
-      push(positions, Vec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)));
+      push(positions, Vec3(std::cos(th), std::sin(th) * std::sin(ph), std::sin(th) * std::cos(ph)));
     }
   }
   const auto at = [](int i, int j) { return static_cast<std::uint16_t>(i * (kSegments + 1) + j); };

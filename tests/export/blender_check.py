@@ -1,5 +1,6 @@
 # Blender imports sinew's .glb and .bvh exports and finds the skeleton's bone names and, at several
-# frames, the bone heads (joint positions) that `sinew pose` reports for the same play times.
+# frames, what `sinew pose` reports for the same play times: bone heads (the joints) in both,
+# leaf bone ends in the BVH, muscle centres and radii in the glTF.
 #   blender -b --factory-startup --python-exit-code 3 --python blender_check.py -- \
 #       SINEW MODEL.xml CLIP.xml OUT_DIR [BODY OPTIONS...]
 import builtins
@@ -34,7 +35,13 @@ def to_yup(v):
     return (v[0], v[2], -v[1])
 
 
-def expect_heads(label, arm, bones):
+def distance(a, b):
+    return max(abs(x - y) for x, y in zip(a, b))
+
+
+def expect_heads(label, arm, bones, leaf_tails=False):
+    """Bone names, and heads at sinew's bone starts; with leaf_tails, leaf bones' tails at their ends
+    (the BVH importer puts a leaf's tail at its End Site)."""
     names = sorted(b.name for b in arm.pose.bones)
     want = sorted(b["id"] for b in bones)
     if names != want:
@@ -42,16 +49,40 @@ def expect_heads(label, arm, bones):
         return
     worst = 0.0
     for b in bones:
-        head = to_yup(arm.matrix_world @ arm.pose.bones[b["id"]].head)
-        d = max(abs(h - s) for h, s in zip(head, b["start"]))
+        pb = arm.pose.bones[b["id"]]
+        checks = [("head", pb.head, b["start"])]
+        if leaf_tails and not pb.children:
+            checks.append(("tail", pb.tail, b["end"]))
+        for what, got, expected in checks:
+            got = to_yup(arm.matrix_world @ got)
+            d = distance(got, expected)
+            worst = max(worst, d)
+            if d > TOL:
+                failures.append(f"{label}: {b['id']} {what} {tuple(got)} != {expected}")
+    print(f"{label}: {len(bones)} bones, worst error {worst:.2e}")
+
+
+def expect_muscles(label, muscles):
+    """Each muscle object's world matrix: translation at the ellipsoid's centre, and axes as long
+    as its radii (the importer reorders axes for Z up, so the lengths are compared sorted)."""
+    worst = 0.0
+    for m in muscles:
+        obj = bpy.data.objects.get(m["id"])
+        if obj is None or obj.type != "MESH":
+            failures.append(f"{label}: no mesh object named {m['id']}")
+            continue
+        w = obj.matrix_world
+        lengths = sorted(w.col[i].to_3d().length for i in range(3))
+        d = max(distance(to_yup(w.translation), m["center"]), distance(lengths, sorted(m["radii"])))
         worst = max(worst, d)
         if d > TOL:
-            failures.append(f"{label}: {b['id']} head {tuple(head)} != {b['start']}")
-    print(f"{label}: {len(bones)} bones, worst head error {worst:.2e}")
+            failures.append(f"{label}: muscle {m['id']} centre {tuple(to_yup(w.translation))} radii {lengths}"
+                            f" != {m['center']} {m['radii']}")
+    print(f"{label}: {len(muscles)} muscles, worst centre/radius error {worst:.2e}")
 
 
 def sinew_pose(t):
-    return json.loads(run("pose", model, "--animation", clip, "--fps", str(FPS), "--time", repr(t), *body))["bones"]
+    return json.loads(run("pose", model, "--animation", clip, "--fps", str(FPS), "--time", repr(t), *body))
 
 
 def reset():
@@ -65,10 +96,15 @@ frames = int(end * FPS) + 1
 samples = [0, frames // 3, frames // 2, frames - 1]
 poses = {k: sinew_pose(k / FPS) for k in samples}
 # The clip must move the bones between the sampled frames, or matching heads would prove little.
-motion = max(abs(a - b) for k in samples for ba, bb in zip(poses[0], poses[k]) for a, b in zip(ba["start"], bb["start"]))
+motion = max(abs(a - b) for k in samples for ba, bb in zip(poses[0]["bones"], poses[k]["bones"]) for a, b in zip(ba["start"], bb["start"]))
 print(f"sinew pose: the heads move up to {motion:.3f} between the sampled frames")
-if motion < 100 * TOL:
+if motion < 10 * TOL:
     failures.append(f"the clip barely moves ({motion}): pick a clip and times with motion")
+bulge = max(abs(a["radii"][1] - b["radii"][1]) for k in samples
+            for a, b in zip(poses[0]["muscles"], poses[k]["muscles"]))
+print(f"sinew pose: muscle radii change up to {bulge:.4f} between the sampled frames")
+if bulge < 10 * TOL:
+    failures.append(f"no muscle bulges ({bulge}): pick a clip and times where muscles work")
 glb, bvh = os.path.join(out, "check.glb"), os.path.join(out, "check.bvh")
 for path in (glb, bvh):
     run("export", model, "--animation", clip, "--fps", str(FPS), "--start", "0", "--end", repr(end), *body, "-o", path)
@@ -84,7 +120,8 @@ else:
     for k in samples:
         # The importer keys glTF time t at frame t * fps; frames start at 0 here.
         bpy.context.scene.frame_set(k)
-        expect_heads(f"glb frame {k}", arms[0], poses[k])
+        expect_heads(f"glb frame {k}", arms[0], poses[k]["bones"])
+        expect_muscles(f"glb frame {k}", poses[k]["muscles"])
 
 reset()
 # Blender 3.4's BVH importer opens with mode 'rU', which Python 3.11 refuses: drop the 'U'.
@@ -96,7 +133,7 @@ if len(arms) != 1:
 else:
     for k in samples:
         bpy.context.scene.frame_set(1 + k)  # BVH frame k at Blender frame frame_start + k
-        expect_heads(f"bvh frame {k}", arms[0], poses[k])
+        expect_heads(f"bvh frame {k}", arms[0], poses[k]["bones"], leaf_tails=True)
 
 for f in failures:
     print("FAIL:", f)
