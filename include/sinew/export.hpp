@@ -27,7 +27,8 @@ struct Recording {
   explicit Recording(std::shared_ptr<const Rig> r, double frames_per_second = 60.0)
       : rig(std::move(r)), fps(frames_per_second) {}
 
-  // Appends the skeleton's current state as the next frame (same rig, same body transform).
+  // Appends the skeleton's current state as the next frame. Every frame must come from a skeleton
+  // on this rig with the first frame's body transform (a bug otherwise: asserted).
   void add(const Skeleton& sk);
   int frame_count() const { return static_cast<int>(time.size()); }
 };

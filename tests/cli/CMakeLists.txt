@@ -137,7 +137,9 @@ sinew_cli_test(export_no_output EXIT 2 STDERR "--output is required" ARGS export
 sinew_cli_test(export_missing_folder EXIT 2 STDERR "-o '/no/such/dir/a.glb': the folder '/no/such/dir' does not exist"
   ARGS export ${M}/arm.xml -o /no/such/dir/a.glb)
 sinew_cli_test(export_unwritable EXIT 2 STDERR "-o '/proc/a.glb': cannot write in '/proc'" ARGS export ${M}/arm.xml -o /proc/a.glb)
-sinew_cli_test(export_to_folder EXIT 2 STDERR "-o '/tmp/' is a folder|write a .gltf" ARGS export ${M}/arm.xml -o /tmp/)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/folder.glb)
+sinew_cli_test(export_to_folder EXIT 2 STDERR "-o '.*/folder.glb' is a folder; name a file in it"
+  ARGS export ${M}/arm.xml -o ${CMAKE_CURRENT_BINARY_DIR}/folder.glb)
 sinew_cli_test(export_fps_zero EXIT 2 STDERR "--fps 0 is out of range"
   ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --fps 0 -o x.glb)
 sinew_cli_test(export_fps_nan EXIT 2 STDERR "--fps 'nan' is not a finite number"
