@@ -8,7 +8,7 @@ find_package(glfw3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_executable(sinew main.cpp cli.cpp posing.cpp cmd_validate.cpp cmd_info.cpp cmd_pose.cpp cmd_render.cpp
-                     cmd_view.cpp ${PROJECT_SOURCE_DIR}/apps/viewer/viewer.cpp)
+                     cmd_export.cpp cmd_view.cpp ${PROJECT_SOURCE_DIR}/apps/viewer/viewer.cpp)
 target_link_libraries(sinew PRIVATE sinew_io sinew_render sinew_headless sinew_viewer_session CLI11::CLI11
                                     nlohmann_json::nlohmann_json glfw PkgConfig::IMGUI PkgConfig::EPOXY ${CMAKE_DL_LIBS})
 # Where `sinew render` and `sinew view` find the bundled human when no MODEL is given.
