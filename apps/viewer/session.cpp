@@ -36,8 +36,13 @@ void Recorder::add(double dt, const State& state) {
   commands_.insert(commands_.end(), state.command.begin(), state.command.end());
 }
 
-ClipDesc Recorder::finish(const Rig& rig, const std::string& name) {
+void Recorder::stop() {
   active_ = false;
+  times_.clear();
+  commands_.clear();
+}
+
+ClipDesc Recorder::take(const Rig& rig, const std::string& name) const {
   ClipDesc clip;
   clip.name.value = name;
   clip.duration.value = time_;
@@ -51,8 +56,9 @@ ClipDesc Recorder::finish(const Rig& rig, const std::string& name) {
     TrackDesc track;
     track.muscle.value = rig.muscle_id[m];
     track.interpolation.value = Interpolation::linear;
-    // Keep a frame unless it lies on the line through its kept predecessor and its successor;
-    // frames of equal time (updates of dt 0) keep only the last.
+    // Keep a frame unless it lies on the line through its kept predecessor and its successor.
+    // A frame of no duration (an update of dt 0) moved nothing: the earlier key of that time is
+    // the command its update ran with, and the next frame carries the new command.
     std::size_t last = 0;
     const auto add_key = [&](std::size_t f) {
       KeyDesc k;
@@ -63,10 +69,7 @@ ClipDesc Recorder::finish(const Rig& rig, const std::string& name) {
     };
     add_key(0);
     for (std::size_t f = 1; f < frames; ++f) {
-      if (times_[f] <= times_[last]) {
-        track.keys.back().value.value = value(f, m);
-        continue;
-      }
+      if (times_[f] <= times_[last]) continue;
       if (f + 1 < frames && times_[f + 1] > times_[f]) {
         const double u = (times_[f] - times_[last]) / (times_[f + 1] - times_[last]);
         const double on_line = value(last, m) + u * (value(f + 1, m) - value(last, m));
@@ -76,8 +79,6 @@ ClipDesc Recorder::finish(const Rig& rig, const std::string& name) {
     }
     clip.tracks.push_back(std::move(track));
   }
-  times_.clear();
-  commands_.clear();
   return clip;
 }
 
@@ -211,17 +212,21 @@ void Session::seek(double t) {
 }
 
 void Session::step(double dt) {
-  dt = std::isfinite(dt) && dt > 0 ? dt : 0.0;
+  // A frame of no time (or a broken clock) changes nothing: a command set now takes effect on
+  // the next frame, so a recording, whose keys need distinct times, replays it exactly.
+  if (!(std::isfinite(dt) && dt > 0)) return refresh();
   double muscle_dt = dt;
   if (clip_ && playing) {
+    // Play time stays within [0, duration] whatever the clip says about looping: the viewer's
+    // loop decides, so the timeline, the track values and stopping agree.
     muscle_dt = dt * speed;
-    const double end = clip_->duration, next = skeleton_.time() + muscle_dt;
-    if (end > 0 && next > end && loop && !clip_->loop) {
-      // Wrap a clip that holds its end: start it again where the overshoot lands.
-      (void)skeleton_.play(clip_, std::fmod(next, end));
+    const double now = skeleton_.time(), end = clip_->duration, next = now + muscle_dt;
+    if (end > 0 && next >= end && loop) {
+      (void)skeleton_.play(clip_, std::fmod(next, end));  // again from where the overshoot lands
       skeleton_.hold(muscle_dt);
-    } else if (end > 0 && next >= end && !loop) {
-      skeleton_.advance_to(std::max(skeleton_.time(), end));  // stop on the last frame
+    } else if (next >= end) {
+      skeleton_.advance_to(std::max(now, end));  // the last frame, then stop there
+      skeleton_.hold(muscle_dt - (std::max(now, end) - now));  // the rest of the frame's muscle time
       playing = false;
     } else {
       skeleton_.update(muscle_dt);
@@ -274,10 +279,10 @@ bool Session::poll_files() {
   if (model == model_stamp_ && clip == clip_stamp_) return false;
   model_stamp_ = model;
   clip_stamp_ = clip;
-  return load(true).ok();
+  return reload().ok();
 }
 
-Status Session::load(bool keep_state) {
+Status Session::reload() {
   Result<std::shared_ptr<const Rig>> loaded = load_rig(model_path_);
   if (!loaded) {
     errors_ = loaded.errors();
@@ -297,14 +302,18 @@ Status Session::load(bool keep_state) {
   Skeleton next(loaded.value());
   const Rig& old = rig();
   const std::string selected_id = selected >= 0 ? old.muscle_id[selected] : "";
-  if (keep_state) {
-    for (int m = 0; m < old.muscle_count(); ++m) {
-      if (skeleton_.overridden(m)) (void)next.contract(old.muscle_id[m], skeleton_.override_value(m));
-    }
-    (void)next.set_body_transform(skeleton_.body_transform());
+  for (int m = 0; m < old.muscle_count(); ++m) {
+    if (skeleton_.overridden(m)) (void)next.contract(old.muscle_id[m], skeleton_.override_value(m));
   }
+  (void)next.set_body_transform(skeleton_.body_transform());
   if (clip) (void)next.play(clip, std::min(skeleton_.time(), clip->duration));
-  if (recorder.active() && next.rig().muscle_count() != old.muscle_count()) (void)recorder.finish(old, "");
+  notice_.clear();
+  if (recorder.active() && next.rig().muscle_id != old.muscle_id) {
+    // The take's columns are the old muscles: stop it here, named by the old IDs, to be saved.
+    pending_take_ = recorder.take(old, "recording");
+    recorder.stop();
+    notice_ = "the model's muscles changed, so the recording stopped at the reload; save it to keep it";
+  }
   skeleton_ = std::move(next);
   clip_ = clip;
   selected = selected_id.empty() ? -1 : rig().muscle_index.find(selected_id);
@@ -314,10 +323,19 @@ Status Session::load(bool keep_state) {
 }
 
 Status Session::save_recording(const std::string& path, const std::string& name) {
-  if (!recorder.active()) return Diagnostic{"", {}, "nothing is being recorded: start a recording first"};
-  const ClipDesc desc = recorder.finish(rig(), name);
-  if (Result<std::shared_ptr<const Clip>> check = compile_clip(desc, rig()); !check) return check.errors();
-  return write_text_file(path, write_clip_xml(desc));
+  if (!recorder.active() && !pending_take_) {
+    return Diagnostic{"", {}, "nothing is being recorded: start a recording first"};
+  }
+  ClipDesc desc = recorder.active() ? recorder.take(rig(), name) : *pending_take_;
+  desc.name.value = name;
+  if (recorder.active()) {
+    if (Result<std::shared_ptr<const Clip>> check = compile_clip(desc, rig()); !check) return check.errors();
+  }
+  if (Status st = write_text_file(path, write_clip_xml(desc)); !st) return st;  // still recording
+  recorder.stop();
+  pending_take_.reset();
+  notice_.clear();
+  return {};
 }
 
 Status Session::apply(const ScriptStep& step) {

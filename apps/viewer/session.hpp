@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,9 +38,10 @@ class Recorder {
   void start(const State& state);
   // Adds the commands of the update that just ran for dt seconds of muscle time.
   void add(double dt, const State& state);
-  // Stops and returns the clip: a linear track for every muscle that was ever commanded, keys
-  // only where the command's slope changes, so it plays back the same commands at the same times.
-  ClipDesc finish(const Rig& rig, const std::string& name);
+  // The clip so far: a linear track for every muscle that was ever commanded, keys only where
+  // the command's slope changes, so it plays back the same commands at the same times.
+  ClipDesc take(const Rig& rig, const std::string& name) const;
+  void stop();
 
  private:
   bool active_ = false;
@@ -88,7 +90,8 @@ class Session {
   double time() const { return skeleton_.time(); }
   void seek(double t);
 
-  // Advances one frame of dt wall-clock seconds: the play head, the update, the recording.
+  // Advances one frame of dt wall-clock seconds: the play head, the update, the recording. A
+  // frame of dt <= 0 does nothing.
   void step(double dt);
 
   // Slider and key control of a muscle: holds it at command c over the clip until released.
@@ -108,9 +111,15 @@ class Session {
   const Diagnostics& errors() const { return errors_; }
 
   Recorder recorder;
-  void start_recording() { recorder.start(skeleton_.state()); }
-  // Stops the recording and writes it to path as an animation XML file, atomically.
+  void start_recording() {
+    pending_take_.reset();
+    recorder.start(skeleton_.state());
+  }
+  // Writes the recording to path as an animation XML file, atomically, and stops it; on failure
+  // it keeps recording, so it can be saved elsewhere. A take cut short by a reload that changed
+  // the muscles is saved the same way.
   Status save_recording(const std::string& path, const std::string& name = "recording");
+  const std::string& notice() const { return notice_; }  // what the last reload did to a recording
 
   // Runs a session-level script step (everything but click, screenshot and quit, which need the
   // window): false with an error when its muscle is unknown or its value is out of range.
@@ -119,7 +128,7 @@ class Session {
  private:
   Session(Skeleton skeleton, std::shared_ptr<const Clip> clip) : skeleton_(std::move(skeleton)), clip_(std::move(clip)) {}
   void refresh();
-  Status load(bool keep_state);
+  Status reload();
 
   Skeleton skeleton_;
   std::shared_ptr<const Clip> clip_;
@@ -127,6 +136,8 @@ class Session {
   FileStamp model_stamp_, clip_stamp_;
   Diagnostics errors_;
   DrawList list_;
+  std::optional<ClipDesc> pending_take_;  // a recording stopped by a reload, not yet saved
+  std::string notice_;
 };
 
 }  // namespace sinew::viewer

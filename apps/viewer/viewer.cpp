@@ -37,6 +37,7 @@ constexpr const char* kHelp =
     "  X                  relax all (release every muscle)\n"
     "  Space              play / pause       Left / Right           step 1/30 s back / on\n"
     "  L                  loop on / off      [ / ]                  slower / faster\n"
+    "  A / D, W / S       orbit left / right, up / down           + / -   zoom in / out\n"
     "  F                  frame the body     R                      reset the view\n"
     "  1-6                layers: muscles, bones, joints, tendons, grid, shadows\n"
     "  P                  screenshot         Esc                    clear the selection\n"
@@ -54,7 +55,9 @@ struct App {
   RenderOptions render;
   OrbitCamera camera, home;
   Mouse mouse;
-  bool help = false, contract_key = false;
+  bool help = false;
+  int contract_key = -1;  // the muscle C holds, or -1
+  std::string filter;     // of the muscle list
   int screenshots = 0;
   std::string clip_path, record_path = "recording.xml", message;
   float translate[3] = {0, 0, 0}, euler[3] = {0, 0, 0}, scale = 1;
@@ -116,6 +119,7 @@ void App::panel() {
     ImGui::PopStyleColor();
   }
   if (!message.empty()) ImGui::TextWrapped("%s", message.c_str());
+  if (!s.notice().empty()) ImGui::TextWrapped("%s", s.notice().c_str());
 
   if (ImGui::CollapsingHeader("Clip", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::InputText("##clip", &clip_path);
@@ -131,13 +135,13 @@ void App::panel() {
       ImGui::SameLine();
       float speed = static_cast<float>(s.speed);
       ImGui::SetNextItemWidth(120);
-      if (ImGui::SliderFloat("Speed", &speed, 0.05f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) s.speed = speed;
+      if (ImGui::SliderFloat("Speed", &speed, 0.05f, 8.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) s.speed = speed;
       float t = static_cast<float>(s.time());
       if (ImGui::SliderFloat("Time", &t, 0.0f, static_cast<float>(clip->duration), "%.3f s")) s.seek(t);
       if (ImGui::TreeNode("Tracks")) {
         for (int k = 0; k < clip->track_count(); ++k) {
           const int m = clip->track_muscle[k];
-          ImGui::Text("%-16s %.3f%s", rig.muscle_id[m].c_str(), sample_track(*clip, k, s.time()),
+          ImGui::Text("%-16s %.3f%s", rig.muscle_id[m].c_str(), sample_track(*clip, k, clip_time(*clip, s.time())),
                       s.skeleton().overridden(m) ? "  (held by a slider)" : "");
         }
         ImGui::TreePop();
@@ -148,7 +152,6 @@ void App::panel() {
   }
 
   if (ImGui::CollapsingHeader("Muscles", ImGuiTreeNodeFlags_DefaultOpen)) {
-    static std::string filter;
     ImGui::SetNextItemWidth(180);
     ImGui::InputTextWithHint("##filter", "filter by name", &filter);
     ImGui::SameLine();
@@ -188,6 +191,13 @@ void App::panel() {
     ImGui::InputText("file", &record_path);
     if (!s.recorder.active()) {
       if (ImGui::Button("Start recording")) s.start_recording();
+      if (!s.notice().empty()) {
+        ImGui::SameLine();
+        if (ImGui::Button("Save the stopped take")) {
+          const Status st = s.save_recording(record_path);
+          message = st ? "saved " + record_path : format(st.errors().front());
+        }
+      }
     } else {
       ImGui::Text("recording: %.2f s", s.recorder.duration());
       if (ImGui::Button("Stop and save")) {
@@ -244,14 +254,26 @@ void App::overlay() {
 void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
   ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
   App& app = *static_cast<App*>(glfwGetWindowUserPointer(w));
-  if (ImGui::GetIO().WantCaptureKeyboard) return;
   Session& s = *app.session;
-  if (key == GLFW_KEY_C) {
-    if (action == GLFW_PRESS && s.selected >= 0) s.set_command(s.selected, 1.0), app.contract_key = true;
-    if (action == GLFW_RELEASE && app.contract_key) s.release(s.selected), app.contract_key = false;
+  // C lets go of the muscle it took, whatever is selected or focused by then.
+  if (key == GLFW_KEY_C && action == GLFW_RELEASE && app.contract_key >= 0) {
+    s.release(app.contract_key);
+    app.contract_key = -1;
     return;
   }
-  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  if (ImGui::GetIO().WantCaptureKeyboard) return;
+  if (key == GLFW_KEY_C) {
+    if (action == GLFW_PRESS && s.selected >= 0) {
+      s.set_command(s.selected, 1.0);
+      app.contract_key = s.selected;
+    }
+    return;
+  }
+  // Held keys repeat only what moves by steps: seeking, orbiting, zooming.
+  const bool stepping = key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT || key == GLFW_KEY_A || key == GLFW_KEY_D ||
+                        key == GLFW_KEY_W || key == GLFW_KEY_S || key == GLFW_KEY_EQUAL || key == GLFW_KEY_MINUS ||
+                        key == GLFW_KEY_KP_ADD || key == GLFW_KEY_KP_SUBTRACT;
+  if (action != GLFW_PRESS && !(action == GLFW_REPEAT && stepping)) return;
   RenderLayers& l = app.render.layers;
   switch (key) {
     case GLFW_KEY_X: s.relax_all(); break;
@@ -260,7 +282,15 @@ void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
     case GLFW_KEY_RIGHT: s.seek(s.time() + 1.0 / 30); break;
     case GLFW_KEY_L: s.loop = !s.loop; break;
     case GLFW_KEY_LEFT_BRACKET: s.speed = std::max(0.05, s.speed / 1.25); break;
-    case GLFW_KEY_RIGHT_BRACKET: s.speed = std::min(4.0, s.speed * 1.25); break;
+    case GLFW_KEY_RIGHT_BRACKET: s.speed = std::min(8.0, s.speed * 1.25); break;
+    case GLFW_KEY_A: app.camera.yaw -= 5; break;
+    case GLFW_KEY_D: app.camera.yaw += 5; break;
+    case GLFW_KEY_W: app.camera.pitch = std::min(89.0, app.camera.pitch + 5); break;
+    case GLFW_KEY_S: app.camera.pitch = std::max(-89.0, app.camera.pitch - 5); break;
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD: app.camera.distance /= 1.1; break;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT: app.camera.distance *= 1.1; break;
     case GLFW_KEY_F: app.frame_body(); break;
     case GLFW_KEY_R: app.camera = app.home; break;
     case GLFW_KEY_1: l.muscles = !l.muscles; break;
@@ -331,19 +361,30 @@ void print(const Diagnostics& d) {
   for (const Diagnostic& e : d) std::fprintf(stderr, "%s\n", (e.file.empty() ? "sinew: " + format(e) : format(e)).c_str());
 }
 
+int fail(const Diagnostics& d) {
+  print(d);
+  return 2;
+}
+
 }  // namespace
 
 int run_viewer(const ViewerOptions& o) {
   // Everything that can be checked without a window first: the files and the script.
   Result<std::unique_ptr<Session>> opened = Session::open(o.model, o.clip);
-  if (!opened) return print(opened.errors()), 2;
+  if (!opened) return fail(opened.errors());
   std::vector<ScriptStep> script;
   if (!o.script.empty()) {
     Result<std::string> text = read_text_file(o.script);
-    if (!text) return print(text.errors()), 2;
+    if (!text) return fail(text.errors());
     Result<std::vector<ScriptStep>> steps = parse_script(text.value(), o.script);
-    if (!steps) return print(steps.errors()), 2;
+    if (!steps) return fail(steps.errors());
     script = std::move(steps.value());
+    for (const ScriptStep& st : script) {
+      if (o.frames > 0 && st.frame >= o.frames) {
+        std::fprintf(stderr, "%s:%d:%d: warning: frame %lld comes after the last of --frames %lld; it will not run\n",
+                     o.script.c_str(), st.loc.line, st.loc.column, st.frame, o.frames);
+      }
+    }
   }
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
@@ -458,7 +499,10 @@ int run_viewer(const ViewerOptions& o) {
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       for (const std::string& path : shots) {
-        if (Status r = app.screenshot(path); !r) print(r.errors()), status = 1;
+        if (Status r = app.screenshot(path); !r) {
+          print(r.errors());
+          status = 1;
+        }
       }
       glfwSwapBuffers(app.window);
       if (quit) break;

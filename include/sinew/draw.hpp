@@ -5,7 +5,6 @@
 
 #include <limits>
 #include <optional>
-#include <optional>
 #include <vector>
 
 #include "sinew/math.hpp"

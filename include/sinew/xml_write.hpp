@@ -1,5 +1,6 @@
 // Writing skeletons and clips as XML (docs/format.md), the inverse of xml.hpp's readers: what is
-// written reads back into the same description, every number exactly (shortest round-trip form).
+// written reads back into the same description, every number exactly (shortest round-trip form;
+// -0 is written as 0).
 #pragma once
 
 #include <string>

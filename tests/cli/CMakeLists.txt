@@ -128,7 +128,8 @@ add_dependencies(sinew_render_test sinew)
 # Mesa's drivers keep a few allocations to process exit, which LeakSanitizer would report in the
 # sanitizer build; leak checking stays on for every other test.
 gtest_discover_tests(sinew_render_test DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS render TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+                     PROPERTIES LABELS render TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0"
+                                RESOURCE_LOCK display)  # one virtual X server at a time
 
 # export: bad arguments fail with exit 2 before any work, and leave no file behind.
 sinew_cli_test(export_help EXIT 0 STDOUT "glTF 2.0.*BVH.*--animation.*--fps.*OUT.gltf, OUT.glb or OUT.bvh.*--start.*--end" ARGS export --help)

@@ -219,10 +219,11 @@ TEST(Render, GoldenImages) {
 }
 
 TEST(Render, NoModelDrawsTheBundledHumanWaving) {
+  // The same picture as the human_wave golden case's arguments give, both drawn in this run.
   const Image img = render("--size 192x108", "default");
-  const Image want = read_png(std::string(SINEW_GOLDEN_DIR) + "/human_wave.png");
+  const Image want = render(kModels + "/human.xml --animation " + kModels + "/clips/wave.xml --time 1.25 --size 192x108", "wave");
   ASSERT_FALSE(img.rgb.empty());
-  EXPECT_EQ(img.rgb, want.rgb);  // the same picture as the human_wave case, made this run
+  EXPECT_EQ(img.rgb, want.rgb);
 }
 
 TEST(Render, OutputsThatCannotBeWrittenFailFirst) {
@@ -233,18 +234,24 @@ TEST(Render, OutputsThatCannotBeWrittenFailFirst) {
   EXPECT_TRUE(std::filesystem::is_directory(dir + "/folder.png"));
   std::filesystem::create_symlink("/dev/null", dir + "/null.png");
   EXPECT_EQ(run("render " + kModels + "/arm.xml -o " + dir + "/null.png"), 2);  // a device
-  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+  EXPECT_TRUE(std::filesystem::is_symlink(dir + "/null.png"));  // not replaced by a picture
   std::filesystem::remove_all(dir);
 }
 
 // `sinew view`, the real window under Xvfb (a virtual X server) for a few scripted frames.
 std::string run_output(const std::string& cmd, int& status) {
   std::string out;
-  if (std::FILE* p = ::popen((cmd + " 2>&1").c_str(), "r")) {
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
-    const int w = ::pclose(p);
-    status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
+  // xvfb-run exits 5 when it cannot clean up its own temporary folder after the command ran (seen
+  // once on a loaded machine); that says nothing about sinew, so such a run is made again, once.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    out.clear();
+    if (std::FILE* p = ::popen((cmd + " 2>&1").c_str(), "r")) {
+      char buf[512];
+      while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+      const int w = ::pclose(p);
+      status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
+    }
+    if (!(status == 5 && cmd.rfind("xvfb-run", 0) == 0)) break;
   }
   return out;
 }
@@ -317,7 +324,7 @@ TEST(Viewer, BadScriptsAndFilesFailBeforeAWindow) {
   // A script naming a muscle the model lacks stops the run with its place.
   const std::string typo = write_text("sinew_view_typo.txt", "1 contract bicep\n");
   out = run_output(kXvfb + SINEW_BIN + " view " + kModels + "/arm.xml --size 320x180 --frames 10 --script " + typo, status);
-  EXPECT_EQ(status, 2);
+  EXPECT_EQ(status, 2) << out;
   EXPECT_NE(out.find("sinew_view_typo.txt:1:3: error: unknown muscle 'bicep' (did you mean 'biceps'?)"), std::string::npos) << out;
 }
 

@@ -122,9 +122,10 @@ TEST(ViewerSession, RecordingPlaysBackTheSameMotion) {
   for (int i = 0; i < 150; ++i) {
     if (i == 5) s->set_command(biceps, 1.0);                  // a key held down
     if (i > 20 && i < 60) s->set_command(flexor, (i - 20) / 40.0);  // a slider dragged
+    if (i == 85) s->set_command(flexor, 0.9);                 // a jump at an empty frame (i % 17 == 0)
     if (i == 70) s->release(biceps);                          // the key let go
     if (i == 100) s->relax_all();
-    const double dt = i % 3 == 0 ? 1.0 / 50 : 1.0 / 70;       // uneven frames
+    const double dt = i % 3 == 0 ? 1.0 / 50 : i % 17 == 0 ? 0.0 : 1.0 / 70;  // uneven frames, some empty
     s->step(dt);
     dts.push_back(dt);
     ends.emplace_back(s->skeleton().state().end);
@@ -154,6 +155,60 @@ TEST(ViewerSession, RecordingPlaysBackTheSameMotion) {
   std::size_t keys = 0;
   for (const auto& t : checked.value().clip->tracks) keys += t.keys.size();
   EXPECT_LT(keys, 60u);
+}
+
+// A looping clip's play head stays on the clip, so the timeline and stopping agree with it.
+TEST(ViewerSession, LoopingClipsKeepThePlayHeadOnTheClip) {
+  TempDir dir("sinew_viewer_looping");
+  std::string looping = kCurl;
+  looping.replace(looping.find("loop=\"false\""), 12, "loop=\"true\"");
+  auto s = open_or_fail(dir.write("arm.xml", kSlowArm), dir.write("curl.xml", looping));
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->loop);
+  for (int i = 0; i < 5; ++i) s->step(0.3);  // 1.5 s of a 1 s clip
+  EXPECT_NEAR(s->time(), 0.5, 1e-12);
+  s->loop = false;
+  s->step(0.3);
+  EXPECT_NEAR(s->time(), 0.8, 1e-12);  // plays on to the end, not stopping at once
+  EXPECT_TRUE(s->playing);
+  s->step(0.3);
+  EXPECT_DOUBLE_EQ(s->time(), 1.0);
+  EXPECT_FALSE(s->playing);
+}
+
+TEST(ViewerSession, AFailedSaveKeepsTheRecording) {
+  TempDir dir("sinew_viewer_failed_save");
+  auto s = open_or_fail(dir.write("arm.xml", kSlowArm));
+  ASSERT_TRUE(s);
+  s->start_recording();
+  s->set_command(0, 1.0);
+  s->step(0.1);
+  EXPECT_FALSE(s->save_recording((dir.path / "no" / "such" / "take.xml").string()));
+  EXPECT_TRUE(s->recorder.active());
+  ASSERT_TRUE(s->save_recording((dir.path / "take.xml").string()));
+  EXPECT_FALSE(s->recorder.active());
+  EXPECT_FALSE(s->save_recording((dir.path / "again.xml").string()));  // nothing left to save
+}
+
+TEST(ViewerSession, AReloadThatChangesTheMusclesStopsTheTakeForSaving) {
+  TempDir dir("sinew_viewer_reload_take");
+  const std::string model = dir.write("arm.xml", kSlowArm);
+  auto s = open_or_fail(model);
+  ASSERT_TRUE(s);
+  s->start_recording();
+  s->set_command(s->rig().muscle_index.find("flexor"), 0.7);
+  s->step(0.2);
+  std::string renamed = kSlowArm;
+  renamed.replace(renamed.find("id=\"flexor\""), 11, "id=\"wrist_flexor\"");
+  rewrite(model, renamed);
+  EXPECT_TRUE(s->poll_files());
+  EXPECT_FALSE(s->recorder.active());
+  EXPECT_FALSE(s->notice().empty());
+  const std::string out = (dir.path / "take.xml").string();
+  ASSERT_TRUE(s->save_recording(out));
+  Result<std::string> text = read_text_file(out);
+  ASSERT_TRUE(text);
+  EXPECT_NE(text.value().find("muscle=\"flexor\""), std::string::npos);  // named as it was recorded
 }
 
 TEST(ViewerSession, ClickingPicksTheMuscleUnderTheCursor) {
