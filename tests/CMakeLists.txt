@@ -8,6 +8,7 @@ add_executable(sinew_tests
   core/clip_test.cpp
   core/skeleton_test.cpp
   core/draw_test.cpp
+  core/batch_test.cpp
   io/text_test.cpp
   io/xml_test.cpp
   models_test.cpp)

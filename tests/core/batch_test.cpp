@@ -1,0 +1,255 @@
+#include "sinew/batch.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "sinew/solver.hpp"
+#include "test_util.hpp"
+
+namespace sinew {
+namespace {
+
+// The rest pose's largest extent, model units: the scale of "within 1e-5 of model size".
+double model_size(const Rig& rig) {
+  Vec3 lo(1e300), hi(-1e300);
+  for (int b = 0; b < rig.bone_count(); ++b) {
+    for (const Vec3& p : {rig.bone_rest_start[b], rig.bone_rest_end[b]}) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  }
+  return glm::length(hi - lo);
+}
+
+Quat random_rotation(std::mt19937& rng) {
+  std::normal_distribution<double> n(0, 1);
+  return glm::normalize(Quat(n(rng), n(rng), n(rng), n(rng)));
+}
+
+// A command that sometimes holds 0 or 1 (so activations saturate) and sometimes anything between.
+double random_command(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const double pick = u(rng);
+  return pick < 0.25 ? 0.0 : pick < 0.5 ? 1.0 : static_cast<double>(static_cast<float>(u(rng)));
+}
+
+struct Crowd {
+  std::vector<State> state;
+  std::vector<BodyTransform> body;
+};
+
+// Everything the batch writes for one character against the single-skeleton path.
+void expect_same_pose(const Rig& rig, const BatchRig& br, BatchBuffers& buf, const Crowd& crowd,
+                      const std::string& where) {
+  const double size = model_size(rig);
+  std::vector<BoneSegment> bones(rig.bone_count());
+  std::vector<Ellipsoid> muscles(rig.muscle_count());
+  double worst = 0.0, worst_rot = 0.0;
+  for (int k = 0; k < buf.characters; ++k) {
+    const State& s = crowd.state[k];
+    const BodyTransform& body = crowd.body[k];
+    const double tol = 1e-5 * size * body.scale;
+    bone_segments(rig, s, body, bones);
+    muscle_ellipsoids(rig, s, body, muscles);
+    for (int b = 0; b < rig.bone_count(); ++b) {
+      const double ds = glm::length(batch_vec3(buf.bone_start, k, b, br.bones) - bones[b].start);
+      const double de = glm::length(batch_vec3(buf.bone_end, k, b, br.bones) - bones[b].end);
+      const Quat q = batch_quat(buf.bone_rotation, k, b, br.bones);
+      const Quat r = bone_world_rotation(s, body, b);
+      const double dq = glm::length(glm::dvec4(q.x - r.x, q.y - r.y, q.z - r.z, q.w - r.w));
+      worst = std::max({worst, ds / tol, de / tol});
+      worst_rot = std::max(worst_rot, dq);
+      ASSERT_LE(ds, tol) << where << " character " << k << " bone " << rig.bone_id[b] << " start";
+      ASSERT_LE(de, tol) << where << " character " << k << " bone " << rig.bone_id[b] << " end";
+      ASSERT_LE(dq, 1e-5) << where << " character " << k << " bone " << rig.bone_id[b] << " rotation";
+    }
+    for (int m = 0; m < rig.muscle_count(); ++m) {
+      const Ellipsoid& e = muscles[m];
+      const double dc = glm::length(batch_vec3(buf.muscle_center, k, m, br.muscles) - e.center);
+      const double dr = glm::length(batch_vec3(buf.muscle_radii, k, m, br.muscles) - e.radii);
+      const Quat q = batch_quat(buf.muscle_rotation, k, m, br.muscles);
+      const Quat& r = e.rotation;
+      const double dq = glm::length(glm::dvec4(q.x - r.x, q.y - r.y, q.z - r.z, q.w - r.w));
+      ASSERT_LE(dc, tol) << where << " character " << k << " muscle " << rig.muscle_id[m] << " center";
+      ASSERT_LE(dr, tol) << where << " character " << k << " muscle " << rig.muscle_id[m] << " radii";
+      ASSERT_LE(dq, 1e-5) << where << " character " << k << " muscle " << rig.muscle_id[m] << " rotation";
+    }
+  }
+  ::testing::Test::RecordProperty("worst_" + where, std::to_string(worst) + " of tolerance, rotation " +
+                                       std::to_string(worst_rot));
+}
+
+// A crowd of a size that leaves the last block partly filled, each with its own body transform.
+Crowd make_crowd(const Rig& rig, int n, std::mt19937& rng) {
+  const double size = model_size(rig);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Crowd c;
+  for (int k = 0; k < n; ++k) {
+    c.state.push_back(make_state(rig));
+    BodyTransform b;
+    if (k % 5 != 0) {  // every fifth stays at identity
+      b.translation = 2.0 * size * Vec3(u(rng), u(rng), u(rng));
+      b.rotation = random_rotation(rng);
+      b.scale = std::exp(0.7 * u(rng));
+    }
+    c.body.push_back(b);
+  }
+  return c;
+}
+
+// Random commands over many steps, for every bundled model: the batch against sinew::update
+// followed by bone_segments and muscle_ellipsoids, character by character.
+TEST(Batch, MatchesTheSingleSkeletonPathOnEveryBundledModel) {
+  for (const std::string& path : test::bundled_models()) {
+    const auto rig = test::load_or_fail(path);
+    ASSERT_NE(rig, nullptr);
+    const BatchRig br = make_batch_rig(*rig);
+    std::mt19937 rng(7);
+    constexpr int kCharacters = 17;  // two blocks, the second with one character
+    Crowd crowd = make_crowd(*rig, kCharacters, rng);
+    BatchBuffers buf = make_batch_buffers(br, kCharacters);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (double dt : {1.0 / 60, 1.0 / 240}) {
+      const BatchStep step = make_batch_step(br, dt);
+      for (int i = 0; i < 150; ++i) {
+        for (int k = 0; k < kCharacters; ++k) {
+          for (int m = 0; m < rig->muscle_count(); ++m) {
+            // Commands change now and then, so activations also settle toward held values.
+            if (u(rng) < 0.15) {
+              const double c = random_command(rng);
+              crowd.state[k].command[m] = c;
+              batch_set(buf.command, k, m, br.muscles, static_cast<float>(c));
+            }
+          }
+          update(*rig, crowd.state[k], dt);
+        }
+        batch_update(br, step, kCharacters, buf.input(crowd.body), buf.pose());
+        if (i % 10 == 9) {
+          expect_same_pose(*rig, br, buf, crowd, rig->name);
+          if (HasFatalFailure()) return;
+        }
+      }
+    }
+  }
+}
+
+// Given activations skip the dynamics: the batch against solve_tendons and update_bones.
+TEST(Batch, GivenActivationsMatchTheSingleSkeletonPath) {
+  for (const std::string& path : test::bundled_models()) {
+    const auto rig = test::load_or_fail(path);
+    ASSERT_NE(rig, nullptr);
+    const BatchRig br = make_batch_rig(*rig);
+    std::mt19937 rng(11);
+    constexpr int kCharacters = 11;  // a full block and a partial one of three
+    Crowd crowd = make_crowd(*rig, kCharacters, rng);
+    BatchBuffers buf = make_batch_buffers(br, kCharacters);
+    const BatchStep step = make_batch_step(br, 1.0 / 60);
+    for (int i = 0; i < 20; ++i) {
+      for (int k = 0; k < kCharacters; ++k) {
+        for (int m = 0; m < rig->muscle_count(); ++m) {
+          const double a = random_command(rng);
+          crowd.state[k].activation[m] = a;
+          batch_set(buf.activation, k, m, br.muscles, static_cast<float>(a));
+        }
+        solve_tendons(*rig, crowd.state[k]);
+        update_bones(*rig, crowd.state[k]);
+      }
+      BatchInput in = buf.input(crowd.body);
+      in.command = {};
+      batch_update(br, step, kCharacters, in, buf.pose());
+      expect_same_pose(*rig, br, buf, crowd, rig->name);
+      if (HasFatalFailure()) return;
+    }
+  }
+}
+
+// The paper's arm, analytically: a fully contracted instant biceps closes the elbow to its
+// min_angle, so the forearm end lies at the law-of-cosines distance from the shoulder.
+TEST(Batch, ArmClosesToItsMinAngle) {
+  const auto rig = test::rig_from(test::kArmXml);
+  ASSERT_NE(rig, nullptr);
+  const BatchRig br = make_batch_rig(*rig);
+  BatchBuffers buf = make_batch_buffers(br, 2);
+  for (int k = 0; k < 2; ++k) batch_set(buf.command, k, rig->muscle_index.find("biceps"), 2, 1.0f);
+  batch_update(br, make_batch_step(br, 1.0 / 60), 2, buf.input(), buf.pose());
+  const double expected = side_by_angle(0.3, 0.3, 30 * kDegToRad);
+  for (int k = 0; k < 2; ++k) {
+    const Vec3 shoulder = batch_vec3(buf.bone_start, k, 0, 2);
+    const Vec3 hand = batch_vec3(buf.bone_end, k, 1, 2);
+    EXPECT_NEAR(glm::length(hand - shoulder), expected, 1e-6);
+    EXPECT_NEAR(batch_vec3(buf.bone_start, k, 1, 2).y, 1.2, 1e-6);  // the elbow stays put
+  }
+}
+
+// Threads split whole blocks and every block is computed the same way: 1, 2 and 5 threads give
+// the same bits.
+TEST(Batch, DeterministicWhateverTheThreadCount) {
+  const auto rig = test::load_or_fail(test::models_dir() + "/centipede.xml");
+  ASSERT_NE(rig, nullptr);
+  const BatchRig br = make_batch_rig(*rig);
+  constexpr int kCharacters = 517;
+  std::mt19937 rng(3);
+  const Crowd crowd = make_crowd(*rig, kCharacters, rng);
+  std::vector<BatchBuffers> runs;
+  for (int threads : {1, 2, 5, 0}) {
+    BatchBuffers buf = make_batch_buffers(br, kCharacters);
+    std::mt19937 commands(5);
+    const BatchStep step = make_batch_step(br, 1.0 / 60);
+    for (int i = 0; i < 10; ++i) {
+      for (float& c : buf.command) c = static_cast<float>(random_command(commands));
+      batch_update(br, step, kCharacters, buf.input(crowd.body), buf.pose(), threads);
+    }
+    runs.push_back(std::move(buf));
+  }
+  const auto same = [](const std::vector<float>& a, const std::vector<float>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+  };
+  for (std::size_t r = 1; r < runs.size(); ++r) {
+    EXPECT_TRUE(same(runs[0].activation, runs[r].activation)) << "run " << r;
+    EXPECT_TRUE(same(runs[0].bone_end, runs[r].bone_end)) << "run " << r;
+    EXPECT_TRUE(same(runs[0].bone_rotation, runs[r].bone_rotation)) << "run " << r;
+    EXPECT_TRUE(same(runs[0].muscle_center, runs[r].muscle_center)) << "run " << r;
+    EXPECT_TRUE(same(runs[0].muscle_rotation, runs[r].muscle_rotation)) << "run " << r;
+    EXPECT_TRUE(same(runs[0].muscle_radii, runs[r].muscle_radii)) << "run " << r;
+  }
+}
+
+// Empty muscle spans skip the ellipsoids and leave the bones as they would be.
+TEST(Batch, MusclesMayBeSkipped) {
+  const auto rig = test::rig_from(test::kChainXml);
+  ASSERT_NE(rig, nullptr);
+  const BatchRig br = make_batch_rig(*rig);
+  BatchBuffers all = make_batch_buffers(br, 9), bones_only = make_batch_buffers(br, 9);
+  for (std::size_t i = 0; i < all.command.size(); ++i) {
+    all.command[i] = bones_only.command[i] = static_cast<float>(i % 7) / 6.0f;
+  }
+  const BatchStep step = make_batch_step(br, 0.05);
+  batch_update(br, step, 9, all.input(), all.pose());
+  BatchPose pose = bones_only.pose();
+  pose.muscle_center = pose.muscle_rotation = pose.muscle_radii = {};
+  batch_update(br, step, 9, bones_only.input(), pose);
+  EXPECT_EQ(all.bone_end, bones_only.bone_end);
+  EXPECT_TRUE(std::all_of(bones_only.muscle_center.begin(), bones_only.muscle_center.end(),
+                          [](float x) { return x == 0.0f; }));
+}
+
+// The block layout: every (character, item, component) has its own slot, inside the field.
+TEST(Batch, LayoutIndicesAreDistinctAndInRange) {
+  constexpr int kCharacters = 19, kItems = 5, kComponents = 3;
+  std::vector<int> hits(batch_size(kCharacters, kItems, kComponents), 0);
+  for (int k = 0; k < kCharacters; ++k) {
+    for (int i = 0; i < kItems; ++i) {
+      for (int c = 0; c < kComponents; ++c) ++hits.at(batch_index(k, i, c, kItems, kComponents));
+    }
+  }
+  EXPECT_EQ(std::count(hits.begin(), hits.end(), 1), kCharacters * kItems * kComponents);
+  EXPECT_EQ(std::count(hits.begin(), hits.end(), 2), 0);
+}
+
+}  // namespace
+}  // namespace sinew
