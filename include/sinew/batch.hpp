@@ -66,6 +66,9 @@ struct BatchRig {
   std::vector<float> muscle_bulge;             // (muscles) radius gain per unit activation
   std::vector<double> muscle_activation_time;  // (muscles) seconds, 0 = instant
   std::vector<double> muscle_deactivation_time;  // (muscles) seconds, 0 = instant
+  std::vector<int> bone_muscle_start;          // (bones) range into bone_muscles
+  std::vector<int> bone_muscle_count;          // (bones)
+  std::vector<int> bone_muscles;               // (muscles) muscle indices grouped by bone
 };
 
 BatchRig make_batch_rig(const Rig& rig);
@@ -103,12 +106,21 @@ struct BatchInput {
   std::span<const BodyTransform> body;
 };
 
+// Which instruction set the update uses: the best this CPU has (AVX2+FMA on x86-64 when
+// present, chosen at run time) or the build's baseline. Both give the same results to float
+// precision, not to the bit (fused multiply-adds round once).
+enum class BatchIsa { best, baseline };
+
+// What `isa` resolves to on this CPU, e.g. "avx2+fma" or "baseline".
+const char* batch_isa_name(BatchIsa isa = BatchIsa::best);
+
 // Updates n characters: activations, tendons, bones, muscles, as sinew::update followed by
 // bone_segments and muscle_ellipsoids for each character. Allocates nothing. threads > 1 splits
 // the blocks over that many OpenMP threads (0 = OpenMP's default); the result is bit-identical
 // whatever the thread count, since each block is computed the same way by whichever thread.
 void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
-                  const BatchInput& in, const BatchPose& out, int threads = 1);
+                  const BatchInput& in, const BatchPose& out, int threads = 1,
+                  BatchIsa isa = BatchIsa::best);
 
 // Storage for n characters, allocated once by the caller; pose() views it for batch_update.
 struct BatchBuffers {

@@ -3,10 +3,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+
+// The lane vectors below never cross a public interface (all internal, all inlined), so the
+// ABI note GCC gives for passing 32-byte vectors without AVX does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace sinew {
 
@@ -24,14 +29,15 @@ void push(std::vector<float>& v, std::initializer_list<double> xs) {
   for (double x : xs) v.push_back(static_cast<float>(x));
 }
 
-// One block's body transforms, lane by lane.
+// One block's body transforms, lane by lane; identity past the last character.
 struct BlockBody {
   float t[3][W];  // translation
   float r[4][W];  // rotation w x y z
   float s[W];     // scale
 };
 
-void load_body(std::span<const BodyTransform> body, int first, int characters, BlockBody& out) {
+BlockBody load_body(std::span<const BodyTransform> body, int first, int characters) {
+  BlockBody out;
   for (int l = 0; l < W; ++l) {
     const int k = first + l;
     const BodyTransform b = body.empty() || k >= characters ? BodyTransform{} : body[k];
@@ -44,175 +50,71 @@ void load_body(std::span<const BodyTransform> body, int first, int characters, B
     out.r[3][l] = static_cast<float>(b.rotation.z);
     out.s[l] = static_cast<float>(b.scale);
   }
-}
-
-// v rotated by the unit quaternion (w, x, y, z): v + w t + u x t with t = 2 u x v.
-inline void rotate(float w, float x, float y, float z, float vx, float vy, float vz, float& ox,
-                   float& oy, float& oz) {
-  const float tx = 2.0f * (y * vz - z * vy);
-  const float ty = 2.0f * (z * vx - x * vz);
-  const float tz = 2.0f * (x * vy - y * vx);
-  ox = vx + w * tx + (y * tz - z * ty);
-  oy = vy + w * ty + (z * tx - x * tz);
-  oz = vz + w * tz + (x * ty - y * tx);
-}
-
-// One block of characters, one rig item at a time, lanes innermost. Every lane loop is
-// straight-line code with selects, so GCC turns each into a few vector instructions. L is how
-// many of the block's W lanes are computed: W for full blocks, fewer for a last, partial block
-// (one character alone is not charged for eight).
-template <int L>
-void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block,
-                  const BatchInput& in, const BatchPose& out, const BlockBody& body) {
-  const int M = rig.muscles, B = rig.bones;
-  float* __restrict act = in.activation.data() + block * M * W;
-
-  // Activations: the exact first-order response, its exp worked out per muscle in make_batch_step.
-  if (!in.command.empty()) {
-    const float* __restrict cmd = in.command.data() + block * M * W;
-    for (int m = 0; m < M; ++m) {
-      const float rise = step.rise[m], fall = step.fall[m];
-      float* __restrict a = act + m * W;
-      const float* __restrict c = cmd + m * W;
-      for (int l = 0; l < L; ++l) {
-        const float e = c[l] > a[l] ? rise : fall;
-        a[l] = c[l] + (a[l] - c[l]) * e;
-      }
-    }
-  }
-
-  float* const start = out.bone_start.data() + block * B * 3 * W;
-  float* const end = out.bone_end.data() + block * B * 3 * W;
-  float* const rot = out.bone_rotation.data() + block * B * 4 * W;
-  for (int b = 0; b < B; ++b) {
-    const int p = rig.bone_parent[b];
-    const int t = rig.bone_tendon[b];
-    float* __restrict qo = rot + b * 4 * W;
-    float* __restrict so = start + b * 3 * W;
-    float* __restrict eo = end + b * 3 * W;
-
-    // The parent's world rotation and this bone's start: the body's for a root.
-    if (p < 0) {
-      const float rx = rig.bone_root_start[3 * b], ry = rig.bone_root_start[3 * b + 1],
-                  rz = rig.bone_root_start[3 * b + 2];
-      for (int l = 0; l < L; ++l) {
-        float x, y, z;
-        rotate(body.r[0][l], body.r[1][l], body.r[2][l], body.r[3][l], rx, ry, rz, x, y, z);
-        so[0 * W + l] = body.t[0][l] + body.s[l] * x;
-        so[1 * W + l] = body.t[1][l] + body.s[l] * y;
-        so[2 * W + l] = body.t[2][l] + body.s[l] * z;
-        for (int c = 0; c < 4; ++c) qo[c * W + l] = body.r[c][l];
-      }
-    } else {
-      const float* __restrict qp = rot + p * 4 * W;
-      const float* __restrict ep = end + p * 3 * W;
-      for (int c = 0; c < 4; ++c) {
-        for (int l = 0; l < L; ++l) qo[c * W + l] = qp[c * W + l];
-      }
-      for (int c = 0; c < 3; ++c) {
-        for (int l = 0; l < L; ++l) so[c * W + l] = ep[c * W + l];
-      }
-    }
-
-    // The tendon turns this bone by its flexion about its axis, composed after the parent's turn.
-    if (t >= 0) {
-      float net[W] = {};
-      const int first = rig.tendon_muscle_start[t];
-      for (int k = first; k < first + rig.tendon_muscle_count[t]; ++k) {
-        const int m = rig.tendon_muscles[k];
-        const float sign = rig.muscle_sign[m];
-        const float* __restrict a = act + m * W;
-        for (int l = 0; l < L; ++l) net[l] += sign * a[l];
-      }
-      // Per-tendon constants in locals, so the lane loop has no loads to predicate.
-      float fr[4], ff[4], fe[4], P[4], Q[4];
-      for (int c = 0; c < 4; ++c) {
-        fr[c] = rig.tendon_factor_rest[4 * t + c];
-        ff[c] = rig.tendon_factor_flex[4 * t + c];
-        fe[c] = rig.tendon_factor_ext[4 * t + c];
-        P[c] = rig.tendon_p[4 * t + c];
-        Q[c] = rig.tendon_q[4 * t + c];
-      }
-      for (int l = 0; l < L; ++l) {
-        const float n = net[l];
-        const float k = std::min(std::abs(n), 1.0f);
-        const float j = 1.0f - k;
-        // One of kf, ke is exactly zero: the interpolation toward the limit the net points to.
-        const float kf = n >= 0.0f ? k : 0.0f;
-        const float ke = n >= 0.0f ? 0.0f : k;
-        const float f0 = j * fr[0] + kf * ff[0] + ke * fe[0];
-        const float f1 = j * fr[1] + kf * ff[1] + ke * fe[1];
-        const float f2 = j * fr[2] + kf * ff[2] + ke * fe[2];
-        const float f3 = j * fr[3] + kf * ff[3] + ke * fe[3];
-        const float ch = std::sqrt(f0 * f1);  // 2 sqrt(ab) cos(w/2)
-        const float sh = std::sqrt(f2 * f3);  // 2 sqrt(ab) sin(w/2)
-        // Relaxed (or balanced) muscles hold the rest angle exactly, as solve_tendons does.
-        const bool rest = n == 0.0f;
-        const float fw = rest ? 1.0f : ch * P[0] + sh * Q[0];
-        const float fx = rest ? 0.0f : ch * P[1] + sh * Q[1];
-        const float fy = rest ? 0.0f : ch * P[2] + sh * Q[2];
-        const float fz = rest ? 0.0f : ch * P[3] + sh * Q[3];
-        const float qw = qo[l], qx = qo[W + l], qy = qo[2 * W + l], qz = qo[3 * W + l];
-        const float nw = qw * fw - qx * fx - qy * fy - qz * fz;
-        const float nx = qw * fx + qx * fw + qy * fz - qz * fy;
-        const float ny = qw * fy - qx * fz + qy * fw + qz * fx;
-        const float nz = qw * fz + qx * fy - qy * fx + qz * fw;
-        // Both factors are unit to a few ulps, so one Newton step from 1 normalises exactly
-        // enough, with no sqrt or division.
-        const float g = 1.5f - 0.5f * (nw * nw + nx * nx + ny * ny + nz * nz);
-        qo[l] = nw * g;
-        qo[W + l] = nx * g;
-        qo[2 * W + l] = ny * g;
-        qo[3 * W + l] = nz * g;
-      }
-    }
-
-    const float vx = rig.bone_offset[3 * b], vy = rig.bone_offset[3 * b + 1],
-                vz = rig.bone_offset[3 * b + 2];
-    for (int l = 0; l < L; ++l) {
-      float x, y, z;
-      rotate(qo[l], qo[W + l], qo[2 * W + l], qo[3 * W + l], vx, vy, vz, x, y, z);
-      eo[l] = so[l] + body.s[l] * x;
-      eo[W + l] = so[W + l] + body.s[l] * y;
-      eo[2 * W + l] = so[2 * W + l] + body.s[l] * z;
-    }
-  }
-
-  if (out.muscle_center.empty()) return;
-  float* const center = out.muscle_center.data() + block * M * 3 * W;
-  float* const mrot = out.muscle_rotation.data() + block * M * 4 * W;
-  float* const radii = out.muscle_radii.data() + block * M * 3 * W;
-  for (int m = 0; m < M; ++m) {
-    const int b = rig.muscle_bone[m];
-    const float* __restrict so = start + b * 3 * W;
-    const float* __restrict eo = end + b * 3 * W;
-    const float* __restrict q = rot + b * 4 * W;
-    const float* __restrict a = act + m * W;
-    float* __restrict co = center + m * 3 * W;
-    float* __restrict ro = mrot + m * 4 * W;
-    float* __restrict ra = radii + m * 3 * W;
-    float f[4];
-    for (int c = 0; c < 4; ++c) f[c] = rig.bone_rest_frame[4 * b + c];
-    const float half = rig.bone_half_length[b], radius = rig.muscle_radius[m],
-                bulge = rig.muscle_bulge[m];
-    for (int c = 0; c < 3; ++c) {
-      for (int l = 0; l < L; ++l) co[c * W + l] = 0.5f * (so[c * W + l] + eo[c * W + l]);
-    }
-    for (int l = 0; l < L; ++l) {
-      const float qw = q[l], qx = q[W + l], qy = q[2 * W + l], qz = q[3 * W + l];
-      ro[l] = qw * f[0] - qx * f[1] - qy * f[2] - qz * f[3];
-      ro[W + l] = qw * f[1] + qx * f[0] + qy * f[3] - qz * f[2];
-      ro[2 * W + l] = qw * f[2] - qx * f[3] + qy * f[0] + qz * f[1];
-      ro[3 * W + l] = qw * f[3] + qx * f[2] - qy * f[1] + qz * f[0];
-      const float r = body.s[l] * radius * (1.0f + bulge * a[l]);
-      ra[l] = body.s[l] * half;
-      ra[W + l] = r;
-      ra[2 * W + l] = r;
-    }
-  }
+  return out;
 }
 
 }  // namespace
+
+// The kernel for the baseline target (SSE2 on x86-64, or what -march gives).
+#if defined(__AVX__)
+#define SINEW_BATCH_VL 8
+#else
+#define SINEW_BATCH_VL 4
+#endif
+namespace {
+namespace base {
+#include "batch_kernel.inc"
+}  // namespace base
+}  // namespace
+#undef SINEW_BATCH_VL
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX2__)
+// The same kernel for AVX2 + FMA, picked at run time: twice the lanes an instruction and fused
+// multiply-adds, on the CPUs that have them, with no -march needed at build time.
+#define SINEW_BATCH_AVX2 1
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+#define SINEW_BATCH_VL 8
+namespace {
+namespace avx2 {
+#include "batch_kernel.inc"
+}  // namespace avx2
+}  // namespace
+#undef SINEW_BATCH_VL
+#pragma GCC pop_options
+#endif
+
+namespace {
+
+using Kernel = void (*)(const BatchRig&, const BatchStep&, std::size_t, const BatchInput&,
+                        const BatchPose&, const BlockBody&);
+
+Kernel best_kernel() {
+#ifdef SINEW_BATCH_AVX2
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return avx2::update_block;
+#endif
+  return base::update_block;
+}
+
+Kernel kernel_for(BatchIsa isa) {
+  static const Kernel best = best_kernel();
+  return isa == BatchIsa::baseline ? base::update_block : best;
+}
+
+}  // namespace
+
+const char* batch_isa_name(BatchIsa isa) {
+#ifdef SINEW_BATCH_AVX2
+  if (kernel_for(isa) == avx2::update_block) return "avx2+fma";
+#endif
+#if defined(__AVX512F__)
+  return "baseline (avx512 by -march)";
+#elif defined(__AVX2__)
+  return "baseline (avx2 by -march)";
+#else
+  return "baseline";
+#endif
+}
 
 BatchRig make_batch_rig(const Rig& rig) {
   BatchRig r;
@@ -254,6 +156,14 @@ BatchRig make_batch_rig(const Rig& rig) {
     push(r.muscle_bulge, {rig.muscle_bulge[m]});
   }
   r.muscle_bone = rig.muscle_bone;
+  // Muscles grouped by bone, so the bone loop writes each bone's muscles while it has the bone.
+  for (int b = 0; b < r.bones; ++b) {
+    r.bone_muscle_start.push_back(static_cast<int>(r.bone_muscles.size()));
+    for (int m = 0; m < r.muscles; ++m) {
+      if (rig.muscle_bone[m] == b) r.bone_muscles.push_back(m);
+    }
+    r.bone_muscle_count.push_back(static_cast<int>(r.bone_muscles.size()) - r.bone_muscle_start.back());
+  }
   r.muscle_activation_time = rig.muscle_activation_time;
   r.muscle_deactivation_time = rig.muscle_deactivation_time;
   return r;
@@ -272,7 +182,7 @@ BatchStep make_batch_step(const BatchRig& rig, double dt) {
 }
 
 void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
-                  const BatchInput& in, const BatchPose& out, int threads) {
+                  const BatchInput& in, const BatchPose& out, int threads, BatchIsa isa) {
   SINEW_ASSERT(characters >= 0 && threads >= 0);
   SINEW_ASSERT(step.rise.size() == static_cast<std::size_t>(rig.muscles));
   SINEW_ASSERT(in.command.empty() || in.command.size() == batch_size(characters, rig.muscles, 1));
@@ -286,25 +196,20 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
                             out.muscle_rotation.size() == batch_size(characters, rig.muscles, 4) &&
                             out.muscle_radii.size() == batch_size(characters, rig.muscles, 3)));
   const int blocks = batch_blocks(characters);
+  const Kernel kernel = kernel_for(isa);
+  const auto run = [&](int k) {
+    kernel(rig, step, static_cast<std::size_t>(k), in, out,
+                 load_body(in.body, k * W, characters));
+  };
 #ifdef _OPENMP
   const int team = threads == 0 ? omp_get_max_threads() : threads;
-#pragma omp parallel for schedule(static) num_threads(team) if (team > 1 && blocks > 1)
-#endif
-  for (int k = 0; k < blocks; ++k) {
-    BlockBody body;
-    load_body(in.body, k * W, characters, body);
-    const int left = characters - k * W;
-    const std::size_t block = static_cast<std::size_t>(k);
-    if (left >= 5) {
-      update_block<W>(rig, step, block, in, out, body);
-    } else if (left >= 3) {
-      update_block<4>(rig, step, block, in, out, body);
-    } else if (left == 2) {
-      update_block<2>(rig, step, block, in, out, body);
-    } else {
-      update_block<1>(rig, step, block, in, out, body);
-    }
+  if (team > 1 && blocks > 1) {
+#pragma omp parallel for schedule(static) num_threads(team)
+    for (int k = 0; k < blocks; ++k) run(k);
+    return;
   }
+#endif
+  for (int k = 0; k < blocks; ++k) run(k);
 }
 
 BatchPose BatchBuffers::pose() {

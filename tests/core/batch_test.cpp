@@ -45,7 +45,7 @@ struct Crowd {
 
 // Everything the batch writes for one character against the single-skeleton path.
 void expect_same_pose(const Rig& rig, const BatchRig& br, BatchBuffers& buf, const Crowd& crowd,
-                      const std::string& where) {
+                      const std::string& where, BatchIsa isa) {
   const double size = model_size(rig);
   std::vector<BoneSegment> bones(rig.bone_count());
   std::vector<Ellipsoid> muscles(rig.muscle_count());
@@ -80,8 +80,9 @@ void expect_same_pose(const Rig& rig, const BatchRig& br, BatchBuffers& buf, con
       ASSERT_LE(dq, 1e-5) << where << " character " << k << " muscle " << rig.muscle_id[m] << " rotation";
     }
   }
-  ::testing::Test::RecordProperty("worst_" + where, std::to_string(worst) + " of tolerance, rotation " +
-                                       std::to_string(worst_rot));
+  ::testing::Test::RecordProperty(
+      "worst_" + where + "_" + batch_isa_name(isa),
+      std::to_string(worst) + " of tolerance, rotation " + std::to_string(worst_rot));
 }
 
 // A crowd of a size that leaves the last block partly filled, each with its own body transform.
@@ -109,29 +110,32 @@ TEST(Batch, MatchesTheSingleSkeletonPathOnEveryBundledModel) {
     const auto rig = test::load_or_fail(path);
     ASSERT_NE(rig, nullptr);
     const BatchRig br = make_batch_rig(*rig);
-    std::mt19937 rng(7);
-    constexpr int kCharacters = 17;  // two blocks, the second with one character
-    Crowd crowd = make_crowd(*rig, kCharacters, rng);
-    BatchBuffers buf = make_batch_buffers(br, kCharacters);
-    std::uniform_real_distribution<double> u(0, 1);
-    for (double dt : {1.0 / 60, 1.0 / 240}) {
-      const BatchStep step = make_batch_step(br, dt);
-      for (int i = 0; i < 150; ++i) {
-        for (int k = 0; k < kCharacters; ++k) {
-          for (int m = 0; m < rig->muscle_count(); ++m) {
-            // Commands change now and then, so activations also settle toward held values.
-            if (u(rng) < 0.15) {
-              const double c = random_command(rng);
-              crowd.state[k].command[m] = c;
-              batch_set(buf.command, k, m, br.muscles, static_cast<float>(c));
+    for (BatchIsa isa : {BatchIsa::best, BatchIsa::baseline}) {
+      SCOPED_TRACE(batch_isa_name(isa));
+      std::mt19937 rng(7);
+      constexpr int kCharacters = 17;  // two blocks, the second with one character
+      Crowd crowd = make_crowd(*rig, kCharacters, rng);
+      BatchBuffers buf = make_batch_buffers(br, kCharacters);
+      std::uniform_real_distribution<double> u(0, 1);
+      for (double dt : {1.0 / 60, 1.0 / 240}) {
+        const BatchStep step = make_batch_step(br, dt);
+        for (int i = 0; i < 150; ++i) {
+          for (int k = 0; k < kCharacters; ++k) {
+            for (int m = 0; m < rig->muscle_count(); ++m) {
+              // Commands change now and then, so activations also settle toward held values.
+              if (u(rng) < 0.15) {
+                const double c = random_command(rng);
+                crowd.state[k].command[m] = c;
+                batch_set(buf.command, k, m, br.muscles, static_cast<float>(c));
+              }
             }
+            update(*rig, crowd.state[k], dt);
           }
-          update(*rig, crowd.state[k], dt);
-        }
-        batch_update(br, step, kCharacters, buf.input(crowd.body), buf.pose());
-        if (i % 10 == 9) {
-          expect_same_pose(*rig, br, buf, crowd, rig->name);
-          if (HasFatalFailure()) return;
+          batch_update(br, step, kCharacters, buf.input(crowd.body), buf.pose(), 1, isa);
+          if (i % 10 == 9) {
+            expect_same_pose(*rig, br, buf, crowd, rig->name, isa);
+            if (HasFatalFailure()) return;
+          }
         }
       }
     }
@@ -144,26 +148,29 @@ TEST(Batch, GivenActivationsMatchTheSingleSkeletonPath) {
     const auto rig = test::load_or_fail(path);
     ASSERT_NE(rig, nullptr);
     const BatchRig br = make_batch_rig(*rig);
-    std::mt19937 rng(11);
-    constexpr int kCharacters = 11;  // a full block and a partial one of three
-    Crowd crowd = make_crowd(*rig, kCharacters, rng);
-    BatchBuffers buf = make_batch_buffers(br, kCharacters);
-    const BatchStep step = make_batch_step(br, 1.0 / 60);
-    for (int i = 0; i < 20; ++i) {
-      for (int k = 0; k < kCharacters; ++k) {
-        for (int m = 0; m < rig->muscle_count(); ++m) {
-          const double a = random_command(rng);
-          crowd.state[k].activation[m] = a;
-          batch_set(buf.activation, k, m, br.muscles, static_cast<float>(a));
+    for (BatchIsa isa : {BatchIsa::best, BatchIsa::baseline}) {
+      SCOPED_TRACE(batch_isa_name(isa));
+      std::mt19937 rng(11);
+      constexpr int kCharacters = 11;  // a full block and a partial one of three
+      Crowd crowd = make_crowd(*rig, kCharacters, rng);
+      BatchBuffers buf = make_batch_buffers(br, kCharacters);
+      const BatchStep step = make_batch_step(br, 1.0 / 60);
+      for (int i = 0; i < 20; ++i) {
+        for (int k = 0; k < kCharacters; ++k) {
+          for (int m = 0; m < rig->muscle_count(); ++m) {
+            const double a = random_command(rng);
+            crowd.state[k].activation[m] = a;
+            batch_set(buf.activation, k, m, br.muscles, static_cast<float>(a));
+          }
+          solve_tendons(*rig, crowd.state[k]);
+          update_bones(*rig, crowd.state[k]);
         }
-        solve_tendons(*rig, crowd.state[k]);
-        update_bones(*rig, crowd.state[k]);
+        BatchInput in = buf.input(crowd.body);
+        in.command = {};
+        batch_update(br, step, kCharacters, in, buf.pose(), 1, isa);
+        expect_same_pose(*rig, br, buf, crowd, rig->name, isa);
+        if (HasFatalFailure()) return;
       }
-      BatchInput in = buf.input(crowd.body);
-      in.command = {};
-      batch_update(br, step, kCharacters, in, buf.pose());
-      expect_same_pose(*rig, br, buf, crowd, rig->name);
-      if (HasFatalFailure()) return;
     }
   }
 }

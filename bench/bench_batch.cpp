@@ -1,0 +1,131 @@
+// The crowd path (batch.hpp) on the human (25 bones, 20 hinges) and the 70-bone centipede:
+//   K1  one character, ns per update
+//   K2  1,024 characters: every array fits in cache
+//   K3  65,536 characters: the arrays come from memory
+// and, in the same run, a streaming copy (memcpy) of as many bytes as the K2/K3 update touches
+// (commands, activations, bodies, the whole pose), the memory bound K3 is measured against.
+// Single-threaded unless the name ends in /threads:N. A "joint" is a bone: one transform of
+// the hierarchy a frame.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <thread>
+
+#include "sinew/batch.hpp"
+#include "sinew/xml.hpp"
+
+namespace {
+
+std::shared_ptr<const sinew::Rig> load(const char* name) {
+  auto rig = sinew::load_rig(std::string(SINEW_MODELS_DIR) + "/" + name);
+  if (!rig) std::abort();
+  return rig.value();
+}
+
+struct Scene {
+  sinew::BatchRig rig;
+  sinew::BatchStep step;
+  sinew::BatchBuffers buf;
+  std::vector<float> other_command;  // a second set, swapped in every update
+  std::vector<sinew::BodyTransform> body;
+
+  // Bytes one update reads or writes.
+  std::size_t bytes() const {
+    const auto f = [](const std::vector<float>& v) { return v.size() * sizeof(float); };
+    return f(buf.command) + f(buf.activation) + f(buf.bone_start) + f(buf.bone_end) +
+           f(buf.bone_rotation) + f(buf.muscle_center) + f(buf.muscle_rotation) +
+           f(buf.muscle_radii) + body.size() * sizeof(sinew::BodyTransform);
+  }
+};
+
+Scene make_scene(const char* model, int characters) {
+  const auto rig = load(model);
+  Scene s{sinew::make_batch_rig(*rig), {}, {}, {}, {}};
+  s.step = sinew::make_batch_step(s.rig, 1.0 / 60);
+  s.buf = sinew::make_batch_buffers(s.rig, characters);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> u(0, 1);
+  for (float& c : s.buf.command) c = u(rng);
+  s.other_command.resize(s.buf.command.size());
+  for (float& c : s.other_command) c = u(rng);
+  for (int k = 0; k < characters; ++k) {
+    sinew::BodyTransform b;
+    b.translation = sinew::Vec3(k % 256, 0, k / 256);
+    b.rotation = sinew::Quat(std::cos(0.01 * k), 0, std::sin(0.01 * k), 0);
+    s.body.push_back(b);
+  }
+  return s;
+}
+
+void report(benchmark::State& bench, const Scene& s, int characters, int threads) {
+  const double updates = static_cast<double>(bench.iterations()) * characters;
+  const double joints = updates * s.rig.bones;
+  using C = benchmark::Counter;
+  bench.counters["ns_per_update"] = C(updates, C::kIsRate | C::kInvert);
+  bench.counters["ns_per_joint"] = C(joints * threads, C::kIsRate | C::kInvert);  // per core
+  bench.counters["joint_updates_per_s"] = C(joints, C::kIsRate);
+  bench.counters["chars_60hz_per_core"] = C(updates / 60.0 / threads, C::kIsRate);
+  bench.counters["bytes_per_update"] = static_cast<double>(s.bytes()) / characters;
+}
+
+void BM_Batch(benchmark::State& bench, const char* model, int characters, int threads) {
+  Scene s = make_scene(model, characters);
+  for (auto _ : bench) {
+    s.buf.command.swap(s.other_command);  // commands change every update
+    sinew::batch_update(s.rig, s.step, characters, s.buf.input(s.body), s.buf.pose(), threads);
+    benchmark::DoNotOptimize(s.buf.muscle_radii.data());
+    benchmark::ClobberMemory();
+  }
+  report(bench, s, characters, threads);
+}
+
+// The memory bound: memcpy of as many bytes as the update of the same scene touches.
+void BM_StreamCopy(benchmark::State& bench, const char* model, int characters) {
+  const Scene s = make_scene(model, characters);
+  const std::size_t n = s.bytes();
+  std::vector<char> from(n, 1), to(n, 0);
+  for (auto _ : bench) {
+    std::memcpy(to.data(), from.data(), n);
+    benchmark::DoNotOptimize(to.data());
+    benchmark::ClobberMemory();
+  }
+  bench.counters["ns_per_update"] = benchmark::Counter(
+      static_cast<double>(bench.iterations()) * characters,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  bench.SetBytesProcessed(static_cast<std::int64_t>(bench.iterations() * n));
+}
+
+constexpr int kK2 = 1024, kK3 = 65536;
+
+int cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_Batch, K1/human, "human.xml", 1, 1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Batch, K2/human, "human.xml", kK2, 1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Batch, K3/human, "human.xml", kK3, 1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_StreamCopy, K2/human, "human.xml", kK2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_StreamCopy, K3/human, "human.xml", kK3)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Batch, K1/centipede, "centipede.xml", 1, 1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Batch, K2/centipede, "centipede.xml", kK2, 1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Batch, K3/centipede, "centipede.xml", kK3, 1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_StreamCopy, K2/centipede, "centipede.xml", kK2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_StreamCopy, K3/centipede, "centipede.xml", kK3)->UseRealTime();
+// Multithreaded: OpenMP over every core of the machine (per-core counters divide by them).
+BENCHMARK_CAPTURE(BM_Batch, K2/human/threads:all, "human.xml", kK2,
+                  cores())->UseRealTime();
+BENCHMARK_CAPTURE(BM_Batch, K3/human/threads:all, "human.xml", kK3,
+                  cores())->UseRealTime();
+BENCHMARK_CAPTURE(BM_Batch, K3/centipede/threads:all, "centipede.xml", kK3,
+                  cores())->UseRealTime();
+
+// Where the crowd falls out of each cache level: the human from 8 to 65,536 characters.
+void BM_BatchSweep(benchmark::State& bench) {
+  BM_Batch(bench, "human.xml", static_cast<int>(bench.range(0)), 1);
+}
+BENCHMARK(BM_BatchSweep)->RangeMultiplier(4)->Range(8, kK3)->UseRealTime();
+
+BENCHMARK_MAIN();

@@ -1,0 +1,176 @@
+// The batch kernel, included by batch.cpp once per instruction set it is built for (the
+// target's baseline, and AVX2+FMA chosen at run time where the CPU has it). Inside each copy
+// SINEW_BATCH_VL says how many floats its vectors hold.
+
+// A lane vector: one float of VL characters, the kernel's register width (SINEW_BATCH_VL, set by
+// the includer: 4 for SSE2, 8 for AVX). GCC's vector extension gives straight vector code with
+// no runtime alias checks or loop epilogues that the auto-vectoriser would add to every small
+// loop; a block of W characters is W / VL of them.
+constexpr int VL = SINEW_BATCH_VL;
+static_assert(W % VL == 0);
+using V = float __attribute__((vector_size(VL * sizeof(float))));
+
+inline V load(const float* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(float* p, V v) { std::memcpy(p, &v, sizeof v); }
+inline V splat(float x) { return V{} + x; }
+inline V vsqrt(V x) {
+#if SINEW_BATCH_VL == 8
+  return __builtin_ia32_sqrtps256(x);
+#elif defined(__SSE__)
+  return __builtin_ia32_sqrtps(x);
+#else
+  V r;
+  for (int i = 0; i < VL; ++i) r[i] = std::sqrt(x[i]);
+  return r;
+#endif
+}
+
+struct V3 {
+  V x, y, z;
+};
+struct V4 {
+  V w, x, y, z;
+};
+
+inline V3 load3(const float* p) { return {load(p), load(p + W), load(p + 2 * W)}; }
+inline V4 load4(const float* p) { return {load(p), load(p + W), load(p + 2 * W), load(p + 3 * W)}; }
+inline void store3(float* p, const V3& v) {
+  store(p, v.x);
+  store(p + W, v.y);
+  store(p + 2 * W, v.z);
+}
+inline void store4(float* p, const V4& v) {
+  store(p, v.w);
+  store(p + W, v.x);
+  store(p + 2 * W, v.y);
+  store(p + 3 * W, v.z);
+}
+
+// a * b, the Hamilton product (apply b, then a); b the same for every lane.
+inline V4 mul(const V4& a, const float* b) {
+  return {a.w * b[0] - a.x * b[1] - a.y * b[2] - a.z * b[3],
+          a.w * b[1] + a.x * b[0] + a.y * b[3] - a.z * b[2],
+          a.w * b[2] - a.x * b[3] + a.y * b[0] + a.z * b[1],
+          a.w * b[3] + a.x * b[2] - a.y * b[1] + a.z * b[0]};
+}
+inline V4 mul(const V4& a, const V4& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
+// v rotated by the unit quaternion q: v + w t + u x t with t = 2 u x v.
+inline V3 rotate(const V4& q, const float* v) {
+  const V tx = 2.0f * (q.y * v[2] - q.z * v[1]);
+  const V ty = 2.0f * (q.z * v[0] - q.x * v[2]);
+  const V tz = 2.0f * (q.x * v[1] - q.y * v[0]);
+  return {v[0] + q.w * tx + (q.y * tz - q.z * ty), v[1] + q.w * ty + (q.z * tx - q.x * tz),
+          v[2] + q.w * tz + (q.x * ty - q.y * tx)};
+}
+
+// One block of W characters, one rig item at a time, VL lanes at once. Lanes past the last
+// character compute on whatever their storage holds and are never read back.
+void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block,
+                  const BatchInput& in, const BatchPose& out, const BlockBody& body) {
+  const int M = rig.muscles, B = rig.bones;
+  float* const act = in.activation.data() + block * M * W;
+
+  // Activations: the exact first-order response, its exp worked out per muscle in make_batch_step.
+  if (!in.command.empty()) {
+    const float* const cmd = in.command.data() + block * M * W;
+    for (int m = 0; m < M; ++m) {
+      const V rise = splat(step.rise[m]), fall = splat(step.fall[m]);
+      for (int h = 0; h < W; h += VL) {
+        const V c = load(cmd + m * W + h), a = load(act + m * W + h);
+        store(act + m * W + h, c + (a - c) * (c > a ? rise : fall));
+      }
+    }
+  }
+
+  float* const start = out.bone_start.data() + block * B * 3 * W;
+  float* const end = out.bone_end.data() + block * B * 3 * W;
+  float* const rot = out.bone_rotation.data() + block * B * 4 * W;
+  const bool muscles = !out.muscle_center.empty();
+  float* const center = muscles ? out.muscle_center.data() + block * M * 3 * W : nullptr;
+  float* const mrot = muscles ? out.muscle_rotation.data() + block * M * 4 * W : nullptr;
+  float* const radii = muscles ? out.muscle_radii.data() + block * M * 3 * W : nullptr;
+  for (int b = 0; b < B; ++b) {
+    const int p = rig.bone_parent[b];
+    const int t = rig.bone_tendon[b];
+    const float* v = &rig.bone_offset[3 * b];
+    for (int h = 0; h < W; h += VL) {
+      const V scale = load(&body.s[h]);
+      // The parent's world rotation and this bone's start: the body's for a root.
+      V4 q;
+      V3 s;
+      if (p < 0) {
+        q = {load(&body.r[0][h]), load(&body.r[1][h]), load(&body.r[2][h]), load(&body.r[3][h])};
+        const V3 r = rotate(q, &rig.bone_root_start[3 * b]);
+        s = {load(&body.t[0][h]) + scale * r.x, load(&body.t[1][h]) + scale * r.y,
+             load(&body.t[2][h]) + scale * r.z};
+      } else {
+        q = load4(rot + p * 4 * W + h);
+        s = load3(end + p * 3 * W + h);
+      }
+
+      // The tendon turns this bone by its flexion about its axis, after the parent's turn.
+      if (t >= 0) {
+        V net{};
+        const int first = rig.tendon_muscle_start[t];
+        for (int k = first; k < first + rig.tendon_muscle_count[t]; ++k) {
+          const int m = rig.tendon_muscles[k];
+          net += rig.muscle_sign[m] * load(act + m * W + h);
+        }
+        const float* fr = &rig.tendon_factor_rest[4 * t];
+        const float* ff = &rig.tendon_factor_flex[4 * t];
+        const float* fe = &rig.tendon_factor_ext[4 * t];
+        const float* P = &rig.tendon_p[4 * t];
+        const float* Q = &rig.tendon_q[4 * t];
+        const auto flex = net >= 0.0f;
+        const V mag = flex ? net : -net;
+        const V k = mag < 1.0f ? mag : splat(1.0f);
+        const V j = 1.0f - k;
+        // One of kf, ke is exactly zero: the interpolation toward the limit the net points to.
+        const V kf = flex ? k : V{}, ke = flex ? V{} : k;
+        const V ch = vsqrt((j * fr[0] + kf * ff[0] + ke * fe[0]) *
+                           (j * fr[1] + kf * ff[1] + ke * fe[1]));  // 2 sqrt(ab) cos(w/2)
+        const V sh = vsqrt((j * fr[2] + kf * ff[2] + ke * fe[2]) *
+                           (j * fr[3] + kf * ff[3] + ke * fe[3]));  // 2 sqrt(ab) sin(w/2)
+        // Relaxed (or balanced) muscles hold the rest angle exactly, as solve_tendons does.
+        const auto rest = net == 0.0f;
+        const V4 f{rest ? splat(1.0f) : ch * P[0] + sh * Q[0], rest ? V{} : ch * P[1] + sh * Q[1],
+                   rest ? V{} : ch * P[2] + sh * Q[2], rest ? V{} : ch * P[3] + sh * Q[3]};
+        const V4 n = mul(q, f);
+        // Both factors are unit to a few ulps, so one Newton step from 1 normalises exactly
+        // enough, with no sqrt or division.
+        const V g = 1.5f - 0.5f * (n.w * n.w + n.x * n.x + n.y * n.y + n.z * n.z);
+        q = {n.w * g, n.x * g, n.y * g, n.z * g};
+      }
+
+      const V3 d = rotate(q, v);
+      const V3 e{s.x + scale * d.x, s.y + scale * d.y, s.z + scale * d.z};
+      store4(rot + b * 4 * W + h, q);
+      store3(start + b * 3 * W + h, s);
+      store3(end + b * 3 * W + h, e);
+
+      // The muscles over this bone share its centre and rotation; only their radii differ.
+      const int mc = rig.bone_muscle_count[b];
+      if (!muscles || mc == 0) continue;
+      const V3 c{0.5f * (s.x + e.x), 0.5f * (s.y + e.y), 0.5f * (s.z + e.z)};
+      const V4 r = mul(q, &rig.bone_rest_frame[4 * b]);
+      const V half = scale * rig.bone_half_length[b];
+      for (int i = rig.bone_muscle_start[b]; i < rig.bone_muscle_start[b] + mc; ++i) {
+        const int m = rig.bone_muscles[i];
+        store3(center + m * 3 * W + h, c);
+        store4(mrot + m * 4 * W + h, r);
+        const V rr = scale * rig.muscle_radius[m] * (1.0f + rig.muscle_bulge[m] * load(act + m * W + h));
+        store3(radii + m * 3 * W + h, {half, rr, rr});
+      }
+    }
+  }
+}
