@@ -4,8 +4,9 @@
 //   K3  65,536 characters: the arrays come from memory
 // and, in the same run, a streaming copy (memcpy) of as many bytes as the K2/K3 update touches
 // (commands, activations, bodies, the whole pose), the memory bound K3 is measured against.
-// Single-threaded unless the name ends in /threads:N. A "joint" is a bone: one transform of
-// the hierarchy a frame.
+// Single-threaded unless the name says threads:all; those run on every core and are timed by
+// the wall clock, the others by the thread's CPU time (so per-core figures hold on a shared
+// machine). A "joint" is a bone: one transform of the hierarchy a frame.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -71,15 +72,17 @@ void report(benchmark::State& bench, const Scene& s, int characters, int threads
   bench.counters["bytes_per_update"] = static_cast<double>(s.bytes()) / characters;
 }
 
-void BM_Batch(benchmark::State& bench, const char* model, int characters, int threads) {
+void BM_Batch(benchmark::State& bench, const char* model, int characters, int threads,
+              sinew::BatchIsa isa = sinew::BatchIsa::best) {
   Scene s = make_scene(model, characters);
   for (auto _ : bench) {
     s.buf.command.swap(s.other_command);  // commands change every update
-    sinew::batch_update(s.rig, s.step, characters, s.buf.input(s.body), s.buf.pose(), threads);
+    sinew::batch_update(s.rig, s.step, characters, s.buf.input(s.body), s.buf.pose(), threads, isa);
     benchmark::DoNotOptimize(s.buf.muscle_radii.data());
     benchmark::ClobberMemory();
   }
   report(bench, s, characters, threads);
+  bench.SetLabel(sinew::batch_isa_name(isa));
 }
 
 // The memory bound: memcpy of as many bytes as the update of the same scene touches.
@@ -104,16 +107,21 @@ int cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurre
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_Batch, K1/human, "human.xml", 1, 1)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Batch, K2/human, "human.xml", kK2, 1)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Batch, K3/human, "human.xml", kK3, 1)->UseRealTime();
-BENCHMARK_CAPTURE(BM_StreamCopy, K2/human, "human.xml", kK2)->UseRealTime();
-BENCHMARK_CAPTURE(BM_StreamCopy, K3/human, "human.xml", kK3)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Batch, K1/centipede, "centipede.xml", 1, 1)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Batch, K2/centipede, "centipede.xml", kK2, 1)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Batch, K3/centipede, "centipede.xml", kK3, 1)->UseRealTime();
-BENCHMARK_CAPTURE(BM_StreamCopy, K2/centipede, "centipede.xml", kK2)->UseRealTime();
-BENCHMARK_CAPTURE(BM_StreamCopy, K3/centipede, "centipede.xml", kK3)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Batch, K1/human, "human.xml", 1, 1);
+BENCHMARK_CAPTURE(BM_Batch, K2/human, "human.xml", kK2, 1);
+BENCHMARK_CAPTURE(BM_Batch, K3/human, "human.xml", kK3, 1);
+BENCHMARK_CAPTURE(BM_StreamCopy, K2/human, "human.xml", kK2);
+BENCHMARK_CAPTURE(BM_StreamCopy, K3/human, "human.xml", kK3);
+BENCHMARK_CAPTURE(BM_Batch, K1/centipede, "centipede.xml", 1, 1);
+BENCHMARK_CAPTURE(BM_Batch, K2/centipede, "centipede.xml", kK2, 1);
+BENCHMARK_CAPTURE(BM_Batch, K3/centipede, "centipede.xml", kK3, 1);
+BENCHMARK_CAPTURE(BM_StreamCopy, K2/centipede, "centipede.xml", kK2);
+BENCHMARK_CAPTURE(BM_StreamCopy, K3/centipede, "centipede.xml", kK3);
+// The build's baseline instruction set (SSE2 on x86-64) on a CPU that has more.
+BENCHMARK_CAPTURE(BM_Batch, K1/human/isa:baseline, "human.xml", 1, 1, sinew::BatchIsa::baseline);
+BENCHMARK_CAPTURE(BM_Batch, K2/human/isa:baseline, "human.xml", kK2, 1, sinew::BatchIsa::baseline);
+BENCHMARK_CAPTURE(BM_Batch, K2/centipede/isa:baseline, "centipede.xml", kK2, 1,
+                  sinew::BatchIsa::baseline);
 // Multithreaded: OpenMP over every core of the machine (per-core counters divide by them).
 BENCHMARK_CAPTURE(BM_Batch, K2/human/threads:all, "human.xml", kK2,
                   cores())->UseRealTime();
@@ -126,6 +134,6 @@ BENCHMARK_CAPTURE(BM_Batch, K3/centipede/threads:all, "centipede.xml", kK3,
 void BM_BatchSweep(benchmark::State& bench) {
   BM_Batch(bench, "human.xml", static_cast<int>(bench.range(0)), 1);
 }
-BENCHMARK(BM_BatchSweep)->RangeMultiplier(4)->Range(8, kK3)->UseRealTime();
+BENCHMARK(BM_BatchSweep)->RangeMultiplier(4)->Range(8, kK3);
 
 BENCHMARK_MAIN();
