@@ -106,6 +106,8 @@ Kernel kernel_for(BatchIsa isa) {
 const char* batch_isa_name(BatchIsa isa) {
 #ifdef SINEW_BATCH_AVX2
   if (kernel_for(isa) == avx2::update_block) return "avx2+fma";
+#else
+  (void)isa;
 #endif
 #if defined(__AVX512F__)
   return "baseline (avx512 by -march)";
