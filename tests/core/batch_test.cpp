@@ -1,8 +1,11 @@
 #include "sinew/batch.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -10,6 +13,26 @@
 
 #include "sinew/solver.hpp"
 #include "test_util.hpp"
+
+// GCC sees free() in the replacement delete below inlined next to library calls of new and
+// takes them for a mismatched pair; they are a matched malloc/free pair.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
+// Every operator new in the test binary is counted, so a test can show that a call allocates
+// nothing (the other forms of new and delete forward to these two).
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace sinew {
 namespace {
@@ -243,6 +266,25 @@ TEST(Batch, MusclesMayBeSkipped) {
   EXPECT_EQ(all.bone_end, bones_only.bone_end);
   EXPECT_TRUE(std::all_of(bones_only.muscle_center.begin(), bones_only.muscle_center.end(),
                           [](float x) { return x == 0.0f; }));
+}
+
+// The update allocates nothing: commands, state and pose all live in the caller's arrays.
+TEST(Batch, UpdateAllocatesNothing) {
+  const auto rig = test::load_or_fail(test::models_dir() + "/human.xml");
+  ASSERT_NE(rig, nullptr);
+  const BatchRig br = make_batch_rig(*rig);
+  BatchBuffers buf = make_batch_buffers(br, 37);
+  const std::vector<BodyTransform> body(37);
+  const BatchStep step = make_batch_step(br, 1.0 / 60);
+  for (float& c : buf.command) c = 0.5f;
+  const BatchInput in = buf.input(body);
+  const BatchPose pose = buf.pose();
+  const long before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) batch_update(br, step, 37, in, pose);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  // The counter sees allocations: making buffers allocates.
+  const BatchBuffers more = make_batch_buffers(br, 1);
+  EXPECT_GT(g_allocations.load() - before, 0);
 }
 
 // The block layout: every (character, item, component) has its own slot, inside the field.
