@@ -199,9 +199,19 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
                             out.muscle_radii.size() == batch_size(characters, rig.muscles, 3)));
   const int blocks = batch_blocks(characters);
   const Kernel kernel = kernel_for(isa);
+  // A block reads its commands and activations, and writes its pose, in many separate streams;
+  // asking for the next block's inputs while this one computes keeps reads off the critical path
+  // from memory (prefetching the outputs as well measured slower: it competes with the stores).
+  const auto prefetch = [&](std::span<const float> field, int k, int floats_per_block) {
+    if (field.empty() || k >= blocks) return;
+    const float* p = field.data() + static_cast<std::size_t>(k) * floats_per_block;
+    for (int i = 0; i < floats_per_block; i += 64 / sizeof(float)) __builtin_prefetch(p + i, 0, 2);
+  };
+  const int M = rig.muscles;
   const auto run = [&](int k) {
-    kernel(rig, step, static_cast<std::size_t>(k), in, out,
-                 load_body(in.body, k * W, characters));
+    prefetch(in.command, k + 1, M * W);
+    prefetch(in.activation, k + 1, M * W);
+    kernel(rig, step, static_cast<std::size_t>(k), in, out, load_body(in.body, k * W, characters));
   };
 #ifdef _OPENMP
   const int team = threads == 0 ? omp_get_max_threads() : threads;
