@@ -1,11 +1,18 @@
-// Times mj_kinematics on one model: the median over repetitions of the mean ns per call.
+// Times mj_kinematics on one model: the median over repetitions of the mean ns per call, in
+// the thread's CPU time, as google-benchmark times sinew's single-threaded cases.
 // Built by bench/mujoco/compare.py against the libmujoco of the PyPI wheel.
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <vector>
+
+static double cpu_ns() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
+}
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -22,13 +29,12 @@ int main(int argc, char** argv) {
   constexpr int kRepetitions = 9, kCalls = 200000;
   std::vector<double> ns;
   for (int r = 0; r < kRepetitions; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpu_ns();
     for (int i = 0; i < kCalls; ++i) {
       d->qpos[i % m->nq] = 0.001 * (i % 1000);  // a new pose every call
       mj_kinematics(m, d);
     }
-    const auto t1 = std::chrono::steady_clock::now();
-    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / kCalls);
+    ns.push_back((cpu_ns() - t0) / kCalls);
   }
   std::sort(ns.begin(), ns.end());
   std::printf("{\"mujoco\": \"%s\", \"nbody\": %d, \"njnt\": %d, \"median_ns\": %.1f, \"min_ns\": %.1f}\n",

@@ -47,7 +47,7 @@ def main():
     s = mj["sinew_ns_per_update"]
     print(f"\nMuJoCo {m['mujoco']} mj_kinematics on bench/mujoco/human20.xml ({m['njnt']} hinges, "
           f"{m['nbody'] - 1} bodies): {m['median_ns']:.0f} ns a character (median of 9 runs of 200,000 "
-          f"calls); sinew in the same run: K1 {s['K1']:.0f} ns ({m['median_ns'] / s['K1']:.1f}x faster), "
+          f"calls, CPU time); sinew in the same run: K1 {s['K1']:.0f} ns ({m['median_ns'] / s['K1']:.1f}x faster), "
           f"K2 {s['K2']:.0f} ns ({m['median_ns'] / s['K2']:.1f}x faster).")
     print(f"""
 Made with:
