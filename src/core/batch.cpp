@@ -1,0 +1,260 @@
+#include "sinew/batch.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+// The lane vectors below never cross a public interface (all internal, all inlined), so the
+// ABI note GCC gives for passing 32-byte vectors without AVX does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace sinew {
+
+namespace {
+
+constexpr int W = kBatchLanes;
+
+// The four law-of-cosines factors at length c: (a+b-c), (a+b+c), (c-a+b), (c+a-b), each >= 0
+// (clamped as angle_by_sides clamps their products).
+std::array<double, 4> factors(double a, double b, double c) {
+  return {std::max(0.0, a + b - c), a + b + c, std::max(0.0, c - a + b), std::max(0.0, c + a - b)};
+}
+
+void push(std::vector<float>& v, std::initializer_list<double> xs) {
+  for (double x : xs) v.push_back(static_cast<float>(x));
+}
+
+// One block's body transforms, lane by lane; identity past the last character.
+struct BlockBody {
+  float t[3][W];  // translation
+  float r[4][W];  // rotation w x y z
+  float s[W];     // scale
+};
+
+BlockBody load_body(std::span<const BodyTransform> body, int first, int characters) {
+  BlockBody out;
+  for (int l = 0; l < W; ++l) {
+    const int k = first + l;
+    const BodyTransform b = body.empty() || k >= characters ? BodyTransform{} : body[k];
+    out.t[0][l] = static_cast<float>(b.translation.x);
+    out.t[1][l] = static_cast<float>(b.translation.y);
+    out.t[2][l] = static_cast<float>(b.translation.z);
+    out.r[0][l] = static_cast<float>(b.rotation.w);
+    out.r[1][l] = static_cast<float>(b.rotation.x);
+    out.r[2][l] = static_cast<float>(b.rotation.y);
+    out.r[3][l] = static_cast<float>(b.rotation.z);
+    out.s[l] = static_cast<float>(b.scale);
+  }
+  return out;
+}
+
+}  // namespace
+
+// The kernel for the baseline target (SSE2 on x86-64, or what -march gives).
+#if defined(__AVX__)
+#define SINEW_BATCH_VL 8
+#else
+#define SINEW_BATCH_VL 4
+#endif
+namespace {
+namespace base {
+#include "batch_kernel.inc"
+}  // namespace base
+}  // namespace
+#undef SINEW_BATCH_VL
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX2__)
+// The same kernel for AVX2 + FMA, picked at run time: twice the lanes an instruction and fused
+// multiply-adds, on the CPUs that have them, with no -march needed at build time.
+#define SINEW_BATCH_AVX2 1
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+#define SINEW_BATCH_VL 8
+namespace {
+namespace avx2 {
+#include "batch_kernel.inc"
+}  // namespace avx2
+}  // namespace
+#undef SINEW_BATCH_VL
+#pragma GCC pop_options
+#endif
+
+namespace {
+
+using Kernel = void (*)(const BatchRig&, const BatchStep&, std::size_t, const BatchInput&,
+                        const BatchPose&, const BlockBody&);
+
+Kernel best_kernel() {
+#ifdef SINEW_BATCH_AVX2
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return avx2::update_block;
+#endif
+  return base::update_block;
+}
+
+Kernel kernel_for(BatchIsa isa) {
+  static const Kernel best = best_kernel();
+  return isa == BatchIsa::baseline ? base::update_block : best;
+}
+
+}  // namespace
+
+const char* batch_isa_name(BatchIsa isa) {
+#ifdef SINEW_BATCH_AVX2
+  if (kernel_for(isa) == avx2::update_block) return "avx2+fma";
+#else
+  (void)isa;
+#endif
+#if defined(__AVX512F__)
+  return "baseline (avx512 by -march)";
+#elif defined(__AVX2__)
+  return "baseline (avx2 by -march)";
+#else
+  return "baseline";
+#endif
+}
+
+BatchRig make_batch_rig(const Rig& rig) {
+  BatchRig r;
+  r.bones = rig.bone_count();
+  r.tendons = rig.tendon_count();
+  r.muscles = rig.muscle_count();
+  r.bone_parent = rig.bone_parent;
+  r.bone_tendon = rig.bone_tendon;
+  for (int b = 0; b < r.bones; ++b) {
+    const Vec3 o = rig.bone_rest_end[b] - rig.bone_rest_start[b];
+    const Vec3& s = rig.bone_rest_start[b];
+    const Quat& f = rig.bone_rest_frame[b];
+    push(r.bone_offset, {o.x, o.y, o.z});
+    push(r.bone_root_start, {s.x, s.y, s.z});
+    push(r.bone_rest_frame, {f.w, f.x, f.y, f.z});
+    push(r.bone_half_length, {0.5 * rig.bone_length[b]});
+  }
+  for (int t = 0; t < r.tendons; ++t) {
+    const double a = rig.tendon_a[t], b = rig.tendon_b[t];
+    for (auto [c, v] : {std::pair{rig.tendon_rest_length[t], &r.tendon_factor_rest},
+                        std::pair{rig.tendon_min_length[t], &r.tendon_factor_flex},
+                        std::pair{rig.tendon_max_length[t], &r.tendon_factor_ext}}) {
+      const std::array<double, 4> f = factors(a, b, c);
+      push(*v, {f[0], f[1], f[2], f[3]});
+    }
+    const double h = 0.5 * rig.tendon_rest_angle[t];
+    const double inv = 1.0 / (2.0 * std::sqrt(a * b));
+    const double cr = std::cos(h) * inv, sr = std::sin(h) * inv;
+    const Vec3& ax = rig.tendon_axis[t];
+    push(r.tendon_p, {cr, ax.x * sr, ax.y * sr, ax.z * sr});
+    push(r.tendon_q, {sr, -ax.x * cr, -ax.y * cr, -ax.z * cr});
+  }
+  r.tendon_muscle_start = rig.tendon_muscle_start;
+  r.tendon_muscle_count = rig.tendon_muscle_count;
+  r.tendon_muscles = rig.tendon_muscles;
+  for (int m = 0; m < r.muscles; ++m) {
+    push(r.muscle_sign, {rig.muscle_sign[m]});
+    push(r.muscle_radius, {rig.muscle_radius[m]});
+    push(r.muscle_bulge, {rig.muscle_bulge[m]});
+    push(r.muscle_side, {rig.muscle_side[m].x, rig.muscle_side[m].y, rig.muscle_side[m].z});
+  }
+  r.muscle_bone = rig.muscle_bone;
+  // Muscles grouped by bone, so the bone loop writes each bone's muscles while it has the bone.
+  for (int b = 0; b < r.bones; ++b) {
+    r.bone_muscle_start.push_back(static_cast<int>(r.bone_muscles.size()));
+    for (int m = 0; m < r.muscles; ++m) {
+      if (rig.muscle_bone[m] == b) r.bone_muscles.push_back(m);
+    }
+    r.bone_muscle_count.push_back(static_cast<int>(r.bone_muscles.size()) - r.bone_muscle_start.back());
+  }
+  r.muscle_activation_time = rig.muscle_activation_time;
+  r.muscle_deactivation_time = rig.muscle_deactivation_time;
+  return r;
+}
+
+BatchStep make_batch_step(const BatchRig& rig, double dt) {
+  SINEW_ASSERT(dt >= 0.0 && std::isfinite(dt));
+  BatchStep s;
+  s.dt = dt;
+  const auto decay = [dt](double tau) { return static_cast<float>(tau > 0.0 ? std::exp(-dt / tau) : 0.0); };
+  for (int m = 0; m < rig.muscles; ++m) {
+    s.rise.push_back(decay(rig.muscle_activation_time[m]));
+    s.fall.push_back(decay(rig.muscle_deactivation_time[m]));
+  }
+  return s;
+}
+
+void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
+                  const BatchInput& in, const BatchPose& out, int threads, BatchIsa isa) {
+  SINEW_ASSERT(characters >= 0 && threads >= 0);
+  SINEW_ASSERT(step.rise.size() == static_cast<std::size_t>(rig.muscles));
+  SINEW_ASSERT(in.command.empty() || in.command.size() == batch_size(characters, rig.muscles, 1));
+  SINEW_ASSERT(in.activation.size() == batch_size(characters, rig.muscles, 1));
+  SINEW_ASSERT(in.body.empty() || in.body.size() == static_cast<std::size_t>(characters));
+  SINEW_ASSERT(out.bone_start.size() == batch_size(characters, rig.bones, 3));
+  SINEW_ASSERT(out.bone_end.size() == batch_size(characters, rig.bones, 3));
+  SINEW_ASSERT(out.bone_rotation.size() == batch_size(characters, rig.bones, 4));
+  const bool muscles = !out.muscle_center.empty();
+  SINEW_ASSERT(!muscles || (out.muscle_center.size() == batch_size(characters, rig.muscles, 3) &&
+                            out.muscle_rotation.size() == batch_size(characters, rig.muscles, 4) &&
+                            out.muscle_radii.size() == batch_size(characters, rig.muscles, 3)));
+  const int blocks = batch_blocks(characters);
+  const Kernel kernel = kernel_for(isa);
+  // A block reads its commands and activations, and writes its pose, in many separate streams;
+  // asking for the next block's inputs while this one computes keeps reads off the critical path
+  // from memory (prefetching the outputs as well measured slower: it competes with the stores).
+  const auto prefetch = [&](std::span<const float> field, int k, int floats_per_block) {
+    if (field.empty() || k >= blocks) return;
+    const float* p = field.data() + static_cast<std::size_t>(k) * floats_per_block;
+    for (int i = 0; i < floats_per_block; i += 64 / sizeof(float)) __builtin_prefetch(p + i, 0, 2);
+  };
+  const int M = rig.muscles;
+  const auto run = [&](int k) {
+    prefetch(in.command, k + 1, M * W);
+    prefetch(in.activation, k + 1, M * W);
+    kernel(rig, step, static_cast<std::size_t>(k), in, out, load_body(in.body, k * W, characters));
+  };
+#ifdef _OPENMP
+  const int team = threads == 0 ? omp_get_max_threads() : threads;
+  if (team > 1 && blocks > 1) {
+#pragma omp parallel for schedule(static) num_threads(team)
+    for (int k = 0; k < blocks; ++k) run(k);
+    return;
+  }
+#endif
+  for (int k = 0; k < blocks; ++k) run(k);
+}
+
+BatchPose BatchBuffers::pose() {
+  return {bone_start, bone_end, bone_rotation, muscle_center, muscle_rotation, muscle_radii};
+}
+
+BatchInput BatchBuffers::input(std::span<const BodyTransform> body) {
+  return {command, activation, body};
+}
+
+BatchBuffers make_batch_buffers(const BatchRig& rig, int characters) {
+  BatchBuffers s;
+  s.characters = characters;
+  s.command.assign(batch_size(characters, rig.muscles, 1), 0.0f);
+  s.activation.assign(batch_size(characters, rig.muscles, 1), 0.0f);
+  s.bone_start.assign(batch_size(characters, rig.bones, 3), 0.0f);
+  s.bone_end.assign(batch_size(characters, rig.bones, 3), 0.0f);
+  s.bone_rotation.assign(batch_size(characters, rig.bones, 4), 0.0f);
+  s.muscle_center.assign(batch_size(characters, rig.muscles, 3), 0.0f);
+  s.muscle_rotation.assign(batch_size(characters, rig.muscles, 4), 0.0f);
+  s.muscle_radii.assign(batch_size(characters, rig.muscles, 3), 0.0f);
+  return s;
+}
+
+Vec3 batch_vec3(std::span<const float> field, int character, int item, int items) {
+  const auto at = [&](int c) { return field[batch_index(character, item, c, items, 3)]; };
+  return Vec3(at(0), at(1), at(2));
+}
+
+Quat batch_quat(std::span<const float> field, int character, int item, int items) {
+  const auto at = [&](int c) { return field[batch_index(character, item, c, items, 4)]; };
+  return Quat(at(0), at(1), at(2), at(3));
+}
+
+}  // namespace sinew
