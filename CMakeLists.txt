@@ -52,6 +52,10 @@ target_link_libraries(sinew_io PUBLIC sinew_core PRIVATE pugixml::pugixml)
 add_library(sinew_render src/render/renderer.cpp)
 target_link_libraries(sinew_render PUBLIC sinew_core PRIVATE PkgConfig::EPOXY)
 
+# Physics: the ragdoll world over the compiled rig (XPBD rigid bodies). Depends on the core only.
+add_library(sinew_physics src/physics/world.cpp)
+target_link_libraries(sinew_physics PUBLIC sinew_core)
+
 add_subdirectory(apps/sinew)
 
 add_executable(sinew_quickstart examples/quickstart.cpp)

@@ -1,0 +1,260 @@
+// Ragdoll physics over the compiled rig: a world of rigid bodies in which a character's bones
+// become capsules joined at their joints, each tendon's joint a hinge about its carried axis
+// within its limits, while the muscles keep pulling toward the angles their clip or commands ask
+// for (a blended ragdoll). Static colliders, projectiles, gravity and a ground plane complete it.
+//
+// The solver is extended position-based dynamics for rigid bodies (Müller et al. 2020, "Detailed
+// Rigid Body Simulation with Extended Position Based Dynamics"): many substeps of one constraint
+// pass each. Rigid bodies rather than Jakobsen's particles because a bone with an orientation
+// makes a hinge axis, an angle limit and a weld one small angular constraint each, and bone
+// lengths are exact by construction instead of relaxed toward.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "sinew/diagnostics.hpp"
+#include "sinew/math.hpp"
+#include "sinew/rig.hpp"
+#include "sinew/skeleton.hpp"
+#include "sinew/solver.hpp"
+
+namespace sinew {
+
+struct PhysicsSettings {
+  Vec3 gravity{0.0, -9.81, 0.0};  // m/s^2
+  double step = 1.0 / 240.0;      // seconds a step() advances
+  int substeps = 8;               // XPBD substeps a step
+  int iterations = 2;             // constraint passes a substep
+  bool ground = true;             // a ground plane y = ground_height
+  double ground_height = 0.0;     // m
+  double ground_friction = 0.8;   // Coulomb coefficient
+  bool self_collision = false;    // capsules of non-adjacent bones collide
+  double density = 1000.0;        // kg/m^3 of a bone's capsule (about that of water and of the body)
+  // Isometric stress of muscle, Pa: a tendon's strongest pull is this times its muscles' cross
+  // sections (pi r^2); skeletal muscle is commonly given 20-40 N/cm^2, e.g. Zajac 1989.
+  double muscle_stress = 3.0e5;
+  double postural_fraction = 0.3; // share of a muscle's strength that a relaxed, living muscle holds
+  double drive_angle = 0.1;       // rad: joint error at which a drive pulls with its full strength
+  double joint_damping = 2.0;     // N m s/rad against relative hinge rotation, at any tone
+  double max_speed = 100.0;       // m/s: a faster body is a runaway, clamped and reported
+};
+
+// A static half-space: points x with dot(normal, x) < offset are inside.
+struct PlaneShape {
+  Vec3 normal{0.0, 1.0, 0.0};  // unit
+  double offset = 0.0;         // m
+  double friction = 0.8;
+};
+
+struct BoxShape {
+  Vec3 center{0.0};           // m
+  Quat rotation{1, 0, 0, 0};  // unit
+  Vec3 half{0.5};             // half extents, m, > 0
+  double friction = 0.8;
+};
+
+struct SphereShape {
+  Vec3 center{0.0};  // m
+  double radius = 0.5;
+  double friction = 0.8;
+};
+
+// A dynamic rigid sphere or box (a projectile).
+struct BodyDef {
+  enum class Kind { sphere, box } kind = Kind::sphere;
+  double radius = 0.1;        // m, spheres
+  Vec3 half{0.1};             // half extents, m, boxes
+  double mass = 1.0;          // kg, > 0
+  Vec3 position{0.0};         // m
+  Quat rotation{1, 0, 0, 0};  // unit
+  Vec3 velocity{0.0};         // m/s
+  Vec3 angular_velocity{0.0}; // rad/s
+  double friction = 0.5;
+};
+
+enum class Mode { kinematic, physics };
+
+struct CharacterDef {
+  BodyTransform body;            // where the rest pose stands; scale > 0
+  Vec3 velocity{0.0};            // m/s of every bone at the start
+  Mode mode = Mode::physics;
+  double tone = 1.0;             // in [0, 1]
+  std::vector<double> radius;    // (bones) capsule radius, model units; <= 0 or missing: derived
+};
+
+class World {
+ public:
+  explicit World(const PhysicsSettings& settings = {});
+
+  const PhysicsSettings& settings() const { return settings_; }
+
+  // Static colliders; each returns its index in its own list.
+  int add_plane(const PlaneShape& plane);
+  int add_box(const BoxShape& box);
+  int add_sphere(const SphereShape& sphere);
+
+  // A dynamic sphere or box; returns its projectile index. The definition must be valid
+  // (positive sizes and mass, finite values, unit rotation).
+  Result<int> add_body(const BodyDef& def);
+
+  // A character over a rig: its bones become capsules in the rest pose moved by def.body (or the
+  // pose its skeleton() holds); returns its character index.
+  Result<int> add_character(std::shared_ptr<const Rig> rig, const CharacterDef& def);
+
+  // The character's kinematic driver: its clip, commands and body transform give the pose a
+  // kinematic character shows and the joint angles its muscles pull toward in physics mode.
+  Skeleton& skeleton(int character);
+  const Skeleton& skeleton(int character) const;
+  // Places the character's bones at the pose its skeleton holds now, moving with its initial
+  // velocity (after playing a clip from a later time, say).
+  void reset_pose(int character);
+
+  // Kinematic -> physics keeps every bone's position and velocity; physics -> kinematic puts the
+  // skeleton's body transform where the root bone is and follows the clip again from there.
+  void set_mode(int character, Mode mode);
+  Mode mode(int character) const;
+
+  // Moves tone toward value (in [0, 1]) linearly over seconds (0: at once).
+  Status set_tone(int character, double value, double seconds = 0.0);
+  double tone(int character) const;
+
+  // How physical the subtree of bone is: 1 simulated, 0 animated (kinematic, follows the clip),
+  // between: pulled toward the animation with a stiffness that falls as weight rises.
+  Status set_chain_weight(int character, int bone, double weight);
+
+  // An impulse (N s) at a world point on a bone, taking effect at once. Bones that are animated
+  // (kinematic mode or chain weight 0) are not moved by it.
+  Status apply_impulse(int character, int bone, const Vec3& point, const Vec3& impulse);
+
+  // One fixed step of settings().step seconds. Returns an error naming the body when a step ran
+  // away (a non-finite or faster-than-max_speed velocity); the state stays finite (the body is
+  // stopped or its speed clamped).
+  Status step();
+  double time() const { return time_; }
+
+  int character_count() const { return static_cast<int>(chars_.size()); }
+  int projectile_count() const { return static_cast<int>(proj_.size()); }
+
+  // The character's pose as a State (positions in model units of a body transform with no
+  // translation or rotation and the character's scale: see character_body()), with flexion
+  // measured from the bodies and activations from the driver.
+  const State& character_state(int character) const;
+  BodyTransform character_body(int character) const;
+  // World-space bones, capsule radii (world units) and per-bone velocities.
+  std::span<const BoneSegment> bones(int character) const;
+  double bone_radius(int character, int bone) const;
+  double bone_mass(int character, int bone) const;
+  Vec3 bone_velocity(int character, int bone) const;
+  Vec3 bone_angular_velocity(int character, int bone) const;
+  Vec3 bone_center(int character, int bone) const;
+  Quat bone_rotation(int character, int bone) const;  // world rotation from the rest pose
+
+  struct ProjectileView {
+    BodyDef::Kind kind;
+    double radius;
+    Vec3 half;
+    double mass;
+    Vec3 position, velocity, angular_velocity;
+    Quat rotation;
+  };
+  ProjectileView projectile(int index) const;
+
+  std::span<const PlaneShape> planes() const { return planes_; }
+  std::span<const BoxShape> boxes() const { return boxes_; }
+  std::span<const SphereShape> spheres() const { return spheres_; }
+
+  // Linear momentum (kg m/s) and kinetic energy (J) of every dynamic body.
+  Vec3 momentum() const;
+  double kinetic_energy() const;
+
+  // FNV-1a (64-bit) over the raw bytes of the whole dynamic state, in a fixed order: time, then
+  // per body (characters' bones in order, then projectiles) position, rotation (w x y z),
+  // velocity and angular velocity as IEEE doubles, then each character's tone.
+  std::uint64_t state_hash() const;
+
+ private:
+  // Rigid bodies in one flat list: every character's bones (a contiguous range), then
+  // projectiles. The local frame of a bone's capsule has +x along the bone.
+  struct Bodies {
+    std::vector<Vec3> x, v, w, x_prev;     // center m, velocity m/s, angular velocity rad/s
+    std::vector<Quat> q, q_prev;           // world rotation of the local frame
+    std::vector<double> inv_mass;          // 1/kg, 0 while animated
+    std::vector<double> mass;              // kg
+    std::vector<Vec3> inv_inertia;         // local diagonal, 1/(kg m^2)
+    std::vector<int> shape;                // 0 capsule, 1 sphere, 2 box
+    std::vector<double> radius;            // m
+    std::vector<double> half_length;       // m, capsules: half the bone length
+    std::vector<Vec3> half;                // m, boxes
+    std::vector<double> friction;
+    std::vector<double> blend;             // chain weight, 1 for projectiles
+    std::vector<Vec3> target_x, target_x0; // animated pose at the step's end and start
+    std::vector<Quat> target_q, target_q0;
+  };
+  struct Character {
+    std::unique_ptr<Skeleton> driver;
+    int first = 0;                      // first body
+    Mode mode = Mode::physics;
+    double scale = 1.0;
+    Vec3 velocity{0.0};                 // body transform velocity while kinematic
+    double tone = 1.0, tone_target = 1.0, tone_rate = 0.0;
+    std::vector<Vec3> ref;              // (tendons) a unit vector normal to the rest axis
+    std::vector<double> mid;            // (tendons) middle of the flexion range, rad
+    std::vector<double> muscle_torque;  // (muscles) full-activation torque, N m
+    std::vector<double> drive_flex, drive_ext;  // (tendons) this step's strongest pull, N m
+    std::vector<unsigned char> no_collide;  // (bones x bones) pairs that never collide
+    std::vector<double> weight;         // (bones) chain weight
+    State state;                        // outputs
+    std::vector<BoneSegment> segments;  // (bones) world
+  };
+
+  int add_raw_body();
+  void set_targets(int c, bool start_too);
+  void refresh_inverse_mass(int c);
+  void write_outputs(int c);
+  void substep(double h, double alpha);
+  void solve_character(int c, double h, bool springs);
+  void solve_contacts(double h);
+  void damp(double h);
+  void contact_velocities(double h);
+  Vec3 point_velocity(int b, const Vec3& r) const;
+  void velocity_impulse(int b1, const Vec3& r1, int b2, const Vec3& r2, const Vec3& impulse);
+  Vec3 inv_inertia_times(int b, const Vec3& v) const;
+  double generalized_inv_mass(int b, const Vec3& r, const Vec3& n) const;
+  double angular_inv_mass(int b, const Vec3& n) const;
+  // Moves point r2 of body b2 by corr (and r1 of b1 by -corr, by their shares), compliance
+  // alpha (already divided by h^2); b1 may be -1 for the static world. Returns the multiplier.
+  double positional(int b1, const Vec3& r1, int b2, const Vec3& r2, const Vec3& corr, double alpha,
+                    double max_lambda = -1.0);
+  // Turns body b2 by the rotation vector corr relative to b1 (b1 turns back by its share).
+  double angular(int b1, int b2, const Vec3& corr, double alpha, double max_lambda = -1.0);
+  void contact(int b, const Vec3& point, const Vec3& normal, double depth, double friction,
+               int other, const Vec3& other_point);
+  double flexion(int c, int t) const;
+  Vec3 bone_axis_world(int b) const;  // unit +x of the local frame
+
+  PhysicsSettings settings_;
+  std::vector<PlaneShape> planes_;
+  std::vector<BoxShape> boxes_;
+  std::vector<SphereShape> spheres_;
+  Bodies b_;
+  std::vector<Character> chars_;
+  std::vector<int> owner_;   // (bodies) character, or -1 for a projectile
+  std::vector<int> bone_;    // (bodies) bone index, or projectile index
+  std::vector<int> proj_;    // (projectiles) body index
+  // Contacts of the current substep, for the velocity pass; cleared, never shrunk, so that after
+  // the first steps no step allocates.
+  struct Contact {
+    int body, other;         // other: -1 for the static world
+    Vec3 rb, ro, normal;     // offsets from the centres, unit normal toward body
+    double lambda;           // normal position multiplier of the solve, kg m
+    double friction;
+  };
+  std::vector<Contact> contacts_;
+  double time_ = 0.0;
+  int runaway_body_ = -1;
+};
+
+}  // namespace sinew

@@ -1,0 +1,892 @@
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <glm/geometric.hpp>
+
+#include "sinew/physics.hpp"
+
+namespace sinew {
+namespace {
+
+constexpr int kCapsule = 0, kSphere = 1, kBox = 2;
+constexpr double kTiny = 1e-12;
+
+Vec3 rotvec(const Quat& dq) {  // small rotation vector of a unit quaternion
+  const Vec3 v(dq.x, dq.y, dq.z);
+  return dq.w < 0.0 ? -2.0 * v : 2.0 * v;
+}
+
+void turn(Quat& q, const Vec3& dw) {  // q advanced by the small rotation dw, renormalised
+  q = glm::normalize(q + 0.5 * (Quat(0.0, dw.x, dw.y, dw.z) * q));
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// Closest point to p on segment a-b, as the fraction along it.
+double segment_param(const Vec3& a, const Vec3& b, const Vec3& p) {
+  const Vec3 d = b - a;
+  const double dd = glm::dot(d, d);
+  return dd > kTiny ? std::clamp(glm::dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
+}
+
+// Closest points of segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection 5.1.9).
+void segments_closest(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2, Vec3& c1,
+                      Vec3& c2) {
+  const Vec3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = glm::dot(d1, d1), e = glm::dot(d2, d2), f = glm::dot(d2, r);
+  double s = 0.0, t = 0.0;
+  if (a <= kTiny && e <= kTiny) {
+  } else if (a <= kTiny) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = glm::dot(d1, r);
+    if (e <= kTiny) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = glm::dot(d1, d2), denom = a * e - b * b;
+      s = denom > kTiny ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  c1 = p1 + s * d1;
+  c2 = p2 + t * d2;
+}
+
+// A point against a box: the nearest surface point, the outward normal there and the signed
+// distance (negative inside).
+struct BoxHit {
+  Vec3 surface, normal;
+  double distance;
+};
+BoxHit box_point(const Vec3& center, const Quat& rot, const Vec3& half, const Vec3& p) {
+  const Vec3 local = glm::conjugate(rot) * (p - center);
+  const Vec3 clamped = glm::clamp(local, -half, half);
+  if (clamped != local) {
+    const Vec3 d = local - clamped;
+    const double len = glm::length(d);
+    return {center + rot * clamped, rot * (d / len), len};
+  }
+  // Inside: leave through the nearest face.
+  int axis = 0;
+  double best = half.x - std::abs(local.x);
+  for (int k = 1; k < 3; ++k) {
+    const double gap = half[k] - std::abs(local[k]);
+    if (gap < best) best = gap, axis = k;
+  }
+  Vec3 n(0.0), s = local;
+  n[axis] = local[axis] < 0.0 ? -1.0 : 1.0;
+  s[axis] = n[axis] * half[axis];
+  return {center + rot * s, rot * n, -best};
+}
+
+// The point of segment a-b nearest a box, by alternating projections (they converge for two
+// convex sets); a few rounds suffice for contact.
+Vec3 segment_near_box(const Vec3& a, const Vec3& b, const Vec3& center, const Quat& rot,
+                      const Vec3& half) {
+  Vec3 s = 0.5 * (a + b);
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 local = glm::clamp(glm::conjugate(rot) * (s - center), -half, half);
+    s = a + segment_param(a, b, center + rot * local) * (b - a);
+  }
+  return s;
+}
+
+}  // namespace
+
+World::World(const PhysicsSettings& settings) : settings_(settings) {
+  SINEW_ASSERT(settings.step > 0.0 && settings.substeps >= 1);
+}
+
+int World::add_plane(const PlaneShape& p) {
+  planes_.push_back(p);
+  return static_cast<int>(planes_.size()) - 1;
+}
+int World::add_box(const BoxShape& b) {
+  boxes_.push_back(b);
+  return static_cast<int>(boxes_.size()) - 1;
+}
+int World::add_sphere(const SphereShape& s) {
+  spheres_.push_back(s);
+  return static_cast<int>(spheres_.size()) - 1;
+}
+
+int World::add_raw_body() {
+  Bodies& B = b_;
+  B.x.emplace_back(0.0);
+  B.v.emplace_back(0.0);
+  B.w.emplace_back(0.0);
+  B.x_prev.emplace_back(0.0);
+  B.q.emplace_back(1, 0, 0, 0);
+  B.q_prev.emplace_back(1, 0, 0, 0);
+  B.inv_mass.push_back(0.0);
+  B.mass.push_back(0.0);
+  B.inv_inertia.emplace_back(0.0);
+  B.shape.push_back(kCapsule);
+  B.radius.push_back(0.0);
+  B.half_length.push_back(0.0);
+  B.half.emplace_back(0.0);
+  B.friction.push_back(0.5);
+  B.blend.push_back(1.0);
+  B.target_x.emplace_back(0.0);
+  B.target_x0.emplace_back(0.0);
+  B.target_q.emplace_back(1, 0, 0, 0);
+  B.target_q0.emplace_back(1, 0, 0, 0);
+  owner_.push_back(-1);
+  bone_.push_back(-1);
+  return static_cast<int>(B.x.size()) - 1;
+}
+
+Result<int> World::add_body(const BodyDef& d) {
+  const double qn = std::sqrt(d.rotation.w * d.rotation.w + d.rotation.x * d.rotation.x +
+                              d.rotation.y * d.rotation.y + d.rotation.z * d.rotation.z);
+  const bool size_ok = d.kind == BodyDef::Kind::sphere
+                           ? d.radius > 0.0 && std::isfinite(d.radius)
+                           : d.half.x > 0.0 && d.half.y > 0.0 && d.half.z > 0.0 && finite(d.half);
+  if (!size_ok) return Diagnostic{"", {}, "a projectile needs a finite size > 0"};
+  if (!(d.mass > 0.0 && std::isfinite(d.mass))) {
+    return Diagnostic{"", {}, "a projectile needs a finite mass > 0"};
+  }
+  if (!finite(d.position) || !finite(d.velocity) || !finite(d.angular_velocity) ||
+      !(std::abs(qn - 1.0) < 1e-6) || !(d.friction >= 0.0 && std::isfinite(d.friction))) {
+    return Diagnostic{"", {}, "a projectile needs finite position and velocities, a unit rotation "
+                              "and a friction >= 0"};
+  }
+  const int i = add_raw_body();
+  Bodies& B = b_;
+  B.x[i] = B.x_prev[i] = d.position;
+  B.q[i] = B.q_prev[i] = glm::normalize(d.rotation);
+  B.v[i] = d.velocity;
+  B.w[i] = d.angular_velocity;
+  B.mass[i] = d.mass;
+  B.inv_mass[i] = 1.0 / d.mass;
+  B.friction[i] = d.friction;
+  if (d.kind == BodyDef::Kind::sphere) {
+    B.shape[i] = kSphere;
+    B.radius[i] = d.radius;
+    B.inv_inertia[i] = Vec3(1.0 / (0.4 * d.mass * d.radius * d.radius));
+  } else {
+    B.shape[i] = kBox;
+    B.half[i] = d.half;
+    const Vec3 e = 2.0 * d.half, e2 = e * e;
+    B.inv_inertia[i] = Vec3(12.0 / (d.mass * (e2.y + e2.z)), 12.0 / (d.mass * (e2.x + e2.z)),
+                            12.0 / (d.mass * (e2.x + e2.y)));
+  }
+  bone_[i] = static_cast<int>(proj_.size());
+  proj_.push_back(i);
+  return static_cast<int>(proj_.size()) - 1;
+}
+
+Result<int> World::add_character(std::shared_ptr<const Rig> rig, const CharacterDef& def) {
+  SINEW_ASSERT(rig != nullptr);
+  Character ch;
+  ch.driver = std::make_unique<Skeleton>(rig);
+  if (Status s = ch.driver->set_body_transform(def.body); !s) return s.errors();
+  if (!finite(def.velocity)) return Diagnostic{"", {}, "character velocity must be finite"};
+  if (!(def.tone >= 0.0 && def.tone <= 1.0)) {
+    return Diagnostic{"", {}, "tone must lie in [0, 1]"};
+  }
+  const Rig& r = *rig;
+  const int n = r.bone_count();
+  ch.first = static_cast<int>(b_.x.size());
+  ch.mode = def.mode;
+  ch.scale = def.body.scale;
+  ch.velocity = def.velocity;
+  ch.tone = ch.tone_target = def.tone;
+  ch.weight.assign(n, 1.0);
+  ch.state = make_state(r);
+  ch.segments.resize(n);
+  ch.drive_flex.assign(r.tendon_count(), 0.0);
+  ch.drive_ext.assign(r.tendon_count(), 0.0);
+
+  // Capsule radius: given, else the bone's thickest relaxed muscle, else a neighbour's.
+  std::vector<double> own(n, 0.0), radius(n, 0.0);
+  for (int m = 0; m < r.muscle_count(); ++m) {
+    own[r.muscle_bone[m]] = std::max(own[r.muscle_bone[m]], r.muscle_radius[m]);
+  }
+  for (int b = 0; b < n; ++b) {
+    double rad = b < static_cast<int>(def.radius.size()) ? def.radius[b] : 0.0;
+    if (!(rad > 0.0)) rad = own[b];
+    if (!(rad > 0.0)) {
+      const int p = r.bone_parent[b];
+      if (p >= 0) rad = own[p];
+      for (int c = b + 1; c < n; ++c) {
+        if (r.bone_parent[c] == b) rad = std::max(rad, own[c]);
+      }
+    }
+    if (!(rad > 0.0)) rad = 0.05;  // the format's default muscle radius
+    if (!std::isfinite(rad)) return Diagnostic{"", {}, "bone radius must be finite"};
+    radius[b] = rad * ch.scale;
+  }
+
+  // Torque a muscle gives at full activation: stress * cross section * a lever of a fifth of the
+  // shorter attachment distance (the paper's tendons have no lever at a straight joint).
+  ch.muscle_torque.assign(r.muscle_count(), 0.0);
+  for (int m = 0; m < r.muscle_count(); ++m) {
+    const int t = r.muscle_tendon[m];
+    const double rad = r.muscle_radius[m] * ch.scale;
+    const double lever = 0.2 * std::min(r.tendon_a[t], r.tendon_b[t]) * ch.scale;
+    ch.muscle_torque[m] = settings_.muscle_stress * kPi * rad * rad * lever;
+  }
+  ch.ref.resize(r.tendon_count());
+  ch.mid.resize(r.tendon_count());
+  for (int t = 0; t < r.tendon_count(); ++t) {
+    ch.ref[t] = any_perpendicular(r.tendon_axis[t]);
+    ch.mid[t] = r.tendon_rest_angle[t] - 0.5 * (r.tendon_min_angle[t] + r.tendon_max_angle[t]);
+  }
+
+  const int c = static_cast<int>(chars_.size());
+  for (int bone = 0; bone < n; ++bone) {
+    const int i = add_raw_body();
+    owner_[i] = c;
+    bone_[i] = bone;
+    const double L = r.bone_length[bone] * ch.scale, rad = radius[bone];
+    const double m = settings_.density * kPi * rad * rad * (L + 4.0 / 3.0 * rad);
+    b_.radius[i] = rad;
+    b_.half_length[i] = 0.5 * L;
+    b_.mass[i] = m;
+    b_.friction[i] = settings_.ground_friction;
+    // As a solid cylinder of the bone's length: axis x, then the two across.
+    const double ix = 0.5 * m * rad * rad, iy = m * (3.0 * rad * rad + L * L) / 12.0;
+    b_.inv_inertia[i] = Vec3(1.0 / ix, 1.0 / iy, 1.0 / iy);
+  }
+  chars_.push_back(std::move(ch));
+  Character& C = chars_.back();
+
+  // Bone pairs that never collide with each other: joined, siblings at one joint, or touching
+  // in the rest pose (their capsules were built overlapping).
+  C.no_collide.assign(static_cast<std::size_t>(n) * n, 0);
+  reset_pose(c);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const int pi = r.bone_parent[i], pj = r.bone_parent[j];
+      bool skip = i == j || pi == j || pj == i || (pi >= 0 && pi == pj);
+      if (!skip) {
+        const int bi = C.first + i, bj = C.first + j;
+        Vec3 c1, c2;
+        const Vec3 ai = bone_axis_world(bi) * b_.half_length[bi];
+        const Vec3 aj = bone_axis_world(bj) * b_.half_length[bj];
+        segments_closest(b_.x[bi] - ai, b_.x[bi] + ai, b_.x[bj] - aj, b_.x[bj] + aj, c1, c2);
+        skip = glm::length(c1 - c2) < b_.radius[bi] + b_.radius[bj];
+      }
+      C.no_collide[static_cast<std::size_t>(i) * n + j] = skip ? 1 : 0;
+    }
+  }
+  return c;
+}
+
+Skeleton& World::skeleton(int c) { return *chars_.at(c).driver; }
+const Skeleton& World::skeleton(int c) const { return *chars_.at(c).driver; }
+Mode World::mode(int c) const { return chars_.at(c).mode; }
+double World::tone(int c) const { return chars_.at(c).tone; }
+
+void World::set_targets(int c, bool start_too) {
+  Character& C = chars_[c];
+  const Rig& r = C.driver->rig();
+  const BodyTransform& body = C.driver->body_transform();
+  const State& s = C.driver->state();
+  for (int bone = 0; bone < r.bone_count(); ++bone) {
+    const int i = C.first + bone;
+    b_.target_x0[i] = b_.target_x[i];
+    b_.target_q0[i] = b_.target_q[i];
+    b_.target_x[i] = body.point(0.5 * (s.start[bone] + s.end[bone]));
+    b_.target_q[i] = glm::normalize(body.rotation * s.rotation[bone] * r.bone_rest_frame[bone]);
+    if (start_too) {
+      b_.target_x0[i] = b_.target_x[i];
+      b_.target_q0[i] = b_.target_q[i];
+    }
+  }
+}
+
+void World::reset_pose(int c) {
+  Character& C = chars_.at(c);
+  set_targets(c, true);
+  for (int bone = 0; bone < C.driver->rig().bone_count(); ++bone) {
+    const int i = C.first + bone;
+    b_.x[i] = b_.x_prev[i] = b_.target_x[i];
+    b_.q[i] = b_.q_prev[i] = b_.target_q[i];
+    b_.v[i] = C.velocity;
+    b_.w[i] = Vec3(0.0);
+  }
+  refresh_inverse_mass(c);
+  write_outputs(c);
+}
+
+void World::refresh_inverse_mass(int c) {
+  const Character& C = chars_[c];
+  for (int bone = 0; bone < C.driver->rig().bone_count(); ++bone) {
+    const int i = C.first + bone;
+    const bool dynamic = C.mode == Mode::physics && C.weight[bone] > 0.0;
+    b_.inv_mass[i] = dynamic ? 1.0 / b_.mass[i] : 0.0;
+    b_.blend[i] = C.mode == Mode::physics ? C.weight[bone] : 0.0;
+  }
+}
+
+void World::set_mode(int c, Mode mode) {
+  Character& C = chars_.at(c);
+  if (C.mode == mode) return;
+  if (mode == Mode::kinematic) {
+    // The skeleton's body goes where the physical root is, so the root does not jump.
+    const Rig& r = C.driver->rig();
+    const State& s = C.driver->state();
+    BodyTransform body = C.driver->body_transform();
+    const int i = C.first;
+    const Quat world = glm::normalize(b_.q[i] * glm::conjugate(r.bone_rest_frame[0]));
+    body.rotation = glm::normalize(world * glm::conjugate(s.rotation[0]));
+    body.translation = b_.x[i] - body.rotation * (body.scale * 0.5 * (s.start[0] + s.end[0]));
+    const Status ok = C.driver->set_body_transform(body);
+    SINEW_ASSERT(ok.ok());
+    C.velocity = Vec3(0.0);
+    set_targets(c, false);
+    // Blend from where the bodies are now to the animation over the next step.
+    for (int bone = 0; bone < r.bone_count(); ++bone) {
+      b_.target_x0[C.first + bone] = b_.x[C.first + bone];
+      b_.target_q0[C.first + bone] = b_.q[C.first + bone];
+    }
+  }
+  C.mode = mode;
+  refresh_inverse_mass(c);
+}
+
+Status World::set_tone(int c, double value, double seconds) {
+  Character& C = chars_.at(c);
+  if (!(value >= 0.0 && value <= 1.0)) return Diagnostic{"", {}, "tone must lie in [0, 1]"};
+  if (!(seconds >= 0.0 && std::isfinite(seconds))) {
+    return Diagnostic{"", {}, "a tone fade must last a finite number of seconds >= 0"};
+  }
+  C.tone_target = value;
+  if (seconds == 0.0) {
+    C.tone = value;
+    C.tone_rate = 0.0;
+  } else {
+    C.tone_rate = std::abs(value - C.tone) / seconds;
+  }
+  return {};
+}
+
+Status World::set_chain_weight(int c, int bone, double weight) {
+  Character& C = chars_.at(c);
+  const Rig& r = C.driver->rig();
+  if (bone < 0 || bone >= r.bone_count()) return Diagnostic{"", {}, "no such bone"};
+  if (!(weight >= 0.0 && weight <= 1.0)) {
+    return Diagnostic{"", {}, "a chain weight must lie in [0, 1]"};
+  }
+  // A subtree: the bone and every bone whose parent chain reaches it (parents come first).
+  std::vector<char> in(r.bone_count(), 0);
+  in[bone] = 1;
+  for (int b = bone; b < r.bone_count(); ++b) {
+    if (b == bone || (r.bone_parent[b] >= 0 && in[r.bone_parent[b]])) {
+      in[b] = 1;
+      C.weight[b] = weight;
+    }
+  }
+  refresh_inverse_mass(c);
+  return {};
+}
+
+Status World::apply_impulse(int c, int bone, const Vec3& point, const Vec3& impulse) {
+  const Character& C = chars_.at(c);
+  if (bone < 0 || bone >= C.driver->rig().bone_count()) return Diagnostic{"", {}, "no such bone"};
+  if (!finite(point) || !finite(impulse)) {
+    return Diagnostic{"", {}, "an impulse needs a finite point and value"};
+  }
+  const int i = C.first + bone;
+  if (b_.inv_mass[i] == 0.0) return {};
+  b_.v[i] += impulse * b_.inv_mass[i];
+  b_.w[i] += inv_inertia_times(i, glm::cross(point - b_.x[i], impulse));
+  return {};
+}
+
+Vec3 World::bone_axis_world(int i) const { return b_.q[i] * Vec3(1.0, 0.0, 0.0); }
+
+Vec3 World::inv_inertia_times(int i, const Vec3& v) const {
+  if (b_.inv_mass[i] == 0.0) return Vec3(0.0);
+  return b_.q[i] * (b_.inv_inertia[i] * (glm::conjugate(b_.q[i]) * v));
+}
+
+double World::generalized_inv_mass(int i, const Vec3& r, const Vec3& n) const {
+  if (i < 0 || b_.inv_mass[i] == 0.0) return 0.0;
+  const Vec3 rn = glm::cross(r, n);
+  return b_.inv_mass[i] + glm::dot(rn, inv_inertia_times(i, rn));
+}
+
+double World::angular_inv_mass(int i, const Vec3& n) const {
+  if (i < 0 || b_.inv_mass[i] == 0.0) return 0.0;
+  return glm::dot(n, inv_inertia_times(i, n));
+}
+
+double World::positional(int b1, const Vec3& r1, int b2, const Vec3& r2, const Vec3& corr,
+                         double alpha, double max_lambda) {
+  const double c = glm::length(corr);
+  if (c < kTiny) return 0.0;
+  const Vec3 n = corr / c;
+  const double w = generalized_inv_mass(b1, r1, n) + generalized_inv_mass(b2, r2, n);
+  if (w + alpha <= 0.0) return 0.0;
+  double lambda = c / (w + alpha);
+  if (max_lambda >= 0.0) lambda = std::min(lambda, max_lambda);
+  const Vec3 p = lambda * n;
+  if (b2 >= 0 && b_.inv_mass[b2] > 0.0) {
+    b_.x[b2] += p * b_.inv_mass[b2];
+    turn(b_.q[b2], inv_inertia_times(b2, glm::cross(r2, p)));
+  }
+  if (b1 >= 0 && b_.inv_mass[b1] > 0.0) {
+    b_.x[b1] -= p * b_.inv_mass[b1];
+    turn(b_.q[b1], -inv_inertia_times(b1, glm::cross(r1, p)));
+  }
+  return lambda;
+}
+
+double World::angular(int b1, int b2, const Vec3& corr, double alpha, double max_lambda) {
+  const double theta = glm::length(corr);
+  if (theta < kTiny) return 0.0;
+  const Vec3 n = corr / theta;
+  const double w = angular_inv_mass(b1, n) + angular_inv_mass(b2, n);
+  if (w + alpha <= 0.0) return 0.0;
+  double lambda = theta / (w + alpha);
+  if (max_lambda >= 0.0) lambda = std::min(lambda, max_lambda);
+  const Vec3 p = lambda * n;
+  if (b2 >= 0 && b_.inv_mass[b2] > 0.0) turn(b_.q[b2], inv_inertia_times(b2, p));
+  if (b1 >= 0 && b_.inv_mass[b1] > 0.0) turn(b_.q[b1], -inv_inertia_times(b1, p));
+  return lambda;
+}
+
+double World::flexion(int c, int t) const {
+  const Character& C = chars_[c];
+  const Rig& r = C.driver->rig();
+  const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
+  const Quat rp = b_.q[p] * glm::conjugate(r.bone_rest_frame[r.tendon_start[t]]);
+  const Quat re = b_.q[e] * glm::conjugate(r.bone_rest_frame[r.tendon_end[t]]);
+  const Vec3 a = rp * r.tendon_axis[t], up = rp * C.ref[t], ue = re * C.ref[t];
+  const double raw = std::atan2(glm::dot(a, glm::cross(up, ue)), glm::dot(up, ue));
+  // Measured from the middle of the range, so the far side of the range is where it wraps.
+  double d = std::remainder(raw - C.mid[t], 2.0 * kPi);
+  return C.mid[t] + d;
+}
+
+void World::solve_character(int c, double h, bool springs) {
+  Character& C = chars_[c];
+  const Rig& r = C.driver->rig();
+  const double h2 = h * h;
+  for (int bone = 0; bone < r.bone_count(); ++bone) {
+    const int i = C.first + bone;
+    const double wgt = b_.blend[i];
+    // Partly animated bones are pulled toward the animation (compliance grows with weight).
+    if (springs && wgt > 0.0 && wgt < 1.0 && b_.inv_mass[i] > 0.0) {
+      const double alpha = wgt / (1.0 - wgt) * 1e-4 / h2;
+      positional(-1, Vec3(0.0), i, Vec3(0.0), b_.target_x[i] - b_.x[i], alpha);
+      angular(-1, i, rotvec(b_.target_q[i] * glm::conjugate(b_.q[i])), alpha);
+    }
+    const int pb = r.bone_parent[bone];
+    if (pb < 0) continue;
+    const int p = C.first + pb;
+    if (b_.inv_mass[i] == 0.0 && b_.inv_mass[p] == 0.0) continue;
+    // The joint: the child's start stays on the parent's end.
+    const Vec3 rp = bone_axis_world(p) * b_.half_length[p];
+    const Vec3 rc = -bone_axis_world(i) * b_.half_length[i];
+    positional(p, rp, i, rc, (b_.x[p] + rp) - (b_.x[i] + rc), 0.0);
+    const int t = r.bone_tendon[bone];
+    const Quat Rp = b_.q[p] * glm::conjugate(r.bone_rest_frame[pb]);
+    const Quat Rc = b_.q[i] * glm::conjugate(r.bone_rest_frame[bone]);
+    if (t < 0) {  // no tendon: a rigid joint
+      angular(p, i, rotvec(Rp * glm::conjugate(Rc)), 0.0);
+      continue;
+    }
+    // The hinge: the child's copy of the axis lines up with the parent's.
+    const Vec3 ap = Rp * r.tendon_axis[t], ac = Rc * r.tendon_axis[t];
+    angular(p, i, glm::cross(ac, ap), 0.0);
+    // The limits hold whatever the tone.
+    const double f = flexion(c, t);
+    const double fmin = r.tendon_rest_angle[t] - r.tendon_max_angle[t];
+    const double fmax = r.tendon_rest_angle[t] - r.tendon_min_angle[t];
+    const Vec3 axis = (b_.q[p] * glm::conjugate(r.bone_rest_frame[pb])) * r.tendon_axis[t];
+    if (f < fmin) {
+      angular(p, i, (fmin - f) * axis, 0.0);
+    } else if (f > fmax) {
+      angular(p, i, (fmax - f) * axis, 0.0);
+    } else if (springs) {
+      // The muscles (compliant, so applied once a substep as XPBD's first pass from lambda 0): a spring toward the driver's angle, no stronger than they are.
+      const double err = C.driver->state().flexion[t] - f;
+      const double tau = err > 0.0 ? C.drive_flex[t] : C.drive_ext[t];
+      if (tau > 0.0) {
+        const double k = tau / settings_.drive_angle;
+        angular(p, i, err * axis, 1.0 / (k * h2), tau * h2);
+      }
+    }
+  }
+}
+
+void World::contact(int b, const Vec3& point, const Vec3& normal, double depth, double friction,
+                    int other, const Vec3& other_point) {
+  const Vec3 rb = point - b_.x[b];
+  const Vec3 ro = other >= 0 ? other_point - b_.x[other] : Vec3(0.0);
+  // The normal push only; friction acts on velocities (contact_velocities), since a positional
+  // friction pass here, solved contact by contact, makes resting bodies creep.
+  const double lambda = positional(other, ro, b, rb, normal * depth, 0.0);
+  contacts_.push_back({b, other, rb, ro, normal, lambda, friction});
+}
+
+void World::solve_contacts(double /*h*/) {
+  const int count = static_cast<int>(b_.x.size());
+  const bool ground = settings_.ground;
+  const PlaneShape ground_plane{Vec3(0, 1, 0), settings_.ground_height, settings_.ground_friction};
+  const int plane_count = static_cast<int>(planes_.size()) + (ground ? 1 : 0);
+  for (int i = 0; i < count; ++i) {
+    const int kind = b_.shape[i];
+    const double rad = b_.radius[i];
+    const bool moving = b_.inv_mass[i] > 0.0;
+    if (!moving) continue;
+    const double mu_self = b_.friction[i];
+    // Probe points: a capsule's two end centres, a sphere's centre, a box's corners.
+    auto for_probe = [&](auto&& fn) {
+      if (kind == kCapsule) {
+        const Vec3 a = bone_axis_world(i) * b_.half_length[i];
+        fn(b_.x[i] - a, rad);
+        fn(b_.x[i] + a, rad);
+      } else if (kind == kSphere) {
+        fn(b_.x[i], rad);
+      } else {
+        for (int k = 0; k < 8; ++k) {
+          const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+          fn(b_.x[i] + b_.q[i] * (s * b_.half[i]), 0.0);
+        }
+      }
+    };
+    for (int pl = 0; pl < plane_count; ++pl) {
+      const PlaneShape& P = pl < static_cast<int>(planes_.size()) ? planes_[pl] : ground_plane;
+      for_probe([&](const Vec3& c, double r) {
+        const double d = glm::dot(P.normal, c) - P.offset;
+        if (d < r) {
+          const Vec3 pt = c - P.normal * r;
+          contact(i, pt, P.normal, r - d, std::sqrt(P.friction * mu_self), -1, pt);
+        }
+      });
+    }
+    for (const BoxShape& X : boxes_) {
+      auto hit = [&](const Vec3& c, double r) {
+        const BoxHit bh = box_point(X.center, X.rotation, X.half, c);
+        if (bh.distance < r) {
+          contact(i, c - bh.normal * r, bh.normal, r - bh.distance,
+                  std::sqrt(X.friction * mu_self), -1, bh.surface);
+        }
+      };
+      for_probe(hit);
+      if (kind == kCapsule) {
+        const Vec3 a = bone_axis_world(i) * b_.half_length[i];
+        hit(segment_near_box(b_.x[i] - a, b_.x[i] + a, X.center, X.rotation, X.half), rad);
+      }
+    }
+    for (const SphereShape& S : spheres_) {
+      auto hit = [&](const Vec3& c, double r) {
+        const Vec3 d = c - S.center;
+        const double len = glm::length(d);
+        if (len < r + S.radius && len > kTiny) {
+          const Vec3 n = d / len;
+          contact(i, c - n * r, n, r + S.radius - len, std::sqrt(S.friction * mu_self), -1,
+                  S.center + n * S.radius);
+        }
+      };
+      if (kind == kCapsule) {
+        const Vec3 a = bone_axis_world(i) * b_.half_length[i];
+        const Vec3 e0 = b_.x[i] - a, e1 = b_.x[i] + a;
+        hit(e0 + segment_param(e0, e1, S.center) * (e1 - e0), rad);
+      } else if (kind == kSphere) {
+        hit(b_.x[i], rad);
+      } else {
+        const BoxHit bh = box_point(b_.x[i], b_.q[i], b_.half[i], S.center);
+        if (bh.distance < S.radius) {
+          const Vec3 n = -bh.normal;  // pushes the box away from the sphere
+          contact(i, bh.surface, n, S.radius - bh.distance, std::sqrt(S.friction * mu_self), -1,
+                  S.center + n * S.radius);
+        }
+      }
+    }
+  }
+
+  // Dynamic pairs: every body against every later body (projectiles, other characters, and
+  // non-adjacent bones of one character when self-collision is on).
+  for (int i = 0; i < count; ++i) {
+    for (int j = i + 1; j < count; ++j) {
+      if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) continue;
+      const int oi = owner_[i], oj = owner_[j];
+      if (oi >= 0 && oi == oj) {
+        if (!settings_.self_collision) continue;
+        const Character& C = chars_[oi];
+        const std::size_t n = C.weight.size();
+        if (C.no_collide[static_cast<std::size_t>(bone_[i]) * n + bone_[j]]) continue;
+      }
+      const int ki = b_.shape[i], kj = b_.shape[j];
+      const double mu = std::sqrt(b_.friction[i] * b_.friction[j]);
+      if (ki != kBox && kj != kBox) {  // capsules and spheres: segments with radii
+        const Vec3 ai = ki == kCapsule ? bone_axis_world(i) * b_.half_length[i] : Vec3(0.0);
+        const Vec3 aj = kj == kCapsule ? bone_axis_world(j) * b_.half_length[j] : Vec3(0.0);
+        Vec3 ci, cj;
+        segments_closest(b_.x[i] - ai, b_.x[i] + ai, b_.x[j] - aj, b_.x[j] + aj, ci, cj);
+        const Vec3 d = cj - ci;
+        const double len = glm::length(d), sum = b_.radius[i] + b_.radius[j];
+        if (len < sum && len > kTiny) {
+          const Vec3 n = d / len;  // from i toward j
+          contact(j, cj - n * b_.radius[j], n, sum - len, mu, i, ci + n * b_.radius[i]);
+        }
+        continue;
+      }
+      if (ki == kBox && kj == kBox) continue;  // box-box between bodies is left out
+      const int box = ki == kBox ? i : j, other = ki == kBox ? j : i;
+      Vec3 c = b_.x[other];
+      if (b_.shape[other] == kCapsule) {
+        const Vec3 a = bone_axis_world(other) * b_.half_length[other];
+        c = segment_near_box(b_.x[other] - a, b_.x[other] + a, b_.x[box], b_.q[box], b_.half[box]);
+      }
+      const BoxHit bh = box_point(b_.x[box], b_.q[box], b_.half[box], c);
+      const double r = b_.radius[other];
+      if (bh.distance < r) {
+        contact(other, c - bh.normal * r, bh.normal, r - bh.distance, mu, box, bh.surface);
+      }
+    }
+  }
+}
+
+Vec3 World::point_velocity(int i, const Vec3& r) const { return b_.v[i] + glm::cross(b_.w[i], r); }
+
+void World::velocity_impulse(int b1, const Vec3& r1, int b2, const Vec3& r2, const Vec3& p) {
+  if (b2 >= 0 && b_.inv_mass[b2] > 0.0) {
+    b_.v[b2] += p * b_.inv_mass[b2];
+    b_.w[b2] += inv_inertia_times(b2, glm::cross(r2, p));
+  }
+  if (b1 >= 0 && b_.inv_mass[b1] > 0.0) {
+    b_.v[b1] -= p * b_.inv_mass[b1];
+    b_.w[b1] -= inv_inertia_times(b1, glm::cross(r1, p));
+  }
+}
+
+// Müller et al. 2020, 3.6: contacts end with no normal velocity (no restitution), removing both
+// the approach that the position pass left and the push-out it added; then Coulomb friction
+// stops the sliding as far as the normal impulse allows.
+void World::contact_velocities(double h) {
+  for (const Contact& k : contacts_) {
+    auto relative = [&] {
+      return point_velocity(k.body, k.rb) -
+             (k.other >= 0 ? point_velocity(k.other, k.ro) : Vec3(0.0));
+    };
+    const double vn = glm::dot(relative(), k.normal);
+    const double w = generalized_inv_mass(k.other, k.ro, k.normal) +
+                     generalized_inv_mass(k.body, k.rb, k.normal);
+    if (w <= 0.0) continue;
+    const double jn = -vn / w;
+    velocity_impulse(k.other, k.ro, k.body, k.rb, jn * k.normal);
+    const Vec3 vr = relative();
+    const Vec3 vt = vr - k.normal * glm::dot(vr, k.normal);
+    const double speed = glm::length(vt);
+    if (speed < kTiny) continue;
+    const Vec3 t = vt / speed;
+    const double wt =
+        generalized_inv_mass(k.other, k.ro, t) + generalized_inv_mass(k.body, k.rb, t);
+    const double normal_impulse = k.lambda / h + std::max(jn, 0.0);
+    const double jt = std::min(speed / wt, k.friction * normal_impulse);
+    velocity_impulse(k.other, k.ro, k.body, k.rb, -jt * t);
+  }
+}
+
+void World::damp(double h) {
+  for (int c = 0; c < character_count(); ++c) {
+    const Character& C = chars_[c];
+    const Rig& r = C.driver->rig();
+    for (int t = 0; t < r.tendon_count(); ++t) {
+      const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
+      const Vec3 a = (b_.q[p] * glm::conjugate(r.bone_rest_frame[r.tendon_start[t]])) *
+                     r.tendon_axis[t];
+      const double w = angular_inv_mass(p, a) + angular_inv_mass(e, a);
+      if (w <= 0.0) continue;
+      // Joint friction plus the muscles' own damping (a tenth of a second at their stiffness).
+      const double k = std::max(C.drive_flex[t], C.drive_ext[t]) / settings_.drive_angle;
+      const double d = settings_.joint_damping + 0.05 * k;
+      const double rel = glm::dot(b_.w[e] - b_.w[p], a);
+      // Implicit, so that any damping only ever slows the joint: impulse <= what stops it.
+      const double J = -rel * (d * h / (1.0 + d * h * w));
+      b_.w[e] += inv_inertia_times(e, J * a);
+      b_.w[p] -= inv_inertia_times(p, J * a);
+    }
+  }
+}
+
+void World::substep(double h, double s) {
+  const int count = static_cast<int>(b_.x.size());
+  for (int i = 0; i < count; ++i) {
+    b_.x_prev[i] = b_.x[i];
+    b_.q_prev[i] = b_.q[i];
+    if (b_.inv_mass[i] > 0.0) {
+      b_.v[i] += h * settings_.gravity;
+      b_.x[i] += h * b_.v[i];
+      turn(b_.q[i], h * b_.w[i]);
+    } else if (owner_[i] >= 0) {  // animated: follow the clip through the step
+      b_.x[i] = glm::mix(b_.target_x0[i], b_.target_x[i], s);
+      b_.q[i] = glm::normalize(glm::slerp(b_.target_q0[i], b_.target_q[i], s));
+    }
+  }
+  contacts_.clear();
+  for (int it = 0; it < settings_.iterations; ++it) {
+    for (int c = 0; c < character_count(); ++c) {
+      if (chars_[c].mode == Mode::physics) solve_character(c, h, it == 0);
+    }
+    solve_contacts(h);
+  }
+  for (int i = 0; i < count; ++i) {
+    b_.v[i] = (b_.x[i] - b_.x_prev[i]) / h;
+    b_.w[i] = rotvec(b_.q[i] * glm::conjugate(b_.q_prev[i])) / h;
+  }
+  contact_velocities(h);
+  damp(h);
+  for (int i = 0; i < count; ++i) {
+    if (!finite(b_.x[i]) || !finite(b_.v[i]) || !finite(b_.w[i]) ||
+        !std::isfinite(b_.q[i].w)) {
+      b_.x[i] = b_.x_prev[i];
+      b_.q[i] = b_.q_prev[i];
+      b_.v[i] = b_.w[i] = Vec3(0.0);
+      if (runaway_body_ < 0) runaway_body_ = i;
+      continue;
+    }
+    const double speed = glm::length(b_.v[i]);
+    if (speed > settings_.max_speed) {
+      b_.v[i] *= settings_.max_speed / speed;
+      if (runaway_body_ < 0) runaway_body_ = i;
+    }
+    const double spin = glm::length(b_.w[i]);
+    const double max_spin = 1000.0;  // rad/s
+    if (spin > max_spin) b_.w[i] *= max_spin / spin;
+  }
+}
+
+Status World::step() {
+  const double dt = settings_.step;
+  for (int c = 0; c < character_count(); ++c) {
+    Character& C = chars_[c];
+    if (C.tone != C.tone_target) {
+      const double delta = C.tone_rate * dt;
+      C.tone = C.tone < C.tone_target ? std::min(C.tone + delta, C.tone_target)
+                                      : std::max(C.tone - delta, C.tone_target);
+    }
+    if (C.mode == Mode::kinematic && C.velocity != Vec3(0.0)) {
+      BodyTransform body = C.driver->body_transform();
+      body.translation += C.velocity * dt;
+      const Status ok = C.driver->set_body_transform(body);
+      SINEW_ASSERT(ok.ok());
+    }
+    C.driver->update(dt);
+    set_targets(c, false);
+    // This step's strongest pull of each tendon, each way.
+    const Rig& r = C.driver->rig();
+    const State& s = C.driver->state();
+    std::fill(C.drive_flex.begin(), C.drive_flex.end(), 0.0);
+    std::fill(C.drive_ext.begin(), C.drive_ext.end(), 0.0);
+    const double pf = settings_.postural_fraction;
+    for (int m = 0; m < r.muscle_count(); ++m) {
+      const double tau = C.tone * C.muscle_torque[m] * (pf + (1.0 - pf) * s.activation[m]);
+      (r.muscle_sign[m] > 0.0 ? C.drive_flex : C.drive_ext)[r.muscle_tendon[m]] += tau;
+    }
+  }
+  runaway_body_ = -1;
+  const int n = settings_.substeps;
+  const double h = dt / n;
+  for (int k = 1; k <= n; ++k) substep(h, static_cast<double>(k) / n);
+  time_ += dt;
+  for (int c = 0; c < character_count(); ++c) write_outputs(c);
+  if (runaway_body_ >= 0) {
+    const int i = runaway_body_;
+    std::string what = owner_[i] >= 0 ? "bone '" + chars_[owner_[i]].driver->rig().bone_id[bone_[i]] +
+                                            "' of character " + std::to_string(owner_[i])
+                                      : "projectile " + std::to_string(bone_[i]);
+    return Diagnostic{"", {}, what + " ran away at t = " + format_number(time_) +
+                                  " s (a non-finite or faster than " +
+                                  format_number(settings_.max_speed) +
+                                  " m/s velocity); it was stopped or slowed. Use smaller "
+                                  "velocities or impulses, or more substeps"};
+  }
+  return {};
+}
+
+void World::write_outputs(int c) {
+  Character& C = chars_[c];
+  const Rig& r = C.driver->rig();
+  const State& d = C.driver->state();
+  State& s = C.state;
+  s.command = d.command;
+  s.activation = d.activation;
+  s.target = d.target;
+  for (int bone = 0; bone < r.bone_count(); ++bone) {
+    const int i = C.first + bone;
+    const Vec3 a = bone_axis_world(i) * b_.half_length[i];
+    C.segments[bone] = {b_.x[i] - a, b_.x[i] + a};
+    s.start[bone] = C.segments[bone].start / C.scale;
+    s.end[bone] = C.segments[bone].end / C.scale;
+    s.rotation[bone] = glm::normalize(b_.q[i] * glm::conjugate(r.bone_rest_frame[bone]));
+  }
+  for (int t = 0; t < r.tendon_count(); ++t) s.flexion[t] = flexion(c, t);
+}
+
+const State& World::character_state(int c) const { return chars_.at(c).state; }
+BodyTransform World::character_body(int c) const {
+  BodyTransform b;
+  b.scale = chars_.at(c).scale;
+  return b;
+}
+std::span<const BoneSegment> World::bones(int c) const { return chars_.at(c).segments; }
+double World::bone_radius(int c, int bone) const { return b_.radius[chars_.at(c).first + bone]; }
+double World::bone_mass(int c, int bone) const { return b_.mass[chars_.at(c).first + bone]; }
+Vec3 World::bone_velocity(int c, int bone) const { return b_.v[chars_.at(c).first + bone]; }
+Vec3 World::bone_angular_velocity(int c, int bone) const { return b_.w[chars_.at(c).first + bone]; }
+Vec3 World::bone_center(int c, int bone) const { return b_.x[chars_.at(c).first + bone]; }
+Quat World::bone_rotation(int c, int bone) const {
+  return chars_.at(c).state.rotation.at(bone);
+}
+
+World::ProjectileView World::projectile(int index) const {
+  const int i = proj_.at(index);
+  return {b_.shape[i] == kSphere ? BodyDef::Kind::sphere : BodyDef::Kind::box,
+          b_.radius[i], b_.half[i], b_.mass[i], b_.x[i], b_.v[i], b_.w[i], b_.q[i]};
+}
+
+Vec3 World::momentum() const {
+  Vec3 p(0.0);
+  for (std::size_t i = 0; i < b_.x.size(); ++i) {
+    if (b_.inv_mass[i] > 0.0) p += b_.mass[i] * b_.v[i];
+  }
+  return p;
+}
+
+double World::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < b_.x.size(); ++i) {
+    if (b_.inv_mass[i] == 0.0) continue;
+    const Vec3 wl = glm::conjugate(b_.q[i]) * b_.w[i];
+    e += 0.5 * b_.mass[i] * glm::dot(b_.v[i], b_.v[i]) +
+         0.5 * glm::dot(wl, wl / b_.inv_inertia[i]);
+  }
+  return e;
+}
+
+std::uint64_t World::state_hash() const {
+  std::uint64_t h = 1469598103934665603ull;
+  auto bytes = [&h](const void* p, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (std::size_t k = 0; k < n; ++k) h = (h ^ c[k]) * 1099511628211ull;
+  };
+  auto number = [&bytes](double x) { bytes(&x, sizeof x); };
+  auto vec = [&number](const Vec3& v) { number(v.x), number(v.y), number(v.z); };
+  number(time_);
+  for (std::size_t i = 0; i < b_.x.size(); ++i) {
+    vec(b_.x[i]);
+    number(b_.q[i].w), number(b_.q[i].x), number(b_.q[i].y), number(b_.q[i].z);
+    vec(b_.v[i]);
+    vec(b_.w[i]);
+  }
+  for (const Character& C : chars_) number(C.tone);
+  return h;
+}
+
+}  // namespace sinew

@@ -1,0 +1,175 @@
+// Physical checks of the ragdoll world: analytic free fall, resting contact, conservation of
+// momentum, rigid bones, joint limits and hinges that hold, muscles that hold and recover.
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "sinew/physics.hpp"
+#include "sinew/xml.hpp"
+#include "test_util.hpp"
+
+namespace sinew {
+namespace {
+
+using test::load_or_fail;
+using test::models_dir;
+using test::rig_from;
+
+std::shared_ptr<const Rig> human() { return load_or_fail(models_dir() + "/human.xml"); }
+
+const char* kStickXml = R"(<skeleton name="stick" version="1">
+  <bone id="stick" start="0 0 0" end="1 0 0"/>
+</skeleton>)";
+
+// Largest distance between a child's start and its parent's end, over the body.
+double worst_joint_gap(const World& w, int c) {
+  const Rig& r = w.skeleton(c).rig();
+  double worst = 0.0;
+  for (int b = 0; b < r.bone_count(); ++b) {
+    const int p = r.bone_parent[b];
+    if (p >= 0) worst = std::max(worst, glm::length(w.bones(c)[b].start - w.bones(c)[p].end));
+  }
+  return worst;
+}
+
+// Worst excursion past a joint limit, degrees (0 when all are within).
+double worst_limit_excess(const World& w, int c) {
+  const Rig& r = w.skeleton(c).rig();
+  const State& s = w.character_state(c);
+  double worst = 0.0;
+  for (int t = 0; t < r.tendon_count(); ++t) {
+    const double angle = joint_angle(r, s, t);
+    worst = std::max({worst, (r.tendon_min_angle[t] - angle) * kRadToDeg,
+                      (angle - r.tendon_max_angle[t]) * kRadToDeg});
+  }
+  return worst;
+}
+
+// Worst angle between a hinge's axis as carried by its parent and by its child, degrees.
+double worst_hinge_tilt(const World& w, int c) {
+  const Rig& r = w.skeleton(c).rig();
+  const State& s = w.character_state(c);
+  double worst = 0.0;
+  for (int t = 0; t < r.tendon_count(); ++t) {
+    const Vec3 ap = s.rotation[r.tendon_start[t]] * r.tendon_axis[t];
+    const Vec3 ac = s.rotation[r.tendon_end[t]] * r.tendon_axis[t];
+    worst = std::max(worst, std::acos(std::clamp(glm::dot(ap, ac), -1.0, 1.0)) * kRadToDeg);
+  }
+  return worst;
+}
+
+TEST(PhysicsWorld, FreeFallMatchesHalfGTSquared) {
+  PhysicsSettings set;
+  set.ground = false;
+  World w(set);
+  CharacterDef def;
+  def.body.translation = Vec3(0, 10, 0);
+  const int c = w.add_character(rig_from(kStickXml), def).value();
+  const Vec3 x0 = w.bone_center(c, 0);
+  const int steps = 240;  // one second
+  for (int k = 0; k < steps; ++k) ASSERT_TRUE(w.step().ok());
+  const double t = steps * set.step;
+  const double fallen = x0.y - w.bone_center(c, 0).y;
+  EXPECT_NEAR(fallen, 0.5 * 9.81 * t * t, 0.01 * 0.5 * 9.81 * t * t);
+  EXPECT_NEAR(w.bone_velocity(c, 0).y, -9.81 * t, 0.01 * 9.81 * t);
+}
+
+TEST(PhysicsWorld, BodyOnTheGroundComesToRest) {
+  World w;
+  CharacterDef def;
+  def.body.translation = Vec3(0, 0.06, 0);  // 1 cm above the ground (radius 0.05)
+  const int c = w.add_character(rig_from(kStickXml), def).value();
+  const double r = w.bone_radius(c, 0);
+  double deepest = 0.0;
+  for (int k = 0; k < 240 * 2; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    for (const BoneSegment& s : w.bones(c)) {
+      deepest = std::max({deepest, r - s.start.y, r - s.end.y});
+    }
+  }
+  EXPECT_LT(deepest, 1e-3);
+  EXPECT_LT(w.kinetic_energy(), 1e-9);
+  const Vec3 before = w.bone_center(c, 0);
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_LT(glm::length(w.bone_center(c, 0) - before), 1e-6);  // no jitter, no creep
+}
+
+TEST(PhysicsWorld, LimpHumanOnTheGroundComesToRest) {
+  World w;
+  CharacterDef def;
+  def.tone = 0.0;
+  def.body.translation = Vec3(0, 0.2, 0);
+  def.body.rotation = axis_angle(Vec3(1, 0, 0), -kPi / 2);  // lying on its back, 20 cm up
+  const int c = w.add_character(human(), def).value();
+  double deepest = 0.0;
+  for (int k = 0; k < 240 * 4; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    for (int b = 0; b < w.skeleton(c).rig().bone_count(); ++b) {
+      const BoneSegment& s = w.bones(c)[b];
+      const double r = w.bone_radius(c, b);
+      deepest = std::max({deepest, r - s.start.y, r - s.end.y});
+    }
+  }
+  EXPECT_LT(deepest, 1e-3);
+  EXPECT_LT(w.kinetic_energy(), 1e-3);
+  const Vec3 before = w.bone_center(c, 0);
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_LT(glm::length(w.bone_center(c, 0) - before), 1e-3);
+}
+
+TEST(PhysicsWorld, MomentumIsConservedInAHitInFreeSpace) {
+  PhysicsSettings set;
+  set.ground = false;
+  set.gravity = Vec3(0.0);
+  World w(set);
+  CharacterDef def;
+  def.tone = 0.5;
+  const int c = w.add_character(human(), def).value();
+  BodyDef ball;
+  ball.radius = 0.1;
+  ball.mass = 5.0;
+  ball.position = Vec3(0, 1.35, -1.0);
+  ball.velocity = Vec3(0, 0, 10);
+  ASSERT_TRUE(w.add_body(ball).ok());
+  const Vec3 p0 = w.momentum();
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  const Vec3 p1 = w.momentum();
+  EXPECT_LT(glm::length(p1 - p0), 0.01 * glm::length(p0));
+  // The hit happened: the body moves along the ball's path.
+  EXPECT_GT(w.bone_velocity(c, 2).z, 0.1);
+  EXPECT_LT(w.projectile(0).velocity.z, 9.0);
+}
+
+TEST(PhysicsWorld, BonesStayRigidAndJointsHoldInATwentyMetreASecondImpact) {
+  World w;
+  w.add_box({Vec3(0, 1.5, 1.2), Quat(1, 0, 0, 0), Vec3(2, 1.5, 0.2), 0.8});
+  CharacterDef def;
+  def.tone = 0.2;
+  def.velocity = Vec3(0, 0, 20);
+  def.body.translation = Vec3(0, 0.1, 0);
+  const int c = w.add_character(human(), def).value();
+  const Rig& r = w.skeleton(c).rig();
+  double worst_len = 0.0, worst_gap = 0.0, worst_limit = 0.0, worst_tilt = 0.0;
+  for (int k = 0; k < 240; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    for (int b = 0; b < r.bone_count(); ++b) {
+      const BoneSegment& s = w.bones(c)[b];
+      worst_len = std::max(worst_len, std::abs(glm::length(s.end - s.start) / r.bone_length[b] - 1));
+    }
+    worst_gap = std::max(worst_gap, worst_joint_gap(w, c));
+    worst_limit = std::max(worst_limit, worst_limit_excess(w, c));
+    worst_tilt = std::max(worst_tilt, worst_hinge_tilt(w, c));
+  }
+  EXPECT_LT(worst_len, 0.005);
+  EXPECT_LT(worst_gap, 0.005 * 0.03);  // half a percent of the shortest bone
+  EXPECT_LT(worst_limit, 1.0);
+  EXPECT_LT(worst_tilt, 1.0);
+  // It did hit: nothing passed the wall's face at z = 1.
+  for (int b = 0; b < r.bone_count(); ++b) {
+    EXPECT_LT(w.bones(c)[b].end.z, 1.0 - w.bone_radius(c, b) + 0.01) << r.bone_id[b];
+  }
+}
+
+}  // namespace
+}  // namespace sinew
