@@ -15,6 +15,8 @@
 #include <span>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
+
 #include "sinew/diagnostics.hpp"
 #include "sinew/math.hpp"
 #include "sinew/rig.hpp"
@@ -27,18 +29,26 @@ struct PhysicsSettings {
   Vec3 gravity{0.0, -9.81, 0.0};  // m/s^2
   double step = 1.0 / 240.0;      // seconds a step() advances
   int substeps = 8;               // XPBD substeps a step
-  int iterations = 2;             // constraint passes a substep
+  int iterations = 4;             // constraint passes a substep (contacts in the first)
   bool ground = true;             // a ground plane y = ground_height
   double ground_height = 0.0;     // m
   double ground_friction = 0.8;   // Coulomb coefficient
+  double rolling_friction = 0.2;  // rolling resistance torque / (radius * normal force)
   bool self_collision = false;    // capsules of non-adjacent bones collide
   double density = 1000.0;        // kg/m^3 of a bone's capsule (about that of water and of the body)
   // Isometric stress of muscle, Pa: a tendon's strongest pull is this times its muscles' cross
   // sections (pi r^2); skeletal muscle is commonly given 20-40 N/cm^2, e.g. Zajac 1989.
   double muscle_stress = 3.0e5;
-  double postural_fraction = 0.3; // share of a muscle's strength that a relaxed, living muscle holds
-  double drive_angle = 0.1;       // rad: joint error at which a drive pulls with its full strength
+  double postural_fraction = 0.5; // share of a muscle's strength that a relaxed, living muscle holds
+  double drive_angle = 0.05;      // rad: joint error at which a drive pulls with its full strength
+  double balance_torque = 300.0;  // N m at tone 1 turning a root toward its animated rotation
+  double balance_angle = 0.6;     // rad: a root turned further from it has fallen and gives up
   double joint_damping = 2.0;     // N m s/rad against relative hinge rotation, at any tone
+  // Sleeping, as in every game engine: a physical character whose bones all stay slower than
+  // sleep_speed for sleep_time rests exactly still until something wakes it (a hit, an impulse,
+  // a tone, mode or pose change).
+  double sleep_speed = 0.03;      // m/s (and rad/s of spin, times 0.1 m)
+  double sleep_time = 0.5;        // s
   double max_speed = 100.0;       // m/s: a faster body is a runaway, clamped and reported
 };
 
@@ -116,6 +126,7 @@ class World {
   // skeleton's body transform where the root bone is and follows the clip again from there.
   void set_mode(int character, Mode mode);
   Mode mode(int character) const;
+  bool asleep(int character) const;
 
   // Moves tone toward value (in [0, 1]) linearly over seconds (0: at once).
   Status set_tone(int character, double value, double seconds = 0.0);
@@ -184,6 +195,7 @@ class World {
     std::vector<double> inv_mass;          // 1/kg, 0 while animated
     std::vector<double> mass;              // kg
     std::vector<Vec3> inv_inertia;         // local diagonal, 1/(kg m^2)
+    std::vector<glm::dmat3> inv_inertia_world;  // at the substep's start, 0 while animated
     std::vector<int> shape;                // 0 capsule, 1 sphere, 2 box
     std::vector<double> radius;            // m
     std::vector<double> half_length;       // m, capsules: half the bone length
@@ -206,6 +218,8 @@ class World {
     std::vector<double> drive_flex, drive_ext;  // (tendons) this step's strongest pull, N m
     std::vector<unsigned char> no_collide;  // (bones x bones) pairs that never collide
     std::vector<double> weight;         // (bones) chain weight
+    bool asleep = false, wake = false;  // wake: a request, served at the next step
+    double still_for = 0.0;             // s that every bone has been slower than sleep_speed
     State state;                        // outputs
     std::vector<BoneSegment> segments;  // (bones) world
   };
@@ -215,13 +229,14 @@ class World {
   void refresh_inverse_mass(int c);
   void write_outputs(int c);
   void substep(double h, double alpha);
-  void solve_character(int c, double h, bool springs);
+  void solve_character(int c, double h, bool springs, bool backward);
   void solve_contacts(double h);
   void damp(double h);
   void contact_velocities(double h);
   Vec3 point_velocity(int b, const Vec3& r) const;
   void velocity_impulse(int b1, const Vec3& r1, int b2, const Vec3& r2, const Vec3& impulse);
   Vec3 inv_inertia_times(int b, const Vec3& v) const;
+  void refresh_inertia(int b);
   double generalized_inv_mass(int b, const Vec3& r, const Vec3& n) const;
   double angular_inv_mass(int b, const Vec3& n) const;
   // Moves point r2 of body b2 by corr (and r1 of b1 by -corr, by their shares), compliance

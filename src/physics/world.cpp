@@ -129,6 +129,7 @@ int World::add_raw_body() {
   B.inv_mass.push_back(0.0);
   B.mass.push_back(0.0);
   B.inv_inertia.emplace_back(0.0);
+  B.inv_inertia_world.emplace_back(0.0);
   B.shape.push_back(kCapsule);
   B.radius.push_back(0.0);
   B.half_length.push_back(0.0);
@@ -179,6 +180,7 @@ Result<int> World::add_body(const BodyDef& d) {
     B.inv_inertia[i] = Vec3(12.0 / (d.mass * (e2.y + e2.z)), 12.0 / (d.mass * (e2.x + e2.z)),
                             12.0 / (d.mass * (e2.x + e2.y)));
   }
+  refresh_inertia(i);
   bone_[i] = static_cast<int>(proj_.size());
   proj_.push_back(i);
   return static_cast<int>(proj_.size()) - 1;
@@ -227,12 +229,13 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
   }
 
   // Torque a muscle gives at full activation: stress * cross section * a lever of a fifth of the
-  // shorter attachment distance (the paper's tendons have no lever at a straight joint).
+  // mean attachment distance (the paper's tendons have no lever at a straight joint; a fifth
+  // gives the knee about 4 cm, near the patellar tendon's).
   ch.muscle_torque.assign(r.muscle_count(), 0.0);
   for (int m = 0; m < r.muscle_count(); ++m) {
     const int t = r.muscle_tendon[m];
     const double rad = r.muscle_radius[m] * ch.scale;
-    const double lever = 0.2 * std::min(r.tendon_a[t], r.tendon_b[t]) * ch.scale;
+    const double lever = 0.1 * (r.tendon_a[t] + r.tendon_b[t]) * ch.scale;
     ch.muscle_torque[m] = settings_.muscle_stress * kPi * rad * rad * lever;
   }
   ch.ref.resize(r.tendon_count());
@@ -253,9 +256,30 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
     b_.half_length[i] = 0.5 * L;
     b_.mass[i] = m;
     b_.friction[i] = settings_.ground_friction;
-    // As a solid cylinder of the bone's length: axis x, then the two across.
+    // As a solid cylinder of the bone's length (axis x, then the two across), doubled: slightly
+    // slower spins for a joint solve that converges under impacts (measured: hinges and
+    // limits within 1 degree in a 20 m/s wall slam at the default 8 x 4 passes).
     const double ix = 0.5 * m * rad * rad, iy = m * (3.0 * rad * rad + L * L) / 12.0;
-    b_.inv_inertia[i] = Vec3(1.0 / ix, 1.0 / iy, 1.0 / iy);
+    b_.inv_inertia[i] = Vec3(1.0 / ix, 1.0 / iy, 1.0 / iy) / 2.0;
+  }
+  // A short connector bone between two long ones (a ball joint split into two hinges) would
+  // have a tiny inertia, and a light body between heavy ones makes Gauss-Seidel converge
+  // slowly: hinges twist under impacts. Each bone gets at least a quarter of its neighbours'
+  // largest inertia, which changes the motion little (the connectors are small).
+  std::vector<double> largest(n, 0.0);
+  for (int bone = 0; bone < n; ++bone) {
+    const Vec3& inv = b_.inv_inertia[ch.first + bone];
+    largest[bone] = 1.0 / std::min({inv.x, inv.y, inv.z});
+  }
+  for (int bone = 0; bone < n; ++bone) {
+    double floor = 0.0;
+    for (int other = 0; other < n; ++other) {
+      if (r.bone_parent[other] == bone || r.bone_parent[bone] == other) {
+        floor = std::max(floor, 0.25 * largest[other]);
+      }
+    }
+    Vec3& inv = b_.inv_inertia[ch.first + bone];
+    for (int k = 0; k < 3; ++k) inv[k] = std::min(inv[k], 1.0 / std::max(floor, 1.0 / inv[k]));
   }
   chars_.push_back(std::move(ch));
   Character& C = chars_.back();
@@ -285,6 +309,7 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
 Skeleton& World::skeleton(int c) { return *chars_.at(c).driver; }
 const Skeleton& World::skeleton(int c) const { return *chars_.at(c).driver; }
 Mode World::mode(int c) const { return chars_.at(c).mode; }
+bool World::asleep(int c) const { return chars_.at(c).asleep; }
 double World::tone(int c) const { return chars_.at(c).tone; }
 
 void World::set_targets(int c, bool start_too) {
@@ -323,9 +348,10 @@ void World::refresh_inverse_mass(int c) {
   const Character& C = chars_[c];
   for (int bone = 0; bone < C.driver->rig().bone_count(); ++bone) {
     const int i = C.first + bone;
-    const bool dynamic = C.mode == Mode::physics && C.weight[bone] > 0.0;
+    const bool dynamic = C.mode == Mode::physics && C.weight[bone] > 0.0 && !C.asleep;
     b_.inv_mass[i] = dynamic ? 1.0 / b_.mass[i] : 0.0;
     b_.blend[i] = C.mode == Mode::physics ? C.weight[bone] : 0.0;
+    refresh_inertia(i);
   }
 }
 
@@ -352,6 +378,8 @@ void World::set_mode(int c, Mode mode) {
     }
   }
   C.mode = mode;
+  C.asleep = false;
+  C.still_for = 0.0;
   refresh_inverse_mass(c);
 }
 
@@ -362,6 +390,7 @@ Status World::set_tone(int c, double value, double seconds) {
     return Diagnostic{"", {}, "a tone fade must last a finite number of seconds >= 0"};
   }
   C.tone_target = value;
+  C.wake = true;
   if (seconds == 0.0) {
     C.tone = value;
     C.tone_rate = 0.0;
@@ -387,15 +416,22 @@ Status World::set_chain_weight(int c, int bone, double weight) {
       C.weight[b] = weight;
     }
   }
+  C.asleep = false;
+  C.still_for = 0.0;
   refresh_inverse_mass(c);
   return {};
 }
 
 Status World::apply_impulse(int c, int bone, const Vec3& point, const Vec3& impulse) {
-  const Character& C = chars_.at(c);
+  Character& C = chars_.at(c);
   if (bone < 0 || bone >= C.driver->rig().bone_count()) return Diagnostic{"", {}, "no such bone"};
   if (!finite(point) || !finite(impulse)) {
     return Diagnostic{"", {}, "an impulse needs a finite point and value"};
+  }
+  if (C.asleep) {
+    C.asleep = false;
+    C.still_for = 0.0;
+    refresh_inverse_mass(c);
   }
   const int i = C.first + bone;
   if (b_.inv_mass[i] == 0.0) return {};
@@ -407,8 +443,19 @@ Status World::apply_impulse(int c, int bone, const Vec3& point, const Vec3& impu
 Vec3 World::bone_axis_world(int i) const { return b_.q[i] * Vec3(1.0, 0.0, 0.0); }
 
 Vec3 World::inv_inertia_times(int i, const Vec3& v) const {
-  if (b_.inv_mass[i] == 0.0) return Vec3(0.0);
-  return b_.q[i] * (b_.inv_inertia[i] * (glm::conjugate(b_.q[i]) * v));
+  // The orientation of the substep's start: XPBD's usual linearisation, and one matrix product.
+  return b_.inv_inertia_world[i] * v;
+}
+
+void World::refresh_inertia(int i) {
+  if (b_.inv_mass[i] == 0.0) {
+    b_.inv_inertia_world[i] = glm::dmat3(0.0);
+    return;
+  }
+  const glm::dmat3 R = glm::mat3_cast(b_.q[i]);
+  glm::dmat3 D(0.0);
+  D[0][0] = b_.inv_inertia[i].x, D[1][1] = b_.inv_inertia[i].y, D[2][2] = b_.inv_inertia[i].z;
+  b_.inv_inertia_world[i] = R * D * glm::transpose(R);
 }
 
 double World::generalized_inv_mass(int i, const Vec3& r, const Vec3& n) const {
@@ -470,11 +517,15 @@ double World::flexion(int c, int t) const {
   return C.mid[t] + d;
 }
 
-void World::solve_character(int c, double h, bool springs) {
+void World::solve_character(int c, double h, bool springs, bool backward) {
   Character& C = chars_[c];
   const Rig& r = C.driver->rig();
   const double h2 = h * h;
-  for (int bone = 0; bone < r.bone_count(); ++bone) {
+  const int n = r.bone_count();
+  // Alternate passes run leaves-first: symmetric Gauss-Seidel spreads a hit along the chain
+  // both ways and converges faster.
+  for (int k = 0; k < n; ++k) {
+    const int bone = backward ? n - 1 - k : k;
     const int i = C.first + bone;
     const double wgt = b_.blend[i];
     // Partly animated bones are pulled toward the animation (compliance grows with weight).
@@ -484,7 +535,19 @@ void World::solve_character(int c, double h, bool springs) {
       angular(-1, i, rotvec(b_.target_q[i] * glm::conjugate(b_.q[i])), alpha);
     }
     const int pb = r.bone_parent[bone];
-    if (pb < 0) continue;
+    if (pb < 0) {
+      // Balance, the "hand of god" of game ragdolls: a living body's root turns toward the
+      // animated root, with a torque that a hard enough hit overcomes; past balance_angle the
+      // body has fallen and stops trying.
+      const double tau = C.tone * settings_.balance_torque;
+      if (springs && tau > 0.0 && wgt == 1.0 && b_.inv_mass[i] > 0.0) {
+        const Vec3 err = rotvec(b_.target_q[i] * glm::conjugate(b_.q[i]));
+        if (glm::length(err) < settings_.balance_angle) {
+          angular(-1, i, err, settings_.drive_angle / (tau * h2), tau * h2);
+        }
+      }
+      continue;
+    }
     const int p = C.first + pb;
     if (b_.inv_mass[i] == 0.0 && b_.inv_mass[p] == 0.0) continue;
     // The joint: the child's start stays on the parent's end.
@@ -615,6 +678,9 @@ void World::solve_contacts(double /*h*/) {
     for (int j = i + 1; j < count; ++j) {
       if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) continue;
       const int oi = owner_[i], oj = owner_[j];
+      // A moving body near a sleeping character wakes it for the next step.
+      if (oi >= 0 && chars_[oi].asleep && oj != oi) chars_[oi].wake = true;
+      if (oj >= 0 && chars_[oj].asleep && oi != oj) chars_[oj].wake = true;
       if (oi >= 0 && oi == oj) {
         if (!settings_.self_collision) continue;
         const Character& C = chars_[oi];
@@ -690,6 +756,18 @@ void World::contact_velocities(double h) {
     const double normal_impulse = k.lambda / h + std::max(jn, 0.0);
     const double jt = std::min(speed / wt, k.friction * normal_impulse);
     velocity_impulse(k.other, k.ro, k.body, k.rb, -jt * t);
+    // Rolling resistance (a round capsule on a plane would roll for ever): a torque against
+    // the rolling of up to rolling_friction * radius * the normal force.
+    Vec3 roll = b_.w[k.body] - (k.other >= 0 ? b_.w[k.other] : Vec3(0.0));
+    roll -= k.normal * glm::dot(roll, k.normal);
+    const double rate = glm::length(roll);
+    if (rate < kTiny) continue;
+    const Vec3 axis = roll / rate;
+    const double wr = angular_inv_mass(k.body, axis) + angular_inv_mass(k.other, axis);
+    if (wr <= 0.0) continue;
+    const double jr = std::min(rate / wr, settings_.rolling_friction * b_.radius[k.body] * normal_impulse);
+    b_.w[k.body] -= inv_inertia_times(k.body, jr * axis);
+    if (k.other >= 0) b_.w[k.other] += inv_inertia_times(k.other, jr * axis);
   }
 }
 
@@ -724,17 +802,18 @@ void World::substep(double h, double s) {
       b_.v[i] += h * settings_.gravity;
       b_.x[i] += h * b_.v[i];
       turn(b_.q[i], h * b_.w[i]);
-    } else if (owner_[i] >= 0) {  // animated: follow the clip through the step
+      refresh_inertia(i);
+    } else if (owner_[i] >= 0 && !chars_[owner_[i]].asleep) {  // animated: follow the clip
       b_.x[i] = glm::mix(b_.target_x0[i], b_.target_x[i], s);
       b_.q[i] = glm::normalize(glm::slerp(b_.target_q0[i], b_.target_q[i], s));
     }
   }
   contacts_.clear();
   for (int it = 0; it < settings_.iterations; ++it) {
-    for (int c = 0; c < character_count(); ++c) {
-      if (chars_[c].mode == Mode::physics) solve_character(c, h, it == 0);
-    }
     solve_contacts(h);
+    for (int c = 0; c < character_count(); ++c) {
+      if (chars_[c].mode == Mode::physics) solve_character(c, h, it == 0, (settings_.iterations - 1 - it) % 2 == 1);
+    }
   }
   for (int i = 0; i < count; ++i) {
     b_.v[i] = (b_.x[i] - b_.x_prev[i]) / h;
@@ -779,6 +858,18 @@ Status World::step() {
     }
     C.driver->update(dt);
     set_targets(c, false);
+    // A pose that the muscles are asked to change wakes the body.
+    const Rig& rr = C.driver->rig();
+    for (int bone = 0; bone < rr.bone_count() && C.asleep; ++bone) {
+      const int i = C.first + bone;
+      if (b_.target_q[i] != b_.target_q0[i]) C.wake = true;
+    }
+    if (C.wake && C.asleep) {
+      C.asleep = false;
+      C.still_for = 0.0;
+      refresh_inverse_mass(c);
+    }
+    C.wake = false;
     // This step's strongest pull of each tendon, each way.
     const Rig& r = C.driver->rig();
     const State& s = C.driver->state();
@@ -795,7 +886,26 @@ Status World::step() {
   const double h = dt / n;
   for (int k = 1; k <= n; ++k) substep(h, static_cast<double>(k) / n);
   time_ += dt;
-  for (int c = 0; c < character_count(); ++c) write_outputs(c);
+  for (int c = 0; c < character_count(); ++c) {
+    Character& C = chars_[c];
+    if (C.mode == Mode::physics && !C.asleep) {
+      bool still = true;
+      for (int bone = 0; bone < C.driver->rig().bone_count() && still; ++bone) {
+        const int i = C.first + bone;
+        still = glm::length(b_.v[i]) < settings_.sleep_speed &&
+                glm::length(b_.w[i]) * 0.1 < settings_.sleep_speed;
+      }
+      C.still_for = still ? C.still_for + dt : 0.0;
+      if (C.still_for >= settings_.sleep_time) {
+        C.asleep = true;
+        for (int bone = 0; bone < C.driver->rig().bone_count(); ++bone) {
+          b_.v[C.first + bone] = b_.w[C.first + bone] = Vec3(0.0);
+        }
+        refresh_inverse_mass(c);
+      }
+    }
+    write_outputs(c);
+  }
   if (runaway_body_ >= 0) {
     const int i = runaway_body_;
     std::string what = owner_[i] >= 0 ? "bone '" + chars_[owner_[i]].driver->rig().bone_id[bone_[i]] +

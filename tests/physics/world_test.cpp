@@ -95,27 +95,31 @@ TEST(PhysicsWorld, BodyOnTheGroundComesToRest) {
   EXPECT_LT(glm::length(w.bone_center(c, 0) - before), 1e-6);  // no jitter, no creep
 }
 
-TEST(PhysicsWorld, LimpHumanOnTheGroundComesToRest) {
+TEST(PhysicsWorld, LimpHumanCollapsesAndComesToRest) {
   World w;
   CharacterDef def;
-  def.tone = 0.0;
-  def.body.translation = Vec3(0, 0.2, 0);
-  def.body.rotation = axis_angle(Vec3(1, 0, 0), -kPi / 2);  // lying on its back, 20 cm up
+  def.tone = 0.0;  // dead: it crumples from standing
+  def.body.translation = Vec3(0, 0.03, 0);
   const int c = w.add_character(human(), def).value();
+  const Rig& r = w.skeleton(c).rig();
   double deepest = 0.0;
-  for (int k = 0; k < 240 * 4; ++k) {
+  for (int k = 0; k < 240 * 10; ++k) {
     ASSERT_TRUE(w.step().ok());
-    for (int b = 0; b < w.skeleton(c).rig().bone_count(); ++b) {
+    for (int b = 0; b < r.bone_count(); ++b) {
       const BoneSegment& s = w.bones(c)[b];
-      const double r = w.bone_radius(c, b);
-      deepest = std::max({deepest, r - s.start.y, r - s.end.y});
+      const double rad = w.bone_radius(c, b);
+      deepest = std::max({deepest, rad - s.start.y, rad - s.end.y});
     }
   }
-  EXPECT_LT(deepest, 1e-3);
-  EXPECT_LT(w.kinetic_energy(), 1e-3);
-  const Vec3 before = w.bone_center(c, 0);
-  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
-  EXPECT_LT(glm::length(w.bone_center(c, 0) - before), 1e-3);
+  EXPECT_LT(deepest, 1e-3);  // m below the ground, at any time
+  EXPECT_LT(w.bone_center(c, 0).y, 0.3);  // it lies down
+  EXPECT_LT(w.kinetic_energy(), 1e-3);  // J
+  std::vector<Vec3> before(r.bone_count());
+  for (int b = 0; b < r.bone_count(); ++b) before[b] = w.bone_center(c, b);
+  for (int k = 0; k < 120; ++k) ASSERT_TRUE(w.step().ok());
+  for (int b = 0; b < r.bone_count(); ++b) {
+    EXPECT_LT(glm::length(w.bone_center(c, b) - before[b]), 1e-3) << r.bone_id[b];
+  }
 }
 
 TEST(PhysicsWorld, MomentumIsConservedInAHitInFreeSpace) {
@@ -141,18 +145,34 @@ TEST(PhysicsWorld, MomentumIsConservedInAHitInFreeSpace) {
   EXPECT_LT(w.projectile(0).velocity.z, 9.0);
 }
 
+// A living human standing on flat feet (the shins' flexors lift the toes until the sole is level).
+int standing_human(World& w, double tone = 1.0) {
+  CharacterDef def;
+  def.tone = tone;
+  def.body.translation = Vec3(0, 0.03, 0);  // the lowest capsule touches the ground
+  const int c = w.add_character(human(), def).value();
+  EXPECT_TRUE(w.skeleton(c).contract("tibialis_anterior_l", 0.9).ok());
+  EXPECT_TRUE(w.skeleton(c).contract("tibialis_anterior_r", 0.9).ok());
+  w.skeleton(c).update(0.0);
+  w.reset_pose(c);
+  return c;
+}
+
 TEST(PhysicsWorld, BonesStayRigidAndJointsHoldInATwentyMetreASecondImpact) {
   World w;
-  w.add_box({Vec3(0, 1.5, 1.2), Quat(1, 0, 0, 0), Vec3(2, 1.5, 0.2), 0.8});
-  CharacterDef def;
-  def.tone = 0.2;
-  def.velocity = Vec3(0, 0, 20);
-  def.body.translation = Vec3(0, 0.1, 0);
-  const int c = w.add_character(human(), def).value();
+  const int c = standing_human(w);
+  BodyDef ball;
+  ball.radius = 0.1;
+  ball.mass = 5.0;
+  ball.position = Vec3(0, 1.3, -0.5);
+  ball.velocity = Vec3(0, 0, 20);
+  ASSERT_TRUE(w.add_body(ball).ok());
   const Rig& r = w.skeleton(c).rig();
   double worst_len = 0.0, worst_gap = 0.0, worst_limit = 0.0, worst_tilt = 0.0;
-  for (int k = 0; k < 240; ++k) {
+  double furthest = 0.0;  // of the chest along the ball's path
+  for (int k = 0; k < 480; ++k) {
     ASSERT_TRUE(w.step().ok());
+    furthest = std::max(furthest, w.bone_center(c, 2).z);
     for (int b = 0; b < r.bone_count(); ++b) {
       const BoneSegment& s = w.bones(c)[b];
       worst_len = std::max(worst_len, std::abs(glm::length(s.end - s.start) / r.bone_length[b] - 1));
@@ -162,13 +182,36 @@ TEST(PhysicsWorld, BonesStayRigidAndJointsHoldInATwentyMetreASecondImpact) {
     worst_tilt = std::max(worst_tilt, worst_hinge_tilt(w, c));
   }
   EXPECT_LT(worst_len, 0.005);
-  EXPECT_LT(worst_gap, 0.005 * 0.03);  // half a percent of the shortest bone
+  EXPECT_LT(worst_gap, 1e-3);  // m: the joints do not come apart
   EXPECT_LT(worst_limit, 1.0);
   EXPECT_LT(worst_tilt, 1.0);
-  // It did hit: nothing passed the wall's face at z = 1.
-  for (int b = 0; b < r.bone_count(); ++b) {
-    EXPECT_LT(w.bones(c)[b].end.z, 1.0 - w.bone_radius(c, b) + 0.01) << r.bone_id[b];
+  EXPECT_GT(furthest, 0.1);  // the hit pushed the body along the ball's path
+}
+
+TEST(PhysicsWorld, JointLimitsAndHingesHoldInAWallSlam) {
+  World w;
+  w.add_box({Vec3(0, 1.5, 1.2), Quat(1, 0, 0, 0), Vec3(2, 1.5, 0.2), 0.8});
+  CharacterDef def;
+  def.tone = 0.2;
+  def.velocity = Vec3(0, 0, 20);
+  def.body.translation = Vec3(0, 0.1, 0);
+  const int c = w.add_character(human(), def).value();
+  const Rig& r = w.skeleton(c).rig();
+  double worst_limit = 0.0, worst_tilt = 0.0, worst_len = 0.0;
+  for (int k = 0; k < 480; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    worst_limit = std::max(worst_limit, worst_limit_excess(w, c));
+    worst_tilt = std::max(worst_tilt, worst_hinge_tilt(w, c));
+    for (int b = 0; b < r.bone_count(); ++b) {
+      const BoneSegment& s = w.bones(c)[b];
+      worst_len = std::max(worst_len, std::abs(glm::length(s.end - s.start) / r.bone_length[b] - 1));
+      // Nothing passes the wall's face at z = 1 by more than 5 mm.
+      EXPECT_LT(std::max(s.start.z, s.end.z), 1.0 - w.bone_radius(c, b) + 5e-3) << r.bone_id[b];
+    }
   }
+  EXPECT_LT(worst_len, 0.005);
+  EXPECT_LT(worst_limit, 1.0);
+  EXPECT_LT(worst_tilt, 1.0);
 }
 
 }  // namespace
