@@ -214,5 +214,178 @@ TEST(PhysicsWorld, JointLimitsAndHingesHoldInAWallSlam) {
   EXPECT_LT(worst_tilt, 1.0);
 }
 
+// The paper's arm hanging from a fixed shoulder (its root animated), the biceps holding the
+// elbow at the given command; returns the elbow's error from the commanded angle after 1 s.
+struct HangingArm {
+  World w{[] {
+    PhysicsSettings s;
+    s.ground = false;
+    return s;
+  }()};
+  int c = -1;
+  explicit HangingArm(double tone) {
+    CharacterDef def;
+    def.tone = tone;
+    def.body.translation = Vec3(0, 1.5, 0);
+    c = w.add_character(load_or_fail(models_dir() + "/arm.xml"), def).value();
+    EXPECT_TRUE(w.set_chain_weight(c, 0, 0.0).ok());  // the upper arm follows the animation
+    EXPECT_TRUE(w.set_chain_weight(c, 1, 1.0).ok());  // the forearm is physical
+    EXPECT_TRUE(w.skeleton(c).contract("biceps", 0.5).ok());
+  }
+  // |measured - commanded| elbow angle, degrees.
+  double error() const {
+    const Rig& r = w.skeleton(c).rig();
+    return std::abs(joint_angle(r, w.character_state(c), 0) - w.skeleton(c).joint_angle(0)) *
+           kRadToDeg;
+  }
+  void run(double seconds) {
+    for (int k = 0; k < static_cast<int>(seconds / w.settings().step); ++k) {
+      ASSERT_TRUE(w.step().ok());
+    }
+  }
+};
+
+TEST(PhysicsMuscles, ToneHoldsAPoseAgainstGravity) {
+  HangingArm alive(1.0), dead(0.0);
+  alive.run(1.0);
+  dead.run(1.0);
+  // Commanded: about 100 degrees, forearm forward and up. Dead, it hangs straight.
+  EXPECT_GT(dead.error(), 40.0);
+  EXPECT_LT(alive.error(), 0.2 * dead.error());
+  EXPECT_LT(alive.error(), 10.0);
+}
+
+TEST(PhysicsMuscles, RecoveryFromLimpMovesTowardTheCommandedPose) {
+  HangingArm arm(0.0);
+  arm.run(1.0);
+  const double limp = arm.error();
+  ASSERT_TRUE(arm.w.set_tone(arm.c, 1.0, 0.5).ok());
+  arm.run(0.25);
+  EXPECT_GT(arm.w.tone(arm.c), 0.4);
+  EXPECT_LT(arm.w.tone(arm.c), 0.6);  // half way through the fade
+  arm.run(1.75);
+  EXPECT_DOUBLE_EQ(arm.w.tone(arm.c), 1.0);
+  EXPECT_LT(arm.error(), 0.2 * limp);
+}
+
+TEST(PhysicsMuscles, ToneFadesLinearlyToDeath) {
+  HangingArm arm(1.0);
+  arm.run(1.0);
+  const double alive = arm.error();
+  ASSERT_TRUE(arm.w.set_tone(arm.c, 0.0, 1.0).ok());
+  arm.run(0.5);
+  EXPECT_NEAR(arm.w.tone(arm.c), 0.5, 0.01);
+  arm.run(1.5);
+  EXPECT_EQ(arm.w.tone(arm.c), 0.0);
+  EXPECT_GT(arm.error(), alive + 30.0);
+}
+
+TEST(PhysicsModes, SwitchingToPhysicsKeepsPositionsAndVelocities) {
+  World w;
+  CharacterDef def;
+  def.mode = Mode::kinematic;
+  def.velocity = Vec3(2.0, 0.0, 0.0);  // walking sideways through the air, say
+  def.body.translation = Vec3(0, 0.5, 0);
+  const int c = w.add_character(human(), def).value();
+  for (int k = 0; k < 24; ++k) ASSERT_TRUE(w.step().ok());
+  const Rig& r = w.skeleton(c).rig();
+  std::vector<Vec3> before(r.bone_count()), now(r.bone_count());
+  for (int b = 0; b < r.bone_count(); ++b) before[b] = w.bone_center(c, b);
+  ASSERT_TRUE(w.step().ok());
+  for (int b = 0; b < r.bone_count(); ++b) now[b] = w.bone_center(c, b);
+  w.set_mode(c, Mode::physics);
+  for (int b = 0; b < r.bone_count(); ++b) {
+    EXPECT_EQ(w.bone_center(c, b), now[b]);  // no pop
+    EXPECT_NEAR(glm::length(w.bone_velocity(c, b) - Vec3(2, 0, 0)), 0.0, 1e-9);
+  }
+  ASSERT_TRUE(w.step().ok());
+  // The first physical step carries on the motion: it lands where the kinematic step would
+  // have, plus what gravity adds in one step (g dt^2 / 2 = 0.09 mm), within joint settling.
+  for (int b = 0; b < r.bone_count(); ++b) {
+    const Vec3 expected = 2.0 * now[b] - before[b];
+    EXPECT_LT(glm::length(w.bone_center(c, b) - expected), 5e-4) << r.bone_id[b];
+  }
+}
+
+TEST(PhysicsModes, ChainWeightAnimatesTheBodyWhileOneArmIsPhysical) {
+  World w;
+  CharacterDef def;
+  def.tone = 0.0;
+  def.body.translation = Vec3(0, 0.5, 0);
+  const int c = w.add_character(human(), def).value();
+  const Rig& r = w.skeleton(c).rig();
+  ASSERT_TRUE(w.set_chain_weight(c, 0, 0.0).ok());
+  ASSERT_TRUE(w.set_chain_weight(c, r.bone_index.find("clavicle_l"), 1.0).ok());
+  ASSERT_TRUE(w.skeleton(c).contract("deltoid_l").ok());  // the animation lifts the left arm
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  const int hand = r.bone_index.find("hand_l"), chest = r.bone_index.find("chest");
+  const int thigh = r.bone_index.find("thigh_r");
+  // Animated bones are exactly where the skeleton puts them, in mid-air with gravity on.
+  EXPECT_LT(glm::length(w.bones(c)[chest].end - w.skeleton(c).bones()[chest].end), 1e-9);
+  EXPECT_LT(glm::length(w.bones(c)[thigh].end - w.skeleton(c).bones()[thigh].end), 1e-9);
+  // The limp physical arm hangs instead of rising, still joined to the animated chest.
+  EXPECT_GT(glm::length(w.bones(c)[hand].end - w.skeleton(c).bones()[hand].end), 0.3);
+  EXPECT_LT(worst_joint_gap(w, c), 1e-3);
+}
+
+// One scripted run: a human thrown at a wall with a ball flying at it, switched from kinematic
+// to physics and with its tone faded on fixed steps.
+std::uint64_t scripted_run(int switch_step) {
+  World w;
+  w.add_box({Vec3(0, 1.5, 1.5), Quat(1, 0, 0, 0), Vec3(2, 1.5, 0.2), 0.8});
+  CharacterDef def;
+  def.mode = Mode::kinematic;
+  def.velocity = Vec3(0, 0, 3);
+  def.body.translation = Vec3(0, 0.05, 0);
+  const int c = w.add_character(human(), def).value();
+  BodyDef ball;
+  ball.mass = 2.0;
+  ball.position = Vec3(1.0, 1.2, 0.3);
+  ball.velocity = Vec3(-8, 1, 0);
+  EXPECT_TRUE(w.add_body(ball).ok());
+  for (int k = 0; k < 480; ++k) {
+    if (k == switch_step) w.set_mode(c, Mode::physics);
+    if (k == 200) EXPECT_TRUE(w.set_tone(c, 0.0, 0.5).ok());
+    EXPECT_TRUE(w.step().ok());
+  }
+  return w.state_hash();
+}
+
+TEST(PhysicsDeterminism, TheSameRunGivesTheSameBits) {
+  const std::uint64_t a = scripted_run(60), b = scripted_run(60);
+  EXPECT_EQ(a, b);
+  // And the hash sees the state: switching at another step gives another one.
+  EXPECT_NE(a, scripted_run(61));
+}
+
+TEST(PhysicsWorld, ARunawayIsReportedAndTheStateStaysFinite) {
+  PhysicsSettings set;
+  set.ground = false;
+  World w(set);
+  const int c = w.add_character(rig_from(kStickXml), {}).value();
+  ASSERT_TRUE(w.apply_impulse(c, 0, w.bone_center(c, 0), Vec3(1e9, 0, 0)).ok());
+  const Status s = w.step();
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.errors()[0].message.find("ran away"), std::string::npos);
+  EXPECT_LE(glm::length(w.bone_velocity(c, 0)), set.max_speed * (1 + 1e-12));
+  EXPECT_TRUE(std::isfinite(w.bone_center(c, 0).x));
+}
+
+TEST(PhysicsWorld, AnImpulseAtAPointPushesAndSpins) {
+  PhysicsSettings set;
+  set.ground = false;
+  set.gravity = Vec3(0.0);
+  World w(set);
+  const int c = w.add_character(rig_from(kStickXml), {}).value();
+  const double m = w.bone_mass(c, 0);
+  // At the end of the stick (+x end), pushing +z: v = J/m, and it spins about -y.
+  ASSERT_TRUE(w.apply_impulse(c, 0, w.bones(c)[0].end, Vec3(0, 0, 1)).ok());
+  EXPECT_NEAR(w.bone_velocity(c, 0).z, 1.0 / m, 1e-12);
+  EXPECT_LT(w.bone_angular_velocity(c, 0).y, 0.0);
+  const Vec3 p0 = w.momentum();
+  for (int k = 0; k < 24; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_NEAR(w.momentum().z, p0.z, 1e-12);
+}
+
 }  // namespace
 }  // namespace sinew
