@@ -846,6 +846,7 @@ Status World::step() {
   for (int c = 0; c < character_count(); ++c) {
     Character& C = chars_[c];
     if (C.tone != C.tone_target) {
+      C.wake = true;  // a fading tone keeps the body awake
       const double delta = C.tone_rate * dt;
       C.tone = C.tone < C.tone_target ? std::min(C.tone + delta, C.tone_target)
                                       : std::max(C.tone - delta, C.tone_target);
