@@ -56,6 +56,10 @@ target_link_libraries(sinew_render PUBLIC sinew_core PRIVATE PkgConfig::EPOXY)
 add_library(sinew_physics src/physics/world.cpp)
 target_link_libraries(sinew_physics PUBLIC sinew_core)
 
+# Scenes: the XML reader for physics scenes (pugixml), over the physics world and the readers.
+add_library(sinew_scene src/io/scene.cpp)
+target_link_libraries(sinew_scene PUBLIC sinew_physics sinew_io PRIVATE pugixml::pugixml)
+
 add_subdirectory(apps/sinew)
 
 add_executable(sinew_quickstart examples/quickstart.cpp)

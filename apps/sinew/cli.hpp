@@ -51,5 +51,6 @@ Runner add_validate(CLI::App& app);
 Runner add_info(CLI::App& app);
 Runner add_pose(CLI::App& app);
 Runner add_render(CLI::App& app);
+Runner add_simulate(CLI::App& app);
 
 }  // namespace sinew::cli

@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "sinew 0.1.0");
   const std::vector<std::pair<std::string, Runner>> commands = {
       {"validate", add_validate(app)}, {"info", add_info(app)}, {"pose", add_pose(app)},
-      {"render", add_render(app)}};
+      {"render", add_render(app)},
+      {"simulate", add_simulate(app)}};
 
   // An unknown first word is a mistyped command, not a stray argument.
   if (argc > 1 && argv[1][0] != '-') {

@@ -144,7 +144,7 @@ class World {
   // away (a non-finite or faster-than-max_speed velocity); the state stays finite (the body is
   // stopped or its speed clamped).
   Status step();
-  double time() const { return time_; }
+  double time() const { return static_cast<double>(steps_) * settings_.step; }  // s, by steps
 
   int character_count() const { return static_cast<int>(chars_.size()); }
   int projectile_count() const { return static_cast<int>(proj_.size()); }
@@ -181,9 +181,10 @@ class World {
   Vec3 momentum() const;
   double kinetic_energy() const;
 
-  // FNV-1a (64-bit) over the raw bytes of the whole dynamic state, in a fixed order: time, then
-  // per body (characters' bones in order, then projectiles) position, rotation (w x y z),
-  // velocity and angular velocity as IEEE doubles, then each character's tone.
+  // FNV-1a (64-bit) over the raw bytes of the whole dynamic state, in a fixed order: the step
+  // count (int64), then per body in the order added (a character's bones in rig order, a
+  // projectile) position, rotation (w x y z), velocity and angular velocity as IEEE doubles,
+  // then each character's tone; little-endian as the machine stores them.
   std::uint64_t state_hash() const;
 
  private:
@@ -268,7 +269,7 @@ class World {
     double friction;
   };
   std::vector<Contact> contacts_;
-  double time_ = 0.0;
+  long long steps_ = 0;  // steps taken: time is counted, not summed, so it does not drift
   int runaway_body_ = -1;
 };
 

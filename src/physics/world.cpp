@@ -574,12 +574,13 @@ void World::solve_character(int c, double h, bool springs, bool backward) {
     } else if (f > fmax) {
       angular(p, i, (fmax - f) * axis, 0.0);
     } else if (springs) {
-      // The muscles (compliant, so applied once a substep as XPBD's first pass from lambda 0): a spring toward the driver's angle, no stronger than they are.
+      // The muscles: a spring toward the driver's angle, no stronger than they are (compliant,
+      // so applied once a substep: XPBD's first pass from lambda = 0).
       const double err = C.driver->state().flexion[t] - f;
       const double tau = err > 0.0 ? C.drive_flex[t] : C.drive_ext[t];
       if (tau > 0.0) {
-        const double k = tau / settings_.drive_angle;
-        angular(p, i, err * axis, 1.0 / (k * h2), tau * h2);
+        const double stiffness = tau / settings_.drive_angle;
+        angular(p, i, err * axis, 1.0 / (stiffness * h2), tau * h2);
       }
     }
   }
@@ -886,7 +887,7 @@ Status World::step() {
   const int n = settings_.substeps;
   const double h = dt / n;
   for (int k = 1; k <= n; ++k) substep(h, static_cast<double>(k) / n);
-  time_ += dt;
+  ++steps_;
   for (int c = 0; c < character_count(); ++c) {
     Character& C = chars_[c];
     if (C.mode == Mode::physics && !C.asleep) {
@@ -912,7 +913,7 @@ Status World::step() {
     std::string what = owner_[i] >= 0 ? "bone '" + chars_[owner_[i]].driver->rig().bone_id[bone_[i]] +
                                             "' of character " + std::to_string(owner_[i])
                                       : "projectile " + std::to_string(bone_[i]);
-    return Diagnostic{"", {}, what + " ran away at t = " + format_number(time_) +
+    return Diagnostic{"", {}, what + " ran away at t = " + format_number(time()) +
                                   " s (a non-finite or faster than " +
                                   format_number(settings_.max_speed) +
                                   " m/s velocity); it was stopped or slowed. Use smaller "
@@ -989,7 +990,7 @@ std::uint64_t World::state_hash() const {
   };
   auto number = [&bytes](double x) { bytes(&x, sizeof x); };
   auto vec = [&number](const Vec3& v) { number(v.x), number(v.y), number(v.z); };
-  number(time_);
+  bytes(&steps_, sizeof steps_);
   for (std::size_t i = 0; i < b_.x.size(); ++i) {
     vec(b_.x[i]);
     number(b_.q[i].w), number(b_.q[i].x), number(b_.q[i].y), number(b_.q[i].z);

@@ -345,7 +345,9 @@ std::uint64_t scripted_run(int switch_step) {
   EXPECT_TRUE(w.add_body(ball).ok());
   for (int k = 0; k < 480; ++k) {
     if (k == switch_step) w.set_mode(c, Mode::physics);
-    if (k == 200) EXPECT_TRUE(w.set_tone(c, 0.0, 0.5).ok());
+    if (k == 200) {
+      EXPECT_TRUE(w.set_tone(c, 0.0, 0.5).ok());
+    }
     EXPECT_TRUE(w.step().ok());
   }
   return w.state_hash();

@@ -1,0 +1,573 @@
+// The scene reader: pugixml over the text, every error as FILE:LINE:COL with a fix, in file
+// order (errors of a model or clip file a character names sit at that character).
+#include "sinew/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <initializer_list>
+#include <optional>
+
+#include <glm/geometric.hpp>
+#include <pugixml.hpp>
+
+#include "sinew/text.hpp"
+#include "sinew/xml.hpp"
+
+namespace sinew {
+namespace {
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// Diagnostics keyed by the scene position they belong to, sorted into file order at the end.
+struct Errors {
+  std::string source;
+  std::vector<std::pair<SourceLoc, Diagnostic>> list;
+  void add(SourceLoc at, std::string message) { list.push_back({at, {source, at, std::move(message)}}); }
+  void add_from(SourceLoc at, const Diagnostics& other) {
+    for (const Diagnostic& d : other) list.push_back({at, d});
+  }
+  Diagnostics sorted() {
+    std::stable_sort(list.begin(), list.end(), [](const auto& a, const auto& b) {
+      return a.first.line != b.first.line ? a.first.line < b.first.line
+                                          : a.first.column < b.first.column;
+    });
+    Diagnostics out;
+    for (auto& [at, d] : list) out.push_back(std::move(d));
+    return out;
+  }
+};
+
+class Reader {
+ public:
+  Reader(std::string_view text, Errors& errors) : buffer_(text), lines_(text), errors_(errors) {}
+
+  pugi::xml_node parse() {
+    if (const std::optional<std::size_t> bad = text::invalid_utf8(buffer_)) {
+      errors_.add(lines_.at(*bad), "the file is not UTF-8; save it as UTF-8");
+      return {};
+    }
+    const pugi::xml_parse_result r =
+        doc_.load_buffer_inplace(buffer_.data(), buffer_.size(), pugi::parse_default, pugi::encoding_utf8);
+    if (!r) {
+      errors_.add(lines_.at(static_cast<std::size_t>(r.offset)),
+                  std::string("malformed XML (") + r.description() +
+                      "): check that every element is closed and every attribute is name=\"value\"");
+      return {};
+    }
+    pugi::xml_node root = doc_.document_element();
+    if (std::strcmp(root.name(), "scene") != 0) {
+      errors_.add(loc(root), "expected root element <scene>, found <" + std::string(root.name()) + ">");
+      return {};
+    }
+    return root;
+  }
+
+  SourceLoc loc_of(const char* p) const {
+    if (p < buffer_.data() || p > buffer_.data() + buffer_.size()) return {};
+    return lines_.at(static_cast<std::size_t>(p - buffer_.data()));
+  }
+  SourceLoc loc(pugi::xml_node n) const {
+    SourceLoc l = loc_of(n.name());
+    if (l.column > 1) --l.column;
+    return l;
+  }
+  SourceLoc loc(pugi::xml_attribute a) const { return loc_of(a.name()); }
+  SourceLoc value_loc(pugi::xml_attribute a) const {
+    const SourceLoc l = loc_of(a.value());
+    return l.line > 0 ? l : loc(a);
+  }
+  Errors& errors() { return errors_; }
+
+ private:
+  std::string buffer_;  // parsed in place: names and values keep their offsets
+  text::LineIndex lines_;
+  pugi::xml_document doc_;
+  Errors& errors_;
+};
+
+// One element's attributes against its schema.
+class Element {
+ public:
+  Element(Reader& r, pugi::xml_node node, std::initializer_list<const char*> known)
+      : r_(r), node_(node), known_(known.begin(), known.end()) {
+    const std::size_t before = r.errors().list.size();
+    std::vector<bool> seen(known_.size(), false);
+    for (pugi::xml_attribute a : node.attributes()) {
+      const auto k = std::find(known_.begin(), known_.end(), std::string(a.name()));
+      if (k == known_.end()) {
+        r.errors().add(r.loc(a), "unknown attribute '" + std::string(a.name()) + "' on <" + node.name() +
+                                     ">" + did_you_mean(a.name(), known_) + "; it takes " + join(known_));
+      } else if (seen[k - known_.begin()]) {
+        r.errors().add(r.loc(a), "attribute '" + std::string(a.name()) + "' is given twice on <" +
+                                     node.name() + ">");
+      } else {
+        seen[k - known_.begin()] = true;
+      }
+    }
+    for (pugi::xml_node c : node.children()) {
+      if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+        r.errors().add(r.loc_of(c.value()), "unexpected text inside <" + std::string(node.name()) + ">");
+      }
+    }
+    first_error_ = before;
+  }
+
+  SourceLoc loc() const { return r_.loc(node_); }
+  bool broken() const { return r_.errors().list.size() > first_error_; }
+  bool has(const char* name) const { return bool(node_.attribute(name)); }
+  void error(SourceLoc at, const std::string& message) { r_.errors().add(at, message); }
+
+  pugi::xml_attribute attr(const char* name, bool required, const char* example) {
+    pugi::xml_attribute a = node_.attribute(name);
+    if (!a && required) {
+      error(loc(), "<" + std::string(node_.name()) + "> needs " + name + "=\"" + example + "\"");
+    }
+    return a;
+  }
+
+  // A number in [lo, hi] (or (lo, hi] when lo_open); def when absent.
+  double number(const char* name, double def, double lo, double hi, bool lo_open = false,
+                bool required = false) {
+    pugi::xml_attribute a = attr(name, required, "1");
+    if (!a) return def;
+    const std::optional<double> v = text::parse_number(a.value());
+    const std::string range = std::string(lo_open ? "(" : "[") + format_number(lo) + ", " +
+                              format_number(hi) + "]";
+    if (!v) {
+      error(r_.value_loc(a), std::string(name) + "=\"" + a.value() + "\" is not a finite number; write one in " + range);
+      return def;
+    }
+    if (*v > hi || *v < lo || (lo_open && *v == lo)) {
+      error(r_.value_loc(a), std::string(name) + "=\"" + a.value() + "\" is out of range; it must lie in " + range);
+      return def;
+    }
+    return *v;
+  }
+
+  Vec3 vec(const char* name, Vec3 def, bool required = false, bool nonzero = false) {
+    pugi::xml_attribute a = attr(name, required, "x y z");
+    if (!a) return def;
+    const std::optional<Vec3> v = text::parse_vec3(a.value());
+    if (!v) {
+      error(r_.value_loc(a), std::string(name) + "=\"" + a.value() +
+                                 "\" is not a vector: write three finite numbers, as \"0 1.5 0\"");
+      return def;
+    }
+    if (nonzero && !safe_normalize(*v)) {
+      error(r_.value_loc(a), std::string(name) + " must not be the zero vector");
+      return def;
+    }
+    return *v;
+  }
+
+  // Positive extents.
+  Vec3 extents(const char* name, Vec3 def, bool required) {
+    const Vec3 v = vec(name, def, required);
+    if (!(v.x > 0.0 && v.y > 0.0 && v.z > 0.0)) {
+      error(r_.value_loc(node_.attribute(name)), std::string(name) + " must be three numbers > 0 (half extents, m)");
+      return def;
+    }
+    return v;
+  }
+
+  // "x y z degrees": a rotation about an axis.
+  Quat rotation(const char* name) {
+    pugi::xml_attribute a = attr(name, false, "");
+    if (!a) return Quat(1, 0, 0, 0);
+    double v[4];
+    if (!text::parse_numbers(a.value(), v)) {
+      error(r_.value_loc(a), std::string(name) + "=\"" + a.value() +
+                                 "\" is not a rotation: write an axis and an angle in degrees, as \"0 1 0 90\"");
+      return Quat(1, 0, 0, 0);
+    }
+    const std::optional<Vec3> axis = safe_normalize(Vec3(v[0], v[1], v[2]));
+    if (!axis) {
+      error(r_.value_loc(a), std::string(name) + " axis must not be zero");
+      return Quat(1, 0, 0, 0);
+    }
+    return axis_angle(*axis, v[3] * kDegToRad);
+  }
+
+  std::string text(const char* name, bool required, const char* example = "...") {
+    pugi::xml_attribute a = attr(name, required, example);
+    if (a && a.value()[0] == '\0') error(r_.value_loc(a), std::string(name) + " must not be empty");
+    return a ? a.value() : "";
+  }
+  SourceLoc value_loc(const char* name) const {
+    pugi::xml_attribute a = node_.attribute(name);
+    return a ? r_.value_loc(a) : loc();
+  }
+
+  bool flag(const char* name, bool def) {
+    pugi::xml_attribute a = attr(name, false, "");
+    if (!a) return def;
+    if (std::strcmp(a.value(), "true") == 0) return true;
+    if (std::strcmp(a.value(), "false") == 0) return false;
+    error(r_.value_loc(a), std::string(name) + "=\"" + a.value() + "\" must be true or false");
+    return def;
+  }
+
+  int choice(const char* name, std::initializer_list<const char*> options, int def) {
+    pugi::xml_attribute a = attr(name, false, "");
+    if (!a) return def;
+    std::vector<std::string> names(options.begin(), options.end());
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (names[k] == a.value()) return static_cast<int>(k);
+    }
+    error(r_.value_loc(a), std::string(name) + "=\"" + a.value() + "\" is not one of " + join(names) +
+                               did_you_mean(a.value(), names));
+    return def;
+  }
+
+ private:
+  Reader& r_;
+  pugi::xml_node node_;
+  std::vector<std::string> known_;
+  std::size_t first_error_ = 0;
+};
+
+const std::vector<std::string> kTags = {"gravity", "ground",     "plane", "box",  "sphere",   "character",
+                                        "projectile", "hit", "tone", "mode", "contract"};
+
+struct Builder {
+  Reader& r;
+  const std::string& base;
+  std::unique_ptr<Scene> scene;
+
+  std::string resolve(const std::string& path) const {
+    const std::filesystem::path p(path);
+    return p.is_absolute() || base.empty() ? path : (std::filesystem::path(base) / p).string();
+  }
+
+  int find_character(Element& e, const char* attr) {
+    const std::string id = e.text(attr, true);
+    if (id.empty()) return -1;
+    const auto& ids = scene->character_id;
+    const auto it = std::find(ids.begin(), ids.end(), id);
+    if (it == ids.end()) {
+      e.error(e.value_loc(attr), "unknown character '" + id + "'" + did_you_mean(id, ids) +
+                                     "; characters are declared before the events that name them");
+      return -1;
+    }
+    return static_cast<int>(it - ids.begin());
+  }
+
+  void character(pugi::xml_node n) {
+    Element e(r, n, {"id", "model", "translate", "rotate", "scale", "velocity", "mode", "tone", "clip",
+                     "clip_start"});
+    const std::string id = e.text("id", true);
+    if (!id.empty() && std::find(scene->character_id.begin(), scene->character_id.end(), id) !=
+                           scene->character_id.end()) {
+      e.error(e.value_loc("id"), "character id '" + id + "' is used twice; give each character its own id");
+    }
+    const std::string model = e.text("model", true, "../human.xml");
+    CharacterDef def;
+    def.body.translation = e.vec("translate", Vec3(0.0));
+    def.body.rotation = e.rotation("rotate");
+    def.body.scale = e.number("scale", 1.0, 0.0, 1e6, true);
+    def.velocity = e.vec("velocity", Vec3(0.0));
+    def.mode = e.choice("mode", {"physics", "kinematic"}, 0) == 0 ? Mode::physics : Mode::kinematic;
+    def.tone = e.number("tone", 1.0, 0.0, 1.0);
+    const std::string clip = e.text("clip", false);
+    const double clip_start = e.number("clip_start", 0.0, 0.0, 1e6);
+    if (model.empty()) return;
+    Result<std::shared_ptr<const Rig>> rig = load_rig(resolve(model));
+    if (!rig) {
+      r.errors().add_from(e.value_loc("model"), rig.errors());
+      return;
+    }
+    std::shared_ptr<const Clip> bound;
+    if (!clip.empty()) {
+      Result<std::shared_ptr<const Clip>> c = load_clip(resolve(clip), *rig.value());
+      if (!c) {
+        r.errors().add_from(e.value_loc("clip"), c.errors());
+      } else {
+        bound = c.value();
+      }
+    }
+    // Children: muscle commands and per-bone settings.
+    const Rig& rr = *rig.value();
+    struct Command { int muscle; double value; };
+    struct BoneSet { int bone; double weight; };
+    std::vector<Command> commands;
+    std::vector<BoneSet> weights;
+    def.radius.assign(rr.bone_count(), 0.0);
+    for (pugi::xml_node c : n.children()) {
+      if (c.type() != pugi::node_element) continue;
+      const std::string tag = c.name();
+      if (tag == "contract") {
+        Element ce(r, c, {"muscle", "value"});
+        const std::string m = ce.text("muscle", true);
+        const double v = ce.number("value", 1.0, 0.0, 1.0);
+        const int mi = m.empty() ? -1 : rr.muscle_index.find(m);
+        if (!m.empty() && mi < 0) {
+          ce.error(ce.value_loc("muscle"), "model '" + rr.name + "' has no muscle '" + m + "'" +
+                                               did_you_mean(m, rr.muscle_id));
+        }
+        if (mi >= 0) commands.push_back({mi, v});
+      } else if (tag == "bone") {
+        Element be(r, c, {"id", "radius", "weight"});
+        const std::string b = be.text("id", true);
+        const double rad = be.number("radius", 0.0, 0.0, 1e6, true);
+        const double w = be.number("weight", -1.0, 0.0, 1.0);
+        const int bi = b.empty() ? -1 : rr.bone_index.find(b);
+        if (!b.empty() && bi < 0) {
+          be.error(be.value_loc("id"), "model '" + rr.name + "' has no bone '" + b + "'" +
+                                           did_you_mean(b, rr.bone_id));
+        }
+        if (bi >= 0) {
+          def.radius[bi] = rad;
+          if (w >= 0.0) weights.push_back({bi, w});
+        }
+      } else {
+        e.error(r.loc(c), "unknown element <" + tag + "> in <character>" +
+                              did_you_mean(tag, {"contract", "bone"}) + "; it takes contract, bone");
+      }
+    }
+    if (e.broken()) return;
+    Result<int> ci = scene->world.add_character(rig.value(), def);
+    if (!ci) {
+      for (const Diagnostic& d : ci.errors()) e.error(e.loc(), d.message);
+      return;
+    }
+    const int c = ci.value();
+    Skeleton& sk = scene->world.skeleton(c);
+    for (const Command& k : commands) {
+      const Status s = sk.contract(k.muscle, k.value);
+      SINEW_ASSERT(s.ok());
+    }
+    // Start settled in the commanded pose: activations reach their commands first.
+    sk.update(1e3);
+    if (bound) {
+      const Status s = sk.play(bound, clip_start);
+      SINEW_ASSERT(s.ok());
+    }
+    sk.update(0.0);
+    scene->world.reset_pose(c);
+    // Weights in file order: a later, inner chain overrides the chain it lies in.
+    for (const BoneSet& w : weights) {
+      const Status s = scene->world.set_chain_weight(c, w.bone, w.weight);
+      SINEW_ASSERT(s.ok());
+    }
+    scene->character_id.push_back(id);
+  }
+
+  void projectile(pugi::xml_node n) {
+    Element e(r, n, {"id", "shape", "radius", "half", "mass", "position", "rotate", "velocity",
+                     "angular_velocity", "friction"});
+    BodyDef d;
+    const std::string id = e.text("id", false);
+    d.kind = e.choice("shape", {"sphere", "box"}, 0) == 0 ? BodyDef::Kind::sphere : BodyDef::Kind::box;
+    if (d.kind == BodyDef::Kind::sphere) {
+      d.radius = e.number("radius", 0.1, 0.0, 1e6, true);
+      if (e.has("half")) e.error(e.value_loc("half"), "a sphere takes radius, not half; or set shape=\"box\"");
+    } else {
+      d.half = e.extents("half", Vec3(0.1), true);
+      if (e.has("radius")) e.error(e.value_loc("radius"), "a box takes half (extents), not radius");
+    }
+    d.mass = e.number("mass", 1.0, 0.0, 1e9, true, true);
+    d.position = e.vec("position", Vec3(0.0), true);
+    d.rotation = e.rotation("rotate");
+    d.velocity = e.vec("velocity", Vec3(0.0));
+    d.angular_velocity = e.vec("angular_velocity", Vec3(0.0)) * kDegToRad;
+    d.friction = e.number("friction", 0.5, 0.0, 1e3);
+    if (e.broken()) return;
+    Result<int> p = scene->world.add_body(d);
+    if (!p) {
+      for (const Diagnostic& x : p.errors()) e.error(e.loc(), x.message);
+      return;
+    }
+    scene->projectile_id.push_back(id.empty() ? "projectile" + std::to_string(p.value()) : id);
+  }
+
+  void event(pugi::xml_node n, const std::string& tag) {
+    SceneEvent ev;
+    if (tag == "hit") {
+      Element e(r, n, {"time", "character", "bone", "point", "impulse"});
+      ev.kind = SceneEvent::Kind::hit;
+      ev.time = e.number("time", 0.0, 0.0, 1e6);
+      ev.character = find_character(e, "character");
+      const std::string bone = e.text("bone", true);
+      ev.at_point = e.has("point");
+      ev.point = e.vec("point", Vec3(0.0));
+      ev.impulse = e.vec("impulse", Vec3(0.0), true);
+      if (ev.character >= 0 && !bone.empty()) {
+        const Rig& rr = scene->world.skeleton(ev.character).rig();
+        ev.bone = rr.bone_index.find(bone);
+        if (ev.bone < 0) {
+          e.error(e.value_loc("bone"), "character has no bone '" + bone + "'" + did_you_mean(bone, rr.bone_id));
+        }
+      }
+      if (!e.broken()) scene->events.push_back(ev);
+    } else if (tag == "tone") {
+      Element e(r, n, {"time", "character", "value", "fade"});
+      ev.kind = SceneEvent::Kind::tone;
+      ev.time = e.number("time", 0.0, 0.0, 1e6);
+      ev.character = find_character(e, "character");
+      ev.value = e.number("value", 0.0, 0.0, 1.0, false, true);
+      ev.fade = e.number("fade", 0.0, 0.0, 1e6);
+      if (!e.broken()) scene->events.push_back(ev);
+    } else if (tag == "mode") {
+      Element e(r, n, {"time", "character", "value"});
+      ev.kind = SceneEvent::Kind::mode;
+      ev.time = e.number("time", 0.0, 0.0, 1e6);
+      ev.character = find_character(e, "character");
+      if (!e.has("value")) e.error(e.loc(), "<mode> needs value=\"physics\" or value=\"kinematic\"");
+      ev.mode = e.choice("value", {"physics", "kinematic"}, 0) == 0 ? Mode::physics : Mode::kinematic;
+      if (!e.broken()) scene->events.push_back(ev);
+    } else {
+      Element e(r, n, {"time", "character", "muscle", "value"});
+      ev.kind = SceneEvent::Kind::contract;
+      ev.time = e.number("time", 0.0, 0.0, 1e6);
+      ev.character = find_character(e, "character");
+      const std::string m = e.text("muscle", true);
+      ev.value = e.number("value", 1.0, 0.0, 1.0);
+      if (ev.character >= 0 && !m.empty()) {
+        const Rig& rr = scene->world.skeleton(ev.character).rig();
+        ev.muscle = rr.muscle_index.find(m);
+        if (ev.muscle < 0) {
+          e.error(e.value_loc("muscle"), "character has no muscle '" + m + "'" + did_you_mean(m, rr.muscle_id));
+        }
+      }
+      if (!e.broken()) scene->events.push_back(ev);
+    }
+  }
+};
+
+}  // namespace
+
+Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::string& source,
+                                           const std::string& base_dir, double rate) {
+  Errors errors{source, {}};
+  Reader r(text, errors);
+  pugi::xml_node root = r.parse();
+  if (!root) return errors.sorted();
+
+  // First the world's settings, which the world is built with.
+  PhysicsSettings set;
+  Element top(r, root, {"name", "version", "duration", "rate", "substeps", "iterations", "self_collision"});
+  const std::string name = top.text("name", false);
+  if (pugi::xml_attribute v = root.attribute("version"); v && std::strcmp(v.value(), "1") != 0) {
+    top.error(r.value_loc(v), "version=\"" + std::string(v.value()) + "\" is not supported; this sinew reads version=\"1\"");
+  }
+  const double duration = top.number("duration", 2.0, 0.0, 3600.0, true);
+  set.step = 1.0 / top.number("rate", 240.0, 1.0, 1e5);
+  if (rate > 0.0) set.step = 1.0 / rate;
+  const double substeps = top.number("substeps", set.substeps, 1.0, 1000.0);
+  const double iterations = top.number("iterations", set.iterations, 1.0, 100.0);
+  if (substeps != std::floor(substeps)) top.error(top.value_loc("substeps"), "substeps must be a whole number");
+  if (iterations != std::floor(iterations)) top.error(top.value_loc("iterations"), "iterations must be a whole number");
+  set.substeps = static_cast<int>(substeps);
+  set.iterations = static_cast<int>(iterations);
+  set.self_collision = top.flag("self_collision", false);
+  for (pugi::xml_node n : root.children()) {
+    if (n.type() != pugi::node_element) continue;
+    const std::string tag = n.name();
+    if (tag == "gravity") {
+      Element e(r, n, {"value"});
+      set.gravity = e.vec("value", set.gravity, true);
+    } else if (tag == "ground") {
+      Element e(r, n, {"height", "friction", "enabled"});
+      set.ground = e.flag("enabled", true);
+      set.ground_height = e.number("height", 0.0, -1e6, 1e6);
+      set.ground_friction = e.number("friction", set.ground_friction, 0.0, 1e3);
+    } else if (std::find(kTags.begin(), kTags.end(), tag) == kTags.end()) {
+      top.error(r.loc(n), "unknown element <" + tag + "> in <scene>" + did_you_mean(tag, kTags) +
+                              "; it takes " + join(kTags));
+    }
+  }
+
+  Builder b{r, base_dir, std::make_unique<Scene>(set)};
+  b.scene->name = name;
+  b.scene->source = source;
+  b.scene->duration = duration;
+  for (pugi::xml_node n : root.children()) {
+    if (n.type() != pugi::node_element) continue;
+    const std::string tag = n.name();
+    if (tag == "plane") {
+      Element e(r, n, {"normal", "offset", "friction"});
+      PlaneShape p;
+      p.normal = e.vec("normal", p.normal, true, true);
+      p.offset = e.number("offset", 0.0, -1e6, 1e6);
+      p.friction = e.number("friction", p.friction, 0.0, 1e3);
+      p.normal = glm::normalize(p.normal);
+      if (!e.broken()) b.scene->world.add_plane(p);
+    } else if (tag == "box") {
+      Element e(r, n, {"center", "half", "rotate", "friction"});
+      BoxShape x;
+      x.center = e.vec("center", x.center, true);
+      x.half = e.extents("half", x.half, true);
+      x.rotation = e.rotation("rotate");
+      x.friction = e.number("friction", x.friction, 0.0, 1e3);
+      if (!e.broken()) b.scene->world.add_box(x);
+    } else if (tag == "sphere") {
+      Element e(r, n, {"center", "radius", "friction"});
+      SphereShape s;
+      s.center = e.vec("center", s.center, true);
+      s.radius = e.number("radius", s.radius, 0.0, 1e6, true, true);
+      s.friction = e.number("friction", s.friction, 0.0, 1e3);
+      if (!e.broken()) b.scene->world.add_sphere(s);
+    } else if (tag == "character") {
+      b.character(n);
+    } else if (tag == "projectile") {
+      b.projectile(n);
+    } else if (tag == "hit" || tag == "tone" || tag == "mode" || tag == "contract") {
+      b.event(n, tag);
+    }
+  }
+  if (!errors.list.empty()) return errors.sorted();
+  std::stable_sort(b.scene->events.begin(), b.scene->events.end(),
+                   [](const SceneEvent& x, const SceneEvent& y) { return x.time < y.time; });
+  return std::move(b.scene);
+}
+
+Result<std::unique_ptr<Scene>> load_scene(const std::string& path, double rate) {
+  Result<std::string> text = read_text_file(path);
+  if (!text) return text.errors();
+  return parse_scene(text.value(), path, std::filesystem::path(path).parent_path().string(), rate);
+}
+
+Status advance_scene(Scene& scene, double t) {
+  World& w = scene.world;
+  Status first;
+  // Steps are counted, not summed, so that long runs land on t without drift.
+  const double dt = w.settings().step;
+  while (w.time() + 0.5 * dt <= t) {
+    while (scene.next_event < scene.events.size() &&
+           scene.events[scene.next_event].time <= w.time() + 1e-9) {
+      const SceneEvent& e = scene.events[scene.next_event++];
+      switch (e.kind) {
+        case SceneEvent::Kind::hit: {
+          const Vec3 at = e.at_point ? e.point : w.bone_center(e.character, e.bone);
+          const Status s = w.apply_impulse(e.character, e.bone, at, e.impulse);
+          if (!s && first) first = s;
+          break;
+        }
+        case SceneEvent::Kind::tone: {
+          const Status s = w.set_tone(e.character, e.value, e.fade);
+          if (!s && first) first = s;
+          break;
+        }
+        case SceneEvent::Kind::mode:
+          w.set_mode(e.character, e.mode);
+          break;
+        case SceneEvent::Kind::contract: {
+          const Status s = w.skeleton(e.character).contract(e.muscle, e.value);
+          if (!s && first) first = s;
+          break;
+        }
+      }
+    }
+    const Status s = w.step();
+    if (!s && first) first = s;
+  }
+  return first;
+}
+
+}  // namespace sinew
