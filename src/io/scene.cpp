@@ -239,6 +239,7 @@ struct Builder {
   Reader& r;
   const std::string& base;
   std::unique_ptr<Scene> scene;
+  std::vector<std::string> broken;  // characters declared with errors: events naming them are skipped
 
   std::string resolve(const std::string& path) const {
     const std::filesystem::path p(path);
@@ -250,6 +251,9 @@ struct Builder {
     if (id.empty()) return -1;
     const auto& ids = scene->character_id;
     const auto it = std::find(ids.begin(), ids.end(), id);
+    if (it == ids.end() && std::find(broken.begin(), broken.end(), id) != broken.end()) {
+      return -2;  // its own errors were reported: the event is skipped silently
+    }
     if (it == ids.end()) {
       e.error(e.value_loc(attr), "unknown character '" + id + "'" + did_you_mean(id, ids) +
                                      "; characters are declared before the events that name them");
@@ -259,6 +263,11 @@ struct Builder {
   }
 
   void character(pugi::xml_node n) {
+    const std::string id = n.attribute("id").value();
+    if (!read_character(n)) broken.push_back(id);
+  }
+
+  bool read_character(pugi::xml_node n) {
     Element e(r, n, {"id", "model", "translate", "rotate", "scale", "velocity", "mode", "tone", "clip",
                      "clip_start"});
     const std::string id = e.text("id", true);
@@ -276,11 +285,11 @@ struct Builder {
     def.tone = e.number("tone", 1.0, 0.0, 1.0);
     const std::string clip = e.text("clip", false);
     const double clip_start = e.number("clip_start", 0.0, 0.0, 1e6);
-    if (model.empty()) return;
+    if (model.empty()) return false;
     Result<std::shared_ptr<const Rig>> rig = load_rig(resolve(model));
     if (!rig) {
       r.errors().add_from(e.value_loc("model"), rig.errors());
-      return;
+      return false;
     }
     std::shared_ptr<const Clip> bound;
     if (!clip.empty()) {
@@ -330,11 +339,11 @@ struct Builder {
                               did_you_mean(tag, {"contract", "bone"}) + "; it takes contract, bone");
       }
     }
-    if (e.broken()) return;
+    if (e.broken()) return false;
     Result<int> ci = scene->world.add_character(rig.value(), def);
     if (!ci) {
       for (const Diagnostic& d : ci.errors()) e.error(e.loc(), d.message);
-      return;
+      return false;
     }
     const int c = ci.value();
     Skeleton& sk = scene->world.skeleton(c);
@@ -356,6 +365,7 @@ struct Builder {
       SINEW_ASSERT(s.ok());
     }
     scene->character_id.push_back(id);
+    return true;
   }
 
   void projectile(pugi::xml_node n) {
@@ -404,7 +414,7 @@ struct Builder {
           e.error(e.value_loc("bone"), "character has no bone '" + bone + "'" + did_you_mean(bone, rr.bone_id));
         }
       }
-      if (!e.broken()) scene->events.push_back(ev);
+      if (!e.broken() && ev.character >= 0) scene->events.push_back(ev);
     } else if (tag == "tone") {
       Element e(r, n, {"time", "character", "value", "fade"});
       ev.kind = SceneEvent::Kind::tone;
@@ -412,7 +422,7 @@ struct Builder {
       ev.character = find_character(e, "character");
       ev.value = e.number("value", 0.0, 0.0, 1.0, false, true);
       ev.fade = e.number("fade", 0.0, 0.0, 1e6);
-      if (!e.broken()) scene->events.push_back(ev);
+      if (!e.broken() && ev.character >= 0) scene->events.push_back(ev);
     } else if (tag == "mode") {
       Element e(r, n, {"time", "character", "value"});
       ev.kind = SceneEvent::Kind::mode;
@@ -420,7 +430,7 @@ struct Builder {
       ev.character = find_character(e, "character");
       if (!e.has("value")) e.error(e.loc(), "<mode> needs value=\"physics\" or value=\"kinematic\"");
       ev.mode = e.choice("value", {"physics", "kinematic"}, 0) == 0 ? Mode::physics : Mode::kinematic;
-      if (!e.broken()) scene->events.push_back(ev);
+      if (!e.broken() && ev.character >= 0) scene->events.push_back(ev);
     } else {
       Element e(r, n, {"time", "character", "muscle", "value"});
       ev.kind = SceneEvent::Kind::contract;
@@ -435,7 +445,7 @@ struct Builder {
           e.error(e.value_loc("muscle"), "character has no muscle '" + m + "'" + did_you_mean(m, rr.muscle_id));
         }
       }
-      if (!e.broken()) scene->events.push_back(ev);
+      if (!e.broken() && ev.character >= 0) scene->events.push_back(ev);
     }
   }
 };
@@ -483,7 +493,7 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
     }
   }
 
-  Builder b{r, base_dir, std::make_unique<Scene>(set)};
+  Builder b{r, base_dir, std::make_unique<Scene>(set), {}};
   b.scene->name = name;
   b.scene->source = source;
   b.scene->duration = duration;

@@ -1,0 +1,235 @@
+// The bundled scenes do what their comments claim, and the scene reader reports bad scenes.
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "sinew/scene.hpp"
+#include "test_util.hpp"
+
+namespace sinew {
+namespace {
+
+std::unique_ptr<Scene> bundled(const std::string& name) {
+  Result<std::unique_ptr<Scene>> s = load_scene(test::models_dir() + "/scenes/" + name + ".xml");
+  if (!s) {
+    ADD_FAILURE() << format(s.errors().front());
+    return nullptr;
+  }
+  return std::move(s.value());
+}
+
+// Degrees between the root bone's up (its rest +y) and the world's up.
+double root_tilt(const World& w, int c) {
+  const Vec3 up = w.bone_rotation(c, 0) * Vec3(0, 1, 0);
+  return std::acos(std::clamp(up.y, -1.0, 1.0)) * kRadToDeg;
+}
+
+double lowest_point(const World& w, int c) {
+  double lo = 1e300;
+  for (int b = 0; b < w.skeleton(c).rig().bone_count(); ++b) {
+    const BoneSegment& s = w.bones(c)[b];
+    lo = std::min({lo, s.start.y - w.bone_radius(c, b), s.end.y - w.bone_radius(c, b)});
+  }
+  return lo;
+}
+
+double highest_point(const World& w, int c) {
+  double hi = -1e300;
+  for (int b = 0; b < w.skeleton(c).rig().bone_count(); ++b) {
+    const BoneSegment& s = w.bones(c)[b];
+    hi = std::max({hi, s.start.y + w.bone_radius(c, b), s.end.y + w.bone_radius(c, b)});
+  }
+  return hi;
+}
+
+TEST(BundledScenes, CliffTheLimpBodyFallsOffAndEndsBelowTheLedge) {
+  auto s = bundled("cliff");
+  ASSERT_TRUE(s);
+  const double ledge = 2.0;  // the box's top
+  // Alive, it stands on the ledge for the first 0.3 s (the pelvis about 0.95 m up).
+  ASSERT_TRUE(advance_scene(*s, 0.3).ok());
+  EXPECT_GT(s->world.bone_center(0, 0).y, ledge + 0.9);
+  ASSERT_TRUE(advance_scene(*s, s->duration).ok());
+  // Dead, it is entirely below the ledge, beyond its edge (z > 0), lying on the ground.
+  EXPECT_LT(highest_point(s->world, 0), ledge);
+  EXPECT_GT(s->world.bone_center(0, 0).z, 0.0);
+  EXPECT_LT(lowest_point(s->world, 0), 0.05);
+}
+
+TEST(BundledScenes, WallTheHandsStopAtTheWallWhileTheBodyCarriesOn) {
+  auto s = bundled("wall");
+  ASSERT_TRUE(s);
+  const double face = 1.2;  // the wall's face, z
+  const World& w = s->world;
+  const Rig& r = w.skeleton(0).rig();
+  const int hand = r.bone_index.find("hand_l"), chest = r.bone_index.find("chest");
+  auto front = [&](int b) { return w.bones(0)[b].end.z + w.bone_radius(0, b); };
+  int contact = -1;  // step of the first touch
+  double hand_at = 0.0, chest_at = 0.0, chest_max = -1e300, deepest = 0.0;
+  for (int k = 1; k * w.settings().step <= s->duration; ++k) {
+    ASSERT_TRUE(advance_scene(*s, k * w.settings().step).ok());
+    for (int b = 0; b < r.bone_count(); ++b) deepest = std::max(deepest, front(b) - face);
+    if (contact < 0 && front(hand) > face - 1e-3) {
+      contact = k;
+      hand_at = w.bones(0)[hand].end.z;
+      chest_at = w.bone_center(0, chest).z;
+    }
+    if (contact >= 0) chest_max = std::max(chest_max, w.bone_center(0, chest).z);
+    if (contact >= 0 && k == contact + 10) {
+      // 42 ms after the touch the fingertips have stayed at the wall while the chest moved on.
+      EXPECT_LT(std::abs(w.bones(0)[hand].end.z - hand_at), 2e-3);
+      EXPECT_GT(w.bone_center(0, chest).z - chest_at, 0.08);
+    }
+  }
+  ASSERT_GT(contact, 0);
+  EXPECT_LT(deepest, 5e-3);  // m past the wall's face, over the whole run
+  EXPECT_GT(chest_max, chest_at + 0.2);  // the torso passed where it was at the touch
+}
+
+TEST(BundledScenes, ProjectileLightPushesTheArmAndLeavesTheCharacterStanding) {
+  auto s = bundled("projectile_light");
+  ASSERT_TRUE(s);
+  const World& w = s->world;
+  const Rig& r = w.skeleton(0).rig();
+  std::vector<Vec3> before(r.bone_count());
+  for (int b = 0; b < r.bone_count(); ++b) before[b] = w.bone_center(0, b);
+  const char* chain[] = {"upper_arm_l", "forearm_l", "hand_l"};  // struck, parent, child
+  std::vector<double> pushed(3, 0.0);  // furthest -x displacement along the ball's path
+  while (w.time() < s->duration) {
+    ASSERT_TRUE(advance_scene(*s, w.time() + 0.5 * w.settings().step + w.settings().step).ok());
+    for (int k = 0; k < 3; ++k) {
+      const int b = r.bone_index.find(chain[k]);
+      pushed[k] = std::max(pushed[k], before[b].x - w.bone_center(0, b).x);
+    }
+  }
+  EXPECT_GT(pushed[0], 0.01) << "the parent moves";
+  EXPECT_GT(pushed[1], 0.03) << "the struck forearm moves along the ball's path";
+  EXPECT_GT(pushed[2], 0.03) << "the child moves";
+  EXPECT_LT(root_tilt(w, 0), 15.0);
+  EXPECT_GT(w.bone_center(0, 0).y, 0.85);  // still standing
+}
+
+TEST(BundledScenes, ProjectileHeavyKnocksTheCharacterOver) {
+  auto s = bundled("projectile_heavy");
+  ASSERT_TRUE(s);
+  ASSERT_TRUE(advance_scene(*s, s->duration).ok());
+  EXPECT_GT(root_tilt(s->world, 0), 60.0);
+  EXPECT_LT(s->world.bone_center(0, 0).y, 0.4);
+}
+
+TEST(BundledScenes, StairsTumbleEndsAtTheFootWithoutSinkingIntoSteps) {
+  auto s = bundled("stairs");
+  ASSERT_TRUE(s);
+  const World& w = s->world;
+  double worst = 0.0;  // deepest that any capsule end sinks into a step top
+  while (w.time() < s->duration) {
+    ASSERT_TRUE(advance_scene(*s, w.time() + 1.5 * w.settings().step).ok());
+    for (const BoxShape& box : w.boxes()) {
+      const double top = box.center.y + box.half.y;
+      for (int b = 0; b < w.skeleton(0).rig().bone_count(); ++b) {
+        for (const Vec3& p : {w.bones(0)[b].start, w.bones(0)[b].end}) {
+          const Vec3 d = glm::abs(p - box.center);
+          if (d.x < box.half.x && d.z < box.half.z - 0.05 && p.y < top + 0.01) {
+            worst = std::max(worst, top - (p.y - w.bone_radius(0, b)));
+          }
+        }
+      }
+    }
+  }
+  EXPECT_LT(worst, 0.01);
+  EXPECT_GT(w.bone_center(0, 0).z, 1.5);  // past the last step
+  EXPECT_LT(w.bone_center(0, 0).y, 0.3);  // lying at the bottom
+}
+
+TEST(BundledScenes, TheSameSceneGivesTheSameHash) {
+  auto a = bundled("stairs"), b = bundled("stairs");
+  ASSERT_TRUE(a && b);
+  ASSERT_TRUE(advance_scene(*a, 1.0).ok());
+  ASSERT_TRUE(advance_scene(*b, 1.0).ok());
+  EXPECT_EQ(a->world.state_hash(), b->world.state_hash());
+}
+
+Diagnostics scene_errors(const std::string& xml) {
+  Result<std::unique_ptr<Scene>> s = parse_scene(xml, "s.xml", test::models_dir() + "/scenes");
+  return s ? Diagnostics{} : s.errors();
+}
+
+TEST(SceneReader, ReportsEveryErrorInFileOrderWithPlaces) {
+  const Diagnostics d = scene_errors(R"(<scene version="1">
+  <box center="0 1" half="1 1 1"/>
+  <character id="a" model="../human.xml" tone="2"/>
+  <projectile shape="sphere" radius="0.1" mass="-1" position="0 0 0"/>
+  <hit time="1" character="b" bone="chest" impulse="0 0 1"/>
+  <tone time="0" character="a" value="0.5" fadee="1"/>
+  <spere center="0 0 0"/>
+  <gravity value="0 -9.81 nope"/>
+</scene>)");
+  ASSERT_EQ(d.size(), 7u);
+  EXPECT_EQ(d[0].loc.line, 2);
+  EXPECT_NE(d[0].message.find("not a vector"), std::string::npos);
+  EXPECT_EQ(d[1].loc.line, 3);
+  EXPECT_NE(d[1].message.find("tone=\"2\" is out of range"), std::string::npos);
+  EXPECT_EQ(d[2].loc.line, 4);
+  EXPECT_NE(d[2].message.find("mass"), std::string::npos);
+  EXPECT_EQ(d[3].loc.line, 5);
+  EXPECT_NE(d[3].message.find("unknown character 'b'"), std::string::npos);
+  EXPECT_EQ(d[4].loc.line, 6);
+  EXPECT_NE(d[4].message.find("did you mean 'fade'"), std::string::npos);
+  EXPECT_EQ(d[5].loc.line, 7);
+  EXPECT_NE(d[5].message.find("did you mean 'sphere'"), std::string::npos);
+  EXPECT_EQ(d[6].loc.line, 8);
+  for (const Diagnostic& x : d) {
+    EXPECT_EQ(x.file, "s.xml");
+    EXPECT_GT(x.loc.column, 0);
+  }
+}
+
+TEST(SceneReader, ErrorsInAModelNameTheModelFile) {
+  const Diagnostics d = scene_errors(R"(<scene><character id="a" model="missing.xml"/></scene>)");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NE(d[0].message.find("missing.xml"), std::string::npos);
+  const Diagnostics m = scene_errors(R"(<scene>
+  <character id="a" model="../human.xml"><contract muscle="bicep_l"/><bone id="head" radius="0.1"/></character>
+</scene>)");
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_NE(m[0].message.find("did you mean 'biceps_l'"), std::string::npos);
+}
+
+TEST(SceneReader, ReadsEverySetting) {
+  Result<std::unique_ptr<Scene>> s = parse_scene(R"(<scene name="all" duration="1.5" rate="120" substeps="4" iterations="3" self_collision="true">
+  <gravity value="0 -1.62 0"/>
+  <ground height="-1" friction="0.3"/>
+  <plane normal="0 0 -2" offset="-3"/>
+  <sphere center="5 0 0" radius="1"/>
+  <character id="arm" model="../arm.xml" translate="0 1 0" rotate="0 1 0 90" scale="2" mode="kinematic" tone="0.5">
+    <bone id="forearm" radius="0.02" weight="0.5"/>
+  </character>
+  <projectile id="brick" shape="box" half="0.1 0.05 0.05" mass="2" position="0 3 0" angular_velocity="0 90 0"/>
+  <mode time="0.5" character="arm" value="physics"/>
+  <contract time="0.2" character="arm" muscle="biceps" value="0.5"/>
+</scene>)", "s.xml", test::models_dir() + "/scenes");
+  ASSERT_TRUE(s) << format(s.errors().front());
+  const Scene& sc = *s.value();
+  EXPECT_EQ(sc.name, "all");
+  EXPECT_EQ(sc.duration, 1.5);
+  EXPECT_DOUBLE_EQ(sc.world.settings().step, 1.0 / 120);
+  EXPECT_EQ(sc.world.settings().substeps, 4);
+  EXPECT_EQ(sc.world.settings().iterations, 3);
+  EXPECT_TRUE(sc.world.settings().self_collision);
+  EXPECT_EQ(sc.world.settings().gravity, Vec3(0, -1.62, 0));
+  EXPECT_EQ(sc.world.settings().ground_height, -1.0);
+  ASSERT_EQ(sc.world.planes().size(), 1u);
+  EXPECT_EQ(sc.world.planes()[0].normal, Vec3(0, 0, -1));
+  EXPECT_EQ(sc.world.spheres().size(), 1u);
+  EXPECT_EQ(sc.world.mode(0), Mode::kinematic);
+  EXPECT_EQ(sc.world.tone(0), 0.5);
+  EXPECT_DOUBLE_EQ(sc.world.bone_radius(0, 1), 0.04);  // 0.02 model units at scale 2
+  EXPECT_NEAR(glm::length(sc.world.projectile(0).angular_velocity - Vec3(0, kPi / 2, 0)), 0, 1e-12);
+  ASSERT_EQ(sc.events.size(), 2u);  // sorted by time
+  EXPECT_EQ(sc.events[0].kind, SceneEvent::Kind::contract);
+  EXPECT_EQ(sc.events[1].kind, SceneEvent::Kind::mode);
+}
+
+}  // namespace
+}  // namespace sinew
