@@ -128,3 +128,22 @@ add_dependencies(sinew_render_test sinew)
 # sanitizer build; leak checking stays on for every other test.
 gtest_discover_tests(sinew_render_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS render TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# sinew simulate
+sinew_cli_test(simulate_help EXIT 0 STDOUT "--time.*--fps.*--hash" ARGS simulate --help)
+sinew_cli_test(simulate_cliff EXIT 0 STDOUT "\"scene\": \"cliff\".*\"id\": \"victim\".*\"bones\"" ARGS simulate ${M}/scenes/cliff.xml --time 0.25)
+sinew_cli_test(simulate_hash EXIT 0 STDOUT "^[0-9a-f]+\n$" ARGS simulate ${M}/scenes/stairs.xml --time 0.25 --hash)
+sinew_cli_test(simulate_bad_scene EXIT 2 NO_STDOUT
+  STDERR "bad_scene.xml:2:29: error: half must be three numbers > 0.*bad_scene.xml:4:39: error: character has no bone 'chset' \\(did you mean 'chest'\\?\\).*bad_scene.xml:5:22: error: shape=.cube. is not one of sphere, box"
+  ARGS simulate ${D}/bad_scene.xml)
+sinew_cli_test(simulate_not_a_scene EXIT 2 STDERR "human.xml:[0-9]+:[0-9]+: error: expected root element <scene>, found <skeleton>"
+  ARGS simulate ${M}/human.xml)
+sinew_cli_test(simulate_missing EXIT 2 STDERR "cannot open '/no/such.xml'" ARGS simulate /no/such.xml)
+sinew_cli_test(simulate_bad_time EXIT 2 STDERR "--time -1 is out of range" ARGS simulate ${M}/scenes/cliff.xml --time -1)
+sinew_cli_test(simulate_bad_fps EXIT 2 STDERR "--fps 0 is out of range" ARGS simulate ${M}/scenes/cliff.xml --fps 0)
+add_executable(sinew_cli_simulate_test simulate_json_test.cpp)
+target_link_libraries(sinew_cli_simulate_test PRIVATE sinew_scene nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(sinew_cli_simulate_test PRIVATE SINEW_BIN="$<TARGET_FILE:sinew>"
+                                                          SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+add_dependencies(sinew_cli_simulate_test sinew)
+gtest_discover_tests(sinew_cli_simulate_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 300)
