@@ -6,3 +6,7 @@ target_compile_definitions(sinew_bench PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURC
 add_executable(sinew_bench_render bench_render.cpp)
 target_link_libraries(sinew_bench_render PRIVATE sinew_io sinew_render sinew_headless benchmark::benchmark)
 target_compile_definitions(sinew_bench_render PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
+add_executable(sinew_bench_physics bench_physics.cpp)
+target_link_libraries(sinew_bench_physics PRIVATE sinew_physics sinew_io benchmark::benchmark)
+target_compile_definitions(sinew_bench_physics PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
