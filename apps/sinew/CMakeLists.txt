@@ -10,3 +10,4 @@ target_link_libraries(sinew PRIVATE sinew_io sinew_render sinew_headless CLI11::
 # sinew simulate: physics scenes.
 target_sources(sinew PRIVATE cmd_simulate.cpp)
 target_link_libraries(sinew PRIVATE sinew_scene)
+target_sources(sinew PRIVATE render_scene.cpp)

@@ -8,6 +8,7 @@
 
 #include "headless.hpp"
 #include "posing.hpp"
+#include "render_scene.hpp"
 #include "sinew/draw.hpp"
 #include "sinew/render.hpp"
 #include "sinew/text.hpp"
@@ -154,6 +155,17 @@ int run_render(const RenderArgs& a) {
     throw UsageError("--camera pitch must lie in (-89.9, 89.9) degrees and the distance be >= 0 (0 frames the body)");
   }
   const Output kind = output_kind(a.output);
+  if (is_scene_file(a.pose.model)) {  // a physics scene: simulated, then drawn
+    for (const char* o : {"--set", "--animation", "--translate", "--rotate", "--scale", "--steps", "--dt"}) {
+      if (a.pose.cmd->count(o) > 0) throw UsageError(std::string(o) + " poses a skeleton; a scene file sets its own characters");
+    }
+    const auto opt = [&](const char* name, const std::string& v) {
+      return a.pose.cmd->count(name) > 0 ? v.c_str() : nullptr;
+    };
+    return render_scene({a.pose.model, a.output, kind == Output::frames, kind == Output::png, width, height, options,
+                         camera[0], camera[1], camera[2], opt("--time", a.pose.time),
+                         opt("--start", a.start), opt("--end", a.end), opt("--fps", a.pose.fps)});
+  }
   const bool sequence = a.pose.cmd->count("--start") > 0 || a.pose.cmd->count("--end") > 0;
   if (sequence != (kind != Output::png)) {
     throw UsageError(sequence ? "--start and --end make many frames: write them to a pattern such as "
@@ -227,7 +239,10 @@ Runner add_render(CLI::App& app) {
       "Pose a skeleton as `sinew pose` does and draw it headless (OpenGL through EGL, no window "
       "or display needed): muscles as ellipsoids coloured by activation, bones, joints, tendons "
       "and a ground grid, framed by an orbit camera. One frame to a PNG, or a clip from --start "
-      "to --end at --fps to PNG frames, an MP4 or a GIF; a progress bar shows on a terminal.");
+      "to --end at --fps to PNG frames, an MP4 or a GIF; a progress bar shows on a terminal. "
+      "Given a scene file instead (docs/format.md, scene files), simulates it and draws its "
+      "characters, static boxes (wireframe) and spheres, and projectiles (red), at --time "
+      "(default: the scene's duration) to a PNG, or from --start to --end to PNG frames.");
   add_pose_options(cmd, a->pose);
   cmd->add_option("-o,--output", a->output,
                   "Output: a .png (one frame, default sinew.png), a frame pattern such as frames/%04d.png, "

@@ -147,3 +147,12 @@ target_compile_definitions(sinew_cli_simulate_test PRIVATE SINEW_BIN="$<TARGET_F
                                                           SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 add_dependencies(sinew_cli_simulate_test sinew)
 gtest_discover_tests(sinew_cli_simulate_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 300)
+# sinew render SCENE.xml: simulated, then drawn with its colliders and projectiles (headless EGL).
+sinew_cli_test(render_scene EXIT 0 NO_STDOUT ARGS render ${M}/scenes/projectile_heavy.xml --time 0.3 --size 160x90
+  -o ${CMAKE_CURRENT_BINARY_DIR}/scene.png)
+sinew_cli_test(render_scene_frames EXIT 0 NO_STDOUT ARGS render ${M}/scenes/wall.xml --start 0 --end 0.1 --fps 20 --size 160x90
+  -o ${CMAKE_CURRENT_BINARY_DIR}/scene_%02d.png)
+sinew_cli_test(render_scene_mp4 EXIT 2 STDERR "a scene renders one frame to a .png" ARGS render ${M}/scenes/wall.xml -o x.mp4)
+sinew_cli_test(render_scene_set EXIT 2 STDERR "--set poses a skeleton; a scene file sets its own characters"
+  ARGS render ${M}/scenes/wall.xml --set biceps_l=1)
+set_tests_properties(cli.render_scene cli.render_scene_frames PROPERTIES LABELS render ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
