@@ -226,6 +226,8 @@ class World {
   };
 
   int add_raw_body();
+  void add_group(int first, int count);
+  bool pair_contact(int i, int j);  // narrow phase of two bodies; whether they touch
   void set_targets(int c, bool start_too);
   void refresh_inverse_mass(int c);
   void write_outputs(int c);
@@ -269,6 +271,11 @@ class World {
     double friction;
   };
   std::vector<Contact> contacts_;
+  // Broad phase, refreshed each substep: bounding boxes of bodies and of groups (a character's
+  // bones, or one projectile), m.
+  std::vector<Vec3> body_lo_, body_hi_;             // (bodies)
+  std::vector<int> group_first_, group_count_;      // (groups)
+  std::vector<Vec3> group_lo_, group_hi_;           // (groups)
   long long steps_ = 0;  // steps taken: time is counted, not summed, so it does not drift
   int runaway_body_ = -1;
 };

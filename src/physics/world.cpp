@@ -118,7 +118,16 @@ int World::add_sphere(const SphereShape& s) {
   return static_cast<int>(spheres_.size()) - 1;
 }
 
+void World::add_group(int first, int count) {
+  group_first_.push_back(first);
+  group_count_.push_back(count);
+  group_lo_.emplace_back(0.0);
+  group_hi_.emplace_back(0.0);
+}
+
 int World::add_raw_body() {
+  body_lo_.emplace_back(0.0);
+  body_hi_.emplace_back(0.0);
   Bodies& B = b_;
   B.x.emplace_back(0.0);
   B.v.emplace_back(0.0);
@@ -183,6 +192,7 @@ Result<int> World::add_body(const BodyDef& d) {
   refresh_inertia(i);
   bone_[i] = static_cast<int>(proj_.size());
   proj_.push_back(i);
+  add_group(i, 1);
   return static_cast<int>(proj_.size()) - 1;
 }
 
@@ -283,6 +293,7 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
   }
   chars_.push_back(std::move(ch));
   Character& C = chars_.back();
+  add_group(C.first, n);
 
   // Bone pairs that never collide with each other: joined, siblings at one joint, or touching
   // in the rest pose (their capsules were built overlapping).
@@ -673,50 +684,95 @@ void World::solve_contacts(double /*h*/) {
     }
   }
 
-  // Dynamic pairs: every body against every later body (projectiles, other characters, and
-  // non-adjacent bones of one character when self-collision is on).
+  // Dynamic pairs. Broad phase: bounding boxes of every body and of every group (a character's
+  // bones, or one projectile); only overlapping groups are paired, body by body. Pairs run in a
+  // fixed order (groups by index, bodies by index) for determinism.
   for (int i = 0; i < count; ++i) {
-    for (int j = i + 1; j < count; ++j) {
-      if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) continue;
-      const int oi = owner_[i], oj = owner_[j];
-      // A moving body near a sleeping character wakes it for the next step.
-      if (oi >= 0 && chars_[oi].asleep && oj != oi) chars_[oi].wake = true;
-      if (oj >= 0 && chars_[oj].asleep && oi != oj) chars_[oj].wake = true;
-      if (oi >= 0 && oi == oj) {
-        if (!settings_.self_collision) continue;
-        const Character& C = chars_[oi];
-        const std::size_t n = C.weight.size();
-        if (C.no_collide[static_cast<std::size_t>(bone_[i]) * n + bone_[j]]) continue;
-      }
-      const int ki = b_.shape[i], kj = b_.shape[j];
-      const double mu = std::sqrt(b_.friction[i] * b_.friction[j]);
-      if (ki != kBox && kj != kBox) {  // capsules and spheres: segments with radii
-        const Vec3 ai = ki == kCapsule ? bone_axis_world(i) * b_.half_length[i] : Vec3(0.0);
-        const Vec3 aj = kj == kCapsule ? bone_axis_world(j) * b_.half_length[j] : Vec3(0.0);
-        Vec3 ci, cj;
-        segments_closest(b_.x[i] - ai, b_.x[i] + ai, b_.x[j] - aj, b_.x[j] + aj, ci, cj);
-        const Vec3 d = cj - ci;
-        const double len = glm::length(d), sum = b_.radius[i] + b_.radius[j];
-        if (len < sum && len > kTiny) {
-          const Vec3 n = d / len;  // from i toward j
-          contact(j, cj - n * b_.radius[j], n, sum - len, mu, i, ci + n * b_.radius[i]);
+    Vec3 ext = Vec3(b_.radius[i]);
+    if (b_.shape[i] == kCapsule) ext += glm::abs(bone_axis_world(i)) * b_.half_length[i];
+    if (b_.shape[i] == kBox) {
+      const glm::dmat3 R = glm::mat3_cast(b_.q[i]);  // columns: the box's axes
+      ext = glm::abs(R[0]) * b_.half[i].x + glm::abs(R[1]) * b_.half[i].y + glm::abs(R[2]) * b_.half[i].z;
+    }
+    body_lo_[i] = b_.x[i] - ext;
+    body_hi_[i] = b_.x[i] + ext;
+  }
+  const int groups = static_cast<int>(group_first_.size());
+  for (int g = 0; g < groups; ++g) {
+    Vec3 lo(1e300), hi(-1e300);
+    for (int i = group_first_[g]; i < group_first_[g] + group_count_[g]; ++i) {
+      lo = glm::min(lo, body_lo_[i]);
+      hi = glm::max(hi, body_hi_[i]);
+    }
+    group_lo_[g] = lo;
+    group_hi_[g] = hi;
+  }
+  auto overlap = [](const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
+    return alo.x <= bhi.x && blo.x <= ahi.x && alo.y <= bhi.y && blo.y <= ahi.y && alo.z <= bhi.z &&
+           blo.z <= ahi.z;
+  };
+  for (int g = 0; g < groups; ++g) {
+    const int g0 = group_first_[g], g1 = g0 + group_count_[g];
+    if (settings_.self_collision && owner_[g0] >= 0) {
+      const Character& C = chars_[owner_[g0]];
+      const std::size_t n = C.weight.size();
+      for (int i = g0; i < g1; ++i) {
+        for (int j = i + 1; j < g1; ++j) {
+          if (C.no_collide[static_cast<std::size_t>(bone_[i]) * n + bone_[j]]) continue;
+          if (!overlap(body_lo_[i], body_hi_[i], body_lo_[j], body_hi_[j])) continue;
+          pair_contact(i, j);
         }
-        continue;
       }
-      if (ki == kBox && kj == kBox) continue;  // box-box between bodies is left out
-      const int box = ki == kBox ? i : j, other = ki == kBox ? j : i;
-      Vec3 c = b_.x[other];
-      if (b_.shape[other] == kCapsule) {
-        const Vec3 a = bone_axis_world(other) * b_.half_length[other];
-        c = segment_near_box(b_.x[other] - a, b_.x[other] + a, b_.x[box], b_.q[box], b_.half[box]);
-      }
-      const BoxHit bh = box_point(b_.x[box], b_.q[box], b_.half[box], c);
-      const double r = b_.radius[other];
-      if (bh.distance < r) {
-        contact(other, c - bh.normal * r, bh.normal, r - bh.distance, mu, box, bh.surface);
+    }
+    for (int h = g + 1; h < groups; ++h) {
+      if (!overlap(group_lo_[g], group_hi_[g], group_lo_[h], group_hi_[h])) continue;
+      const int h0 = group_first_[h], h1 = h0 + group_count_[h];
+      for (int i = g0; i < g1; ++i) {
+        for (int j = h0; j < h1; ++j) {
+          if (!overlap(body_lo_[i], body_hi_[i], body_lo_[j], body_hi_[j])) continue;
+          if (!pair_contact(i, j)) continue;
+          // A moving body touching a sleeping character wakes it for the next step.
+          if (owner_[i] >= 0 && chars_[owner_[i]].asleep && b_.inv_mass[j] > 0.0) chars_[owner_[i]].wake = true;
+          if (owner_[j] >= 0 && chars_[owner_[j]].asleep && b_.inv_mass[i] > 0.0) chars_[owner_[j]].wake = true;
+        }
       }
     }
   }
+}
+
+bool World::pair_contact(int i, int j) {
+  if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) {
+    // Neither moves in this solve; still report a touch so that a sleeping body can be woken.
+    if (!(owner_[i] >= 0 && chars_[owner_[i]].asleep) && !(owner_[j] >= 0 && chars_[owner_[j]].asleep)) {
+      return false;
+    }
+  }
+  const int ki = b_.shape[i], kj = b_.shape[j];
+  const double mu = std::sqrt(b_.friction[i] * b_.friction[j]);
+  if (ki != kBox && kj != kBox) {  // capsules and spheres: segments with radii
+    const Vec3 ai = ki == kCapsule ? bone_axis_world(i) * b_.half_length[i] : Vec3(0.0);
+    const Vec3 aj = kj == kCapsule ? bone_axis_world(j) * b_.half_length[j] : Vec3(0.0);
+    Vec3 ci, cj;
+    segments_closest(b_.x[i] - ai, b_.x[i] + ai, b_.x[j] - aj, b_.x[j] + aj, ci, cj);
+    const Vec3 d = cj - ci;
+    const double len = glm::length(d), sum = b_.radius[i] + b_.radius[j];
+    if (!(len < sum && len > kTiny)) return false;
+    const Vec3 n = d / len;  // from i toward j
+    contact(j, cj - n * b_.radius[j], n, sum - len, mu, i, ci + n * b_.radius[i]);
+    return true;
+  }
+  if (ki == kBox && kj == kBox) return false;  // box-box between bodies is left out
+  const int box = ki == kBox ? i : j, other = ki == kBox ? j : i;
+  Vec3 c = b_.x[other];
+  if (b_.shape[other] == kCapsule) {
+    const Vec3 a = bone_axis_world(other) * b_.half_length[other];
+    c = segment_near_box(b_.x[other] - a, b_.x[other] + a, b_.x[box], b_.q[box], b_.half[box]);
+  }
+  const BoxHit bh = box_point(b_.x[box], b_.q[box], b_.half[box], c);
+  const double r = b_.radius[other];
+  if (bh.distance >= r) return false;
+  contact(other, c - bh.normal * r, bh.normal, r - bh.distance, mu, box, bh.surface);
+  return true;
 }
 
 Vec3 World::point_velocity(int i, const Vec3& r) const { return b_.v[i] + glm::cross(b_.w[i], r); }
