@@ -890,7 +890,9 @@ void World::substep(double h, double s) {
     const double speed = glm::length(b_.v[i]);
     if (speed > settings_.max_speed) {
       b_.v[i] *= settings_.max_speed / speed;
-      if (runaway_body_ < 0) runaway_body_ = i;
+      // An animated bone may jump (a switch to kinematic mode snaps it to the clip): only a
+      // simulated one running away is an error.
+      if (runaway_body_ < 0 && b_.inv_mass[i] > 0.0) runaway_body_ = i;
     }
     const double spin = glm::length(b_.w[i]);
     const double max_spin = 1000.0;  // rad/s

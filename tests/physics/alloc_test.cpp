@@ -1,0 +1,62 @@
+// A step allocates nothing once the world is built (after its first steps have sized the
+// contact list): counted by replacing the global operator new in this test binary.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "sinew/physics.hpp"
+#include "test_util.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+// malloc and free behind new and delete, consistently (gcc cannot see that they pair).
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+void* operator new(std::size_t n) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace sinew {
+namespace {
+
+TEST(PhysicsAllocation, StepsAllocateNothing) {
+  World w;
+  w.add_box({Vec3(0, 0.5, 1.0), Quat(1, 0, 0, 0), Vec3(1, 0.5, 0.2), 0.8});
+  CharacterDef def;
+  def.tone = 0.5;
+  def.body.translation = Vec3(0, 0.03, 0);
+  def.velocity = Vec3(0, 0, 1);
+  const int c = w.add_character(test::load_or_fail(test::models_dir() + "/human.xml"), def).value();
+  BodyDef ball;
+  ball.position = Vec3(0, 1.3, -1);
+  ball.velocity = Vec3(0, 0, 5);
+  ASSERT_TRUE(w.add_body(ball).ok());
+  ASSERT_TRUE(w.skeleton(c).contract("biceps_l", 1.0).ok());
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());  // the contact list finds its size
+  g_allocations = 0;
+  g_counting = true;
+  bool ok = true;
+  for (int k = 0; k < 240; ++k) {
+    ok = ok && w.step().ok();
+    if (k == 100) w.set_mode(c, Mode::kinematic);
+    if (k == 140) w.set_mode(c, Mode::physics);
+  }
+  g_counting = false;
+  EXPECT_TRUE(ok);
+  EXPECT_EQ(g_allocations.load(), 0);
+}
+
+}  // namespace
+}  // namespace sinew
