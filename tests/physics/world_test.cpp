@@ -389,5 +389,36 @@ TEST(PhysicsWorld, AnImpulseAtAPointPushesAndSpins) {
   EXPECT_NEAR(w.momentum().z, p0.z, 1e-12);
 }
 
+// A hinged bar folding down onto the bar it hangs from: with self-collision it comes to rest on
+// it, radius on radius; without, it swings through.
+double folded_gap(bool self_collision) {
+  PhysicsSettings set;
+  set.ground = false;
+  set.self_collision = self_collision;
+  World w(set);
+  const int c = w.add_character(rig_from(R"(<skeleton name="fold" version="1">
+  <bone id="a" start="0 1 0" end="1 1 0"/>
+  <bone id="b" parent="a" end="1 1.3 0"/>
+  <bone id="c" parent="b" end="0 1.3 0"/>
+  <tendon id="bc" start="b" end="c" min_angle="1" max_angle="179"/>
+</skeleton>)"), {}).value();
+  EXPECT_TRUE(w.set_chain_weight(c, 0, 0.0).ok());
+  EXPECT_TRUE(w.set_chain_weight(c, 2, 1.0).ok());
+  EXPECT_TRUE(w.set_tone(c, 0.0).ok());
+  double lowest = 1e300;
+  for (int k = 0; k < 480; ++k) {
+    EXPECT_TRUE(w.step().ok());
+    lowest = std::min(lowest, w.bones(c)[2].end.y);
+  }
+  return lowest - 1.0;  // the free end's lowest height above bar a's axis
+}
+
+TEST(PhysicsWorld, SelfCollisionStopsABoneFoldingThroughAnother) {
+  EXPECT_LT(folded_gap(false), -0.3);  // swings down past bar a
+  const double gap = folded_gap(true);
+  EXPECT_GT(gap, 0.1 - 0.005);  // two radii of 0.05, within 5 mm
+  EXPECT_LT(gap, 0.1 + 0.02);   // and it did fold down onto a
+}
+
 }  // namespace
 }  // namespace sinew
