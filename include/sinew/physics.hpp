@@ -36,8 +36,9 @@ struct PhysicsSettings {
   double rolling_friction = 0.2;  // rolling resistance torque / (radius * normal force)
   bool self_collision = false;    // capsules of non-adjacent bones collide
   double density = 1000.0;        // kg/m^3 of a bone's capsule (about that of water and of the body)
-  // Isometric stress of muscle, Pa: a tendon's strongest pull is this times its muscles' cross
-  // sections (pi r^2); skeletal muscle is commonly given 20-40 N/cm^2, e.g. Zajac 1989.
+  // Isometric stress of muscle (specific tension), Pa: a muscle's strongest pull is this times
+  // its cross section (pi r^2). Models commonly use about 35 N/cm^2; measured values vary by
+  // muscle (Buchanan 1995, Med. Eng. Phys. 17:529-536). 30 N/cm^2 here.
   double muscle_stress = 3.0e5;
   double postural_fraction = 0.5; // share of a muscle's strength that a relaxed, living muscle holds
   double drive_angle = 0.05;      // rad: joint error at which a drive pulls with its full strength
