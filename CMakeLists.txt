@@ -73,6 +73,14 @@ add_library(sinew_viewer_session STATIC apps/viewer/session.cpp)
 target_include_directories(sinew_viewer_session PUBLIC apps/viewer)
 target_link_libraries(sinew_viewer_session PUBLIC sinew_io)
 
+# Physics: the ragdoll world over the compiled rig (XPBD rigid bodies). Depends on the core only.
+add_library(sinew_physics src/physics/world.cpp)
+target_link_libraries(sinew_physics PUBLIC sinew_core)
+
+# Scenes: the XML reader for physics scenes (pugixml), over the physics world and the readers.
+add_library(sinew_scene src/io/scene.cpp)
+target_link_libraries(sinew_scene PUBLIC sinew_physics sinew_io PRIVATE pugixml::pugixml)
+
 add_subdirectory(apps/sinew)
 
 add_executable(sinew_quickstart examples/quickstart.cpp)

@@ -11,3 +11,7 @@ target_compile_definitions(sinew_bench_render PRIVATE SINEW_MODELS_DIR="${PROJEC
 add_executable(sinew_bench_batch bench_batch.cpp)
 target_link_libraries(sinew_bench_batch PRIVATE sinew_io benchmark::benchmark)
 target_compile_definitions(sinew_bench_batch PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
+add_executable(sinew_bench_physics bench_physics.cpp)
+target_link_libraries(sinew_bench_physics PRIVATE sinew_physics sinew_io benchmark::benchmark)
+target_compile_definitions(sinew_bench_physics PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -13,3 +13,8 @@ target_link_libraries(sinew PRIVATE sinew_io sinew_render sinew_headless sinew_v
                                     nlohmann_json::nlohmann_json glfw PkgConfig::IMGUI PkgConfig::EPOXY ${CMAKE_DL_LIBS})
 # Where `sinew render` and `sinew view` find the bundled human when no MODEL is given.
 target_compile_definitions(sinew PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
+# sinew simulate: physics scenes.
+target_sources(sinew PRIVATE cmd_simulate.cpp)
+target_link_libraries(sinew PRIVATE sinew_scene)
+target_sources(sinew PRIVATE render_scene.cpp)

@@ -63,5 +63,6 @@ Runner add_pose(CLI::App& app);
 Runner add_render(CLI::App& app);
 Runner add_export(CLI::App& app);
 Runner add_view(CLI::App& app);
+Runner add_simulate(CLI::App& app);
 
 }  // namespace sinew::cli

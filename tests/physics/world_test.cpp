@@ -1,0 +1,424 @@
+// Physical checks of the ragdoll world: analytic free fall, resting contact, conservation of
+// momentum, rigid bones, joint limits and hinges that hold, muscles that hold and recover.
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "sinew/physics.hpp"
+#include "sinew/xml.hpp"
+#include "test_util.hpp"
+
+namespace sinew {
+namespace {
+
+using test::load_or_fail;
+using test::models_dir;
+using test::rig_from;
+
+std::shared_ptr<const Rig> human() { return load_or_fail(models_dir() + "/human.xml"); }
+
+const char* kStickXml = R"(<skeleton name="stick" version="1">
+  <bone id="stick" start="0 0 0" end="1 0 0"/>
+</skeleton>)";
+
+// Largest distance between a child's start and its parent's end, over the body.
+double worst_joint_gap(const World& w, int c) {
+  const Rig& r = w.skeleton(c).rig();
+  double worst = 0.0;
+  for (int b = 0; b < r.bone_count(); ++b) {
+    const int p = r.bone_parent[b];
+    if (p >= 0) worst = std::max(worst, glm::length(w.bones(c)[b].start - w.bones(c)[p].end));
+  }
+  return worst;
+}
+
+// Worst excursion past a joint limit, degrees (0 when all are within).
+double worst_limit_excess(const World& w, int c) {
+  const Rig& r = w.skeleton(c).rig();
+  const State& s = w.character_state(c);
+  double worst = 0.0;
+  for (int t = 0; t < r.tendon_count(); ++t) {
+    const double angle = joint_angle(r, s, t);
+    worst = std::max({worst, (r.tendon_min_angle[t] - angle) * kRadToDeg,
+                      (angle - r.tendon_max_angle[t]) * kRadToDeg});
+  }
+  return worst;
+}
+
+// Worst angle between a hinge's axis as carried by its parent and by its child, degrees.
+double worst_hinge_tilt(const World& w, int c) {
+  const Rig& r = w.skeleton(c).rig();
+  const State& s = w.character_state(c);
+  double worst = 0.0;
+  for (int t = 0; t < r.tendon_count(); ++t) {
+    const Vec3 ap = s.rotation[r.tendon_start[t]] * r.tendon_axis[t];
+    const Vec3 ac = s.rotation[r.tendon_end[t]] * r.tendon_axis[t];
+    worst = std::max(worst, std::acos(std::clamp(glm::dot(ap, ac), -1.0, 1.0)) * kRadToDeg);
+  }
+  return worst;
+}
+
+TEST(PhysicsWorld, FreeFallMatchesHalfGTSquared) {
+  PhysicsSettings set;
+  set.ground = false;
+  World w(set);
+  CharacterDef def;
+  def.body.translation = Vec3(0, 10, 0);
+  const int c = w.add_character(rig_from(kStickXml), def).value();
+  const Vec3 x0 = w.bone_center(c, 0);
+  const int steps = 240;  // one second
+  for (int k = 0; k < steps; ++k) ASSERT_TRUE(w.step().ok());
+  const double t = steps * set.step;
+  const double fallen = x0.y - w.bone_center(c, 0).y;
+  EXPECT_NEAR(fallen, 0.5 * 9.81 * t * t, 0.01 * 0.5 * 9.81 * t * t);
+  EXPECT_NEAR(w.bone_velocity(c, 0).y, -9.81 * t, 0.01 * 9.81 * t);
+}
+
+TEST(PhysicsWorld, BodyOnTheGroundComesToRest) {
+  World w;
+  CharacterDef def;
+  def.body.translation = Vec3(0, 0.06, 0);  // 1 cm above the ground (radius 0.05)
+  const int c = w.add_character(rig_from(kStickXml), def).value();
+  const double r = w.bone_radius(c, 0);
+  double deepest = 0.0;
+  for (int k = 0; k < 240 * 2; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    for (const BoneSegment& s : w.bones(c)) {
+      deepest = std::max({deepest, r - s.start.y, r - s.end.y});
+    }
+  }
+  EXPECT_LT(deepest, 1e-3);
+  EXPECT_LT(w.kinetic_energy(), 1e-9);
+  const Vec3 before = w.bone_center(c, 0);
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_LT(glm::length(w.bone_center(c, 0) - before), 1e-6);  // no jitter, no creep
+}
+
+TEST(PhysicsWorld, LimpHumanCollapsesAndComesToRest) {
+  World w;
+  CharacterDef def;
+  def.tone = 0.0;  // dead: it crumples from standing
+  def.body.translation = Vec3(0, 0.03, 0);
+  const int c = w.add_character(human(), def).value();
+  const Rig& r = w.skeleton(c).rig();
+  double deepest = 0.0;
+  for (int k = 0; k < 240 * 10; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    for (int b = 0; b < r.bone_count(); ++b) {
+      const BoneSegment& s = w.bones(c)[b];
+      const double rad = w.bone_radius(c, b);
+      deepest = std::max({deepest, rad - s.start.y, rad - s.end.y});
+    }
+  }
+  EXPECT_LT(deepest, 1e-3);  // m below the ground, at any time
+  EXPECT_LT(w.bone_center(c, 0).y, 0.3);  // it lies down
+  EXPECT_LT(w.kinetic_energy(), 1e-3);  // J
+  std::vector<Vec3> before(r.bone_count());
+  for (int b = 0; b < r.bone_count(); ++b) before[b] = w.bone_center(c, b);
+  for (int k = 0; k < 120; ++k) ASSERT_TRUE(w.step().ok());
+  for (int b = 0; b < r.bone_count(); ++b) {
+    EXPECT_LT(glm::length(w.bone_center(c, b) - before[b]), 1e-3) << r.bone_id[b];
+  }
+}
+
+TEST(PhysicsWorld, MomentumIsConservedInAHitInFreeSpace) {
+  PhysicsSettings set;
+  set.ground = false;
+  set.gravity = Vec3(0.0);
+  World w(set);
+  CharacterDef def;
+  def.tone = 0.5;
+  const int c = w.add_character(human(), def).value();
+  BodyDef ball;
+  ball.radius = 0.1;
+  ball.mass = 5.0;
+  ball.position = Vec3(0, 1.35, -1.0);
+  ball.velocity = Vec3(0, 0, 10);
+  ASSERT_TRUE(w.add_body(ball).ok());
+  const Vec3 p0 = w.momentum();
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  const Vec3 p1 = w.momentum();
+  EXPECT_LT(glm::length(p1 - p0), 0.01 * glm::length(p0));
+  // The hit happened: the body moves along the ball's path.
+  EXPECT_GT(w.bone_velocity(c, 2).z, 0.1);
+  EXPECT_LT(w.projectile(0).velocity.z, 9.0);
+}
+
+// A living human standing on flat feet (the shins' flexors lift the toes until the sole is level).
+int standing_human(World& w, double tone = 1.0) {
+  CharacterDef def;
+  def.tone = tone;
+  def.body.translation = Vec3(0, 0.03, 0);  // the lowest capsule touches the ground
+  const int c = w.add_character(human(), def).value();
+  EXPECT_TRUE(w.skeleton(c).contract("tibialis_anterior_l", 0.9).ok());
+  EXPECT_TRUE(w.skeleton(c).contract("tibialis_anterior_r", 0.9).ok());
+  w.skeleton(c).update(0.0);
+  w.reset_pose(c);
+  return c;
+}
+
+TEST(PhysicsWorld, BonesStayRigidAndJointsHoldInATwentyMetreASecondImpact) {
+  World w;
+  const int c = standing_human(w);
+  BodyDef ball;
+  ball.radius = 0.1;
+  ball.mass = 5.0;
+  ball.position = Vec3(0, 1.3, -0.5);
+  ball.velocity = Vec3(0, 0, 20);
+  ASSERT_TRUE(w.add_body(ball).ok());
+  const Rig& r = w.skeleton(c).rig();
+  double worst_len = 0.0, worst_gap = 0.0, worst_limit = 0.0, worst_tilt = 0.0;
+  double furthest = 0.0;  // of the chest along the ball's path
+  for (int k = 0; k < 480; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    furthest = std::max(furthest, w.bone_center(c, 2).z);
+    for (int b = 0; b < r.bone_count(); ++b) {
+      const BoneSegment& s = w.bones(c)[b];
+      worst_len = std::max(worst_len, std::abs(glm::length(s.end - s.start) / r.bone_length[b] - 1));
+    }
+    worst_gap = std::max(worst_gap, worst_joint_gap(w, c));
+    worst_limit = std::max(worst_limit, worst_limit_excess(w, c));
+    worst_tilt = std::max(worst_tilt, worst_hinge_tilt(w, c));
+  }
+  EXPECT_LT(worst_len, 0.005);
+  EXPECT_LT(worst_gap, 1e-3);  // m: the joints do not come apart
+  EXPECT_LT(worst_limit, 1.0);
+  EXPECT_LT(worst_tilt, 1.0);
+  EXPECT_GT(furthest, 0.1);  // the hit pushed the body along the ball's path
+}
+
+TEST(PhysicsWorld, JointLimitsAndHingesHoldInAWallSlam) {
+  World w;
+  w.add_box({Vec3(0, 1.5, 1.2), Quat(1, 0, 0, 0), Vec3(2, 1.5, 0.2), 0.8});
+  CharacterDef def;
+  def.tone = 0.2;
+  def.velocity = Vec3(0, 0, 20);
+  def.body.translation = Vec3(0, 0.1, 0);
+  const int c = w.add_character(human(), def).value();
+  const Rig& r = w.skeleton(c).rig();
+  double worst_limit = 0.0, worst_tilt = 0.0, worst_len = 0.0;
+  for (int k = 0; k < 480; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    worst_limit = std::max(worst_limit, worst_limit_excess(w, c));
+    worst_tilt = std::max(worst_tilt, worst_hinge_tilt(w, c));
+    for (int b = 0; b < r.bone_count(); ++b) {
+      const BoneSegment& s = w.bones(c)[b];
+      worst_len = std::max(worst_len, std::abs(glm::length(s.end - s.start) / r.bone_length[b] - 1));
+      // Nothing passes the wall's face at z = 1 by more than 5 mm.
+      EXPECT_LT(std::max(s.start.z, s.end.z), 1.0 - w.bone_radius(c, b) + 5e-3) << r.bone_id[b];
+    }
+  }
+  EXPECT_LT(worst_len, 0.005);
+  EXPECT_LT(worst_limit, 1.0);
+  EXPECT_LT(worst_tilt, 1.0);
+}
+
+// The paper's arm hanging from a fixed shoulder (its root animated), the biceps holding the
+// elbow at the given command; returns the elbow's error from the commanded angle after 1 s.
+struct HangingArm {
+  World w{[] {
+    PhysicsSettings s;
+    s.ground = false;
+    return s;
+  }()};
+  int c = -1;
+  explicit HangingArm(double tone) {
+    CharacterDef def;
+    def.tone = tone;
+    def.body.translation = Vec3(0, 1.5, 0);
+    c = w.add_character(load_or_fail(models_dir() + "/arm.xml"), def).value();
+    EXPECT_TRUE(w.set_chain_weight(c, 0, 0.0).ok());  // the upper arm follows the animation
+    EXPECT_TRUE(w.set_chain_weight(c, 1, 1.0).ok());  // the forearm is physical
+    EXPECT_TRUE(w.skeleton(c).contract("biceps", 0.5).ok());
+  }
+  // |measured - commanded| elbow angle, degrees.
+  double error() const {
+    const Rig& r = w.skeleton(c).rig();
+    return std::abs(joint_angle(r, w.character_state(c), 0) - w.skeleton(c).joint_angle(0)) *
+           kRadToDeg;
+  }
+  void run(double seconds) {
+    for (int k = 0; k < static_cast<int>(seconds / w.settings().step); ++k) {
+      ASSERT_TRUE(w.step().ok());
+    }
+  }
+};
+
+TEST(PhysicsMuscles, ToneHoldsAPoseAgainstGravity) {
+  HangingArm alive(1.0), dead(0.0);
+  alive.run(1.0);
+  dead.run(1.0);
+  // Commanded: about 100 degrees, forearm forward and up. Dead, it hangs straight.
+  EXPECT_GT(dead.error(), 40.0);
+  EXPECT_LT(alive.error(), 0.2 * dead.error());
+  EXPECT_LT(alive.error(), 10.0);
+}
+
+TEST(PhysicsMuscles, RecoveryFromLimpMovesTowardTheCommandedPose) {
+  HangingArm arm(0.0);
+  arm.run(1.0);
+  const double limp = arm.error();
+  ASSERT_TRUE(arm.w.set_tone(arm.c, 1.0, 0.5).ok());
+  arm.run(0.25);
+  EXPECT_GT(arm.w.tone(arm.c), 0.4);
+  EXPECT_LT(arm.w.tone(arm.c), 0.6);  // half way through the fade
+  arm.run(1.75);
+  EXPECT_DOUBLE_EQ(arm.w.tone(arm.c), 1.0);
+  EXPECT_LT(arm.error(), 0.2 * limp);
+}
+
+TEST(PhysicsMuscles, ToneFadesLinearlyToDeath) {
+  HangingArm arm(1.0);
+  arm.run(1.0);
+  const double alive = arm.error();
+  ASSERT_TRUE(arm.w.set_tone(arm.c, 0.0, 1.0).ok());
+  arm.run(0.5);
+  EXPECT_NEAR(arm.w.tone(arm.c), 0.5, 0.01);
+  arm.run(1.5);
+  EXPECT_EQ(arm.w.tone(arm.c), 0.0);
+  EXPECT_GT(arm.error(), alive + 30.0);
+}
+
+TEST(PhysicsModes, SwitchingToPhysicsKeepsPositionsAndVelocities) {
+  World w;
+  CharacterDef def;
+  def.mode = Mode::kinematic;
+  def.velocity = Vec3(2.0, 0.0, 0.0);  // walking sideways through the air, say
+  def.body.translation = Vec3(0, 0.5, 0);
+  const int c = w.add_character(human(), def).value();
+  for (int k = 0; k < 24; ++k) ASSERT_TRUE(w.step().ok());
+  const Rig& r = w.skeleton(c).rig();
+  std::vector<Vec3> before(r.bone_count()), now(r.bone_count());
+  for (int b = 0; b < r.bone_count(); ++b) before[b] = w.bone_center(c, b);
+  ASSERT_TRUE(w.step().ok());
+  for (int b = 0; b < r.bone_count(); ++b) now[b] = w.bone_center(c, b);
+  w.set_mode(c, Mode::physics);
+  for (int b = 0; b < r.bone_count(); ++b) {
+    EXPECT_EQ(w.bone_center(c, b), now[b]);  // no pop
+    EXPECT_NEAR(glm::length(w.bone_velocity(c, b) - Vec3(2, 0, 0)), 0.0, 1e-9);
+  }
+  ASSERT_TRUE(w.step().ok());
+  // The first physical step carries on the motion: it lands where the kinematic step would
+  // have, plus what gravity adds in one step (g dt^2 / 2 = 0.09 mm), within joint settling.
+  for (int b = 0; b < r.bone_count(); ++b) {
+    const Vec3 expected = 2.0 * now[b] - before[b];
+    EXPECT_LT(glm::length(w.bone_center(c, b) - expected), 5e-4) << r.bone_id[b];
+  }
+}
+
+TEST(PhysicsModes, ChainWeightAnimatesTheBodyWhileOneArmIsPhysical) {
+  World w;
+  CharacterDef def;
+  def.tone = 0.0;
+  def.body.translation = Vec3(0, 0.5, 0);
+  const int c = w.add_character(human(), def).value();
+  const Rig& r = w.skeleton(c).rig();
+  ASSERT_TRUE(w.set_chain_weight(c, 0, 0.0).ok());
+  ASSERT_TRUE(w.set_chain_weight(c, r.bone_index.find("clavicle_l"), 1.0).ok());
+  ASSERT_TRUE(w.skeleton(c).contract("deltoid_l").ok());  // the animation lifts the left arm
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  const int hand = r.bone_index.find("hand_l"), chest = r.bone_index.find("chest");
+  const int thigh = r.bone_index.find("thigh_r");
+  // Animated bones are exactly where the skeleton puts them, in mid-air with gravity on.
+  EXPECT_LT(glm::length(w.bones(c)[chest].end - w.skeleton(c).bones()[chest].end), 1e-9);
+  EXPECT_LT(glm::length(w.bones(c)[thigh].end - w.skeleton(c).bones()[thigh].end), 1e-9);
+  // The limp physical arm hangs instead of rising, still joined to the animated chest.
+  EXPECT_GT(glm::length(w.bones(c)[hand].end - w.skeleton(c).bones()[hand].end), 0.3);
+  EXPECT_LT(worst_joint_gap(w, c), 1e-3);
+}
+
+// One scripted run: a human thrown at a wall with a ball flying at it, switched from kinematic
+// to physics and with its tone faded on fixed steps.
+std::uint64_t scripted_run(int switch_step) {
+  World w;
+  w.add_box({Vec3(0, 1.5, 1.5), Quat(1, 0, 0, 0), Vec3(2, 1.5, 0.2), 0.8});
+  CharacterDef def;
+  def.mode = Mode::kinematic;
+  def.velocity = Vec3(0, 0, 3);
+  def.body.translation = Vec3(0, 0.05, 0);
+  const int c = w.add_character(human(), def).value();
+  BodyDef ball;
+  ball.mass = 2.0;
+  ball.position = Vec3(1.0, 1.2, 0.3);
+  ball.velocity = Vec3(-8, 1, 0);
+  EXPECT_TRUE(w.add_body(ball).ok());
+  for (int k = 0; k < 480; ++k) {
+    if (k == switch_step) w.set_mode(c, Mode::physics);
+    if (k == 200) {
+      EXPECT_TRUE(w.set_tone(c, 0.0, 0.5).ok());
+    }
+    EXPECT_TRUE(w.step().ok());
+  }
+  return w.state_hash();
+}
+
+TEST(PhysicsDeterminism, TheSameRunGivesTheSameBits) {
+  const std::uint64_t a = scripted_run(60), b = scripted_run(60);
+  EXPECT_EQ(a, b);
+  // And the hash sees the state: switching at another step gives another one.
+  EXPECT_NE(a, scripted_run(61));
+}
+
+TEST(PhysicsWorld, ARunawayIsReportedAndTheStateStaysFinite) {
+  PhysicsSettings set;
+  set.ground = false;
+  World w(set);
+  const int c = w.add_character(rig_from(kStickXml), {}).value();
+  ASSERT_TRUE(w.apply_impulse(c, 0, w.bone_center(c, 0), Vec3(1e9, 0, 0)).ok());
+  const Status s = w.step();
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.errors()[0].message.find("ran away"), std::string::npos);
+  EXPECT_LE(glm::length(w.bone_velocity(c, 0)), set.max_speed * (1 + 1e-12));
+  EXPECT_TRUE(std::isfinite(w.bone_center(c, 0).x));
+}
+
+TEST(PhysicsWorld, AnImpulseAtAPointPushesAndSpins) {
+  PhysicsSettings set;
+  set.ground = false;
+  set.gravity = Vec3(0.0);
+  World w(set);
+  const int c = w.add_character(rig_from(kStickXml), {}).value();
+  const double m = w.bone_mass(c, 0);
+  // At the end of the stick (+x end), pushing +z: v = J/m, and it spins about -y.
+  ASSERT_TRUE(w.apply_impulse(c, 0, w.bones(c)[0].end, Vec3(0, 0, 1)).ok());
+  EXPECT_NEAR(w.bone_velocity(c, 0).z, 1.0 / m, 1e-12);
+  EXPECT_LT(w.bone_angular_velocity(c, 0).y, 0.0);
+  const Vec3 p0 = w.momentum();
+  for (int k = 0; k < 24; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_NEAR(w.momentum().z, p0.z, 1e-12);
+}
+
+// A hinged bar folding down onto the bar it hangs from: with self-collision it comes to rest on
+// it, radius on radius; without, it swings through.
+double folded_gap(bool self_collision) {
+  PhysicsSettings set;
+  set.ground = false;
+  set.self_collision = self_collision;
+  World w(set);
+  const int c = w.add_character(rig_from(R"(<skeleton name="fold" version="1">
+  <bone id="a" start="0 1 0" end="1 1 0"/>
+  <bone id="b" parent="a" end="1 1.3 0"/>
+  <bone id="c" parent="b" end="0 1.3 0"/>
+  <tendon id="bc" start="b" end="c" min_angle="1" max_angle="179"/>
+</skeleton>)"), {}).value();
+  EXPECT_TRUE(w.set_chain_weight(c, 0, 0.0).ok());
+  EXPECT_TRUE(w.set_chain_weight(c, 2, 1.0).ok());
+  EXPECT_TRUE(w.set_tone(c, 0.0).ok());
+  double lowest = 1e300;
+  for (int k = 0; k < 480; ++k) {
+    EXPECT_TRUE(w.step().ok());
+    lowest = std::min(lowest, w.bones(c)[2].end.y);
+  }
+  return lowest - 1.0;  // the free end's lowest height above bar a's axis
+}
+
+TEST(PhysicsWorld, SelfCollisionStopsABoneFoldingThroughAnother) {
+  EXPECT_LT(folded_gap(false), -0.3);  // swings down past bar a
+  const double gap = folded_gap(true);
+  EXPECT_GT(gap, 0.1 - 0.005);  // two radii of 0.05, within 5 mm
+  EXPECT_LT(gap, 0.1 + 0.02);   // and it did fold down onto a
+}
+
+}  // namespace
+}  // namespace sinew
