@@ -71,7 +71,7 @@ target_link_libraries(sinew_render PUBLIC sinew_core PRIVATE PkgConfig::EPOXY)
 # its GLFW + Dear ImGui front, linked into the sinew tool.
 add_library(sinew_viewer_session STATIC apps/viewer/session.cpp)
 target_include_directories(sinew_viewer_session PUBLIC apps/viewer)
-target_link_libraries(sinew_viewer_session PUBLIC sinew_io)
+target_link_libraries(sinew_viewer_session PUBLIC sinew_io sinew_physics)
 
 # Physics: the ragdoll world over the compiled rig (XPBD rigid bodies). Depends on the core only.
 add_library(sinew_physics src/physics/world.cpp)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sinew/text.hpp"
 #include "sinew/xml.hpp"
@@ -93,7 +94,8 @@ struct ActionSpec {
 constexpr ActionSpec kActions[] = {
     {"contract", 1, 2}, {"release", 1, 1}, {"relax", 0, 0},  {"select", 1, 1},     {"click", 2, 2},
     {"play", 0, 0},     {"pause", 0, 0},   {"seek", 1, 1},   {"speed", 1, 1},      {"loop", 1, 1},
-    {"record", 0, 0},   {"save", 1, 1},    {"screenshot", 1, 1}, {"quit", 0, 0}};
+    {"record", 0, 0},   {"save", 1, 1},    {"screenshot", 1, 1}, {"quit", 0, 0},
+    {"physics", 1, 1},  {"tone", 1, 1},    {"throw", 2, 2}};
 
 }  // namespace
 
@@ -132,7 +134,8 @@ Result<std::vector<ScriptStep>> parse_script(std::string_view text, const std::s
     }
     if (words.size() < 2) {
       error(words[0].second, "frame " + words[0].first + " has no action; the actions are contract, release, relax, "
-                             "select, click, play, pause, seek, speed, loop, record, save, screenshot, quit");
+                             "select, click, play, pause, seek, speed, loop, record, save, physics, tone, throw, "
+                             "screenshot, quit");
       continue;
     }
     const std::string& action = words[1].first;
@@ -143,7 +146,7 @@ Result<std::vector<ScriptStep>> parse_script(std::string_view text, const std::s
     if (spec == nullptr) {
       error(words[1].second, "unknown action '" + action + "'" + did_you_mean(action, names) +
                                  "; the actions are contract, release, relax, select, click, play, pause, "
-                                 "seek, speed, loop, record, save, screenshot, quit");
+                                 "seek, speed, loop, record, save, physics, tone, throw, screenshot, quit");
       continue;
     }
     const int nargs = static_cast<int>(words.size()) - 2;
@@ -162,14 +165,15 @@ Result<std::vector<ScriptStep>> parse_script(std::string_view text, const std::s
     bool good = true;
     for (std::size_t w = 2; w < words.size(); ++w) {
       step.args.push_back(words[w].first);
-      const bool numeric = (action == "contract" && w == 3) || action == "seek" || action == "speed" || action == "click";
+      const bool numeric = (action == "contract" && w == 3) || action == "seek" || action == "speed" ||
+                           action == "click" || action == "tone" || action == "throw";
       if (numeric && !text::parse_number(words[w].first)) {
         error(words[w].second, "'" + words[w].first + "' is not a number");
         good = false;
       }
     }
-    if (action == "loop" && step.args[0] != "on" && step.args[0] != "off") {
-      error(words[2].second, "loop takes on or off, not '" + step.args[0] + "'");
+    if ((action == "loop" || action == "physics") && step.args[0] != "on" && step.args[0] != "off") {
+      error(words[2].second, action + " takes on or off, not '" + step.args[0] + "'");
       good = false;
     }
     if (good) steps.push_back(std::move(step));
@@ -201,7 +205,22 @@ Result<std::unique_ptr<Session>> Session::open(const std::string& model, const s
   return s;
 }
 
-void Session::refresh() { build_draw_list(skeleton_.rig(), skeleton_.state(), skeleton_.body_transform(), list_); }
+void Session::refresh() {
+  if (!world_) return build_draw_list(skeleton_.rig(), skeleton_.state(), skeleton_.body_transform(), list_);
+  build_draw_list(rig(), world_->character_state(0), world_->character_body(0), list_);
+  // Projectiles as red spheres; with no muscle index, a click on one selects nothing.
+  for (int p = 0; p < world_->projectile_count(); ++p) {
+    const World::ProjectileView v = world_->projectile(p);
+    DrawMuscle ball;
+    ball.shape.center = v.position;
+    ball.shape.rotation = v.rotation;
+    ball.shape.radii = v.kind == BodyDef::Kind::sphere ? Vec3(v.radius) : v.half;
+    ball.activation = 1.0;
+    list_.muscles.push_back(ball);
+    list_.bounds.add(ellipsoid_bounds(ball.shape));
+  }
+  if (grab_bone_ >= 0) list_.tendons.push_back({grab_point(), drag_target_, -1});  // the spring
+}
 
 void Session::seek(double t) {
   if (!clip_) return;
@@ -235,7 +254,116 @@ void Session::step(double dt) {
     skeleton_.hold(muscle_dt);
   }
   if (recorder.active()) recorder.add(muscle_dt, skeleton_.state());
+  if (world_) step_world(dt);
   refresh();
+}
+
+void Session::step_world(double dt) {
+  // The ragdoll's muscles take the commands the kinematic skeleton runs with (clip, sliders,
+  // keys), so play, pause, speed and scrubbing drive it alike.
+  Skeleton& driver = world_->skeleton(0);
+  for (int m = 0; m < rig().muscle_count(); ++m) (void)driver.contract(m, skeleton_.state().command[m]);
+  const double h = world_->settings().step;
+  physics_lag_ = std::min(physics_lag_ + dt, 0.25);  // a stalled frame does not snowball
+  for (; physics_lag_ >= h; physics_lag_ -= h) {
+    if (grab_bone_ >= 0) {
+      // A critically damped spring on the grabbed point, scaled by the body's mass.
+      double mass = 0.0;
+      for (int b = 0; b < rig().bone_count(); ++b) mass += world_->bone_mass(0, b);
+      const double k = 40.0, c = 2.0 * std::sqrt(k);  // 1/s^2, 1/s: per kilogram of body
+      const Vec3 p = grab_point();
+      const Vec3 r = p - world_->bone_center(0, grab_bone_);
+      const Vec3 v = world_->bone_velocity(0, grab_bone_) + glm::cross(world_->bone_angular_velocity(0, grab_bone_), r);
+      const Vec3 force = mass * (k * (drag_target_ - p) - c * v);
+      (void)world_->apply_impulse(0, grab_bone_, p, force * h);
+    }
+    if (Status st = world_->step(); !st) notice_ = st.errors().front().message;
+  }
+}
+
+Status Session::set_physics(bool on) {
+  if (on == physics()) return {};
+  if (!on) {
+    // Carry on animated from where the body lies: the root's place becomes the body transform.
+    world_->set_mode(0, Mode::kinematic);
+    const BodyTransform body = world_->skeleton(0).body_transform();
+    world_.reset();
+    grab_bone_ = -1;
+    Status st = skeleton_.set_body_transform(body);
+    refresh();
+    return st;
+  }
+  PhysicsSettings settings;
+  settings.ground_height = std::min(0.0, list_.bounds.empty() ? 0.0 : list_.bounds.lo.y);
+  auto world = std::make_unique<World>(settings);
+  CharacterDef def;
+  def.body = skeleton_.body_transform();
+  def.mode = Mode::kinematic;
+  def.tone = tone_;
+  Result<int> c = world->add_character(skeleton_.shared_rig(), def);
+  if (!c) return c.errors();
+  // Start from this skeleton's pose exactly: the same commands and activations, then physics.
+  Skeleton& driver = world->skeleton(0);
+  for (int m = 0; m < rig().muscle_count(); ++m) (void)driver.contract(m, skeleton_.state().command[m]);
+  driver.update(1e9);  // activations settle on the commands (the kinematic pose shown)
+  world->reset_pose(0);
+  world->set_mode(0, Mode::physics);
+  world_ = std::move(world);
+  physics_lag_ = 0.0;
+  refresh();
+  return {};
+}
+
+Status Session::set_tone(double value, double seconds) {
+  if (!(value >= 0 && value <= 1)) return Diagnostic{"", {}, "tone must lie in [0, 1]"};
+  tone_ = value;
+  return world_ ? world_->set_tone(0, value, seconds) : Status{};
+}
+
+Status Session::throw_ball(const OrbitCamera::Ray& ray, double ball_speed, double mass) {
+  if (!world_) return Diagnostic{"", {}, "balls fly in physics mode: switch physics on first (T)"};
+  BodyDef ball;
+  ball.kind = BodyDef::Kind::sphere;
+  ball.radius = 0.06 * std::max(list_.bounds.radius(), 0.1);
+  ball.mass = mass;
+  ball.position = ray.origin;
+  ball.velocity = ball_speed * ray.direction;
+  Result<int> added = world_->add_body(ball);
+  if (!added) return added.errors();
+  refresh();
+  return {};
+}
+
+int Session::grab(const OrbitCamera::Ray& ray) {
+  grab_bone_ = -1;
+  if (!world_) return -1;
+  // The bone whose capsule the ray meets nearest the eye: closest approach of the ray and the
+  // bone's segment within the capsule's radius.
+  double nearest = std::numeric_limits<double>::infinity();
+  const std::span<const BoneSegment> bones = world_->bones(0);
+  for (int b = 0; b < static_cast<int>(bones.size()); ++b) {
+    const Vec3 u = bones[b].end - bones[b].start, w0 = ray.origin - bones[b].start;
+    const double a = glm::dot(u, u), bb = glm::dot(u, ray.direction), d = glm::dot(u, w0),
+                 e = glm::dot(ray.direction, w0), den = a - bb * bb;
+    double sb = a > 0 && den > 1e-12 * a ? std::clamp((d - bb * e) / den, 0.0, 1.0) : 0.0;
+    const double t = std::max(0.0, bb * sb - e);
+    if (a > 0) sb = std::clamp(glm::dot(ray.origin + t * ray.direction - bones[b].start, u) / a, 0.0, 1.0);
+    const Vec3 on_bone = bones[b].start + sb * u;
+    const double along = std::max(0.0, glm::dot(on_bone - ray.origin, ray.direction));
+    const Vec3 on_ray = ray.origin + along * ray.direction;
+    if (glm::length(on_ray - on_bone) <= world_->bone_radius(0, b) * 1.5 && along < nearest) {
+      nearest = along;
+      grab_bone_ = b;
+      grab_local_ = glm::conjugate(world_->bone_rotation(0, b)) * (on_bone - world_->bone_center(0, b));
+      drag_target_ = on_bone;
+    }
+  }
+  return grab_bone_;
+}
+
+Vec3 Session::grab_point() const {
+  if (!world_ || grab_bone_ < 0) return Vec3(0.0);
+  return world_->bone_center(0, grab_bone_) + world_->bone_rotation(0, grab_bone_) * grab_local_;
 }
 
 void Session::set_command(int muscle, double c) {
@@ -298,6 +426,9 @@ Status Session::reload() {
     clip = c.value();
   }
   errors_.clear();
+  // The world holds the old rig: leave physics for the swap and come back to it after.
+  const bool was_physics = physics();
+  if (was_physics) (void)set_physics(false);
   // The new skeleton takes over what it can by ID: held muscles, the selection, the play head.
   Skeleton next(loaded.value());
   const Rig& old = rig();
@@ -319,6 +450,7 @@ Status Session::reload() {
   selected = selected_id.empty() ? -1 : rig().muscle_index.find(selected_id);
   skeleton_.hold(0.0);
   refresh();
+  if (was_physics) return set_physics(true);
   return {};
 }
 
@@ -371,6 +503,11 @@ Status Session::apply(const ScriptStep& step) {
     loop = step.args[0] == "on";
   } else if (a == "record") {
     start_recording();
+  } else if (a == "physics") {
+    return set_physics(step.args[0] == "on");
+  } else if (a == "tone") {
+    if (!(num(0) >= 0 && num(0) <= 1)) return Diagnostic{"", step.loc, "tone takes a value in [0, 1], not " + step.args[0]};
+    return set_tone(num(0));
   } else if (a == "save") {
     return save_recording(step.args[0]);
   } else {

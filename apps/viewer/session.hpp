@@ -16,6 +16,7 @@
 #include "sinew/description.hpp"
 #include "sinew/diagnostics.hpp"
 #include "sinew/draw.hpp"
+#include "sinew/physics.hpp"
 #include "sinew/skeleton.hpp"
 
 namespace sinew::viewer {
@@ -66,6 +67,8 @@ inline constexpr const char* kScriptHelp =
     "  play | pause         the clip                    seek T      move the play head to T s\n"
     "  speed S              play speed, in [0.05, 8]    loop on|off\n"
     "  record               start recording             save FILE.xml   stop and save the recording\n"
+    "  physics on|off       ragdoll physics             tone T      1 alive .. 0 limp, fades in 0.5 s\n"
+    "  throw X Y            a ball from the eye through pixel X Y\n"
     "  screenshot FILE.png  save the window's picture   quit        close the viewer";
 
 // Parses a script; every mistake is reported with its line and column.
@@ -121,6 +124,26 @@ class Session {
   Status save_recording(const std::string& path, const std::string& name = "recording");
   const std::string& notice() const { return notice_; }  // what the last reload did to a recording
 
+  // Physics (the ragdoll of include/sinew/physics.hpp): the same character in a world with
+  // gravity and a ground, its muscles pulling toward what the sliders and the clip command (a
+  // blended ragdoll). Switching on keeps the pose (no pop); switching off carries on animated
+  // from where the body lies. The world runs at its fixed 240 Hz step, in step()'s time.
+  Status set_physics(bool on);
+  bool physics() const { return world_ != nullptr; }
+  const World* world() const { return world_.get(); }
+  // Tone: 1 alive, 0 limp; fades over seconds.
+  Status set_tone(double value, double seconds = 0.5);
+  double tone() const { return world_ ? world_->tone(0) : tone_; }
+  // Throws a ball along ray (from the eye), speed m/s: a projectile of the world.
+  Status throw_ball(const OrbitCamera::Ray& ray, double ball_speed = 12.0, double mass = 3.0);
+  // Drag a limb with a spring (MuJoCo's perturbation): grab the bone under the ray, then move
+  // the point it was grabbed at toward target each step until let go. grab() returns the bone.
+  int grab(const OrbitCamera::Ray& ray);
+  void drag_to(const Vec3& target) { drag_target_ = target; }
+  void let_go() { grab_bone_ = -1; }
+  int grabbed() const { return grab_bone_; }
+  Vec3 grab_point() const;  // world point of the grabbed bone held by the spring
+
   // Runs a session-level script step (everything but click, screenshot and quit, which need the
   // window): false with an error when its muscle is unknown or its value is out of range.
   Status apply(const ScriptStep& step);
@@ -138,6 +161,13 @@ class Session {
   DrawList list_;
   std::optional<ClipDesc> pending_take_;  // a recording stopped by a reload, not yet saved
   std::string notice_;
+  std::unique_ptr<World> world_;          // while physics is on: character 0 is this skeleton
+  double physics_lag_ = 0.0;              // s of step() time not yet stepped by the world
+  double tone_ = 1.0;
+  int grab_bone_ = -1;
+  Vec3 grab_local_{0.0};                  // grab point in the bone's frame, from its centre
+  Vec3 drag_target_{0.0};
+  void step_world(double dt);
 };
 
 }  // namespace sinew::viewer

@@ -34,6 +34,8 @@ constexpr const char* kHelp =
     "  wheel              zoom               left click             select a muscle\n"
     "Keys\n"
     "  C (hold)           contract the selected muscle; let go to release it\n"
+    "  T                  physics on / off   B                      throw a ball at the cursor\n"
+    "  Ctrl + left drag   pull a limb with a spring (physics)\n"
     "  X                  relax all (release every muscle)\n"
     "  Space              play / pause       Left / Right           step 1/30 s back / on\n"
     "  L                  loop on / off      [ / ]                  slower / faster\n"
@@ -44,7 +46,7 @@ constexpr const char* kHelp =
     "  H or F1            this help          Q                      quit\n";
 
 struct Mouse {
-  bool left = false, pan = false;
+  bool left = false, pan = false, drag = false;  // drag: Ctrl+left holds a limb (physics)
   double x = 0, y = 0, press_x = 0, press_y = 0;
 };
 
@@ -79,6 +81,19 @@ struct App {
   }
 
   void click(double x, double y) { session->selected = pick_muscle(session->draw_list(), cursor_ray(x, y)); }
+
+  // Where the cursor points on the plane through the grabbed point that faces the camera.
+  Vec3 drag_target(double x, double y) const {
+    const OrbitCamera::Ray ray = cursor_ray(x, y);
+    const Vec3 p = session->grab_point(), n = glm::normalize(camera.target - camera.eye());
+    const double along = glm::dot(p - ray.origin, n) / std::max(1e-9, glm::dot(ray.direction, n));
+    return ray.origin + along * ray.direction;
+  }
+
+  void throw_ball(double x, double y) {
+    const Status st = session->throw_ball(cursor_ray(x, y));
+    message = st ? "" : st.errors().front().message;
+  }
 
   Status screenshot(const std::string& path) {
     int w = 0, h = 0;
@@ -187,6 +202,24 @@ void App::panel() {
     ImGui::EndChild();
   }
 
+  if (ImGui::CollapsingHeader("Physics", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool on = s.physics();
+    if (ImGui::Checkbox("ragdoll physics (T)", &on)) {
+      const Status st = s.set_physics(on);
+      message = st ? "" : st.errors().front().message;
+    }
+    float tone = static_cast<float>(s.tone());
+    ImGui::SetNextItemWidth(150);
+    if (ImGui::SliderFloat("tone", &tone, 0.0f, 1.0f, "%.2f")) (void)s.set_tone(tone, 0.0);
+    if (ImGui::Button("Go limp")) (void)s.set_tone(0.0, 1.0);
+    ImGui::SameLine();
+    if (ImGui::Button("Recover")) (void)s.set_tone(1.0, 1.0);
+    if (s.physics()) {
+      ImGui::TextDisabled("B throws a ball; Ctrl + drag pulls a limb");
+      if (s.world()->asleep(0)) ImGui::TextDisabled("asleep (still)");
+    }
+  }
+
   if (ImGui::CollapsingHeader("Record")) {
     ImGui::InputText("file", &record_path);
     if (!s.recorder.active()) {
@@ -277,6 +310,12 @@ void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
   RenderLayers& l = app.render.layers;
   switch (key) {
     case GLFW_KEY_X: s.relax_all(); break;
+    case GLFW_KEY_T: {
+      const Status st = s.set_physics(!s.physics());
+      app.message = st ? "" : st.errors().front().message;
+      break;
+    }
+    case GLFW_KEY_B: app.throw_ball(app.mouse.x, app.mouse.y); break;
     case GLFW_KEY_SPACE: s.playing = !s.playing; break;
     case GLFW_KEY_LEFT: s.seek(s.time() - 1.0 / 30); break;
     case GLFW_KEY_RIGHT: s.seek(s.time() + 1.0 / 30); break;
@@ -318,10 +357,21 @@ void on_button(GLFWwindow* w, int button, int action, int mods) {
   App& app = *static_cast<App*>(glfwGetWindowUserPointer(w));
   if (action == GLFW_PRESS && ImGui::GetIO().WantCaptureMouse) return;
   Mouse& m = app.mouse;
+  if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS && (mods & GLFW_MOD_CONTROL) != 0 &&
+      app.session->physics() && app.session->grab(app.cursor_ray(m.x, m.y)) >= 0) {
+    m.drag = true;
+    return;
+  }
+  if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_RELEASE && m.drag) {
+    app.session->let_go();
+    m.drag = false;
+    return;
+  }
   if (button == GLFW_MOUSE_BUTTON_LEFT) {
     if (action == GLFW_PRESS) {
       m.left = true;
-      m.press_x = m.x, m.press_y = m.y;
+      m.press_x = m.x;
+      m.press_y = m.y;
     } else if (m.left) {
       m.left = false;
       if (std::hypot(m.x - m.press_x, m.y - m.press_y) < 4) app.click(m.x, m.y);  // a click, not a drag
@@ -337,7 +387,9 @@ void on_cursor(GLFWwindow* w, double x, double y) {
   const double dx = x - m.x, dy = y - m.y;
   m.x = x, m.y = y;
   OrbitCamera& c = app.camera;
-  if (m.left) {
+  if (m.drag) {
+    app.session->drag_to(app.drag_target(x, y));
+  } else if (m.left) {
     c.yaw -= 0.3 * dx;
     c.pitch = std::clamp(c.pitch + 0.3 * dy, -89.0, 89.0);
   } else if (m.pan) {
@@ -472,6 +524,13 @@ int run_viewer(const ViewerOptions& o) {
           const int m = app.session->selected;
           std::fprintf(stderr, "sinew view: frame %lld: click %s %s selects %s\n", frame, st.args[0].c_str(),
                        st.args[1].c_str(), m >= 0 ? app.session->rig().muscle_id[m].c_str() : "nothing");
+        } else if (st.action == "throw") {
+          app.throw_ball(std::atof(st.args[0].c_str()), std::atof(st.args[1].c_str()));
+          if (!app.message.empty()) {
+            std::fprintf(stderr, "%s:%d:%d: error: %s\n", o.script.c_str(), st.loc.line, st.loc.column, app.message.c_str());
+            status = 2;
+            quit = true;
+          }
         } else if (st.action == "screenshot") {
           shots.push_back(st.args[0]);
         } else if (st.action == "quit") {

@@ -347,7 +347,12 @@ void Renderer::draw(const DrawList& list, const OrbitCamera& camera, int width, 
     set(in.color, color);
     g.instances.push_back(in);
   };
-  const double bone_radius = 0.006 * r, joint_radius = 0.012 * r;
+  // Bones and joints sized by the skeleton alone, not by whatever else the list holds (a scene's
+  // colliders, a thrown ball far away).
+  Bounds skeleton;
+  for (const DrawSegment& b : list.bones) skeleton.add(b.a), skeleton.add(b.b);
+  const double size = skeleton.empty() ? r : std::max(skeleton.radius(), 1e-3);
+  const double bone_radius = 0.006 * size, joint_radius = 0.012 * size;
   if (options.layers.muscles) {
     for (const DrawMuscle& m : list.muscles) push(m.shape.center, m.shape.rotation, m.shape.radii, muscle_color(m.activation));
   }

@@ -268,6 +268,7 @@ TEST(Viewer, ScriptedFramesUnderXvfb) {
   ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing: scripts/install-deps.sh installs it";
   const std::string dir = ::testing::TempDir();
   const std::string shot = dir + "/sinew_view.png", take = dir + "/sinew_view_take.xml";
+  const std::string fallen = dir + "/sinew_view_fallen.png";
   std::filesystem::remove(shot);
   std::filesystem::remove(take);
   // Select by clicking the middle of the body (the camera frames it there), record a contraction
@@ -279,7 +280,11 @@ TEST(Viewer, ScriptedFramesUnderXvfb) {
                                         "20 release biceps\n"
                                         "30 save " + take + "\n"
                                         "34 screenshot " + shot + "\n"
-                                        "35 quit\n");
+                                        "36 physics on\n"
+                                        "40 throw 480 270\n"
+                                        "41 tone 0\n"
+                                        "90 screenshot " + fallen + "\n"
+                                        "91 quit\n");
   int status = -1;
   const std::string out = run_output(kXvfb + SINEW_BIN + " view " + kModels + "/arm.xml --size 960x540 --frames 100 --script " + script, status);
   ASSERT_EQ(status, 0) << out;
@@ -300,7 +305,13 @@ TEST(Viewer, ScriptedFramesUnderXvfb) {
   xml << std::ifstream(take).rdbuf();
   EXPECT_NE(xml.str().find("muscle=\"biceps\""), std::string::npos) << xml.str();
   EXPECT_NE(xml.str().find("value=\"1\""), std::string::npos) << xml.str();
+  // Then a ragdoll, hit by a ball and gone limp: the arm has fallen, so the picture changed.
+  const Image later = read_png(fallen);
+  ASSERT_EQ(later.width, 960) << out;
+  EXPECT_NE(later.rgb, img.rgb);
+  EXPECT_EQ(out.find("error"), std::string::npos) << out;
   std::filesystem::remove(shot);
+  std::filesystem::remove(fallen);
   std::filesystem::remove(take);
 }
 

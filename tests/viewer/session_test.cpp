@@ -1,6 +1,7 @@
 // The viewer's logic without a window: overrides, selection, recording, reload and scripts.
 #include "session.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -274,6 +275,58 @@ TEST(ViewerSession, HotReloadKeepsTheLastGoodRigAndReportsErrors) {
   EXPECT_TRUE(s->poll_files());
   EXPECT_TRUE(s->errors().empty());
   EXPECT_DOUBLE_EQ(s->rig().muscle_radius[s->rig().muscle_index.find("biceps")], 0.05);
+}
+
+// Physics in the viewer: the same character becomes a ragdoll without a pop, goes limp and
+// falls, is hit by a thrown ball, and a dragged limb follows the spring.
+TEST(ViewerPhysics, SwitchingOnKeepsThePose) {
+  auto s = open_or_fail(test::models_dir() + "/human.xml");
+  ASSERT_TRUE(s);
+  s->step(1.0 / 60);
+  const std::vector<Vec3> before = s->skeleton().state().end;
+  ASSERT_TRUE(s->set_physics(true));
+  ASSERT_TRUE(s->physics());
+  const std::span<const BoneSegment> bones = s->world()->bones(0);
+  for (std::size_t b = 0; b < before.size(); ++b) EXPECT_LT(glm::length(bones[b].end - before[b]), 1e-9) << b;
+  // Alive, it stands for a second; limp, it crumples to the ground.
+  for (int i = 0; i < 60; ++i) s->step(1.0 / 60);
+  const int head = s->rig().bone_index.find("head");
+  ASSERT_GE(head, 0);
+  const double standing = s->world()->bones(0)[head].end.y;
+  EXPECT_GT(standing, 1.4);
+  ASSERT_TRUE(s->set_tone(0.0, 0.2));
+  for (int i = 0; i < 180; ++i) s->step(1.0 / 60);
+  EXPECT_LT(s->world()->bones(0)[head].end.y, 0.6 * standing);
+  // Off again: animated from where it lies, not back at the start.
+  const Vec3 root = s->world()->bones(0)[0].start;
+  ASSERT_TRUE(s->set_physics(false));
+  EXPECT_FALSE(s->physics());
+  const Vec3 placed = s->skeleton().body_transform().translation;
+  EXPECT_LT(std::hypot(placed.x - root.x, placed.z - root.z), 0.5);
+}
+
+TEST(ViewerPhysics, AThrownBallFliesAndAGrabbedLimbFollows) {
+  auto s = open_or_fail(test::models_dir() + "/human.xml");
+  ASSERT_TRUE(s);
+  EXPECT_FALSE(s->throw_ball({Vec3(0, 1, 5), Vec3(0, 0, -1)}));  // not in physics mode
+  ASSERT_TRUE(s->set_physics(true));
+  ASSERT_TRUE(s->throw_ball({Vec3(0, 1.2, 4), Vec3(0, 0, -1)}, 12.0, 3.0));
+  ASSERT_EQ(s->world()->projectile_count(), 1);
+  s->step(0.1);
+  EXPECT_LT(s->world()->projectile(0).position.z, 3.0);  // it flew toward the body
+  // Grab the left forearm from the front and pull it up and forward.
+  const int fore = s->rig().bone_index.find("forearm_l");
+  ASSERT_GE(fore, 0);
+  const Vec3 mid = 0.5 * (s->world()->bones(0)[fore].start + s->world()->bones(0)[fore].end);
+  ASSERT_EQ(s->grab({mid + Vec3(0, 0, 3), Vec3(0, 0, -1)}), fore);
+  const Vec3 target = s->grab_point() + Vec3(0, 0.3, 0.3);
+  s->drag_to(target);
+  const double start = glm::length(target - s->grab_point());
+  for (int i = 0; i < 30; ++i) s->step(1.0 / 60);
+  EXPECT_LT(glm::length(target - s->grab_point()), 0.5 * start);
+  s->let_go();
+  EXPECT_EQ(s->grabbed(), -1);
+  EXPECT_EQ(s->grab({Vec3(5, 5, 5), Vec3(1, 0, 0)}), -1);  // pointing away: nothing
 }
 
 TEST(ViewerScript, ParsesStepsInFrameOrder) {
