@@ -50,8 +50,8 @@ struct BatchRig {
   // c is linear in the activation k, so each is interpolated between its rest and limit value,
   // both >= 0: no cancellation near straight or folded joints, no trig.
   std::vector<float> tendon_factor_rest;  // (tendons x 4) the four factors at the rest length
-  std::vector<float> tendon_factor_flex;  // (tendons x 4) at the min length (net >= 0, k = 1)
-  std::vector<float> tendon_factor_ext;   // (tendons x 4) at the max length (net < 0, k = 1)
+  std::vector<float> tendon_factor_flex;  // (tendons x 4) min length (net >= 0, k = 1) - rest
+  std::vector<float> tendon_factor_ext;   // (tendons x 4) max length (net < 0, k = 1) - rest
   // The flexion quaternion is sqrt(hi) * P + sqrt(lo) * Q: with r the rest angle, P = (cos r/2,
   // axis sin r/2) / 2 sqrt(ab) and Q = (sin r/2, -axis cos r/2) / 2 sqrt(ab).
   std::vector<float> tendon_p;            // (tendons x 4) w x y z

@@ -136,11 +136,13 @@ BatchRig make_batch_rig(const Rig& rig) {
   }
   for (int t = 0; t < r.tendons; ++t) {
     const double a = rig.tendon_a[t], b = rig.tendon_b[t];
-    for (auto [c, v] : {std::pair{rig.tendon_rest_length[t], &r.tendon_factor_rest},
-                        std::pair{rig.tendon_min_length[t], &r.tendon_factor_flex},
+    // The limits as steps from the rest factors, so the kernel interpolates with one multiply-add.
+    const std::array<double, 4> fr = factors(a, b, rig.tendon_rest_length[t]);
+    push(r.tendon_factor_rest, {fr[0], fr[1], fr[2], fr[3]});
+    for (auto [c, v] : {std::pair{rig.tendon_min_length[t], &r.tendon_factor_flex},
                         std::pair{rig.tendon_max_length[t], &r.tendon_factor_ext}}) {
       const std::array<double, 4> f = factors(a, b, c);
-      push(*v, {f[0], f[1], f[2], f[3]});
+      push(*v, {f[0] - fr[0], f[1] - fr[1], f[2] - fr[2], f[3] - fr[3]});
     }
     const double h = 0.5 * rig.tendon_rest_angle[t];
     const double inv = 1.0 / (2.0 * std::sqrt(a * b));

@@ -29,6 +29,9 @@ inline V vsqrt(V x) {
 #endif
 }
 
+inline V vmin(V a, V b) { return a < b ? a : b; }
+inline V vmax(V a, V b) { return a > b ? a : b; }
+
 struct V3 {
   V x, y, z;
 };
@@ -131,25 +134,19 @@ void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block,
         const float* fe = &rig.tendon_factor_ext[4 * t];
         const float* P = &rig.tendon_p[4 * t];
         const float* Q = &rig.tendon_q[4 * t];
-        const auto flex = net >= 0.0f;
-        const V mag = flex ? net : -net;
-        const V k = mag < 1.0f ? mag : splat(1.0f);
-        const V j = 1.0f - k;
-        // One of kf, ke is exactly zero: the interpolation toward the limit the net points to.
-        const V kf = flex ? k : V{}, ke = flex ? V{} : k;
-        const V ch = vsqrt((j * fr[0] + kf * ff[0] + ke * fe[0]) *
-                           (j * fr[1] + kf * ff[1] + ke * fe[1]));  // 2 sqrt(ab) cos(w/2)
-        const V sh = vsqrt((j * fr[2] + kf * ff[2] + ke * fe[2]) *
-                           (j * fr[3] + kf * ff[3] + ke * fe[3]));  // 2 sqrt(ab) sin(w/2)
+        // The interpolation toward the limit the net points to: one of kf, ke is zero.
+        const V kf = vmin(vmax(net, V{}), splat(1.0f)), ke = vmin(vmax(-net, V{}), splat(1.0f));
+        const auto factor = [&](int i) { return fr[i] + kf * ff[i] + ke * fe[i]; };
+        // The max with 0 keeps a factor that rounds below zero at a limit out of the sqrt.
+        const V ch = vsqrt(vmax(factor(0) * factor(1), V{}));  // 2 sqrt(ab) cos(w/2)
+        const V sh = vsqrt(vmax(factor(2) * factor(3), V{}));  // 2 sqrt(ab) sin(w/2)
         // Relaxed (or balanced) muscles hold the rest angle exactly, as solve_tendons does.
         const auto rest = net == 0.0f;
         const V4 f{rest ? splat(1.0f) : ch * P[0] + sh * Q[0], rest ? V{} : ch * P[1] + sh * Q[1],
                    rest ? V{} : ch * P[2] + sh * Q[2], rest ? V{} : ch * P[3] + sh * Q[3]};
-        const V4 n = mul(q, f);
-        // Both factors are unit to a few ulps, so one Newton step from 1 normalises exactly
-        // enough, with no sqrt or division.
-        const V g = 1.5f - 0.5f * (n.w * n.w + n.x * n.x + n.y * n.y + n.z * n.z);
-        q = {n.w * g, n.x * g, n.y * g, n.z * g};
+        // f is unit to a few ulps, so the product is not normalised: the drift down a chain of
+        // bones stays far below the 1e-5 the results are held to.
+        q = mul(q, f);
       }
 
       const V3 d = rotate(q, v);
