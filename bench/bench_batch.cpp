@@ -30,12 +30,12 @@ struct Scene {
   sinew::BatchRig rig;
   sinew::BatchStep step;
   sinew::BatchBuffers buf;
-  std::vector<float> other_command;  // a second set, swapped in every update
+  sinew::BatchFloats other_command;  // a second set, swapped in every update
   std::vector<sinew::BodyTransform> body;
 
   // Bytes one update reads or writes.
   std::size_t bytes() const {
-    const auto f = [](const std::vector<float>& v) { return v.size() * sizeof(float); };
+    const auto f = [](const sinew::BatchFloats& v) { return v.size() * sizeof(float); };
     return f(buf.command) + f(buf.activation) + f(buf.bone_start) + f(buf.bone_end) +
            f(buf.bone_rotation) + f(buf.muscle_center) + f(buf.muscle_rotation) +
            f(buf.muscle_radii) + body.size() * sizeof(sinew::BodyTransform);
@@ -122,6 +122,9 @@ BENCHMARK_CAPTURE(BM_Batch, K1/human/isa:baseline, "human.xml", 1, 1, sinew::Bat
 BENCHMARK_CAPTURE(BM_Batch, K2/human/isa:baseline, "human.xml", kK2, 1, sinew::BatchIsa::baseline);
 BENCHMARK_CAPTURE(BM_Batch, K2/centipede/isa:baseline, "centipede.xml", kK2, 1,
                   sinew::BatchIsa::baseline);
+// AVX2+FMA at most, on a CPU with AVX-512: the 8-lane kernel on the 16-lane blocks.
+BENCHMARK_CAPTURE(BM_Batch, K2/human/isa:avx2, "human.xml", kK2, 1, sinew::BatchIsa::avx2);
+BENCHMARK_CAPTURE(BM_Batch, K2/centipede/isa:avx2, "centipede.xml", kK2, 1, sinew::BatchIsa::avx2);
 // Multithreaded: OpenMP over every core of the machine (per-core counters divide by them).
 BENCHMARK_CAPTURE(BM_Batch, K2/human/threads:all, "human.xml", kK2,
                   cores())->UseRealTime();

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <new>
 #include <span>
 #include <vector>
 
@@ -15,8 +16,9 @@
 
 namespace sinew {
 
-// Characters per block: one vector register of floats on AVX, two on SSE2.
-inline constexpr int kBatchLanes = 8;
+// Characters per block: one vector register of floats on AVX-512 (a 64-byte cache line a
+// component), two on AVX2, four on SSE2.
+inline constexpr int kBatchLanes = 16;
 
 // Blocks needed for n characters; the last one may be partly filled.
 constexpr int batch_blocks(int characters) { return (characters + kBatchLanes - 1) / kBatchLanes; }
@@ -107,12 +109,13 @@ struct BatchInput {
   std::span<const BodyTransform> body;
 };
 
-// Which instruction set the update uses: the best this CPU has (AVX2+FMA on x86-64 when
-// present, chosen at run time) or the build's baseline. Both give the same results to float
-// precision, not to the bit (fused multiply-adds round once).
-enum class BatchIsa { best, baseline };
+// Which instruction set the update uses: the best this CPU has (on x86-64, chosen at run time:
+// AVX-512 for full blocks, AVX2+FMA for blocks of at most 8 characters, when present), AVX2+FMA
+// at most, or the build's baseline. All give the same results to float precision, not to the
+// bit (fused multiply-adds round once); for a given ISA and crowd size they are deterministic.
+enum class BatchIsa { best, baseline, avx2 };
 
-// What `isa` resolves to on this CPU, e.g. "avx2+fma" or "baseline".
+// What `isa` resolves to on this CPU, e.g. "avx512f" or "baseline".
 const char* batch_isa_name(BatchIsa isa = BatchIsa::best);
 
 // Updates n characters: activations, tendons, bones, muscles, as sinew::update followed by
@@ -123,12 +126,30 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
                   const BatchInput& in, const BatchPose& out, int threads = 1,
                   BatchIsa isa = BatchIsa::best);
 
+// Allocates on 64-byte boundaries, so no vector load or store of a block's lanes straddles two
+// cache lines (each costs about two otherwise).
+template <class T>
+struct BatchAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlign{64};
+  BatchAllocator() = default;
+  template <class U>
+  BatchAllocator(const BatchAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlign)); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlign); }
+  template <class U>
+  bool operator==(const BatchAllocator<U>&) const { return true; }
+};
+
+// Floats of one batch field.
+using BatchFloats = std::vector<float, BatchAllocator<float>>;
+
 // Storage for n characters, allocated once by the caller; pose() views it for batch_update.
 struct BatchBuffers {
   int characters = 0;
-  std::vector<float> command, activation;
-  std::vector<float> bone_start, bone_end, bone_rotation;
-  std::vector<float> muscle_center, muscle_rotation, muscle_radii;
+  BatchFloats command, activation;
+  BatchFloats bone_start, bone_end, bone_rotation;
+  BatchFloats muscle_center, muscle_rotation, muscle_radii;
 
   BatchPose pose();
   BatchInput input(std::span<const BodyTransform> body = {});

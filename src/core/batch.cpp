@@ -36,9 +36,10 @@ struct BlockBody {
   float s[W];     // scale
 };
 
-BlockBody load_body(std::span<const BodyTransform> body, int first, int characters) {
+// Only the first `lanes` lanes, the ones the kernel computes.
+BlockBody load_body(std::span<const BodyTransform> body, int first, int characters, int lanes) {
   BlockBody out;
-  for (int l = 0; l < W; ++l) {
+  for (int l = 0; l < lanes; ++l) {
     const int k = first + l;
     const BodyTransform b = body.empty() || k >= characters ? BodyTransform{} : body[k];
     out.t[0][l] = static_cast<float>(b.translation.x);
@@ -56,7 +57,9 @@ BlockBody load_body(std::span<const BodyTransform> body, int first, int characte
 }  // namespace
 
 // The kernel for the baseline target (SSE2 on x86-64, or what -march gives).
-#if defined(__AVX__)
+#if defined(__AVX512F__)
+#define SINEW_BATCH_VL 16
+#elif defined(__AVX__)
 #define SINEW_BATCH_VL 8
 #else
 #define SINEW_BATCH_VL 4
@@ -69,8 +72,8 @@ namespace base {
 #undef SINEW_BATCH_VL
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX2__)
-// The same kernel for AVX2 + FMA, picked at run time: twice the lanes an instruction and fused
-// multiply-adds, on the CPUs that have them, with no -march needed at build time.
+// The same kernel for AVX2 + FMA and for AVX-512, picked at run time: more lanes an
+// instruction and fused multiply-adds on the CPUs that have them, with no -march at build time.
 #define SINEW_BATCH_AVX2 1
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
@@ -82,41 +85,79 @@ namespace avx2 {
 }  // namespace
 #undef SINEW_BATCH_VL
 #pragma GCC pop_options
+
+#define SINEW_BATCH_AVX512 1
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx2,fma")
+#define SINEW_BATCH_VL 16
+namespace {
+namespace avx512 {
+#include "batch_kernel.inc"
+}  // namespace avx512
+}  // namespace
+#undef SINEW_BATCH_VL
+#pragma GCC pop_options
 #endif
 
 namespace {
 
-using Kernel = void (*)(const BatchRig&, const BatchStep&, std::size_t, const BatchInput&,
+using Kernel = void (*)(const BatchRig&, const BatchStep&, std::size_t, int, const BatchInput&,
                         const BatchPose&, const BlockBody&);
 
-Kernel best_kernel() {
-#ifdef SINEW_BATCH_AVX2
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return avx2::update_block;
+// A kernel and its lanes an instruction.
+struct Isa {
+  Kernel kernel;
+  int vl;
+  const char* name;
+};
+
+// Kernels for full blocks and for blocks of at most W / 2 characters: a 16-lane pass costs about
+// what an 8-lane one does, so a small crowd (one character) takes the narrower one.
+struct Dispatch {
+  Isa full, half;
+};
+
+Dispatch baseline_dispatch() {
+#if defined(__AVX512F__)
+  const Isa b{base::update_block, base::VL, "baseline (avx512 by -march)"};
+#elif defined(__AVX2__)
+  const Isa b{base::update_block, base::VL, "baseline (avx2 by -march)"};
+#else
+  const Isa b{base::update_block, base::VL, "baseline"};
 #endif
-  return base::update_block;
+  return {b, b};
 }
 
-Kernel kernel_for(BatchIsa isa) {
-  static const Kernel best = best_kernel();
-  return isa == BatchIsa::baseline ? base::update_block : best;
+Dispatch avx2_dispatch() {
+#ifdef SINEW_BATCH_AVX2
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+    const Isa a{avx2::update_block, avx2::VL, "avx2+fma"};
+    return {a, a};
+  }
+#endif
+  return baseline_dispatch();
+}
+
+Dispatch best_dispatch() {
+  Dispatch d = avx2_dispatch();
+#ifdef SINEW_BATCH_AVX512
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx2") &&
+      __builtin_cpu_supports("fma")) {
+    d.full = {avx512::update_block, avx512::VL, "avx512f"};
+  }
+#endif
+  return d;
+}
+
+const Dispatch& dispatch_for(BatchIsa isa) {
+  static const Dispatch best = best_dispatch(), avx2 = avx2_dispatch(),
+                        baseline = baseline_dispatch();
+  return isa == BatchIsa::baseline ? baseline : isa == BatchIsa::avx2 ? avx2 : best;
 }
 
 }  // namespace
 
-const char* batch_isa_name(BatchIsa isa) {
-#ifdef SINEW_BATCH_AVX2
-  if (kernel_for(isa) == avx2::update_block) return "avx2+fma";
-#else
-  (void)isa;
-#endif
-#if defined(__AVX512F__)
-  return "baseline (avx512 by -march)";
-#elif defined(__AVX2__)
-  return "baseline (avx2 by -march)";
-#else
-  return "baseline";
-#endif
-}
+const char* batch_isa_name(BatchIsa isa) { return dispatch_for(isa).full.name; }
 
 BatchRig make_batch_rig(const Rig& rig) {
   BatchRig r;
@@ -201,7 +242,7 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
                             out.muscle_rotation.size() == batch_size(characters, rig.muscles, 4) &&
                             out.muscle_radii.size() == batch_size(characters, rig.muscles, 3)));
   const int blocks = batch_blocks(characters);
-  const Kernel kernel = kernel_for(isa);
+  const Dispatch& d = dispatch_for(isa);
   // A block reads its commands and activations, and writes its pose, in many separate streams;
   // asking for the next block's inputs while this one computes keeps reads off the critical path
   // from memory (prefetching the outputs as well measured slower: it competes with the stores).
@@ -214,7 +255,12 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
   const auto run = [&](int k) {
     prefetch(in.command, k + 1, M * W);
     prefetch(in.activation, k + 1, M * W);
-    kernel(rig, step, static_cast<std::size_t>(k), in, out, load_body(in.body, k * W, characters));
+    // The lanes to compute: the live characters rounded up to whole vectors.
+    const int live = std::min(W, characters - k * W);
+    const Isa& isa_k = live <= W / 2 ? d.half : d.full;
+    const int lanes = (live + isa_k.vl - 1) / isa_k.vl * isa_k.vl;
+    isa_k.kernel(rig, step, static_cast<std::size_t>(k), lanes, in, out,
+                 load_body(in.body, k * W, characters, lanes));
   };
 #ifdef _OPENMP
   const int team = threads == 0 ? omp_get_max_threads() : threads;

@@ -18,7 +18,9 @@ inline V load(const float* p) {
 inline void store(float* p, V v) { std::memcpy(p, &v, sizeof v); }
 inline V splat(float x) { return V{} + x; }
 inline V vsqrt(V x) {
-#if SINEW_BATCH_VL == 8
+#if SINEW_BATCH_VL == 16
+  return __builtin_ia32_sqrtps512_mask(x, x, static_cast<unsigned short>(-1), 4);
+#elif SINEW_BATCH_VL == 8
   return __builtin_ia32_sqrtps256(x);
 #elif defined(__SSE__)
   return __builtin_ia32_sqrtps(x);
@@ -76,9 +78,10 @@ inline V3 rotate(const V4& q, const float* v) {
           v[2] + q.w * tz + (q.x * ty - q.y * tx)};
 }
 
-// One block of W characters, one rig item at a time, VL lanes at once. Lanes past the last
-// character compute on whatever their storage holds and are never read back.
-void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block,
+// The first `lanes` characters (a multiple of VL) of block `block`, one rig item at a time, VL
+// lanes at once. Lanes past the last character compute on whatever their storage holds and are
+// never read back; lanes from `lanes` on are left alone.
+void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block, int lanes,
                   const BatchInput& in, const BatchPose& out, const BlockBody& body) {
   const int M = rig.muscles, B = rig.bones;
   float* const act = in.activation.data() + block * M * W;
@@ -88,7 +91,7 @@ void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block,
     const float* const cmd = in.command.data() + block * M * W;
     for (int m = 0; m < M; ++m) {
       const V rise = splat(step.rise[m]), fall = splat(step.fall[m]);
-      for (int h = 0; h < W; h += VL) {
+      for (int h = 0; h < lanes; h += VL) {
         const V c = load(cmd + m * W + h), a = load(act + m * W + h);
         store(act + m * W + h, c + (a - c) * (c > a ? rise : fall));
       }
@@ -106,7 +109,7 @@ void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block,
     const int p = rig.bone_parent[b];
     const int t = rig.bone_tendon[b];
     const float* v = &rig.bone_offset[3 * b];
-    for (int h = 0; h < W; h += VL) {
+    for (int h = 0; h < lanes; h += VL) {
       const V scale = load(&body.s[h]);
       // The parent's world rotation and this bone's start: the body's for a root.
       V4 q;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -21,9 +22,8 @@
 #endif
 
 // Every operator new in the test binary is counted, so a test can show that a call allocates
-// nothing. All plain and nothrow forms are replaced together, so that whatever form allocates,
-// the matching delete frees (AddressSanitizer checks the pairs); the aligned forms stay the
-// library's, both new and delete.
+// nothing. All plain, nothrow and aligned forms are replaced together, so that whatever form
+// allocates, the matching delete frees (AddressSanitizer checks the pairs).
 namespace {
 std::atomic<long> g_allocations{0};
 
@@ -31,7 +31,34 @@ void* counted_malloc(std::size_t n) noexcept {
   ++g_allocations;
   return std::malloc(n == 0 ? 1 : n);
 }
+
+void* counted_aligned(std::size_t n, std::align_val_t align) noexcept {
+  ++g_allocations;
+  const std::size_t a = static_cast<std::size_t>(align);
+  return std::aligned_alloc(a, n == 0 ? a : (n + a - 1) / a * a);  // a multiple of a
+}
 }  // namespace
+
+void* operator new(std::size_t n, std::align_val_t a) {
+  if (void* p = counted_aligned(n, a)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+  if (void* p = counted_aligned(n, a)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return counted_aligned(n, a);
+}
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return counted_aligned(n, a);
+}
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
 
 void* operator new(std::size_t n) {
   if (void* p = counted_malloc(n)) return p;
@@ -149,10 +176,10 @@ TEST(Batch, MatchesTheSingleSkeletonPathOnEveryBundledModel) {
     const auto rig = test::load_or_fail(path);
     ASSERT_NE(rig, nullptr);
     const BatchRig br = make_batch_rig(*rig);
-    for (BatchIsa isa : {BatchIsa::best, BatchIsa::baseline}) {
+    for (BatchIsa isa : {BatchIsa::best, BatchIsa::avx2, BatchIsa::baseline}) {
       SCOPED_TRACE(batch_isa_name(isa));
       std::mt19937 rng(7);
-      constexpr int kCharacters = 17;  // two blocks, the second with one character
+      constexpr int kCharacters = kBatchLanes + 1;  // two blocks, the second with one character
       Crowd crowd = make_crowd(*rig, kCharacters, rng);
       BatchBuffers buf = make_batch_buffers(br, kCharacters);
       std::uniform_real_distribution<double> u(0, 1);
@@ -187,10 +214,11 @@ TEST(Batch, GivenActivationsMatchTheSingleSkeletonPath) {
     const auto rig = test::load_or_fail(path);
     ASSERT_NE(rig, nullptr);
     const BatchRig br = make_batch_rig(*rig);
-    for (BatchIsa isa : {BatchIsa::best, BatchIsa::baseline}) {
+    for (BatchIsa isa : {BatchIsa::best, BatchIsa::avx2, BatchIsa::baseline}) {
       SCOPED_TRACE(batch_isa_name(isa));
       std::mt19937 rng(11);
-      constexpr int kCharacters = 11;  // a full block and a partial one of three
+      // A full block and a partial one of 11 (more than half a block, so the full-block kernel).
+      constexpr int kCharacters = kBatchLanes + 11;
       Crowd crowd = make_crowd(*rig, kCharacters, rng);
       BatchBuffers buf = make_batch_buffers(br, kCharacters);
       const BatchStep step = make_batch_step(br, 1.0 / 60);
@@ -252,7 +280,7 @@ TEST(Batch, DeterministicWhateverTheThreadCount) {
     }
     runs.push_back(std::move(buf));
   }
-  const auto same = [](const std::vector<float>& a, const std::vector<float>& b) {
+  const auto same = [](const BatchFloats& a, const BatchFloats& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
   };
   for (std::size_t r = 1; r < runs.size(); ++r) {
@@ -301,6 +329,18 @@ TEST(Batch, UpdateAllocatesNothing) {
   // The counter sees allocations: making buffers allocates.
   const BatchBuffers more = make_batch_buffers(br, 1);
   EXPECT_GT(g_allocations.load() - before, 0);
+}
+
+// Every field starts on a cache line, so a block's vectors never straddle two.
+TEST(Batch, BuffersStartOnCacheLines) {
+  const auto rig = test::load_or_fail(test::models_dir() + "/human.xml");
+  ASSERT_NE(rig, nullptr);
+  const BatchBuffers buf = make_batch_buffers(make_batch_rig(*rig), 3);
+  for (const BatchFloats* f : {&buf.command, &buf.activation, &buf.bone_start, &buf.bone_end,
+                               &buf.bone_rotation, &buf.muscle_center, &buf.muscle_rotation,
+                               &buf.muscle_radii}) {
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(f->data()) % 64, 0u);
+  }
 }
 
 // The block layout: every (character, item, component) has its own slot, inside the field.
