@@ -78,10 +78,13 @@ inline V3 rotate(const V4& q, const float* v) {
           v[2] + q.w * tz + (q.x * ty - q.y * tx)};
 }
 
-// The first `lanes` characters (a multiple of VL) of block `block`, one rig item at a time, VL
-// lanes at once. Lanes past the last character compute on whatever their storage holds and are
-// never read back; lanes from `lanes` on are left alone.
-void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block, int lanes,
+// The first N * VL characters of block `block`, one rig item at a time, VL lanes at once. Lanes
+// past the last character compute on whatever their storage holds and are never read back;
+// lanes from N * VL on are left alone. N is a compile-time count, so the lane loop unrolls
+// into independent chains with no loop counter, and the rig's arrays are read through local
+// pointers the stores cannot alias (they are the rig's, never the pose's).
+template <int N>
+void update_lanes(const BatchRig& rig, const BatchStep& step, std::size_t block,
                   const BatchInput& in, const BatchPose& out, const BlockBody& body) {
   const int M = rig.muscles, B = rig.bones;
   float* const act = in.activation.data() + block * M * W;
@@ -89,14 +92,39 @@ void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block,
   // Activations: the exact first-order response, its exp worked out per muscle in make_batch_step.
   if (!in.command.empty()) {
     const float* const cmd = in.command.data() + block * M * W;
+    const float* __restrict const rise_m = step.rise.data();
+    const float* __restrict const fall_m = step.fall.data();
     for (int m = 0; m < M; ++m) {
-      const V rise = splat(step.rise[m]), fall = splat(step.fall[m]);
-      for (int h = 0; h < lanes; h += VL) {
+      const V rise = splat(rise_m[m]), fall = splat(fall_m[m]);
+#pragma GCC unroll 4
+      for (int h = 0; h < N * VL; h += VL) {
         const V c = load(cmd + m * W + h), a = load(act + m * W + h);
         store(act + m * W + h, c + (a - c) * (c > a ? rise : fall));
       }
     }
   }
+
+  const int* __restrict const bone_parent = rig.bone_parent.data();
+  const int* __restrict const bone_tendon = rig.bone_tendon.data();
+  const float* __restrict const bone_offset = rig.bone_offset.data();
+  const float* __restrict const bone_root_start = rig.bone_root_start.data();
+  const float* __restrict const bone_rest_frame = rig.bone_rest_frame.data();
+  const float* __restrict const bone_half_length = rig.bone_half_length.data();
+  const int* __restrict const bone_muscle_start = rig.bone_muscle_start.data();
+  const int* __restrict const bone_muscle_count = rig.bone_muscle_count.data();
+  const int* __restrict const bone_muscles = rig.bone_muscles.data();
+  const int* __restrict const tendon_muscle_start = rig.tendon_muscle_start.data();
+  const int* __restrict const tendon_muscle_count = rig.tendon_muscle_count.data();
+  const int* __restrict const tendon_muscles = rig.tendon_muscles.data();
+  const float* __restrict const tendon_factor_rest = rig.tendon_factor_rest.data();
+  const float* __restrict const tendon_factor_flex = rig.tendon_factor_flex.data();
+  const float* __restrict const tendon_factor_ext = rig.tendon_factor_ext.data();
+  const float* __restrict const tendon_p = rig.tendon_p.data();
+  const float* __restrict const tendon_q = rig.tendon_q.data();
+  const float* __restrict const muscle_sign = rig.muscle_sign.data();
+  const float* __restrict const muscle_radius = rig.muscle_radius.data();
+  const float* __restrict const muscle_bulge = rig.muscle_bulge.data();
+  const float* __restrict const muscle_side = rig.muscle_side.data();
 
   float* const start = out.bone_start.data() + block * B * 3 * W;
   float* const end = out.bone_end.data() + block * B * 3 * W;
@@ -106,17 +134,18 @@ void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block,
   float* const mrot = muscles ? out.muscle_rotation.data() + block * M * 4 * W : nullptr;
   float* const radii = muscles ? out.muscle_radii.data() + block * M * 3 * W : nullptr;
   for (int b = 0; b < B; ++b) {
-    const int p = rig.bone_parent[b];
-    const int t = rig.bone_tendon[b];
-    const float* v = &rig.bone_offset[3 * b];
-    for (int h = 0; h < lanes; h += VL) {
+    const int p = bone_parent[b];
+    const int t = bone_tendon[b];
+    const float* v = &bone_offset[3 * b];
+#pragma GCC unroll 4
+    for (int h = 0; h < N * VL; h += VL) {
       const V scale = load(&body.s[h]);
       // The parent's world rotation and this bone's start: the body's for a root.
       V4 q;
       V3 s;
       if (p < 0) {
         q = {load(&body.r[0][h]), load(&body.r[1][h]), load(&body.r[2][h]), load(&body.r[3][h])};
-        const V3 r = rotate(q, &rig.bone_root_start[3 * b]);
+        const V3 r = rotate(q, &bone_root_start[3 * b]);
         s = {load(&body.t[0][h]) + scale * r.x, load(&body.t[1][h]) + scale * r.y,
              load(&body.t[2][h]) + scale * r.z};
       } else {
@@ -127,16 +156,16 @@ void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block,
       // The tendon turns this bone by its flexion about its axis, after the parent's turn.
       if (t >= 0) {
         V net{};
-        const int first = rig.tendon_muscle_start[t];
-        for (int k = first; k < first + rig.tendon_muscle_count[t]; ++k) {
-          const int m = rig.tendon_muscles[k];
-          net += rig.muscle_sign[m] * load(act + m * W + h);
+        const int first = tendon_muscle_start[t];
+        for (int k = first; k < first + tendon_muscle_count[t]; ++k) {
+          const int m = tendon_muscles[k];
+          net += muscle_sign[m] * load(act + m * W + h);
         }
-        const float* fr = &rig.tendon_factor_rest[4 * t];
-        const float* ff = &rig.tendon_factor_flex[4 * t];
-        const float* fe = &rig.tendon_factor_ext[4 * t];
-        const float* P = &rig.tendon_p[4 * t];
-        const float* Q = &rig.tendon_q[4 * t];
+        const float* fr = &tendon_factor_rest[4 * t];
+        const float* ff = &tendon_factor_flex[4 * t];
+        const float* fe = &tendon_factor_ext[4 * t];
+        const float* P = &tendon_p[4 * t];
+        const float* Q = &tendon_q[4 * t];
         // The interpolation toward the limit the net points to: one of kf, ke is zero.
         const V kf = vmin(vmax(net, V{}), splat(1.0f)), ke = vmin(vmax(-net, V{}), splat(1.0f));
         const auto factor = [&](int i) { return fr[i] + kf * ff[i] + ke * fe[i]; };
@@ -159,15 +188,15 @@ void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block,
       store3(end + b * 3 * W + h, e);
 
       // The muscles over this bone share its rotation; each sits half its radius to its side.
-      const int mc = rig.bone_muscle_count[b];
+      const int mc = bone_muscle_count[b];
       if (!muscles || mc == 0) continue;
       const V3 c{0.5f * (s.x + e.x), 0.5f * (s.y + e.y), 0.5f * (s.z + e.z)};
-      const V4 r = mul(q, &rig.bone_rest_frame[4 * b]);
-      const V half = scale * rig.bone_half_length[b];
-      for (int i = rig.bone_muscle_start[b]; i < rig.bone_muscle_start[b] + mc; ++i) {
-        const int m = rig.bone_muscles[i];
-        const V rr = scale * rig.muscle_radius[m] * (1.0f + rig.muscle_bulge[m] * load(act + m * W + h));
-        const V3 side = rotate(r, &rig.muscle_side[3 * m]);
+      const V4 r = mul(q, &bone_rest_frame[4 * b]);
+      const V half = scale * bone_half_length[b];
+      for (int i = bone_muscle_start[b]; i < bone_muscle_start[b] + mc; ++i) {
+        const int m = bone_muscles[i];
+        const V rr = scale * muscle_radius[m] * (1.0f + muscle_bulge[m] * load(act + m * W + h));
+        const V3 side = rotate(r, &muscle_side[3 * m]);
         const V off = 0.5f * rr;
         store3(center + m * 3 * W + h, {c.x + off * side.x, c.y + off * side.y, c.z + off * side.z});
         store4(mrot + m * 4 * W + h, r);
@@ -175,4 +204,17 @@ void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block,
       }
     }
   }
+}
+
+// The first `lanes` characters (a multiple of VL, at most W) of block `block`.
+template <int... Ns>
+void update_some(std::integer_sequence<int, Ns...>, const BatchRig& rig, const BatchStep& step,
+                 std::size_t block, int lanes, const BatchInput& in, const BatchPose& out,
+                 const BlockBody& body) {
+  ((lanes == (Ns + 1) * VL ? update_lanes<Ns + 1>(rig, step, block, in, out, body) : void()), ...);
+}
+
+void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block, int lanes,
+                  const BatchInput& in, const BatchPose& out, const BlockBody& body) {
+  update_some(std::make_integer_sequence<int, W / VL>{}, rig, step, block, lanes, in, out, body);
 }
