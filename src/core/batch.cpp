@@ -98,6 +98,18 @@ namespace avx512 {
 }  // namespace
 #undef SINEW_BATCH_VL
 #pragma GCC pop_options
+
+// 8 lanes with AVX-512VL: the half-block kernel with 32 vector registers and broadcast operands.
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512vl,avx2,fma")
+#define SINEW_BATCH_VL 8
+namespace {
+namespace avx512vl {
+#include "batch_kernel.inc"
+}  // namespace avx512vl
+}  // namespace
+#undef SINEW_BATCH_VL
+#pragma GCC pop_options
 #endif
 
 namespace {
@@ -145,6 +157,7 @@ Dispatch best_dispatch() {
   if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx2") &&
       __builtin_cpu_supports("fma")) {
     d.full = {avx512::update_block, avx512::VL, "avx512f"};
+    if (__builtin_cpu_supports("avx512vl")) d.half = {avx512vl::update_block, avx512vl::VL, "avx512vl"};
   }
 #endif
   return d;
