@@ -190,7 +190,8 @@ void update_lanes(const BatchRig& rig, const BatchStep& step, std::size_t block,
       // The muscles over this bone share its rotation; each sits half its radius to its side.
       const int mc = bone_muscle_count[b];
       if (!muscles || mc == 0) continue;
-      const V3 c{0.5f * (s.x + e.x), 0.5f * (s.y + e.y), 0.5f * (s.z + e.z)};
+      const V hs = 0.5f * scale;
+      const V3 c{s.x + hs * d.x, s.y + hs * d.y, s.z + hs * d.z};  // the bone's midpoint
       const V4 r = mul(q, &bone_rest_frame[4 * b]);
       const V half = scale * bone_half_length[b];
       for (int i = bone_muscle_start[b]; i < bone_muscle_start[b] + mc; ++i) {
