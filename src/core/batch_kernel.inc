@@ -1,11 +1,11 @@
 // The batch kernel, included by batch.cpp once per instruction set it is built for (the
-// target's baseline, and AVX2+FMA chosen at run time where the CPU has it). Inside each copy
-// SINEW_BATCH_VL says how many floats its vectors hold.
+// target's baseline, and AVX2+FMA, AVX-512VL at 8 lanes and AVX-512 at 16 chosen at run time
+// where the CPU has them). Inside each copy SINEW_BATCH_VL says how many floats its vectors hold.
 
 // A lane vector: one float of VL characters, the kernel's register width (SINEW_BATCH_VL, set by
-// the includer: 4 for SSE2, 8 for AVX). GCC's vector extension gives straight vector code with
-// no runtime alias checks or loop epilogues that the auto-vectoriser would add to every small
-// loop; a block of W characters is W / VL of them.
+// the includer: 4 for SSE2, 8 for AVX, 16 for AVX-512). GCC's vector extension gives straight
+// vector code with no runtime alias checks or loop epilogues that the auto-vectoriser would add
+// to every small loop; a block of W characters is W / VL of them.
 constexpr int VL = SINEW_BATCH_VL;
 static_assert(W % VL == 0);
 using V = float __attribute__((vector_size(VL * sizeof(float))));
