@@ -18,11 +18,11 @@ inline V load(const float* p) {
 inline void store(float* p, V v) { std::memcpy(p, &v, sizeof v); }
 inline V splat(float x) { return V{} + x; }
 inline V vsqrt(V x) {
-#if SINEW_BATCH_VL == 16
-  return __builtin_ia32_sqrtps512_mask(x, x, static_cast<unsigned short>(-1), 4);
+#if SINEW_BATCH_VL == 16 && !defined(__clang__)
+  return __builtin_ia32_sqrtps512_mask(x, x, static_cast<unsigned short>(-1), 4);  // GCC's form
 #elif SINEW_BATCH_VL == 8
   return __builtin_ia32_sqrtps256(x);
-#elif defined(__SSE__)
+#elif defined(__SSE__) && SINEW_BATCH_VL == 4
   return __builtin_ia32_sqrtps(x);
 #else
   V r;
