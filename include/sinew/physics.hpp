@@ -216,6 +216,10 @@ class World {
     double tone = 1.0, tone_target = 1.0, tone_rate = 0.0;
     std::vector<Vec3> ref;              // (tendons) a unit vector normal to the rest axis
     std::vector<double> mid;            // (tendons) middle of the flexion range, rad
+    // (tendons) the hinge axis and ref in the local frames of the tendon's bones (start: the
+    // parent, end: the child), so that the solver turns each by one body rotation
+    std::vector<Vec3> axis_start, axis_end, ref_start, ref_end;
+    std::vector<Quat> weld;             // (bones) parent-local to bone-local frame at rest
     std::vector<double> muscle_torque;  // (muscles) full-activation torque, N m
     std::vector<double> drive_flex, drive_ext;  // (tendons) this step's strongest pull, N m
     std::vector<unsigned char> no_collide;  // (bones x bones) pairs that never collide

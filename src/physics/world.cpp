@@ -18,7 +18,25 @@ Vec3 rotvec(const Quat& dq) {  // small rotation vector of a unit quaternion
 }
 
 void turn(Quat& q, const Vec3& dw) {  // q advanced by the small rotation dw, renormalised
-  q = glm::normalize(q + 0.5 * (Quat(0.0, dw.x, dw.y, dw.z) * q));
+  // q + (0, dw/2) q, written out: the solver's most frequent operation.
+  const double hx = 0.5 * dw.x, hy = 0.5 * dw.y, hz = 0.5 * dw.z;
+  const double w = q.w - hx * q.x - hy * q.y - hz * q.z;
+  const double x = q.x + hx * q.w + hy * q.z - hz * q.y;
+  const double y = q.y + hy * q.w + hz * q.x - hx * q.z;
+  const double z = q.z + hz * q.w + hx * q.y - hy * q.x;
+  const double n2 = w * w + x * x + y * y + z * z;
+  double inv;
+  if (std::abs(n2 - 1.0) < 1e-4) {
+    // A small turn leaves |q|^2 near 1: one Newton step of 1/sqrt from 1 is then exact to
+    // (3/8)(n2 - 1)^2 < 4e-9, without the square root and division.
+    inv = 1.5 - 0.5 * n2;
+  } else if (n2 > 0.0) {
+    inv = 1.0 / std::sqrt(n2);
+  } else {  // as glm::normalize: a degenerate quaternion becomes the identity
+    q = Quat(1, 0, 0, 0);
+    return;
+  }
+  q = Quat(w * inv, x * inv, y * inv, z * inv);
 }
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -250,9 +268,24 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
   }
   ch.ref.resize(r.tendon_count());
   ch.mid.resize(r.tendon_count());
+  ch.axis_start.resize(r.tendon_count());
+  ch.axis_end.resize(r.tendon_count());
+  ch.ref_start.resize(r.tendon_count());
+  ch.ref_end.resize(r.tendon_count());
   for (int t = 0; t < r.tendon_count(); ++t) {
     ch.ref[t] = any_perpendicular(r.tendon_axis[t]);
     ch.mid[t] = r.tendon_rest_angle[t] - 0.5 * (r.tendon_min_angle[t] + r.tendon_max_angle[t]);
+    const Quat to_start = glm::conjugate(r.bone_rest_frame[r.tendon_start[t]]);
+    const Quat to_end = glm::conjugate(r.bone_rest_frame[r.tendon_end[t]]);
+    ch.axis_start[t] = to_start * r.tendon_axis[t];
+    ch.axis_end[t] = to_end * r.tendon_axis[t];
+    ch.ref_start[t] = to_start * ch.ref[t];
+    ch.ref_end[t] = to_end * ch.ref[t];
+  }
+  ch.weld.assign(n, Quat(1, 0, 0, 0));
+  for (int b = 0; b < n; ++b) {
+    const int p = r.bone_parent[b];
+    if (p >= 0) ch.weld[b] = glm::conjugate(r.bone_rest_frame[p]) * r.bone_rest_frame[b];
   }
 
   const int c = static_cast<int>(chars_.size());
@@ -485,18 +518,31 @@ double World::positional(int b1, const Vec3& r1, int b2, const Vec3& r2, const V
   const double c = glm::length(corr);
   if (c < kTiny) return 0.0;
   const Vec3 n = corr / c;
-  const double w = generalized_inv_mass(b1, r1, n) + generalized_inv_mass(b2, r2, n);
+  // Each moving body's I^-1 (r x n) serves both its generalized inverse mass and its turn.
+  const bool move1 = b1 >= 0 && b_.inv_mass[b1] > 0.0, move2 = b2 >= 0 && b_.inv_mass[b2] > 0.0;
+  Vec3 rn1(0.0), rn2(0.0), i1(0.0), i2(0.0);
+  double w = 0.0;
+  if (move1) {
+    rn1 = glm::cross(r1, n);
+    i1 = inv_inertia_times(b1, rn1);
+    w += b_.inv_mass[b1] + glm::dot(rn1, i1);
+  }
+  if (move2) {
+    rn2 = glm::cross(r2, n);
+    i2 = inv_inertia_times(b2, rn2);
+    w += b_.inv_mass[b2] + glm::dot(rn2, i2);
+  }
   if (w + alpha <= 0.0) return 0.0;
   double lambda = c / (w + alpha);
   if (max_lambda >= 0.0) lambda = std::min(lambda, max_lambda);
   const Vec3 p = lambda * n;
-  if (b2 >= 0 && b_.inv_mass[b2] > 0.0) {
+  if (move2) {
     b_.x[b2] += p * b_.inv_mass[b2];
-    turn(b_.q[b2], inv_inertia_times(b2, glm::cross(r2, p)));
+    turn(b_.q[b2], lambda * i2);
   }
-  if (b1 >= 0 && b_.inv_mass[b1] > 0.0) {
+  if (move1) {
     b_.x[b1] -= p * b_.inv_mass[b1];
-    turn(b_.q[b1], -inv_inertia_times(b1, glm::cross(r1, p)));
+    turn(b_.q[b1], -lambda * i1);
   }
   return lambda;
 }
@@ -505,13 +551,22 @@ double World::angular(int b1, int b2, const Vec3& corr, double alpha, double max
   const double theta = glm::length(corr);
   if (theta < kTiny) return 0.0;
   const Vec3 n = corr / theta;
-  const double w = angular_inv_mass(b1, n) + angular_inv_mass(b2, n);
+  const bool move1 = b1 >= 0 && b_.inv_mass[b1] > 0.0, move2 = b2 >= 0 && b_.inv_mass[b2] > 0.0;
+  Vec3 i1(0.0), i2(0.0);  // I^-1 n of each moving body: its inverse mass about n, and its turn
+  double w = 0.0;
+  if (move1) {
+    i1 = inv_inertia_times(b1, n);
+    w += glm::dot(n, i1);
+  }
+  if (move2) {
+    i2 = inv_inertia_times(b2, n);
+    w += glm::dot(n, i2);
+  }
   if (w + alpha <= 0.0) return 0.0;
   double lambda = theta / (w + alpha);
   if (max_lambda >= 0.0) lambda = std::min(lambda, max_lambda);
-  const Vec3 p = lambda * n;
-  if (b2 >= 0 && b_.inv_mass[b2] > 0.0) turn(b_.q[b2], inv_inertia_times(b2, p));
-  if (b1 >= 0 && b_.inv_mass[b1] > 0.0) turn(b_.q[b1], -inv_inertia_times(b1, p));
+  if (move2) turn(b_.q[b2], lambda * i2);
+  if (move1) turn(b_.q[b1], -lambda * i1);
   return lambda;
 }
 
@@ -519,12 +574,13 @@ double World::flexion(int c, int t) const {
   const Character& C = chars_[c];
   const Rig& r = C.driver->rig();
   const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
-  const Quat rp = b_.q[p] * glm::conjugate(r.bone_rest_frame[r.tendon_start[t]]);
-  const Quat re = b_.q[e] * glm::conjugate(r.bone_rest_frame[r.tendon_end[t]]);
-  const Vec3 a = rp * r.tendon_axis[t], up = rp * C.ref[t], ue = re * C.ref[t];
+  const Vec3 a = b_.q[p] * C.axis_start[t], up = b_.q[p] * C.ref_start[t];
+  const Vec3 ue = b_.q[e] * C.ref_end[t];
   const double raw = std::atan2(glm::dot(a, glm::cross(up, ue)), glm::dot(up, ue));
   // Measured from the middle of the range, so the far side of the range is where it wraps.
-  double d = std::remainder(raw - C.mid[t], 2.0 * kPi);
+  double d = raw - C.mid[t];  // into [-pi, pi] (std::remainder is slower; one wrap is usual)
+  while (d > kPi) d -= 2.0 * kPi;
+  while (d < -kPi) d += 2.0 * kPi;
   return C.mid[t] + d;
 }
 
@@ -566,20 +622,18 @@ void World::solve_character(int c, double h, bool springs, bool backward) {
     const Vec3 rc = -bone_axis_world(i) * b_.half_length[i];
     positional(p, rp, i, rc, (b_.x[p] + rp) - (b_.x[i] + rc), 0.0);
     const int t = r.bone_tendon[bone];
-    const Quat Rp = b_.q[p] * glm::conjugate(r.bone_rest_frame[pb]);
-    const Quat Rc = b_.q[i] * glm::conjugate(r.bone_rest_frame[bone]);
     if (t < 0) {  // no tendon: a rigid joint
-      angular(p, i, rotvec(Rp * glm::conjugate(Rc)), 0.0);
+      angular(p, i, rotvec(b_.q[p] * C.weld[bone] * glm::conjugate(b_.q[i])), 0.0);
       continue;
     }
     // The hinge: the child's copy of the axis lines up with the parent's.
-    const Vec3 ap = Rp * r.tendon_axis[t], ac = Rc * r.tendon_axis[t];
+    const Vec3 ap = b_.q[p] * C.axis_start[t], ac = b_.q[i] * C.axis_end[t];
     angular(p, i, glm::cross(ac, ap), 0.0);
     // The limits hold whatever the tone.
     const double f = flexion(c, t);
     const double fmin = r.tendon_rest_angle[t] - r.tendon_max_angle[t];
     const double fmax = r.tendon_rest_angle[t] - r.tendon_min_angle[t];
-    const Vec3 axis = (b_.q[p] * glm::conjugate(r.bone_rest_frame[pb])) * r.tendon_axis[t];
+    const Vec3 axis = b_.q[p] * C.axis_start[t];
     if (f < fmin) {
       angular(p, i, (fmin - f) * axis, 0.0);
     } else if (f > fmax) {
@@ -834,8 +888,7 @@ void World::damp(double h) {
     const Rig& r = C.driver->rig();
     for (int t = 0; t < r.tendon_count(); ++t) {
       const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
-      const Vec3 a = (b_.q[p] * glm::conjugate(r.bone_rest_frame[r.tendon_start[t]])) *
-                     r.tendon_axis[t];
+      const Vec3 a = b_.q[p] * C.axis_start[t];
       const double w = angular_inv_mass(p, a) + angular_inv_mass(e, a);
       if (w <= 0.0) continue;
       // Joint friction plus the muscles' own damping (a tenth of a second at their stiffness).
