@@ -29,7 +29,7 @@ struct PhysicsSettings {
   Vec3 gravity{0.0, -9.81, 0.0};  // m/s^2
   double step = 1.0 / 240.0;      // seconds a step() advances
   int substeps = 8;               // XPBD substeps a step
-  int iterations = 4;             // passes a substep: contacts, then joints (alternating order)
+  int iterations = 3;             // passes a substep: contacts, then joints (alternating order)
   bool ground = true;             // a ground plane y = ground_height
   double ground_height = 0.0;     // m
   double ground_friction = 0.8;   // Coulomb coefficient

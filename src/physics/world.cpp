@@ -301,7 +301,7 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
     b_.friction[i] = settings_.ground_friction;
     // As a solid cylinder of the bone's length (axis x, then the two across), doubled: slightly
     // slower spins for a joint solve that converges under impacts (measured: hinges and
-    // limits within 1 degree in a 20 m/s wall slam at the default 8 x 4 passes).
+    // limits within 1 degree in a 20 m/s wall slam at the default 8 x 3 passes).
     const double ix = 0.5 * m * rad * rad, iy = m * (3.0 * rad * rad + L * L) / 12.0;
     b_.inv_inertia[i] = Vec3(1.0 / ix, 1.0 / iy, 1.0 / iy) / 2.0;
   }
