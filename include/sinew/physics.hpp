@@ -220,6 +220,9 @@ class World {
     // parent, end: the child), so that the solver turns each by one body rotation
     std::vector<Vec3> axis_start, axis_end, ref_start, ref_end;
     std::vector<Quat> weld;             // (bones) parent-local to bone-local frame at rest
+    // (tendons) cos and sin of mid, and the cosine of half the range less 1e-6 rad (-2 for a
+    // range of 2 pi or more, which nothing leaves)
+    std::vector<double> cos_mid, sin_mid, cos_inside;
     std::vector<double> muscle_torque;  // (muscles) full-activation torque, N m
     std::vector<double> drive_flex, drive_ext;  // (tendons) this step's strongest pull, N m
     std::vector<unsigned char> no_collide;  // (bones x bones) pairs that never collide
@@ -256,6 +259,9 @@ class World {
   void contact(int b, const Vec3& point, const Vec3& normal, double depth, double friction,
                int other, const Vec3& other_point);
   double flexion(int c, int t) const;
+  // Whether tendon t's flexion lies surely (by more than 1e-6 rad) inside its limits, without
+  // the arc tangent: a pass with no drive to apply needs no angle then.
+  bool surely_within_limits(int c, int t) const;
   Vec3 bone_axis_world(int b) const;  // unit +x of the local frame
 
   PhysicsSettings settings_;

@@ -281,6 +281,10 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
     ch.axis_end[t] = to_end * r.tendon_axis[t];
     ch.ref_start[t] = to_start * ch.ref[t];
     ch.ref_end[t] = to_end * ch.ref[t];
+    const double half_range = 0.5 * (r.tendon_max_angle[t] - r.tendon_min_angle[t]) - 1e-6;
+    ch.cos_mid.push_back(std::cos(ch.mid[t]));
+    ch.sin_mid.push_back(std::sin(ch.mid[t]));
+    ch.cos_inside.push_back(half_range >= kPi ? -2.0 : std::cos(std::max(half_range, 0.0)));
   }
   ch.weld.assign(n, Quat(1, 0, 0, 0));
   for (int b = 0; b < n; ++b) {
@@ -584,6 +588,19 @@ double World::flexion(int c, int t) const {
   return C.mid[t] + d;
 }
 
+bool World::surely_within_limits(int c, int t) const {
+  // flexion = mid + d with d in [-pi, pi] and the limits at mid -+ half the range, so inside is
+  // cos d > cos(half range), and cos d = cos(raw - mid) needs no angle: (x cos mid + y sin mid)
+  // over the length of (x, y), the arc tangent's arguments.
+  const Character& C = chars_[c];
+  const Rig& r = C.driver->rig();
+  const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
+  const Vec3 a = b_.q[p] * C.axis_start[t], up = b_.q[p] * C.ref_start[t];
+  const Vec3 ue = b_.q[e] * C.ref_end[t];
+  const double y = glm::dot(a, glm::cross(up, ue)), x = glm::dot(up, ue);
+  return x * C.cos_mid[t] + y * C.sin_mid[t] > C.cos_inside[t] * std::sqrt(x * x + y * y);
+}
+
 void World::solve_character(int c, double h, bool springs, bool backward) {
   Character& C = chars_[c];
   const Rig& r = C.driver->rig();
@@ -630,6 +647,7 @@ void World::solve_character(int c, double h, bool springs, bool backward) {
     const Vec3 ap = b_.q[p] * C.axis_start[t], ac = b_.q[i] * C.axis_end[t];
     angular(p, i, glm::cross(ac, ap), 0.0);
     // The limits hold whatever the tone.
+    if (!springs && surely_within_limits(c, t)) continue;  // nothing more to do this pass
     const double f = flexion(c, t);
     const double fmin = r.tendon_rest_angle[t] - r.tendon_max_angle[t];
     const double fmax = r.tendon_rest_angle[t] - r.tendon_min_angle[t];
