@@ -61,6 +61,17 @@ void BM_StandingRagdollStep(benchmark::State& bench) {
 }
 BENCHMARK(BM_StandingRagdollStep)->Unit(benchmark::kMicrosecond);
 
+// The same at other passes a substep (the argument): 4 was the default before 3.
+void BM_StandingRagdollStepPasses(benchmark::State& bench) {
+  sinew::PhysicsSettings set = awake();
+  set.iterations = static_cast<int>(bench.range(0));
+  sinew::World w(set);
+  add_humans(w, 1, 1.0);
+  for (auto _ : bench) benchmark::DoNotOptimize(w.step());
+  report(bench, 1);
+}
+BENCHMARK(BM_StandingRagdollStepPasses)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
