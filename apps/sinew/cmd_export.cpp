@@ -9,7 +9,9 @@
 #include <unistd.h>  // getpid
 
 #include "posing.hpp"
+#include "render_scene.hpp"
 #include "sinew/export.hpp"
+#include "sinew/scene.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -20,6 +22,7 @@ struct ExportArgs {
   PoseArgs pose;
   std::string output;
   std::string start, end;
+  std::string character;  // scenes: the character exported, by id
 };
 
 enum class Format { gltf, glb, bvh };
@@ -59,10 +62,86 @@ void write_atomic(const std::string& path, const std::string& bytes) {
   }
 }
 
+Result<std::string> write_format(const Recording& rec, Format format) {
+  return format == Format::bvh ? export_bvh(rec)
+                               : export_gltf(rec, format == Format::glb ? GltfContainer::glb : GltfContainer::gltf);
+}
+
+// A physics scene: simulated as `sinew simulate` runs it (advance_scene, at the scene's own step
+// rate), one character's bones and muscles sampled from --start to --end at --fps.
+int run_export_scene(const ExportArgs& a, Format format) {
+  const PoseArgs& pose = a.pose;
+  for (const char* o : {"--set", "--animation", "--translate", "--rotate", "--scale", "--steps", "--dt"}) {
+    if (pose.cmd->count(o) > 0) {
+      throw UsageError(std::string(o) + " poses a skeleton; a scene file sets its own characters (export "
+                       "MODEL.xml to use it)");
+    }
+  }
+  const bool range = pose.given("--start") || pose.given("--end");
+  if (range && pose.given("--time")) throw UsageError("--time exports one frame; with --start and --end leave it out");
+  const double fps = pose.given("--fps") ? number_arg("--fps", pose.fps, 0.0, 1e6, true) : 60.0;
+  double start = pose.given("--start") ? number_arg("--start", a.start, 0.0, 3600.0) : 0.0;
+  double end = -1.0;  // < 0: the scene's duration, known once it is read
+  if (pose.given("--end")) {
+    end = number_arg("--end", a.end, 0.0, 3600.0);
+    if (end < start) throw UsageError("--end " + a.end + " comes before --start " + a.start + ": give T0 <= T1");
+  }
+  if (pose.given("--time")) start = end = number_arg("--time", pose.time, 0.0, 3600.0);
+  check_output_writable("-o", a.output);
+  Result<std::unique_ptr<Scene>> loaded = load_scene(pose.model);
+  if (!loaded) throw InputError(loaded.errors());
+  Scene& scene = *loaded.value();
+  World& w = scene.world;
+  if (w.character_count() == 0) throw UsageError("scene '" + scene.name + "' has no character to export");
+  int c = 0;
+  if (pose.cmd->count("--character") > 0) {
+    const auto& ids = scene.character_id;
+    const auto it = std::find(ids.begin(), ids.end(), a.character);
+    if (it == ids.end()) {
+      std::string all;
+      for (const std::string& id : ids) all += (all.empty() ? "'" : ", '") + id + "'";
+      throw UsageError("--character '" + a.character + "': scene '" + scene.name + "' has no such character" +
+                       did_you_mean(a.character, ids) + "; its characters are " + all);
+    }
+    c = static_cast<int>(it - ids.begin());
+  }
+  if (end < 0) end = std::max(start, scene.duration);
+  const double n = std::floor((end - start) * fps + 1e-9) + 1;
+  if (n > kMaxFrames) {
+    throw UsageError("that is " + std::to_string(static_cast<long long>(n)) + " frames; at most 100000: lower "
+                     "--fps or shorten --start..--end");
+  }
+  const long long frames = static_cast<long long>(n);
+  Recording rec(w.skeleton(c).shared_rig(), fps);
+  rec.clip = scene.name;
+  for (long long i = 0; i < frames; ++i) {
+    // Frame i at start + i / fps, as `sinew render SCENE.xml` samples, the last clamped to --end;
+    // each shows the world after the step that reaches that time, as `sinew simulate --time`.
+    const double t = std::min(end, start + static_cast<double>(i) / fps);
+    if (Status st = advance_scene(scene, t); !st) {
+      Diagnostics d = st.errors();
+      for (Diagnostic& x : d) x.file = pose.model;
+      throw InputError(d);
+    }
+    rec.add(w.character_state(c), w.character_body(c), t);
+  }
+  Result<std::string> bytes = write_format(rec, format);
+  if (!bytes) throw UsageError(bytes.errors().front().message);
+  write_atomic(a.output, bytes.value());
+  std::printf("wrote %s: character '%s' of scene '%s', %s at %g fps, %s\n", a.output.c_str(),
+              scene.character_id[c].c_str(), scene.name.c_str(), count(frames, "frame").c_str(), fps,
+              count(w.skeleton(c).rig().bone_count(), "bone").c_str());
+  return kExitOk;
+}
+
 int run_export(const ExportArgs& a) {
   const PoseArgs& pose = a.pose;
   if (a.output.empty()) throw UsageError("give the output file: -o OUT.gltf, OUT.glb or OUT.bvh");
   const Format format = format_of(a.output);
+  if (is_scene_file(pose.model)) return run_export_scene(a, format);
+  if (pose.cmd->count("--character") > 0) {
+    throw UsageError("--character picks a character of a scene; '" + pose.model + "' is a skeleton, not a scene");
+  }
   const bool animated = pose.given("--animation");
   const bool range = pose.given("--start") || pose.given("--end");
   if (range && !animated) throw UsageError("--start and --end play a clip: give --animation CLIP.xml too");
@@ -119,8 +198,7 @@ int run_export(const ExportArgs& a) {
     sk.advance_to(std::min(end, start + static_cast<double>(i) / fps));
     rec.add(sk);
   }
-  Result<std::string> bytes = format == Format::bvh ? export_bvh(rec)
-                                                    : export_gltf(rec, format == Format::glb ? GltfContainer::glb : GltfContainer::gltf);
+  Result<std::string> bytes = write_format(rec, format);
   if (!bytes) throw UsageError(bytes.errors().front().message);
   write_atomic(a.output, bytes.value());
   std::printf("wrote %s: %s at %g fps, %s\n", a.output.c_str(), count(frames, "frame").c_str(), fps,
@@ -137,8 +215,11 @@ Runner add_export(CLI::App& app) {
       "Pose a skeleton as `sinew pose` does, or sample a clip from --start to --end at --fps, and "
       "write it for other tools: glTF 2.0 (.gltf with the buffer embedded, or .glb) with a node per "
       "bone, a scaled sphere per muscle and an animation; or BVH (.bvh) motion capture. The body "
-      "transform options apply. See docs/export.md.");
+      "transform options apply. Given a physics scene (SCENE.xml) instead, simulates it as `sinew "
+      "simulate` does and exports one of its characters (--character, default the first) from "
+      "--start to --end (default 0 to the scene's duration). See docs/export.md.");
   add_pose_options(cmd, a->pose);
+  cmd->get_option("model")->description("Skeleton XML file, or a physics scene XML file (<scene>)");
   // The shared options read a little differently here: a clip is sampled over a range.
   cmd->get_option("--animation")->description("Animation clip XML file to sample from --start to --end");
   cmd->get_option("--time")->description("Export the one frame at this play time, in [0, 1e9] seconds, instead of a range");
@@ -146,13 +227,17 @@ Runner add_export(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "Output: OUT.gltf, OUT.glb or OUT.bvh (written atomically)")
       ->type_name("OUT")
       ->required();
-  cmd->add_option("--start", a->start, "First frame's play time in seconds (default 0), with --animation")->type_name("T0");
-  cmd->add_option("--end", a->end, "Last frame's play time in seconds (default the clip's duration); frames "
+  cmd->add_option("--start", a->start, "First frame's play time in seconds (default 0), with --animation or a scene")->type_name("T0");
+  cmd->add_option("--end", a->end, "Last frame's play time in seconds (default the clip's or scene's duration); frames "
                                    "come at --fps (default 60)")
       ->type_name("T1");
+  cmd->add_option("--character", a->character, "Scenes: id of the character to export (default the first)")
+      ->type_name("ID");
   cmd->footer("At most 2e8 element updates and 100000 frames are run; more is refused. "
               "With --animation, --time T exports the one frame at T. Without a clip, one frame of "
-              "the pose --set, --steps and --dt give. Physics scenes (SCENE.xml) are not exported yet.");
+              "the pose --set, --steps and --dt give. A scene runs at its own physics rate; --fps only samples "
+              "it, and each frame shows the world as `sinew simulate --time` at that time. Scenes "
+              "export their characters' skeletons, not their colliders or projectiles.");
   return [a] { return run_export(*a); };
 }
 

@@ -21,6 +21,7 @@ struct Recording {
   std::string clip;               // name of the clip played, "" when none
   std::vector<double> time;       // (frames) play time, seconds
   std::vector<Quat> rotation;     // (frames x bones) model-space rotation from the rest pose
+  std::vector<Vec3> start;        // (frames x bones) model-space start point, model units
   std::vector<double> activation; // (frames x muscles) in [0, 1]
   std::vector<double> command;    // (frames x muscles) contraction command in [0, 1]
 
@@ -30,6 +31,10 @@ struct Recording {
   // Appends the skeleton's current state as the next frame. Every frame must come from a skeleton
   // on this rig with the first frame's body transform (a bug otherwise: asserted).
   void add(const Skeleton& sk);
+  // Appends a state on this rig at play time t (s), as a physics world reports a character: its
+  // bones may move and turn freely (a ragdoll's root flies, its joints give a little) and the
+  // writers then key each root's position and any joint that moved off its rest offset.
+  void add(const State& s, const BodyTransform& body, double t);
   int frame_count() const { return static_cast<int>(time.size()); }
 };
 
@@ -43,8 +48,9 @@ enum class GltfContainer {
 Result<std::string> export_gltf(const Recording& rec, GltfContainer container);
 
 // The recording as BVH: a joint at each bone's start, End Sites at leaf bones' ends, ZXY Euler
-// angles in degrees, positions in world units. A BVH file has one root: a rig with several root
-// bones is an error.
+// angles in degrees, positions in world units; the root keys its position, and so does a joint
+// that physics let give (its channels then hold its whole local position). A BVH file has one
+// root: a rig with several root bones is an error.
 Result<std::string> export_bvh(const Recording& rec);
 
 }  // namespace sinew

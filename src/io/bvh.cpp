@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include <glm/mat3x3.hpp>
 
@@ -50,21 +51,24 @@ void offset(std::string& out, const std::string& indent, const Vec3& v) {
   out += line;
 }
 
-void hierarchy(const Recording& rec, int b, int depth, std::string& out) {
+// moves: (bones) whether the joint's position is keyed (the root always; a child whose joint
+// gave in physics, see detail::joint_moves).
+void hierarchy(const Recording& rec, const std::vector<char>& moves, int b, int depth, std::string& out) {
   const Rig& rig = *rec.rig;
   const std::string in(2 * depth, ' ');
   const int p = rig.bone_parent[b];
   out += in + (p < 0 ? "ROOT " : "JOINT ") + rig.bone_id[b] + "\n" + in + "{\n";
   // The root's position is all in its channels (OFFSET 0), which readers agree on whether they
-  // add the channels to the offset or replace it.
+  // add the channels to the offset or replace it. A keyed child joint's channels hold its whole
+  // local position, equal to OFFSET at rest, as Blender's importer and MotionBuilder read them.
   offset(out, in + "  ", p < 0 ? Vec3(0.0) : rec.body.scale * (rig.bone_rest_start[b] - rig.bone_rest_start[p]));
-  out += in + (p < 0 ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-                     : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
+  out += in + (moves[b] ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                        : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
   bool leaf = true;
   for (int c = b + 1; c < rig.bone_count(); ++c) {
     if (rig.bone_parent[c] == b) {
       leaf = false;
-      hierarchy(rec, c, depth + 1, out);
+      hierarchy(rec, moves, c, depth + 1, out);
     }
   }
   if (leaf) {
@@ -98,7 +102,9 @@ Result<std::string> export_bvh(const Recording& rec) {
   std::string out = "HIERARCHY\n";
   // Bone order is parents first, so bone 0 is the root and the depth-first order of the joints
   // written is the order of their channels in each frame.
-  hierarchy(rec, 0, 0, out);
+  std::vector<char> moves(bones, 0);
+  for (int b = 0; b < bones; ++b) moves[b] = rig.bone_parent[b] < 0 || detail::joint_moves(rec, b);
+  hierarchy(rec, moves, 0, 0, out);
   std::vector<int> order;
   {
     std::vector<int> stack = {0};
@@ -116,10 +122,12 @@ Result<std::string> export_bvh(const Recording& rec) {
   out += line;
   std::vector<Vec3> prev(bones, Vec3(0.0));
   for (int f = 0; f < frames; ++f) {
-    const Vec3 root = detail::root_position(rec, 0);
-    std::snprintf(line, sizeof line, "%.9g %.9g %.9g", root.x, root.y, root.z);
-    out += line;
     for (int b : order) {
+      if (moves[b]) {
+        const Vec3 at = b == 0 ? detail::root_position(rec, f, 0) : rec.body.scale * detail::joint_offset(rec, f, b);
+        std::snprintf(line, sizeof line, b == 0 ? "%.9g %.9g %.9g" : " %.9g %.9g %.9g", at.x, at.y, at.z);
+        out += line;
+      }
       const Vec3 e = nearest_euler(euler_zxy(detail::local_rotation(rec, f, b)) * kRadToDeg, prev[b]);
       prev[b] = e;
       std::snprintf(line, sizeof line, " %.9g %.9g %.9g", e.x, e.y, e.z);

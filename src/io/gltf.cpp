@@ -147,14 +147,14 @@ void sphere(std::vector<float>& positions, std::vector<std::uint16_t>& indices) 
 Vec3 rest_translation(const Recording& rec, int b) {
   const Rig& rig = *rec.rig;
   const int p = rig.bone_parent[b];
-  return p < 0 ? detail::root_position(rec, b) : rig.bone_rest_start[b] - rig.bone_rest_start[p];
+  return p < 0 ? detail::root_position(rec, 0, b) : rig.bone_rest_start[b] - rig.bone_rest_start[p];
 }
 
 // Bone b's world matrix at rest.
 glm::dmat4 rest_world(const Recording& rec, int b) {
   const Rig& rig = *rec.rig;
   if (rig.bone_parent[b] < 0) {
-    return glm::translate(glm::dmat4(1.0), detail::root_position(rec, b)) * glm::mat4_cast(rec.body.rotation) *
+    return glm::translate(glm::dmat4(1.0), detail::root_position(rec, 0, b)) * glm::mat4_cast(rec.body.rotation) *
            glm::scale(glm::dmat4(1.0), Vec3(rec.body.scale));
   }
   return rest_world(rec, rig.bone_parent[b]) * glm::translate(glm::dmat4(1.0), rest_translation(rec, b));
@@ -325,7 +325,11 @@ Result<std::string> export_gltf(const Recording& rec, GltfContainer container) {
     channel(b, "rotation", buf.floats(out, 4, "VEC4", false));
     if (rig.bone_parent[b] < 0) {
       std::vector<float> tr;
-      for (int f = 0; f < frames; ++f) push(tr, detail::root_position(rec, b));
+      for (int f = 0; f < frames; ++f) push(tr, detail::root_position(rec, f, b));
+      channel(b, "translation", buf.floats(tr, 3, "VEC3", false));
+    } else if (detail::joint_moves(rec, b)) {
+      std::vector<float> tr;
+      for (int f = 0; f < frames; ++f) push(tr, detail::joint_offset(rec, f, b));
       channel(b, "translation", buf.floats(tr, 3, "VEC3", false));
     }
   }

@@ -1,6 +1,10 @@
 // The glTF export read back by an independent reader (tinygltf): composing its node transforms
 // and animation gives the skeleton's own bone end points and muscle ellipsoids.
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -8,6 +12,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include "sinew/export.hpp"
@@ -222,6 +227,92 @@ TEST(BvhExport, SeveralRootsAreRefused) {
   EXPECT_NE(bvh.errors().front().message.find("2 root bones"), std::string::npos);
   EXPECT_TRUE(export_gltf(rec, GltfContainer::glb).ok());  // glTF takes several roots
 }
+
+// The CLI, run as a user runs it: what it prints to standard output, and whether it exited 0.
+bool run(const std::string& args, std::string* out = nullptr) {
+  std::FILE* p = ::popen((std::string(SINEW_EXE) + " " + args).c_str(), "r");
+  if (p == nullptr) return false;
+  std::string text;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
+  if (out != nullptr) *out = std::move(text);
+  return ::pclose(p) == 0;
+}
+
+// A scene exported by `sinew export SCENE.xml` and read back by tinygltf gives, at each sampled
+// frame, the bone end points and muscle ellipsoids that `sinew simulate SCENE.xml --time T`
+// prints for that frame's time: the root flies and turns, and joints give a little.
+void check_scene(const std::string& scene, const std::string& character, double fps, GltfContainer container) {
+  SCOPED_TRACE(scene + " " + character + (container == GltfContainer::glb ? " glb" : " gltf"));
+  const std::string path = std::string(SINEW_MODELS_DIR) + "/scenes/" + scene + ".xml";
+  const std::string out = testing::TempDir() + "/scene_" + scene + (container == GltfContainer::glb ? ".glb" : ".gltf");
+  char fps_text[32];
+  std::snprintf(fps_text, sizeof fps_text, "%.17g", fps);
+  ASSERT_TRUE(run("export " + path + " --character " + character + " --fps " + fps_text + " -o " + out));
+  std::ifstream in(out, std::ios::binary);
+  const std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  tinygltf::TinyGLTF reader;
+  tinygltf::Model m;
+  std::string err, warn;
+  const bool ok = container == GltfContainer::glb
+                      ? reader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(b.data()),
+                                                    static_cast<unsigned>(b.size()))
+                      : reader.LoadASCIIFromString(&m, &err, &warn, b.data(), static_cast<unsigned>(b.size()), "");
+  ASSERT_TRUE(ok) << err;
+  EXPECT_EQ(warn, "");
+  const auto node = [&](const std::string& name) {
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+      if (m.nodes[i].name == name) return static_cast<int>(i);
+    }
+    ADD_FAILURE() << "no node named " << name;
+    return 0;
+  };
+  const int frames = static_cast<int>(m.accessors.at(m.animations.at(0).samplers.at(0).input).count);
+  ASSERT_GT(frames, 10);
+  double moved = 0.0;
+  Vec3 first(0.0);
+  for (int k : {0, frames / 4, frames / 2, (3 * frames) / 4, frames - 1}) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.17g", k / fps);
+    std::string text;
+    ASSERT_TRUE(run("simulate " + path + " --time " + t, &text));
+    const nlohmann::json state = nlohmann::json::parse(text);
+    const nlohmann::json* ch = nullptr;
+    for (const nlohmann::json& c : state["characters"]) {
+      if (c["id"] == character) ch = &c;
+    }
+    ASSERT_NE(ch, nullptr);
+    const auto v3 = [](const nlohmann::json& j) { return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); };
+    const std::vector<glm::dmat4> world = world_at(m, k);
+    for (const nlohmann::json& bone : (*ch)["bones"]) {
+      const std::string id = bone["id"];
+      const int n = node(id);
+      const tinygltf::Value& tail = m.nodes[n].extras.Get("sinew").Get("tail");
+      const Vec3 local_end(tail.Get(0).GetNumberAsDouble(), tail.Get(1).GetNumberAsDouble(), tail.Get(2).GetNumberAsDouble());
+      expect_near(apply(world[n], Vec3(0.0)), v3(bone["start"]), id + " start at " + t + " s");
+      expect_near(apply(world[n], local_end), v3(bone["end"]), id + " end at " + t + " s");
+    }
+    const Vec3 root = v3((*ch)["bones"][0]["start"]);
+    if (k == 0) first = root;
+    moved = std::max(moved, glm::length(root - first));
+    for (const nlohmann::json& mu : (*ch)["muscles"]) {
+      const std::string id = mu["id"];
+      const glm::dmat4& w = world[node(id)];
+      expect_near(apply(w, Vec3(0.0)), v3(mu["center"]), id + " centre at " + t + " s");
+      const Vec3 radii = v3(mu["radii"]);
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(glm::length(Vec3(w[i])), radii[i], kTol) << id << " radius " << i;
+    }
+  }
+  // The character must really move, or matching end points would prove little.
+  EXPECT_GT(moved, 0.2) << "the root moved only " << moved;
+}
+
+TEST(GltfExport, CliffSceneMatchesSimulate) {
+  check_scene("cliff", "victim", 30.0, GltfContainer::glb);
+  check_scene("cliff", "victim", 24.0, GltfContainer::gltf);
+}
+
+TEST(GltfExport, StairsSceneMatchesSimulate) { check_scene("stairs", "faller", 25.0, GltfContainer::glb); }
 
 }  // namespace
 }  // namespace sinew
