@@ -190,3 +190,24 @@ sinew_cli_test(render_scene_mp4 EXIT 2 STDERR "a scene renders one frame to a .p
 sinew_cli_test(render_scene_set EXIT 2 STDERR "--set poses a skeleton; a scene file sets its own characters"
   ARGS render ${M}/scenes/wall.xml --set biceps_l=1)
 set_tests_properties(cli.render_scene cli.render_scene_frames PROPERTIES LABELS render ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+# export SCENE.xml: a simulated character; options that pose a skeleton or bad ranges exit 2.
+set(SC ${M}/scenes/cliff.xml)
+sinew_cli_test(export_scene_help EXIT 0 STDOUT "physics scene \\(SCENE.xml\\).*--character.*default the first"
+  ARGS export --help)
+sinew_cli_test(export_scene_bvh EXIT 0 STDOUT "wrote .*cliff.bvh: character 'victim' of scene 'cliff', 31 frames at 30 fps, 25 bones"
+  ARGS export ${SC} --fps 30 --end 1 -o ${CMAKE_CURRENT_BINARY_DIR}/cliff.bvh)
+sinew_cli_test(export_scene_unknown_character EXIT 2
+  STDERR "--character 'vitcim': scene 'cliff' has no such character \\(did you mean 'victim'\\?\\); its characters are 'victim'"
+  ARGS export ${SC} --character vitcim -o x.glb)
+sinew_cli_test(export_scene_animation EXIT 2 STDERR "--animation poses a skeleton; a scene file sets its own characters"
+  ARGS export ${SC} --animation ${M}/clips/wave.xml -o x.glb)
+sinew_cli_test(export_scene_end_before_start EXIT 2 STDERR "--end 1 comes before --start 2: give T0 <= T1"
+  ARGS export ${SC} --start 2 --end 1 -o x.glb)
+sinew_cli_test(export_scene_end_too_late EXIT 2 STDERR "--end 4000 is out of range"
+  ARGS export ${SC} --end 4000 -o x.glb)
+sinew_cli_test(export_scene_time_and_range EXIT 2 STDERR "--time exports one frame"
+  ARGS export ${SC} --time 1 --end 2 -o x.gltf)
+sinew_cli_test(export_scene_too_many_frames EXIT 2 STDERR "that is 360001 frames; at most 100000"
+  ARGS export ${SC} --end 3600 --fps 100 -o x.gltf)
+sinew_cli_test(export_character_without_scene EXIT 2 STDERR "--character picks a character of a scene; '.*arm.xml' is a skeleton"
+  ARGS export ${M}/arm.xml --character victim -o x.glb)

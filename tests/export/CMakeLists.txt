@@ -28,3 +28,12 @@ endfunction()
 sinew_blender_test(human_wave human.xml wave.xml)
 sinew_blender_test(human_kick_moved human.xml kick.xml --translate 0.5,0,-1 --rotate 1,2,0.5,40 --scale 1.3)
 sinew_blender_test(dog_walk_turned dog.xml dog_walk.xml --rotate 0,1,0,-120 --scale 0.8)
+
+# A physics scene: its ragdoll's free root and giving joints, against `sinew simulate`.
+add_test(NAME export.blender.scene_cliff
+         COMMAND ${BLENDER} -b --factory-startup --python-exit-code 3
+                 --python ${CMAKE_CURRENT_SOURCE_DIR}/blender_check.py --
+                 $<TARGET_FILE:sinew> ${M}/scenes/cliff.xml --scene ${CMAKE_CURRENT_BINARY_DIR}/blender_scene_cliff)
+set_tests_properties(export.blender.scene_cliff PROPERTIES LABELS "export;blender" TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "blender: glb and bvh match sinew pose"
+                     FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")

@@ -3,6 +3,8 @@
 # leaf bone ends in the BVH, muscle centres and radii in the glTF.
 #   blender -b --factory-startup --python-exit-code 3 --python blender_check.py -- \
 #       SINEW MODEL.xml CLIP.xml OUT_DIR [BODY OPTIONS...]
+# or, for a physics scene, its first character against what `sinew simulate` reports:
+#       SINEW SCENE.xml --scene OUT_DIR
 import builtins
 import json
 import os
@@ -22,6 +24,7 @@ FPS = 24    # Blender's default frame rate, so frames land on whole numbers
 argv = sys.argv[sys.argv.index("--") + 1:]
 sinew, model, clip, out = argv[:4]
 body = argv[4:]
+scene = clip == "--scene"
 os.makedirs(out, exist_ok=True)
 failures = []
 
@@ -82,6 +85,8 @@ def expect_muscles(label, muscles):
 
 
 def sinew_pose(t):
+    if scene:
+        return json.loads(run("simulate", model, "--time", repr(t)))["characters"][0]
     return json.loads(run("pose", model, "--animation", clip, "--fps", str(FPS), "--time", repr(t), *body))
 
 
@@ -103,11 +108,14 @@ if motion < 10 * TOL:
 bulge = max(abs(a["radii"][1] - b["radii"][1]) for k in samples
             for a, b in zip(poses[0]["muscles"], poses[k]["muscles"]))
 print(f"sinew pose: muscle radii change up to {bulge:.4f} between the sampled frames")
-if bulge < 10 * TOL:
+# The bundled scenes hold their muscle commands from the start (contracted muscles, bulged but
+# steady), so only clips must show a bulge changing.
+if bulge < 10 * TOL and not scene:
     failures.append(f"no muscle bulges ({bulge}): pick a clip and times where muscles work")
 glb, bvh = os.path.join(out, "check.glb"), os.path.join(out, "check.bvh")
 for path in (glb, bvh):
-    run("export", model, "--animation", clip, "--fps", str(FPS), "--start", "0", "--end", repr(end), *body, "-o", path)
+    source = [] if scene else ["--animation", clip]
+    run("export", model, *source, "--fps", str(FPS), "--start", "0", "--end", repr(end), *body, "-o", path)
 
 reset()
 bpy.ops.import_scene.gltf(filepath=glb)

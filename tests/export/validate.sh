@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Exports every bundled model (its rest pose) and every bundled clip (on
-# the model it is written for) as .gltf and .glb, then runs the Khronos validator over them all.
+# Exports every bundled model (its rest pose), every bundled clip (on the model it is written for)
+# and every bundled scene (simulated) as .gltf and .glb, then runs the Khronos validator over them all.
 #   validate.sh SINEW MODELS_DIR NODE_MODULES OUT_DIR
 set -euo pipefail
 sinew=$1 models=$2 modules=$3 out=$4
@@ -22,6 +22,14 @@ for clip in "$models"/clips/*.xml; do
   [ -n "$model" ] || { echo "no bundled model takes clip $clip" >&2; exit 1; }
   for ext in gltf glb; do
     "$sinew" export "$model" --animation "$clip" --fps 30 -o "$out/$name.$ext" >/dev/null
+    files+=("$out/$name.$ext")
+  done
+done
+# Every bundled physics scene, simulated and exported (its first character).
+for scene in "$models"/scenes/*.xml; do
+  name=scene_$(basename "$scene" .xml)
+  for ext in gltf glb; do
+    "$sinew" export "$scene" --fps 30 -o "$out/$name.$ext" >/dev/null
     files+=("$out/$name.$ext")
   done
 done

@@ -242,13 +242,14 @@ bool run(const std::string& args, std::string* out = nullptr) {
 // A scene exported by `sinew export SCENE.xml` and read back by tinygltf gives, at each sampled
 // frame, the bone end points and muscle ellipsoids that `sinew simulate SCENE.xml --time T`
 // prints for that frame's time: the root flies and turns, and joints give a little.
-void check_scene(const std::string& scene, const std::string& character, double fps, GltfContainer container) {
+void check_scene(const std::string& scene, const std::string& character, double fps, double end,
+                 GltfContainer container) {
   SCOPED_TRACE(scene + " " + character + (container == GltfContainer::glb ? " glb" : " gltf"));
   const std::string path = std::string(SINEW_MODELS_DIR) + "/scenes/" + scene + ".xml";
   const std::string out = testing::TempDir() + "/scene_" + scene + (container == GltfContainer::glb ? ".glb" : ".gltf");
-  char fps_text[32];
-  std::snprintf(fps_text, sizeof fps_text, "%.17g", fps);
-  ASSERT_TRUE(run("export " + path + " --character " + character + " --fps " + fps_text + " -o " + out));
+  char range[96];
+  std::snprintf(range, sizeof range, " --fps %.17g --end %.17g", fps, end);
+  ASSERT_TRUE(run("export " + path + " --character " + character + range + " -o " + out));
   std::ifstream in(out, std::ios::binary);
   const std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   tinygltf::TinyGLTF reader;
@@ -271,7 +272,9 @@ void check_scene(const std::string& scene, const std::string& character, double 
   ASSERT_GT(frames, 10);
   double moved = 0.0;
   Vec3 first(0.0);
-  for (int k : {0, frames / 4, frames / 2, (3 * frames) / 4, frames - 1}) {
+  // The frame at 0.1 s too: the ragdoll has just been let go and its joints give most (0.4 mm
+  // in the cliff, past the tolerance: without the joints' translation channels it fails).
+  for (int k : {0, static_cast<int>(std::lround(0.1 * fps)), frames / 3, (2 * frames) / 3, frames - 1}) {
     char t[32];
     std::snprintf(t, sizeof t, "%.17g", k / fps);
     std::string text;
@@ -307,12 +310,10 @@ void check_scene(const std::string& scene, const std::string& character, double 
   EXPECT_GT(moved, 0.2) << "the root moved only " << moved;
 }
 
-TEST(GltfExport, CliffSceneMatchesSimulate) {
-  check_scene("cliff", "victim", 30.0, GltfContainer::glb);
-  check_scene("cliff", "victim", 24.0, GltfContainer::gltf);
-}
-
-TEST(GltfExport, StairsSceneMatchesSimulate) { check_scene("stairs", "faller", 25.0, GltfContainer::glb); }
+// Each simulated second costs seconds under the sanitizers: short ranges, one file a test.
+TEST(GltfExport, CliffSceneGlbMatchesSimulate) { check_scene("cliff", "victim", 30.0, 1.5, GltfContainer::glb); }
+TEST(GltfExport, CliffSceneGltfMatchesSimulate) { check_scene("cliff", "victim", 24.0, 1.25, GltfContainer::gltf); }
+TEST(GltfExport, StairsSceneMatchesSimulate) { check_scene("stairs", "faller", 25.0, 1.5, GltfContainer::glb); }
 
 }  // namespace
 }  // namespace sinew
