@@ -222,8 +222,10 @@ Runner add_export(CLI::App& app) {
   cmd->get_option("model")->description("Skeleton XML file, or a physics scene XML file (<scene>)");
   // The shared options read a little differently here: a clip is sampled over a range.
   cmd->get_option("--animation")->description("Animation clip XML file to sample from --start to --end");
-  cmd->get_option("--time")->description("Export the one frame at this play time, in [0, 1e9] seconds, instead of a range");
-  cmd->get_option("--fps")->description("Frames (and updates) per second while sampling a clip, in (0, 1e6] (default 60)");
+  cmd->get_option("--time")->description("Export the one frame at this play time, in [0, 1e9] seconds (a scene: [0, 3600]), "
+                                     "instead of a range");
+  cmd->get_option("--fps")->description("Frames per second, in (0, 1e6] (default 60): a clip also updates at "
+                                    "this rate, a scene keeps its own physics rate");
   cmd->add_option("-o,--output", a->output, "Output: OUT.gltf, OUT.glb or OUT.bvh (written atomically)")
       ->type_name("OUT")
       ->required();
