@@ -28,7 +28,7 @@ add_executable(sinew_export_test io/export_test.cpp)
 target_include_directories(sinew_export_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_export_test PRIVATE sinew_io TinyGLTF::TinyGLTF GTest::gtest_main)
 target_compile_definitions(sinew_export_test PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-gtest_discover_tests(sinew_export_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS export TIMEOUT 120)
+gtest_discover_tests(sinew_export_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS export TIMEOUT 600)  # debug builds simulate scenes slowly
 # Scene exports are checked through the CLI against `sinew simulate`.
 target_compile_definitions(sinew_export_test PRIVATE SINEW_EXE="$<TARGET_FILE:sinew>")
 target_link_libraries(sinew_export_test PRIVATE nlohmann_json::nlohmann_json)

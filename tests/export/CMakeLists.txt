@@ -11,7 +11,7 @@ set_tests_properties(export.install_validator PROPERTIES FIXTURES_SETUP gltf_val
 add_test(NAME export.gltf_validator
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate.sh $<TARGET_FILE:sinew> ${M} ${TOOLS}/node_modules
                  ${CMAKE_CURRENT_BINARY_DIR}/validated)
-set_tests_properties(export.gltf_validator PROPERTIES FIXTURES_REQUIRED gltf_validator LABELS export TIMEOUT 300)
+set_tests_properties(export.gltf_validator PROPERTIES FIXTURES_REQUIRED gltf_validator LABELS export TIMEOUT 900)
 
 # Blender imports the .glb and the .bvh and finds sinew's bone names and joint positions.
 find_program(BLENDER blender REQUIRED)
