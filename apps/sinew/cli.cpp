@@ -1,5 +1,6 @@
 #include "cli.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -61,6 +62,15 @@ void check_output_writable(const std::string& option, const std::string& path) {
   }
   ::close(fd);
   ::unlink(probe.c_str());
+}
+
+std::string frame_path(const std::string& pattern, long long i) {
+  const std::size_t pct = pattern.find('%');
+  const std::size_t d = pattern.find('d', pct);
+  char buf[32];
+  const int width = pct + 1 < d ? std::atoi(pattern.substr(pct + 1, d - pct - 1).c_str()) : 0;
+  std::snprintf(buf, sizeof buf, "%0*lld", std::min(width, 20), i);
+  return pattern.substr(0, pct) + buf + pattern.substr(d + 1);
 }
 
 std::string bundled_model(const std::string& name) {

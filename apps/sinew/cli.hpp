@@ -50,6 +50,9 @@ std::shared_ptr<const Rig> load_rig_or_throw(const std::string& path);
 // under a temporary name and renamed, so this is checked before any work.
 void check_output_writable(const std::string& option, const std::string& path);
 
+// A frame pattern's file name for frame i: "frames/%04d.png", 7 -> "frames/0007.png".
+std::string frame_path(const std::string& pattern, long long i);
+
 // The path of a bundled file (e.g. "human.xml", "clips/wave.xml") under the first models folder
 // found: $SINEW_MODELS, the source tree's models/ this binary was built from, then
 // ../share/sinew/models beside the binary. Throws UsageError naming where it looked.

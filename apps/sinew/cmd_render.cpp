@@ -48,15 +48,6 @@ Output output_kind(const std::string& out) {
   return Output::frames;
 }
 
-// The pattern's file name for frame i.
-std::string frame_path(const std::string& pattern, long long i) {
-  const std::size_t pct = pattern.find('%');
-  const std::size_t d = pattern.find('d', pct);
-  char buf[32];
-  const int width = pct + 1 < d ? std::atoi(pattern.substr(pct + 1, d - pct - 1).c_str()) : 0;
-  std::snprintf(buf, sizeof buf, "%0*lld", std::min(width, 20), i);
-  return pattern.substr(0, pct) + buf + pattern.substr(d + 1);
-}
 
 std::string shell_quote(const std::string& s) {
   std::string out = "'";

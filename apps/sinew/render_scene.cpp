@@ -65,14 +65,6 @@ void scene_draw_list(const Scene& scene, DrawList& all, DrawList& one) {
   }
 }
 
-std::string frame_name(const std::string& pattern, long long i) {
-  const std::size_t pct = pattern.find('%');
-  const std::size_t d = pattern.find('d', pct);
-  char buf[32];
-  const int width = pct + 1 < d ? std::atoi(pattern.substr(pct + 1, d - pct - 1).c_str()) : 0;
-  std::snprintf(buf, sizeof buf, "%0*lld", std::min(width, 20), i);
-  return pattern.substr(0, pct) + buf + pattern.substr(d + 1);
-}
 
 }  // namespace
 
@@ -136,7 +128,7 @@ int render_scene(const SceneRenderArgs& a) {
       scene_draw_list(scene, list, one);
     }
     renderer.value()->draw(list, cam, a.width, a.height, a.options);
-    const std::string path = a.frames ? frame_name(a.output, i) : a.output;
+    const std::string path = a.frames ? frame_path(a.output, i) : a.output;
     if (Status st = write_png(path, a.width, a.height, gl.value()->read_rgb()); !st) {
       throw std::runtime_error(st.errors().front().message);
     }
