@@ -15,7 +15,8 @@ Runner add_view(CLI::App& app) {
       "view",
       "Open a window on a skeleton: contract and release its muscles by ID with sliders and keys, "
       "click a muscle to select it, play, pause and scrub a clip, record what you do into a clip, "
-      "and edit the files: they reload when they change. With no MODEL it opens the bundled human "
+      "and edit the files: they reload when they change. Ragdoll physics (T) keeps the muscles "
+      "pulling: go limp, throw balls (B), pull a limb (Ctrl+drag). With no MODEL it opens the bundled human "
       "playing its wave clip. Needs a display (or xvfb-run); without one use `sinew render`.");
   cmd->add_option("model", o->model, "Skeleton XML file (default: the bundled human, waving)")->type_name("MODEL.xml");
   CLI::Option* clip = cmd->add_option("--animation", o->clip, "Animation clip XML file to play")->type_name("CLIP.xml");

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   sinew::set_assert_handler(on_assert);
   std::signal(SIGPIPE, SIG_IGN);  // a closed pipe is a write error (exit 1), not a kill
   CLI::App app{"sinew: muscle-driven skeleton animation.\n"
-               "Skeletons and clips are XML (docs/format.md). Exit status: 0 success, 2 bad input "
+               "Skeletons, clips and physics scenes are XML (docs/format.md). Exit status: 0 success, 2 bad input "
                "(files, content or arguments), 1 anything else.",
                "sinew"};
   app.require_subcommand(1);
