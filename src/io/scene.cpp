@@ -14,6 +14,7 @@
 
 #include "sinew/text.hpp"
 #include "sinew/xml.hpp"
+#include "xml_source.hpp"
 
 namespace sinew {
 namespace {
@@ -43,9 +44,9 @@ struct Errors {
   }
 };
 
-class Reader {
+class Reader : public detail::XmlSource {
  public:
-  Reader(std::string_view text, Errors& errors) : buffer_(text), lines_(text), errors_(errors) {}
+  Reader(std::string_view text, Errors& errors) : XmlSource(text), errors_(errors) {}
 
   pugi::xml_node parse() {
     if (const std::optional<std::size_t> bad = text::invalid_utf8(buffer_)) {
@@ -68,25 +69,9 @@ class Reader {
     return root;
   }
 
-  SourceLoc loc_of(const char* p) const {
-    if (p < buffer_.data() || p > buffer_.data() + buffer_.size()) return {};
-    return lines_.at(static_cast<std::size_t>(p - buffer_.data()));
-  }
-  SourceLoc loc(pugi::xml_node n) const {
-    SourceLoc l = loc_of(n.name());
-    if (l.column > 1) --l.column;
-    return l;
-  }
-  SourceLoc loc(pugi::xml_attribute a) const { return loc_of(a.name()); }
-  SourceLoc value_loc(pugi::xml_attribute a) const {
-    const SourceLoc l = loc_of(a.value());
-    return l.line > 0 ? l : loc(a);
-  }
   Errors& errors() { return errors_; }
 
  private:
-  std::string buffer_;  // parsed in place: names and values keep their offsets
-  text::LineIndex lines_;
   pugi::xml_document doc_;
   Errors& errors_;
 };

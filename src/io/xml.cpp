@@ -11,6 +11,8 @@
 
 #include <pugixml.hpp>
 
+#include "xml_source.hpp"
+
 #include "sinew/skeleton.hpp"
 #include "sinew/text.hpp"
 
@@ -54,10 +56,10 @@ std::size_t nul_reference(std::string_view text) {
 }
 
 // A parsed XML document with the means to turn its pointers back into source positions.
-class Document {
+class Document : public detail::XmlSource {
  public:
   Document(std::string_view text, std::string source, Diagnostics& errors)
-      : source_(std::move(source)), buffer_(text), lines_(text), errors_(errors) {
+      : XmlSource(text), source_(std::move(source)), errors_(errors) {
     if (const std::optional<std::size_t> bad = text::invalid_utf8(text)) {
       char buf[16];
       std::snprintf(buf, sizeof buf, "0x%02X", static_cast<unsigned char>(text[*bad]));
@@ -89,28 +91,6 @@ class Document {
 
   void error(SourceLoc loc, std::string message) {
     errors_.push_back({source_, loc, std::move(message)});
-  }
-
-  SourceLoc loc_of(const char* p) const {
-    if (p < buffer_.data() || p > buffer_.data() + buffer_.size()) return {};
-    return lines_.at(static_cast<std::size_t>(p - buffer_.data()));
-  }
-  // An element's position is that of its '<'.
-  SourceLoc loc(pugi::xml_node n) const {
-    SourceLoc l = loc_of(n.name());
-    if (l.column > 1) --l.column;
-    return l;
-  }
-  SourceLoc loc(pugi::xml_attribute a) const { return loc_of(a.name()); }
-  // A text node's position is that of its first non-blank character.
-  SourceLoc text_loc(pugi::xml_node n) const {
-    const char* p = n.value();
-    while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
-    return loc_of(p);
-  }
-  SourceLoc value_loc(pugi::xml_attribute a) const {
-    const SourceLoc l = loc_of(a.value());
-    return l.line > 0 ? l : loc(a);
   }
 
   // The single root element (null after reporting when there is none or several).
@@ -145,8 +125,6 @@ class Document {
 
  private:
   std::string source_;
-  std::string buffer_;       // parsed in place: names and values keep their offsets
-  text::LineIndex lines_;    // over the caller's unmodified text
   pugi::xml_document doc_;
   Diagnostics& errors_;
   bool parsed_ = false;
