@@ -13,28 +13,16 @@
 #include "sinew/skeleton.hpp"
 #include "sinew/xml.hpp"
 
+#include "cli_run.hpp"
+
 namespace sinew {
 namespace {
 
 const std::string kModels = SINEW_MODELS_DIR;
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-};
+using test::CliRun;
 
-CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(SINEW_BIN) + " " + args + " 2>/dev/null";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[65536];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int w = ::pclose(p);
-  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-  return r;
-}
+CliRun run(const std::string& args) { return test::run_sinew(args); }
 
 nlohmann::json pose(const std::string& args) {
   const CliRun r = run("pose " + args);

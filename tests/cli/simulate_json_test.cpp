@@ -11,28 +11,16 @@
 
 #include "sinew/scene.hpp"
 
+#include "cli_run.hpp"
+
 namespace sinew {
 namespace {
 
 const std::string kScenes = std::string(SINEW_MODELS_DIR) + "/scenes/";
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-};
+using test::CliRun;
 
-CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(SINEW_BIN) + " " + args + " 2>/dev/null";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[65536];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int w = ::pclose(p);
-  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-  return r;
-}
+CliRun run(const std::string& args) { return test::run_sinew(args); }
 
 std::unique_ptr<Scene> in_process(const std::string& name, double t) {
   Result<std::unique_ptr<Scene>> s = load_scene(kScenes + name);
