@@ -32,19 +32,24 @@ struct Scene {
   sinew::BatchBuffers buf;
   sinew::BatchFloats other_command;  // a second set, swapped in every update
   std::vector<sinew::BodyTransform> body;
+  bool compact = false;  // the compact pose: no bone starts, no muscle rotations
+
+  sinew::BatchPose pose() { return compact ? buf.compact_pose() : buf.pose(); }
 
   // Bytes one update reads or writes.
   std::size_t bytes() const {
     const auto f = [](const sinew::BatchFloats& v) { return v.size() * sizeof(float); };
+    const std::size_t full_only = f(buf.bone_start) + f(buf.muscle_rotation);
     return f(buf.command) + f(buf.activation) + f(buf.bone_start) + f(buf.bone_end) +
            f(buf.bone_rotation) + f(buf.muscle_center) + f(buf.muscle_rotation) +
-           f(buf.muscle_radii) + body.size() * sizeof(sinew::BodyTransform);
+           f(buf.muscle_radius) + body.size() * sizeof(sinew::BodyTransform) -
+           (compact ? full_only : 0);
   }
 };
 
-Scene make_scene(const char* model, int characters) {
+Scene make_scene(const char* model, int characters, bool compact) {
   const auto rig = load(model);
-  Scene s{sinew::make_batch_rig(*rig), {}, {}, {}, {}};
+  Scene s{sinew::make_batch_rig(*rig), {}, {}, {}, {}, compact};
   s.step = sinew::make_batch_step(s.rig, 1.0 / 60);
   s.buf = sinew::make_batch_buffers(s.rig, characters);
   std::mt19937 rng(1);
@@ -72,13 +77,15 @@ void report(benchmark::State& bench, const Scene& s, int characters, int threads
   bench.counters["bytes_per_update"] = static_cast<double>(s.bytes()) / characters;
 }
 
+enum Pose { kFull, kCompact };
+
 void BM_Batch(benchmark::State& bench, const char* model, int characters, int threads,
-              sinew::BatchIsa isa = sinew::BatchIsa::best) {
-  Scene s = make_scene(model, characters);
+              Pose pose = kFull, sinew::BatchIsa isa = sinew::BatchIsa::best) {
+  Scene s = make_scene(model, characters, pose == kCompact);
   for (auto _ : bench) {
     s.buf.command.swap(s.other_command);  // commands change every update
-    sinew::batch_update(s.rig, s.step, characters, s.buf.input(s.body), s.buf.pose(), threads, isa);
-    benchmark::DoNotOptimize(s.buf.muscle_radii.data());
+    sinew::batch_update(s.rig, s.step, characters, s.buf.input(s.body), s.pose(), threads, isa);
+    benchmark::DoNotOptimize(s.buf.muscle_radius.data());
     benchmark::ClobberMemory();
   }
   report(bench, s, characters, threads);
@@ -86,8 +93,9 @@ void BM_Batch(benchmark::State& bench, const char* model, int characters, int th
 }
 
 // The memory bound: memcpy of as many bytes as the update of the same scene touches.
-void BM_StreamCopy(benchmark::State& bench, const char* model, int characters) {
-  const Scene s = make_scene(model, characters);
+void BM_StreamCopy(benchmark::State& bench, const char* model, int characters,
+                   Pose pose = kFull) {
+  const Scene s = make_scene(model, characters, pose == kCompact);
   const std::size_t n = s.bytes();
   std::vector<char> from(n, 1), to(n, 0);
   for (auto _ : bench) {
@@ -117,14 +125,27 @@ BENCHMARK_CAPTURE(BM_Batch, K2/centipede, "centipede.xml", kK2, 1);
 BENCHMARK_CAPTURE(BM_Batch, K3/centipede, "centipede.xml", kK3, 1);
 BENCHMARK_CAPTURE(BM_StreamCopy, K2/centipede, "centipede.xml", kK2);
 BENCHMARK_CAPTURE(BM_StreamCopy, K3/centipede, "centipede.xml", kK3);
+// The compact pose (batch.hpp): bone ends and rotations, muscle centres and radii.
+BENCHMARK_CAPTURE(BM_Batch, K1/human/pose:compact, "human.xml", 1, 1, kCompact);
+BENCHMARK_CAPTURE(BM_Batch, K2/human/pose:compact, "human.xml", kK2, 1, kCompact);
+BENCHMARK_CAPTURE(BM_Batch, K3/human/pose:compact, "human.xml", kK3, 1, kCompact);
+BENCHMARK_CAPTURE(BM_StreamCopy, K2/human/pose:compact, "human.xml", kK2, kCompact);
+BENCHMARK_CAPTURE(BM_StreamCopy, K3/human/pose:compact, "human.xml", kK3, kCompact);
+BENCHMARK_CAPTURE(BM_Batch, K1/centipede/pose:compact, "centipede.xml", 1, 1, kCompact);
+BENCHMARK_CAPTURE(BM_Batch, K2/centipede/pose:compact, "centipede.xml", kK2, 1, kCompact);
+BENCHMARK_CAPTURE(BM_Batch, K3/centipede/pose:compact, "centipede.xml", kK3, 1, kCompact);
+BENCHMARK_CAPTURE(BM_StreamCopy, K2/centipede/pose:compact, "centipede.xml", kK2, kCompact);
+BENCHMARK_CAPTURE(BM_StreamCopy, K3/centipede/pose:compact, "centipede.xml", kK3, kCompact);
 // The build's baseline instruction set (SSE2 on x86-64) on a CPU that has more.
-BENCHMARK_CAPTURE(BM_Batch, K1/human/isa:baseline, "human.xml", 1, 1, sinew::BatchIsa::baseline);
-BENCHMARK_CAPTURE(BM_Batch, K2/human/isa:baseline, "human.xml", kK2, 1, sinew::BatchIsa::baseline);
-BENCHMARK_CAPTURE(BM_Batch, K2/centipede/isa:baseline, "centipede.xml", kK2, 1,
+BENCHMARK_CAPTURE(BM_Batch, K1/human/isa:baseline, "human.xml", 1, 1, kFull, sinew::BatchIsa::baseline);
+BENCHMARK_CAPTURE(BM_Batch, K2/human/isa:baseline, "human.xml", kK2, 1, kFull,
+                  sinew::BatchIsa::baseline);
+BENCHMARK_CAPTURE(BM_Batch, K2/centipede/isa:baseline, "centipede.xml", kK2, 1, kFull,
                   sinew::BatchIsa::baseline);
 // AVX2+FMA at most, on a CPU with AVX-512: the 8-lane kernel on the 16-lane blocks.
-BENCHMARK_CAPTURE(BM_Batch, K2/human/isa:avx2, "human.xml", kK2, 1, sinew::BatchIsa::avx2);
-BENCHMARK_CAPTURE(BM_Batch, K2/centipede/isa:avx2, "centipede.xml", kK2, 1, sinew::BatchIsa::avx2);
+BENCHMARK_CAPTURE(BM_Batch, K2/human/isa:avx2, "human.xml", kK2, 1, kFull, sinew::BatchIsa::avx2);
+BENCHMARK_CAPTURE(BM_Batch, K2/centipede/isa:avx2, "centipede.xml", kK2, 1, kFull,
+                  sinew::BatchIsa::avx2);
 // Multithreaded: OpenMP over every core of the machine (per-core counters divide by them).
 BENCHMARK_CAPTURE(BM_Batch, K2/human/threads:all, "human.xml", kK2,
                   cores())->UseRealTime();
@@ -135,8 +156,9 @@ BENCHMARK_CAPTURE(BM_Batch, K3/centipede/threads:all, "centipede.xml", kK3,
 
 // Where the crowd falls out of each cache level: the human from 8 to 65,536 characters.
 void BM_BatchSweep(benchmark::State& bench) {
-  BM_Batch(bench, "human.xml", static_cast<int>(bench.range(0)), 1);
+  BM_Batch(bench, "human.xml", static_cast<int>(bench.range(0)), 1,
+           bench.range(1) ? kCompact : kFull);
 }
-BENCHMARK(BM_BatchSweep)->RangeMultiplier(4)->Range(8, kK3);
+BENCHMARK(BM_BatchSweep)->ArgNames({"n", "compact"})->ArgsProduct({{8, 32, 128, 512, 1024, 2048, 8192, kK3}, {0, 1}});
 
 BENCHMARK_MAIN();

@@ -72,6 +72,47 @@ struct BatchRig {
   std::vector<int> bone_muscle_start;          // (bones) range into bone_muscles
   std::vector<int> bone_muscle_count;          // (bones)
   std::vector<int> bone_muscles;               // (muscles) muscle indices grouped by bone
+  // (muscles, as bone_muscles) +1 or -1 when this muscle's side is exactly that of the one
+  // before it on the bone (or its negative: a flexor and its extensor), so one rotation serves
+  // both; 0 when it is turned on its own.
+  std::vector<float> bone_muscle_side_reuse;
+
+  // The one-character kernel's rotated constants, 12 floats an item: v as x y z 0, then 2v in
+  // z x y and in y z x order (0 last), the forms q v q* takes as two cross products.
+  std::vector<float> one_offset;  // (bones x 12) bone_offset
+  std::vector<float> one_side;    // (muscles x 12) muscle_side turned by the bone's rest frame
+  // The bones breadth first (parents before children, each depth together), so the bones it
+  // runs through one after another are independent and overlap in the CPU.
+  std::vector<int> one_order;     // (bones)
+
+  // The level kernel (one character, 8 lanes a vector, on CPUs with AVX2): the hierarchy a depth
+  // at a time, one lane a bone of that depth, each lane's parent found by a permute of the lanes
+  // of the depth above. Only for rigs with at most kLevelLanes bones at every depth (every
+  // bundled model); level_fits says whether this rig is one. Per level, kLevelLanes lanes each:
+  static constexpr int kLevelLanes = 8;
+  bool level_fits = false;
+  int level_count = 0, level_taps = 0;  // taps: the most muscles on one tendon
+  std::vector<int> level_width;         // (levels)
+  std::vector<int> level_bone;          // (levels x lanes) bone, -1 past the width
+  std::vector<int> level_parent_lane;   // (levels x lanes) the parent's lane in the level above
+  std::vector<float> level_tap_sign;    // (levels x taps x lanes) +1 flex, -1 extend, 0 none
+  // Where each muscle's activation goes for the kernel to load a level's taps, and a group's
+  // activations, as whole vectors (no gathers): slots of (levels x taps x lanes) and of
+  // (groups x lanes) floats.
+  std::vector<int> muscle_tap_slot;     // (muscles)
+  std::vector<int> muscle_group_slot;   // (muscles)
+  static constexpr int kLevelMaxSlots = 2048;  // each kind; a rig needing more has no level kernel
+  // (levels x N x lanes) floats: offset (3), root start (3), rest frame (4), P (4), Q (4), and
+  // the rest, flex and ext factors (4 each); a rigid lane has no taps, so it holds its rest.
+  static constexpr int kLevelFloats = 30;
+  std::vector<float> level_float;
+  // The muscles grouped by their bone's level, up to kLevelLanes a group.
+  std::vector<int> level_group_start;   // (levels + 1) range into the groups
+  std::vector<int> level_group_width;   // (groups)
+  std::vector<int> group_muscle;        // (groups x lanes) muscle, 0 past the width
+  std::vector<int> group_lane;          // (groups x lanes) its bone's lane in the level
+  static constexpr int kGroupFloats = 5;  // side turned by the rest frame (3), radius, bulge
+  std::vector<float> group_float;       // (groups x kGroupFloats x lanes)
 };
 
 BatchRig make_batch_rig(const Rig& rig);
@@ -87,14 +128,23 @@ struct BatchStep {
 BatchStep make_batch_step(const BatchRig& rig, double dt);
 
 // Where the update writes the world-space pose, all in the block layout above. Sizes are
-// batch_size(characters, items, components); the muscle spans may all be empty to skip them.
+// batch_size(characters, items, components). bone_end and bone_rotation are always written; the
+// other fields may be left empty to skip them, and what they hold is redundant by design:
+//   bone_start       a bone's start is its parent's end; a root's is body.translation +
+//                    body.scale * rotate(body.rotation, the rig's rest start)
+//   muscle_center, muscle_radius
+//                    the ellipsoids; empty (both) skips them
+//   muscle_rotation  every muscle on a bone shares rotation[bone] * rest_frame[bone]
+// An ellipsoid's semi-axes are (half its bone's length * body.scale, r, r) with r its radius.
+// The compact pose (end, rotation, centre, radius) is what a crowd renderer needs and writes
+// less than half the bytes of the full one, so twice as many characters stay in cache.
 struct BatchPose {
-  std::span<float> bone_start;       // (bones x 3) world units
+  std::span<float> bone_start;       // (bones x 3) world units; optional
   std::span<float> bone_end;         // (bones x 3) world units
   std::span<float> bone_rotation;    // (bones x 4) w x y z, world rotation from the rest pose
-  std::span<float> muscle_center;    // (muscles x 3) world units
-  std::span<float> muscle_rotation;  // (muscles x 4) w x y z, local +x along the bone
-  std::span<float> muscle_radii;     // (muscles x 3) world units: (half bone length, r, r)
+  std::span<float> muscle_center;    // (muscles x 3) world units; optional, with muscle_radius
+  std::span<float> muscle_radius;    // (muscles x 1) world units, bulged by activation
+  std::span<float> muscle_rotation;  // (muscles x 4) w x y z, local +x along the bone; optional
 };
 
 // What the characters are told to do.
@@ -119,7 +169,9 @@ enum class BatchIsa { best, baseline, avx2 };
 const char* batch_isa_name(BatchIsa isa = BatchIsa::best);
 
 // Updates n characters: activations, tendons, bones, muscles, as sinew::update followed by
-// bone_segments and muscle_ellipsoids for each character. Allocates nothing. threads > 1 splits
+// bone_segments and muscle_ellipsoids for each character. Allocates nothing. A block holding one
+// character (a crowd of one, or the last of 16k + 1) takes a kernel of its own that runs along
+// the character's bones with 4-float vectors, instead of a pass of the lane kernel. threads > 1 splits
 // the blocks over that many OpenMP threads (0 = OpenMP's default); the result is bit-identical
 // whatever the thread count, since each block is computed the same way by whichever thread.
 void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
@@ -149,9 +201,11 @@ struct BatchBuffers {
   int characters = 0;
   BatchFloats command, activation;
   BatchFloats bone_start, bone_end, bone_rotation;
-  BatchFloats muscle_center, muscle_rotation, muscle_radii;
+  BatchFloats muscle_center, muscle_radius, muscle_rotation;
 
+  // Every field; compact_pose() leaves out bone_start and muscle_rotation.
   BatchPose pose();
+  BatchPose compact_pose();
   BatchInput input(std::span<const BodyTransform> body = {});
 };
 

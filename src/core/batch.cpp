@@ -30,6 +30,11 @@ void push(std::vector<float>& v, std::initializer_list<double> xs) {
   for (double x : xs) v.push_back(static_cast<float>(x));
 }
 
+// v as the one-character kernel reads it: x y z 0, 2v as z x y 0, 2v as y z x 0.
+void push_rotated(std::vector<float>& out, const Vec3& v) {
+  push(out, {v.x, v.y, v.z, 0.0, 2 * v.z, 2 * v.x, 2 * v.y, 0.0, 2 * v.y, 2 * v.z, 2 * v.x, 0.0});
+}
+
 // One block's body transforms, lane by lane; identity past the last character.
 struct BlockBody {
   float t[3][W];  // translation
@@ -79,11 +84,13 @@ namespace base {
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
 #define SINEW_BATCH_VL 8
+#define SINEW_BATCH_PERMUTE 1
 namespace {
 namespace avx2 {
 #include "batch_kernel.inc"
 }  // namespace avx2
 }  // namespace
+#undef SINEW_BATCH_PERMUTE
 #undef SINEW_BATCH_VL
 #pragma GCC pop_options
 
@@ -103,11 +110,13 @@ namespace avx512 {
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512vl,avx2,fma")
 #define SINEW_BATCH_VL 8
+#define SINEW_BATCH_PERMUTE 1
 namespace {
 namespace avx512vl {
 #include "batch_kernel.inc"
 }  // namespace avx512vl
 }  // namespace
+#undef SINEW_BATCH_PERMUTE
 #undef SINEW_BATCH_VL
 #pragma GCC pop_options
 #endif
@@ -117,11 +126,13 @@ namespace {
 using Kernel = void (*)(const BatchRig&, const BatchStep&, std::size_t, int, const BatchInput&,
                         const BatchPose&, const BlockBody&);
 
-// A kernel and its lanes an instruction.
+// A kernel and its lanes an instruction, and the same instruction set's one-character kernel.
 struct Isa {
   Kernel kernel;
   int vl;
   const char* name;
+  Kernel one;
+  Kernel levels = nullptr;  // for rigs with level_fits, where this instruction set has it
 };
 
 // Kernels for full blocks and for blocks of at most W / 2 characters: a 16-lane pass costs about
@@ -132,11 +143,11 @@ struct Dispatch {
 
 Dispatch baseline_dispatch() {
 #if defined(__AVX512F__)
-  const Isa b{base::update_block, base::VL, "baseline (avx512 by -march)"};
+  const Isa b{base::update_block, base::VL, "baseline (avx512 by -march)", base::update_one};
 #elif defined(__AVX2__)
-  const Isa b{base::update_block, base::VL, "baseline (avx2 by -march)"};
+  const Isa b{base::update_block, base::VL, "baseline (avx2 by -march)", base::update_one};
 #else
-  const Isa b{base::update_block, base::VL, "baseline"};
+  const Isa b{base::update_block, base::VL, "baseline", base::update_one};
 #endif
   return {b, b};
 }
@@ -144,7 +155,7 @@ Dispatch baseline_dispatch() {
 Dispatch avx2_dispatch() {
 #ifdef SINEW_BATCH_AVX2
   if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-    const Isa a{avx2::update_block, avx2::VL, "avx2+fma"};
+    const Isa a{avx2::update_block, avx2::VL, "avx2+fma", avx2::update_one, avx2::update_levels};
     return {a, a};
   }
 #endif
@@ -156,8 +167,9 @@ Dispatch best_dispatch() {
 #ifdef SINEW_BATCH_AVX512
   if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx2") &&
       __builtin_cpu_supports("fma")) {
-    d.full = {avx512::update_block, avx512::VL, "avx512f"};
-    if (__builtin_cpu_supports("avx512vl")) d.half = {avx512vl::update_block, avx512vl::VL, "avx512vl"};
+    d.full = {avx512::update_block, avx512::VL, "avx512f", avx512::update_one};
+    if (__builtin_cpu_supports("avx512vl")) d.half = {avx512vl::update_block, avx512vl::VL, "avx512vl", avx512vl::update_one,
+                avx512vl::update_levels};
   }
 #endif
   return d;
@@ -167,6 +179,88 @@ const Dispatch& dispatch_for(BatchIsa isa) {
   static const Dispatch best = best_dispatch(), avx2 = avx2_dispatch(),
                         baseline = baseline_dispatch();
   return isa == BatchIsa::baseline ? baseline : isa == BatchIsa::avx2 ? avx2 : best;
+}
+
+// The level kernel's tables (batch.hpp, BatchRig::level_*), when every depth fits in a vector.
+void make_levels(const Rig& rig, const std::vector<int>& depth, BatchRig& r) {
+  constexpr int L = BatchRig::kLevelLanes;
+  const int levels = r.bones == 0 ? 0 : *std::max_element(depth.begin(), depth.end()) + 1;
+  std::vector<std::vector<int>> at(levels);
+  for (int b = 0; b < r.bones; ++b) at[depth[b]].push_back(b);
+  for (const auto& level : at) {
+    if (level.size() > static_cast<std::size_t>(L)) return;  // level_fits stays false
+  }
+  int taps = 1;
+  for (int t = 0; t < r.tendons; ++t) taps = std::max(taps, rig.tendon_muscle_count[t]);
+  if (levels * taps * L > BatchRig::kLevelMaxSlots) return;
+  r.level_count = levels;
+  r.level_taps = taps;
+  r.muscle_tap_slot.assign(r.muscles, 0);
+  r.muscle_group_slot.assign(r.muscles, 0);
+  std::vector<int> lane(r.bones, 0);
+  for (int l = 0; l < levels; ++l) {
+    const std::vector<int>& level = at[l];
+    r.level_width.push_back(static_cast<int>(level.size()));
+    const std::size_t tap0 = r.level_tap_sign.size(), float0 = r.level_float.size();
+    r.level_tap_sign.resize(tap0 + static_cast<std::size_t>(taps) * L, 0.0f);
+    r.level_float.resize(float0 + static_cast<std::size_t>(BatchRig::kLevelFloats) * L, 0.0f);
+    for (int j = 0; j < L; ++j) {
+      const int b = j < static_cast<int>(level.size()) ? level[j] : -1;
+      r.level_bone.push_back(b);
+      r.level_parent_lane.push_back(b >= 0 && r.bone_parent[b] >= 0 ? lane[r.bone_parent[b]] : 0);
+      float* f = &r.level_float[float0 + j];
+      const auto put = [&](int i, double v) { f[i * L] = static_cast<float>(v); };
+      put(6, 1.0);  // rest frame w, and rest factors that stay finite past the width
+      for (int i = 18; i < 22; ++i) put(i, 1.0);
+      if (b < 0) continue;
+      lane[b] = j;
+      for (int c = 0; c < 3; ++c) {
+        put(c, r.bone_offset[3 * b + c]);
+        put(3 + c, r.bone_root_start[3 * b + c]);
+      }
+      for (int c = 0; c < 4; ++c) put(6 + c, r.bone_rest_frame[4 * b + c]);
+      const int t = r.bone_tendon[b];
+      if (t < 0) continue;
+      for (int c = 0; c < 4; ++c) {
+        put(10 + c, r.tendon_p[4 * t + c]);
+        put(14 + c, r.tendon_q[4 * t + c]);
+        put(18 + c, r.tendon_factor_rest[4 * t + c]);
+        put(22 + c, r.tendon_factor_flex[4 * t + c]);
+        put(26 + c, r.tendon_factor_ext[4 * t + c]);
+      }
+      for (int k = 0; k < rig.tendon_muscle_count[t]; ++k) {
+        const int m = rig.tendon_muscles[rig.tendon_muscle_start[t] + k];
+        r.muscle_tap_slot[m] = static_cast<int>(tap0) + k * L + j;
+        r.level_tap_sign[tap0 + k * L + j] = r.muscle_sign[m];
+      }
+    }
+    // This level's muscles, a group a vector.
+    r.level_group_start.push_back(static_cast<int>(r.level_group_width.size()));
+    std::vector<int> muscles;
+    for (int b : level) {
+      for (int i = 0; i < r.bone_muscle_count[b]; ++i) muscles.push_back(r.bone_muscles[r.bone_muscle_start[b] + i]);
+    }
+    for (std::size_t g = 0; g < muscles.size(); g += L) {
+      const int width = static_cast<int>(std::min<std::size_t>(L, muscles.size() - g));
+      r.level_group_width.push_back(width);
+      const std::size_t float1 = r.group_float.size();
+      r.group_float.resize(float1 + static_cast<std::size_t>(BatchRig::kGroupFloats) * L, 0.0f);
+      for (int j = 0; j < L; ++j) {
+        const int m = j < width ? muscles[g + j] : -1;
+        r.group_muscle.push_back(m < 0 ? 0 : m);
+        r.group_lane.push_back(m < 0 ? 0 : lane[r.muscle_bone[m]]);
+        if (m < 0) continue;
+        r.muscle_group_slot[m] = static_cast<int>(r.group_muscle.size()) - 1;
+        const Vec3 side = rig.bone_rest_frame[rig.muscle_bone[m]] * rig.muscle_side[m];
+        float* f = &r.group_float[float1 + j];
+        f[0] = static_cast<float>(side.x), f[L] = static_cast<float>(side.y);
+        f[2 * L] = static_cast<float>(side.z);
+        f[3 * L] = r.muscle_radius[m], f[4 * L] = r.muscle_bulge[m];
+      }
+    }
+  }
+  r.level_group_start.push_back(static_cast<int>(r.level_group_width.size()));
+  r.level_fits = r.group_muscle.size() <= static_cast<std::size_t>(BatchRig::kLevelMaxSlots);
 }
 
 }  // namespace
@@ -188,6 +282,7 @@ BatchRig make_batch_rig(const Rig& rig) {
     push(r.bone_root_start, {s.x, s.y, s.z});
     push(r.bone_rest_frame, {f.w, f.x, f.y, f.z});
     push(r.bone_half_length, {0.5 * rig.bone_length[b]});
+    push_rotated(r.one_offset, o);
   }
   for (int t = 0; t < r.tendons; ++t) {
     const double a = rig.tendon_a[t], b = rig.tendon_b[t];
@@ -214,6 +309,7 @@ BatchRig make_batch_rig(const Rig& rig) {
     push(r.muscle_radius, {rig.muscle_radius[m]});
     push(r.muscle_bulge, {rig.muscle_bulge[m]});
     push(r.muscle_side, {rig.muscle_side[m].x, rig.muscle_side[m].y, rig.muscle_side[m].z});
+    push_rotated(r.one_side, rig.bone_rest_frame[rig.muscle_bone[m]] * rig.muscle_side[m]);
   }
   r.muscle_bone = rig.muscle_bone;
   // Muscles grouped by bone, so the bone loop writes each bone's muscles while it has the bone.
@@ -224,6 +320,33 @@ BatchRig make_batch_rig(const Rig& rig) {
     }
     r.bone_muscle_count.push_back(static_cast<int>(r.bone_muscles.size()) - r.bone_muscle_start.back());
   }
+  // Each muscle's side against the last one on its bone that the kernel turns itself, compared
+  // as the floats it turns (one_side).
+  for (int b = 0; b < r.bones; ++b) {
+    const float* turned = nullptr;
+    for (int i = r.bone_muscle_start[b]; i < r.bone_muscle_start[b] + r.bone_muscle_count[b]; ++i) {
+      const float* side = &r.one_side[12 * r.bone_muscles[i]];
+      float reuse = 0.0f;
+      if (turned != nullptr && side[0] == turned[0] && side[1] == turned[1] && side[2] == turned[2]) {
+        reuse = 1.0f;
+      } else if (turned != nullptr && side[0] == -turned[0] && side[1] == -turned[1] &&
+                 side[2] == -turned[2]) {
+        reuse = -1.0f;
+      } else {
+        turned = side;
+      }
+      r.bone_muscle_side_reuse.push_back(reuse);
+    }
+  }
+  // Breadth first: every bone at depth d before any at depth d + 1.
+  std::vector<int> depth(r.bones, 0);
+  for (int b = 0; b < r.bones; ++b) {
+    if (r.bone_parent[b] >= 0) depth[b] = depth[r.bone_parent[b]] + 1;  // parents come first
+    r.one_order.push_back(b);
+  }
+  std::stable_sort(r.one_order.begin(), r.one_order.end(),
+                   [&](int a, int b) { return depth[a] < depth[b]; });
+  make_levels(rig, depth, r);
   r.muscle_activation_time = rig.muscle_activation_time;
   r.muscle_deactivation_time = rig.muscle_deactivation_time;
   return r;
@@ -248,13 +371,15 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
   SINEW_ASSERT(in.command.empty() || in.command.size() == batch_size(characters, rig.muscles, 1));
   SINEW_ASSERT(in.activation.size() == batch_size(characters, rig.muscles, 1));
   SINEW_ASSERT(in.body.empty() || in.body.size() == static_cast<std::size_t>(characters));
-  SINEW_ASSERT(out.bone_start.size() == batch_size(characters, rig.bones, 3));
+  SINEW_ASSERT(out.bone_start.empty() || out.bone_start.size() == batch_size(characters, rig.bones, 3));
   SINEW_ASSERT(out.bone_end.size() == batch_size(characters, rig.bones, 3));
   SINEW_ASSERT(out.bone_rotation.size() == batch_size(characters, rig.bones, 4));
   const bool muscles = !out.muscle_center.empty();
+  SINEW_ASSERT(muscles || (out.muscle_radius.empty() && out.muscle_rotation.empty()));
   SINEW_ASSERT(!muscles || (out.muscle_center.size() == batch_size(characters, rig.muscles, 3) &&
-                            out.muscle_rotation.size() == batch_size(characters, rig.muscles, 4) &&
-                            out.muscle_radii.size() == batch_size(characters, rig.muscles, 3)));
+                            out.muscle_radius.size() == batch_size(characters, rig.muscles, 1)));
+  SINEW_ASSERT(out.muscle_rotation.empty() ||
+               out.muscle_rotation.size() == batch_size(characters, rig.muscles, 4));
   const int blocks = batch_blocks(characters);
   const Dispatch& d = dispatch_for(isa);
   // A block reads its commands and activations, and writes its pose, in many separate streams;
@@ -273,8 +398,12 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
     const int live = std::min(W, characters - k * W);
     const Isa& isa_k = live <= W / 2 ? d.half : d.full;
     const int lanes = (live + isa_k.vl - 1) / isa_k.vl * isa_k.vl;
-    isa_k.kernel(rig, step, static_cast<std::size_t>(k), lanes, in, out,
-                 load_body(in.body, k * W, characters, lanes));
+    const bool one = live == 1 && rig.bones <= base::kOneMaxBones;
+    const Kernel kernel = !one                                   ? isa_k.kernel
+                          : rig.level_fits && isa_k.levels != nullptr ? isa_k.levels
+                                                                      : isa_k.one;
+    kernel(rig, step, static_cast<std::size_t>(k), lanes, in, out,
+           load_body(in.body, k * W, characters, one ? 1 : lanes));
   };
 #ifdef _OPENMP
   const int team = threads == 0 ? omp_get_max_threads() : threads;
@@ -288,7 +417,11 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
 }
 
 BatchPose BatchBuffers::pose() {
-  return {bone_start, bone_end, bone_rotation, muscle_center, muscle_rotation, muscle_radii};
+  return {bone_start, bone_end, bone_rotation, muscle_center, muscle_radius, muscle_rotation};
+}
+
+BatchPose BatchBuffers::compact_pose() {
+  return {{}, bone_end, bone_rotation, muscle_center, muscle_radius, {}};
 }
 
 BatchInput BatchBuffers::input(std::span<const BodyTransform> body) {
@@ -304,8 +437,8 @@ BatchBuffers make_batch_buffers(const BatchRig& rig, int characters) {
   s.bone_end.assign(batch_size(characters, rig.bones, 3), 0.0f);
   s.bone_rotation.assign(batch_size(characters, rig.bones, 4), 0.0f);
   s.muscle_center.assign(batch_size(characters, rig.muscles, 3), 0.0f);
+  s.muscle_radius.assign(batch_size(characters, rig.muscles, 1), 0.0f);
   s.muscle_rotation.assign(batch_size(characters, rig.muscles, 4), 0.0f);
-  s.muscle_radii.assign(batch_size(characters, rig.muscles, 3), 0.0f);
   return s;
 }
 

@@ -1,6 +1,7 @@
 // The batch kernel, included by batch.cpp once per instruction set it is built for (the
 // target's baseline, and AVX2+FMA, AVX-512VL at 8 lanes and AVX-512 at 16 chosen at run time
-// where the CPU has them). Inside each copy SINEW_BATCH_VL says how many floats its vectors hold.
+// where the CPU has them). Inside each copy SINEW_BATCH_VL says how many floats its vectors hold,
+// and SINEW_BATCH_PERMUTE that it has AVX2's lane permutes (for the level kernel).
 
 // A lane vector: one float of VL characters, the kernel's register width (SINEW_BATCH_VL, set by
 // the includer: 4 for SSE2, 8 for AVX, 16 for AVX-512). GCC's vector extension gives straight
@@ -16,7 +17,8 @@ inline V load(const float* p) {
   return v;
 }
 inline void store(float* p, V v) { std::memcpy(p, &v, sizeof v); }
-inline V splat(float x) { return V{} + x; }
+// x - 0 is x for every x (x + 0 is not, for x = -0), so this folds to a broadcast.
+inline V splat(float x) { return x - V{}; }
 inline V vsqrt(V x) {
 #if SINEW_BATCH_VL == 16 && !defined(__clang__)
   return __builtin_ia32_sqrtps512_mask(x, x, static_cast<unsigned short>(-1), 4);  // GCC's form
@@ -32,7 +34,23 @@ inline V vsqrt(V x) {
 }
 
 inline V vmin(V a, V b) { return a < b ? a : b; }
+
 inline V vmax(V a, V b) { return a > b ? a : b; }
+
+// sqrt(x) for x >= kSqrtFloor (callers clamp there, not at 0). With AVX-512 at 16 lanes: the
+// 14-bit reciprocal square root and one Newton step, about 2^-27 relative error, in four
+// multiplies on the FMA ports, where vsqrtps would hold the divider 12 cycles a vector (two a
+// tendon, a fifth of the kernel's time). Elsewhere vsqrt: the divider is not the bottleneck.
+constexpr float kSqrtFloor = 1e-30f;  // its sqrt is 1e-15: nothing at any model's size
+inline V vsqrt_floor(V x) {
+#if SINEW_BATCH_VL == 16 && !defined(__clang__)
+  const V y = __builtin_ia32_rsqrt14ps512_mask(x, V{}, static_cast<unsigned short>(-1));
+  const V r = x * y;                   // sqrt(x) to 14 bits
+  return r * (1.5f - 0.5f * (r * y));  // Newton: r (3 - x y^2) / 2
+#else
+  return vsqrt(x);
+#endif
+}
 
 struct V3 {
   V x, y, z;
@@ -78,6 +96,15 @@ inline V3 rotate(const V4& q, const float* v) {
           v[2] + q.w * tz + (q.x * ty - q.y * tx)};
 }
 
+// The same for v given as a 12-float record (BatchRig::one_offset, one_side: v, then 2v as
+// z x y and y z x): t from 2v with no doubling, and each component as three multiply-adds.
+inline V3 rotate_record(const V4& q, const float* c) {
+  const float vx = c[0], vy = c[1], vz = c[2], wx = c[5], wy = c[6], wz = c[4];  // w = 2v
+  const V tx = q.y * wz - q.z * wy, ty = q.z * wx - q.x * wz, tz = q.x * wy - q.y * wx;
+  return {vx + q.w * tx + q.y * tz - q.z * ty, vy + q.w * ty + q.z * tx - q.x * tz,
+          vz + q.w * tz + q.x * ty - q.y * tx};
+}
+
 // The first N * VL characters of block `block`, one rig item at a time, VL lanes at once. Lanes
 // past the last character compute on whatever their storage holds and are never read back;
 // lanes from N * VL on are left alone. N is a compile-time count, so the lane loop unrolls
@@ -106,10 +133,9 @@ void update_lanes(const BatchRig& rig, const BatchStep& step, std::size_t block,
 
   const int* __restrict const bone_parent = rig.bone_parent.data();
   const int* __restrict const bone_tendon = rig.bone_tendon.data();
-  const float* __restrict const bone_offset = rig.bone_offset.data();
+  const float* __restrict const one_offset = rig.one_offset.data();
   const float* __restrict const bone_root_start = rig.bone_root_start.data();
   const float* __restrict const bone_rest_frame = rig.bone_rest_frame.data();
-  const float* __restrict const bone_half_length = rig.bone_half_length.data();
   const int* __restrict const bone_muscle_start = rig.bone_muscle_start.data();
   const int* __restrict const bone_muscle_count = rig.bone_muscle_count.data();
   const int* __restrict const bone_muscles = rig.bone_muscles.data();
@@ -124,19 +150,25 @@ void update_lanes(const BatchRig& rig, const BatchStep& step, std::size_t block,
   const float* __restrict const muscle_sign = rig.muscle_sign.data();
   const float* __restrict const muscle_radius = rig.muscle_radius.data();
   const float* __restrict const muscle_bulge = rig.muscle_bulge.data();
-  const float* __restrict const muscle_side = rig.muscle_side.data();
+  const float* __restrict const one_side = rig.one_side.data();
+  const float* __restrict const muscle_side_reuse = rig.bone_muscle_side_reuse.data();
 
-  float* const start = out.bone_start.data() + block * B * 3 * W;
+  float* const start = out.bone_start.empty() ? nullptr : out.bone_start.data() + block * B * 3 * W;
   float* const end = out.bone_end.data() + block * B * 3 * W;
   float* const rot = out.bone_rotation.data() + block * B * 4 * W;
   const bool muscles = !out.muscle_center.empty();
   float* const center = muscles ? out.muscle_center.data() + block * M * 3 * W : nullptr;
-  float* const mrot = muscles ? out.muscle_rotation.data() + block * M * 4 * W : nullptr;
-  float* const radii = muscles ? out.muscle_radii.data() + block * M * 3 * W : nullptr;
-  for (int b = 0; b < B; ++b) {
+  float* const radius = muscles ? out.muscle_radius.data() + block * M * W : nullptr;
+  float* const mrot = muscles && !out.muscle_rotation.empty()
+                          ? out.muscle_rotation.data() + block * M * 4 * W
+                          : nullptr;
+  // Breadth first, so bones next to each other in the loop do not wait on each other.
+  const int* __restrict const order = rig.one_order.data();
+  for (int o = 0; o < B; ++o) {
+    const int b = order[o];
     const int p = bone_parent[b];
     const int t = bone_tendon[b];
-    const float* v = &bone_offset[3 * b];
+    const float* v = &one_offset[12 * b];
 #pragma GCC unroll 4
     for (int h = 0; h < N * VL; h += VL) {
       const V scale = load(&body.s[h]);
@@ -169,9 +201,10 @@ void update_lanes(const BatchRig& rig, const BatchStep& step, std::size_t block,
         // The interpolation toward the limit the net points to: one of kf, ke is zero.
         const V kf = vmin(vmax(net, V{}), splat(1.0f)), ke = vmin(vmax(-net, V{}), splat(1.0f));
         const auto factor = [&](int i) { return fr[i] + kf * ff[i] + ke * fe[i]; };
-        // The max with 0 keeps a factor that rounds below zero at a limit out of the sqrt.
-        const V ch = vsqrt(vmax(factor(0) * factor(1), V{}));  // 2 sqrt(ab) cos(w/2)
-        const V sh = vsqrt(vmax(factor(2) * factor(3), V{}));  // 2 sqrt(ab) sin(w/2)
+        // The clamp keeps a factor that rounds below zero at a limit out of the sqrt.
+        const V floor = splat(kSqrtFloor);
+        const V ch = vsqrt_floor(vmax(factor(0) * factor(1), floor));  // 2 sqrt(ab) cos(w/2)
+        const V sh = vsqrt_floor(vmax(factor(2) * factor(3), floor));  // 2 sqrt(ab) sin(w/2)
         // Relaxed (or balanced) muscles hold the rest angle exactly, as solve_tendons does.
         const auto rest = net == 0.0f;
         const V4 f{rest ? splat(1.0f) : ch * P[0] + sh * Q[0], rest ? V{} : ch * P[1] + sh * Q[1],
@@ -181,10 +214,10 @@ void update_lanes(const BatchRig& rig, const BatchStep& step, std::size_t block,
         q = mul(q, f);
       }
 
-      const V3 d = rotate(q, v);
+      const V3 d = rotate_record(q, v);
       const V3 e{s.x + scale * d.x, s.y + scale * d.y, s.z + scale * d.z};
       store4(rot + b * 4 * W + h, q);
-      store3(start + b * 3 * W + h, s);
+      if (start) store3(start + b * 3 * W + h, s);
       store3(end + b * 3 * W + h, e);
 
       // The muscles over this bone share its rotation; each sits half its radius to its side.
@@ -192,20 +225,310 @@ void update_lanes(const BatchRig& rig, const BatchStep& step, std::size_t block,
       if (!muscles || mc == 0) continue;
       const V hs = 0.5f * scale;
       const V3 c{s.x + hs * d.x, s.y + hs * d.y, s.z + hs * d.z};  // the bone's midpoint
-      const V4 r = mul(q, &bone_rest_frame[4 * b]);
-      const V half = scale * bone_half_length[b];
+      // The muscles' rotation, only when asked for: each side is kept turned by the bone's rest
+      // frame already (one_side), so q turns it the rest of the way.
+      const V4 r = mrot ? mul(q, &bone_rest_frame[4 * b]) : V4{};
+      V3 side{};
       for (int i = bone_muscle_start[b]; i < bone_muscle_start[b] + mc; ++i) {
         const int m = bone_muscles[i];
         const V rr = scale * muscle_radius[m] * (1.0f + muscle_bulge[m] * load(act + m * W + h));
-        const V3 side = rotate(r, &muscle_side[3 * m]);
-        const V off = 0.5f * rr;
+        // An antagonist on the same bone reuses the side before it, with its sign in `off`.
+        if (muscle_side_reuse[i] == 0.0f) side = rotate_record(q, &one_side[12 * m]);
+        const V off = (muscle_side_reuse[i] < 0.0f ? -0.5f : 0.5f) * rr;
         store3(center + m * 3 * W + h, {c.x + off * side.x, c.y + off * side.y, c.z + off * side.z});
-        store4(mrot + m * 4 * W + h, r);
-        store3(radii + m * 3 * W + h, {half, rr, rr});
+        store(radius + m * W + h, rr);
+        if (mrot) store4(mrot + m * 4 * W + h, r);
       }
     }
   }
 }
+
+// The one-character kernel: lane 0 of block `block`, bone by bone along the hierarchy, with a
+// 4-float vector a quaternion (w x y z) or a point (x y z, lane 3 unused). A lane pass would
+// spend the same instructions on VL - 1 lanes of nothing; here each bone costs about 40.
+using F4 = float __attribute__((vector_size(16)));
+using I4 = int __attribute__((vector_size(16)));
+
+inline F4 f4(const float* p) {
+  F4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <int A, int B, int C, int D>
+inline F4 sh(F4 v) {
+  return __builtin_shuffle(v, I4{A, B, C, D});
+}
+inline F4 bc(float x) { return F4{x, x, x, x}; }
+inline F4 vmax4(F4 x) { return x > 0.0f ? x : F4{}; }  // max(x, 0) a lane
+inline F4 vmin4(F4 a, F4 b) { return a < b ? a : b; }
+inline F4 sqrt4(F4 x) {
+#if defined(__SSE__)
+  return __builtin_ia32_sqrtps(x);
+#else
+  return F4{std::sqrt(x[0]), std::sqrt(x[1]), std::sqrt(x[2]), std::sqrt(x[3])};
+#endif
+}
+
+// a * b, the Hamilton product, as a's components times signed shuffles of b.
+inline F4 qmul(F4 a, F4 b) {
+  return bc(a[0]) * b + bc(a[1]) * (sh<1, 0, 3, 2>(b) * F4{-1, 1, -1, 1}) +
+         bc(a[2]) * (sh<2, 3, 0, 1>(b) * F4{-1, 1, 1, -1}) +
+         bc(a[3]) * (sh<3, 2, 1, 0>(b) * F4{-1, -1, 1, 1});
+}
+
+// The rotation q v q* = v + w t + u x t with t = 2 u x v, u the vector part, as cross products
+// of y z x and z x y forms; c is v's 12-float record (make_batch_rig's one_offset, one_side).
+struct F4Rot {
+  F4 w, yzx, zxy;
+  explicit F4Rot(F4 q) : w(bc(q[0])), yzx(sh<2, 3, 1, 0>(q)), zxy(sh<3, 1, 2, 0>(q)) {}
+  F4 apply(const float* c) const {
+    const F4 t = yzx * f4(c + 4) - zxy * f4(c + 8);
+    return f4(c) + w * t + (yzx * sh<2, 0, 1, 3>(t) - zxy * sh<1, 2, 0, 3>(t));
+  }
+  F4 apply(F4 v) const {
+    const F4 t = 2.0f * (yzx * sh<2, 0, 1, 3>(v) - zxy * sh<1, 2, 0, 3>(v));
+    return v + w * t + (yzx * sh<2, 0, 1, 3>(t) - zxy * sh<1, 2, 0, 3>(t));
+  }
+};
+
+// Rigs up to this many bones take the one-character kernel (its scratch is on the stack).
+constexpr int kOneMaxBones = 512;
+
+void update_one(const BatchRig& rig, const BatchStep& step, std::size_t block, int /*lanes*/,
+                const BatchInput& in, const BatchPose& out, const BlockBody& body) {
+  const int M = rig.muscles, B = rig.bones;
+  float* const act = in.activation.data() + block * M * W;
+  if (!in.command.empty()) {
+    const float* const cmd = in.command.data() + block * M * W;
+    // Rising or falling by arithmetic, not a branch: commands cross activations at random, and
+    // a mispredicted branch a muscle would cost more than the rest of its work.
+    const float* const rise = step.rise.data();
+    const float* const fall = step.fall.data();
+    for (int m = 0; m < M; ++m) {
+      const float c = cmd[m * W], a = act[m * W], r = rise[m], f = fall[m];
+      act[m * W] = c + (a - c) * (f + (r - f) * static_cast<float>(c > a));
+    }
+  }
+
+  float* const start = out.bone_start.empty() ? nullptr : out.bone_start.data() + block * B * 3 * W;
+  float* const end = out.bone_end.data() + block * B * 3 * W;
+  float* const rot = out.bone_rotation.data() + block * B * 4 * W;
+  const bool muscles = !out.muscle_center.empty();
+  float* const center = muscles ? out.muscle_center.data() + block * M * 3 * W : nullptr;
+  float* const radius = muscles ? out.muscle_radius.data() + block * M * W : nullptr;
+  float* const mrot = muscles && !out.muscle_rotation.empty()
+                          ? out.muscle_rotation.data() + block * M * 4 * W
+                          : nullptr;
+  const auto put3 = [](float* p, F4 v) { p[0] = v[0], p[W] = v[1], p[2 * W] = v[2]; };
+  const auto put4 = [](float* p, F4 v) { p[0] = v[0], p[W] = v[1], p[2 * W] = v[2], p[3 * W] = v[3]; };
+
+  const float scale = body.s[0];
+  const F4 body_q{body.r[0][0], body.r[1][0], body.r[2][0], body.r[3][0]};
+  const F4 body_t{body.t[0][0], body.t[1][0], body.t[2][0], 0.0f};
+  F4 qs[kOneMaxBones], es[kOneMaxBones];  // each bone's world rotation and end, for its children
+  for (int i = 0; i < B; ++i) {
+    const int b = rig.one_order[i];
+    const int p = rig.bone_parent[b], t = rig.bone_tendon[b];
+    F4 q, s;
+    if (p < 0) {
+      q = body_q;
+      const float* r = &rig.bone_root_start[3 * b];
+      s = body_t + scale * F4Rot(q).apply(F4{r[0], r[1], r[2], 0.0f});
+    } else {
+      q = qs[p];
+      s = es[p];
+    }
+    if (t >= 0) {
+      float net = 0.0f;
+      const int first = rig.tendon_muscle_start[t];
+      for (int k = first; k < first + rig.tendon_muscle_count[t]; ++k) {
+        const int m = rig.tendon_muscles[k];
+        net += rig.muscle_sign[m] * act[m * W];
+      }
+      // The lane kernel's steps with net in every lane: no branch on its sign, which follows the
+      // commands and would be mispredicted half the time.
+      const F4 nets{net, -net, net, -net};
+      const F4 k = vmin4(vmax4(nets), bc(1.0f));  // (kf, ke, kf, ke): one of the two is zero
+      const F4 f = f4(&rig.tendon_factor_rest[4 * t]) + bc(k[0]) * f4(&rig.tendon_factor_flex[4 * t]) +
+                   bc(k[1]) * f4(&rig.tendon_factor_ext[4 * t]);
+      // (2 sqrt(ab) cos(w/2), -, 2 sqrt(ab) sin(w/2), -), as the lane kernel's ch and sh.
+      const F4 cs = sqrt4(vmax4(f * sh<1, 0, 3, 2>(f)));
+      const F4 flex = bc(cs[0]) * f4(&rig.tendon_p[4 * t]) + bc(cs[2]) * f4(&rig.tendon_q[4 * t]);
+      // Relaxed (or balanced) muscles hold the rest angle exactly.
+      q = qmul(q, nets == 0.0f ? F4{1.0f, 0.0f, 0.0f, 0.0f} : flex);
+    }
+    const F4Rot turn(q);
+    const F4 d = turn.apply(&rig.one_offset[12 * b]);
+    const F4 e = s + scale * d;
+    qs[b] = q;
+    es[b] = e;
+    put4(rot + b * 4 * W, q);
+    put3(end + b * 3 * W, e);
+    if (start) put3(start + b * 3 * W, s);
+
+    const int mc = rig.bone_muscle_count[b];
+    if (!muscles || mc == 0) continue;
+    const F4 mid = s + (0.5f * scale) * d;
+    const F4 r = mrot ? qmul(q, f4(&rig.bone_rest_frame[4 * b])) : F4{};
+    for (int j = rig.bone_muscle_start[b]; j < rig.bone_muscle_start[b] + mc; ++j) {
+      const int m = rig.bone_muscles[j];
+      const float rr = scale * rig.muscle_radius[m] * (1.0f + rig.muscle_bulge[m] * act[m * W]);
+      put3(center + m * 3 * W, mid + (0.5f * rr) * turn.apply(&rig.one_side[12 * m]));
+      radius[m * W] = rr;
+      if (mrot) put4(mrot + m * 4 * W, r);
+    }
+  }
+}
+
+#if SINEW_BATCH_VL == 8 && defined(SINEW_BATCH_PERMUTE)
+// The level kernel: one character (lane 0 of block `block`), one depth of the hierarchy a pass,
+// a bone a lane (BatchRig::level_*). A bone's parent is in the level above, so its rotation and
+// end come from that level's registers by one permute a component; the tendons' flexions, the
+// products and the rotations all run 8 bones at a time. Results go to the block layout one float
+// at a time, through a vector store and scalar copies (no shuffle port needed).
+using VI = int __attribute__((vector_size(VL * sizeof(int))));
+
+inline VI loadi(const int* p) {
+  VI v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline V perm(V v, VI lane) { return __builtin_shuffle(v, lane); }
+inline V4 perm(const V4& q, VI lane) {
+  return {perm(q.w, lane), perm(q.x, lane), perm(q.y, lane), perm(q.z, lane)};
+}
+inline V3 perm(const V3& v, VI lane) { return {perm(v.x, lane), perm(v.y, lane), perm(v.z, lane)}; }
+// v rotated by q, both a lane each.
+inline V3 rotate(const V4& q, const V3& v) {
+  const V tx = 2.0f * (q.y * v.z - q.z * v.y);
+  const V ty = 2.0f * (q.z * v.x - q.x * v.z);
+  const V tz = 2.0f * (q.x * v.y - q.y * v.x);
+  return {v.x + q.w * tx + (q.y * tz - q.z * ty), v.y + q.w * ty + (q.z * tx - q.x * tz),
+          v.z + q.w * tz + (q.x * ty - q.y * tx)};
+}
+// Every lane j of v to base[offset[j] + c * W]. Lanes past a level's width have offset 1: lane 1
+// of the block, which holds no character (the block has one), so a fixed count of stores with
+// no loop branch to mispredict is always safe.
+inline void put(float* base, const int* offset, int c, V v) {
+  alignas(32) float lanes[VL];
+  store(lanes, v);
+#pragma GCC unroll 8
+  for (int j = 0; j < VL; ++j) base[offset[j] + c * W] = lanes[j];
+}
+
+void update_levels(const BatchRig& rig, const BatchStep& step, std::size_t block, int /*lanes*/,
+                   const BatchInput& in, const BatchPose& out, const BlockBody& body) {
+  constexpr int L = BatchRig::kLevelLanes;
+  static_assert(L == VL);
+  const int M = rig.muscles, B = rig.bones, T = rig.level_taps;
+  float* const act = in.activation.data() + block * M * W;
+  // Each activation also goes to its tendon's tap slot and its group's slot, so the levels load
+  // them as vectors; slots no muscle fills stay zero (their sign is zero too).
+  alignas(32) float tap[BatchRig::kLevelMaxSlots], grouped[BatchRig::kLevelMaxSlots];
+  std::memset(tap, 0, sizeof(float) * rig.level_count * T * L);
+  std::memset(grouped, 0, sizeof(float) * rig.group_muscle.size());
+  const int* const tap_slot = rig.muscle_tap_slot.data();
+  const int* const group_slot = rig.muscle_group_slot.data();
+  if (!in.command.empty()) {
+    // Rising or falling by arithmetic, not a branch (see update_one).
+    const float* const cmd = in.command.data() + block * M * W;
+    const float* const rise = step.rise.data();
+    const float* const fall = step.fall.data();
+    for (int m = 0; m < M; ++m) {
+      const float c = cmd[m * W], a = act[m * W], r = rise[m], f = fall[m];
+      const float next = c + (a - c) * (f + (r - f) * static_cast<float>(c > a));
+      act[m * W] = next, tap[tap_slot[m]] = next, grouped[group_slot[m]] = next;
+    }
+  } else {
+    for (int m = 0; m < M; ++m) tap[tap_slot[m]] = grouped[group_slot[m]] = act[m * W];
+  }
+
+  float* const start = out.bone_start.empty() ? nullptr : out.bone_start.data() + block * B * 3 * W;
+  float* const end = out.bone_end.data() + block * B * 3 * W;
+  float* const rot = out.bone_rotation.data() + block * B * 4 * W;
+  const bool muscles = !out.muscle_center.empty();
+  float* const center = muscles ? out.muscle_center.data() + block * M * 3 * W : nullptr;
+  float* const radius = muscles ? out.muscle_radius.data() + block * M * W : nullptr;
+  float* const mrot = muscles && !out.muscle_rotation.empty()
+                          ? out.muscle_rotation.data() + block * M * 4 * W
+                          : nullptr;
+
+  const V scale = splat(body.s[0]);
+  V4 q_above{};  // the level above: rotations and ends, a bone a lane
+  V3 e_above{};
+  for (int l = 0; l < rig.level_count; ++l) {
+    const float* const f = &rig.level_float[static_cast<std::size_t>(l) * BatchRig::kLevelFloats * L];
+    const auto at = [f](int i) { return load(f + i * L); };
+    V4 q;
+    V3 s;
+    if (l == 0) {  // the roots: the body's transform
+      q = {splat(body.r[0][0]), splat(body.r[1][0]), splat(body.r[2][0]), splat(body.r[3][0])};
+      const V3 r = rotate(q, V3{at(3), at(4), at(5)});
+      s = {body.t[0][0] + scale * r.x, body.t[1][0] + scale * r.y, body.t[2][0] + scale * r.z};
+    } else {
+      const VI parent = loadi(&rig.level_parent_lane[l * L]);
+      q = perm(q_above, parent);
+      s = perm(e_above, parent);
+    }
+
+    // The tendons' flexions, as the lane kernel makes them; a rigid lane has no taps, so net = 0.
+    V net{};
+    for (int k = 0; k < T; ++k) {
+      const std::size_t i = (static_cast<std::size_t>(l) * T + k) * L;
+      net += load(&rig.level_tap_sign[i]) * load(&tap[i]);
+    }
+    const V kf = vmin(vmax(net, V{}), splat(1.0f)), ke = vmin(vmax(-net, V{}), splat(1.0f));
+    const auto factor = [&](int i) { return at(18 + i) + kf * at(22 + i) + ke * at(26 + i); };
+    const V ch = vsqrt(vmax(factor(0) * factor(1), V{}));
+    const V sh = vsqrt(vmax(factor(2) * factor(3), V{}));
+    const auto rest = net == 0.0f;
+    const V4 flex{rest ? splat(1.0f) : ch * at(10) + sh * at(14), rest ? V{} : ch * at(11) + sh * at(15),
+                  rest ? V{} : ch * at(12) + sh * at(16), rest ? V{} : ch * at(13) + sh * at(17)};
+    q = mul(q, flex);
+
+    const V3 d = rotate(q, V3{at(0), at(1), at(2)});
+    const V3 e{s.x + scale * d.x, s.y + scale * d.y, s.z + scale * d.z};
+    int bone3[L], bone4[L];  // where this level's bones go in the block layout
+    for (int j = 0; j < L; ++j) {
+      const int b = rig.level_bone[l * L + j];
+      bone3[j] = b < 0 ? 1 : b * 3 * W, bone4[j] = b < 0 ? 1 : b * 4 * W;
+    }
+    put(rot, bone4, 0, q.w), put(rot, bone4, 1, q.x), put(rot, bone4, 2, q.y), put(rot, bone4, 3, q.z);
+    put(end, bone3, 0, e.x), put(end, bone3, 1, e.y), put(end, bone3, 2, e.z);
+    if (start) put(start, bone3, 0, s.x), put(start, bone3, 1, s.y), put(start, bone3, 2, s.z);
+
+    if (muscles) {
+      const V hs = 0.5f * scale;
+      const V3 mid{s.x + hs * d.x, s.y + hs * d.y, s.z + hs * d.z};
+      const V4 frame = mrot ? mul(q, V4{at(6), at(7), at(8), at(9)}) : V4{};
+      for (int g = rig.level_group_start[l]; g < rig.level_group_start[l + 1]; ++g) {
+        const int gn = rig.level_group_width[g];
+        const float* const gf = &rig.group_float[static_cast<std::size_t>(g) * BatchRig::kGroupFloats * L];
+        const VI lane = loadi(&rig.group_lane[g * L]);
+        const V rr = scale * load(gf + 3 * L) * (1.0f + load(gf + 4 * L) * load(&grouped[g * L]));
+        const V3 side = rotate(perm(q, lane), V3{load(gf), load(gf + L), load(gf + 2 * L)});
+        const V3 m = perm(mid, lane);
+        const V off = 0.5f * rr;
+        int m1[L], m3[L], m4[L];
+        for (int j = 0; j < L; ++j) {
+          const int i = rig.group_muscle[g * L + j];
+          const bool live = j < gn;
+          m1[j] = live ? i * W : 1, m3[j] = live ? i * 3 * W : 1, m4[j] = live ? i * 4 * W : 1;
+        }
+        put(center, m3, 0, m.x + off * side.x), put(center, m3, 1, m.y + off * side.y);
+        put(center, m3, 2, m.z + off * side.z);
+        put(radius, m1, 0, rr);
+        if (mrot) {
+          const V4 r = perm(frame, lane);
+          put(mrot, m4, 0, r.w), put(mrot, m4, 1, r.x), put(mrot, m4, 2, r.y), put(mrot, m4, 3, r.z);
+        }
+      }
+    }
+    q_above = q;
+    e_above = e;
+  }
+}
+#endif
 
 // The first `lanes` characters (a multiple of VL, at most W) of block `block`.
 template <int... Ns>

@@ -137,7 +137,9 @@ void expect_same_pose(const Rig& rig, const BatchRig& br, BatchBuffers& buf, con
     for (int m = 0; m < rig.muscle_count(); ++m) {
       const Ellipsoid& e = muscles[m];
       const double dc = glm::length(batch_vec3(buf.muscle_center, k, m, br.muscles) - e.center);
-      const double dr = glm::length(batch_vec3(buf.muscle_radii, k, m, br.muscles) - e.radii);
+      // The radius is r; the ellipsoid's long semi-axis is its bone's half length, scaled.
+      const double dr =
+          std::abs(buf.muscle_radius[batch_index(k, m, 0, br.muscles, 1)] - e.radii.y);
       const Quat q = batch_quat(buf.muscle_rotation, k, m, br.muscles);
       const Quat& r = e.rotation;
       const double dq = glm::length(glm::dvec4(q.x - r.x, q.y - r.y, q.z - r.z, q.w - r.w));
@@ -289,7 +291,7 @@ TEST(Batch, DeterministicWhateverTheThreadCount) {
     EXPECT_TRUE(same(runs[0].bone_rotation, runs[r].bone_rotation)) << "run " << r;
     EXPECT_TRUE(same(runs[0].muscle_center, runs[r].muscle_center)) << "run " << r;
     EXPECT_TRUE(same(runs[0].muscle_rotation, runs[r].muscle_rotation)) << "run " << r;
-    EXPECT_TRUE(same(runs[0].muscle_radii, runs[r].muscle_radii)) << "run " << r;
+    EXPECT_TRUE(same(runs[0].muscle_radius, runs[r].muscle_radius)) << "run " << r;
   }
 }
 
@@ -305,7 +307,7 @@ TEST(Batch, MusclesMayBeSkipped) {
   const BatchStep step = make_batch_step(br, 0.05);
   batch_update(br, step, 9, all.input(), all.pose());
   BatchPose pose = bones_only.pose();
-  pose.muscle_center = pose.muscle_rotation = pose.muscle_radii = {};
+  pose.muscle_center = pose.muscle_rotation = pose.muscle_radius = {};
   batch_update(br, step, 9, bones_only.input(), pose);
   EXPECT_EQ(all.bone_end, bones_only.bone_end);
   EXPECT_TRUE(std::all_of(bones_only.muscle_center.begin(), bones_only.muscle_center.end(),
@@ -338,7 +340,7 @@ TEST(Batch, BuffersStartOnCacheLines) {
   const BatchBuffers buf = make_batch_buffers(make_batch_rig(*rig), 3);
   for (const BatchFloats* f : {&buf.command, &buf.activation, &buf.bone_start, &buf.bone_end,
                                &buf.bone_rotation, &buf.muscle_center, &buf.muscle_rotation,
-                               &buf.muscle_radii}) {
+                               &buf.muscle_radius}) {
     EXPECT_EQ(reinterpret_cast<std::uintptr_t>(f->data()) % 64, 0u);
   }
 }
