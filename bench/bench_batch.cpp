@@ -1,9 +1,12 @@
 // The crowd path (batch.hpp) on the human (25 bones, 20 hinges) and the 70-bone centipede:
-//   K1  one character, ns per update
+//   K1  one character, ns per update: through batch_update (a block of one) and through
+//       batch_update_one (the character's own records, "one")
 //   K2  1,024 characters: every array fits in cache
 //   K3  65,536 characters: the arrays come from memory
-// and, in the same run, a streaming copy (memcpy) of as many bytes as the K2/K3 update touches
-// (commands, activations, bodies, the whole pose), the memory bound K3 is measured against.
+// each with the full pose and the compact one ("pose:compact": no bone starts, no muscle
+// rotations; batch.hpp), and, in the same run, a streaming copy (memcpy) of as many bytes as the
+// K2/K3 update touches (commands, activations, bodies, the pose), the memory bound K3 is measured
+// against.
 // Single-threaded unless the name says threads:all; those run on every core and are timed by
 // the wall clock, the others by the thread's CPU time (so per-core figures hold on a shared
 // machine). A "joint" is a bone: one transform of the hierarchy a frame.
@@ -92,6 +95,38 @@ void BM_Batch(benchmark::State& bench, const char* model, int characters, int th
   bench.SetLabel(sinew::batch_isa_name(isa));
 }
 
+// One character through batch_update_one, into its own records (OnePose).
+void BM_One(benchmark::State& bench, const char* model, Pose pose,
+            sinew::BatchIsa isa = sinew::BatchIsa::best) {
+  const auto rig = load(model);
+  const sinew::BatchRig br = sinew::make_batch_rig(*rig);
+  const sinew::BatchStep step = sinew::make_batch_step(br, 1.0 / 60);
+  const int B = br.bones, M = br.muscles;
+  std::vector<float> command(M), other(M), activation(M), start(3 * B), end(3 * B),
+      rotation(4 * B), center(3 * M), radius(M), muscle_rotation(4 * M);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> u(0, 1);
+  for (float& c : command) c = u(rng);
+  for (float& c : other) c = u(rng);
+  sinew::OnePose out{start, end, rotation, center, radius, muscle_rotation};
+  if (pose == kCompact) out.bone_start = out.muscle_rotation = {};
+  sinew::BodyTransform body;
+  body.rotation = sinew::Quat(std::cos(0.3), 0, std::sin(0.3), 0);
+  for (auto _ : bench) {
+    command.swap(other);  // commands change every update
+    sinew::batch_update_one(br, step, sinew::OneInput{command, activation, body}, out, isa);
+    benchmark::DoNotOptimize(radius.data());
+    benchmark::ClobberMemory();
+  }
+  const double updates = static_cast<double>(bench.iterations());
+  using C = benchmark::Counter;
+  bench.counters["ns_per_update"] = C(updates, C::kIsRate | C::kInvert);
+  bench.counters["ns_per_joint"] = C(updates * B, C::kIsRate | C::kInvert);
+  bench.counters["joint_updates_per_s"] = C(updates * B, C::kIsRate);
+  bench.counters["chars_60hz_per_core"] = C(updates / 60.0, C::kIsRate);
+  bench.SetLabel(sinew::batch_isa_name(isa));
+}
+
 // The memory bound: memcpy of as many bytes as the update of the same scene touches.
 void BM_StreamCopy(benchmark::State& bench, const char* model, int characters,
                    Pose pose = kFull) {
@@ -136,6 +171,12 @@ BENCHMARK_CAPTURE(BM_Batch, K2/centipede/pose:compact, "centipede.xml", kK2, 1, 
 BENCHMARK_CAPTURE(BM_Batch, K3/centipede/pose:compact, "centipede.xml", kK3, 1, kCompact);
 BENCHMARK_CAPTURE(BM_StreamCopy, K2/centipede/pose:compact, "centipede.xml", kK2, kCompact);
 BENCHMARK_CAPTURE(BM_StreamCopy, K3/centipede/pose:compact, "centipede.xml", kK3, kCompact);
+// One character into its own records (batch_update_one), the layout of a single character.
+BENCHMARK_CAPTURE(BM_One, K1/human/one, "human.xml", kFull);
+BENCHMARK_CAPTURE(BM_One, K1/human/one/pose:compact, "human.xml", kCompact);
+BENCHMARK_CAPTURE(BM_One, K1/centipede/one, "centipede.xml", kFull);
+BENCHMARK_CAPTURE(BM_One, K1/centipede/one/pose:compact, "centipede.xml", kCompact);
+BENCHMARK_CAPTURE(BM_One, K1/human/one/isa:baseline, "human.xml", kFull, sinew::BatchIsa::baseline);
 // The build's baseline instruction set (SSE2 on x86-64) on a CPU that has more.
 BENCHMARK_CAPTURE(BM_Batch, K1/human/isa:baseline, "human.xml", 1, 1, kFull, sinew::BatchIsa::baseline);
 BENCHMARK_CAPTURE(BM_Batch, K2/human/isa:baseline, "human.xml", kK2, 1, kFull,

@@ -95,23 +95,37 @@ struct BatchRig {
   std::vector<int> level_width;         // (levels)
   std::vector<int> level_bone;          // (levels x lanes) bone, -1 past the width
   std::vector<int> level_parent_lane;   // (levels x lanes) the parent's lane in the level above
+  std::vector<char> level_parent_same_lane;  // (levels) every live lane's parent is in its lane
+  // Where a lane's results go in the block layout: bone * 3 * kBatchLanes (and * 4), or 1 past
+  // the width (lane 1 of the block, which holds no character when this kernel runs).
+  std::vector<int> level_offset3, level_offset4;  // (levels x lanes)
   std::vector<float> level_tap_sign;    // (levels x taps x lanes) +1 flex, -1 extend, 0 none
   // Where each muscle's activation goes for the kernel to load a level's taps, and a group's
   // activations, as whole vectors (no gathers): slots of (levels x taps x lanes) and of
-  // (groups x lanes) floats.
+  // (groups x 2 x lanes) floats.
   std::vector<int> muscle_tap_slot;     // (muscles)
   std::vector<int> muscle_group_slot;   // (muscles)
   static constexpr int kLevelMaxSlots = 2048;  // each kind; a rig needing more has no level kernel
+  static constexpr int kLevelMaxLevels = 64;   // nor one deeper than this
   // (levels x N x lanes) floats: offset (3), root start (3), rest frame (4), P (4), Q (4), and
   // the rest, flex and ext factors (4 each); a rigid lane has no taps, so it holds its rest.
   static constexpr int kLevelFloats = 30;
   std::vector<float> level_float;
-  // The muscles grouped by their bone's level, up to kLevelLanes a group.
+  // The muscles grouped by their bone's level, up to kLevelLanes a group, each lane a muscle
+  // (its first half) and, in the first group_pairs lanes, its antagonist (the second half: a
+  // muscle on the same bone whose side is exactly the negative of the first's, or the same).
   std::vector<int> level_group_start;   // (levels + 1) range into the groups
   std::vector<int> level_group_width;   // (groups)
-  std::vector<int> group_muscle;        // (groups x lanes) muscle, 0 past the width
+  std::vector<int> group_pairs;         // (groups)
+  std::vector<int> group_muscle[2];     // (groups x lanes) muscle of each half, 0 past the width
   std::vector<int> group_lane;          // (groups x lanes) its bone's lane in the level
-  static constexpr int kGroupFloats = 5;  // side turned by the rest frame (3), radius, bulge
+  std::vector<int> group_level;         // (groups)
+  std::vector<char> group_same_lane;    // (groups) every live lane's bone is in its lane
+  // (groups x lanes) where a half's muscle goes in the block layout, as level_offset3
+  std::vector<int> group_offset1[2], group_offset3[2], group_offset4[2];
+  // side turned by the rest frame (3), radius and bulge of each half (4), and half the second's
+  // sign against the first's (1)
+  static constexpr int kGroupFloats = 8;
   std::vector<float> group_float;       // (groups x kGroupFloats x lanes)
 };
 
@@ -177,6 +191,33 @@ const char* batch_isa_name(BatchIsa isa = BatchIsa::best);
 void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
                   const BatchInput& in, const BatchPose& out, int threads = 1,
                   BatchIsa isa = BatchIsa::best);
+
+// One character with its own arrays, each item's components together: bone_end[3 b + c],
+// bone_rotation[4 b + c] (w x y z), muscle_center[3 m + c], muscle_radius[m], and so on. The
+// fields and their rules are BatchPose's (bone_start and muscle_rotation optional, the muscle
+// fields all empty to skip them); this is the layout of one character's pose in an engine, and
+// the one for a hero character or a viewer, where a block of 16 would leave 15 lanes unused.
+struct OnePose {
+  std::span<float> bone_start;       // (bones x 3) optional
+  std::span<float> bone_end;         // (bones x 3)
+  std::span<float> bone_rotation;    // (bones x 4)
+  std::span<float> muscle_center;    // (muscles x 3) optional, with muscle_radius
+  std::span<float> muscle_radius;    // (muscles)
+  std::span<float> muscle_rotation;  // (muscles x 4) optional
+};
+
+struct OneInput {
+  std::span<const float> command;  // (muscles) commands, or empty: the activations are given
+  std::span<float> activation;     // (muscles) in/out, as BatchInput's
+  BodyTransform body;
+};
+
+// One character of the rig: what batch_update does for a crowd of one, into OnePose's records.
+// On CPUs with AVX2, for rigs with at most 8 bones at any depth (every bundled model), it runs a
+// depth of the hierarchy a vector (BatchRig::level_*); otherwise bone by bone. Allocates nothing;
+// matches the single-skeleton path as batch_update does.
+void batch_update_one(const BatchRig& rig, const BatchStep& step, const OneInput& in,
+                      const OnePose& out, BatchIsa isa = BatchIsa::best);
 
 // Allocates on 64-byte boundaries, so no vector load or store of a block's lanes straddles two
 // cache lines (each costs about two otherwise).

@@ -111,11 +111,13 @@ namespace avx512 {
 #pragma GCC target("avx512f,avx512vl,avx2,fma")
 #define SINEW_BATCH_VL 8
 #define SINEW_BATCH_PERMUTE 1
+#define SINEW_BATCH_MASK512 1
 namespace {
 namespace avx512vl {
 #include "batch_kernel.inc"
 }  // namespace avx512vl
 }  // namespace
+#undef SINEW_BATCH_MASK512
 #undef SINEW_BATCH_PERMUTE
 #undef SINEW_BATCH_VL
 #pragma GCC pop_options
@@ -125,6 +127,7 @@ namespace {
 
 using Kernel = void (*)(const BatchRig&, const BatchStep&, std::size_t, int, const BatchInput&,
                         const BatchPose&, const BlockBody&);
+using OneKernel = void (*)(const BatchRig&, const BatchStep&, const OneInput&, const OnePose&);
 
 // A kernel and its lanes an instruction, and the same instruction set's one-character kernel.
 struct Isa {
@@ -133,6 +136,8 @@ struct Isa {
   const char* name;
   Kernel one;
   Kernel levels = nullptr;  // for rigs with level_fits, where this instruction set has it
+  OneKernel one_records = nullptr;
+  OneKernel one_levels = nullptr;  // as levels
 };
 
 // Kernels for full blocks and for blocks of at most W / 2 characters: a 16-lane pass costs about
@@ -143,11 +148,14 @@ struct Dispatch {
 
 Dispatch baseline_dispatch() {
 #if defined(__AVX512F__)
-  const Isa b{base::update_block, base::VL, "baseline (avx512 by -march)", base::update_one};
+  const Isa b{base::update_block, base::VL, "baseline (avx512 by -march)", base::update_one, nullptr,
+                base::update_one_records};
 #elif defined(__AVX2__)
-  const Isa b{base::update_block, base::VL, "baseline (avx2 by -march)", base::update_one};
+  const Isa b{base::update_block, base::VL, "baseline (avx2 by -march)", base::update_one, nullptr,
+                base::update_one_records};
 #else
-  const Isa b{base::update_block, base::VL, "baseline", base::update_one};
+  const Isa b{base::update_block, base::VL, "baseline", base::update_one, nullptr,
+                base::update_one_records};
 #endif
   return {b, b};
 }
@@ -155,7 +163,8 @@ Dispatch baseline_dispatch() {
 Dispatch avx2_dispatch() {
 #ifdef SINEW_BATCH_AVX2
   if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-    const Isa a{avx2::update_block, avx2::VL, "avx2+fma", avx2::update_one, avx2::update_levels};
+    const Isa a{avx2::update_block, avx2::VL, "avx2+fma", avx2::update_one, avx2::update_levels,
+                 avx2::update_one_records, avx2::update_one_levels};
     return {a, a};
   }
 #endif
@@ -169,7 +178,7 @@ Dispatch best_dispatch() {
       __builtin_cpu_supports("fma")) {
     d.full = {avx512::update_block, avx512::VL, "avx512f", avx512::update_one};
     if (__builtin_cpu_supports("avx512vl")) d.half = {avx512vl::update_block, avx512vl::VL, "avx512vl", avx512vl::update_one,
-                avx512vl::update_levels};
+                avx512vl::update_levels, avx512vl::update_one_records, avx512vl::update_one_levels};
   }
 #endif
   return d;
@@ -192,7 +201,7 @@ void make_levels(const Rig& rig, const std::vector<int>& depth, BatchRig& r) {
   }
   int taps = 1;
   for (int t = 0; t < r.tendons; ++t) taps = std::max(taps, rig.tendon_muscle_count[t]);
-  if (levels * taps * L > BatchRig::kLevelMaxSlots) return;
+  if (levels * taps * L > BatchRig::kLevelMaxSlots || levels > BatchRig::kLevelMaxLevels) return;
   r.level_count = levels;
   r.level_taps = taps;
   r.muscle_tap_slot.assign(r.muscles, 0);
@@ -204,9 +213,16 @@ void make_levels(const Rig& rig, const std::vector<int>& depth, BatchRig& r) {
     const std::size_t tap0 = r.level_tap_sign.size(), float0 = r.level_float.size();
     r.level_tap_sign.resize(tap0 + static_cast<std::size_t>(taps) * L, 0.0f);
     r.level_float.resize(float0 + static_cast<std::size_t>(BatchRig::kLevelFloats) * L, 0.0f);
+    bool same = l > 0;
+    for (int j = 0; j < static_cast<int>(level.size()); ++j) {
+      same = same && lane[r.bone_parent[level[j]]] == j;
+    }
+    r.level_parent_same_lane.push_back(same ? 1 : 0);
     for (int j = 0; j < L; ++j) {
       const int b = j < static_cast<int>(level.size()) ? level[j] : -1;
       r.level_bone.push_back(b);
+      r.level_offset3.push_back(b < 0 ? 1 : b * 3 * kBatchLanes);
+      r.level_offset4.push_back(b < 0 ? 1 : b * 4 * kBatchLanes);
       r.level_parent_lane.push_back(b >= 0 && r.bone_parent[b] >= 0 ? lane[r.bone_parent[b]] : 0);
       float* f = &r.level_float[float0 + j];
       const auto put = [&](int i, double v) { f[i * L] = static_cast<float>(v); };
@@ -234,33 +250,76 @@ void make_levels(const Rig& rig, const std::vector<int>& depth, BatchRig& r) {
         r.level_tap_sign[tap0 + k * L + j] = r.muscle_sign[m];
       }
     }
-    // This level's muscles, a group a vector.
+    // This level's muscles, a group a vector. A muscle whose side is exactly the negative (or
+    // the same) of another's on its bone, as a flexor's and its extensor's are, rides in the same
+    // lane as that one in the group's second half, so the pair shares one rotation.
     r.level_group_start.push_back(static_cast<int>(r.level_group_width.size()));
-    std::vector<int> muscles;
+    const auto side_of = [&](int m) {
+      const Vec3 v = rig.bone_rest_frame[rig.muscle_bone[m]] * rig.muscle_side[m];
+      return std::array<float, 3>{static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+    };
+    std::vector<std::array<int, 2>> pairs, singles;  // (first, second or -1)
+    std::vector<float> pair_sign;
     for (int b : level) {
-      for (int i = 0; i < r.bone_muscle_count[b]; ++i) muscles.push_back(r.bone_muscles[r.bone_muscle_start[b] + i]);
+      std::vector<int> left(r.bone_muscles.begin() + r.bone_muscle_start[b],
+                            r.bone_muscles.begin() + r.bone_muscle_start[b] + r.bone_muscle_count[b]);
+      while (!left.empty()) {
+        const int m = left.front();
+        left.erase(left.begin());
+        const std::array<float, 3> sm = side_of(m);
+        int partner = -1;
+        float sign = 1.0f;
+        for (std::size_t i = 0; i < left.size() && partner < 0; ++i) {
+          const std::array<float, 3> so = side_of(left[i]);
+          if (so == sm) partner = left[i], sign = 1.0f;
+          if (so == std::array<float, 3>{-sm[0], -sm[1], -sm[2]}) partner = left[i], sign = -1.0f;
+          if (partner >= 0) left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
+        }
+        if (partner >= 0) {
+          pairs.push_back({m, partner});
+          pair_sign.push_back(sign);
+        } else {
+          singles.push_back({m, -1});
+        }
+      }
     }
-    for (std::size_t g = 0; g < muscles.size(); g += L) {
-      const int width = static_cast<int>(std::min<std::size_t>(L, muscles.size() - g));
+    std::vector<std::array<int, 2>> lanes_in_order = pairs;  // pairs first: their lanes a prefix
+    lanes_in_order.insert(lanes_in_order.end(), singles.begin(), singles.end());
+    for (std::size_t g = 0; g < lanes_in_order.size(); g += L) {
+      const int width = static_cast<int>(std::min<std::size_t>(L, lanes_in_order.size() - g));
+      const int group = static_cast<int>(r.level_group_width.size());
       r.level_group_width.push_back(width);
+      r.group_pairs.push_back(static_cast<int>(std::min<std::size_t>(L, pairs.size() > g ? pairs.size() - g : 0)));
+      r.group_level.push_back(l);
+      bool in_lane = true;
+      for (int j = 0; j < width; ++j) in_lane = in_lane && lane[r.muscle_bone[lanes_in_order[g + j][0]]] == j;
+      r.group_same_lane.push_back(in_lane ? 1 : 0);
       const std::size_t float1 = r.group_float.size();
       r.group_float.resize(float1 + static_cast<std::size_t>(BatchRig::kGroupFloats) * L, 0.0f);
       for (int j = 0; j < L; ++j) {
-        const int m = j < width ? muscles[g + j] : -1;
-        r.group_muscle.push_back(m < 0 ? 0 : m);
-        r.group_lane.push_back(m < 0 ? 0 : lane[r.muscle_bone[m]]);
-        if (m < 0) continue;
-        r.muscle_group_slot[m] = static_cast<int>(r.group_muscle.size()) - 1;
-        const Vec3 side = rig.bone_rest_frame[rig.muscle_bone[m]] * rig.muscle_side[m];
+        const std::array<int, 2> mm = j < width ? lanes_in_order[g + j] : std::array<int, 2>{-1, -1};
+        for (int h = 0; h < 2; ++h) {
+          const int m = mm[h];
+          r.group_muscle[h].push_back(m < 0 ? 0 : m);
+          r.group_offset1[h].push_back(m < 0 ? 1 : m * kBatchLanes);
+          r.group_offset3[h].push_back(m < 0 ? 1 : m * 3 * kBatchLanes);
+          r.group_offset4[h].push_back(m < 0 ? 1 : m * 4 * kBatchLanes);
+          if (m >= 0) r.muscle_group_slot[m] = (2 * group + h) * L + j;
+        }
+        r.group_lane.push_back(mm[0] < 0 ? 0 : lane[r.muscle_bone[mm[0]]]);
+        if (mm[0] < 0) continue;
+        const std::array<float, 3> side = side_of(mm[0]);
         float* f = &r.group_float[float1 + j];
-        f[0] = static_cast<float>(side.x), f[L] = static_cast<float>(side.y);
-        f[2 * L] = static_cast<float>(side.z);
-        f[3 * L] = r.muscle_radius[m], f[4 * L] = r.muscle_bulge[m];
+        f[0] = side[0], f[L] = side[1], f[2 * L] = side[2];
+        f[3 * L] = r.muscle_radius[mm[0]], f[4 * L] = r.muscle_bulge[mm[0]];
+        if (mm[1] < 0) continue;
+        f[5 * L] = r.muscle_radius[mm[1]], f[6 * L] = r.muscle_bulge[mm[1]];
+        f[7 * L] = 0.5f * pair_sign[g + j];
       }
     }
   }
   r.level_group_start.push_back(static_cast<int>(r.level_group_width.size()));
-  r.level_fits = r.group_muscle.size() <= static_cast<std::size_t>(BatchRig::kLevelMaxSlots);
+  r.level_fits = 2 * r.group_lane.size() <= static_cast<std::size_t>(BatchRig::kLevelMaxSlots);
 }
 
 }  // namespace
@@ -398,12 +457,18 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
     const int live = std::min(W, characters - k * W);
     const Isa& isa_k = live <= W / 2 ? d.half : d.full;
     const int lanes = (live + isa_k.vl - 1) / isa_k.vl * isa_k.vl;
-    const bool one = live == 1 && rig.bones <= base::kOneMaxBones;
-    const Kernel kernel = !one                                   ? isa_k.kernel
-                          : rig.level_fits && isa_k.levels != nullptr ? isa_k.levels
-                                                                      : isa_k.one;
+    // A block of one character: the level kernel where it runs (and the pose leaves out the
+    // muscles' rotations, which cost it more scattered stores than a lane pass), the bone-by-bone
+    // kernel where it does not; both measured faster than a lane pass (bench_batch, K1).
+    const bool one = live == 1;
+    const bool levels = rig.level_fits && isa_k.levels != nullptr;
+    const Kernel kernel = !one                                         ? isa_k.kernel
+                          : levels && out.muscle_rotation.empty()      ? isa_k.levels
+                          : levels                                     ? isa_k.kernel
+                                                                       : isa_k.one;
+    // (A lane pass reads the body of every lane it computes: identity past the last character.)
     kernel(rig, step, static_cast<std::size_t>(k), lanes, in, out,
-           load_body(in.body, k * W, characters, one ? 1 : lanes));
+           load_body(in.body, k * W, characters, kernel == isa_k.kernel ? lanes : 1));
   };
 #ifdef _OPENMP
   const int team = threads == 0 ? omp_get_max_threads() : threads;
@@ -414,6 +479,25 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
   }
 #endif
   for (int k = 0; k < blocks; ++k) run(k);
+}
+
+void batch_update_one(const BatchRig& rig, const BatchStep& step, const OneInput& in,
+                      const OnePose& out, BatchIsa isa) {
+  const auto size = [](std::span<float> f, int items, int components) {
+    return f.size() == static_cast<std::size_t>(items) * components;
+  };
+  SINEW_ASSERT(step.rise.size() == static_cast<std::size_t>(rig.muscles));
+  SINEW_ASSERT(in.command.empty() || in.command.size() == static_cast<std::size_t>(rig.muscles));
+  SINEW_ASSERT(size(in.activation, rig.muscles, 1));
+  SINEW_ASSERT(out.bone_start.empty() || size(out.bone_start, rig.bones, 3));
+  SINEW_ASSERT(size(out.bone_end, rig.bones, 3) && size(out.bone_rotation, rig.bones, 4));
+  const bool muscles = !out.muscle_center.empty();
+  SINEW_ASSERT(muscles || (out.muscle_radius.empty() && out.muscle_rotation.empty()));
+  SINEW_ASSERT(!muscles || (size(out.muscle_center, rig.muscles, 3) && size(out.muscle_radius, rig.muscles, 1)));
+  SINEW_ASSERT(out.muscle_rotation.empty() || size(out.muscle_rotation, rig.muscles, 4));
+  const Isa& k = dispatch_for(isa).half;
+  const bool levels = rig.level_fits && k.one_levels != nullptr;
+  (levels ? k.one_levels : k.one_records)(rig, step, in, out);
 }
 
 BatchPose BatchBuffers::pose() {

@@ -291,41 +291,44 @@ struct F4Rot {
   }
 };
 
-// Rigs up to this many bones take the one-character kernel (its scratch is on the stack).
+// Rigs up to this many bones keep their bones' results on the stack in one_along.
 constexpr int kOneMaxBones = 512;
 
-void update_one(const BatchRig& rig, const BatchStep& step, std::size_t block, int /*lanes*/,
-                const BatchInput& in, const BatchPose& out, const BlockBody& body) {
+// The body a one-character kernel places the roots with.
+struct LevelBody {
+  float t[3], r[4], s;
+};
+
+// One character along its bones (update_one and, for one character's own arrays, the fallback
+// of batch_update_one): CS is the distance between an item's components, W in the block layout
+// and 1 in records; an item's are C * CS apart. cmd null: the activations are given.
+template <int CS>
+void one_along(const BatchRig& rig, const BatchStep& step, const float* cmd, float* act,
+               const LevelBody& body, float* start, float* end, float* rot, float* center,
+               float* radius, float* mrot) {
   const int M = rig.muscles, B = rig.bones;
-  float* const act = in.activation.data() + block * M * W;
-  if (!in.command.empty()) {
-    const float* const cmd = in.command.data() + block * M * W;
+  (void)B;
+  if (cmd != nullptr) {
     // Rising or falling by arithmetic, not a branch: commands cross activations at random, and
     // a mispredicted branch a muscle would cost more than the rest of its work.
     const float* const rise = step.rise.data();
     const float* const fall = step.fall.data();
     for (int m = 0; m < M; ++m) {
-      const float c = cmd[m * W], a = act[m * W], r = rise[m], f = fall[m];
-      act[m * W] = c + (a - c) * (f + (r - f) * static_cast<float>(c > a));
+      const float c = cmd[m * CS], a = act[m * CS], r = rise[m], f = fall[m];
+      act[m * CS] = c + (a - c) * (f + (r - f) * static_cast<float>(c > a));
     }
   }
+  const bool muscles = center != nullptr;
+  const auto put3 = [](float* p, F4 v) { p[0] = v[0], p[CS] = v[1], p[2 * CS] = v[2]; };
+  const auto put4 = [](float* p, F4 v) { p[0] = v[0], p[CS] = v[1], p[2 * CS] = v[2], p[3 * CS] = v[3]; };
 
-  float* const start = out.bone_start.empty() ? nullptr : out.bone_start.data() + block * B * 3 * W;
-  float* const end = out.bone_end.data() + block * B * 3 * W;
-  float* const rot = out.bone_rotation.data() + block * B * 4 * W;
-  const bool muscles = !out.muscle_center.empty();
-  float* const center = muscles ? out.muscle_center.data() + block * M * 3 * W : nullptr;
-  float* const radius = muscles ? out.muscle_radius.data() + block * M * W : nullptr;
-  float* const mrot = muscles && !out.muscle_rotation.empty()
-                          ? out.muscle_rotation.data() + block * M * 4 * W
-                          : nullptr;
-  const auto put3 = [](float* p, F4 v) { p[0] = v[0], p[W] = v[1], p[2 * W] = v[2]; };
-  const auto put4 = [](float* p, F4 v) { p[0] = v[0], p[W] = v[1], p[2 * W] = v[2], p[3 * W] = v[3]; };
-
-  const float scale = body.s[0];
-  const F4 body_q{body.r[0][0], body.r[1][0], body.r[2][0], body.r[3][0]};
-  const F4 body_t{body.t[0][0], body.t[1][0], body.t[2][0], 0.0f};
-  F4 qs[kOneMaxBones], es[kOneMaxBones];  // each bone's world rotation and end, for its children
+  const float scale = body.s;
+  const F4 body_q{body.r[0], body.r[1], body.r[2], body.r[3]};
+  const F4 body_t{body.t[0], body.t[1], body.t[2], 0.0f};
+  // Each bone's world rotation and end, for its children: kept here for rigs up to kOneMaxBones,
+  // read back from the output beyond.
+  F4 qs[kOneMaxBones], es[kOneMaxBones];
+  const bool kept = B <= kOneMaxBones;
   for (int i = 0; i < B; ++i) {
     const int b = rig.one_order[i];
     const int p = rig.bone_parent[b], t = rig.bone_tendon[b];
@@ -334,16 +337,21 @@ void update_one(const BatchRig& rig, const BatchStep& step, std::size_t block, i
       q = body_q;
       const float* r = &rig.bone_root_start[3 * b];
       s = body_t + scale * F4Rot(q).apply(F4{r[0], r[1], r[2], 0.0f});
-    } else {
+    } else if (kept) {
       q = qs[p];
       s = es[p];
+    } else {
+      const float* pq = rot + p * 4 * CS;
+      const float* pe = end + p * 3 * CS;
+      q = F4{pq[0], pq[CS], pq[2 * CS], pq[3 * CS]};
+      s = F4{pe[0], pe[CS], pe[2 * CS], 0.0f};
     }
     if (t >= 0) {
       float net = 0.0f;
       const int first = rig.tendon_muscle_start[t];
       for (int k = first; k < first + rig.tendon_muscle_count[t]; ++k) {
         const int m = rig.tendon_muscles[k];
-        net += rig.muscle_sign[m] * act[m * W];
+        net += rig.muscle_sign[m] * act[m * CS];
       }
       // The lane kernel's steps with net in every lane: no branch on its sign, which follows the
       // commands and would be mispredicted half the time.
@@ -360,11 +368,10 @@ void update_one(const BatchRig& rig, const BatchStep& step, std::size_t block, i
     const F4Rot turn(q);
     const F4 d = turn.apply(&rig.one_offset[12 * b]);
     const F4 e = s + scale * d;
-    qs[b] = q;
-    es[b] = e;
-    put4(rot + b * 4 * W, q);
-    put3(end + b * 3 * W, e);
-    if (start) put3(start + b * 3 * W, s);
+    if (kept) qs[b] = q, es[b] = e;
+    put4(rot + b * 4 * CS, q);
+    put3(end + b * 3 * CS, e);
+    if (start) put3(start + b * 3 * CS, s);
 
     const int mc = rig.bone_muscle_count[b];
     if (!muscles || mc == 0) continue;
@@ -372,12 +379,50 @@ void update_one(const BatchRig& rig, const BatchStep& step, std::size_t block, i
     const F4 r = mrot ? qmul(q, f4(&rig.bone_rest_frame[4 * b])) : F4{};
     for (int j = rig.bone_muscle_start[b]; j < rig.bone_muscle_start[b] + mc; ++j) {
       const int m = rig.bone_muscles[j];
-      const float rr = scale * rig.muscle_radius[m] * (1.0f + rig.muscle_bulge[m] * act[m * W]);
-      put3(center + m * 3 * W, mid + (0.5f * rr) * turn.apply(&rig.one_side[12 * m]));
-      radius[m * W] = rr;
-      if (mrot) put4(mrot + m * 4 * W, r);
+      const float rr = scale * rig.muscle_radius[m] * (1.0f + rig.muscle_bulge[m] * act[m * CS]);
+      put3(center + m * 3 * CS, mid + (0.5f * rr) * turn.apply(&rig.one_side[12 * m]));
+      radius[m * CS] = rr;
+      if (mrot) put4(mrot + m * 4 * CS, r);
     }
   }
+}
+
+void update_one(const BatchRig& rig, const BatchStep& step, std::size_t block, int /*lanes*/,
+                const BatchInput& in, const BatchPose& out, const BlockBody& body) {
+  const int M = rig.muscles, B = rig.bones;
+  const bool muscles = !out.muscle_center.empty();
+  const LevelBody lb{{body.t[0][0], body.t[1][0], body.t[2][0]},
+                     {body.r[0][0], body.r[1][0], body.r[2][0], body.r[3][0]},
+                     body.s[0]};
+  one_along<W>(rig, step, in.command.empty() ? nullptr : in.command.data() + block * M * W,
+               in.activation.data() + block * M * W, lb,
+               out.bone_start.empty() ? nullptr : out.bone_start.data() + block * B * 3 * W,
+               out.bone_end.data() + block * B * 3 * W, out.bone_rotation.data() + block * B * 4 * W,
+               muscles ? out.muscle_center.data() + block * M * 3 * W : nullptr,
+               muscles ? out.muscle_radius.data() + block * M * W : nullptr,
+               muscles && !out.muscle_rotation.empty() ? out.muscle_rotation.data() + block * M * 4 * W
+                                                       : nullptr);
+}
+
+// The body of a one-character call, as floats.
+inline LevelBody level_body(const BodyTransform& b) {
+  return {{static_cast<float>(b.translation.x), static_cast<float>(b.translation.y),
+           static_cast<float>(b.translation.z)},
+          {static_cast<float>(b.rotation.w), static_cast<float>(b.rotation.x),
+           static_cast<float>(b.rotation.y), static_cast<float>(b.rotation.z)},
+          static_cast<float>(b.scale)};
+}
+
+// batch_update_one where there is no level kernel: along the bones, into records.
+[[maybe_unused]] void update_one_records(const BatchRig& rig, const BatchStep& step, const OneInput& in,
+                        const OnePose& out) {
+  const bool muscles = !out.muscle_center.empty();
+  one_along<1>(rig, step, in.command.empty() ? nullptr : in.command.data(), in.activation.data(),
+               level_body(in.body), out.bone_start.empty() ? nullptr : out.bone_start.data(),
+               out.bone_end.data(), out.bone_rotation.data(),
+               muscles ? out.muscle_center.data() : nullptr,
+               muscles ? out.muscle_radius.data() : nullptr,
+               muscles && !out.muscle_rotation.empty() ? out.muscle_rotation.data() : nullptr);
 }
 
 #if SINEW_BATCH_VL == 8 && defined(SINEW_BATCH_PERMUTE)
@@ -406,72 +451,71 @@ inline V3 rotate(const V4& q, const V3& v) {
   return {v.x + q.w * tx + (q.y * tz - q.z * ty), v.y + q.w * ty + (q.z * tx - q.x * tz),
           v.z + q.w * tz + (q.x * ty - q.y * tx)};
 }
-// Every lane j of v to base[offset[j] + c * W]. Lanes past a level's width have offset 1: lane 1
-// of the block, which holds no character (the block has one), so a fixed count of stores with
-// no loop branch to mispredict is always safe.
-inline void put(float* base, const int* offset, int c, V v) {
+// The first n lanes of v to base[offset[j] + c * W]: stores to separate cache lines, about one
+// a cycle, are most of this kernel's time, so exactly the level's width of them, through a
+// jump into a run of stores (a level's width repeats every update, so the jump is predicted).
+// (Always inlined: as a call, the jump it makes is no longer one predicted per level.)
+template <class F>
+[[gnu::always_inline]] inline void first_lanes(int n, F f) {
+  switch (n) {
+    case 8: f(7); [[fallthrough]];
+    case 7: f(6); [[fallthrough]];
+    case 6: f(5); [[fallthrough]];
+    case 5: f(4); [[fallthrough]];
+    case 4: f(3); [[fallthrough]];
+    case 3: f(2); [[fallthrough]];
+    case 2: f(1); [[fallthrough]];
+    case 1: f(0); [[fallthrough]];
+    default: break;
+  }
+}
+[[gnu::always_inline]] inline void put(float* base, const int* offset, int n, int c, V v) {
   alignas(32) float lanes[VL];
   store(lanes, v);
-#pragma GCC unroll 8
-  for (int j = 0; j < VL; ++j) base[offset[j] + c * W] = lanes[j];
+  base += c * W;
+  first_lanes(n, [&](int j) { base[offset[j]] = lanes[j]; });
 }
 
-void update_levels(const BatchRig& rig, const BatchStep& step, std::size_t block, int /*lanes*/,
-                   const BatchInput& in, const BatchPose& out, const BlockBody& body) {
+// The level kernel proper, for either layout (Out: BlockOut or OneOut below). act holds the
+// activations `stride` floats apart (cmd too; cmd null: the activations are given).
+template <int stride, class Out>
+void run_levels(const BatchRig& rig, const BatchStep& step, const float* cmd, float* act,
+                const LevelBody& body, Out& out) {
   constexpr int L = BatchRig::kLevelLanes;
   static_assert(L == VL);
-  const int M = rig.muscles, B = rig.bones, T = rig.level_taps;
-  float* const act = in.activation.data() + block * M * W;
+  const int M = rig.muscles, T = rig.level_taps;
   // Each activation also goes to its tendon's tap slot and its group's slot, so the levels load
   // them as vectors; slots no muscle fills stay zero (their sign is zero too).
   alignas(32) float tap[BatchRig::kLevelMaxSlots], grouped[BatchRig::kLevelMaxSlots];
   std::memset(tap, 0, sizeof(float) * rig.level_count * T * L);
-  std::memset(grouped, 0, sizeof(float) * rig.group_muscle.size());
+  std::memset(grouped, 0, sizeof(float) * 2 * rig.group_lane.size());
   const int* const tap_slot = rig.muscle_tap_slot.data();
   const int* const group_slot = rig.muscle_group_slot.data();
-  if (!in.command.empty()) {
+  if (cmd != nullptr) {
     // Rising or falling by arithmetic, not a branch (see update_one).
-    const float* const cmd = in.command.data() + block * M * W;
     const float* const rise = step.rise.data();
     const float* const fall = step.fall.data();
-    for (int m = 0; m < M; ++m) {
-      const float c = cmd[m * W], a = act[m * W], r = rise[m], f = fall[m];
-      const float next = c + (a - c) * (f + (r - f) * static_cast<float>(c > a));
-      act[m * W] = next, tap[tap_slot[m]] = next, grouped[group_slot[m]] = next;
+    for (int m = 0; m < M; ++m) {  // vectorised where the activations are contiguous
+      const float c = cmd[m * stride], a = act[m * stride], r = rise[m], f = fall[m];
+      act[m * stride] = c + (a - c) * (c > a ? r : f);
     }
-  } else {
-    for (int m = 0; m < M; ++m) tap[tap_slot[m]] = grouped[group_slot[m]] = act[m * W];
   }
+  for (int m = 0; m < M; ++m) tap[tap_slot[m]] = grouped[group_slot[m]] = act[m * stride];
 
-  float* const start = out.bone_start.empty() ? nullptr : out.bone_start.data() + block * B * 3 * W;
-  float* const end = out.bone_end.data() + block * B * 3 * W;
-  float* const rot = out.bone_rotation.data() + block * B * 4 * W;
-  const bool muscles = !out.muscle_center.empty();
-  float* const center = muscles ? out.muscle_center.data() + block * M * 3 * W : nullptr;
-  float* const radius = muscles ? out.muscle_radius.data() + block * M * W : nullptr;
-  float* const mrot = muscles && !out.muscle_rotation.empty()
-                          ? out.muscle_rotation.data() + block * M * 4 * W
-                          : nullptr;
+  const V scale = splat(body.s);
+  const int levels = rig.level_count;
+  const auto level_floats = [&](int l) {
+    return &rig.level_float[static_cast<std::size_t>(l) * BatchRig::kLevelFloats * L];
+  };
 
-  const V scale = splat(body.s[0]);
-  V4 q_above{};  // the level above: rotations and ends, a bone a lane
-  V3 e_above{};
-  for (int l = 0; l < rig.level_count; ++l) {
-    const float* const f = &rig.level_float[static_cast<std::size_t>(l) * BatchRig::kLevelFloats * L];
+  // Three passes, so no long chain waits on another: every tendon's flexion (independent of the
+  // hierarchy), then the hierarchy (a permute, a product and a rotation a level), then every
+  // muscle (independent of each other once their bones are placed).
+  alignas(32) float flexion[BatchRig::kLevelMaxLevels][4][L];
+  for (int l = 0; l < levels; ++l) {
+    const float* const f = level_floats(l);
     const auto at = [f](int i) { return load(f + i * L); };
-    V4 q;
-    V3 s;
-    if (l == 0) {  // the roots: the body's transform
-      q = {splat(body.r[0][0]), splat(body.r[1][0]), splat(body.r[2][0]), splat(body.r[3][0])};
-      const V3 r = rotate(q, V3{at(3), at(4), at(5)});
-      s = {body.t[0][0] + scale * r.x, body.t[1][0] + scale * r.y, body.t[2][0] + scale * r.z};
-    } else {
-      const VI parent = loadi(&rig.level_parent_lane[l * L]);
-      q = perm(q_above, parent);
-      s = perm(e_above, parent);
-    }
-
-    // The tendons' flexions, as the lane kernel makes them; a rigid lane has no taps, so net = 0.
+    // As the lane kernel makes them; a rigid lane has no taps, so net = 0.
     V net{};
     for (int k = 0; k < T; ++k) {
       const std::size_t i = (static_cast<std::size_t>(l) * T + k) * L;
@@ -482,51 +526,209 @@ void update_levels(const BatchRig& rig, const BatchStep& step, std::size_t block
     const V ch = vsqrt(vmax(factor(0) * factor(1), V{}));
     const V sh = vsqrt(vmax(factor(2) * factor(3), V{}));
     const auto rest = net == 0.0f;
-    const V4 flex{rest ? splat(1.0f) : ch * at(10) + sh * at(14), rest ? V{} : ch * at(11) + sh * at(15),
-                  rest ? V{} : ch * at(12) + sh * at(16), rest ? V{} : ch * at(13) + sh * at(17)};
-    q = mul(q, flex);
+    store(flexion[l][0], rest ? splat(1.0f) : ch * at(10) + sh * at(14));
+    store(flexion[l][1], rest ? V{} : ch * at(11) + sh * at(15));
+    store(flexion[l][2], rest ? V{} : ch * at(12) + sh * at(16));
+    store(flexion[l][3], rest ? V{} : ch * at(13) + sh * at(17));
+  }
 
+  alignas(32) float placed[BatchRig::kLevelMaxLevels][7][L];  // rotation and midpoint a level
+  V4 q_above{};  // the level above: rotations and ends, a bone a lane
+  V3 e_above{};
+  for (int l = 0; l < levels; ++l) {
+    const float* const f = level_floats(l);
+    const auto at = [f](int i) { return load(f + i * L); };
+    V4 q;
+    V3 s;
+    if (l == 0) {  // the roots: the body's transform
+      q = {splat(body.r[0]), splat(body.r[1]), splat(body.r[2]), splat(body.r[3])};
+      const V3 r = rotate(q, V3{at(3), at(4), at(5)});
+      s = {body.t[0] + scale * r.x, body.t[1] + scale * r.y, body.t[2] + scale * r.z};
+    } else {
+      if (rig.level_parent_same_lane[l]) {  // a chain going on in its lanes: no permute
+        q = q_above;
+        s = e_above;
+      } else {
+        const VI parent = loadi(&rig.level_parent_lane[l * L]);
+        q = perm(q_above, parent);
+        s = perm(e_above, parent);
+      }
+    }
+    q = mul(q, V4{load(flexion[l][0]), load(flexion[l][1]), load(flexion[l][2]), load(flexion[l][3])});
     const V3 d = rotate(q, V3{at(0), at(1), at(2)});
     const V3 e{s.x + scale * d.x, s.y + scale * d.y, s.z + scale * d.z};
-    int bone3[L], bone4[L];  // where this level's bones go in the block layout
-    for (int j = 0; j < L; ++j) {
-      const int b = rig.level_bone[l * L + j];
-      bone3[j] = b < 0 ? 1 : b * 3 * W, bone4[j] = b < 0 ? 1 : b * 4 * W;
-    }
-    put(rot, bone4, 0, q.w), put(rot, bone4, 1, q.x), put(rot, bone4, 2, q.y), put(rot, bone4, 3, q.z);
-    put(end, bone3, 0, e.x), put(end, bone3, 1, e.y), put(end, bone3, 2, e.z);
-    if (start) put(start, bone3, 0, s.x), put(start, bone3, 1, s.y), put(start, bone3, 2, s.z);
-
-    if (muscles) {
+    out.bones(rig, l, q, e, s);
+    if (out.has_muscles) {  // for the muscle pass: q (it turns the sides, kept in the rest frame)
       const V hs = 0.5f * scale;
-      const V3 mid{s.x + hs * d.x, s.y + hs * d.y, s.z + hs * d.z};
-      const V4 frame = mrot ? mul(q, V4{at(6), at(7), at(8), at(9)}) : V4{};
-      for (int g = rig.level_group_start[l]; g < rig.level_group_start[l + 1]; ++g) {
-        const int gn = rig.level_group_width[g];
-        const float* const gf = &rig.group_float[static_cast<std::size_t>(g) * BatchRig::kGroupFloats * L];
-        const VI lane = loadi(&rig.group_lane[g * L]);
-        const V rr = scale * load(gf + 3 * L) * (1.0f + load(gf + 4 * L) * load(&grouped[g * L]));
-        const V3 side = rotate(perm(q, lane), V3{load(gf), load(gf + L), load(gf + 2 * L)});
-        const V3 m = perm(mid, lane);
-        const V off = 0.5f * rr;
-        int m1[L], m3[L], m4[L];
-        for (int j = 0; j < L; ++j) {
-          const int i = rig.group_muscle[g * L + j];
-          const bool live = j < gn;
-          m1[j] = live ? i * W : 1, m3[j] = live ? i * 3 * W : 1, m4[j] = live ? i * 4 * W : 1;
-        }
-        put(center, m3, 0, m.x + off * side.x), put(center, m3, 1, m.y + off * side.y);
-        put(center, m3, 2, m.z + off * side.z);
-        put(radius, m1, 0, rr);
-        if (mrot) {
-          const V4 r = perm(frame, lane);
-          put(mrot, m4, 0, r.w), put(mrot, m4, 1, r.x), put(mrot, m4, 2, r.y), put(mrot, m4, 3, r.z);
-        }
+      store(placed[l][0], q.w), store(placed[l][1], q.x), store(placed[l][2], q.y);
+      store(placed[l][3], q.z);
+      store(placed[l][4], s.x + hs * d.x), store(placed[l][5], s.y + hs * d.y);
+      store(placed[l][6], s.z + hs * d.z);
+      if (out.has_mrot) {  // and the muscles' rotation, where this level's flexion was (it is used)
+        const V4 frame = mul(q, V4{at(6), at(7), at(8), at(9)});
+        store(flexion[l][0], frame.w), store(flexion[l][1], frame.x);
+        store(flexion[l][2], frame.y), store(flexion[l][3], frame.z);
       }
     }
     q_above = q;
     e_above = e;
   }
+  if (!out.has_muscles) return;
+
+  const int groups = static_cast<int>(rig.level_group_width.size());
+  for (int g = 0; g < groups; ++g) {
+    const int l = rig.group_level[g];
+    const float* const gf = &rig.group_float[static_cast<std::size_t>(g) * BatchRig::kGroupFloats * L];
+    const VI lane = loadi(&rig.group_lane[g * L]);
+    const bool same = rig.group_same_lane[g];
+    const auto from = [&](int i) { return same ? load(placed[l][i]) : perm(load(placed[l][i]), lane); };
+    const V4 q{from(0), from(1), from(2), from(3)};
+    const V3 mid{from(4), from(5), from(6)};
+    const V3 side = rotate(q, V3{load(gf), load(gf + L), load(gf + 2 * L)});
+    V4 frame{};
+    if (out.has_mrot) {
+      const auto framed = [&](int c) { return same ? load(flexion[l][c]) : perm(load(flexion[l][c]), lane); };
+      frame = {framed(0), framed(1), framed(2), framed(3)};
+    }
+    // The first half, then its antagonists on the same side line (half_sign = +-0.5).
+    const V rr = scale * load(gf + 3 * L) * (1.0f + load(gf + 4 * L) * load(&grouped[2 * g * L]));
+    const V off = 0.5f * rr;
+    out.muscle_group(rig, g, 0, {mid.x + off * side.x, mid.y + off * side.y, mid.z + off * side.z},
+                     rr, frame);
+    if (rig.group_pairs[g] == 0) continue;
+    const V rr2 = scale * load(gf + 5 * L) * (1.0f + load(gf + 6 * L) * load(&grouped[(2 * g + 1) * L]));
+    const V off2 = load(gf + 7 * L) * rr2;
+    out.muscle_group(rig, g, 1, {mid.x + off2 * side.x, mid.y + off2 * side.y, mid.z + off2 * side.z},
+                     rr2, frame);
+  }
+}
+
+// The block layout: a level's lanes one float at a time, to lane 0 of their items.
+struct BlockOut {
+  float *start, *end, *rot, *center, *radius, *mrot;  // start and mrot may be null
+  bool has_muscles, has_mrot;
+  [[gnu::always_inline]] void bones(const BatchRig& rig, int l, const V4& q, const V3& e,
+                                    const V3& s) const {
+    const int* const b3 = &rig.level_offset3[l * VL];
+    const int* const b4 = &rig.level_offset4[l * VL];
+    const int n = rig.level_width[l];
+    put(rot, b4, n, 0, q.w), put(rot, b4, n, 1, q.x), put(rot, b4, n, 2, q.y), put(rot, b4, n, 3, q.z);
+    put(end, b3, n, 0, e.x), put(end, b3, n, 1, e.y), put(end, b3, n, 2, e.z);
+    if (start) put(start, b3, n, 0, s.x), put(start, b3, n, 1, s.y), put(start, b3, n, 2, s.z);
+  }
+  // Half h of group g (batch.hpp, BatchRig::group_muscle).
+  [[gnu::always_inline]] void muscle_group(const BatchRig& rig, int g, int h, const V3& c, V rr,
+                                           const V4& r) const {
+    const int* const m1 = &rig.group_offset1[h][g * VL];
+    const int* const m3 = &rig.group_offset3[h][g * VL];
+    const int n = h == 0 ? rig.level_group_width[g] : rig.group_pairs[g];
+    put(center, m3, n, 0, c.x), put(center, m3, n, 1, c.y), put(center, m3, n, 2, c.z);
+    put(radius, m1, n, 0, rr);
+    if (mrot) {
+      const int* const m4 = &rig.group_offset4[h][g * VL];
+      put(mrot, m4, n, 0, r.w), put(mrot, m4, n, 1, r.x), put(mrot, m4, n, 2, r.y);
+      put(mrot, m4, n, 3, r.z);
+    }
+  }
+};
+
+void update_levels(const BatchRig& rig, const BatchStep& step, std::size_t block, int /*lanes*/,
+                   const BatchInput& in, const BatchPose& out, const BlockBody& body) {
+  const int M = rig.muscles, B = rig.bones;
+  const bool muscles = !out.muscle_center.empty();
+  BlockOut o;
+  o.start = out.bone_start.empty() ? nullptr : out.bone_start.data() + block * B * 3 * W;
+  o.end = out.bone_end.data() + block * B * 3 * W;
+  o.rot = out.bone_rotation.data() + block * B * 4 * W;
+  o.center = muscles ? out.muscle_center.data() + block * M * 3 * W : nullptr;
+  o.radius = muscles ? out.muscle_radius.data() + block * M * W : nullptr;
+  o.mrot = muscles && !out.muscle_rotation.empty() ? out.muscle_rotation.data() + block * M * 4 * W
+                                                   : nullptr;
+  o.has_muscles = muscles;
+  o.has_mrot = o.mrot != nullptr;
+  const LevelBody lb{{body.t[0][0], body.t[1][0], body.t[2][0]},
+                     {body.r[0][0], body.r[1][0], body.r[2][0], body.r[3][0]},
+                     body.s[0]};
+  run_levels<W>(rig, step, in.command.empty() ? nullptr : in.command.data() + block * M * W,
+                in.activation.data() + block * M * W, lb, o);
+}
+
+// One character's own arrays (batch_update_one): each item's components together, so a level's
+// lanes are transposed to records, and each record is one store.
+struct OneOut {
+  float *start, *end, *rot, *center, *radius, *mrot;  // start and mrot may be null
+  bool has_muscles, has_mrot;
+
+  // Lanes of a, b, c, d as 4-float records: record j is half j >> 2 of r[j & 3].
+  static void transpose(V a, V b, V c, V d, V (&r)[4]) {
+    const VI lo{0, 8, 1, 9, 4, 12, 5, 13}, hi{2, 10, 3, 11, 6, 14, 7, 15};
+    const VI lo2{0, 1, 8, 9, 4, 5, 12, 13}, hi2{2, 3, 10, 11, 6, 7, 14, 15};
+    const V t0 = __builtin_shuffle(a, b, lo), t1 = __builtin_shuffle(a, b, hi);
+    const V t2 = __builtin_shuffle(c, d, lo), t3 = __builtin_shuffle(c, d, hi);
+    r[0] = __builtin_shuffle(t0, t2, lo2), r[1] = __builtin_shuffle(t0, t2, hi2);
+    r[2] = __builtin_shuffle(t1, t3, lo2), r[3] = __builtin_shuffle(t1, t3, hi2);
+  }
+  static F4 record(const V (&r)[4], int j) {
+    return j < 4 ? __builtin_shufflevector(r[j], r[j], 0, 1, 2, 3)
+                 : __builtin_shufflevector(r[j - 4], r[j - 4], 4, 5, 6, 7);
+  }
+  // x y z of v to p[0..2], p[3] untouched.
+  static void store_point(float* p, F4 v) {
+#ifdef SINEW_BATCH_MASK512
+    __builtin_ia32_storeups128_mask(p, v, 0x7);
+#else
+    __builtin_ia32_maskstoreps(reinterpret_cast<F4*>(p), I4{-1, -1, -1, 0}, v);
+#endif
+  }
+  [[gnu::always_inline]] static void quads(float* dst, const int* item, int n, const V4& q) {
+    V r[4];
+    transpose(q.w, q.x, q.y, q.z, r);
+    first_lanes(n, [&](int j) {
+      const F4 v = record(r, j);
+      std::memcpy(dst + 4 * item[j], &v, 16);
+    });
+  }
+  [[gnu::always_inline]] static void points(float* dst, const int* item, int n, const V3& v) {
+    V r[4];
+    transpose(v.x, v.y, v.z, v.z, r);
+    first_lanes(n, [&](int j) { store_point(dst + 3 * item[j], record(r, j)); });
+  }
+
+  [[gnu::always_inline]] void bones(const BatchRig& rig, int l, const V4& q, const V3& e,
+                                    const V3& s) const {
+    const int* const bone = &rig.level_bone[l * VL];
+    const int n = rig.level_width[l];
+    quads(rot, bone, n, q);
+    points(end, bone, n, e);
+    if (start) points(start, bone, n, s);
+  }
+  [[gnu::always_inline]] void muscle_group(const BatchRig& rig, int g, int h, const V3& c, V rr,
+                                           const V4& r) const {
+    const int* const muscle = &rig.group_muscle[h][g * VL];
+    const int n = h == 0 ? rig.level_group_width[g] : rig.group_pairs[g];
+    points(center, muscle, n, c);
+    alignas(32) float lanes[VL];
+    store(lanes, rr);
+    first_lanes(n, [&](int j) { radius[muscle[j]] = lanes[j]; });
+    if (mrot) quads(mrot, muscle, n, r);
+  }
+};
+
+void update_one_levels(const BatchRig& rig, const BatchStep& step, const OneInput& in,
+                       const OnePose& out) {
+  const bool muscles = !out.muscle_center.empty();
+  OneOut o;
+  o.start = out.bone_start.empty() ? nullptr : out.bone_start.data();
+  o.end = out.bone_end.data();
+  o.rot = out.bone_rotation.data();
+  o.center = muscles ? out.muscle_center.data() : nullptr;
+  o.radius = muscles ? out.muscle_radius.data() : nullptr;
+  o.mrot = muscles && !out.muscle_rotation.empty() ? out.muscle_rotation.data() : nullptr;
+  o.has_muscles = muscles;
+  o.has_mrot = o.mrot != nullptr;
+  const LevelBody lb = level_body(in.body);
+  run_levels<1>(rig, step, in.command.empty() ? nullptr : in.command.data(), in.activation.data(),
+                lb, o);
 }
 #endif
 

@@ -314,6 +314,247 @@ TEST(Batch, MusclesMayBeSkipped) {
                           [](float x) { return x == 0.0f; }));
 }
 
+// One character through batch_update_one, against the single-skeleton path: its records
+// (bone_end[3 b + c], ...) and, when the compact pose leaves them out, the skipped fields kept.
+struct OneBuffers {
+  std::vector<float> command, activation, start, end, rotation, center, radius, muscle_rotation;
+  explicit OneBuffers(const BatchRig& r)
+      : command(r.muscles), activation(r.muscles), start(3 * r.bones), end(3 * r.bones),
+        rotation(4 * r.bones), center(3 * r.muscles), radius(r.muscles),
+        muscle_rotation(4 * r.muscles) {}
+  OnePose pose(bool compact) {
+    OnePose p{start, end, rotation, center, radius, muscle_rotation};
+    if (compact) p.bone_start = p.muscle_rotation = {};
+    return p;
+  }
+};
+
+Vec3 rec3(const std::vector<float>& f, int i) { return Vec3(f[3 * i], f[3 * i + 1], f[3 * i + 2]); }
+Quat rec4(const std::vector<float>& f, int i) {
+  return Quat(f[4 * i], f[4 * i + 1], f[4 * i + 2], f[4 * i + 3]);
+}
+double quat_distance(const Quat& q, const Quat& r) {
+  return glm::length(glm::dvec4(q.x - r.x, q.y - r.y, q.z - r.z, q.w - r.w));
+}
+
+void expect_same_one(const Rig& rig, const OneBuffers& buf, const State& s, const BodyTransform& body,
+                     bool compact, const std::string& where) {
+  const double tol = 1e-5 * model_size(rig) * body.scale;
+  std::vector<BoneSegment> bones(rig.bone_count());
+  std::vector<Ellipsoid> muscles(rig.muscle_count());
+  bone_segments(rig, s, body, bones);
+  muscle_ellipsoids(rig, s, body, muscles);
+  for (int b = 0; b < rig.bone_count(); ++b) {
+    ASSERT_LE(glm::length(rec3(buf.end, b) - bones[b].end), tol) << where << " bone " << rig.bone_id[b];
+    ASSERT_LE(quat_distance(rec4(buf.rotation, b), bone_world_rotation(s, body, b)), 1e-5)
+        << where << " bone " << rig.bone_id[b] << " rotation";
+    if (!compact) {
+      ASSERT_LE(glm::length(rec3(buf.start, b) - bones[b].start), tol) << where << " bone " << rig.bone_id[b];
+    }
+  }
+  for (int m = 0; m < rig.muscle_count(); ++m) {
+    ASSERT_LE(glm::length(rec3(buf.center, m) - muscles[m].center), tol) << where << " muscle " << rig.muscle_id[m];
+    ASSERT_LE(std::abs(buf.radius[m] - muscles[m].radii.y), tol) << where << " muscle " << rig.muscle_id[m];
+    if (!compact) {
+      ASSERT_LE(quat_distance(rec4(buf.muscle_rotation, m), muscles[m].rotation), 1e-5)
+          << where << " muscle " << rig.muscle_id[m] << " rotation";
+    }
+  }
+  if (compact) {  // fields left out are not written
+    EXPECT_TRUE(std::all_of(buf.start.begin(), buf.start.end(), [](float x) { return x == -7.0f; }));
+    EXPECT_TRUE(std::all_of(buf.muscle_rotation.begin(), buf.muscle_rotation.end(),
+                            [](float x) { return x == -7.0f; }));
+  }
+}
+
+// Random commands over many steps, with and without the compact pose, for each instruction set.
+void check_one(const Rig& rig, const std::string& where) {
+  const BatchRig br = make_batch_rig(rig);
+  for (BatchIsa isa : {BatchIsa::best, BatchIsa::avx2, BatchIsa::baseline}) {
+    for (bool compact : {false, true}) {
+      SCOPED_TRACE(where + " " + batch_isa_name(isa) + (compact ? " compact" : " full"));
+      std::mt19937 rng(5);
+      State s = make_state(rig);
+      BodyTransform body;
+      body.translation = Vec3(0.3, -1.2, 2.0);
+      body.rotation = random_rotation(rng);
+      body.scale = 1.7;
+      OneBuffers buf(br);
+      std::fill(buf.start.begin(), buf.start.end(), -7.0f);
+      std::fill(buf.muscle_rotation.begin(), buf.muscle_rotation.end(), -7.0f);
+      std::uniform_real_distribution<double> u(0, 1);
+      const BatchStep step = make_batch_step(br, 1.0 / 60);
+      for (int i = 0; i < 60; ++i) {
+        for (int m = 0; m < rig.muscle_count(); ++m) {
+          if (u(rng) < 0.2) {
+            s.command[m] = random_command(rng);
+            buf.command[m] = static_cast<float>(s.command[m]);
+          }
+        }
+        update(rig, s, step.dt);
+        batch_update_one(br, step, OneInput{buf.command, buf.activation, body}, buf.pose(compact), isa);
+        if (i % 6 == 5) {
+          expect_same_one(rig, buf, s, body, compact, where);
+          if (::testing::Test::HasFatalFailure()) return;
+        }
+      }
+      // Given activations: no dynamics, the tendons solved from them as they are.
+      for (int m = 0; m < rig.muscle_count(); ++m) {
+        s.activation[m] = random_command(rng);
+        buf.activation[m] = static_cast<float>(s.activation[m]);
+      }
+      solve_tendons(rig, s);
+      update_bones(rig, s);
+      batch_update_one(br, step, OneInput{{}, buf.activation, body}, buf.pose(compact), isa);
+      expect_same_one(rig, buf, s, body, compact, where + " given activations");
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+  }
+}
+
+TEST(BatchOne, MatchesTheSingleSkeletonPathOnEveryBundledModel) {
+  for (const std::string& path : test::bundled_models()) {
+    const auto rig = test::load_or_fail(path);
+    ASSERT_NE(rig, nullptr);
+    ASSERT_TRUE(make_batch_rig(*rig).level_fits) << path << ": the level kernel should take it";
+    check_one(*rig, rig->name);
+    if (HasFatalFailure()) return;
+  }
+  const auto chain = test::rig_from(test::kChainXml);
+  ASSERT_NE(chain, nullptr);
+  check_one(*chain, "chain");
+}
+
+// A root with `children` bones on it, each turned by its own tendon with a flexor and an
+// extensor: more than 8 at one depth leaves the level kernel out.
+std::string star_xml(int children) {
+  std::string x = R"(<skeleton name="star" version="1"><bone id="root" start="0 0 0" end="0 1 0"/>)";
+  for (int i = 0; i < children; ++i) {
+    const double a = 2 * kPi * i / children;
+    const std::string id = "c" + std::to_string(i);
+    x += "<bone id=\"" + id + "\" parent=\"root\" end=\"" + std::to_string(0.8 * std::cos(a)) +
+         " 1.4 " + std::to_string(0.8 * std::sin(a)) + "\"/>";
+    x += "<tendon id=\"t" + id + "\" start=\"root\" end=\"" + id + "\" min_angle=\"30\" max_angle=\"175\"/>";
+    x += "<muscle id=\"f" + id + "\" bone=\"" + id + "\" tendon=\"t" + id + "\"/>";
+    x += "<muscle id=\"e" + id + "\" bone=\"root\" tendon=\"t" + id + "\" action=\"extend\"/>";
+  }
+  return x + "</skeleton>";
+}
+
+// A zigzag chain of `bones` bones, a tendon and a flexor at each joint: deeper than the level
+// kernel takes, and longer than the one-character kernels keep on their stack.
+std::string chain_xml(int bones) {
+  std::string x = R"(<skeleton name="zigzag" version="1"><bone id="b0" start="0 0 0" end="0.05 0.1 0"/>)";
+  for (int i = 1; i < bones; ++i) {
+    const std::string id = "b" + std::to_string(i), up = "b" + std::to_string(i - 1);
+    x += "<bone id=\"" + id + "\" parent=\"" + up + "\" end=\"" + (i % 2 ? "0" : "0.05") + " " +
+         std::to_string(0.1 * (i + 1)) + " 0\"/>";
+    x += "<tendon id=\"t" + id + "\" start=\"" + up + "\" end=\"" + id +
+         "\" min_angle=\"60\" max_angle=\"178\"/>";
+    x += "<muscle id=\"m" + id + "\" bone=\"" + id + "\" tendon=\"t" + id + "\"/>";
+  }
+  return x + "</skeleton>";
+}
+
+TEST(BatchOne, RigsTheLevelKernelCannotTakeFallBack) {
+  const auto star = test::rig_from(star_xml(10));
+  ASSERT_NE(star, nullptr);
+  EXPECT_FALSE(make_batch_rig(*star).level_fits);
+  check_one(*star, "star");
+  if (HasFatalFailure()) return;
+  const auto deep = test::rig_from(chain_xml(600));
+  ASSERT_NE(deep, nullptr);
+  EXPECT_FALSE(make_batch_rig(*deep).level_fits);
+  check_one(*deep, "zigzag");
+}
+
+// The same rigs through batch_update, whose block of one character takes the same fallbacks.
+TEST(Batch, WideAndDeepRigsMatchTheSingleSkeletonPath) {
+  for (const std::string& xml : {star_xml(10), chain_xml(600)}) {
+    const auto rig = test::rig_from(xml);
+    ASSERT_NE(rig, nullptr);
+    const BatchRig br = make_batch_rig(*rig);
+    for (BatchIsa isa : {BatchIsa::best, BatchIsa::baseline}) {
+      std::mt19937 rng(3);
+      constexpr int kCharacters = kBatchLanes + 1;
+      Crowd crowd = make_crowd(*rig, kCharacters, rng);
+      BatchBuffers buf = make_batch_buffers(br, kCharacters);
+      const BatchStep step = make_batch_step(br, 1.0 / 60);
+      for (int i = 0; i < 20; ++i) {
+        for (int k = 0; k < kCharacters; ++k) {
+          for (int m = 0; m < rig->muscle_count(); ++m) {
+            const double c = random_command(rng);
+            crowd.state[k].command[m] = c;
+            batch_set(buf.command, k, m, br.muscles, static_cast<float>(c));
+          }
+          update(*rig, crowd.state[k], step.dt);
+        }
+        batch_update(br, step, kCharacters, buf.input(crowd.body), buf.pose(), 1, isa);
+      }
+      expect_same_pose(*rig, br, buf, crowd, rig->name, isa);
+      if (HasFatalFailure()) return;
+    }
+  }
+}
+
+// The one-character update allocates nothing either.
+TEST(BatchOne, AllocatesNothing) {
+  const auto rig = test::load_or_fail(test::models_dir() + "/human.xml");
+  ASSERT_NE(rig, nullptr);
+  const BatchRig br = make_batch_rig(*rig);
+  const BatchStep step = make_batch_step(br, 1.0 / 60);
+  OneBuffers buf(br);
+  const OneInput in{buf.command, buf.activation, {}};
+  const OnePose pose = buf.pose(false);
+  const long before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) batch_update_one(br, step, in, pose);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+// The compact pose (no bone starts, no muscle rotations) gives the fields it keeps as the full
+// pose does, on every bundled model, a block of one character included (it takes the level
+// kernel only with the compact pose); the fields it leaves out are not written.
+TEST(Batch, CompactPoseMatchesTheFullOne) {
+  for (const std::string& path : test::bundled_models()) {
+    const auto rig = test::load_or_fail(path);
+    ASSERT_NE(rig, nullptr);
+    const BatchRig br = make_batch_rig(*rig);
+    constexpr int kCharacters = 2 * kBatchLanes + 1;
+    std::mt19937 rng(9);
+    const Crowd crowd = make_crowd(*rig, kCharacters, rng);
+    BatchBuffers full = make_batch_buffers(br, kCharacters), compact = make_batch_buffers(br, kCharacters);
+    std::fill(compact.bone_start.begin(), compact.bone_start.end(), -7.0f);
+    std::fill(compact.muscle_rotation.begin(), compact.muscle_rotation.end(), -7.0f);
+    const BatchStep step = make_batch_step(br, 1.0 / 60);
+    for (int i = 0; i < 30; ++i) {
+      for (std::size_t c = 0; c < full.command.size(); ++c) {
+        full.command[c] = compact.command[c] = static_cast<float>(random_command(rng));
+      }
+      batch_update(br, step, kCharacters, full.input(crowd.body), full.pose());
+      batch_update(br, step, kCharacters, compact.input(crowd.body), compact.compact_pose());
+    }
+    const double tol = 1e-5 * model_size(*rig);
+    for (int k = 0; k < kCharacters; ++k) {
+      const double t = tol * crowd.body[k].scale;
+      for (int b = 0; b < br.bones; ++b) {
+        ASSERT_LE(glm::length(batch_vec3(compact.bone_end, k, b, br.bones) -
+                              batch_vec3(full.bone_end, k, b, br.bones)), 2 * t) << path << " " << k;
+        ASSERT_LE(quat_distance(batch_quat(compact.bone_rotation, k, b, br.bones),
+                                batch_quat(full.bone_rotation, k, b, br.bones)), 2e-5) << path << " " << k;
+      }
+      for (int m = 0; m < br.muscles; ++m) {
+        ASSERT_LE(glm::length(batch_vec3(compact.muscle_center, k, m, br.muscles) -
+                              batch_vec3(full.muscle_center, k, m, br.muscles)), 2 * t) << path << " " << k;
+        const std::size_t i = batch_index(k, m, 0, br.muscles, 1);
+        ASSERT_LE(std::abs(compact.muscle_radius[i] - full.muscle_radius[i]), 2 * t) << path << " " << k;
+      }
+    }
+    EXPECT_TRUE(std::all_of(compact.bone_start.begin(), compact.bone_start.end(), [](float x) { return x == -7.0f; }));
+    EXPECT_TRUE(std::all_of(compact.muscle_rotation.begin(), compact.muscle_rotation.end(),
+                            [](float x) { return x == -7.0f; }));
+  }
+}
+
 // The update allocates nothing: commands, state and pose all live in the caller's arrays.
 TEST(Batch, UpdateAllocatesNothing) {
   const auto rig = test::load_or_fail(test::models_dir() + "/human.xml");
