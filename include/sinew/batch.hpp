@@ -107,9 +107,10 @@ struct BatchRig {
   std::vector<int> muscle_group_slot;   // (muscles)
   static constexpr int kLevelMaxSlots = 2048;  // each kind; a rig needing more has no level kernel
   static constexpr int kLevelMaxLevels = 64;   // nor one deeper than this
-  // (levels x N x lanes) floats: offset (3), root start (3), rest frame (4), P (4), Q (4), and
-  // the rest, flex and ext factors (4 each); a rigid lane has no taps, so it holds its rest.
-  static constexpr int kLevelFloats = 30;
+  // (levels x N x lanes) floats: offset (3), root start (3), rest frame (4), P (4), Q (4), the
+  // rest, flex and ext factors (4 each), twice the offset (3); a rigid lane has no taps, so it
+  // holds its rest.
+  static constexpr int kLevelFloats = 33;
   std::vector<float> level_float;
   // The muscles grouped by their bone's level, up to kLevelLanes a group, each lane a muscle
   // (its first half) and, in the first group_pairs lanes, its antagonist (the second half: a
@@ -123,9 +124,9 @@ struct BatchRig {
   std::vector<char> group_same_lane;    // (groups) every live lane's bone is in its lane
   // (groups x lanes) where a half's muscle goes in the block layout, as level_offset3
   std::vector<int> group_offset1[2], group_offset3[2], group_offset4[2];
-  // side turned by the rest frame (3), radius and bulge of each half (4), and half the second's
-  // sign against the first's (1)
-  static constexpr int kGroupFloats = 8;
+  // side turned by the rest frame (3), radius and bulge of each half (4), half the second's
+  // sign against the first's (1), and twice the side (3)
+  static constexpr int kGroupFloats = 11;
   std::vector<float> group_float;       // (groups x kGroupFloats x lanes)
 };
 

@@ -233,6 +233,7 @@ void make_levels(const Rig& rig, const std::vector<int>& depth, BatchRig& r) {
       for (int c = 0; c < 3; ++c) {
         put(c, r.bone_offset[3 * b + c]);
         put(3 + c, r.bone_root_start[3 * b + c]);
+        put(30 + c, 2.0 * r.bone_offset[3 * b + c]);  // exact: a power of two
       }
       for (int c = 0; c < 4; ++c) put(6 + c, r.bone_rest_frame[4 * b + c]);
       const int t = r.bone_tendon[b];
@@ -311,6 +312,7 @@ void make_levels(const Rig& rig, const std::vector<int>& depth, BatchRig& r) {
         const std::array<float, 3> side = side_of(mm[0]);
         float* f = &r.group_float[float1 + j];
         f[0] = side[0], f[L] = side[1], f[2 * L] = side[2];
+        f[8 * L] = 2 * side[0], f[9 * L] = 2 * side[1], f[10 * L] = 2 * side[2];
         f[3 * L] = r.muscle_radius[mm[0]], f[4 * L] = r.muscle_bulge[mm[0]];
         if (mm[1] < 0) continue;
         f[5 * L] = r.muscle_radius[mm[1]], f[6 * L] = r.muscle_bulge[mm[1]];

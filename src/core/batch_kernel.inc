@@ -443,6 +443,19 @@ inline V4 perm(const V4& q, VI lane) {
   return {perm(q.w, lane), perm(q.x, lane), perm(q.y, lane), perm(q.z, lane)};
 }
 inline V3 perm(const V3& v, VI lane) { return {perm(v.x, lane), perm(v.y, lane), perm(v.z, lane)}; }
+// v rotated by q, both a lane each, with w = 2v given: three multiply-adds a component.
+inline V3 rotate2(const V4& q, const V3& v, const V3& w) {
+  const V tx = q.y * w.z - q.z * w.y, ty = q.z * w.x - q.x * w.z, tz = q.x * w.y - q.y * w.x;
+  return {v.x + q.w * tx + q.y * tz - q.z * ty, v.y + q.w * ty + q.z * tx - q.x * tz,
+          v.z + q.w * tz + q.x * ty - q.y * tx};
+}
+// a * b with each component as two independent halves: shorter chains down the hierarchy.
+inline V4 mul_short(const V4& a, const V4& b) {
+  return {(a.w * b.w - a.x * b.x) - (a.y * b.y + a.z * b.z),
+          (a.w * b.x + a.x * b.w) + (a.y * b.z - a.z * b.y),
+          (a.w * b.y - a.x * b.z) + (a.y * b.w + a.z * b.x),
+          (a.w * b.z + a.x * b.y) - (a.y * b.x - a.z * b.w)};
+}
 // v rotated by q, both a lane each.
 inline V3 rotate(const V4& q, const V3& v) {
   const V tx = 2.0f * (q.y * v.z - q.z * v.y);
@@ -554,8 +567,9 @@ void run_levels(const BatchRig& rig, const BatchStep& step, const float* cmd, fl
         s = perm(e_above, parent);
       }
     }
-    q = mul(q, V4{load(flexion[l][0]), load(flexion[l][1]), load(flexion[l][2]), load(flexion[l][3])});
-    const V3 d = rotate(q, V3{at(0), at(1), at(2)});
+    q = mul_short(q, V4{load(flexion[l][0]), load(flexion[l][1]), load(flexion[l][2]),
+                        load(flexion[l][3])});
+    const V3 d = rotate2(q, V3{at(0), at(1), at(2)}, V3{at(30), at(31), at(32)});
     const V3 e{s.x + scale * d.x, s.y + scale * d.y, s.z + scale * d.z};
     out.bones(rig, l, q, e, s);
     if (out.has_muscles) {  // for the muscle pass: q (it turns the sides, kept in the rest frame)
@@ -584,7 +598,8 @@ void run_levels(const BatchRig& rig, const BatchStep& step, const float* cmd, fl
     const auto from = [&](int i) { return same ? load(placed[l][i]) : perm(load(placed[l][i]), lane); };
     const V4 q{from(0), from(1), from(2), from(3)};
     const V3 mid{from(4), from(5), from(6)};
-    const V3 side = rotate(q, V3{load(gf), load(gf + L), load(gf + 2 * L)});
+    const V3 side = rotate2(q, V3{load(gf), load(gf + L), load(gf + 2 * L)},
+                            V3{load(gf + 8 * L), load(gf + 9 * L), load(gf + 10 * L)});
     V4 frame{};
     if (out.has_mrot) {
       const auto framed = [&](int c) { return same ? load(flexion[l][c]) : perm(load(flexion[l][c]), lane); };
