@@ -73,14 +73,16 @@ def build_harness():
 
 
 def sinew_figures():
-    run = subprocess.run([BENCH, "--benchmark_filter=^BM_Batch/K[12]/human$",
+    run = subprocess.run([BENCH, "--benchmark_filter=^BM_(Batch|One)/K[12]/human(/one)?(/pose:compact)?$",
                           "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true",
                           "--benchmark_format=json"], check=True, capture_output=True, text=True)
     data = json.loads(run.stdout)
     out = {}
     for b in data["benchmarks"]:
         if b.get("aggregate_name") == "median":
-            out[b["run_name"].split("/")[1]] = b["ns_per_update"] * 1e9  # counters are in seconds
+            # "K1", "K2", "K1/one", "K2/pose:compact", ...: the name without BM_*/ and the model
+            parts = b["run_name"].split("/")
+            out["/".join([parts[1]] + parts[3:])] = b["ns_per_update"] * 1e9  # counters are in s
     return out, data["context"]
 
 
@@ -97,7 +99,7 @@ def main():
     sinew, context = sinew_figures()
     print(f"MuJoCo {mj['mujoco']} mj_kinematics, {mj['njnt']} hinges / {mj['nbody'] - 1} bodies: "
           f"{mj['median_ns']:.0f} ns a character (median of 9)")
-    for k in ("K1", "K2"):
+    for k in sorted(sinew):
         print(f"sinew {k} human (25 bones, 20 hinges, 40 muscles): {sinew[k]:.0f} ns a character "
               f"(median of 5); MuJoCo / sinew = {mj['median_ns'] / sinew[k]:.1f}x")
     if args.json:

@@ -31,24 +31,25 @@ def main():
     print("| case | ISA | ns / character | ns / joint | joint updates / s | characters at 60 Hz a core |")
     print("|---|---|---:|---:|---:|---:|")
     for k, v in b.items():
-        if not k.startswith("BM_Batch/"):
+        if not k.startswith(("BM_Batch/", "BM_One/")):
             continue
-        print(f"| {k[len('BM_Batch/'):]} | {v.get('label', '')} | {ns(k):.0f} | {v['ns_per_joint'] * 1e9:.2f} | "
+        print(f"| {k.split('/', 1)[1]} | {v.get('label', '')} | {ns(k):.0f} | {v['ns_per_joint'] * 1e9:.2f} | "
               f"{v['joint_updates_per_s'] / 1e6:.0f} M | {v['chars_60hz_per_core'] / 1e3:.0f} k |")
     print("\n| memory bound | bytes / character | copy ns / character | update ns / character | update / copy |")
     print("|---|---:|---:|---:|---:|")
     for model in ("human", "centipede"):
-        for k in ("K2", "K3"):
-            copy = f"BM_StreamCopy/{k}/{model}"
-            run = f"BM_Batch/{k}/{model}"
-            print(f"| {k} {model} | {b[run]['bytes_per_update']:.0f} | {ns(copy):.0f} | {ns(run):.0f} | "
-                  f"{ns(run) / ns(copy):.2f} |")
+        for pose in ("", "/pose:compact"):
+            for k in ("K2", "K3"):
+                copy = f"BM_StreamCopy/{k}/{model}{pose}"
+                run = f"BM_Batch/{k}/{model}{pose}"
+                print(f"| {k} {model}{pose} | {b[run]['bytes_per_update']:.0f} | {ns(copy):.0f} | "
+                      f"{ns(run):.0f} | {ns(run) / ns(copy):.2f} |")
     m = mj["mujoco"]
     s = mj["sinew_ns_per_update"]
     print(f"\nMuJoCo {m['mujoco']} mj_kinematics on bench/mujoco/human20.xml ({m['njnt']} hinges, "
           f"{m['nbody'] - 1} bodies): {m['median_ns']:.0f} ns a character (median of 9 runs of 200,000 "
-          f"calls, CPU time); sinew in the same run: K1 {s['K1']:.0f} ns ({m['median_ns'] / s['K1']:.1f}x faster), "
-          f"K2 {s['K2']:.0f} ns ({m['median_ns'] / s['K2']:.1f}x faster).")
+          f"calls, CPU time); sinew in the same run: " +
+          ", ".join(f"{k} {v:.0f} ns ({m['median_ns'] / v:.1f}x faster)" for k, v in sorted(s.items())) + ".")
     print(f"""
 Made with:
 

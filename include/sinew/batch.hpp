@@ -58,6 +58,10 @@ struct BatchRig {
   // axis sin r/2) / 2 sqrt(ab) and Q = (sin r/2, -axis cos r/2) / 2 sqrt(ab).
   std::vector<float> tendon_p;            // (tendons x 4) w x y z
   std::vector<float> tendon_q;            // (tendons x 4) w x y z
+  // 0, 1 or 2 when the tendon's axis is exactly the x, y or z axis (P and Q are zero but there,
+  // as for every bundled tendon): the flexion is then (w, s e_k) and turning q by it takes a
+  // shuffle of q; -1 for any other axis.
+  std::vector<int> tendon_axis_kind;      // (tendons)
   std::vector<int> tendon_muscle_start;   // (tendons) range into tendon_muscles
   std::vector<int> tendon_muscle_count;   // (tendons)
   std::vector<int> tendon_muscles;        // (muscles) grouped by tendon
@@ -65,6 +69,7 @@ struct BatchRig {
   std::vector<float> muscle_sign;              // (muscles) +1 flexes, -1 extends
   std::vector<int> muscle_bone;                // (muscles)
   std::vector<float> muscle_radius;            // (muscles) model units
+  std::vector<float> muscle_radius_bulge;      // (muscles) radius * bulge: r = radius + that * a
   std::vector<float> muscle_bulge;             // (muscles) radius gain per unit activation
   std::vector<float> muscle_side;              // (muscles x 3) unit side in the bone's rest frame
   std::vector<double> muscle_activation_time;  // (muscles) seconds, 0 = instant
@@ -124,7 +129,7 @@ struct BatchRig {
   std::vector<char> group_same_lane;    // (groups) every live lane's bone is in its lane
   // (groups x lanes) where a half's muscle goes in the block layout, as level_offset3
   std::vector<int> group_offset1[2], group_offset3[2], group_offset4[2];
-  // side turned by the rest frame (3), radius and bulge of each half (4), half the second's
+  // side turned by the rest frame (3), radius and radius * bulge of each half (4), half the second's
   // sign against the first's (1), and twice the side (3)
   static constexpr int kGroupFloats = 11;
   std::vector<float> group_float;       // (groups x kGroupFloats x lanes)
@@ -256,6 +261,13 @@ BatchBuffers make_batch_buffers(const BatchRig& rig, int characters);
 // Reads one value of a field back for one character (for tests and engine glue, not hot loops).
 Vec3 batch_vec3(std::span<const float> field, int character, int item, int items);
 Quat batch_quat(std::span<const float> field, int character, int item, int items);
+// What the compact pose leaves out, from what it keeps (for tests and engine glue): a muscle's
+// rotation is its bone's times the bone's rest frame; a bone's start is its parent's end, or for
+// a root the body's transform of its rest start.
+Quat batch_muscle_rotation(const BatchRig& rig, std::span<const float> bone_rotation, int character,
+                           int muscle);
+Vec3 batch_bone_start(const BatchRig& rig, std::span<const float> bone_end, const BodyTransform& body,
+                      int character, int bone);
 // Writes one muscle's command or activation of one character.
 inline void batch_set(std::span<float> field, int character, int muscle, int muscles, float v) {
   field[batch_index(character, muscle, 0, muscles, 1)] = v;

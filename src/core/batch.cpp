@@ -313,9 +313,9 @@ void make_levels(const Rig& rig, const std::vector<int>& depth, BatchRig& r) {
         float* f = &r.group_float[float1 + j];
         f[0] = side[0], f[L] = side[1], f[2 * L] = side[2];
         f[8 * L] = 2 * side[0], f[9 * L] = 2 * side[1], f[10 * L] = 2 * side[2];
-        f[3 * L] = r.muscle_radius[mm[0]], f[4 * L] = r.muscle_bulge[mm[0]];
+        f[3 * L] = r.muscle_radius[mm[0]], f[4 * L] = r.muscle_radius_bulge[mm[0]];
         if (mm[1] < 0) continue;
-        f[5 * L] = r.muscle_radius[mm[1]], f[6 * L] = r.muscle_bulge[mm[1]];
+        f[5 * L] = r.muscle_radius[mm[1]], f[6 * L] = r.muscle_radius_bulge[mm[1]];
         f[7 * L] = 0.5f * pair_sign[g + j];
       }
     }
@@ -361,6 +361,15 @@ BatchRig make_batch_rig(const Rig& rig) {
     const Vec3& ax = rig.tendon_axis[t];
     push(r.tendon_p, {cr, ax.x * sr, ax.y * sr, ax.z * sr});
     push(r.tendon_q, {sr, -ax.x * cr, -ax.y * cr, -ax.z * cr});
+    int kind = -1;  // which coordinate axis, if exactly one: the other components zero as floats
+    for (int k = 0; k < 3; ++k) {
+      bool only = true;
+      for (int j = 0; j < 3; ++j) {
+        if (j != k && (r.tendon_p[4 * t + 1 + j] != 0.0f || r.tendon_q[4 * t + 1 + j] != 0.0f)) only = false;
+      }
+      if (only && kind < 0) kind = k;
+    }
+    r.tendon_axis_kind.push_back(kind);
   }
   r.tendon_muscle_start = rig.tendon_muscle_start;
   r.tendon_muscle_count = rig.tendon_muscle_count;
@@ -368,6 +377,7 @@ BatchRig make_batch_rig(const Rig& rig) {
   for (int m = 0; m < r.muscles; ++m) {
     push(r.muscle_sign, {rig.muscle_sign[m]});
     push(r.muscle_radius, {rig.muscle_radius[m]});
+    push(r.muscle_radius_bulge, {rig.muscle_radius[m] * rig.muscle_bulge[m]});
     push(r.muscle_bulge, {rig.muscle_bulge[m]});
     push(r.muscle_side, {rig.muscle_side[m].x, rig.muscle_side[m].y, rig.muscle_side[m].z});
     push_rotated(r.one_side, rig.bone_rest_frame[rig.muscle_bone[m]] * rig.muscle_side[m]);
@@ -536,6 +546,21 @@ Vec3 batch_vec3(std::span<const float> field, int character, int item, int items
 Quat batch_quat(std::span<const float> field, int character, int item, int items) {
   const auto at = [&](int c) { return field[batch_index(character, item, c, items, 4)]; };
   return Quat(at(0), at(1), at(2), at(3));
+}
+
+Quat batch_muscle_rotation(const BatchRig& rig, std::span<const float> bone_rotation, int character,
+                           int muscle) {
+  const int b = rig.muscle_bone[muscle];
+  const float* f = &rig.bone_rest_frame[4 * b];
+  return batch_quat(bone_rotation, character, b, rig.bones) * Quat(f[0], f[1], f[2], f[3]);
+}
+
+Vec3 batch_bone_start(const BatchRig& rig, std::span<const float> bone_end, const BodyTransform& body,
+                      int character, int bone) {
+  const int p = rig.bone_parent[bone];
+  if (p >= 0) return batch_vec3(bone_end, character, p, rig.bones);
+  const float* s = &rig.bone_root_start[3 * bone];
+  return body.translation + body.scale * (body.rotation * Vec3(s[0], s[1], s[2]));
 }
 
 }  // namespace sinew

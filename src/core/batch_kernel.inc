@@ -149,7 +149,8 @@ void update_lanes(const BatchRig& rig, const BatchStep& step, std::size_t block,
   const float* __restrict const tendon_q = rig.tendon_q.data();
   const float* __restrict const muscle_sign = rig.muscle_sign.data();
   const float* __restrict const muscle_radius = rig.muscle_radius.data();
-  const float* __restrict const muscle_bulge = rig.muscle_bulge.data();
+  const float* __restrict const muscle_radius_bulge = rig.muscle_radius_bulge.data();
+  const int* __restrict const tendon_axis_kind = rig.tendon_axis_kind.data();
   const float* __restrict const one_side = rig.one_side.data();
   const float* __restrict const muscle_side_reuse = rig.bone_muscle_side_reuse.data();
 
@@ -207,11 +208,23 @@ void update_lanes(const BatchRig& rig, const BatchStep& step, std::size_t block,
         const V sh = vsqrt_floor(vmax(factor(2) * factor(3), floor));  // 2 sqrt(ab) sin(w/2)
         // Relaxed (or balanced) muscles hold the rest angle exactly, as solve_tendons does.
         const auto rest = net == 0.0f;
-        const V4 f{rest ? splat(1.0f) : ch * P[0] + sh * Q[0], rest ? V{} : ch * P[1] + sh * Q[1],
-                   rest ? V{} : ch * P[2] + sh * Q[2], rest ? V{} : ch * P[3] + sh * Q[3]};
         // f is unit to a few ulps, so the product is not normalised: the drift down a chain of
         // bones stays far below the 1e-5 the results are held to.
-        q = mul(q, f);
+        const int kind = tendon_axis_kind[t];
+        if (kind >= 0) {
+          // f = (w, s e_k), so q f = w q + s (q e_k), and q e_k is q's components shuffled and
+          // signed: e_x (-x, w, z, -y), e_y (-y, -z, w, x), e_z (-z, y, -x, w).
+          const V w = rest ? splat(1.0f) : ch * P[0] + sh * Q[0];
+          const V sa = rest ? V{} : ch * P[1 + kind] + sh * Q[1 + kind];
+          const V4 e = kind == 0   ? V4{-q.x, q.w, q.z, -q.y}
+                       : kind == 1 ? V4{-q.y, -q.z, q.w, q.x}
+                                   : V4{-q.z, q.y, -q.x, q.w};
+          q = {w * q.w + sa * e.w, w * q.x + sa * e.x, w * q.y + sa * e.y, w * q.z + sa * e.z};
+        } else {
+          const V4 f{rest ? splat(1.0f) : ch * P[0] + sh * Q[0], rest ? V{} : ch * P[1] + sh * Q[1],
+                     rest ? V{} : ch * P[2] + sh * Q[2], rest ? V{} : ch * P[3] + sh * Q[3]};
+          q = mul(q, f);
+        }
       }
 
       const V3 d = rotate_record(q, v);
@@ -231,7 +244,7 @@ void update_lanes(const BatchRig& rig, const BatchStep& step, std::size_t block,
       V3 side{};
       for (int i = bone_muscle_start[b]; i < bone_muscle_start[b] + mc; ++i) {
         const int m = bone_muscles[i];
-        const V rr = scale * muscle_radius[m] * (1.0f + muscle_bulge[m] * load(act + m * W + h));
+        const V rr = scale * (muscle_radius[m] + muscle_radius_bulge[m] * load(act + m * W + h));
         // An antagonist on the same bone reuses the side before it, with its sign in `off`.
         if (muscle_side_reuse[i] == 0.0f) side = rotate_record(q, &one_side[12 * m]);
         const V off = (muscle_side_reuse[i] < 0.0f ? -0.5f : 0.5f) * rr;
@@ -606,12 +619,12 @@ void run_levels(const BatchRig& rig, const BatchStep& step, const float* cmd, fl
       frame = {framed(0), framed(1), framed(2), framed(3)};
     }
     // The first half, then its antagonists on the same side line (half_sign = +-0.5).
-    const V rr = scale * load(gf + 3 * L) * (1.0f + load(gf + 4 * L) * load(&grouped[2 * g * L]));
+    const V rr = scale * (load(gf + 3 * L) + load(gf + 4 * L) * load(&grouped[2 * g * L]));
     const V off = 0.5f * rr;
     out.muscle_group(rig, g, 0, {mid.x + off * side.x, mid.y + off * side.y, mid.z + off * side.z},
                      rr, frame);
     if (rig.group_pairs[g] == 0) continue;
-    const V rr2 = scale * load(gf + 5 * L) * (1.0f + load(gf + 6 * L) * load(&grouped[(2 * g + 1) * L]));
+    const V rr2 = scale * (load(gf + 5 * L) + load(gf + 6 * L) * load(&grouped[(2 * g + 1) * L]));
     const V off2 = load(gf + 7 * L) * rr2;
     out.muscle_group(rig, g, 1, {mid.x + off2 * side.x, mid.y + off2 * side.y, mid.z + off2 * side.z},
                      rr2, frame);

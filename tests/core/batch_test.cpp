@@ -549,6 +549,17 @@ TEST(Batch, CompactPoseMatchesTheFullOne) {
         ASSERT_LE(std::abs(compact.muscle_radius[i] - full.muscle_radius[i]), 2 * t) << path << " " << k;
       }
     }
+    // What it leaves out follows from what it keeps.
+    for (int k = 0; k < kCharacters; ++k) {
+      for (int b = 0; b < br.bones; ++b) {
+        ASSERT_LE(glm::length(batch_bone_start(br, compact.bone_end, crowd.body[k], k, b) -
+                              batch_vec3(full.bone_start, k, b, br.bones)), 2 * tol * crowd.body[k].scale);
+      }
+      for (int m = 0; m < br.muscles; ++m) {
+        ASSERT_LE(quat_distance(batch_muscle_rotation(br, compact.bone_rotation, k, m),
+                                batch_quat(full.muscle_rotation, k, m, br.muscles)), 2e-5);
+      }
+    }
     EXPECT_TRUE(std::all_of(compact.bone_start.begin(), compact.bone_start.end(), [](float x) { return x == -7.0f; }));
     EXPECT_TRUE(std::all_of(compact.muscle_rotation.begin(), compact.muscle_rotation.end(),
                             [](float x) { return x == -7.0f; }));
