@@ -29,6 +29,7 @@ struct BoneDesc {
   Attr<std::string> parent;             // "" for a root bone
   Attr<std::optional<Vec3>> start;      // model units; required for roots, implied for children
   Attr<Vec3> end;                       // model units
+  Attr<std::optional<double>> radius;   // capsule radius for physics, model units; else derived
   SourceLoc loc;                        // the element
   bool broken = false;
 };

@@ -42,6 +42,7 @@ struct Rig {
   std::vector<Vec3> bone_rest_start;      // (bones) model units
   std::vector<Vec3> bone_rest_end;        // (bones) model units
   std::vector<double> bone_length;        // (bones) model units, > 0
+  std::vector<double> bone_radius;        // (bones) given capsule radius, model units; 0: none
   std::vector<Quat> bone_rest_frame;      // (bones) shortest arc from +x to the rest direction
 
   // Tendons, in declaration order.

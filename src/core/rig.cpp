@@ -133,6 +133,12 @@ class Compiler {
         error(b.end.loc, "end must be three finite numbers within +-1e9 model units");
         good = false;
       }
+      if (b.radius.value && !(*b.radius.value > 0 && *b.radius.value <= kMaxCoordinate)) {
+        error(b.radius.loc, "bone '" + b.id.value + "' radius is " + num_str(*b.radius.value) +
+                                "; it must be > 0 and at most 1e9 model units, or left out to "
+                                "take its muscles' thickness");
+        good = false;
+      }
       const double length = good ? glm::length(b.end.value - start) : 0.0;
       if (good && !(length > kMinLength)) {
         error(b.end.loc, "bone '" + b.id.value + "' has zero length: its end (" +
@@ -147,6 +153,7 @@ class Compiler {
       rig_.bone_rest_start.push_back(start);
       rig_.bone_rest_end.push_back(good ? b.end.value : start);
       rig_.bone_length.push_back(length);
+      rig_.bone_radius.push_back(good && b.radius.value ? *b.radius.value : 0.0);
       rig_.bone_rest_frame.push_back(
           good ? shortest_arc(Vec3(1, 0, 0), (b.end.value - start) / length) : Quat(1, 0, 0, 0));
       bone_good_.push_back(good);

@@ -351,7 +351,7 @@ SkeletonDesc read_skeleton_body(Document& doc, pugi::xml_node root, const std::s
   read_version(doc, top);
   top.children({"bone", "tendon", "muscle"}, [&](pugi::xml_node n, const std::string& tag) {
     if (tag == "bone") {
-      Element e(doc, n, {"id", "parent", "start", "end"});
+      Element e(doc, n, {"id", "parent", "start", "end", "radius"});
       BoneDesc b;
       b.loc = e.loc();
       b.id = e.id("id", true);
@@ -361,6 +361,7 @@ SkeletonDesc read_skeleton_body(Document& doc, pugi::xml_node root, const std::s
       e.vector(end, "end", true);
       b.end.loc = end.loc;
       b.end.value = end.value.value_or(Vec3(0.0));
+      e.optional_number(b.radius, "radius");
       b.broken = e.broken();
       e.no_children();
       desc.bones.push_back(std::move(b));

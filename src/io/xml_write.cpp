@@ -54,6 +54,7 @@ std::string write_skeleton_xml(const SkeletonDesc& d) {
     if (!b.parent.value.empty()) set(n, "parent", b.parent.value);
     if (b.start.value) set(n, "start", vec(*b.start.value));
     set(n, "end", vec(b.end.value));
+    if (b.radius.value) set(n, "radius", number(*b.radius.value));
   }
   for (const TendonDesc& t : d.tendons) {
     pugi::xml_node n = root.append_child("tendon");

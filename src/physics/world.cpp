@@ -236,13 +236,15 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
   ch.drive_flex.assign(r.tendon_count(), 0.0);
   ch.drive_ext.assign(r.tendon_count(), 0.0);
 
-  // Capsule radius: given, else the bone's thickest relaxed muscle, else a neighbour's.
+  // Capsule radius: the scene's, else the model's (a bone's radius attribute), else the bone's
+  // thickest relaxed muscle, else a neighbour's.
   std::vector<double> own(n, 0.0), radius(n, 0.0);
   for (int m = 0; m < r.muscle_count(); ++m) {
     own[r.muscle_bone[m]] = std::max(own[r.muscle_bone[m]], r.muscle_radius[m]);
   }
   for (int b = 0; b < n; ++b) {
     double rad = b < static_cast<int>(def.radius.size()) ? def.radius[b] : 0.0;
+    if (!(rad > 0.0)) rad = r.bone_radius[b];
     if (!(rad > 0.0)) rad = own[b];
     if (!(rad > 0.0)) {
       const int p = r.bone_parent[b];

@@ -30,6 +30,7 @@ void expect_same(const SkeletonDesc& a, const SkeletonDesc& b) {
     EXPECT_EQ(a.bones[i].parent.value, b.bones[i].parent.value);
     EXPECT_EQ(a.bones[i].start.value, b.bones[i].start.value) << a.bones[i].id.value;
     EXPECT_EQ(a.bones[i].end.value, b.bones[i].end.value) << a.bones[i].id.value;
+    EXPECT_EQ(a.bones[i].radius.value, b.bones[i].radius.value) << a.bones[i].id.value;
   }
   ASSERT_EQ(a.tendons.size(), b.tendons.size());
   for (std::size_t i = 0; i < a.tendons.size(); ++i) {
@@ -109,6 +110,7 @@ TEST(XmlWrite, AwkwardValuesComeBackExactly) {
   root.id.value = "a";
   root.start.value = Vec3(1.0 / 3, -0.0, 1e-300);
   root.end.value = Vec3(std::nextafter(1.0, 2.0), 123456789.125, -2.5e-7);
+  root.radius.value = 0.1 + 0.2;  // a bone's capsule radius, given
   BoneDesc child;
   child.id.value = "b";
   child.parent.value = "a";

@@ -59,6 +59,30 @@ double worst_hinge_tilt(const World& w, int c) {
   return worst;
 }
 
+// A bone's radius attribute is its capsule's radius: a thick stick rests on it, a thin one on its
+// own, and a scene's radius still overrides the model's.
+TEST(PhysicsWorld, ABonesRadiusAttributeIsItsCapsule) {
+  const auto thick = rig_from(R"(<skeleton name="stick" version="1">
+  <bone id="stick" start="0 0 0" end="1 0 0" radius="0.2"/>
+</skeleton>)");
+  ASSERT_NE(thick, nullptr);
+  EXPECT_EQ(thick->bone_radius[0], 0.2);
+  for (const double scene_radius : {0.0, 0.08}) {
+    World w;
+    CharacterDef def;
+    def.body.translation = Vec3(0, 0.3, 0);
+    if (scene_radius > 0) def.radius = {scene_radius};
+    const int c = w.add_character(thick, def).value();
+    const double expected = scene_radius > 0 ? scene_radius : 0.2;
+    EXPECT_EQ(w.bone_radius(c, 0), expected);
+    for (int k = 0; k < 240 * 2; ++k) ASSERT_TRUE(w.step().ok());
+    EXPECT_NEAR(w.bone_center(c, 0).y, expected, 1e-3);  // resting on its capsule
+  }
+  World w;
+  const int c = w.add_character(rig_from(kStickXml), CharacterDef{}).value();
+  EXPECT_EQ(w.bone_radius(c, 0), 0.05);  // no muscles, no attribute: the default
+}
+
 TEST(PhysicsWorld, FreeFallMatchesHalfGTSquared) {
   PhysicsSettings set;
   set.ground = false;
