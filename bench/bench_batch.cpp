@@ -108,7 +108,7 @@ void BM_One(benchmark::State& bench, const char* model, Pose pose,
   std::uniform_real_distribution<float> u(0, 1);
   for (float& c : command) c = u(rng);
   for (float& c : other) c = u(rng);
-  sinew::OnePose out{start, end, rotation, center, radius, muscle_rotation};
+  sinew::OnePose out{start, end, rotation, center, muscle_rotation, radius};
   if (pose == kCompact) out.bone_start = out.muscle_rotation = {};
   sinew::BodyTransform body;
   body.rotation = sinew::Quat(std::cos(0.3), 0, std::sin(0.3), 0);

@@ -302,10 +302,14 @@ Status Session::set_physics(bool on) {
   def.tone = tone_;
   Result<int> c = world->add_character(skeleton_.shared_rig(), def);
   if (!c) return c.errors();
-  // Start from this skeleton's pose exactly: the same commands and activations, then physics.
+  // Start from this skeleton's pose exactly: the same commands and the same activations, even
+  // where a muscle is still catching up on its command, so nothing jumps; then physics.
   Skeleton& driver = world->skeleton(0);
-  for (int m = 0; m < rig().muscle_count(); ++m) (void)driver.contract(m, skeleton_.state().command[m]);
-  driver.update(1e9);  // activations settle on the commands (the kinematic pose shown)
+  for (int m = 0; m < rig().muscle_count(); ++m) {
+    (void)driver.contract(m, skeleton_.state().command[m]);
+    (void)driver.set_activation(m, skeleton_.state().activation[m]);
+  }
+  driver.hold(0.0);  // tendons and bones from those activations: the kinematic pose shown
   world->reset_pose(0);
   world->set_mode(0, Mode::physics);
   world_ = std::move(world);

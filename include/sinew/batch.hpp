@@ -77,9 +77,9 @@ struct BatchRig {
   std::vector<int> bone_muscle_start;          // (bones) range into bone_muscles
   std::vector<int> bone_muscle_count;          // (bones)
   std::vector<int> bone_muscles;               // (muscles) muscle indices grouped by bone
-  // (muscles, as bone_muscles) +1 or -1 when this muscle's side is exactly that of the one
-  // before it on the bone (or its negative: a flexor and its extensor), so one rotation serves
-  // both; 0 when it is turned on its own.
+  // (muscles, as bone_muscles) +1 or -1 when this muscle's side is exactly that of the last
+  // muscle before it on the bone that was turned (or its negative: a flexor and its extensor),
+  // so one rotation serves both; 0 when it is turned on its own.
   std::vector<float> bone_muscle_side_reuse;
 
   // The one-character kernel's rotated constants, 12 floats an item: v as x y z 0, then 2v in
@@ -156,15 +156,15 @@ BatchStep make_batch_step(const BatchRig& rig, double dt);
 //                    the ellipsoids; empty (both) skips them
 //   muscle_rotation  every muscle on a bone shares rotation[bone] * rest_frame[bone]
 // An ellipsoid's semi-axes are (half its bone's length * body.scale, r, r) with r its radius.
-// The compact pose (end, rotation, centre, radius) is what a crowd renderer needs and writes
-// less than half the bytes of the full one, so twice as many characters stay in cache.
+// The compact pose (end, rotation, centre, radius) is the whole pose in 41 % fewer bytes (the
+// human: 1,340 against 2,280), so 1.7 times as many characters stay in cache.
 struct BatchPose {
   std::span<float> bone_start;       // (bones x 3) world units; optional
   std::span<float> bone_end;         // (bones x 3) world units
   std::span<float> bone_rotation;    // (bones x 4) w x y z, world rotation from the rest pose
   std::span<float> muscle_center;    // (muscles x 3) world units; optional, with muscle_radius
-  std::span<float> muscle_radius;    // (muscles x 1) world units, bulged by activation
   std::span<float> muscle_rotation;  // (muscles x 4) w x y z, local +x along the bone; optional
+  std::span<float> muscle_radius;    // (muscles x 1) world units, bulged by activation
 };
 
 // What the characters are told to do.
@@ -189,11 +189,13 @@ enum class BatchIsa { best, baseline, avx2 };
 const char* batch_isa_name(BatchIsa isa = BatchIsa::best);
 
 // Updates n characters: activations, tendons, bones, muscles, as sinew::update followed by
-// bone_segments and muscle_ellipsoids for each character. Allocates nothing. A block holding one
-// character (a crowd of one, or the last of 16k + 1) takes a kernel of its own that runs along
-// the character's bones with 4-float vectors, instead of a pass of the lane kernel. threads > 1 splits
-// the blocks over that many OpenMP threads (0 = OpenMP's default); the result is bit-identical
-// whatever the thread count, since each block is computed the same way by whichever thread.
+// bone_segments and muscle_ellipsoids for each character. Allocates nothing (it uses up to about
+// 60 KB of stack). A block holding one character (a crowd of one, or the last of 16k + 1) takes
+// the level kernel (batch_update_one) when the pose leaves out muscle rotations and the CPU has
+// AVX2, a pass of the 8-lane kernel when it asks for them, and without AVX2 a kernel that runs
+// along the bones with 4-float vectors. threads > 1 splits the blocks over that many OpenMP
+// threads (0 = OpenMP's default); the result is bit-identical whatever the thread count, since
+// which kernel runs a block, and how, depends only on the block, the rig and the pose's fields.
 void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
                   const BatchInput& in, const BatchPose& out, int threads = 1,
                   BatchIsa isa = BatchIsa::best);
@@ -208,8 +210,8 @@ struct OnePose {
   std::span<float> bone_end;         // (bones x 3)
   std::span<float> bone_rotation;    // (bones x 4)
   std::span<float> muscle_center;    // (muscles x 3) optional, with muscle_radius
-  std::span<float> muscle_radius;    // (muscles)
   std::span<float> muscle_rotation;  // (muscles x 4) optional
+  std::span<float> muscle_radius;    // (muscles)
 };
 
 struct OneInput {
@@ -220,8 +222,8 @@ struct OneInput {
 
 // One character of the rig: what batch_update does for a crowd of one, into OnePose's records.
 // On CPUs with AVX2, for rigs with at most 8 bones at any depth (every bundled model), it runs a
-// depth of the hierarchy a vector (BatchRig::level_*); otherwise bone by bone. Allocates nothing;
-// matches the single-skeleton path as batch_update does.
+// depth of the hierarchy a vector (BatchRig::level_*); otherwise bone by bone. Allocates nothing
+// (up to about 60 KB of stack); matches the single-skeleton path as batch_update does.
 void batch_update_one(const BatchRig& rig, const BatchStep& step, const OneInput& in,
                       const OnePose& out, BatchIsa isa = BatchIsa::best);
 

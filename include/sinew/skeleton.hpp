@@ -30,6 +30,10 @@ class Skeleton {
   Status release(std::string_view muscle);
   void release(int muscle);
   void release_all();
+  // Sets a muscle's activation as it stands now (in [0, 1]); from there it follows its command
+  // at the next update, as if it had got there by itself. For handing a pose over exactly, as
+  // a ragdoll taking over a skeleton whose muscles are still catching up.
+  Status set_activation(int muscle, double a);
   // Whether contract() holds the muscle (over any clip), and the command it holds.
   bool overridden(int muscle) const { return overridden_[muscle] != 0; }
   double override_value(int muscle) const { return override_value_[muscle]; }

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <utility>
 
@@ -77,6 +79,27 @@ namespace base {
 }  // namespace
 #undef SINEW_BATCH_VL
 
+#if defined(__AVX2__)
+// Built for AVX2 or more by -march (SINEW_NATIVE): no run-time dispatch, so the level kernel
+// comes from an 8-lane copy of the baseline.
+#define SINEW_BATCH_VL 8
+#define SINEW_BATCH_PERMUTE 1
+#if defined(__AVX512VL__)
+#define SINEW_BATCH_MASK512 1
+#endif
+namespace {
+namespace base8 {
+#include "batch_kernel.inc"
+}  // namespace base8
+}  // namespace
+#undef SINEW_BATCH_MASK512
+#undef SINEW_BATCH_PERMUTE
+#undef SINEW_BATCH_VL
+#define SINEW_BATCH_BASE_LEVELS base8::update_levels, base8::update_one_records, base8::update_one_levels
+#else
+#define SINEW_BATCH_BASE_LEVELS nullptr, base::update_one_records, nullptr
+#endif
+
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX2__)
 // The same kernel for AVX2 + FMA and for AVX-512, picked at run time: more lanes an
 // instruction and fused multiply-adds on the CPUs that have them, with no -march at build time.
@@ -148,14 +171,13 @@ struct Dispatch {
 
 Dispatch baseline_dispatch() {
 #if defined(__AVX512F__)
-  const Isa b{base::update_block, base::VL, "baseline (avx512 by -march)", base::update_one, nullptr,
-                base::update_one_records};
+  const Isa b{base::update_block, base::VL, "baseline (avx512 by -march)", base::update_one,
+                SINEW_BATCH_BASE_LEVELS};
 #elif defined(__AVX2__)
-  const Isa b{base::update_block, base::VL, "baseline (avx2 by -march)", base::update_one, nullptr,
-                base::update_one_records};
+  const Isa b{base::update_block, base::VL, "baseline (avx2 by -march)", base::update_one,
+                SINEW_BATCH_BASE_LEVELS};
 #else
-  const Isa b{base::update_block, base::VL, "baseline", base::update_one, nullptr,
-                base::update_one_records};
+  const Isa b{base::update_block, base::VL, "baseline", base::update_one, SINEW_BATCH_BASE_LEVELS};
 #endif
   return {b, b};
 }
@@ -412,7 +434,8 @@ BatchRig make_batch_rig(const Rig& rig) {
   // Breadth first: every bone at depth d before any at depth d + 1.
   std::vector<int> depth(r.bones, 0);
   for (int b = 0; b < r.bones; ++b) {
-    if (r.bone_parent[b] >= 0) depth[b] = depth[r.bone_parent[b]] + 1;  // parents come first
+    SINEW_ASSERT(r.bone_parent[b] < b);  // a compiled rig's parents come first (rig.hpp)
+    if (r.bone_parent[b] >= 0) depth[b] = depth[r.bone_parent[b]] + 1;
     r.one_order.push_back(b);
   }
   std::stable_sort(r.one_order.begin(), r.one_order.end(),
@@ -439,6 +462,7 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
                   const BatchInput& in, const BatchPose& out, int threads, BatchIsa isa) {
   SINEW_ASSERT(characters >= 0 && threads >= 0);
   SINEW_ASSERT(step.rise.size() == static_cast<std::size_t>(rig.muscles));
+  SINEW_ASSERT(step.fall.size() == static_cast<std::size_t>(rig.muscles));
   SINEW_ASSERT(in.command.empty() || in.command.size() == batch_size(characters, rig.muscles, 1));
   SINEW_ASSERT(in.activation.size() == batch_size(characters, rig.muscles, 1));
   SINEW_ASSERT(in.body.empty() || in.body.size() == static_cast<std::size_t>(characters));
@@ -499,6 +523,7 @@ void batch_update_one(const BatchRig& rig, const BatchStep& step, const OneInput
     return f.size() == static_cast<std::size_t>(items) * components;
   };
   SINEW_ASSERT(step.rise.size() == static_cast<std::size_t>(rig.muscles));
+  SINEW_ASSERT(step.fall.size() == static_cast<std::size_t>(rig.muscles));
   SINEW_ASSERT(in.command.empty() || in.command.size() == static_cast<std::size_t>(rig.muscles));
   SINEW_ASSERT(size(in.activation, rig.muscles, 1));
   SINEW_ASSERT(out.bone_start.empty() || size(out.bone_start, rig.bones, 3));
@@ -513,11 +538,11 @@ void batch_update_one(const BatchRig& rig, const BatchStep& step, const OneInput
 }
 
 BatchPose BatchBuffers::pose() {
-  return {bone_start, bone_end, bone_rotation, muscle_center, muscle_radius, muscle_rotation};
+  return {bone_start, bone_end, bone_rotation, muscle_center, muscle_rotation, muscle_radius};
 }
 
 BatchPose BatchBuffers::compact_pose() {
-  return {{}, bone_end, bone_rotation, muscle_center, muscle_radius, {}};
+  return {{}, bone_end, bone_rotation, muscle_center, {}, muscle_radius};
 }
 
 BatchInput BatchBuffers::input(std::span<const BodyTransform> body) {

@@ -262,6 +262,13 @@ void update_lanes(const BatchRig& rig, const BatchStep& step, std::size_t block,
 using F4 = float __attribute__((vector_size(16)));
 using I4 = int __attribute__((vector_size(16)));
 
+// yes ? a : b exactly, by a bit mask: no branch to mispredict where the choice is random.
+inline float pick(bool yes, float a, float b) {
+  const std::uint32_t m = 0u - static_cast<std::uint32_t>(yes);
+  return std::bit_cast<float>((std::bit_cast<std::uint32_t>(a) & m) |
+                              (std::bit_cast<std::uint32_t>(b) & ~m));
+}
+
 inline F4 f4(const float* p) {
   F4 v;
   std::memcpy(&v, p, sizeof v);
@@ -322,13 +329,14 @@ void one_along(const BatchRig& rig, const BatchStep& step, const float* cmd, flo
   const int M = rig.muscles, B = rig.bones;
   (void)B;
   if (cmd != nullptr) {
-    // Rising or falling by arithmetic, not a branch: commands cross activations at random, and
-    // a mispredicted branch a muscle would cost more than the rest of its work.
+    // Rising or falling by a bit mask, not a branch: commands cross activations at random, and
+    // a mispredicted branch a muscle would cost more than the rest of its work. The rate is
+    // exactly rise or fall, as the other kernels pick it.
     const float* const rise = step.rise.data();
     const float* const fall = step.fall.data();
     for (int m = 0; m < M; ++m) {
-      const float c = cmd[m * CS], a = act[m * CS], r = rise[m], f = fall[m];
-      act[m * CS] = c + (a - c) * (f + (r - f) * static_cast<float>(c > a));
+      const float c = cmd[m * CS], a = act[m * CS];
+      act[m * CS] = c + (a - c) * pick(c > a, rise[m], fall[m]);
     }
   }
   const bool muscles = center != nullptr;
@@ -392,7 +400,7 @@ void one_along(const BatchRig& rig, const BatchStep& step, const float* cmd, flo
     const F4 r = mrot ? qmul(q, f4(&rig.bone_rest_frame[4 * b])) : F4{};
     for (int j = rig.bone_muscle_start[b]; j < rig.bone_muscle_start[b] + mc; ++j) {
       const int m = rig.bone_muscles[j];
-      const float rr = scale * rig.muscle_radius[m] * (1.0f + rig.muscle_bulge[m] * act[m * CS]);
+      const float rr = scale * (rig.muscle_radius[m] + rig.muscle_radius_bulge[m] * act[m * CS]);
       put3(center + m * 3 * CS, mid + (0.5f * rr) * turn.apply(&rig.one_side[12 * m]));
       radius[m * CS] = rr;
       if (mrot) put4(mrot + m * 4 * CS, r);
@@ -400,7 +408,8 @@ void one_along(const BatchRig& rig, const BatchStep& step, const float* cmd, flo
   }
 }
 
-void update_one(const BatchRig& rig, const BatchStep& step, std::size_t block, int /*lanes*/,
+[[maybe_unused]] void update_one(const BatchRig& rig, const BatchStep& step, std::size_t block,
+                                 int /*lanes*/,
                 const BatchInput& in, const BatchPose& out, const BlockBody& body) {
   const int M = rig.muscles, B = rig.bones;
   const bool muscles = !out.muscle_center.empty();
@@ -518,12 +527,13 @@ void run_levels(const BatchRig& rig, const BatchStep& step, const float* cmd, fl
   const int* const tap_slot = rig.muscle_tap_slot.data();
   const int* const group_slot = rig.muscle_group_slot.data();
   if (cmd != nullptr) {
-    // Rising or falling by arithmetic, not a branch (see update_one).
+    // Rising or falling by a bit mask, not a branch (see one_along); vectorised where the
+    // activations are contiguous.
     const float* const rise = step.rise.data();
     const float* const fall = step.fall.data();
-    for (int m = 0; m < M; ++m) {  // vectorised where the activations are contiguous
-      const float c = cmd[m * stride], a = act[m * stride], r = rise[m], f = fall[m];
-      act[m * stride] = c + (a - c) * (c > a ? r : f);
+    for (int m = 0; m < M; ++m) {
+      const float c = cmd[m * stride], a = act[m * stride];
+      act[m * stride] = c + (a - c) * pick(c > a, rise[m], fall[m]);
     }
   }
   for (int m = 0; m < M; ++m) tap[tap_slot[m]] = grouped[group_slot[m]] = act[m * stride];
@@ -768,7 +778,7 @@ void update_some(std::integer_sequence<int, Ns...>, const BatchRig& rig, const B
   ((lanes == (Ns + 1) * VL ? update_lanes<Ns + 1>(rig, step, block, in, out, body) : void()), ...);
 }
 
-void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block, int lanes,
+[[maybe_unused]] void update_block(const BatchRig& rig, const BatchStep& step, std::size_t block, int lanes,
                   const BatchInput& in, const BatchPose& out, const BlockBody& body) {
   update_some(std::make_integer_sequence<int, W / VL>{}, rig, step, block, lanes, in, out, body);
 }

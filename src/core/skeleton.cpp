@@ -53,6 +53,16 @@ void Skeleton::release(int muscle) {
 
 void Skeleton::release_all() { std::fill(overridden_.begin(), overridden_.end(), 0); }
 
+Status Skeleton::set_activation(int muscle, double a) {
+  SINEW_ASSERT(muscle >= 0 && muscle < rig_->muscle_count());
+  if (!(a >= 0.0 && a <= 1.0)) {
+    return Diagnostic{"", {}, "activation of muscle '" + rig_->muscle_id[muscle] + "' is " +
+                                  std::to_string(a) + "; it must lie in [0, 1]"};
+  }
+  state_.activation[muscle] = a;
+  return {};
+}
+
 Status Skeleton::play(std::shared_ptr<const Clip> clip, double start) {
   SINEW_ASSERT(clip != nullptr);
   for (int m : clip->track_muscle) {

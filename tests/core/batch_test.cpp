@@ -323,7 +323,7 @@ struct OneBuffers {
         rotation(4 * r.bones), center(3 * r.muscles), radius(r.muscles),
         muscle_rotation(4 * r.muscles) {}
   OnePose pose(bool compact) {
-    OnePose p{start, end, rotation, center, radius, muscle_rotation};
+    OnePose p{start, end, rotation, center, muscle_rotation, radius};
     if (compact) p.bone_start = p.muscle_rotation = {};
     return p;
   }
@@ -442,7 +442,9 @@ std::string star_xml(int children) {
 }
 
 // A zigzag chain of `bones` bones, a tendon and a flexor at each joint: deeper than the level
-// kernel takes, and longer than the one-character kernels keep on their stack.
+// kernel takes. (Float error grows along a chain, about with its length squared against a
+// tolerance that grows with its size: at 600 bones it reaches 1e-5 of the model's size, so the
+// tests stay at 100; a rig with more bones than the kernels keep on their stack is a wide one.)
 std::string chain_xml(int bones) {
   std::string x = R"(<skeleton name="zigzag" version="1"><bone id="b0" start="0 0 0" end="0.05 0.1 0"/>)";
   for (int i = 1; i < bones; ++i) {
@@ -456,21 +458,107 @@ std::string chain_xml(int bones) {
   return x + "</skeleton>";
 }
 
+// Two roots; one tendon pulled by 12 muscles, nine of them on one bone (more than a vector of
+// them), several flexors on the same side (the same side, not antagonists); and a rig with no
+// muscles or tendons at all.
+std::string odd_xml() {
+  std::string x = R"(<skeleton name="odd" version="1">
+  <bone id="a" start="0 0 0" end="0 1 0"/>
+  <bone id="b" parent="a" end="0.5 1.8 0"/>
+  <bone id="r2" start="2 0 0" end="2 1 0"/>
+  <bone id="c" parent="r2" end="2.4 1.9 0.2"/>
+  <tendon id="ab" start="a" end="b" min_angle="20" max_angle="180"/>
+  <tendon id="rc" start="r2" end="c" min_angle="30" max_angle="180"/>
+  <muscle id="g" bone="c" tendon="rc" bulge="2"/>)";
+  for (int i = 0; i < 12; ++i) {
+    x += "<muscle id=\"m" + std::to_string(i) + "\" bone=\"" + (i < 9 ? "a" : "b") +
+         "\" tendon=\"ab\" action=\"" + (i % 3 == 2 ? "extend" : "flex") + "\" radius=\"" +
+         std::to_string(0.02 + 0.01 * i) + "\" activation_time=\"" + std::to_string(0.02 * (i % 4)) + "\"/>";
+  }
+  return x + "</skeleton>";
+}
+
+TEST(BatchOne, OddRigsMatchTheSingleSkeletonPath) {
+  const auto odd = test::rig_from(odd_xml());
+  ASSERT_NE(odd, nullptr);
+  const BatchRig br = make_batch_rig(*odd);
+  EXPECT_TRUE(br.level_fits);
+  EXPECT_EQ(br.level_taps, 12);
+  check_one(*odd, "odd");
+  if (HasFatalFailure()) return;
+  const auto bare = test::rig_from(R"(<skeleton name="bare" version="1">
+  <bone id="a" start="0 0 0" end="0 1 0"/><bone id="b" parent="a" end="1 1 0"/>
+</skeleton>)");
+  ASSERT_NE(bare, nullptr);
+  check_one(*bare, "bare");
+}
+
+// The same rigs through batch_update: a full block and a block of one, with the compact pose and
+// the full one, commands and given activations; and a crowd of none.
+TEST(Batch, OddRigsMatchTheSingleSkeletonPath) {
+  const auto rig = test::rig_from(odd_xml());
+  ASSERT_NE(rig, nullptr);
+  const BatchRig br = make_batch_rig(*rig);
+  for (bool given : {false, true}) {
+    std::mt19937 rng(13);
+    constexpr int kCharacters = kBatchLanes + 1;
+    Crowd crowd = make_crowd(*rig, kCharacters, rng);
+    BatchBuffers buf = make_batch_buffers(br, kCharacters), compact = make_batch_buffers(br, kCharacters);
+    const BatchStep step = make_batch_step(br, 1.0 / 60);
+    for (int i = 0; i < 20; ++i) {
+      for (int k = 0; k < kCharacters; ++k) {
+        for (int m = 0; m < rig->muscle_count(); ++m) {
+          const double v = random_command(rng);
+          (given ? crowd.state[k].activation : crowd.state[k].command)[m] = v;
+          batch_set(given ? buf.activation : buf.command, k, m, br.muscles, static_cast<float>(v));
+          batch_set(given ? compact.activation : compact.command, k, m, br.muscles, static_cast<float>(v));
+        }
+        if (given) {
+          solve_tendons(*rig, crowd.state[k]);
+          update_bones(*rig, crowd.state[k]);
+        } else {
+          update(*rig, crowd.state[k], step.dt);
+        }
+      }
+      BatchInput in = buf.input(crowd.body), in_compact = compact.input(crowd.body);
+      if (given) in.command = in_compact.command = {};
+      batch_update(br, step, kCharacters, in, buf.pose());
+      batch_update(br, step, kCharacters, in_compact, compact.compact_pose());
+    }
+    expect_same_pose(*rig, br, buf, crowd, given ? "odd given" : "odd", BatchIsa::best);
+    if (HasFatalFailure()) return;
+    for (int k = 0; k < kCharacters; ++k) {
+      for (int m = 0; m < br.muscles; ++m) {
+        ASSERT_LE(glm::length(batch_vec3(compact.muscle_center, k, m, br.muscles) -
+                              batch_vec3(buf.muscle_center, k, m, br.muscles)), 1e-5 * model_size(*rig) * crowd.body[k].scale)
+            << k << " " << rig->muscle_id[m];
+      }
+    }
+  }
+  BatchBuffers none = make_batch_buffers(br, 0);
+  batch_update(br, make_batch_step(br, 1.0 / 60), 0, none.input(), none.pose());  // nothing to do
+  EXPECT_TRUE(none.bone_end.empty());
+}
+
 TEST(BatchOne, RigsTheLevelKernelCannotTakeFallBack) {
   const auto star = test::rig_from(star_xml(10));
   ASSERT_NE(star, nullptr);
   EXPECT_FALSE(make_batch_rig(*star).level_fits);
   check_one(*star, "star");
   if (HasFatalFailure()) return;
-  const auto deep = test::rig_from(chain_xml(600));
+  const auto deep = test::rig_from(chain_xml(100));
   ASSERT_NE(deep, nullptr);
   EXPECT_FALSE(make_batch_rig(*deep).level_fits);
   check_one(*deep, "zigzag");
+  if (HasFatalFailure()) return;
+  const auto big = test::rig_from(star_xml(520));  // more bones than kOneMaxBones (512)
+  ASSERT_NE(big, nullptr);
+  check_one(*big, "big star");
 }
 
 // The same rigs through batch_update, whose block of one character takes the same fallbacks.
 TEST(Batch, WideAndDeepRigsMatchTheSingleSkeletonPath) {
-  for (const std::string& xml : {star_xml(10), chain_xml(600)}) {
+  for (const std::string& xml : {star_xml(10), chain_xml(100), star_xml(520)}) {
     const auto rig = test::rig_from(xml);
     ASSERT_NE(rig, nullptr);
     const BatchRig br = make_batch_rig(*rig);

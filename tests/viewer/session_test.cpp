@@ -305,6 +305,25 @@ TEST(ViewerPhysics, SwitchingOnKeepsThePose) {
   EXPECT_LT(std::hypot(placed.x - root.x, placed.z - root.z), 0.5);
 }
 
+// A muscle still catching up on its command when physics comes on: the ragdoll starts from the
+// pose shown, not from where the muscle would settle.
+TEST(ViewerPhysics, SwitchingOnMidContractionKeepsThePose) {
+  auto s = open_or_fail(test::models_dir() + "/human.xml");
+  ASSERT_TRUE(s);
+  const int biceps = s->rig().muscle_index.find("biceps_l");
+  ASSERT_GE(biceps, 0);
+  ASSERT_GT(s->rig().muscle_activation_time[biceps], 0.0);
+  s->set_command(biceps, 1.0);
+  s->step(1.0 / 60);  // a sixtieth of a second into a 0.06 s rise
+  const double a = s->skeleton().state().activation[biceps];
+  ASSERT_GT(a, 0.05);
+  ASSERT_LT(a, 0.9);
+  const std::vector<Vec3> before = s->skeleton().state().end;
+  ASSERT_TRUE(s->set_physics(true));
+  const std::span<const BoneSegment> bones = s->world()->bones(0);
+  for (std::size_t b = 0; b < before.size(); ++b) EXPECT_LT(glm::length(bones[b].end - before[b]), 1e-9) << b;
+}
+
 TEST(ViewerPhysics, AThrownBallFliesAndAGrabbedLimbFollows) {
   auto s = open_or_fail(test::models_dir() + "/human.xml");
   ASSERT_TRUE(s);
