@@ -45,7 +45,6 @@ struct BatchRig {
   std::vector<float> bone_offset;      // (bones x 3) rest end - rest start, model units
   std::vector<float> bone_root_start;  // (bones x 3) rest start, model units (used by roots)
   std::vector<float> bone_rest_frame;  // (bones x 4) w x y z, +x to the rest direction
-  std::vector<float> bone_half_length; // (bones) model units
 
   // Joint angle w from the target length c through the half-angle identities: cos^2(w/2) =
   // (a+b-c)(a+b+c)/4ab and sin^2(w/2) = (c-a+b)(c+a-b)/4ab. Each factor is linear in c and
@@ -70,8 +69,6 @@ struct BatchRig {
   std::vector<int> muscle_bone;                // (muscles)
   std::vector<float> muscle_radius;            // (muscles) model units
   std::vector<float> muscle_radius_bulge;      // (muscles) radius * bulge: r = radius + that * a
-  std::vector<float> muscle_bulge;             // (muscles) radius gain per unit activation
-  std::vector<float> muscle_side;              // (muscles x 3) unit side in the bone's rest frame
   std::vector<double> muscle_activation_time;  // (muscles) seconds, 0 = instant
   std::vector<double> muscle_deactivation_time;  // (muscles) seconds, 0 = instant
   std::vector<int> bone_muscle_start;          // (bones) range into bone_muscles
@@ -85,7 +82,7 @@ struct BatchRig {
   // The one-character kernel's rotated constants, 12 floats an item: v as x y z 0, then 2v in
   // z x y and in y z x order (0 last), the forms q v q* takes as two cross products.
   std::vector<float> one_offset;  // (bones x 12) bone_offset
-  std::vector<float> one_side;    // (muscles x 12) muscle_side turned by the bone's rest frame
+  std::vector<float> one_side;    // (muscles x 12) the rig's muscle_side turned by the rest frame
   // The bones breadth first (parents before children, each depth together), so the bones it
   // runs through one after another are independent and overlap in the CPU.
   std::vector<int> one_order;     // (bones)

@@ -277,9 +277,9 @@ void make_levels(const Rig& rig, const std::vector<int>& depth, BatchRig& r) {
     // the same) of another's on its bone, as a flexor's and its extensor's are, rides in the same
     // lane as that one in the group's second half, so the pair shares one rotation.
     r.level_group_start.push_back(static_cast<int>(r.level_group_width.size()));
-    const auto side_of = [&](int m) {
-      const Vec3 v = rig.bone_rest_frame[rig.muscle_bone[m]] * rig.muscle_side[m];
-      return std::array<float, 3>{static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+    const auto side_of = [&](int m) {  // as the kernels turn it (one_side)
+      const float* v = &r.one_side[12 * m];
+      return std::array<float, 3>{v[0], v[1], v[2]};
     };
     std::vector<std::array<int, 2>> pairs, singles;  // (first, second or -1)
     std::vector<float> pair_sign;
@@ -364,7 +364,6 @@ BatchRig make_batch_rig(const Rig& rig) {
     push(r.bone_offset, {o.x, o.y, o.z});
     push(r.bone_root_start, {s.x, s.y, s.z});
     push(r.bone_rest_frame, {f.w, f.x, f.y, f.z});
-    push(r.bone_half_length, {0.5 * rig.bone_length[b]});
     push_rotated(r.one_offset, o);
   }
   for (int t = 0; t < r.tendons; ++t) {
@@ -400,8 +399,6 @@ BatchRig make_batch_rig(const Rig& rig) {
     push(r.muscle_sign, {rig.muscle_sign[m]});
     push(r.muscle_radius, {rig.muscle_radius[m]});
     push(r.muscle_radius_bulge, {rig.muscle_radius[m] * rig.muscle_bulge[m]});
-    push(r.muscle_bulge, {rig.muscle_bulge[m]});
-    push(r.muscle_side, {rig.muscle_side[m].x, rig.muscle_side[m].y, rig.muscle_side[m].z});
     push_rotated(r.one_side, rig.bone_rest_frame[rig.muscle_bone[m]] * rig.muscle_side[m]);
   }
   r.muscle_bone = rig.muscle_bone;

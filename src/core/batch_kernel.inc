@@ -318,6 +318,10 @@ constexpr int kOneMaxBones = 512;
 struct LevelBody {
   float t[3], r[4], s;
 };
+// A block's first lane's body (a block of one character).
+inline LevelBody lane0_body(const BlockBody& b) {
+  return {{b.t[0][0], b.t[1][0], b.t[2][0]}, {b.r[0][0], b.r[1][0], b.r[2][0], b.r[3][0]}, b.s[0]};
+}
 
 // One character along its bones (update_one and, for one character's own arrays, the fallback
 // of batch_update_one): CS is the distance between an item's components, W in the block layout
@@ -327,7 +331,6 @@ void one_along(const BatchRig& rig, const BatchStep& step, const float* cmd, flo
                const LevelBody& body, float* start, float* end, float* rot, float* center,
                float* radius, float* mrot) {
   const int M = rig.muscles, B = rig.bones;
-  (void)B;
   if (cmd != nullptr) {
     // Rising or falling by a bit mask, not a branch: commands cross activations at random, and
     // a mispredicted branch a muscle would cost more than the rest of its work. The rate is
@@ -413,9 +416,7 @@ void one_along(const BatchRig& rig, const BatchStep& step, const float* cmd, flo
                 const BatchInput& in, const BatchPose& out, const BlockBody& body) {
   const int M = rig.muscles, B = rig.bones;
   const bool muscles = !out.muscle_center.empty();
-  const LevelBody lb{{body.t[0][0], body.t[1][0], body.t[2][0]},
-                     {body.r[0][0], body.r[1][0], body.r[2][0], body.r[3][0]},
-                     body.s[0]};
+  const LevelBody lb = lane0_body(body);
   one_along<W>(rig, step, in.command.empty() ? nullptr : in.command.data() + block * M * W,
                in.activation.data() + block * M * W, lb,
                out.bone_start.empty() ? nullptr : out.bone_start.data() + block * B * 3 * W,
@@ -684,9 +685,7 @@ void update_levels(const BatchRig& rig, const BatchStep& step, std::size_t block
                                                    : nullptr;
   o.has_muscles = muscles;
   o.has_mrot = o.mrot != nullptr;
-  const LevelBody lb{{body.t[0][0], body.t[1][0], body.t[2][0]},
-                     {body.r[0][0], body.r[1][0], body.r[2][0], body.r[3][0]},
-                     body.s[0]};
+  const LevelBody lb = lane0_body(body);
   run_levels<W>(rig, step, in.command.empty() ? nullptr : in.command.data() + block * M * W,
                 in.activation.data() + block * M * W, lb, o);
 }
