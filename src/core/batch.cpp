@@ -490,9 +490,10 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
     const int live = std::min(W, characters - k * W);
     const Isa& isa_k = live <= W / 2 ? d.half : d.full;
     const int lanes = (live + isa_k.vl - 1) / isa_k.vl * isa_k.vl;
-    // A block of one character: the level kernel where it runs (and the pose leaves out the
-    // muscles' rotations, which cost it more scattered stores than a lane pass), the bone-by-bone
-    // kernel where it does not; both measured faster than a lane pass (bench_batch, K1).
+    // A block of one character: the level kernel where it runs and the pose leaves out the
+    // muscles' rotations; a lane pass where the pose asks for them (their scattered stores cost
+    // the level kernel more); the bone-by-bone kernel where there is no level kernel (faster
+    // there than a lane pass). Measured by bench_batch's K1 cases.
     const bool one = live == 1;
     const bool levels = rig.level_fits && isa_k.levels != nullptr;
     const Kernel kernel = !one                                         ? isa_k.kernel
