@@ -171,6 +171,31 @@ Crowd make_crowd(const Rig& rig, int n, std::mt19937& rng) {
   return c;
 }
 
+// One step's random values for every muscle of every character, in order: commands (given:
+// activations) into the single-skeleton states, which then step by dt (given: solve from the
+// activations), and into each of the batch buffers.
+void random_step(const Rig& rig, const BatchRig& br, Crowd& crowd,
+                 std::initializer_list<BatchBuffers*> buffers, std::mt19937& rng, bool given,
+                 double dt) {
+  for (std::size_t k = 0; k < crowd.state.size(); ++k) {
+    State& s = crowd.state[k];
+    for (int m = 0; m < rig.muscle_count(); ++m) {
+      const double v = random_command(rng);
+      (given ? s.activation : s.command)[m] = v;
+      for (BatchBuffers* b : buffers) {
+        batch_set(given ? b->activation : b->command, static_cast<int>(k), m, br.muscles,
+                  static_cast<float>(v));
+      }
+    }
+    if (given) {
+      solve_tendons(rig, s);
+      update_bones(rig, s);
+    } else {
+      update(rig, s, dt);
+    }
+  }
+}
+
 // Random commands over many steps, for every bundled model: the batch against sinew::update
 // followed by bone_segments and muscle_ellipsoids, character by character.
 TEST(Batch, MatchesTheSingleSkeletonPathOnEveryBundledModel) {
@@ -225,15 +250,7 @@ TEST(Batch, GivenActivationsMatchTheSingleSkeletonPath) {
       BatchBuffers buf = make_batch_buffers(br, kCharacters);
       const BatchStep step = make_batch_step(br, 1.0 / 60);
       for (int i = 0; i < 20; ++i) {
-        for (int k = 0; k < kCharacters; ++k) {
-          for (int m = 0; m < rig->muscle_count(); ++m) {
-            const double a = random_command(rng);
-            crowd.state[k].activation[m] = a;
-            batch_set(buf.activation, k, m, br.muscles, static_cast<float>(a));
-          }
-          solve_tendons(*rig, crowd.state[k]);
-          update_bones(*rig, crowd.state[k]);
-        }
+        random_step(*rig, br, crowd, {&buf}, rng, true, step.dt);
         BatchInput in = buf.input(crowd.body);
         in.command = {};
         batch_update(br, step, kCharacters, in, buf.pose(), 1, isa);
@@ -506,20 +523,7 @@ TEST(Batch, OddRigsMatchTheSingleSkeletonPath) {
     BatchBuffers buf = make_batch_buffers(br, kCharacters), compact = make_batch_buffers(br, kCharacters);
     const BatchStep step = make_batch_step(br, 1.0 / 60);
     for (int i = 0; i < 20; ++i) {
-      for (int k = 0; k < kCharacters; ++k) {
-        for (int m = 0; m < rig->muscle_count(); ++m) {
-          const double v = random_command(rng);
-          (given ? crowd.state[k].activation : crowd.state[k].command)[m] = v;
-          batch_set(given ? buf.activation : buf.command, k, m, br.muscles, static_cast<float>(v));
-          batch_set(given ? compact.activation : compact.command, k, m, br.muscles, static_cast<float>(v));
-        }
-        if (given) {
-          solve_tendons(*rig, crowd.state[k]);
-          update_bones(*rig, crowd.state[k]);
-        } else {
-          update(*rig, crowd.state[k], step.dt);
-        }
-      }
+      random_step(*rig, br, crowd, {&buf, &compact}, rng, given, step.dt);
       BatchInput in = buf.input(crowd.body), in_compact = compact.input(crowd.body);
       if (given) in.command = in_compact.command = {};
       batch_update(br, step, kCharacters, in, buf.pose());
@@ -569,14 +573,7 @@ TEST(Batch, WideAndDeepRigsMatchTheSingleSkeletonPath) {
       BatchBuffers buf = make_batch_buffers(br, kCharacters);
       const BatchStep step = make_batch_step(br, 1.0 / 60);
       for (int i = 0; i < 20; ++i) {
-        for (int k = 0; k < kCharacters; ++k) {
-          for (int m = 0; m < rig->muscle_count(); ++m) {
-            const double c = random_command(rng);
-            crowd.state[k].command[m] = c;
-            batch_set(buf.command, k, m, br.muscles, static_cast<float>(c));
-          }
-          update(*rig, crowd.state[k], step.dt);
-        }
+        random_step(*rig, br, crowd, {&buf}, rng, false, step.dt);
         batch_update(br, step, kCharacters, buf.input(crowd.body), buf.pose(), 1, isa);
       }
       expect_same_pose(*rig, br, buf, crowd, rig->name, isa);
