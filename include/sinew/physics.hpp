@@ -258,6 +258,10 @@ class World {
   double angular(int b1, int b2, const Vec3& corr, double alpha, double max_lambda = -1.0);
   void contact(int b, const Vec3& point, const Vec3& normal, double depth, double friction,
                int other, const Vec3& other_point);
+  // A patch of count <= 8 points with one normal (a box's face on a box), solved together from
+  // one state with each point taking its share, so that a symmetric hit stays symmetric.
+  void contact_patch(int b, int other, const Vec3& normal, int count, const Vec3* on_b,
+                     const Vec3* on_other, const double* depth, double friction);
   double flexion(int c, int t) const;
   // Whether tendon t's flexion lies surely (by more than 1e-6 rad) inside its limits, without
   // the arc tangent: a pass with no drive to apply needs no angle then.
@@ -280,7 +284,9 @@ class World {
     Vec3 rb, ro, normal;     // offsets from the centres, unit normal toward body
     double lambda;           // normal position multiplier of the solve, kg m
     double friction;
+    int patch;               // points of its patch from this one on (1: a single point)
   };
+  void patch_velocities(const Contact* patch, int count, double h);
   std::vector<Contact> contacts_;
   // Broad phase, refreshed each substep: bounding boxes of bodies and of groups (a character's
   // bones, or one projectile), m.

@@ -117,6 +117,123 @@ Vec3 segment_near_box(const Vec3& a, const Vec3& b, const Vec3& center, const Qu
   return s;
 }
 
+// Two boxes that touch: the contact normal (unit, from a toward b) and up to eight points, each
+// a point of b's that lies inside a, the matching point on a's surface and the depth.
+struct BoxBoxHit {
+  Vec3 normal{0.0};
+  int count = 0;
+  Vec3 on_b[8], on_a[8];
+  double depth[8];
+};
+
+// The separating-axis test over the 15 axes of two boxes (3 + 3 face normals and the 9 cross
+// products of their edges; Gottschalk et al. 1996, "OBBTree"). The axis of least overlap names
+// the contact: a face of one box, whose neighbour's nearest face is clipped to it (as the
+// reference and incident faces of Box2D's and ODE's box solvers), or a pair of edges, whose
+// closest points touch. Face axes win near-ties (within 5 % and 0.1 mm), so that resting boxes keep one
+// reference face from step to step.
+bool box_box(const Vec3& ca, const Quat& qa, const Vec3& ha, const Vec3& cb, const Quat& qb,
+             const Vec3& hb, BoxBoxHit& hit) {
+  const glm::dmat3 Ra = glm::mat3_cast(qa), Rb = glm::mat3_cast(qb);  // columns: the axes
+  const Vec3 d = cb - ca;
+  auto extent = [](const glm::dmat3& R, const Vec3& h, const Vec3& L) {
+    return h.x * std::abs(glm::dot(R[0], L)) + h.y * std::abs(glm::dot(R[1], L)) +
+           h.z * std::abs(glm::dot(R[2], L));
+  };
+  // Faces: a's (0-2), then b's (3-5).
+  double face_overlap = 1e300;
+  int face = -1;
+  for (int k = 0; k < 6; ++k) {
+    const Vec3 L = k < 3 ? Ra[k] : Rb[k - 3];
+    const double o = extent(Ra, ha, L) + extent(Rb, hb, L) - std::abs(glm::dot(d, L));
+    if (o < 0.0) return false;
+    // b's face only when clearly better: a steady choice between near-equal faces.
+    const bool better = k < 3 ? o < face_overlap : o < 0.95 * face_overlap - 1e-4;
+    if (better) face_overlap = o, face = k;
+  }
+  double edge_overlap = 1e300;
+  int edge_a = -1, edge_b = -1;
+  Vec3 edge_axis(0.0);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      Vec3 L = glm::cross(Ra[i], Rb[j]);
+      const double len = glm::length(L);
+      if (len < 1e-6) continue;  // parallel edges: the face axes cover them
+      L /= len;
+      const double o = extent(Ra, ha, L) + extent(Rb, hb, L) - std::abs(glm::dot(d, L));
+      if (o < 0.0) return false;
+      if (o < edge_overlap) edge_overlap = o, edge_a = i, edge_b = j, edge_axis = L;
+    }
+  }
+  hit.count = 0;
+  if (edge_a >= 0 && edge_overlap < 0.95 * face_overlap - 1e-4) {
+    const Vec3 n = glm::dot(d, edge_axis) < 0.0 ? -edge_axis : edge_axis;
+    // Each box's edge along its axis that lies furthest toward the other box.
+    Vec3 pa = ca, pb = cb;
+    for (int k = 0; k < 3; ++k) {
+      if (k != edge_a) pa += (glm::dot(Ra[k], n) > 0.0 ? ha[k] : -ha[k]) * Ra[k];
+      if (k != edge_b) pb += (glm::dot(Rb[k], n) < 0.0 ? hb[k] : -hb[k]) * Rb[k];
+    }
+    const Vec3 ea = ha[edge_a] * Ra[edge_a], eb = hb[edge_b] * Rb[edge_b];
+    Vec3 on_a, on_b;
+    segments_closest(pa - ea, pa + ea, pb - eb, pb + eb, on_a, on_b);
+    hit.normal = n;
+    hit.on_a[0] = on_a;
+    hit.on_b[0] = on_b;
+    hit.depth[0] = edge_overlap;
+    hit.count = 1;
+    return true;
+  }
+  // A face: the reference box's face toward the other (incident) box.
+  const bool a_ref = face < 3;
+  const glm::dmat3& R = a_ref ? Ra : Rb;
+  const glm::dmat3& I = a_ref ? Rb : Ra;
+  const Vec3 &cr = a_ref ? ca : cb, &ci = a_ref ? cb : ca;
+  const Vec3 &hr = a_ref ? ha : hb, &hi = a_ref ? hb : ha;
+  const int k = face % 3;
+  const Vec3 n_ref = glm::dot(ci - cr, R[k]) < 0.0 ? -R[k] : R[k];  // toward the incident box
+  // The incident face: the incident box's face most nearly against n_ref.
+  int j = 0;
+  for (int m = 1; m < 3; ++m) {
+    if (std::abs(glm::dot(I[m], n_ref)) > std::abs(glm::dot(I[j], n_ref))) j = m;
+  }
+  const Vec3 face_center = ci + (glm::dot(I[j], n_ref) > 0.0 ? -hi[j] : hi[j]) * I[j];
+  const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+  const Vec3 u = hi[j1] * I[j1], v = hi[j2] * I[j2];
+  Vec3 poly[8] = {face_center + u + v, face_center - u + v, face_center - u - v,
+                  face_center + u - v};
+  int count = 4;
+  // Sutherland-Hodgman against the four sides of the reference face.
+  for (int side = 0; side < 4 && count > 0; ++side) {
+    const Vec3 axis = (side & 1 ? -1.0 : 1.0) * R[(k + 1 + side / 2) % 3];
+    const double limit = hr[(k + 1 + side / 2) % 3] + glm::dot(axis, cr);
+    Vec3 out[8];
+    int kept = 0;
+    for (int m = 0; m < count; ++m) {
+      const Vec3 &p = poly[m], &q = poly[(m + 1) % count];
+      const double dp = glm::dot(axis, p) - limit, dq = glm::dot(axis, q) - limit;
+      if (dp <= 0.0 && kept < 8) out[kept++] = p;
+      if (((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) && kept < 8) {
+        out[kept++] = p + (dp / (dp - dq)) * (q - p);
+      }
+    }
+    count = kept;
+    for (int m = 0; m < count; ++m) poly[m] = out[m];
+  }
+  const double plane = glm::dot(n_ref, cr) + hr[k];
+  hit.normal = a_ref ? n_ref : -n_ref;
+  for (int m = 0; m < count; ++m) {
+    const double depth = plane - glm::dot(n_ref, poly[m]);
+    if (depth <= 0.0) continue;
+    const Vec3 on_ref = poly[m] + depth * n_ref;
+    hit.on_b[hit.count] = a_ref ? poly[m] : on_ref;
+    hit.on_a[hit.count] = a_ref ? on_ref : poly[m];
+    hit.depth[hit.count] = depth;
+    ++hit.count;
+  }
+  return hit.count > 0;
+}
+
 }  // namespace
 
 World::World(const PhysicsSettings& settings) : settings_(settings) {
@@ -678,7 +795,35 @@ void World::contact(int b, const Vec3& point, const Vec3& normal, double depth, 
   // The normal push only; friction acts on velocities (contact_velocities), since a positional
   // friction pass here, solved contact by contact, makes resting bodies creep.
   const double lambda = positional(other, ro, b, rb, normal * depth, 0.0);
-  contacts_.push_back({b, other, rb, ro, normal, lambda, friction});
+  contacts_.push_back({b, other, rb, ro, normal, lambda, friction, 1});
+}
+
+void World::contact_patch(int b, int other, const Vec3& n, int count, const Vec3* on_b,
+                          const Vec3* on_other, const double* depth, double friction) {
+  // Jacobi within the patch: every point's multiplier from the same state, each applied at
+  // 1/count (the points share one push; Gauss-Seidel point by point would turn a box that was
+  // hit squarely).
+  SINEW_ASSERT(count >= 1 && count <= 8);
+  const bool move_b = b_.inv_mass[b] > 0.0, move_o = other >= 0 && b_.inv_mass[other] > 0.0;
+  Vec3 push(0.0), turn_b(0.0), turn_o(0.0);
+  for (int k = 0; k < count; ++k) {
+    const Vec3 rb = on_b[k] - b_.x[b];
+    const Vec3 ro = other >= 0 ? on_other[k] - b_.x[other] : Vec3(0.0);
+    const double w = generalized_inv_mass(b, rb, n) + generalized_inv_mass(other, ro, n);
+    const double lambda = w > 0.0 ? depth[k] / w / count : 0.0;
+    push += lambda * n;
+    turn_b += lambda * glm::cross(rb, n);
+    turn_o += lambda * glm::cross(ro, n);
+    contacts_.push_back({b, other, rb, ro, n, lambda, friction, count - k});
+  }
+  if (move_b) {
+    b_.x[b] += push * b_.inv_mass[b];
+    turn(b_.q[b], inv_inertia_times(b, turn_b));
+  }
+  if (move_o) {
+    b_.x[other] -= push * b_.inv_mass[other];
+    turn(b_.q[other], -inv_inertia_times(other, turn_o));
+  }
 }
 
 void World::solve_contacts(double /*h*/) {
@@ -725,6 +870,13 @@ void World::solve_contacts(double /*h*/) {
                   std::sqrt(X.friction * mu_self), -1, bh.surface);
         }
       };
+      if (kind == kBox) {  // box against box: the separating axes, as between two bodies
+        BoxBoxHit bb;
+        if (!box_box(X.center, X.rotation, X.half, b_.x[i], b_.q[i], b_.half[i], bb)) continue;
+        contact_patch(i, -1, bb.normal, bb.count, bb.on_b, bb.on_a, bb.depth,
+                      std::sqrt(X.friction * mu_self));
+        continue;
+      }
       for_probe(hit);
       if (kind == kCapsule) {
         const Vec3 a = bone_axis_world(i) * b_.half_length[i];
@@ -835,7 +987,12 @@ bool World::pair_contact(int i, int j) {
     contact(j, cj - n * b_.radius[j], n, sum - len, mu, i, ci + n * b_.radius[i]);
     return true;
   }
-  if (ki == kBox && kj == kBox) return false;  // box-box between bodies is left out
+  if (ki == kBox && kj == kBox) {
+    BoxBoxHit hit;
+    if (!box_box(b_.x[i], b_.q[i], b_.half[i], b_.x[j], b_.q[j], b_.half[j], hit)) return false;
+    contact_patch(j, i, hit.normal, hit.count, hit.on_b, hit.on_a, hit.depth, mu);
+    return true;
+  }
   const int box = ki == kBox ? i : j, other = ki == kBox ? j : i;
   Vec3 c = b_.x[other];
   if (b_.shape[other] == kCapsule) {
@@ -865,8 +1022,50 @@ void World::velocity_impulse(int b1, const Vec3& r1, int b2, const Vec3& r2, con
 // Müller et al. 2020, 3.6: contacts end with no normal velocity (no restitution), removing both
 // the approach that the position pass left and the push-out it added; then Coulomb friction
 // stops the sliding as far as the normal impulse allows.
+void World::patch_velocities(const Contact* patch, int count, double h) {
+  // As contact_velocities, point by point, but Jacobi within the patch (see contact_patch): a
+  // few rounds, each computing every point's impulse from the same velocities and applying a
+  // 1/count share. No rolling resistance: a flat patch does not roll.
+  Vec3 impulse[8];
+  double budget[8];  // friction impulse each point may still give: mu times its normal impulse
+  for (int m = 0; m < count; ++m) budget[m] = patch[m].friction * patch[m].lambda / h;
+  for (int round = 0; round < 4; ++round) {
+    for (int m = 0; m < count; ++m) {
+      const Contact& k = patch[m];
+      const Vec3 vr = point_velocity(k.body, k.rb) -
+                      (k.other >= 0 ? point_velocity(k.other, k.ro) : Vec3(0.0));
+      const double vn = glm::dot(vr, k.normal);
+      const double w = generalized_inv_mass(k.other, k.ro, k.normal) +
+                       generalized_inv_mass(k.body, k.rb, k.normal);
+      impulse[m] = Vec3(0.0);
+      if (w <= 0.0) continue;
+      const double jn = -vn / w / count;
+      impulse[m] = jn * k.normal;
+      const Vec3 vt = vr - k.normal * vn;
+      const double speed = glm::length(vt);
+      if (speed < kTiny) continue;
+      const Vec3 t = vt / speed;
+      const double wt =
+          generalized_inv_mass(k.other, k.ro, t) + generalized_inv_mass(k.body, k.rb, t);
+      budget[m] += k.friction * std::max(jn, 0.0);
+      const double jt = std::min(speed / wt / count, budget[m]);
+      budget[m] -= jt;
+      impulse[m] -= jt * t;
+    }
+    for (int m = 0; m < count; ++m) {
+      velocity_impulse(patch[m].other, patch[m].ro, patch[m].body, patch[m].rb, impulse[m]);
+    }
+  }
+}
+
 void World::contact_velocities(double h) {
-  for (const Contact& k : contacts_) {
+  for (std::size_t index = 0; index < contacts_.size(); ++index) {
+    const Contact& k = contacts_[index];
+    if (k.patch > 1) {
+      patch_velocities(&k, k.patch, h);
+      index += static_cast<std::size_t>(k.patch) - 1;
+      continue;
+    }
     auto relative = [&] {
       return point_velocity(k.body, k.rb) -
              (k.other >= 0 ? point_velocity(k.other, k.ro) : Vec3(0.0));

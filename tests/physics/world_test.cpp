@@ -445,4 +445,152 @@ TEST(PhysicsWorld, SelfCollisionStopsABoneFoldingThroughAnother) {
 }
 
 }  // namespace
+// How deep the corners of box b reach into box a, m (0 when none is inside).
+double corner_depth(const World::ProjectileView& a, const World::ProjectileView& b) {
+  double worst = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+    const Vec3 corner = b.position + b.rotation * (s * b.half);
+    const Vec3 local = glm::conjugate(a.rotation) * (corner - a.position);
+    const Vec3 gap = a.half - glm::abs(local);
+    worst = std::max(worst, std::min({gap.x, gap.y, gap.z}));
+  }
+  return worst;
+}
+
+// Angular momentum (kg m^2/s) of every projectile about the origin.
+Vec3 angular_momentum(const World& w) {
+  Vec3 l(0.0);
+  for (int k = 0; k < w.projectile_count(); ++k) {
+    const World::ProjectileView p = w.projectile(k);
+    Vec3 inertia;  // principal moments, local
+    if (p.kind == BodyDef::Kind::box) {
+      const Vec3 e2 = 4.0 * p.half * p.half;
+      inertia = p.mass / 12.0 * Vec3(e2.y + e2.z, e2.x + e2.z, e2.x + e2.y);
+    } else {
+      inertia = Vec3(0.4 * p.mass * p.radius * p.radius);
+    }
+    const Vec3 spin_local = glm::conjugate(p.rotation) * p.angular_velocity;
+    l += p.mass * glm::cross(p.position, p.velocity) + p.rotation * (inertia * spin_local);
+  }
+  return l;
+}
+
+BodyDef crate(const Vec3& half, double mass, const Vec3& position, const Vec3& velocity,
+              const Quat& rotation = Quat(1, 0, 0, 0)) {
+  BodyDef d;
+  d.kind = BodyDef::Kind::box;
+  d.half = half;
+  d.mass = mass;
+  d.position = position;
+  d.velocity = velocity;
+  d.rotation = rotation;
+  return d;
+}
+
+TEST(PhysicsBoxes, ABoxDroppedOnABoxComesToRestOnItsTop) {
+  World w;
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.3, 0.2, 0.3), 20.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
+  const Quat turned = glm::angleAxis(glm::radians(30.0), Vec3(0, 1, 0));
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.2, 0.1, 0.2), 5.0, Vec3(0.05, 0.8, 0), Vec3(0.0), turned)).ok());
+  double deepest = 0.0;
+  for (int k = 0; k < 480; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    deepest = std::max(deepest, corner_depth(w.projectile(0), w.projectile(1)));
+  }
+  const auto low = w.projectile(0), top = w.projectile(1);
+  EXPECT_NEAR(low.position.y, 0.2, 1e-3);                   // on the ground
+  EXPECT_NEAR(top.position.y, 0.4 + 0.1, 1e-3);             // on the lower box's top, not in it
+  EXPECT_NEAR(std::abs(glm::dot(top.rotation * Vec3(0, 1, 0), Vec3(0, 1, 0))), 1.0, 1e-4);  // flat
+  EXPECT_LT(deepest, 2e-3);
+  EXPECT_LT(w.kinetic_energy(), 1e-4);
+}
+
+TEST(PhysicsBoxes, AWideBoxBalancesOnANarrowPedestal) {
+  // No corner of the wide box touches the pedestal: only its face does.
+  World w;
+  w.add_box({Vec3(0, 0.5, 0), Quat(1, 0, 0, 0), Vec3(0.1, 0.5, 0.1), 0.8});
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.5, 0.05, 0.5), 10.0, Vec3(0, 1.2, 0), Vec3(0.0))).ok());
+  for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_NEAR(w.projectile(0).position.y, 1.05, 1e-3);
+  EXPECT_LT(w.kinetic_energy(), 1e-4);
+}
+
+TEST(PhysicsBoxes, EqualBoxesMeetingHeadOnStopWithoutSpinningOrSinkingIn) {
+  PhysicsSettings set;
+  set.ground = false;
+  set.gravity = Vec3(0.0);
+  World w(set);
+  const Vec3 half(0.2);
+  ASSERT_TRUE(w.add_body(crate(half, 3.0, Vec3(-0.5, 0, 0), Vec3(4, 0, 0))).ok());
+  ASSERT_TRUE(w.add_body(crate(half, 3.0, Vec3(0.5, 0, 0), Vec3(-4, 0, 0))).ok());
+  double deepest = 0.0;
+  for (int k = 0; k < 240; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    deepest = std::max({deepest, corner_depth(w.projectile(0), w.projectile(1)),
+                        corner_depth(w.projectile(1), w.projectile(0))});
+  }
+  for (int b = 0; b < 2; ++b) {
+    EXPECT_LT(glm::length(w.projectile(b).velocity), 1e-6) << b;  // no restitution: both stop
+    EXPECT_LT(glm::length(w.projectile(b).angular_velocity), 1e-6) << b;
+    EXPECT_NEAR(w.projectile(b).position.y, 0.0, 1e-9) << b;
+  }
+  EXPECT_NEAR(w.projectile(1).position.x - w.projectile(0).position.x, 0.4, 1e-3);
+  EXPECT_LT(deepest, 5e-3);  // a substep's travel at most
+}
+
+TEST(PhysicsBoxes, AnOffsetHitConservesMomentumAndLeavesTheBoxesApart) {
+  PhysicsSettings set;
+  set.ground = false;
+  set.gravity = Vec3(0.0);
+  World w(set);
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.2), 3.0, Vec3(-0.6, 0.15, 0), Vec3(6, 0, 0))).ok());
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.2, 0.3, 0.25), 8.0, Vec3(0.4, -0.1, 0.05), Vec3(-1, 0, 0))).ok());
+  const Vec3 p0 = w.momentum(), l0 = angular_momentum(w);
+  const double e0 = w.kinetic_energy();
+  Vec3 l_after(0.0);
+  for (int k = 0; k < 240; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    if (k == 23) l_after = angular_momentum(w);  // the hit is over by 0.1 s
+  }
+  EXPECT_LT(glm::length(w.momentum() - p0), 0.01 * glm::length(p0));
+  // The contact forces are equal and opposite along one line: no torque on the pair either.
+  // (Measured just after the hit: a free non-cubic box then keeps its spin, not its angular
+  // momentum, as the solver has no gyroscopic term.)
+  EXPECT_LT(glm::length(l_after - l0), 0.01 * glm::length(l0));
+  EXPECT_LT(w.kinetic_energy(), e0);  // an inelastic hit only loses energy
+  const auto a = w.projectile(0), b = w.projectile(1);
+  EXPECT_LT(corner_depth(a, b), 1e-3);
+  EXPECT_LT(corner_depth(b, a), 1e-3);
+  // The hit pushed the heavy box along the light one's path, and turned both.
+  EXPECT_GT(b.velocity.x, 0.0);
+  EXPECT_GT(glm::length(b.angular_velocity), 1.0);
+}
+
+TEST(PhysicsBoxes, CrossedEdgesMeetAtTheirMiddlesAndPushStraight) {
+  // Edge on edge: a box turned 45 degrees about z (an edge along z on top) under one turned 45
+  // degrees about x (an edge along x below). The edges cross on the line of the centres, so the
+  // push runs through both centres: no spin.
+  PhysicsSettings set;
+  set.ground = false;
+  set.gravity = Vec3(0.0);
+  World w(set);
+  const double reach = 0.2 * std::sqrt(2.0);  // centre to edge
+  const Quat about_z = glm::angleAxis(glm::radians(45.0), Vec3(0, 0, 1));
+  const Quat about_x = glm::angleAxis(glm::radians(45.0), Vec3(1, 0, 0));
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.2), 2.0, Vec3(0, 0, 0), Vec3(0, 2, 0), about_z)).ok());
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.2), 2.0, Vec3(0, 2 * reach + 0.2, 0), Vec3(0, -2, 0), about_x)).ok());
+  double closest = 1e9;
+  for (int k = 0; k < 240; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    closest = std::min(closest, w.projectile(1).position.y - w.projectile(0).position.y);
+  }
+  for (int b = 0; b < 2; ++b) {
+    EXPECT_LT(glm::length(w.projectile(b).velocity), 1e-6) << b;
+    EXPECT_LT(glm::length(w.projectile(b).angular_velocity), 1e-6) << b;
+  }
+  EXPECT_GT(closest, 2 * reach - 5e-3);  // the edges met and did not pass through each other
+  EXPECT_LT(w.projectile(1).position.y - w.projectile(0).position.y, 2 * reach + 1e-3);
+}
+
 }  // namespace sinew
