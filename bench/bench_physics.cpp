@@ -52,22 +52,50 @@ void BM_RagdollStep(benchmark::State& bench) {
 }
 BENCHMARK(BM_RagdollStep)->Arg(1)->Arg(100)->Unit(benchmark::kMillisecond);
 
-// A living human standing on its feet: joint drives, balance and ground contacts every step.
+// A living human standing on flat feet (the shins' flexors lift the toes until the soles are
+// level, as in tests/physics), the world's only body. It stands for several seconds and then
+// loses its balance, so every 2 s of steps it is stood up again (not timed).
+struct Standing {
+  sinew::World world;
+  int character;
+  int steps = 0;
+  explicit Standing(const sinew::PhysicsSettings& set) : world(set) {
+    sinew::CharacterDef def;
+    def.body.translation = sinew::Vec3(0, 0.03, 0);
+    character = world.add_character(human(), def).value();
+    stand_up();
+  }
+  void stand_up() {
+    sinew::Skeleton& s = world.skeleton(character);
+    if (!s.contract("tibialis_anterior_l", 0.9) || !s.contract("tibialis_anterior_r", 0.9)) std::abort();
+    s.update(0.0);
+    world.reset_pose(character);
+    steps = 0;
+  }
+  void step(benchmark::State& bench) {
+    if (++steps > 480) {
+      bench.PauseTiming();
+      stand_up();
+      bench.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(world.step());
+  }
+};
+
+// Joint drives, balance and ground contacts under the feet every step.
 void BM_StandingRagdollStep(benchmark::State& bench) {
-  sinew::World w(awake());
-  add_humans(w, 1, 1.0);
-  for (auto _ : bench) benchmark::DoNotOptimize(w.step());
+  Standing h(awake());
+  for (auto _ : bench) h.step(bench);
   report(bench, 1);
 }
 BENCHMARK(BM_StandingRagdollStep)->Unit(benchmark::kMicrosecond);
 
-// The same at other passes a substep (the argument): 4 was the default before 3.
+// The same at other passes a substep (the argument): the default is 3.
 void BM_StandingRagdollStepPasses(benchmark::State& bench) {
   sinew::PhysicsSettings set = awake();
   set.iterations = static_cast<int>(bench.range(0));
-  sinew::World w(set);
-  add_humans(w, 1, 1.0);
-  for (auto _ : bench) benchmark::DoNotOptimize(w.step());
+  Standing h(set);
+  for (auto _ : bench) h.step(bench);
   report(bench, 1);
 }
 BENCHMARK(BM_StandingRagdollStepPasses)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
