@@ -234,8 +234,9 @@ Runner add_render(CLI::App& app) {
       "to --end at --fps to PNG frames, an MP4 or a GIF; a progress bar shows on a terminal. "
       "With no MODEL it draws the bundled human (waving at 1.25 s unless told otherwise). "
       "Given a scene file instead (docs/format.md, scene files), simulates it and draws its "
-      "characters, static boxes (wireframe) and spheres, and projectiles (red), at --time "
-      "(default: the scene's duration) to a PNG, or from --start to --end to PNG frames.");
+      "characters, boxes (static or thrown, as wireframes), static spheres and thrown ones "
+      "(red), at --time (default: the scene's duration) to a PNG, or from --start to --end to "
+      "PNG frames.");
   add_pose_options(cmd, a->pose, true);
   cmd->add_option("-o,--output", a->output,
                   "Output: a .png (one frame, default sinew.png), a frame pattern such as frames/%04d.png, "

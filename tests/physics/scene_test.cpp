@@ -142,6 +142,49 @@ TEST(BundledScenes, StairsTumbleEndsAtTheFootWithoutSinkingIntoSteps) {
   EXPECT_LT(w.bone_center(0, 0).y, 0.3);  // lying at the bottom
 }
 
+// How deep the corners of box b reach into box a, m (0 when none is inside).
+double corner_depth(const World::ProjectileView& a, const World::ProjectileView& b) {
+  double worst = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+    const Vec3 local = glm::conjugate(a.rotation) * (b.position + b.rotation * (s * b.half) - a.position);
+    const Vec3 gap = a.half - glm::abs(local);
+    worst = std::max(worst, std::min({gap.x, gap.y, gap.z}));
+  }
+  return worst;
+}
+
+TEST(BundledScenes, CratesTheStackStandsUntilHitThenTumblesToTheGround) {
+  auto s = bundled("crates");
+  ASSERT_TRUE(s);
+  const World& w = s->world;
+  ASSERT_EQ(w.projectile_count(), 3);
+  std::vector<Vec3> start;
+  for (int p = 0; p < 3; ++p) start.push_back(w.projectile(p).position);
+  // Before the hands arrive (about 0.25 s) the stack stands still, each crate on the one below.
+  ASSERT_TRUE(advance_scene(*s, 0.2).ok());
+  for (int p = 0; p < 3; ++p) {
+    EXPECT_LT(glm::length(w.projectile(p).position - start[p]), 1e-3) << p;
+    EXPECT_LT(glm::length(w.projectile(p).velocity), 0.01) << p;
+  }
+  ASSERT_TRUE(advance_scene(*s, s->duration).ok());
+  for (int p = 0; p < 3; ++p) {
+    const World::ProjectileView v = w.projectile(p);
+    EXPECT_GT(v.position.z, start[p].z + 0.3) << p;  // pushed on, away from the body
+    EXPECT_LT(glm::length(v.velocity), 1e-3) << p;   // at rest
+    // On the ground: its lowest corner within 2 mm of it.
+    double lowest = 1e300;
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 c((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+      lowest = std::min(lowest, (v.position + v.rotation * (c * v.half)).y);
+    }
+    EXPECT_NEAR(lowest, 0.0, 2e-3) << p;
+    for (int q = 0; q < 3; ++q) {
+      if (q != p) EXPECT_LT(corner_depth(v, w.projectile(q)), 2e-3) << p << " " << q;
+    }
+  }
+}
+
 TEST(BundledScenes, TheSameSceneGivesTheSameHash) {
   auto a = bundled("stairs"), b = bundled("stairs");
   ASSERT_TRUE(a && b);

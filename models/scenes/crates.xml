@@ -1,0 +1,17 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  sinew bundled scene: a body thrown at 4 m/s (as in the wall scene) meets a stack of three
+  crates 1.6 m ahead instead of a wall. The stack stands still until the hands reach it, is
+  pushed over, and the crates tumble off each other and come to rest on the ground beyond,
+  none inside another.
+-->
+<scene name="crates" version="1" duration="2.5">
+  <character id="thrown" model="../human.xml" translate="0 0.4 0" velocity="0 1 4" tone="0.3">
+    <!-- arms raised forward, to shoulder height -->
+    <contract muscle="anterior_deltoid_l" value="0.55"/>
+    <contract muscle="anterior_deltoid_r" value="0.55"/>
+  </character>
+  <projectile id="bottom" shape="box" half="0.3 0.25 0.25" mass="30" position="0 0.25 1.6"/>
+  <projectile id="middle" shape="box" half="0.25 0.2 0.2" mass="12" position="0.03 0.7 1.6"/>
+  <projectile id="top" shape="box" half="0.2 0.2 0.2" mass="8" position="-0.02 1.1 1.6" rotate="0 1 0 15"/>
+</scene>
