@@ -158,7 +158,9 @@ bool box_box(const Vec3& ca, const Quat& qa, const Vec3& ha, const Vec3& cb, con
     for (int j = 0; j < 3; ++j) {
       Vec3 L = glm::cross(Ra[i], Rb[j]);
       const double len = glm::length(L);
-      if (len < 1e-6) continue;  // parallel edges: the face axes cover them
+      // Nearly parallel edges (within about 0.06 degrees): the face axes cover them, and their
+      // closest points are ill-conditioned.
+      if (len < 1e-3) continue;
       L /= len;
       const double o = extent(Ra, ha, L) + extent(Rb, hb, L) - std::abs(glm::dot(d, L));
       if (o < 0.0) return false;
@@ -1041,13 +1043,13 @@ void World::patch_velocities(const Contact* patch, int count, double h) {
       if (w <= 0.0) continue;
       const double jn = -vn / w / count;
       impulse[m] = jn * k.normal;
+      budget[m] += k.friction * std::max(jn, 0.0);
       const Vec3 vt = vr - k.normal * vn;
       const double speed = glm::length(vt);
       if (speed < kTiny) continue;
       const Vec3 t = vt / speed;
       const double wt =
           generalized_inv_mass(k.other, k.ro, t) + generalized_inv_mass(k.body, k.rb, t);
-      budget[m] += k.friction * std::max(jn, 0.0);
       const double jt = std::min(speed / wt / count, budget[m]);
       budget[m] -= jt;
       impulse[m] -= jt * t;

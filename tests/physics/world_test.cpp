@@ -444,7 +444,6 @@ TEST(PhysicsWorld, SelfCollisionStopsABoneFoldingThroughAnother) {
   EXPECT_LT(gap, 0.1 + 0.02);   // and it did fold down onto a
 }
 
-}  // namespace
 // How deep the corners of box b reach into box a, m (0 when none is inside).
 double corner_depth(const World::ProjectileView& a, const World::ProjectileView& b) {
   double worst = 0.0;
@@ -593,4 +592,58 @@ TEST(PhysicsBoxes, CrossedEdgesMeetAtTheirMiddlesAndPushStraight) {
   EXPECT_LT(w.projectile(1).position.y - w.projectile(0).position.y, 2 * reach + 1e-3);
 }
 
+TEST(PhysicsBoxes, ATiltedBoxLandsFlatOnABoxAddedAfterIt) {
+  // The lower box is the second body: its face is the reference one of the pair.
+  World w;
+  const Quat tilt = glm::angleAxis(glm::radians(20.0), Vec3(1, 0, 0));
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.2, 0.1, 0.2), 5.0, Vec3(0.05, 0.8, 0), Vec3(0.0), tilt)).ok());
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.3, 0.2, 0.3), 20.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
+  double deepest = 0.0;
+  for (int k = 0; k < 960; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    deepest = std::max(deepest, corner_depth(w.projectile(1), w.projectile(0)));
+  }
+  const auto top = w.projectile(0);
+  EXPECT_NEAR(top.position.y, 0.4 + 0.1, 1e-3);
+  EXPECT_NEAR(std::abs(glm::dot(top.rotation * Vec3(0, 1, 0), Vec3(0, 1, 0))), 1.0, 1e-4);
+  EXPECT_LT(std::abs(top.position.x), 0.3);  // still on the lower box
+  EXPECT_LT(deepest, 2e-3);
+  EXPECT_LT(w.kinetic_energy(), 1e-4);
+}
+
+TEST(PhysicsBoxes, AWideBoxOffCentreOnANarrowPedestalTipsOff) {
+  // Its centre of mass is 0.2 m beyond the pedestal's edge: only the clipped patch (the
+  // pedestal's top, not the wide box's corners) can support it, and that one cannot.
+  World w;
+  w.add_box({Vec3(0, 0.5, 0), Quat(1, 0, 0, 0), Vec3(0.1, 0.5, 0.1), 0.8});
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.5, 0.05, 0.5), 10.0, Vec3(0.3, 1.06, 0), Vec3(0.0))).ok());
+  for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
+  const auto box = w.projectile(0);
+  EXPECT_LT(box.position.y, 0.9);  // it fell off the 1 m pedestal
+  EXPECT_GT(box.position.x, 0.1);  // on its side of it
+}
+
+TEST(PhysicsBoxes, CrossedEdgesMeetingOffCentreConserveAngularMomentum) {
+  // As above, the upper box moved off the line of centres: the edges cross away from both
+  // centres, so the hit turns both boxes, and only the right contact points keep the pair's
+  // angular momentum (cubes: free spins keep it exactly too).
+  PhysicsSettings set;
+  set.ground = false;
+  set.gravity = Vec3(0.0);
+  World w(set);
+  const double reach = 0.2 * std::sqrt(2.0);
+  const Quat about_z = glm::angleAxis(glm::radians(45.0), Vec3(0, 0, 1));
+  const Quat about_x = glm::angleAxis(glm::radians(45.0), Vec3(1, 0, 0));
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.2), 2.0, Vec3(0, 0, 0), Vec3(0, 2, 0), about_z)).ok());
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.2), 2.0, Vec3(0.1, 2 * reach + 0.2, 0.12), Vec3(0, -2, 0), about_x)).ok());
+  const Vec3 p0 = w.momentum(), l0 = angular_momentum(w);
+  for (int k = 0; k < 120; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_GT(glm::length(w.projectile(1).angular_velocity), 0.5);  // the hit turned them
+  EXPECT_LT(glm::length(w.momentum() - p0), 1e-9);
+  EXPECT_LT(glm::length(angular_momentum(w) - l0), 0.01 * glm::length(l0));
+  EXPECT_LT(corner_depth(w.projectile(0), w.projectile(1)), 1e-3);
+  EXPECT_LT(corner_depth(w.projectile(1), w.projectile(0)), 1e-3);
+}
+
+}  // namespace
 }  // namespace sinew
