@@ -47,7 +47,7 @@ struct PhysicsSettings {
   double joint_damping = 2.0;     // N m s/rad against relative hinge rotation, at any tone
   // Sleeping, as in every game engine: a physical character whose bones all stay slower than
   // sleep_speed for sleep_time rests exactly still until something wakes it (a hit, an impulse,
-  // a tone, mode or pose change).
+  // a tone, mode or pose change); so does a projectile, until a moving body touches it.
   double sleep_speed = 0.03;      // m/s (and rad/s of spin, times 0.1 m)
   double sleep_time = 0.5;        // s
   double max_speed = 100.0;       // m/s: a faster body is a runaway, clamped and reported
@@ -171,6 +171,7 @@ class World {
     double mass;
     Vec3 position, velocity, angular_velocity;
     Quat rotation;
+    bool asleep = false;
   };
   ProjectileView projectile(int index) const;
 
@@ -277,6 +278,18 @@ class World {
   std::vector<int> owner_;   // (bodies) character, or -1 for a projectile
   std::vector<int> bone_;    // (bodies) bone index, or projectile index
   std::vector<int> proj_;    // (projectiles) body index
+  // (projectiles) sleeping, as characters do, and seconds spent slower than sleep_speed
+  std::vector<char> proj_asleep_;
+  std::vector<double> proj_still_;
+  bool sleeping(int body) const {
+    return owner_[body] >= 0 ? chars_[owner_[body]].asleep : proj_asleep_[bone_[body]] != 0;
+  }
+  // Whether a body touching a sleeping one wakes it: it moves (simulated or animated) faster
+  // than sleep_speed. A slower neighbour does not, so that bodies resting together can all sleep.
+  bool wakes_others(int body) const;
+  // Wakes a sleeping body's character or projectile at once (mid-step: a hit on a sleeper is
+  // solved with it moving).
+  void wake_now(int body);
   // Contacts of the current substep, for the velocity pass; cleared, never shrunk, so that after
   // the first steps no step allocates.
   struct Contact {

@@ -329,6 +329,8 @@ Result<int> World::add_body(const BodyDef& d) {
   refresh_inertia(i);
   bone_[i] = static_cast<int>(proj_.size());
   proj_.push_back(i);
+  proj_asleep_.push_back(0);
+  proj_still_.push_back(0.0);
   add_group(i, 1);
   return static_cast<int>(proj_.size()) - 1;
 }
@@ -959,21 +961,40 @@ void World::solve_contacts(double /*h*/) {
         for (int j = h0; j < h1; ++j) {
           if (!overlap(body_lo_[i], body_hi_[i], body_lo_[j], body_hi_[j])) continue;
           if (!pair_contact(i, j)) continue;
-          // A moving body touching a sleeping character wakes it for the next step.
-          if (owner_[i] >= 0 && chars_[owner_[i]].asleep && b_.inv_mass[j] > 0.0) chars_[owner_[i]].wake = true;
-          if (owner_[j] >= 0 && chars_[owner_[j]].asleep && b_.inv_mass[i] > 0.0) chars_[owner_[j]].wake = true;
+          // A moving body touching a sleeping one wakes it; the later passes and the velocity
+          // pass then share the hit between them.
+          if (sleeping(i) && wakes_others(j)) wake_now(i);
+          if (sleeping(j) && wakes_others(i)) wake_now(j);
         }
       }
     }
   }
 }
 
+void World::wake_now(int i) {
+  if (owner_[i] >= 0) {
+    Character& C = chars_[owner_[i]];
+    C.asleep = false;
+    C.still_for = 0.0;
+    refresh_inverse_mass(owner_[i]);
+  } else {
+    const int p = bone_[i];
+    proj_asleep_[p] = 0;
+    proj_still_[p] = 0.0;
+    b_.inv_mass[i] = 1.0 / b_.mass[i];
+    refresh_inertia(i);
+  }
+}
+
+bool World::wakes_others(int i) const {
+  return !sleeping(i) && (glm::length(b_.v[i]) >= settings_.sleep_speed ||
+                          glm::length(b_.w[i]) * 0.1 >= settings_.sleep_speed);
+}
+
 bool World::pair_contact(int i, int j) {
   if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) {
     // Neither moves in this solve; still report a touch so that a sleeping body can be woken.
-    if (!(owner_[i] >= 0 && chars_[owner_[i]].asleep) && !(owner_[j] >= 0 && chars_[owner_[j]].asleep)) {
-      return false;
-    }
+    if (!sleeping(i) && !sleeping(j)) return false;
   }
   const int ki = b_.shape[i], kj = b_.shape[j];
   const double mu = std::sqrt(b_.friction[i] * b_.friction[j]);
@@ -1240,6 +1261,19 @@ Status World::step() {
     }
     write_outputs(c);
   }
+  for (std::size_t p = 0; p < proj_.size(); ++p) {
+    const int i = proj_[p];
+    if (proj_asleep_[p]) continue;
+    const bool still = glm::length(b_.v[i]) < settings_.sleep_speed &&
+                       glm::length(b_.w[i]) * 0.1 < settings_.sleep_speed;
+    proj_still_[p] = still ? proj_still_[p] + dt : 0.0;
+    if (proj_still_[p] >= settings_.sleep_time) {
+      proj_asleep_[p] = 1;
+      b_.v[i] = b_.w[i] = Vec3(0.0);
+      b_.inv_mass[i] = 0.0;
+      refresh_inertia(i);
+    }
+  }
   if (runaway_body_ >= 0) {
     const int i = runaway_body_;
     std::string what = owner_[i] >= 0 ? "bone '" + chars_[owner_[i]].driver->rig().bone_id[bone_[i]] +
@@ -1292,7 +1326,8 @@ Quat World::bone_rotation(int c, int bone) const {
 World::ProjectileView World::projectile(int index) const {
   const int i = proj_.at(index);
   return {b_.shape[i] == kSphere ? BodyDef::Kind::sphere : BodyDef::Kind::box,
-          b_.radius[i], b_.half[i], b_.mass[i], b_.x[i], b_.v[i], b_.w[i], b_.q[i]};
+          b_.radius[i], b_.half[i], b_.mass[i], b_.x[i], b_.v[i], b_.w[i], b_.q[i],
+          proj_asleep_[index] != 0};
 }
 
 Vec3 World::momentum() const {

@@ -645,5 +645,61 @@ TEST(PhysicsBoxes, CrossedEdgesMeetingOffCentreConserveAngularMomentum) {
   EXPECT_LT(corner_depth(w.projectile(1), w.projectile(0)), 1e-3);
 }
 
+TEST(PhysicsBoxes, ARestingStackFallsAsleepOnASlopeAndABallWakesIt) {
+  // Two crates, one on the other, on a 20 degree ramp whose friction holds them (tan 20 < 0.5).
+  // Friction on velocities alone lets a body on a slope creep (gravity's g sin(a) h^2 a
+  // substep); sleeping stops them exactly, as it does characters.
+  World w;
+  const Quat ramp = glm::angleAxis(glm::radians(20.0), Vec3(0, 0, 1));
+  w.add_box({Vec3(0, 0, 0), ramp, Vec3(2, 0.5, 2), 0.5});
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.2, 0.1, 0.2), 5.0, ramp * Vec3(0, 0.6, 0), Vec3(0.0), ramp)).ok());
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.15, 0.1, 0.15), 3.0, ramp * Vec3(0, 0.8, 0), Vec3(0.0), ramp)).ok());
+  for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
+  ASSERT_TRUE(w.projectile(0).asleep);
+  ASSERT_TRUE(w.projectile(1).asleep);
+  const Vec3 low = w.projectile(0).position, high = w.projectile(1).position;
+  for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_EQ(w.projectile(0).position, low);  // exactly still
+  EXPECT_EQ(w.projectile(1).position, high);
+  EXPECT_LT(glm::length(low - ramp * Vec3(0, 0.6, 0)), 0.02);  // near where they were put
+  // A ball thrown at the upper crate wakes both: the hit crate flies, its push wakes the other.
+  BodyDef ball;
+  ball.radius = 0.05;
+  ball.mass = 2.0;
+  ball.position = high + Vec3(-1.0, 0.05, 0);
+  ball.velocity = Vec3(10, 0, 0);
+  ASSERT_TRUE(w.add_body(ball).ok());
+  for (int k = 0; k < 48; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_FALSE(w.projectile(1).asleep);
+  EXPECT_GT(glm::length(w.projectile(1).position - high), 0.05);
+}
+
+TEST(PhysicsWorld, ABallHittingASleepingBodyWakesItAndPushesIt) {
+  World w;
+  CharacterDef def;
+  def.tone = 0.0;
+  def.body.translation = Vec3(0, 0.03, 0);
+  const int c = w.add_character(human(), def).value();
+  for (int k = 0; k < 240 * 10 && !w.asleep(c); ++k) ASSERT_TRUE(w.step().ok());
+  ASSERT_TRUE(w.asleep(c));  // crumpled and still
+  const Vec3 chest = w.bone_center(c, 2);
+  BodyDef ball;
+  ball.radius = 0.1;
+  ball.mass = 5.0;
+  ball.position = chest + Vec3(-1.0, 0.15, 0);
+  ball.velocity = Vec3(8, 0, 0);
+  ASSERT_TRUE(w.add_body(ball).ok());
+  double fastest = 0.0;
+  for (int k = 0; k < 60; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    for (int b = 0; b < w.skeleton(c).rig().bone_count(); ++b) {
+      fastest = std::max(fastest, glm::length(w.bone_velocity(c, b)));
+    }
+  }
+  EXPECT_FALSE(w.asleep(c));
+  EXPECT_GT(fastest, 0.3);  // the hit moved the body, not only woke it
+  EXPECT_LT(w.projectile(0).velocity.x, 7.0);
+}
+
 }  // namespace
 }  // namespace sinew
