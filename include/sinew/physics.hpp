@@ -84,6 +84,10 @@ struct BodyDef {
   Vec3 velocity{0.0};         // m/s
   Vec3 angular_velocity{0.0}; // rad/s
   double friction = 0.5;
+  // In [0, 1]: the share of its approach speed a hit gives back (0 stops dead, 1 bounces
+  // elastically). A contact takes the larger of its two bodies' (bones and static colliders: 0);
+  // approaches slower than 2 |g| a substep do not bounce, so that resting bodies come to rest.
+  double restitution = 0.0;
 };
 
 enum class Mode { kinematic, physics };
@@ -172,6 +176,7 @@ class World {
     Vec3 position, velocity, angular_velocity;
     Quat rotation;
     bool asleep = false;
+    double restitution = 0.0;
   };
   ProjectileView projectile(int index) const;
 
@@ -204,6 +209,7 @@ class World {
     std::vector<double> half_length;       // m, capsules: half the bone length
     std::vector<Vec3> half;                // m, boxes
     std::vector<double> friction;
+    std::vector<double> restitution;       // 0 for bones
     std::vector<double> blend;             // chain weight, 1 for projectiles
     std::vector<Vec3> target_x, target_x0; // animated pose at the step's end and start
     std::vector<Quat> target_q, target_q0;
@@ -261,6 +267,8 @@ class World {
                int other, const Vec3& other_point);
   // A patch of count <= 8 points with one normal (a box's face on a box), solved together from
   // one state with each point taking its share, so that a symmetric hit stays symmetric.
+  // The normal speed (>= 0) a contact of b with other leaves by restitution (BodyDef).
+  double bounce(int b, const Vec3& rb, int other, const Vec3& ro, const Vec3& n) const;
   void contact_patch(int b, int other, const Vec3& normal, int count, const Vec3* on_b,
                      const Vec3* on_other, const double* depth, double friction);
   double flexion(int c, int t) const;
@@ -297,6 +305,7 @@ class World {
     Vec3 rb, ro, normal;     // offsets from the centres, unit normal toward body
     double lambda;           // normal position multiplier of the solve, kg m
     double friction;
+    double bounce;           // normal speed the velocity pass leaves, m/s (>= 0: separating)
     int patch;               // points of its patch from this one on (1: a single point)
   };
   void patch_velocities(const Contact* patch, int count, double h);

@@ -355,7 +355,7 @@ struct Builder {
 
   void projectile(pugi::xml_node n) {
     Element e(r, n, {"id", "shape", "radius", "half", "mass", "position", "rotate", "velocity",
-                     "angular_velocity", "friction"});
+                     "angular_velocity", "friction", "restitution"});
     BodyDef d;
     const std::string id = e.text("id", false);
     d.kind = e.choice("shape", {"sphere", "box"}, 0) == 0 ? BodyDef::Kind::sphere : BodyDef::Kind::box;
@@ -372,6 +372,7 @@ struct Builder {
     d.velocity = e.vec("velocity", Vec3(0.0));
     d.angular_velocity = e.vec("angular_velocity", Vec3(0.0)) * kDegToRad;
     d.friction = e.number("friction", 0.5, 0.0, 1e3);
+    d.restitution = e.number("restitution", 0.0, 0.0, 1.0);
     if (e.broken()) return;
     Result<int> p = scene->world.add_body(d);
     if (!p) {

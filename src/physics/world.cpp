@@ -281,6 +281,7 @@ int World::add_raw_body() {
   B.half_length.push_back(0.0);
   B.half.emplace_back(0.0);
   B.friction.push_back(0.5);
+  B.restitution.push_back(0.0);
   B.blend.push_back(1.0);
   B.target_x.emplace_back(0.0);
   B.target_x0.emplace_back(0.0);
@@ -306,6 +307,9 @@ Result<int> World::add_body(const BodyDef& d) {
     return Diagnostic{"", {}, "a projectile needs finite position and velocities, a unit rotation "
                               "and a friction >= 0"};
   }
+  if (!(d.restitution >= 0.0 && d.restitution <= 1.0)) {
+    return Diagnostic{"", {}, "a projectile's restitution must lie in [0, 1]"};
+  }
   const int i = add_raw_body();
   Bodies& B = b_;
   B.x[i] = B.x_prev[i] = d.position;
@@ -315,6 +319,7 @@ Result<int> World::add_body(const BodyDef& d) {
   B.mass[i] = d.mass;
   B.inv_mass[i] = 1.0 / d.mass;
   B.friction[i] = d.friction;
+  B.restitution[i] = d.restitution;
   if (d.kind == BodyDef::Kind::sphere) {
     B.shape[i] = kSphere;
     B.radius[i] = d.radius;
@@ -799,7 +804,17 @@ void World::contact(int b, const Vec3& point, const Vec3& normal, double depth, 
   // The normal push only; friction acts on velocities (contact_velocities), since a positional
   // friction pass here, solved contact by contact, makes resting bodies creep.
   const double lambda = positional(other, ro, b, rb, normal * depth, 0.0);
-  contacts_.push_back({b, other, rb, ro, normal, lambda, friction, 1});
+  contacts_.push_back({b, other, rb, ro, normal, lambda, friction, bounce(b, rb, other, ro, normal), 1});
+}
+
+double World::bounce(int b, const Vec3& rb, int other, const Vec3& ro, const Vec3& n) const {
+  // Müller et al. 2020, 3.6: the normal speed after the velocity pass is -e times the one
+  // before the substep's solve (the velocities stay those of its start until it ends).
+  const double e = std::max(b_.restitution[b], other >= 0 ? b_.restitution[other] : 0.0);
+  if (e == 0.0) return 0.0;
+  const double approach = glm::dot(point_velocity(b, rb) - (other >= 0 ? point_velocity(other, ro) : Vec3(0.0)), n);
+  const double slow = 2.0 * glm::length(settings_.gravity) * settings_.step / settings_.substeps;
+  return approach < -slow ? -e * approach : 0.0;
 }
 
 void World::contact_patch(int b, int other, const Vec3& n, int count, const Vec3* on_b,
@@ -818,7 +833,7 @@ void World::contact_patch(int b, int other, const Vec3& n, int count, const Vec3
     push += lambda * n;
     turn_b += lambda * glm::cross(rb, n);
     turn_o += lambda * glm::cross(ro, n);
-    contacts_.push_back({b, other, rb, ro, n, lambda, friction, count - k});
+    contacts_.push_back({b, other, rb, ro, n, lambda, friction, bounce(b, rb, other, ro, n), count - k});
   }
   if (move_b) {
     b_.x[b] += push * b_.inv_mass[b];
@@ -858,11 +873,23 @@ void World::solve_contacts(double /*h*/) {
     };
     for (int pl = 0; pl < plane_count; ++pl) {
       const PlaneShape& P = pl < static_cast<int>(planes_.size()) ? planes_[pl] : ground_plane;
+      const double mu = std::sqrt(P.friction * mu_self);
+      if (kind == kBox) {  // the corners below the plane: one patch, as on a box
+        Vec3 on_box[8], on_plane[8];
+        double depth[8];
+        int below = 0;
+        for_probe([&](const Vec3& c, double) {
+          const double d = glm::dot(P.normal, c) - P.offset;
+          if (d < 0.0) on_box[below] = c, on_plane[below] = c - P.normal * d, depth[below++] = -d;
+        });
+        if (below > 0) contact_patch(i, -1, P.normal, below, on_box, on_plane, depth, mu);
+        continue;
+      }
       for_probe([&](const Vec3& c, double r) {
         const double d = glm::dot(P.normal, c) - P.offset;
         if (d < r) {
           const Vec3 pt = c - P.normal * r;
-          contact(i, pt, P.normal, r - d, std::sqrt(P.friction * mu_self), -1, pt);
+          contact(i, pt, P.normal, r - d, mu, -1, pt);
         }
       });
     }
@@ -1042,45 +1069,54 @@ void World::velocity_impulse(int b1, const Vec3& r1, int b2, const Vec3& r2, con
   }
 }
 
-// Müller et al. 2020, 3.6: contacts end with no normal velocity (no restitution), removing both
-// the approach that the position pass left and the push-out it added; then Coulomb friction
-// stops the sliding as far as the normal impulse allows.
 void World::patch_velocities(const Contact* patch, int count, double h) {
-  // As contact_velocities, point by point, but Jacobi within the patch (see contact_patch): a
-  // few rounds, each computing every point's impulse from the same velocities and applying a
-  // 1/count share. No rolling resistance: a flat patch does not roll.
-  Vec3 impulse[8];
-  double budget[8];  // friction impulse each point may still give: mu times its normal impulse
-  for (int m = 0; m < count; ++m) budget[m] = patch[m].friction * patch[m].lambda / h;
-  for (int round = 0; round < 4; ++round) {
+  // As contact_velocities, but the patch's points are solved together: sequential impulses over
+  // its points, swept until they settle (a symmetric hit then ends symmetric, which one sweep
+  // would not give), each point accumulating its normal impulse and a friction impulse held
+  // within mu times its net normal impulse. No rolling resistance: a flat patch does not roll.
+  SINEW_ASSERT(count >= 1 && count <= 8);
+  double normal[8];
+  Vec3 tangential[8];
+  for (int m = 0; m < count; ++m) normal[m] = 0.0, tangential[m] = Vec3(0.0);
+  auto relative = [&](const Contact& k) {
+    return point_velocity(k.body, k.rb) - (k.other >= 0 ? point_velocity(k.other, k.ro) : Vec3(0.0));
+  };
+  for (int sweep = 0; sweep < 16; ++sweep) {
+    double change = 0.0;  // the sweep's largest change of a point's speed, m/s
     for (int m = 0; m < count; ++m) {
       const Contact& k = patch[m];
-      const Vec3 vr = point_velocity(k.body, k.rb) -
-                      (k.other >= 0 ? point_velocity(k.other, k.ro) : Vec3(0.0));
-      const double vn = glm::dot(vr, k.normal);
       const double w = generalized_inv_mass(k.other, k.ro, k.normal) +
                        generalized_inv_mass(k.body, k.rb, k.normal);
-      impulse[m] = Vec3(0.0);
       if (w <= 0.0) continue;
-      const double jn = -vn / w / count;
-      impulse[m] = jn * k.normal;
-      budget[m] += k.friction * std::max(jn, 0.0);
-      const Vec3 vt = vr - k.normal * vn;
+      const double dn = (k.bounce - glm::dot(relative(k), k.normal)) / w;
+      normal[m] += dn;
+      velocity_impulse(k.other, k.ro, k.body, k.rb, dn * k.normal);
+      change = std::max(change, std::abs(dn) * w);
+      const Vec3 vr = relative(k);
+      const Vec3 vt = vr - k.normal * glm::dot(vr, k.normal);
       const double speed = glm::length(vt);
-      if (speed < kTiny) continue;
-      const Vec3 t = vt / speed;
-      const double wt =
-          generalized_inv_mass(k.other, k.ro, t) + generalized_inv_mass(k.body, k.rb, t);
-      const double jt = std::min(speed / wt / count, budget[m]);
-      budget[m] -= jt;
-      impulse[m] -= jt * t;
+      Vec3 want = tangential[m];
+      if (speed > kTiny) {
+        const Vec3 t = vt / speed;
+        const double wt =
+            generalized_inv_mass(k.other, k.ro, t) + generalized_inv_mass(k.body, k.rb, t);
+        want -= (speed / wt) * t;
+      }
+      const double limit = k.friction * std::max(k.lambda / h + normal[m], 0.0);
+      const double size = glm::length(want);
+      if (size > limit) want *= limit / size;
+      const Vec3 dt = want - tangential[m];
+      tangential[m] = want;
+      velocity_impulse(k.other, k.ro, k.body, k.rb, dt);
+      change = std::max(change, glm::length(dt) * w);
     }
-    for (int m = 0; m < count; ++m) {
-      velocity_impulse(patch[m].other, patch[m].ro, patch[m].body, patch[m].rb, impulse[m]);
-    }
+    if (change < 1e-9) break;
   }
 }
 
+// Müller et al. 2020, 3.6: contacts end with the normal speed their restitution gives (none
+// by default), removing both the approach that the position pass left and the push-out it
+// added; then Coulomb friction stops the sliding as far as the normal impulse allows.
 void World::contact_velocities(double h) {
   for (std::size_t index = 0; index < contacts_.size(); ++index) {
     const Contact& k = contacts_[index];
@@ -1097,7 +1133,7 @@ void World::contact_velocities(double h) {
     const double w = generalized_inv_mass(k.other, k.ro, k.normal) +
                      generalized_inv_mass(k.body, k.rb, k.normal);
     if (w <= 0.0) continue;
-    const double jn = -vn / w;
+    const double jn = (k.bounce - vn) / w;
     velocity_impulse(k.other, k.ro, k.body, k.rb, jn * k.normal);
     const Vec3 vr = relative();
     const Vec3 vt = vr - k.normal * glm::dot(vr, k.normal);
@@ -1327,7 +1363,7 @@ World::ProjectileView World::projectile(int index) const {
   const int i = proj_.at(index);
   return {b_.shape[i] == kSphere ? BodyDef::Kind::sphere : BodyDef::Kind::box,
           b_.radius[i], b_.half[i], b_.mass[i], b_.x[i], b_.v[i], b_.w[i], b_.q[i],
-          proj_asleep_[index] != 0};
+          proj_asleep_[index] != 0, b_.restitution[i]};
 }
 
 Vec3 World::momentum() const {

@@ -180,7 +180,9 @@ TEST(BundledScenes, CratesTheStackStandsUntilHitThenTumblesToTheGround) {
     }
     EXPECT_NEAR(lowest, 0.0, 2e-3) << p;
     for (int q = 0; q < 3; ++q) {
-      if (q != p) EXPECT_LT(corner_depth(v, w.projectile(q)), 2e-3) << p << " " << q;
+      if (q != p) {
+        EXPECT_LT(corner_depth(v, w.projectile(q)), 2e-3) << p << " " << q;
+      }
     }
   }
 }
@@ -239,6 +241,15 @@ TEST(SceneReader, ErrorsInAModelNameTheModelFile) {
   EXPECT_NE(m[0].message.find("did you mean 'biceps_l'"), std::string::npos);
 }
 
+TEST(SceneReader, ARestitutionOutsideZeroToOneIsAnError) {
+  const Diagnostics d = scene_errors(R"(<scene>
+  <projectile radius="0.1" mass="1" position="0 1 0" restitution="1.5"/>
+</scene>)");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].loc.line, 2);
+  EXPECT_NE(d[0].message.find("restitution=\"1.5\" is out of range"), std::string::npos) << d[0].message;
+}
+
 TEST(SceneReader, ReadsEverySetting) {
   Result<std::unique_ptr<Scene>> s = parse_scene(R"(<scene name="all" duration="1.5" rate="120" substeps="4" iterations="3" self_collision="true">
   <gravity value="0 -1.62 0"/>
@@ -248,7 +259,7 @@ TEST(SceneReader, ReadsEverySetting) {
   <character id="arm" model="../arm.xml" translate="0 1 0" rotate="0 1 0 90" scale="2" mode="kinematic" tone="0.5">
     <bone id="forearm" radius="0.02" weight="0.5"/>
   </character>
-  <projectile id="brick" shape="box" half="0.1 0.05 0.05" mass="2" position="0 3 0" angular_velocity="0 90 0"/>
+  <projectile id="brick" shape="box" half="0.1 0.05 0.05" mass="2" position="0 3 0" angular_velocity="0 90 0" restitution="0.6"/>
   <mode time="0.5" character="arm" value="physics"/>
   <contract time="0.2" character="arm" muscle="biceps" value="0.5"/>
 </scene>)", "s.xml", test::models_dir() + "/scenes");
@@ -269,6 +280,7 @@ TEST(SceneReader, ReadsEverySetting) {
   EXPECT_EQ(sc.world.tone(0), 0.5);
   EXPECT_DOUBLE_EQ(sc.world.bone_radius(0, 1), 0.04);  // 0.02 model units at scale 2
   EXPECT_NEAR(glm::length(sc.world.projectile(0).angular_velocity - Vec3(0, kPi / 2, 0)), 0, 1e-12);
+  EXPECT_EQ(sc.world.projectile(0).restitution, 0.6);
   ASSERT_EQ(sc.events.size(), 2u);  // sorted by time
   EXPECT_EQ(sc.events[0].kind, SceneEvent::Kind::contract);
   EXPECT_EQ(sc.events[1].kind, SceneEvent::Kind::mode);

@@ -701,5 +701,78 @@ TEST(PhysicsWorld, ABallHittingASleepingBodyWakesItAndPushesIt) {
   EXPECT_LT(w.projectile(0).velocity.x, 7.0);
 }
 
+// The highest the body's lowest point rises after it first lands, m above the ground.
+double rebound(World& w, double lowest_at_rest) {
+  double peak = 0.0;
+  bool landed = false;
+  for (int k = 0; k < 240 * 3; ++k) {
+    EXPECT_TRUE(w.step().ok());
+    const World::ProjectileView p = w.projectile(0);
+    if (!landed && p.velocity.y > 0.0) landed = true;  // on the way back up
+    if (landed) {
+      peak = std::max(peak, p.position.y - lowest_at_rest);
+      if (p.velocity.y < 0.0) break;  // the top of the first bounce
+    }
+  }
+  return peak;
+}
+
+TEST(PhysicsBounce, ABallAndAFlatBoxRiseToRestitutionSquaredTheirDrop) {
+  for (const double e : {0.0, 0.5, 0.8, 1.0}) {
+    World w;
+    BodyDef ball;
+    ball.radius = 0.1;
+    ball.restitution = e;
+    ball.position = Vec3(0, 1.1, 0);  // 1 m above the ground
+    ASSERT_TRUE(w.add_body(ball).ok());
+    EXPECT_NEAR(rebound(w, 0.1), e * e * 1.0, 0.01) << "ball " << e;
+    // A box falling flat lands on four corners at once: one patch, solved together.
+    BodyDef box = crate(Vec3(0.1), 1.0, Vec3(0, 1.1, 0), Vec3(0.0));
+    box.restitution = e;
+    World u;
+    ASSERT_TRUE(u.add_body(box).ok());
+    EXPECT_NEAR(rebound(u, 0.1), e * e * 1.0, 0.01) << "box " << e;
+    EXPECT_LT(glm::length(u.projectile(0).angular_velocity), 1e-6) << "box " << e;  // no tumble
+  }
+}
+
+TEST(PhysicsBounce, ElasticEqualSpheresExchangeVelocities) {
+  PhysicsSettings set;
+  set.ground = false;
+  set.gravity = Vec3(0.0);
+  World w(set);
+  BodyDef a;
+  a.radius = 0.1;
+  a.mass = 2.0;
+  a.restitution = 1.0;
+  a.position = Vec3(-0.5, 0, 0);
+  a.velocity = Vec3(3, 0, 0);
+  BodyDef b = a;
+  b.position = Vec3(0.5, 0, 0);
+  b.velocity = Vec3(-1, 0, 0);
+  ASSERT_TRUE(w.add_body(a).ok());
+  ASSERT_TRUE(w.add_body(b).ok());
+  const double e0 = w.kinetic_energy();
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_NEAR(w.projectile(0).velocity.x, -1.0, 1e-3);
+  EXPECT_NEAR(w.projectile(1).velocity.x, 3.0, 1e-3);
+  EXPECT_NEAR(w.kinetic_energy(), e0, 1e-3 * e0);
+}
+
+TEST(PhysicsFriction, ASlidingBoxStopsWhereCoulombSays) {
+  // v^2 / (2 mu g) for mu = 0.5 (the geometric mean of 0.5 and 0.5), on the ground and on a box.
+  const double want = 2.0 * 2.0 / (2.0 * 0.5 * 9.81);
+  for (int on_box = 0; on_box < 2; ++on_box) {
+    PhysicsSettings set;
+    set.ground_friction = 0.5;
+    World w(set);
+    if (on_box) w.add_box({Vec3(0, -0.5, 0), Quat(1, 0, 0, 0), Vec3(5, 0.5, 5), 0.5});
+    ASSERT_TRUE(w.add_body(crate(Vec3(0.2, 0.1, 0.2), 5.0, Vec3(0, 0.1, 0), Vec3(2, 0, 0))).ok());
+    for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
+    EXPECT_NEAR(w.projectile(0).position.x, want, 0.01 * want) << on_box;
+    EXPECT_LT(glm::length(w.projectile(0).velocity), 1e-6) << on_box;
+  }
+}
+
 }  // namespace
 }  // namespace sinew
