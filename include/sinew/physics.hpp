@@ -298,8 +298,8 @@ class World {
   // Wakes a sleeping body's character or projectile at once (mid-step: a hit on a sleeper is
   // solved with it moving).
   void wake_now(int body);
-  // Contacts of the current substep, for the velocity pass; cleared, never shrunk, so that after
-  // the first steps no step allocates.
+  // Contacts of the current substep, for the velocity pass; cleared, never shrunk, and reserved
+  // for 8 a body and pass (add_group), so that a step allocates only past that.
   struct Contact {
     int body, other;         // other: -1 for the static world
     Vec3 rb, ro, normal;     // offsets from the centres, unit normal toward body

@@ -256,6 +256,9 @@ int World::add_sphere(const SphereShape& s) {
 }
 
 void World::add_group(int first, int count) {
+  // Room for 8 contacts a body and pass (a box has 8 corners; a capsule seldom touches more than
+  // a few things at once), so that steps do not allocate as bodies pile up.
+  contacts_.reserve(contacts_.capacity() + static_cast<std::size_t>(8 * count * settings_.iterations));
   group_first_.push_back(first);
   group_count_.push_back(count);
   group_lo_.emplace_back(0.0);
@@ -1142,7 +1145,9 @@ void World::contact_velocities(double h) {
     const Vec3 t = vt / speed;
     const double wt =
         generalized_inv_mass(k.other, k.ro, t) + generalized_inv_mass(k.body, k.rb, t);
-    const double normal_impulse = k.lambda / h + std::max(jn, 0.0);
+    // The contact's net normal impulse this substep: the position pass's push, less what the
+    // velocity pass took back of the speed that push left.
+    const double normal_impulse = std::max(k.lambda / h + jn, 0.0);
     const double jt = std::min(speed / wt, k.friction * normal_impulse);
     velocity_impulse(k.other, k.ro, k.body, k.rb, -jt * t);
     // Rolling resistance (a round capsule on a plane would roll for ever): a torque against

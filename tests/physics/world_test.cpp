@@ -772,6 +772,15 @@ TEST(PhysicsFriction, ASlidingBoxStopsWhereCoulombSays) {
     EXPECT_NEAR(w.projectile(0).position.x, want, 0.01 * want) << on_box;
     EXPECT_LT(glm::length(w.projectile(0).velocity), 1e-6) << on_box;
   }
+  // A bone's capsule sliding along its axis on the ground (mu 0.8: bones take the ground's).
+  World w;
+  CharacterDef def;
+  def.body.translation = Vec3(0, 0.05, 0);  // resting on its 0.05 m radius
+  def.velocity = Vec3(2, 0, 0);
+  const int c = w.add_character(rig_from(kStickXml), def).value();
+  for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
+  const double bone = 2.0 * 2.0 / (2.0 * 0.8 * 9.81);
+  EXPECT_NEAR(w.bone_center(c, 0).x - 0.5, bone, 0.01 * bone);
 }
 
 }  // namespace
