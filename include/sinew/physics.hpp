@@ -45,9 +45,10 @@ struct PhysicsSettings {
   double balance_torque = 300.0;  // N m at tone 1 turning a root toward its animated rotation
   double balance_angle = 0.6;     // rad: a root turned further from it has fallen and gives up
   double joint_damping = 2.0;     // N m s/rad against relative hinge rotation, at any tone
-  // Sleeping, as in every game engine: a physical character whose bones all stay slower than
-  // sleep_speed for sleep_time rests exactly still until something wakes it (a hit, an impulse,
-  // a tone, mode or pose change); so does a projectile, until a moving body touches it.
+  // Sleeping, as in every game engine: characters and projectiles touching each other form an
+  // island, and an island whose bodies have all stayed slower than sleep_speed for sleep_time
+  // (physical characters' bones, projectiles) rests exactly still until something wakes it: a
+  // body that touches it, an impulse, a tone, mode or pose change.
   double sleep_speed = 0.03;      // m/s (and rad/s of spin, times 0.1 m)
   double sleep_time = 0.5;        // s
   double max_speed = 100.0;       // m/s: a faster body is a runaway, clamped and reported
@@ -191,7 +192,9 @@ class World {
   // FNV-1a (64-bit) over the raw bytes of the whole dynamic state, in a fixed order: the step
   // count (int64), then per body in the order added (a character's bones in rig order, a
   // projectile) position, rotation (w x y z), velocity and angular velocity as IEEE doubles,
-  // then each character's tone; little-endian as the machine stores them.
+  // then each character's tone, then per group in the order added (a character, a projectile)
+  // its sleep: asleep (one byte, 0 or 1), the seconds it has been still (double) and its
+  // sleeping island (int32, -1 awake); little-endian as the machine stores them.
   std::uint64_t state_hash() const;
 
  private:
@@ -234,7 +237,7 @@ class World {
     std::vector<double> drive_flex, drive_ext;  // (tendons) this step's strongest pull, N m
     std::vector<unsigned char> no_collide;  // (bones x bones) pairs that never collide
     std::vector<double> weight;         // (bones) chain weight
-    bool asleep = false, wake = false;  // wake: a request, served at the next step
+    bool asleep = false, wake = false;  // wake: a request, served at the next step's start
     double still_for = 0.0;             // s that every bone has been slower than sleep_speed
     State state;                        // outputs
     std::vector<BoneSegment> segments;  // (bones) world
@@ -292,12 +295,17 @@ class World {
   bool sleeping(int body) const {
     return owner_[body] >= 0 ? chars_[owner_[body]].asleep : proj_asleep_[bone_[body]] != 0;
   }
-  // Whether a body touching a sleeping one wakes it: it moves (simulated or animated) faster
-  // than sleep_speed. A slower neighbour does not, so that bodies resting together can all sleep.
-  bool wakes_others(int body) const;
-  // Wakes a sleeping body's character or projectile at once (mid-step: a hit on a sleeper is
-  // solved with it moving).
-  void wake_now(int body);
+  // Sleeping islands. Groups (a character, or a projectile) that touched this step, as pairs;
+  // the island each sleeping group fell asleep with (-1 awake); union-find scratch.
+  std::vector<int> group_of_;  // (bodies) group
+  std::vector<std::pair<int, int>> touching_;
+  std::vector<int> sleep_island_, island_root_;
+  std::vector<char> island_ready_;
+  void set_group_asleep(int group, bool asleep);
+  // Wakes at once (mid-step too: a hit on a sleeper is solved with it moving) the island that
+  // body's group sleeps in; nothing if it is awake.
+  void wake_island(int body);
+  void fall_asleep();  // the step's end: islands that have all been still long enough sleep
   // Contacts of the current substep, for the velocity pass; cleared, never shrunk, and reserved
   // for 8 a body and pass (add_group), so that a step allocates only past that.
   struct Contact {

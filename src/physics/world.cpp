@@ -257,8 +257,15 @@ int World::add_sphere(const SphereShape& s) {
 
 void World::add_group(int first, int count) {
   // Room for 8 contacts a body and pass (a box has 8 corners; a capsule seldom touches more than
-  // a few things at once), so that steps do not allocate as bodies pile up.
+  // a few things at once), so that steps do not allocate as bodies pile up; and for groups
+  // touching in pairs.
   contacts_.reserve(contacts_.capacity() + static_cast<std::size_t>(8 * count * settings_.iterations));
+  const int g = static_cast<int>(group_first_.size());
+  group_of_.resize(b_.x.size(), g);
+  touching_.reserve(static_cast<std::size_t>(4 * (g + 1)) * static_cast<std::size_t>(g + 1));
+  sleep_island_.push_back(-1);
+  island_root_.push_back(g);
+  island_ready_.push_back(0);
   group_first_.push_back(first);
   group_count_.push_back(count);
   group_lo_.emplace_back(0.0);
@@ -511,6 +518,7 @@ void World::set_targets(int c, bool start_too) {
 
 void World::reset_pose(int c) {
   Character& C = chars_.at(c);
+  if (C.asleep) wake_island(C.first);  // what rests on it wakes, before it moves away
   set_targets(c, true);
   for (int bone = 0; bone < C.driver->rig().bone_count(); ++bone) {
     const int i = C.first + bone;
@@ -557,7 +565,7 @@ void World::set_mode(int c, Mode mode) {
     }
   }
   C.mode = mode;
-  C.asleep = false;
+  if (C.asleep) wake_island(C.first);
   C.still_for = 0.0;
   refresh_inverse_mass(c);
 }
@@ -595,7 +603,7 @@ Status World::set_chain_weight(int c, int bone, double weight) {
       C.weight[b] = weight;
     }
   }
-  C.asleep = false;
+  if (C.asleep) wake_island(C.first);
   C.still_for = 0.0;
   refresh_inverse_mass(c);
   return {};
@@ -607,11 +615,8 @@ Status World::apply_impulse(int c, int bone, const Vec3& point, const Vec3& impu
   if (!finite(point) || !finite(impulse)) {
     return Diagnostic{"", {}, "an impulse needs a finite point and value"};
   }
-  if (C.asleep) {
-    C.asleep = false;
-    C.still_for = 0.0;
-    refresh_inverse_mass(c);
-  }
+  if (C.asleep) wake_island(C.first);
+  C.still_for = 0.0;
   const int i = C.first + bone;
   if (b_.inv_mass[i] == 0.0) return {};
   b_.v[i] += impulse * b_.inv_mass[i];
@@ -990,42 +995,83 @@ void World::solve_contacts(double /*h*/) {
       for (int i = g0; i < g1; ++i) {
         for (int j = h0; j < h1; ++j) {
           if (!overlap(body_lo_[i], body_hi_[i], body_lo_[j], body_hi_[j])) continue;
+          // An awake body reaching a sleeping island wakes it before they touch, so that the
+          // hit is shared from the first pass (an island sleeps only as a whole, so an awake
+          // body next to a sleeper has just arrived or just woken).
+          if (sleeping(i) != sleeping(j)) wake_island(sleeping(i) ? i : j);
           if (!pair_contact(i, j)) continue;
-          // A moving body touching a sleeping one wakes it; the later passes and the velocity
-          // pass then share the hit between them.
-          if (sleeping(i) && wakes_others(j)) wake_now(i);
-          if (sleeping(j) && wakes_others(i)) wake_now(j);
+          touching_.emplace_back(g, h);
         }
       }
     }
   }
 }
 
-void World::wake_now(int i) {
-  if (owner_[i] >= 0) {
-    Character& C = chars_[owner_[i]];
-    C.asleep = false;
+void World::set_group_asleep(int g, bool asleep) {
+  const int first = group_first_[g];
+  if (owner_[first] >= 0) {
+    const int c = owner_[first];
+    Character& C = chars_[c];
+    C.asleep = asleep;
     C.still_for = 0.0;
-    refresh_inverse_mass(owner_[i]);
+    if (asleep) {
+      for (int bone = 0; bone < group_count_[g]; ++bone) b_.v[first + bone] = b_.w[first + bone] = Vec3(0.0);
+    }
+    refresh_inverse_mass(c);
   } else {
-    const int p = bone_[i];
-    proj_asleep_[p] = 0;
-    proj_still_[p] = 0.0;
-    b_.inv_mass[i] = 1.0 / b_.mass[i];
-    refresh_inertia(i);
+    proj_asleep_[bone_[first]] = asleep ? 1 : 0;
+    proj_still_[bone_[first]] = 0.0;
+    if (asleep) b_.v[first] = b_.w[first] = Vec3(0.0);
+    b_.inv_mass[first] = asleep ? 0.0 : 1.0 / b_.mass[first];
+    refresh_inertia(first);
+  }
+  sleep_island_[g] = asleep ? sleep_island_[g] : -1;
+}
+
+void World::wake_island(int body) {
+  const int island = sleep_island_[group_of_[body]];
+  if (island < 0) return;
+  for (std::size_t g = 0; g < sleep_island_.size(); ++g) {
+    if (sleep_island_[g] == island) set_group_asleep(static_cast<int>(g), false);
   }
 }
 
-bool World::wakes_others(int i) const {
-  return !sleeping(i) && (glm::length(b_.v[i]) >= settings_.sleep_speed ||
-                          glm::length(b_.w[i]) * 0.1 >= settings_.sleep_speed);
+void World::fall_asleep() {
+  // Islands: union-find over the groups that touched this step. One sleeps when each of its
+  // groups may sleep (a physical character or a projectile, awake) and has been still for
+  // sleep_time. Its id is its root group's index, which no other sleeping island can hold (the
+  // root sleeps in it), and two sleeping islands never touch (a touch wakes).
+  const int groups = static_cast<int>(group_first_.size());
+  auto root = [&](int g) {
+    while (island_root_[g] != g) g = island_root_[g] = island_root_[island_root_[g]];
+    return g;
+  };
+  for (int g = 0; g < groups; ++g) island_root_[g] = g, island_ready_[g] = 1;
+  for (const auto& [a, b] : touching_) {
+    const int ra = root(a), rb = root(b);
+    if (ra != rb) island_root_[std::max(ra, rb)] = std::min(ra, rb);
+  }
+  auto ready = [&](int g) {
+    const int first = group_first_[g];
+    if (owner_[first] < 0) {
+      return proj_asleep_[bone_[first]] == 0 && proj_still_[bone_[first]] >= settings_.sleep_time;
+    }
+    const Character& C = chars_[owner_[first]];
+    return C.mode == Mode::physics && !C.asleep && C.still_for >= settings_.sleep_time;
+  };
+  for (int g = 0; g < groups; ++g) {
+    if (!ready(g)) island_ready_[root(g)] = 0;
+  }
+  for (int g = 0; g < groups; ++g) {
+    const int r = root(g);
+    if (!island_ready_[r]) continue;
+    set_group_asleep(g, true);
+    sleep_island_[g] = r;
+  }
 }
 
 bool World::pair_contact(int i, int j) {
-  if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) {
-    // Neither moves in this solve; still report a touch so that a sleeping body can be woken.
-    if (!sleeping(i) && !sleeping(j)) return false;
-  }
+  if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) return false;  // neither moves
   const int ki = b_.shape[i], kj = b_.shape[j];
   const double mu = std::sqrt(b_.friction[i] * b_.friction[j]);
   if (ki != kBox && kj != kBox) {  // capsules and spheres: segments with radii
@@ -1260,11 +1306,7 @@ Status World::step() {
       const int i = C.first + bone;
       if (b_.target_q[i] != b_.target_q0[i]) C.wake = true;
     }
-    if (C.wake && C.asleep) {
-      C.asleep = false;
-      C.still_for = 0.0;
-      refresh_inverse_mass(c);
-    }
+    if (C.wake && C.asleep) wake_island(C.first);
     C.wake = false;
     // This step's strongest pull of each tendon, each way.
     const Rig& r = C.driver->rig();
@@ -1278,6 +1320,7 @@ Status World::step() {
     }
   }
   runaway_body_ = -1;
+  touching_.clear();
   const int n = settings_.substeps;
   const double h = dt / n;
   for (int k = 1; k <= n; ++k) substep(h, static_cast<double>(k) / n);
@@ -1292,15 +1335,7 @@ Status World::step() {
                 glm::length(b_.w[i]) * 0.1 < settings_.sleep_speed;
       }
       C.still_for = still ? C.still_for + dt : 0.0;
-      if (C.still_for >= settings_.sleep_time) {
-        C.asleep = true;
-        for (int bone = 0; bone < C.driver->rig().bone_count(); ++bone) {
-          b_.v[C.first + bone] = b_.w[C.first + bone] = Vec3(0.0);
-        }
-        refresh_inverse_mass(c);
-      }
     }
-    write_outputs(c);
   }
   for (std::size_t p = 0; p < proj_.size(); ++p) {
     const int i = proj_[p];
@@ -1308,13 +1343,9 @@ Status World::step() {
     const bool still = glm::length(b_.v[i]) < settings_.sleep_speed &&
                        glm::length(b_.w[i]) * 0.1 < settings_.sleep_speed;
     proj_still_[p] = still ? proj_still_[p] + dt : 0.0;
-    if (proj_still_[p] >= settings_.sleep_time) {
-      proj_asleep_[p] = 1;
-      b_.v[i] = b_.w[i] = Vec3(0.0);
-      b_.inv_mass[i] = 0.0;
-      refresh_inertia(i);
-    }
   }
+  fall_asleep();
+  for (int c = 0; c < character_count(); ++c) write_outputs(c);
   if (runaway_body_ >= 0) {
     const int i = runaway_body_;
     std::string what = owner_[i] >= 0 ? "bone '" + chars_[owner_[i]].driver->rig().bone_id[bone_[i]] +
@@ -1406,6 +1437,15 @@ std::uint64_t World::state_hash() const {
     vec(b_.w[i]);
   }
   for (const Character& C : chars_) number(C.tone);
+  for (std::size_t g = 0; g < group_first_.size(); ++g) {
+    const int first = group_first_[g];
+    const bool asleep = sleeping(first);
+    const unsigned char flag = asleep ? 1 : 0;
+    bytes(&flag, 1);
+    number(owner_[first] >= 0 ? chars_[owner_[first]].still_for : proj_still_[bone_[first]]);
+    const std::int32_t island = sleep_island_[g];
+    bytes(&island, sizeof island);
+  }
   return h;
 }
 

@@ -171,7 +171,7 @@ TEST(BundledScenes, CratesTheStackStandsUntilHitThenTumblesToTheGround) {
   for (int p = 0; p < 3; ++p) {
     const World::ProjectileView v = w.projectile(p);
     EXPECT_GT(v.position.z, start[p].z + 0.3) << p;  // pushed on, away from the body
-    EXPECT_LT(glm::length(v.velocity), 1e-3) << p;   // at rest
+    EXPECT_TRUE(v.asleep) << p;                      // at rest, as the world puts it
     // On the ground: its lowest corner within 2 mm of it.
     double lowest = 1e300;
     for (int k = 0; k < 8; ++k) {

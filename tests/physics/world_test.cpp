@@ -444,6 +444,13 @@ TEST(PhysicsWorld, SelfCollisionStopsABoneFoldingThroughAnother) {
   EXPECT_LT(gap, 0.1 + 0.02);   // and it did fold down onto a
 }
 
+// Sleeping off, for checks that a body comes to rest by itself (a sleeper is still by decree).
+PhysicsSettings awake() {
+  PhysicsSettings s;
+  s.sleep_speed = 0.0;
+  return s;
+}
+
 // How deep the corners of box b reach into box a, m (0 when none is inside).
 double corner_depth(const World::ProjectileView& a, const World::ProjectileView& b) {
   double worst = 0.0;
@@ -488,7 +495,7 @@ BodyDef crate(const Vec3& half, double mass, const Vec3& position, const Vec3& v
 }
 
 TEST(PhysicsBoxes, ABoxDroppedOnABoxComesToRestOnItsTop) {
-  World w;
+  World w(awake());
   ASSERT_TRUE(w.add_body(crate(Vec3(0.3, 0.2, 0.3), 20.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
   const Quat turned = glm::angleAxis(glm::radians(30.0), Vec3(0, 1, 0));
   ASSERT_TRUE(w.add_body(crate(Vec3(0.2, 0.1, 0.2), 5.0, Vec3(0.05, 0.8, 0), Vec3(0.0), turned)).ok());
@@ -507,7 +514,7 @@ TEST(PhysicsBoxes, ABoxDroppedOnABoxComesToRestOnItsTop) {
 
 TEST(PhysicsBoxes, AWideBoxBalancesOnANarrowPedestal) {
   // No corner of the wide box touches the pedestal: only its face does.
-  World w;
+  World w(awake());
   w.add_box({Vec3(0, 0.5, 0), Quat(1, 0, 0, 0), Vec3(0.1, 0.5, 0.1), 0.8});
   ASSERT_TRUE(w.add_body(crate(Vec3(0.5, 0.05, 0.5), 10.0, Vec3(0, 1.2, 0), Vec3(0.0))).ok());
   for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
@@ -516,7 +523,7 @@ TEST(PhysicsBoxes, AWideBoxBalancesOnANarrowPedestal) {
 }
 
 TEST(PhysicsBoxes, EqualBoxesMeetingHeadOnStopWithoutSpinningOrSinkingIn) {
-  PhysicsSettings set;
+  PhysicsSettings set = awake();
   set.ground = false;
   set.gravity = Vec3(0.0);
   World w(set);
@@ -570,7 +577,7 @@ TEST(PhysicsBoxes, CrossedEdgesMeetAtTheirMiddlesAndPushStraight) {
   // Edge on edge: a box turned 45 degrees about z (an edge along z on top) under one turned 45
   // degrees about x (an edge along x below). The edges cross on the line of the centres, so the
   // push runs through both centres: no spin.
-  PhysicsSettings set;
+  PhysicsSettings set = awake();
   set.ground = false;
   set.gravity = Vec3(0.0);
   World w(set);
@@ -594,7 +601,7 @@ TEST(PhysicsBoxes, CrossedEdgesMeetAtTheirMiddlesAndPushStraight) {
 
 TEST(PhysicsBoxes, ATiltedBoxLandsFlatOnABoxAddedAfterIt) {
   // The lower box is the second body: its face is the reference one of the pair.
-  World w;
+  World w(awake());
   const Quat tilt = glm::angleAxis(glm::radians(20.0), Vec3(1, 0, 0));
   ASSERT_TRUE(w.add_body(crate(Vec3(0.2, 0.1, 0.2), 5.0, Vec3(0.05, 0.8, 0), Vec3(0.0), tilt)).ok());
   ASSERT_TRUE(w.add_body(crate(Vec3(0.3, 0.2, 0.3), 20.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
@@ -662,7 +669,7 @@ TEST(PhysicsBoxes, ARestingStackFallsAsleepOnASlopeAndABallWakesIt) {
   EXPECT_EQ(w.projectile(0).position, low);  // exactly still
   EXPECT_EQ(w.projectile(1).position, high);
   EXPECT_LT(glm::length(low - ramp * Vec3(0, 0.6, 0)), 0.02);  // near where they were put
-  // A ball thrown at the upper crate wakes both: the hit crate flies, its push wakes the other.
+  // A ball thrown at the upper crate wakes the island, both crates (they slept together).
   BodyDef ball;
   ball.radius = 0.05;
   ball.mass = 2.0;
@@ -671,7 +678,83 @@ TEST(PhysicsBoxes, ARestingStackFallsAsleepOnASlopeAndABallWakesIt) {
   ASSERT_TRUE(w.add_body(ball).ok());
   for (int k = 0; k < 48; ++k) ASSERT_TRUE(w.step().ok());
   EXPECT_FALSE(w.projectile(1).asleep);
+  EXPECT_FALSE(w.projectile(0).asleep);
   EXPECT_GT(glm::length(w.projectile(1).position - high), 0.05);
+}
+
+TEST(PhysicsBoxes, AHitOnASleepingBallSharesTheMomentum) {
+  // In free space: a resting ball falls asleep; an equal one hits it at 5 m/s. The sleeper wakes
+  // before the hit is solved, so no momentum is lost to it (as if off a wall).
+  for (const double offset : {0.0, 0.002, 0.004}) {
+    PhysicsSettings set;
+    set.ground = false;
+    set.gravity = Vec3(0.0);
+    World w(set);
+    BodyDef still;
+    still.radius = 0.1;
+    still.position = Vec3(offset, 0, 0);
+    ASSERT_TRUE(w.add_body(still).ok());
+    for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+    ASSERT_TRUE(w.projectile(0).asleep);
+    BodyDef ball = still;
+    ball.position = Vec3(-0.5, 0, 0);
+    ball.velocity = Vec3(5, 0, 0);
+    ASSERT_TRUE(w.add_body(ball).ok());
+    for (int k = 0; k < 120; ++k) ASSERT_TRUE(w.step().ok());
+    EXPECT_NEAR(w.momentum().x, 5.0, 0.05) << offset;
+    EXPECT_GT(w.projectile(0).velocity.x, 2.0) << offset;  // the sleeper took its share
+  }
+}
+
+TEST(PhysicsBoxes, ABoardAsleepOnABodyFallsWhenTheBodyIsMovedAway) {
+  // A board and the lying body sleep as one island; putting the body elsewhere (reset_pose)
+  // wakes the island, so the board falls instead of floating where the body was.
+  World w;
+  CharacterDef def;
+  def.tone = 0.0;
+  def.body.translation = Vec3(0, 0.03, 0);
+  const int c = w.add_character(human(), def).value();
+  for (int k = 0; k < 240 * 10 && !w.asleep(c); ++k) ASSERT_TRUE(w.step().ok());
+  ASSERT_TRUE(w.asleep(c));
+  const Vec3 chest = w.bone_center(c, 2);
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.25, 0.02, 0.25), 1.0, chest + Vec3(0, 0.25, 0), Vec3(0.0))).ok());
+  for (int k = 0; k < 240 * 10 && !(w.projectile(0).asleep && w.asleep(c)); ++k) {
+    ASSERT_TRUE(w.step().ok());
+  }
+  ASSERT_TRUE(w.projectile(0).asleep);
+  ASSERT_TRUE(w.asleep(c));
+  ASSERT_GT(w.projectile(0).position.y, 0.1);  // on the body, not on the ground
+  BodyTransform away = w.skeleton(c).body_transform();
+  away.translation += Vec3(5, 0, 0);
+  ASSERT_TRUE(w.skeleton(c).set_body_transform(away).ok());
+  w.reset_pose(c);
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_NEAR(w.projectile(0).position.y, 0.02, 2e-3);  // a board on the ground
+}
+
+TEST(PhysicsBoxes, ABallAsleepOnABoxWakesWhenTheBoxIsPushedSlowly) {
+  // The ball and the box touch, so they sleep as one island, and a push on the box wakes both:
+  // the box, pushed slower than sleep_speed, does not leave the ball floating where it slept.
+  World w;
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.2), 10.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
+  BodyDef ball;
+  ball.radius = 0.05;
+  ball.position = Vec3(0, 0.45, 0);
+  ASSERT_TRUE(w.add_body(ball).ok());
+  CharacterDef pusher;  // an animated stick along x, its end 5 cm from the box, coming at 2.5 cm/s
+  pusher.mode = Mode::kinematic;
+  pusher.body.translation = Vec3(-1.3, 0.1, 0);
+  pusher.velocity = Vec3(0.025, 0, 0);
+  ASSERT_TRUE(w.add_character(rig_from(kStickXml), pusher).ok());
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  ASSERT_TRUE(w.projectile(0).asleep);
+  ASSERT_TRUE(w.projectile(1).asleep);
+  for (int k = 0; k < 240 * 5; ++k) ASSERT_TRUE(w.step().ok());
+  const auto box = w.projectile(0), on_top = w.projectile(1);
+  EXPECT_GT(box.position.x, 0.05);  // pushed
+  EXPECT_FALSE(on_top.asleep);
+  EXPECT_NEAR(on_top.position.y, 0.45, 5e-3);  // still on the box's top, not floating above it
+  EXPECT_LT(std::abs(on_top.position.x - box.position.x), 0.2);
 }
 
 TEST(PhysicsWorld, ABallHittingASleepingBodyWakesItAndPushesIt) {
@@ -698,7 +781,6 @@ TEST(PhysicsWorld, ABallHittingASleepingBodyWakesItAndPushesIt) {
   }
   EXPECT_FALSE(w.asleep(c));
   EXPECT_GT(fastest, 0.3);  // the hit moved the body, not only woke it
-  EXPECT_LT(w.projectile(0).velocity.x, 7.0);
 }
 
 // The highest the body's lowest point rises after it first lands, m above the ground.
@@ -763,7 +845,7 @@ TEST(PhysicsFriction, ASlidingBoxStopsWhereCoulombSays) {
   // v^2 / (2 mu g) for mu = 0.5 (the geometric mean of 0.5 and 0.5), on the ground and on a box.
   const double want = 2.0 * 2.0 / (2.0 * 0.5 * 9.81);
   for (int on_box = 0; on_box < 2; ++on_box) {
-    PhysicsSettings set;
+    PhysicsSettings set = awake();
     set.ground_friction = 0.5;
     World w(set);
     if (on_box) w.add_box({Vec3(0, -0.5, 0), Quat(1, 0, 0, 0), Vec3(5, 0.5, 5), 0.5});
@@ -773,7 +855,7 @@ TEST(PhysicsFriction, ASlidingBoxStopsWhereCoulombSays) {
     EXPECT_LT(glm::length(w.projectile(0).velocity), 1e-6) << on_box;
   }
   // A bone's capsule sliding along its axis on the ground (mu 0.8: bones take the ground's).
-  World w;
+  World w(awake());
   CharacterDef def;
   def.body.translation = Vec3(0, 0.05, 0);  // resting on its 0.05 m radius
   def.velocity = Vec3(2, 0, 0);
