@@ -295,12 +295,13 @@ class World {
   bool sleeping(int body) const {
     return owner_[body] >= 0 ? chars_[owner_[body]].asleep : proj_asleep_[bone_[body]] != 0;
   }
-  // Sleeping islands. Groups (a character, or a projectile) that touched this step, as pairs;
-  // the island each sleeping group fell asleep with (-1 awake); union-find scratch.
+  // Sleeping islands: the island each sleeping group (a character, or a projectile) fell asleep
+  // with (-1 awake); a union-find forest of the groups that touched this step, and scratch.
   std::vector<int> group_of_;  // (bodies) group
-  std::vector<std::pair<int, int>> touching_;
   std::vector<int> sleep_island_, island_root_;
   std::vector<char> island_ready_;
+  int island_find(int group);
+  void island_unite(int a, int b);
   void set_group_asleep(int group, bool asleep);
   // Wakes at once (mid-step too: a hit on a sleeper is solved with it moving) the island that
   // body's group sleeps in; nothing if it is awake.

@@ -257,12 +257,10 @@ int World::add_sphere(const SphereShape& s) {
 
 void World::add_group(int first, int count) {
   // Room for 8 contacts a body and pass (a box has 8 corners; a capsule seldom touches more than
-  // a few things at once), so that steps do not allocate as bodies pile up; and for groups
-  // touching in pairs.
+  // a few things at once), so that steps do not allocate as bodies pile up.
   contacts_.reserve(contacts_.capacity() + static_cast<std::size_t>(8 * count * settings_.iterations));
   const int g = static_cast<int>(group_first_.size());
   group_of_.resize(b_.x.size(), g);
-  touching_.reserve(static_cast<std::size_t>(4 * (g + 1)) * static_cast<std::size_t>(g + 1));
   sleep_island_.push_back(-1);
   island_root_.push_back(g);
   island_ready_.push_back(0);
@@ -1000,7 +998,7 @@ void World::solve_contacts(double /*h*/) {
           // body next to a sleeper has just arrived or just woken).
           if (sleeping(i) != sleeping(j)) wake_island(sleeping(i) ? i : j);
           if (!pair_contact(i, j)) continue;
-          touching_.emplace_back(g, h);
+          island_unite(g, h);
         }
       }
     }
@@ -1036,21 +1034,24 @@ void World::wake_island(int body) {
   }
 }
 
+int World::island_find(int g) {
+  while (island_root_[g] != g) g = island_root_[g] = island_root_[island_root_[g]];
+  return g;
+}
+
+void World::island_unite(int a, int b) {
+  const int ra = island_find(a), rb = island_find(b);
+  if (ra != rb) island_root_[std::max(ra, rb)] = std::min(ra, rb);
+}
+
 void World::fall_asleep() {
-  // Islands: union-find over the groups that touched this step. One sleeps when each of its
-  // groups may sleep (a physical character or a projectile, awake) and has been still for
-  // sleep_time. Its id is its root group's index, which no other sleeping island can hold (the
-  // root sleeps in it), and two sleeping islands never touch (a touch wakes).
+  // Islands: the groups that touched this step, united as they touched (island_unite). One
+  // sleeps when each of its groups may sleep (a physical character or a projectile, awake) and
+  // has been still for sleep_time. Its id is its root group's index, which no other sleeping
+  // island can hold (the root sleeps in it), and two sleeping islands never touch (a touch
+  // wakes).
   const int groups = static_cast<int>(group_first_.size());
-  auto root = [&](int g) {
-    while (island_root_[g] != g) g = island_root_[g] = island_root_[island_root_[g]];
-    return g;
-  };
-  for (int g = 0; g < groups; ++g) island_root_[g] = g, island_ready_[g] = 1;
-  for (const auto& [a, b] : touching_) {
-    const int ra = root(a), rb = root(b);
-    if (ra != rb) island_root_[std::max(ra, rb)] = std::min(ra, rb);
-  }
+  for (int g = 0; g < groups; ++g) island_ready_[g] = 1;
   auto ready = [&](int g) {
     const int first = group_first_[g];
     if (owner_[first] < 0) {
@@ -1060,10 +1061,10 @@ void World::fall_asleep() {
     return C.mode == Mode::physics && !C.asleep && C.still_for >= settings_.sleep_time;
   };
   for (int g = 0; g < groups; ++g) {
-    if (!ready(g)) island_ready_[root(g)] = 0;
+    if (!ready(g)) island_ready_[island_find(g)] = 0;
   }
   for (int g = 0; g < groups; ++g) {
-    const int r = root(g);
+    const int r = island_find(g);
     if (!island_ready_[r]) continue;
     set_group_asleep(g, true);
     sleep_island_[g] = r;
@@ -1320,7 +1321,7 @@ Status World::step() {
     }
   }
   runaway_body_ = -1;
-  touching_.clear();
+  for (std::size_t g = 0; g < island_root_.size(); ++g) island_root_[g] = static_cast<int>(g);
   const int n = settings_.substeps;
   const double h = dt / n;
   for (int k = 1; k <= n; ++k) substep(h, static_cast<double>(k) / n);
