@@ -52,6 +52,9 @@ struct PhysicsSettings {
   double sleep_speed = 0.03;      // m/s (and rad/s of spin, times 0.1 m)
   double sleep_time = 0.5;        // s
   double max_speed = 100.0;       // m/s: a faster body is a runaway, clamped and reported
+  // Approaches slower than this do not bounce (restitution), so that resting and stacked bodies
+  // stay at rest; Box2D and Jolt default to the same 1 m/s.
+  double bounce_speed = 1.0;      // m/s
 };
 
 // A static half-space: points x with dot(normal, x) < offset are inside.
@@ -87,7 +90,7 @@ struct BodyDef {
   double friction = 0.5;
   // In [0, 1]: the share of its approach speed a hit gives back (0 stops dead, 1 bounces
   // elastically). A contact takes the larger of its two bodies' (bones and static colliders: 0);
-  // approaches slower than 2 |g| a substep do not bounce, so that resting bodies come to rest.
+  // approaches slower than PhysicsSettings::bounce_speed do not bounce.
   double restitution = 0.0;
 };
 
@@ -245,7 +248,9 @@ class World {
 
   int add_raw_body();
   void add_group(int first, int count);
-  bool pair_contact(int i, int j);  // narrow phase of two bodies; whether they touch
+  // Narrow phase of two bodies: whether they touch, and unless solve is false, their contact
+  // solved.
+  bool pair_contact(int i, int j, bool solve = true);
   void set_targets(int c, bool start_too);
   void refresh_inverse_mass(int c);
   void write_outputs(int c);
@@ -268,10 +273,11 @@ class World {
   double angular(int b1, int b2, const Vec3& corr, double alpha, double max_lambda = -1.0);
   void contact(int b, const Vec3& point, const Vec3& normal, double depth, double friction,
                int other, const Vec3& other_point);
-  // A patch of count <= 8 points with one normal (a box's face on a box), solved together from
-  // one state with each point taking its share, so that a symmetric hit stays symmetric.
   // The normal speed (>= 0) a contact of b with other leaves by restitution (BodyDef).
   double bounce(int b, const Vec3& rb, int other, const Vec3& ro, const Vec3& n) const;
+  // A patch of count <= 8 points with one normal (a box's face or corners on a box or a plane),
+  // solved together from one state with each point taking its share, so that a symmetric hit
+  // stays symmetric.
   void contact_patch(int b, int other, const Vec3& normal, int count, const Vec3* on_b,
                      const Vec3* on_other, const double* depth, double friction);
   double flexion(int c, int t) const;

@@ -819,8 +819,7 @@ double World::bounce(int b, const Vec3& rb, int other, const Vec3& ro, const Vec
   const double e = std::max(b_.restitution[b], other >= 0 ? b_.restitution[other] : 0.0);
   if (e == 0.0) return 0.0;
   const double approach = glm::dot(point_velocity(b, rb) - (other >= 0 ? point_velocity(other, ro) : Vec3(0.0)), n);
-  const double slow = 2.0 * glm::length(settings_.gravity) * settings_.step / settings_.substeps;
-  return approach < -slow ? -e * approach : 0.0;
+  return approach < -settings_.bounce_speed ? -e * approach : 0.0;
 }
 
 void World::contact_patch(int b, int other, const Vec3& n, int count, const Vec3* on_b,
@@ -993,10 +992,12 @@ void World::solve_contacts(double /*h*/) {
       for (int i = g0; i < g1; ++i) {
         for (int j = h0; j < h1; ++j) {
           if (!overlap(body_lo_[i], body_hi_[i], body_lo_[j], body_hi_[j])) continue;
-          // An awake body reaching a sleeping island wakes it before they touch, so that the
-          // hit is shared from the first pass (an island sleeps only as a whole, so an awake
-          // body next to a sleeper has just arrived or just woken).
-          if (sleeping(i) != sleeping(j)) wake_island(sleeping(i) ? i : j);
+          // An awake body touching a sleeping island wakes it before the touch is solved, so
+          // that the hit is shared from the first pass (an island sleeps only as a whole, so an
+          // awake body touching a sleeper has just arrived or just woken).
+          if (sleeping(i) != sleeping(j) && pair_contact(i, j, false)) {
+            wake_island(sleeping(i) ? i : j);
+          }
           if (!pair_contact(i, j)) continue;
           island_unite(g, h);
         }
@@ -1071,8 +1072,8 @@ void World::fall_asleep() {
   }
 }
 
-bool World::pair_contact(int i, int j) {
-  if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) return false;  // neither moves
+bool World::pair_contact(int i, int j, bool solve) {
+  if (solve && b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) return false;  // neither moves
   const int ki = b_.shape[i], kj = b_.shape[j];
   const double mu = std::sqrt(b_.friction[i] * b_.friction[j]);
   if (ki != kBox && kj != kBox) {  // capsules and spheres: segments with radii
@@ -1084,13 +1085,13 @@ bool World::pair_contact(int i, int j) {
     const double len = glm::length(d), sum = b_.radius[i] + b_.radius[j];
     if (!(len < sum && len > kTiny)) return false;
     const Vec3 n = d / len;  // from i toward j
-    contact(j, cj - n * b_.radius[j], n, sum - len, mu, i, ci + n * b_.radius[i]);
+    if (solve) contact(j, cj - n * b_.radius[j], n, sum - len, mu, i, ci + n * b_.radius[i]);
     return true;
   }
   if (ki == kBox && kj == kBox) {
     BoxBoxHit hit;
     if (!box_box(b_.x[i], b_.q[i], b_.half[i], b_.x[j], b_.q[j], b_.half[j], hit)) return false;
-    contact_patch(j, i, hit.normal, hit.count, hit.on_b, hit.on_a, hit.depth, mu);
+    if (solve) contact_patch(j, i, hit.normal, hit.count, hit.on_b, hit.on_a, hit.depth, mu);
     return true;
   }
   const int box = ki == kBox ? i : j, other = ki == kBox ? j : i;
@@ -1102,7 +1103,7 @@ bool World::pair_contact(int i, int j) {
   const BoxHit bh = box_point(b_.x[box], b_.q[box], b_.half[box], c);
   const double r = b_.radius[other];
   if (bh.distance >= r) return false;
-  contact(other, c - bh.normal * r, bh.normal, r - bh.distance, mu, box, bh.surface);
+  if (solve) contact(other, c - bh.normal * r, bh.normal, r - bh.distance, mu, box, bh.surface);
   return true;
 }
 

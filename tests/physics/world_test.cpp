@@ -865,5 +865,42 @@ TEST(PhysicsFriction, ASlidingBoxStopsWhereCoulombSays) {
   EXPECT_NEAR(w.bone_center(c, 0).x - 0.5, bone, 0.01 * bone);
 }
 
+TEST(PhysicsBoxes, StillNeighboursThatDoNotTouchSleepApart) {
+  // A cube turned 45 degrees and one set diagonally off it, 4 cm from its edge but inside its
+  // bounding box, settling at different times: each sleeps on its own, and neither wakes the
+  // other (they never touch).
+  World w;
+  const Quat turned = glm::angleAxis(glm::radians(45.0), Vec3(0, 1, 0));
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.1), 2.0, Vec3(0, 0.1, 0), Vec3(0.0), turned)).ok());
+  ASSERT_TRUE(w.add_body(crate(Vec3(0.1), 2.0, Vec3(0.2, 0.4, 0.2), Vec3(0.0))).ok());
+  for (int k = 0; k < 240 * 3; ++k) ASSERT_TRUE(w.step().ok());
+  int awake_steps = 0;
+  for (int k = 0; k < 240 * 3; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    awake_steps += (w.projectile(0).asleep ? 0 : 1) + (w.projectile(1).asleep ? 0 : 1);
+  }
+  EXPECT_EQ(awake_steps, 0);
+}
+
+TEST(PhysicsBounce, ABouncyStackStaysAtRest) {
+  // Restitution 1 on boxes resting on each other and on the ground: their settling speeds are
+  // far below bounce_speed, so nothing bounces (sleeping off, so that rest is their own).
+  PhysicsSettings set;
+  set.sleep_speed = 0.0;
+  World w(set);
+  for (int k = 0; k < 3; ++k) {
+    BodyDef box = crate(Vec3(0.2, 0.1, 0.2), k == 2 ? 30.0 : 2.0, Vec3(0, 0.1 + 0.2 * k, 0), Vec3(0.0));
+    box.restitution = 1.0;
+    ASSERT_TRUE(w.add_body(box).ok());
+  }
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  double fastest = 0.0;
+  for (int k = 0; k < 240 * 4; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    for (int p = 0; p < 3; ++p) fastest = std::max(fastest, glm::length(w.projectile(p).velocity));
+  }
+  EXPECT_LT(fastest, 1e-4);
+}
+
 }  // namespace
 }  // namespace sinew
