@@ -1163,6 +1163,27 @@ void World::patch_velocities(const Contact* patch, int count, double h) {
     }
     if (change < 1e-9) break;
   }
+  // Static friction: when every point held (friction below its limit), the patch stuck, and the
+  // substep's slip of its centre along the surface (gravity's pull on a slope, which friction on
+  // velocities alone leaves behind as a creep of g sin(a) h^2 a substep) is undone as well.
+  bool stuck = true;
+  Vec3 rb(0.0), ro(0.0);
+  for (int m = 0; m < count && stuck; ++m) {
+    const Contact& k = patch[m];
+    const double limit = k.friction * std::max(k.lambda / h + normal[m], 0.0);
+    stuck = glm::length(tangential[m]) < limit;
+    rb += k.rb / static_cast<double>(count);
+    ro += k.ro / static_cast<double>(count);
+  }
+  if (!stuck) return;
+  const Contact& k = patch[0];
+  auto slip_of = [&](int i, const Vec3& r) {
+    if (i < 0) return Vec3(0.0);
+    return (b_.x[i] + r) - (b_.x_prev[i] + b_.q_prev[i] * (glm::conjugate(b_.q[i]) * r));
+  };
+  const Vec3 slip = slip_of(k.body, rb) - slip_of(k.other, ro);
+  const Vec3 along = slip - k.normal * glm::dot(slip, k.normal);
+  positional(k.other, ro, k.body, rb, -along, 0.0);
 }
 
 // Müller et al. 2020, 3.6: contacts end with the normal speed their restitution gives (none

@@ -653,9 +653,8 @@ TEST(PhysicsBoxes, CrossedEdgesMeetingOffCentreConserveAngularMomentum) {
 }
 
 TEST(PhysicsBoxes, ARestingStackFallsAsleepOnASlopeAndABallWakesIt) {
-  // Two crates, one on the other, on a 20 degree ramp whose friction holds them (tan 20 < 0.5).
-  // Friction on velocities alone lets a body on a slope creep (gravity's g sin(a) h^2 a
-  // substep); sleeping stops them exactly, as it does characters.
+  // Two crates, one on the other, on a 20 degree ramp whose friction holds them (tan 20 < 0.5);
+  // they sleep together, exactly still.
   World w;
   const Quat ramp = glm::angleAxis(glm::radians(20.0), Vec3(0, 0, 1));
   w.add_box({Vec3(0, 0, 0), ramp, Vec3(2, 0.5, 2), 0.5});
@@ -900,6 +899,28 @@ TEST(PhysicsBounce, ABouncyStackStaysAtRest) {
     for (int p = 0; p < 3; ++p) fastest = std::max(fastest, glm::length(w.projectile(p).velocity));
   }
   EXPECT_LT(fastest, 1e-4);
+}
+
+TEST(PhysicsFriction, ABoxHoldsOnARampBelowItsFrictionAngle) {
+  // tan 20 = 0.36 < mu = 0.5: static friction holds it exactly, with sleeping off (friction on
+  // velocities alone would let it creep by g sin(20) h^2 each substep, about 2 mm/s).
+  for (int on_plane = 0; on_plane < 2; ++on_plane) {
+    PhysicsSettings set;
+    set.sleep_speed = 0.0;
+    set.ground = false;
+    World w(set);
+    const Quat ramp = glm::angleAxis(glm::radians(20.0), Vec3(0, 0, 1));
+    if (on_plane) {
+      w.add_plane({ramp * Vec3(0, 1, 0), 0.5, 0.5});
+    } else {
+      w.add_box({Vec3(0, 0, 0), ramp, Vec3(2, 0.5, 2), 0.5});
+    }
+    ASSERT_TRUE(w.add_body(crate(Vec3(0.2, 0.1, 0.2), 5.0, ramp * Vec3(0, 0.6, 0), Vec3(0.0), ramp)).ok());
+    for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+    const Vec3 settled = w.projectile(0).position;
+    for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
+    EXPECT_LT(glm::length(w.projectile(0).position - settled), 1e-6) << on_plane;
+  }
 }
 
 }  // namespace
