@@ -22,6 +22,14 @@ const char* kStickXml = R"(<skeleton name="stick" version="1">
   <bone id="stick" start="0 0 0" end="1 0 0"/>
 </skeleton>)";
 
+// No ground and no gravity: bodies in free space.
+PhysicsSettings free_space() {
+  PhysicsSettings s;
+  s.ground = false;
+  s.gravity = Vec3(0.0);
+  return s;
+}
+
 // Largest distance between a child's start and its parent's end, over the body.
 double worst_joint_gap(const World& w, int c) {
   const Rig& r = w.skeleton(c).rig();
@@ -147,10 +155,7 @@ TEST(PhysicsWorld, LimpHumanCollapsesAndComesToRest) {
 }
 
 TEST(PhysicsWorld, MomentumIsConservedInAHitInFreeSpace) {
-  PhysicsSettings set;
-  set.ground = false;
-  set.gravity = Vec3(0.0);
-  World w(set);
+  World w(free_space());
   CharacterDef def;
   def.tone = 0.5;
   const int c = w.add_character(human(), def).value();
@@ -398,10 +403,7 @@ TEST(PhysicsWorld, ARunawayIsReportedAndTheStateStaysFinite) {
 }
 
 TEST(PhysicsWorld, AnImpulseAtAPointPushesAndSpins) {
-  PhysicsSettings set;
-  set.ground = false;
-  set.gravity = Vec3(0.0);
-  World w(set);
+  World w(free_space());
   const int c = w.add_character(rig_from(kStickXml), {}).value();
   const double m = w.bone_mass(c, 0);
   // At the end of the stick (+x end), pushing +z: v = J/m, and it spins about -y.
@@ -464,6 +466,15 @@ double corner_depth(const World::ProjectileView& a, const World::ProjectileView&
   return worst;
 }
 
+BodyDef thrown_ball(double radius, double mass, const Vec3& position, const Vec3& velocity) {
+  BodyDef d;
+  d.radius = radius;
+  d.mass = mass;
+  d.position = position;
+  d.velocity = velocity;
+  return d;
+}
+
 // Angular momentum (kg m^2/s) of every projectile about the origin.
 Vec3 angular_momentum(const World& w) {
   Vec3 l(0.0);
@@ -523,9 +534,8 @@ TEST(PhysicsBoxes, AWideBoxBalancesOnANarrowPedestal) {
 }
 
 TEST(PhysicsBoxes, EqualBoxesMeetingHeadOnStopWithoutSpinningOrSinkingIn) {
-  PhysicsSettings set = awake();
-  set.ground = false;
-  set.gravity = Vec3(0.0);
+  PhysicsSettings set = free_space();
+  set.sleep_speed = 0.0;
   World w(set);
   const Vec3 half(0.2);
   ASSERT_TRUE(w.add_body(crate(half, 3.0, Vec3(-0.5, 0, 0), Vec3(4, 0, 0))).ok());
@@ -546,10 +556,7 @@ TEST(PhysicsBoxes, EqualBoxesMeetingHeadOnStopWithoutSpinningOrSinkingIn) {
 }
 
 TEST(PhysicsBoxes, AnOffsetHitConservesMomentumAndLeavesTheBoxesApart) {
-  PhysicsSettings set;
-  set.ground = false;
-  set.gravity = Vec3(0.0);
-  World w(set);
+  World w(free_space());
   ASSERT_TRUE(w.add_body(crate(Vec3(0.2), 3.0, Vec3(-0.6, 0.15, 0), Vec3(6, 0, 0))).ok());
   ASSERT_TRUE(w.add_body(crate(Vec3(0.2, 0.3, 0.25), 8.0, Vec3(0.4, -0.1, 0.05), Vec3(-1, 0, 0))).ok());
   const Vec3 p0 = w.momentum(), l0 = angular_momentum(w);
@@ -577,9 +584,8 @@ TEST(PhysicsBoxes, CrossedEdgesMeetAtTheirMiddlesAndPushStraight) {
   // Edge on edge: a box turned 45 degrees about z (an edge along z on top) under one turned 45
   // degrees about x (an edge along x below). The edges cross on the line of the centres, so the
   // push runs through both centres: no spin.
-  PhysicsSettings set = awake();
-  set.ground = false;
-  set.gravity = Vec3(0.0);
+  PhysicsSettings set = free_space();
+  set.sleep_speed = 0.0;
   World w(set);
   const double reach = 0.2 * std::sqrt(2.0);  // centre to edge
   const Quat about_z = glm::angleAxis(glm::radians(45.0), Vec3(0, 0, 1));
@@ -634,10 +640,7 @@ TEST(PhysicsBoxes, CrossedEdgesMeetingOffCentreConserveAngularMomentum) {
   // As above, the upper box moved off the line of centres: the edges cross away from both
   // centres, so the hit turns both boxes, and only the right contact points keep the pair's
   // angular momentum (cubes: free spins keep it exactly too).
-  PhysicsSettings set;
-  set.ground = false;
-  set.gravity = Vec3(0.0);
-  World w(set);
+  World w(free_space());
   const double reach = 0.2 * std::sqrt(2.0);
   const Quat about_z = glm::angleAxis(glm::radians(45.0), Vec3(0, 0, 1));
   const Quat about_x = glm::angleAxis(glm::radians(45.0), Vec3(1, 0, 0));
@@ -669,12 +672,7 @@ TEST(PhysicsBoxes, ARestingStackFallsAsleepOnASlopeAndABallWakesIt) {
   EXPECT_EQ(w.projectile(1).position, high);
   EXPECT_LT(glm::length(low - ramp * Vec3(0, 0.6, 0)), 0.02);  // near where they were put
   // A ball thrown at the upper crate wakes the island, both crates (they slept together).
-  BodyDef ball;
-  ball.radius = 0.05;
-  ball.mass = 2.0;
-  ball.position = high + Vec3(-1.0, 0.05, 0);
-  ball.velocity = Vec3(10, 0, 0);
-  ASSERT_TRUE(w.add_body(ball).ok());
+  ASSERT_TRUE(w.add_body(thrown_ball(0.05, 2.0, high + Vec3(-1.0, 0.05, 0), Vec3(10, 0, 0))).ok());
   for (int k = 0; k < 48; ++k) ASSERT_TRUE(w.step().ok());
   EXPECT_FALSE(w.projectile(1).asleep);
   EXPECT_FALSE(w.projectile(0).asleep);
@@ -685,10 +683,7 @@ TEST(PhysicsBoxes, AHitOnASleepingBallSharesTheMomentum) {
   // In free space: a resting ball falls asleep; an equal one hits it at 5 m/s. The sleeper wakes
   // before the hit is solved, so no momentum is lost to it (as if off a wall).
   for (const double offset : {0.0, 0.002, 0.004}) {
-    PhysicsSettings set;
-    set.ground = false;
-    set.gravity = Vec3(0.0);
-    World w(set);
+    World w(free_space());
     BodyDef still;
     still.radius = 0.1;
     still.position = Vec3(offset, 0, 0);
@@ -705,15 +700,21 @@ TEST(PhysicsBoxes, AHitOnASleepingBallSharesTheMomentum) {
   }
 }
 
-TEST(PhysicsBoxes, ABoardAsleepOnABodyFallsWhenTheBodyIsMovedAway) {
-  // A board and the lying body sleep as one island; putting the body elsewhere (reset_pose)
-  // wakes the island, so the board falls instead of floating where the body was.
-  World w;
+// A dead human that has crumpled from standing and fallen asleep (within 10 s).
+int limp_human_asleep(World& w) {
   CharacterDef def;
   def.tone = 0.0;
   def.body.translation = Vec3(0, 0.03, 0);
   const int c = w.add_character(human(), def).value();
-  for (int k = 0; k < 240 * 10 && !w.asleep(c); ++k) ASSERT_TRUE(w.step().ok());
+  for (int k = 0; k < 240 * 10 && !w.asleep(c); ++k) EXPECT_TRUE(w.step().ok());
+  return c;
+}
+
+TEST(PhysicsBoxes, ABoardAsleepOnABodyFallsWhenTheBodyIsMovedAway) {
+  // A board and the lying body sleep as one island; putting the body elsewhere (reset_pose)
+  // wakes the island, so the board falls instead of floating where the body was.
+  World w;
+  const int c = limp_human_asleep(w);
   ASSERT_TRUE(w.asleep(c));
   const Vec3 chest = w.bone_center(c, 2);
   ASSERT_TRUE(w.add_body(crate(Vec3(0.25, 0.02, 0.25), 1.0, chest + Vec3(0, 0.25, 0), Vec3(0.0))).ok());
@@ -758,19 +759,10 @@ TEST(PhysicsBoxes, ABallAsleepOnABoxWakesWhenTheBoxIsPushedSlowly) {
 
 TEST(PhysicsWorld, ABallHittingASleepingBodyWakesItAndPushesIt) {
   World w;
-  CharacterDef def;
-  def.tone = 0.0;
-  def.body.translation = Vec3(0, 0.03, 0);
-  const int c = w.add_character(human(), def).value();
-  for (int k = 0; k < 240 * 10 && !w.asleep(c); ++k) ASSERT_TRUE(w.step().ok());
+  const int c = limp_human_asleep(w);
   ASSERT_TRUE(w.asleep(c));  // crumpled and still
   const Vec3 chest = w.bone_center(c, 2);
-  BodyDef ball;
-  ball.radius = 0.1;
-  ball.mass = 5.0;
-  ball.position = chest + Vec3(-1.0, 0.15, 0);
-  ball.velocity = Vec3(8, 0, 0);
-  ASSERT_TRUE(w.add_body(ball).ok());
+  ASSERT_TRUE(w.add_body(thrown_ball(0.1, 5.0, chest + Vec3(-1.0, 0.15, 0), Vec3(8, 0, 0))).ok());
   double fastest = 0.0;
   for (int k = 0; k < 60; ++k) {
     ASSERT_TRUE(w.step().ok());
@@ -818,10 +810,7 @@ TEST(PhysicsBounce, ABallAndAFlatBoxRiseToRestitutionSquaredTheirDrop) {
 }
 
 TEST(PhysicsBounce, ElasticEqualSpheresExchangeVelocities) {
-  PhysicsSettings set;
-  set.ground = false;
-  set.gravity = Vec3(0.0);
-  World w(set);
+  World w(free_space());
   BodyDef a;
   a.radius = 0.1;
   a.mass = 2.0;
