@@ -308,6 +308,7 @@ class World {
   std::vector<char> island_ready_;
   int island_find(int group);
   void island_unite(int a, int b);
+  bool slow(int body) const;  // slower than sleep_speed (and its spin, times 0.1 m)
   void set_group_asleep(int group, bool asleep);
   // Wakes at once (mid-step too: a hit on a sleeper is solved with it moving) the island that
   // body's group sleeps in; nothing if it is awake.

@@ -1006,6 +1006,11 @@ void World::solve_contacts(double /*h*/) {
   }
 }
 
+bool World::slow(int i) const {
+  return glm::length(b_.v[i]) < settings_.sleep_speed &&
+         glm::length(b_.w[i]) * 0.1 < settings_.sleep_speed;
+}
+
 void World::set_group_asleep(int g, bool asleep) {
   const int first = group_first_[g];
   if (owner_[first] >= 0) {
@@ -1352,20 +1357,14 @@ Status World::step() {
     Character& C = chars_[c];
     if (C.mode == Mode::physics && !C.asleep) {
       bool still = true;
-      for (int bone = 0; bone < C.driver->rig().bone_count() && still; ++bone) {
-        const int i = C.first + bone;
-        still = glm::length(b_.v[i]) < settings_.sleep_speed &&
-                glm::length(b_.w[i]) * 0.1 < settings_.sleep_speed;
-      }
+      for (int bone = 0; bone < C.driver->rig().bone_count() && still; ++bone) still = slow(C.first + bone);
       C.still_for = still ? C.still_for + dt : 0.0;
     }
   }
   for (std::size_t p = 0; p < proj_.size(); ++p) {
     const int i = proj_[p];
     if (proj_asleep_[p]) continue;
-    const bool still = glm::length(b_.v[i]) < settings_.sleep_speed &&
-                       glm::length(b_.w[i]) * 0.1 < settings_.sleep_speed;
-    proj_still_[p] = still ? proj_still_[p] + dt : 0.0;
+    proj_still_[p] = slow(i) ? proj_still_[p] + dt : 0.0;
   }
   fall_asleep();
   for (int c = 0; c < character_count(); ++c) write_outputs(c);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "sinew/scene.hpp"
+#include "box_util.hpp"
 #include "test_util.hpp"
 
 namespace sinew {
@@ -142,18 +143,6 @@ TEST(BundledScenes, StairsTumbleEndsAtTheFootWithoutSinkingIntoSteps) {
   EXPECT_LT(w.bone_center(0, 0).y, 0.3);  // lying at the bottom
 }
 
-// How deep the corners of box b reach into box a, m (0 when none is inside).
-double corner_depth(const World::ProjectileView& a, const World::ProjectileView& b) {
-  double worst = 0.0;
-  for (int k = 0; k < 8; ++k) {
-    const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
-    const Vec3 local = glm::conjugate(a.rotation) * (b.position + b.rotation * (s * b.half) - a.position);
-    const Vec3 gap = a.half - glm::abs(local);
-    worst = std::max(worst, std::min({gap.x, gap.y, gap.z}));
-  }
-  return worst;
-}
-
 TEST(BundledScenes, CratesTheStackStandsUntilHitThenTumblesToTheGround) {
   auto s = bundled("crates");
   ASSERT_TRUE(s);
@@ -174,14 +163,11 @@ TEST(BundledScenes, CratesTheStackStandsUntilHitThenTumblesToTheGround) {
     EXPECT_TRUE(v.asleep) << p;                      // at rest, as the world puts it
     // On the ground: its lowest corner within 2 mm of it.
     double lowest = 1e300;
-    for (int k = 0; k < 8; ++k) {
-      const Vec3 c((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
-      lowest = std::min(lowest, (v.position + v.rotation * (c * v.half)).y);
-    }
+    for (int k = 0; k < 8; ++k) lowest = std::min(lowest, test::box_corner(v, k).y);
     EXPECT_NEAR(lowest, 0.0, 2e-3) << p;
     for (int q = 0; q < 3; ++q) {
       if (q != p) {
-        EXPECT_LT(corner_depth(v, w.projectile(q)), 2e-3) << p << " " << q;
+        EXPECT_LT(test::corner_depth(v, w.projectile(q)), 2e-3) << p << " " << q;
       }
     }
   }

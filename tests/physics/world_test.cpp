@@ -7,11 +7,13 @@
 
 #include "sinew/physics.hpp"
 #include "sinew/xml.hpp"
+#include "box_util.hpp"
 #include "test_util.hpp"
 
 namespace sinew {
 namespace {
 
+using test::corner_depth;
 using test::load_or_fail;
 using test::models_dir;
 using test::rig_from;
@@ -451,19 +453,6 @@ PhysicsSettings awake() {
   PhysicsSettings s;
   s.sleep_speed = 0.0;
   return s;
-}
-
-// How deep the corners of box b reach into box a, m (0 when none is inside).
-double corner_depth(const World::ProjectileView& a, const World::ProjectileView& b) {
-  double worst = 0.0;
-  for (int k = 0; k < 8; ++k) {
-    const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
-    const Vec3 corner = b.position + b.rotation * (s * b.half);
-    const Vec3 local = glm::conjugate(a.rotation) * (corner - a.position);
-    const Vec3 gap = a.half - glm::abs(local);
-    worst = std::max(worst, std::min({gap.x, gap.y, gap.z}));
-  }
-  return worst;
 }
 
 BodyDef thrown_ball(double radius, double mass, const Vec3& position, const Vec3& velocity) {
