@@ -90,15 +90,31 @@ void BM_StandingRagdollStep(benchmark::State& bench) {
 }
 BENCHMARK(BM_StandingRagdollStep)->Unit(benchmark::kMicrosecond);
 
-// The same at other passes a substep (the argument): the default is 3.
-void BM_StandingRagdollStepPasses(benchmark::State& bench) {
+// The same with the argument's passes in every substep of every step (min_iterations =
+// iterations): 3 is the full count, which a standing body's slow steps cut to 1 by default.
+void BM_StandingRagdollStepFixedPasses(benchmark::State& bench) {
   sinew::PhysicsSettings set = awake();
-  set.iterations = static_cast<int>(bench.range(0));
+  set.iterations = set.min_iterations = static_cast<int>(bench.range(0));
   Standing h(set);
   for (auto _ : bench) h.step(bench);
   report(bench, 1);
 }
-BENCHMARK(BM_StandingRagdollStepPasses)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StandingRagdollStepFixedPasses)->Arg(1)->Arg(3)->Unit(benchmark::kMicrosecond);
+
+// A tumbling limp human with every pass in every step, against BM_RagdollStep/1.
+void BM_RagdollStepFixedPasses(benchmark::State& bench) {
+  sinew::PhysicsSettings set = awake();
+  set.min_iterations = set.iterations;
+  for (auto _ : bench) {
+    bench.PauseTiming();
+    sinew::World w(set);
+    add_humans(w, 1, 0.0);
+    bench.ResumeTiming();
+    for (int k = 0; k < 240; ++k) benchmark::DoNotOptimize(w.step());
+  }
+  report(bench, 240);
+}
+BENCHMARK(BM_RagdollStepFixedPasses)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -4,8 +4,8 @@
 // for (a blended ragdoll). Static colliders, projectiles, gravity and a ground plane complete it.
 //
 // The solver is extended position-based dynamics for rigid bodies (Müller et al. 2020, "Detailed
-// Rigid Body Simulation with Extended Position Based Dynamics"): many substeps of one constraint
-// pass each. Rigid bodies rather than Jakobsen's particles because a bone with an orientation
+// Rigid Body Simulation with Extended Position Based Dynamics"): substeps of a few constraint
+// passes each, one pass in a slow step. Rigid bodies rather than Jakobsen's particles because a bone with an orientation
 // makes a hinge axis, an angle limit and a weld one small angular constraint each, and bone
 // lengths are exact by construction instead of relaxed toward.
 #pragma once
@@ -30,6 +30,11 @@ struct PhysicsSettings {
   double step = 1.0 / 240.0;      // seconds a step() advances
   int substeps = 8;               // XPBD substeps a step
   int iterations = 3;             // passes a substep: contacts, then joints (alternating order)
+  // A slow step (every awake bone's points slower than slow_speed, and no awake projectile)
+  // starts each substep with its constraints nearly met, and takes min_iterations passes a
+  // substep instead; the substep's length, and so the motion, stays the same.
+  int min_iterations = 1;
+  double slow_speed = 0.5;        // m/s
   bool ground = true;             // a ground plane y = ground_height
   double ground_height = 0.0;     // m
   double ground_friction = 0.8;   // Coulomb coefficient
@@ -154,6 +159,9 @@ class World {
   // stopped or its speed clamped).
   Status step();
   double time() const { return static_cast<double>(steps_) * settings_.step; }  // s, by steps
+  // Passes a substep that the last step took: settings().iterations, or min_iterations when it
+  // was slow (0 before any step).
+  int last_passes() const { return passes_; }
 
   int character_count() const { return static_cast<int>(chars_.size()); }
   int projectile_count() const { return static_cast<int>(proj_.size()); }
@@ -255,6 +263,8 @@ class World {
   void refresh_inverse_mass(int c);
   void write_outputs(int c);
   void substep(double h, double alpha);
+  // Whether this step is slow (PhysicsSettings::slow_speed): from its bodies' speeds at its start.
+  bool slow_step(double dt) const;
   void solve_character(int c, double h, bool springs, bool backward);
   void solve_contacts(double h);
   void damp(double h);
@@ -331,6 +341,7 @@ class World {
   std::vector<Vec3> body_lo_, body_hi_;             // (bodies)
   std::vector<int> group_first_, group_count_;      // (groups)
   std::vector<Vec3> group_lo_, group_hi_;           // (groups)
+  int passes_ = 0;       // of the last step
   long long steps_ = 0;  // steps taken: time is counted, not summed, so it does not drift
   int runaway_body_ = -1;
 };

@@ -447,7 +447,8 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
 
   // First the world's settings, which the world is built with.
   PhysicsSettings set;
-  Element top(r, root, {"name", "version", "duration", "rate", "substeps", "iterations", "self_collision"});
+  Element top(r, root, {"name", "version", "duration", "rate", "substeps", "iterations",
+                        "min_iterations", "slow_speed", "self_collision"});
   const std::string name = top.text("name", false);
   if (pugi::xml_attribute v = root.attribute("version"); v && std::strcmp(v.value(), "1") != 0) {
     top.error(r.value_loc(v), "version=\"" + std::string(v.value()) + "\" is not supported; this sinew reads version=\"1\"");
@@ -457,10 +458,23 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
   if (rate > 0.0) set.step = 1.0 / rate;
   const double substeps = top.number("substeps", set.substeps, 1.0, 1000.0);
   const double iterations = top.number("iterations", set.iterations, 1.0, 100.0);
+  // Without min_iterations, a scene asking for fewer passes than the default minimum takes its
+  // own count throughout.
+  const double min_iterations =
+      top.number("min_iterations", std::min<double>(set.min_iterations, iterations), 1.0, 100.0);
+  set.slow_speed = top.number("slow_speed", set.slow_speed, 0.0, 1e3);
   if (substeps != std::floor(substeps)) top.error(top.value_loc("substeps"), "substeps must be a whole number");
   if (iterations != std::floor(iterations)) top.error(top.value_loc("iterations"), "iterations must be a whole number");
+  if (min_iterations != std::floor(min_iterations)) {
+    top.error(top.value_loc("min_iterations"), "min_iterations must be a whole number");
+  } else if (min_iterations > iterations) {
+    top.error(top.value_loc("min_iterations"),
+              "min_iterations (" + format_number(min_iterations) + ") is more than iterations (" +
+                  format_number(iterations) + "); make it at most that, or equal to use every pass in every step");
+  }
   set.substeps = static_cast<int>(substeps);
   set.iterations = static_cast<int>(iterations);
+  set.min_iterations = static_cast<int>(min_iterations);
   set.self_collision = top.flag("self_collision", false);
   for (pugi::xml_node n : root.children()) {
     if (n.type() != pugi::node_element) continue;

@@ -1276,10 +1276,11 @@ void World::substep(double h, double s) {
     }
   }
   contacts_.clear();
-  for (int it = 0; it < settings_.iterations; ++it) {
+  const int passes = passes_;
+  for (int it = 0; it < passes; ++it) {
     solve_contacts(h);
     for (int c = 0; c < character_count(); ++c) {
-      if (chars_[c].mode == Mode::physics) solve_character(c, h, it == 0, (settings_.iterations - 1 - it) % 2 == 1);
+      if (chars_[c].mode == Mode::physics) solve_character(c, h, it == 0, (passes - 1 - it) % 2 == 1);
     }
   }
   for (int i = 0; i < count; ++i) {
@@ -1308,6 +1309,33 @@ void World::substep(double h, double s) {
     const double max_spin = 1000.0;  // rad/s
     if (spin > max_spin) b_.w[i] *= max_spin / spin;
   }
+}
+
+bool World::slow_step(double dt) const {
+  if (settings_.min_iterations >= settings_.iterations) return false;
+  const int count = static_cast<int>(b_.x.size());
+  for (int i = 0; i < count; ++i) {
+    if (sleeping(i)) continue;
+    // Boxes and balls resting or stacked on something settle only with every pass (with fewer,
+    // a stack jitters): an awake projectile makes every step a full one.
+    if (owner_[i] < 0) {
+      if (b_.inv_mass[i] > 0.0) return false;
+      continue;
+    }
+    // A bone's fastest point: its centre's speed (with this step's gravity), plus its spin times
+    // its reach; an animated bone's speed is its clip's.
+    const double reach = b_.radius[i] + b_.half_length[i];
+    double speed = 0.0, spin = 0.0;
+    if (b_.inv_mass[i] > 0.0) {
+      speed = glm::length(b_.v[i] + dt * settings_.gravity);
+      spin = glm::length(b_.w[i]);
+    } else {
+      speed = glm::length(b_.target_x[i] - b_.target_x0[i]) / dt;
+      spin = glm::length(rotvec(b_.target_q[i] * glm::conjugate(b_.target_q0[i]))) / dt;
+    }
+    if (!(speed + spin * reach < settings_.slow_speed)) return false;
+  }
+  return true;
 }
 
 Status World::step() {
@@ -1349,6 +1377,8 @@ Status World::step() {
   }
   runaway_body_ = -1;
   for (std::size_t g = 0; g < island_root_.size(); ++g) island_root_[g] = static_cast<int>(g);
+  passes_ = slow_step(dt) ? std::clamp(settings_.min_iterations, 1, settings_.iterations)
+                          : settings_.iterations;
   const int n = settings_.substeps;
   const double h = dt / n;
   for (int k = 1; k <= n; ++k) substep(h, static_cast<double>(k) / n);

@@ -236,8 +236,27 @@ TEST(SceneReader, ARestitutionOutsideZeroToOneIsAnError) {
   EXPECT_NE(d[0].message.find("restitution=\"1.5\" is out of range"), std::string::npos) << d[0].message;
 }
 
+TEST(SceneReader, PassCountsMustBeWholeAndInOrder) {
+  const Diagnostics d = scene_errors(R"(<scene iterations="2" min_iterations="3"/>)");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].loc.line, 1);
+  EXPECT_EQ(d[0].loc.column, 39);  // the value of min_iterations
+  EXPECT_NE(d[0].message.find("min_iterations (3) is more than iterations (2)"), std::string::npos) << d[0].message;
+  const Diagnostics e = scene_errors(R"(<scene min_iterations="1.5" slow_speed="-1"/>)");
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_NE(e[0].message.find("min_iterations must be a whole number"), std::string::npos) << e[0].message;
+  EXPECT_NE(e[1].message.find("slow_speed=\"-1\" is out of range"), std::string::npos) << e[1].message;
+  // Without min_iterations, a scene of one pass a substep takes one in every step.
+  Result<std::unique_ptr<Scene>> one = parse_scene(R"(<scene iterations="1"/>)", "s.xml", test::models_dir());
+  ASSERT_TRUE(one);
+  EXPECT_EQ(one.value()->world.settings().min_iterations, 1);
+  Result<std::unique_ptr<Scene>> two = parse_scene(R"(<scene iterations="2"/>)", "s.xml", test::models_dir());
+  ASSERT_TRUE(two);
+  EXPECT_EQ(two.value()->world.settings().min_iterations, PhysicsSettings{}.min_iterations);
+}
+
 TEST(SceneReader, ReadsEverySetting) {
-  Result<std::unique_ptr<Scene>> s = parse_scene(R"(<scene name="all" duration="1.5" rate="120" substeps="4" iterations="3" self_collision="true">
+  Result<std::unique_ptr<Scene>> s = parse_scene(R"(<scene name="all" duration="1.5" rate="120" substeps="4" iterations="3" min_iterations="2" slow_speed="0.25" self_collision="true">
   <gravity value="0 -1.62 0"/>
   <ground height="-1" friction="0.3"/>
   <plane normal="0 0 -2" offset="-3"/>
@@ -256,6 +275,8 @@ TEST(SceneReader, ReadsEverySetting) {
   EXPECT_DOUBLE_EQ(sc.world.settings().step, 1.0 / 120);
   EXPECT_EQ(sc.world.settings().substeps, 4);
   EXPECT_EQ(sc.world.settings().iterations, 3);
+  EXPECT_EQ(sc.world.settings().min_iterations, 2);
+  EXPECT_EQ(sc.world.settings().slow_speed, 0.25);
   EXPECT_TRUE(sc.world.settings().self_collision);
   EXPECT_EQ(sc.world.settings().gravity, Vec3(0, -1.62, 0));
   EXPECT_EQ(sc.world.settings().ground_height, -1.0);

@@ -247,14 +247,16 @@ TEST(PhysicsWorld, JointLimitsAndHingesHoldInAWallSlam) {
 
 // The paper's arm hanging from a fixed shoulder (its root animated), the biceps holding the
 // elbow at the given command; returns the elbow's error from the commanded angle after 1 s.
+PhysicsSettings no_ground() {
+  PhysicsSettings s;
+  s.ground = false;
+  return s;
+}
+
 struct HangingArm {
-  World w{[] {
-    PhysicsSettings s;
-    s.ground = false;
-    return s;
-  }()};
+  World w;
   int c = -1;
-  explicit HangingArm(double tone) {
+  explicit HangingArm(double tone, const PhysicsSettings& set = no_ground()) : w(set) {
     CharacterDef def;
     def.tone = tone;
     def.body.translation = Vec3(0, 1.5, 0);
@@ -899,6 +901,99 @@ TEST(PhysicsFriction, ABoxHoldsOnARampBelowItsFrictionAngle) {
     for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
     EXPECT_LT(glm::length(w.projectile(0).position - settled), 1e-6) << on_plane;
   }
+}
+
+// A slow step (every awake bone point slower than slow_speed, no awake projectile) takes
+// min_iterations passes a substep; any faster motion takes them all.
+TEST(PhysicsPasses, ASlowStepTakesFewerPassesAndAFastOneAll) {
+  const PhysicsSettings set = awake();
+  World w(set);
+  const int c = standing_human(w);
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_EQ(w.last_passes(), set.min_iterations);  // standing
+  ASSERT_TRUE(w.apply_impulse(c, 0, w.bone_center(c, 0), Vec3(0, 0, 50)).ok());  // a shove
+  ASSERT_TRUE(w.step().ok());
+  EXPECT_EQ(w.last_passes(), set.iterations);
+
+  // A stick falling from rest is slow until |v + g dt| reaches slow_speed (0.5 m/s: 0.05 s).
+  PhysicsSettings air = set;
+  air.ground = false;
+  World f(air);
+  const int s = f.add_character(rig_from(kStickXml), {}).value();
+  int slow = 0, full = 0;
+  for (int k = 0; k < 24; ++k) {
+    const double speed = glm::length(f.bone_velocity(s, 0) + air.step * air.gravity);
+    ASSERT_TRUE(f.step().ok());
+    const bool want_slow = speed < air.slow_speed;
+    ASSERT_EQ(f.last_passes(), want_slow ? air.min_iterations : air.iterations) << k;
+    (want_slow ? slow : full) += 1;
+  }
+  EXPECT_EQ(slow, 12);  // 9.81 m/s^2 x 12/240 s = 0.49 m/s
+  EXPECT_EQ(full, 12);
+
+  // An animated bone is as fast as its clip: a kinematic stick gliding at 0.4 and at 0.6 m/s.
+  for (const double v : {0.4, 0.6}) {
+    World g(air);
+    CharacterDef glide;
+    glide.mode = Mode::kinematic;
+    glide.velocity = Vec3(v, 0, 0);
+    ASSERT_TRUE(g.add_character(rig_from(kStickXml), glide).ok());
+    for (int k = 0; k < 3; ++k) ASSERT_TRUE(g.step().ok());
+    EXPECT_EQ(g.last_passes(), v < air.slow_speed ? air.min_iterations : air.iterations) << v;
+  }
+
+  // A box resting on the ground takes every pass while awake (a stack jitters with fewer), and
+  // none of its speed counts once it sleeps.
+  World b;
+  ASSERT_TRUE(b.add_body(crate(Vec3(0.2), 2.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
+  ASSERT_TRUE(b.step().ok());
+  EXPECT_EQ(b.last_passes(), b.settings().iterations);
+  for (int k = 0; k < 240 * 2 && !b.projectile(0).asleep; ++k) ASSERT_TRUE(b.step().ok());
+  ASSERT_TRUE(b.projectile(0).asleep);
+  ASSERT_TRUE(b.step().ok());
+  EXPECT_EQ(b.last_passes(), b.settings().min_iterations);
+
+  // min_iterations = iterations: every step takes them all.
+  PhysicsSettings fixed = set;
+  fixed.min_iterations = fixed.iterations;
+  World h(fixed);
+  standing_human(h);
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(h.step().ok());
+  EXPECT_EQ(h.last_passes(), fixed.iterations);
+}
+
+// Slow steps move as full ones: the substep is as long, and the one pass starts from nearly met
+// constraints. An arm raised by its muscles and a standing body follow the full passes' motion.
+TEST(PhysicsPasses, SlowStepsMoveAsFullOnes) {
+  PhysicsSettings all = no_ground();
+  all.min_iterations = all.iterations;
+  HangingArm some(1.0), every(1.0, all);
+  int slow = 0;
+  double worst = 0.0;
+  for (int k = 0; k < 240; ++k) {
+    some.run(some.w.settings().step);
+    every.run(every.w.settings().step);
+    slow += some.w.last_passes() < all.iterations;
+    worst = std::max(worst, std::abs(some.error() - every.error()));
+  }
+  EXPECT_GT(slow, 200);       // the arm rises slower than 0.5 m/s at its hand
+  EXPECT_LT(some.error(), 10.0);  // and it did rise, from 70 degrees off
+  EXPECT_LT(worst, 0.1);      // degrees, at every step of the rise
+
+  PhysicsSettings one = awake(), three = awake();
+  three.min_iterations = three.iterations;
+  World a(one), b(three);
+  const int ca = standing_human(a), cb = standing_human(b);
+  double sag = 0.0;
+  slow = 0;
+  for (int k = 0; k < 240 * 2; ++k) {
+    ASSERT_TRUE(a.step().ok());
+    ASSERT_TRUE(b.step().ok());
+    slow += a.last_passes() < three.iterations;
+    sag = std::max(sag, std::abs(a.bone_center(ca, 0).y - b.bone_center(cb, 0).y));
+  }
+  EXPECT_GT(slow, 240);
+  EXPECT_LT(sag, 1e-3);  // m: the pelvis sags no more than with every pass
 }
 
 }  // namespace
