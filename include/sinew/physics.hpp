@@ -263,6 +263,7 @@ class World {
   void refresh_inverse_mass(int c);
   void write_outputs(int c);
   void substep(double h, double alpha);
+  void gyroscopic(int body, double h);  // a box's spin over a substep, free of torques
   // Whether this step is slow (PhysicsSettings::slow_speed): from its bodies' speeds at its start.
   bool slow_step(double dt) const;
   void solve_character(int c, double h, bool springs, bool backward);

@@ -3,9 +3,9 @@
   sinew bundled scene: a body thrown at 4 m/s (as in the wall scene) meets a stack of three
   crates 1.6 m ahead instead of a wall. The stack stands still until the hands reach it, is
   pushed over, and the crates tumble off each other and come to rest on the ground beyond,
-  none inside another.
+  none inside another, once the body draped over the last one has slid off it (about 4.5 s).
 -->
-<scene name="crates" version="1" duration="2.5">
+<scene name="crates" version="1" duration="5">
   <character id="thrown" model="../human.xml" translate="0 0.4 0" velocity="0 1 4" tone="0.3">
     <!-- arms raised forward, to shoulder height -->
     <contract muscle="anterior_deltoid_l" value="0.55"/>

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include "sinew/physics.hpp"
 
@@ -15,6 +16,15 @@ constexpr double kTiny = 1e-12;
 Vec3 rotvec(const Quat& dq) {  // small rotation vector of a unit quaternion
   const Vec3 v(dq.x, dq.y, dq.z);
   return dq.w < 0.0 ? -2.0 * v : 2.0 * v;
+}
+
+// The rotation vector dw that turn() took to get from q0 to q1 = dq q0: dq is (1, dw/2)
+// normalised, so dw = 2 v / w. Inverting turn exactly, a free body's spin survives the substep's
+// integrate-then-derive cycle (2 v alone, the sine of the half angle, loses (w h)^2 / 8 of it
+// each substep: 0.6 % in 2 s at 7 rad/s).
+Vec3 turn_rate(const Quat& dq) {
+  const Vec3 v(dq.x, dq.y, dq.z);
+  return std::abs(dq.w) > kTiny ? (2.0 / dq.w) * v : 2.0 * v;
 }
 
 void turn(Quat& q, const Vec3& dw) {  // q advanced by the small rotation dw, renormalised
@@ -1260,6 +1270,27 @@ void World::damp(double h) {
   }
 }
 
+void World::gyroscopic(int i, double h) {
+  // Euler's equations for a free body, I w' + w x I w = 0, integrated implicitly in the body's
+  // frame with one Newton step (Catto 2015, "Numerical Methods", GDC): the explicit term of
+  // Müller et al. 2020 (Algorithm 2) gains energy at high spin, this one does not. It keeps the
+  // angular momentum, not the angular velocity, of a spinning box.
+  const glm::dmat3 R = glm::mat3_cast(b_.q[i]);
+  const Vec3 w = glm::transpose(R) * b_.w[i];
+  const Vec3 inertia = 1.0 / b_.inv_inertia[i];
+  const Vec3 Iw = inertia * w;
+  const Vec3 f = h * glm::cross(w, Iw);
+  auto skew = [](const Vec3& v) {  // skew(v) u = v x u; glm is column-major
+    return glm::dmat3(0.0, v.z, -v.y, -v.z, 0.0, v.x, v.y, -v.x, 0.0);
+  };
+  glm::dmat3 I(0.0);
+  I[0][0] = inertia.x, I[1][1] = inertia.y, I[2][2] = inertia.z;
+  const glm::dmat3 J = I + h * (skew(w) * I - skew(Iw));
+  const double det = glm::determinant(J);
+  if (!(std::abs(det) > kTiny)) return;
+  b_.w[i] = R * (w - glm::inverse(J) * f);
+}
+
 void World::substep(double h, double s) {
   const int count = static_cast<int>(b_.x.size());
   for (int i = 0; i < count; ++i) {
@@ -1268,6 +1299,7 @@ void World::substep(double h, double s) {
     if (b_.inv_mass[i] > 0.0) {
       b_.v[i] += h * settings_.gravity;
       b_.x[i] += h * b_.v[i];
+      if (b_.shape[i] == kBox) gyroscopic(i, h);
       turn(b_.q[i], h * b_.w[i]);
       refresh_inertia(i);
     } else if (owner_[i] >= 0 && !chars_[owner_[i]].asleep) {  // animated: follow the clip
@@ -1285,7 +1317,7 @@ void World::substep(double h, double s) {
   }
   for (int i = 0; i < count; ++i) {
     b_.v[i] = (b_.x[i] - b_.x_prev[i]) / h;
-    b_.w[i] = rotvec(b_.q[i] * glm::conjugate(b_.q_prev[i])) / h;
+    b_.w[i] = turn_rate(b_.q[i] * glm::conjugate(b_.q_prev[i])) / h;
   }
   contact_velocities(h);
   damp(h);

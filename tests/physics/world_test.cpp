@@ -496,6 +496,73 @@ BodyDef crate(const Vec3& half, double mass, const Vec3& position, const Vec3& v
   return d;
 }
 
+// A box spinning freely keeps its angular momentum (Euler's equations), not its angular
+// velocity, and loses no more than a little of its energy to the implicit integration.
+TEST(PhysicsSpin, AFreeBoxKeepsItsAngularMomentum) {
+  World w(free_space());
+  BodyDef box = crate(Vec3(0.3, 0.2, 0.1), 2.0, Vec3(0.0), Vec3(0.0));
+  box.angular_velocity = Vec3(3, 4, 5);
+  ASSERT_TRUE(w.add_body(box).ok());
+  const Vec3 l0 = angular_momentum(w);
+  const double e0 = w.kinetic_energy();
+  double worst = 0.0, w_turned = 0.0;
+  for (int k = 0; k < 480; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    worst = std::max(worst, glm::length(angular_momentum(w) - l0) / glm::length(l0));
+    const Vec3 spin = w.projectile(0).angular_velocity;
+    w_turned = std::max(w_turned, std::acos(std::clamp(glm::dot(glm::normalize(spin), glm::normalize(box.angular_velocity)), -1.0, 1.0)));
+  }
+  EXPECT_LT(worst, 0.01);
+  EXPECT_GT(w_turned * kRadToDeg, 20.0);  // its angular velocity does turn (precession)
+  EXPECT_LE(w.kinetic_energy(), e0 * (1.0 + 1e-9));
+  EXPECT_GT(w.kinetic_energy(), e0 * 0.99);
+}
+
+// A ball spinning in free space keeps its spin: a substep's turn and the spin derived from it
+// undo each other exactly.
+TEST(PhysicsSpin, AFreeBallKeepsItsSpin) {
+  World w(free_space());
+  BodyDef ball = thrown_ball(0.1, 1.0, Vec3(0.0), Vec3(0.0));
+  ball.angular_velocity = Vec3(0, 7, 0);
+  ASSERT_TRUE(w.add_body(ball).ok());
+  for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_NEAR(glm::length(w.projectile(0).angular_velocity), 7.0, 1e-9);
+}
+
+// The tennis-racket theorem: a box spun about its middle principal axis turns over (the spin
+// about that axis reverses in the box's frame within seconds), while spins about its largest
+// and smallest axes stay within a degree of them.
+TEST(PhysicsSpin, ABoxSpunAboutItsMiddleAxisTurnsOverAndAboutTheOthersDoesNot) {
+  // Halves 0.3, 0.2, 0.1: moments about x, y, z in the ratio 5 : 10 : 13, y the middle one.
+  auto spin_about = [](int axis, double seconds, double& flipped_at, double& worst_deg) {
+    World w(free_space());
+    BodyDef box = crate(Vec3(0.3, 0.2, 0.1), 2.0, Vec3(0.0), Vec3(0.0));
+    Vec3 s(0.01);
+    s[axis] = 5.0;  // rad/s, with a small nudge off the axis
+    box.angular_velocity = s;
+    EXPECT_TRUE(w.add_body(box).ok());
+    flipped_at = -1.0;
+    worst_deg = 0.0;
+    for (int k = 0; k < static_cast<int>(seconds * 240); ++k) {
+      EXPECT_TRUE(w.step().ok());
+      const World::ProjectileView p = w.projectile(0);
+      const Vec3 local = glm::conjugate(p.rotation) * p.angular_velocity;
+      if (flipped_at < 0.0 && local[axis] < 0.0) flipped_at = w.time();
+      const double off = std::acos(std::clamp(std::abs(local[axis]) / glm::length(local), 0.0, 1.0));
+      worst_deg = std::max(worst_deg, off * kRadToDeg);
+    }
+  };
+  double flipped = 0.0, worst = 0.0;
+  spin_about(1, 10.0, flipped, worst);
+  EXPECT_GT(flipped, 0.5);  // s: it grows from the nudge, exp(2.4 t) for these moments
+  EXPECT_LT(flipped, 5.0);
+  for (const int axis : {0, 2}) {
+    spin_about(axis, 10.0, flipped, worst);
+    EXPECT_LT(flipped, 0.0) << axis;
+    EXPECT_LT(worst, 1.0) << axis;
+  }
+}
+
 TEST(PhysicsBoxes, ABoxDroppedOnABoxComesToRestOnItsTop) {
   World w(awake());
   ASSERT_TRUE(w.add_body(crate(Vec3(0.3, 0.2, 0.3), 20.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
