@@ -5,9 +5,9 @@
 //
 // The solver is extended position-based dynamics for rigid bodies (Müller et al. 2020, "Detailed
 // Rigid Body Simulation with Extended Position Based Dynamics"): substeps of a few constraint
-// passes each, one pass in a slow step. Rigid bodies rather than Jakobsen's particles because a bone with an orientation
-// makes a hinge axis, an angle limit and a weld one small angular constraint each, and bone
-// lengths are exact by construction instead of relaxed toward.
+// passes each, one pass in a slow step. Rigid bodies rather than Jakobsen's particles because a
+// bone with an orientation makes a hinge axis, an angle limit and a weld one small angular
+// constraint each, and bone lengths are exact by construction instead of relaxed toward.
 #pragma once
 
 #include <cstdint>
@@ -30,10 +30,13 @@ struct PhysicsSettings {
   double step = 1.0 / 240.0;      // seconds a step() advances
   int substeps = 8;               // XPBD substeps a step
   int iterations = 3;             // passes a substep: contacts, then joints (alternating order)
-  // A slow step (every awake bone's points slower than slow_speed, and no awake projectile)
-  // starts each substep with its constraints nearly met, and takes min_iterations passes a
-  // substep instead; the substep's length, and so the motion, stays the same.
-  int min_iterations = 1;
+  // A slow step (every awake bone's points slower than slow_speed, an animated one's by its
+  // clip, and no awake projectile) starts each substep with its constraints nearly met, and
+  // takes min_iterations passes a substep instead. The substeps stay as long, so slow motion
+  // changes little, though it is less converged (docs/format.md, "The physics"); an island
+  // woken mid-step takes every pass from then on. min_iterations = iterations, or slow_speed 0,
+  // takes every pass in every step.
+  int min_iterations = 1;         // clamped to [1, iterations]
   double slow_speed = 0.5;        // m/s
   bool ground = true;             // a ground plane y = ground_height
   double ground_height = 0.0;     // m
@@ -159,8 +162,8 @@ class World {
   // stopped or its speed clamped).
   Status step();
   double time() const { return static_cast<double>(steps_) * settings_.step; }  // s, by steps
-  // Passes a substep that the last step took: settings().iterations, or min_iterations when it
-  // was slow (0 before any step).
+  // Passes a substep that the last substep of the last step took: settings().iterations, or
+  // min_iterations (clamped) when the step was slow (0 before any step).
   int last_passes() const { return passes_; }
 
   int character_count() const { return static_cast<int>(chars_.size()); }
@@ -342,7 +345,8 @@ class World {
   std::vector<Vec3> body_lo_, body_hi_;             // (bodies)
   std::vector<int> group_first_, group_count_;      // (groups)
   std::vector<Vec3> group_lo_, group_hi_;           // (groups)
-  int passes_ = 0;       // of the last step
+  int passes_ = 0;          // of the last step (raised mid-step by a woken island)
+  bool stepping_ = false;  // inside step()'s substeps
   long long steps_ = 0;  // steps taken: time is counted, not summed, so it does not drift
   int runaway_body_ = -1;
 };

@@ -458,16 +458,14 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
   if (rate > 0.0) set.step = 1.0 / rate;
   const double substeps = top.number("substeps", set.substeps, 1.0, 1000.0);
   const double iterations = top.number("iterations", set.iterations, 1.0, 100.0);
-  // Without min_iterations, a scene asking for fewer passes than the default minimum takes its
-  // own count throughout.
-  const double min_iterations =
-      top.number("min_iterations", std::min<double>(set.min_iterations, iterations), 1.0, 100.0);
+  const double min_iterations = top.number("min_iterations", set.min_iterations, 1.0, 100.0);
   set.slow_speed = top.number("slow_speed", set.slow_speed, 0.0, 1e3);
   if (substeps != std::floor(substeps)) top.error(top.value_loc("substeps"), "substeps must be a whole number");
-  if (iterations != std::floor(iterations)) top.error(top.value_loc("iterations"), "iterations must be a whole number");
+  const bool whole = iterations == std::floor(iterations);
+  if (!whole) top.error(top.value_loc("iterations"), "iterations must be a whole number");
   if (min_iterations != std::floor(min_iterations)) {
     top.error(top.value_loc("min_iterations"), "min_iterations must be a whole number");
-  } else if (min_iterations > iterations) {
+  } else if (whole && min_iterations > iterations) {
     top.error(top.value_loc("min_iterations"),
               "min_iterations (" + format_number(min_iterations) + ") is more than iterations (" +
                   format_number(iterations) + "); make it at most that, or equal to use every pass in every step");

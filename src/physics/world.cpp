@@ -24,7 +24,15 @@ Vec3 rotvec(const Quat& dq) {  // small rotation vector of a unit quaternion
 // each substep: 0.6 % in 2 s at 7 rad/s).
 Vec3 turn_rate(const Quat& dq) {
   const Vec3 v(dq.x, dq.y, dq.z);
-  return std::abs(dq.w) > kTiny ? (2.0 / dq.w) * v : 2.0 * v;
+  const double c = std::abs(dq.w);
+  // Past cos(half angle) 0.9, a turn of 0.97 rad or more in one substep (a snap to an
+  // animation, or a fast spin at a coarse substep), the true angle instead: 2 v / w grows without
+  // bound toward a half turn.
+  if (c >= 0.9) return (2.0 / dq.w) * v;
+  const double s = glm::length(v);
+  if (s <= kTiny) return Vec3(0.0);
+  const double angle = 2.0 * std::atan2(s, c);
+  return (dq.w < 0.0 ? -angle : angle) / s * v;
 }
 
 void turn(Quat& q, const Vec3& dw) {  // q advanced by the small rotation dw, renormalised
@@ -249,7 +257,7 @@ bool box_box(const Vec3& ca, const Quat& qa, const Vec3& ha, const Vec3& cb, con
 }  // namespace
 
 World::World(const PhysicsSettings& settings) : settings_(settings) {
-  SINEW_ASSERT(settings.step > 0.0 && settings.substeps >= 1);
+  SINEW_ASSERT(settings.step > 0.0 && settings.substeps >= 1 && settings.iterations >= 1);
 }
 
 int World::add_plane(const PlaneShape& p) {
@@ -565,11 +573,11 @@ void World::set_mode(int c, Mode mode) {
     const Status ok = C.driver->set_body_transform(body);
     SINEW_ASSERT(ok.ok());
     C.velocity = Vec3(0.0);
-    set_targets(c, false);
-    // Blend from where the bodies are now to the animation over the next step.
+    // Blend from where the bodies are now to the animation over the next step, which moves
+    // these targets to its start (set_targets) before it sets the clip's.
     for (int bone = 0; bone < r.bone_count(); ++bone) {
-      b_.target_x0[C.first + bone] = b_.x[C.first + bone];
-      b_.target_q0[C.first + bone] = b_.q[C.first + bone];
+      b_.target_x[C.first + bone] = b_.x[C.first + bone];
+      b_.target_q[C.first + bone] = b_.q[C.first + bone];
     }
   }
   C.mode = mode;
@@ -1045,6 +1053,9 @@ void World::set_group_asleep(int g, bool asleep) {
 void World::wake_island(int body) {
   const int island = sleep_island_[group_of_[body]];
   if (island < 0) return;
+  // Woken mid-step (touched), the island may be a stack or be hit: the rest of the step takes
+  // every pass. (Woken between steps, the next step's start decides.)
+  if (stepping_) passes_ = settings_.iterations;
   for (std::size_t g = 0; g < sleep_island_.size(); ++g) {
     if (sleep_island_[g] == island) set_group_asleep(static_cast<int>(g), false);
   }
@@ -1271,24 +1282,29 @@ void World::damp(double h) {
 }
 
 void World::gyroscopic(int i, double h) {
-  // Euler's equations for a free body, I w' + w x I w = 0, integrated implicitly in the body's
-  // frame with one Newton step (Catto 2015, "Numerical Methods", GDC): the explicit term of
-  // Müller et al. 2020 (Algorithm 2) gains energy at high spin, this one does not. It keeps the
-  // angular momentum, not the angular velocity, of a spinning box.
+  // Euler's equations for a free body, I w' + w x I w = 0, in the body's frame, by the implicit
+  // midpoint rule: I (w2 - w) + h m x I m = 0 with m = (w + w2) / 2, solved by Newton steps from
+  // w2 = w. The rule keeps both of the equations' quadratic invariants, the kinetic energy and
+  // |I w|, so a spinning box keeps its angular momentum and energy; backward Euler (Catto 2015,
+  // "Numerical Methods", GDC) and the explicit term of Müller et al. 2020 lose or gain them.
   const glm::dmat3 R = glm::mat3_cast(b_.q[i]);
   const Vec3 w = glm::transpose(R) * b_.w[i];
   const Vec3 inertia = 1.0 / b_.inv_inertia[i];
-  const Vec3 Iw = inertia * w;
-  const Vec3 f = h * glm::cross(w, Iw);
   auto skew = [](const Vec3& v) {  // skew(v) u = v x u; glm is column-major
     return glm::dmat3(0.0, v.z, -v.y, -v.z, 0.0, v.x, v.y, -v.x, 0.0);
   };
   glm::dmat3 I(0.0);
   I[0][0] = inertia.x, I[1][1] = inertia.y, I[2][2] = inertia.z;
-  const glm::dmat3 J = I + h * (skew(w) * I - skew(Iw));
-  const double det = glm::determinant(J);
-  if (!(std::abs(det) > kTiny)) return;
-  b_.w[i] = R * (w - glm::inverse(J) * f);
+  const double scale = inertia.x * inertia.y * inertia.z;  // det I: J's determinant is near it
+  Vec3 w2 = w;
+  for (int k = 0; k < 2; ++k) {
+    const Vec3 m = 0.5 * (w + w2), Im = inertia * m;
+    const Vec3 g = inertia * (w2 - w) + h * glm::cross(m, Im);
+    const glm::dmat3 J = I + 0.5 * h * (skew(m) * I - skew(Im));
+    if (!(std::abs(glm::determinant(J)) > 1e-6 * scale)) return;
+    w2 -= glm::inverse(J) * g;
+  }
+  b_.w[i] = R * w2;
 }
 
 void World::substep(double h, double s) {
@@ -1308,11 +1324,11 @@ void World::substep(double h, double s) {
     }
   }
   contacts_.clear();
-  const int passes = passes_;
-  for (int it = 0; it < passes; ++it) {
+  // passes_ is read at each pass: an island woken in this one takes every pass from it on.
+  for (int it = 0; it < passes_; ++it) {
     solve_contacts(h);
     for (int c = 0; c < character_count(); ++c) {
-      if (chars_[c].mode == Mode::physics) solve_character(c, h, it == 0, (passes - 1 - it) % 2 == 1);
+      if (chars_[c].mode == Mode::physics) solve_character(c, h, it == 0, (passes_ - 1 - it) % 2 == 1);
     }
   }
   for (int i = 0; i < count; ++i) {
@@ -1346,6 +1362,7 @@ void World::substep(double h, double s) {
 bool World::slow_step(double dt) const {
   if (settings_.min_iterations >= settings_.iterations) return false;
   const int count = static_cast<int>(b_.x.size());
+  const double n = settings_.substeps;
   for (int i = 0; i < count; ++i) {
     if (sleeping(i)) continue;
     // Boxes and balls resting or stacked on something settle only with every pass (with fewer,
@@ -1354,16 +1371,25 @@ bool World::slow_step(double dt) const {
       if (b_.inv_mass[i] > 0.0) return false;
       continue;
     }
-    // A bone's fastest point: its centre's speed (with this step's gravity), plus its spin times
-    // its reach; an animated bone's speed is its clip's.
+    // A bone's fastest point: its centre's speed, plus its spin times its reach.
     const double reach = b_.radius[i] + b_.half_length[i];
     double speed = 0.0, spin = 0.0;
     if (b_.inv_mass[i] > 0.0) {
       speed = glm::length(b_.v[i] + dt * settings_.gravity);
       spin = glm::length(b_.w[i]);
+      // A partly animated bone is also pulled toward its animation: by at most its distance.
+      if (b_.blend[i] < 1.0) {
+        speed += glm::length(b_.target_x[i] - b_.x[i]) / dt;
+        spin += glm::length(rotvec(b_.target_q[i] * glm::conjugate(b_.q[i]))) / dt;
+      }
     } else {
-      speed = glm::length(b_.target_x[i] - b_.target_x0[i]) / dt;
-      spin = glm::length(rotvec(b_.target_q[i] * glm::conjugate(b_.target_q0[i]))) / dt;
+      // An animated bone follows its clip from target_x0 to target_x over the step, but starts
+      // where it is: a bone just made animated (a mode or chain-weight switch) jumps to the clip
+      // in the first substep.
+      speed = glm::length(b_.target_x[i] - b_.target_x0[i]) / dt +
+              n * glm::length(b_.target_x0[i] - b_.x[i]) / dt;
+      spin = glm::length(rotvec(b_.target_q[i] * glm::conjugate(b_.target_q0[i]))) / dt +
+             n * glm::length(rotvec(b_.target_q0[i] * glm::conjugate(b_.q[i]))) / dt;
     }
     if (!(speed + spin * reach < settings_.slow_speed)) return false;
   }
@@ -1413,7 +1439,9 @@ Status World::step() {
                           : settings_.iterations;
   const int n = settings_.substeps;
   const double h = dt / n;
+  stepping_ = true;
   for (int k = 1; k <= n; ++k) substep(h, static_cast<double>(k) / n);
+  stepping_ = false;
   ++steps_;
   for (int c = 0; c < character_count(); ++c) {
     Character& C = chars_[c];

@@ -160,7 +160,10 @@ TEST(BundledScenes, CratesTheStackStandsUntilHitThenTumblesToTheGround) {
   for (int p = 0; p < 3; ++p) {
     const World::ProjectileView v = w.projectile(p);
     EXPECT_GT(v.position.z, start[p].z + 0.3) << p;  // pushed on, away from the body
-    EXPECT_TRUE(v.asleep) << p;                      // at rest, as the world puts it
+    // At rest: slower than the world's sleep speed. Not necessarily asleep, since a crate's
+    // island sleeps only with the body when they touch, and the body may still be sliding off
+    // one (a throw 1e-6 m/s faster or slower settles seconds apart).
+    EXPECT_LT(glm::length(v.velocity), w.settings().sleep_speed) << p;
     // On the ground: its lowest corner within 2 mm of it.
     double lowest = 1e300;
     for (int k = 0; k < 8; ++k) lowest = std::min(lowest, test::box_corner(v, k).y);
@@ -246,13 +249,10 @@ TEST(SceneReader, PassCountsMustBeWholeAndInOrder) {
   ASSERT_EQ(e.size(), 2u);
   EXPECT_NE(e[0].message.find("min_iterations must be a whole number"), std::string::npos) << e[0].message;
   EXPECT_NE(e[1].message.find("slow_speed=\"-1\" is out of range"), std::string::npos) << e[1].message;
-  // Without min_iterations, a scene of one pass a substep takes one in every step.
-  Result<std::unique_ptr<Scene>> one = parse_scene(R"(<scene iterations="1"/>)", "s.xml", test::models_dir());
-  ASSERT_TRUE(one);
-  EXPECT_EQ(one.value()->world.settings().min_iterations, 1);
-  Result<std::unique_ptr<Scene>> two = parse_scene(R"(<scene iterations="2"/>)", "s.xml", test::models_dir());
-  ASSERT_TRUE(two);
-  EXPECT_EQ(two.value()->world.settings().min_iterations, PhysicsSettings{}.min_iterations);
+  // A bad iterations is one error, not also an order error against it.
+  const Diagnostics f = scene_errors(R"(<scene iterations="1.5" min_iterations="2"/>)");
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_NE(f[0].message.find("iterations must be a whole number"), std::string::npos) << f[0].message;
 }
 
 TEST(SceneReader, ReadsEverySetting) {

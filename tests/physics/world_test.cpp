@@ -497,7 +497,7 @@ BodyDef crate(const Vec3& half, double mass, const Vec3& position, const Vec3& v
 }
 
 // A box spinning freely keeps its angular momentum (Euler's equations), not its angular
-// velocity, and loses no more than a little of its energy to the implicit integration.
+// velocity, and its energy (the implicit midpoint rule keeps it exactly).
 TEST(PhysicsSpin, AFreeBoxKeepsItsAngularMomentum) {
   World w(free_space());
   BodyDef box = crate(Vec3(0.3, 0.2, 0.1), 2.0, Vec3(0.0), Vec3(0.0));
@@ -514,8 +514,26 @@ TEST(PhysicsSpin, AFreeBoxKeepsItsAngularMomentum) {
   }
   EXPECT_LT(worst, 0.01);
   EXPECT_GT(w_turned * kRadToDeg, 20.0);  // its angular velocity does turn (precession)
-  EXPECT_LE(w.kinetic_energy(), e0 * (1.0 + 1e-9));
-  EXPECT_GT(w.kinetic_energy(), e0 * 0.99);
+  EXPECT_NEAR(w.kinetic_energy(), e0, 1e-6 * e0);
+}
+
+// A thin plank spun fast about every axis at once, for 10 s: backward Euler would lose most of
+// its energy (it kept 4% of it) and a quarter of its angular momentum.
+TEST(PhysicsSpin, AFastThinPlankKeepsItsEnergyAndAngularMomentum) {
+  World w(free_space());
+  BodyDef plank = crate(Vec3(0.5, 0.02, 0.1), 1.0, Vec3(0.0), Vec3(0.0));
+  plank.angular_velocity = Vec3(30, 20, 30);
+  ASSERT_TRUE(w.add_body(plank).ok());
+  const Vec3 l0 = angular_momentum(w);
+  const double e0 = w.kinetic_energy();
+  double energy = 0.0, momentum = 0.0;
+  for (int k = 0; k < 2400; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    energy = std::max(energy, std::abs(w.kinetic_energy() / e0 - 1.0));
+    momentum = std::max(momentum, glm::length(angular_momentum(w) - l0) / glm::length(l0));
+  }
+  EXPECT_LT(energy, 1e-6);
+  EXPECT_LT(momentum, 0.05);
 }
 
 // A ball spinning in free space keeps its spin: a substep's turn and the spin derived from it
@@ -534,9 +552,11 @@ TEST(PhysicsSpin, AFreeBallKeepsItsSpin) {
 // and smallest axes stay within a degree of them.
 TEST(PhysicsSpin, ABoxSpunAboutItsMiddleAxisTurnsOverAndAboutTheOthersDoesNot) {
   // Halves 0.3, 0.2, 0.1: moments about x, y, z in the ratio 5 : 10 : 13, y the middle one.
-  auto spin_about = [](int axis, double seconds, double& flipped_at, double& worst_deg) {
+  // The same at a tenth of the size and a twentieth of the mass (moments 2000 times smaller).
+  auto spin_about = [](int axis, double seconds, double& flipped_at, double& worst_deg,
+                       double size = 1.0, double mass = 2.0) {
     World w(free_space());
-    BodyDef box = crate(Vec3(0.3, 0.2, 0.1), 2.0, Vec3(0.0), Vec3(0.0));
+    BodyDef box = crate(size * Vec3(0.3, 0.2, 0.1), mass, Vec3(0.0), Vec3(0.0));
     Vec3 s(0.01);
     s[axis] = 5.0;  // rad/s, with a small nudge off the axis
     box.angular_velocity = s;
@@ -553,13 +573,15 @@ TEST(PhysicsSpin, ABoxSpunAboutItsMiddleAxisTurnsOverAndAboutTheOthersDoesNot) {
     }
   };
   double flipped = 0.0, worst = 0.0;
-  spin_about(1, 10.0, flipped, worst);
-  EXPECT_GT(flipped, 0.5);  // s: it grows from the nudge, exp(2.4 t) for these moments
-  EXPECT_LT(flipped, 5.0);
-  for (const int axis : {0, 2}) {
-    spin_about(axis, 10.0, flipped, worst);
-    EXPECT_LT(flipped, 0.0) << axis;
-    EXPECT_LT(worst, 1.0) << axis;
+  for (const double size : {1.0, 0.1}) {
+    spin_about(1, 10.0, flipped, worst, size, size == 1.0 ? 2.0 : 0.1);
+    EXPECT_GT(flipped, 0.5) << size;  // s: it grows from the nudge, exp(2.4 t) for these moments
+    EXPECT_LT(flipped, 5.0) << size;
+    for (const int axis : {0, 2}) {
+      spin_about(axis, 10.0, flipped, worst, size, size == 1.0 ? 2.0 : 0.1);
+      EXPECT_LT(flipped, 0.0) << axis << " " << size;
+      EXPECT_LT(worst, 1.0) << axis << " " << size;
+    }
   }
 }
 
@@ -1009,8 +1031,8 @@ TEST(PhysicsPasses, ASlowStepTakesFewerPassesAndAFastOneAll) {
     EXPECT_EQ(g.last_passes(), v < air.slow_speed ? air.min_iterations : air.iterations) << v;
   }
 
-  // A box resting on the ground takes every pass while awake (a stack jitters with fewer), and
-  // none of its speed counts once it sleeps.
+  // A box resting on the ground takes every pass while awake (a stack jitters with fewer); once
+  // it sleeps, steps are slow again.
   World b;
   ASSERT_TRUE(b.add_body(crate(Vec3(0.2), 2.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
   ASSERT_TRUE(b.step().ok());
@@ -1029,9 +1051,51 @@ TEST(PhysicsPasses, ASlowStepTakesFewerPassesAndAFastOneAll) {
   EXPECT_EQ(h.last_passes(), fixed.iterations);
 }
 
-// Slow steps move as full ones: the substep is as long, and the one pass starts from nearly met
-// constraints. An arm raised by its muscles and a standing body follow the full passes' motion.
-TEST(PhysicsPasses, SlowStepsMoveAsFullOnes) {
+// Bones about to jump, and islands woken mid-step, take every pass: a switch to kinematic mode
+// (the bones go to the clip over the next step), a chain weight of 0 (the bone is animated at
+// once), and a slow stick gliding into a sleeping box.
+TEST(PhysicsPasses, JumpsAndWakingIslandsTakeEveryPass) {
+  World w(awake());
+  CharacterDef limp;
+  limp.tone = 0.0;
+  limp.body.translation = Vec3(0, 0.03, 0);
+  const int c = w.add_character(human(), limp).value();
+  for (int k = 0; k < 240 * 3; ++k) ASSERT_TRUE(w.step().ok());
+  ASSERT_EQ(w.last_passes(), w.settings().min_iterations);  // lying still
+  w.set_mode(c, Mode::kinematic);  // back to the standing clip, from lying
+  ASSERT_TRUE(w.step().ok());
+  EXPECT_EQ(w.last_passes(), w.settings().iterations);
+
+  World v(awake());
+  const int d = v.add_character(human(), limp).value();
+  for (int k = 0; k < 240 * 3; ++k) ASSERT_TRUE(v.step().ok());
+  ASSERT_EQ(v.last_passes(), v.settings().min_iterations);
+  ASSERT_TRUE(v.set_chain_weight(d, 0, 0.0).ok());  // the whole body follows the clip now
+  ASSERT_TRUE(v.step().ok());
+  EXPECT_EQ(v.last_passes(), v.settings().iterations);
+
+  World u;  // sleeping on
+  ASSERT_TRUE(u.add_body(crate(Vec3(0.2), 2.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
+  for (int k = 0; k < 240 * 2 && !u.projectile(0).asleep; ++k) ASSERT_TRUE(u.step().ok());
+  ASSERT_TRUE(u.projectile(0).asleep);
+  CharacterDef glide;
+  glide.mode = Mode::kinematic;
+  glide.velocity = Vec3(0.3, 0, 0);  // slower than slow_speed
+  glide.body.translation = Vec3(-1.4, 0.3, 0);  // the stick's far end 0.2 m short of the box
+  ASSERT_TRUE(u.add_character(rig_from(kStickXml), glide).ok());
+  int steps = 0;
+  while (u.projectile(0).asleep && steps < 240 * 3) {
+    ASSERT_TRUE(u.step().ok());
+    ++steps;
+    if (u.projectile(0).asleep) ASSERT_EQ(u.last_passes(), u.settings().min_iterations) << steps;
+  }
+  ASSERT_FALSE(u.projectile(0).asleep);
+  EXPECT_EQ(u.last_passes(), u.settings().iterations);  // woken in this step: every pass since
+}
+
+// Slow steps are less converged but as long: an arm raised by its muscles follows the full
+// passes' angle, and a standing body's pelvis their height, over the first seconds.
+TEST(PhysicsPasses, SlowStepsFollowTheFullPassesOverSeconds) {
   PhysicsSettings all = no_ground();
   all.min_iterations = all.iterations;
   HangingArm some(1.0), every(1.0, all);
