@@ -496,44 +496,44 @@ BodyDef crate(const Vec3& half, double mass, const Vec3& position, const Vec3& v
   return d;
 }
 
+// A free box spun at w0 for a number of steps: the worst relative changes of its angular momentum
+// and energy, and the largest angle its angular velocity turned by.
+struct FreeSpin {
+  double momentum = 0.0, energy = 0.0, turned_deg = 0.0;
+};
+FreeSpin spin_free_box(const Vec3& half, double mass, const Vec3& w0, int steps) {
+  World w(free_space());
+  BodyDef box = crate(half, mass, Vec3(0.0), Vec3(0.0));
+  box.angular_velocity = w0;
+  EXPECT_TRUE(w.add_body(box).ok());
+  const Vec3 l0 = angular_momentum(w);
+  const double e0 = w.kinetic_energy();
+  FreeSpin r;
+  for (int k = 0; k < steps; ++k) {
+    EXPECT_TRUE(w.step().ok());
+    r.momentum = std::max(r.momentum, glm::length(angular_momentum(w) - l0) / glm::length(l0));
+    r.energy = std::max(r.energy, std::abs(w.kinetic_energy() / e0 - 1.0));
+    const double c = glm::dot(glm::normalize(w.projectile(0).angular_velocity), glm::normalize(w0));
+    r.turned_deg = std::max(r.turned_deg, std::acos(std::clamp(c, -1.0, 1.0)) * kRadToDeg);
+  }
+  return r;
+}
+
 // A box spinning freely keeps its angular momentum (Euler's equations), not its angular
 // velocity, and its energy (the implicit midpoint rule keeps it exactly).
 TEST(PhysicsSpin, AFreeBoxKeepsItsAngularMomentum) {
-  World w(free_space());
-  BodyDef box = crate(Vec3(0.3, 0.2, 0.1), 2.0, Vec3(0.0), Vec3(0.0));
-  box.angular_velocity = Vec3(3, 4, 5);
-  ASSERT_TRUE(w.add_body(box).ok());
-  const Vec3 l0 = angular_momentum(w);
-  const double e0 = w.kinetic_energy();
-  double worst = 0.0, w_turned = 0.0;
-  for (int k = 0; k < 480; ++k) {
-    ASSERT_TRUE(w.step().ok());
-    worst = std::max(worst, glm::length(angular_momentum(w) - l0) / glm::length(l0));
-    const Vec3 spin = w.projectile(0).angular_velocity;
-    w_turned = std::max(w_turned, std::acos(std::clamp(glm::dot(glm::normalize(spin), glm::normalize(box.angular_velocity)), -1.0, 1.0)));
-  }
-  EXPECT_LT(worst, 0.01);
-  EXPECT_GT(w_turned * kRadToDeg, 20.0);  // its angular velocity does turn (precession)
-  EXPECT_NEAR(w.kinetic_energy(), e0, 1e-6 * e0);
+  const FreeSpin r = spin_free_box(Vec3(0.3, 0.2, 0.1), 2.0, Vec3(3, 4, 5), 480);
+  EXPECT_LT(r.momentum, 0.01);
+  EXPECT_GT(r.turned_deg, 20.0);  // its angular velocity does turn (precession)
+  EXPECT_LT(r.energy, 1e-6);
 }
 
 // A thin plank spun fast about every axis at once, for 10 s: backward Euler would lose most of
 // its energy (it kept 4% of it) and a quarter of its angular momentum.
 TEST(PhysicsSpin, AFastThinPlankKeepsItsEnergyAndAngularMomentum) {
-  World w(free_space());
-  BodyDef plank = crate(Vec3(0.5, 0.02, 0.1), 1.0, Vec3(0.0), Vec3(0.0));
-  plank.angular_velocity = Vec3(30, 20, 30);
-  ASSERT_TRUE(w.add_body(plank).ok());
-  const Vec3 l0 = angular_momentum(w);
-  const double e0 = w.kinetic_energy();
-  double energy = 0.0, momentum = 0.0;
-  for (int k = 0; k < 2400; ++k) {
-    ASSERT_TRUE(w.step().ok());
-    energy = std::max(energy, std::abs(w.kinetic_energy() / e0 - 1.0));
-    momentum = std::max(momentum, glm::length(angular_momentum(w) - l0) / glm::length(l0));
-  }
-  EXPECT_LT(energy, 1e-6);
-  EXPECT_LT(momentum, 0.05);
+  const FreeSpin r = spin_free_box(Vec3(0.5, 0.02, 0.1), 1.0, Vec3(30, 20, 30), 2400);
+  EXPECT_LT(r.energy, 1e-6);
+  EXPECT_LT(r.momentum, 0.05);
 }
 
 // A ball spinning in free space keeps its spin: a substep's turn and the spin derived from it
