@@ -2,6 +2,8 @@
 // hundred ragdolls in one world; the bundled scenes' shapes (tests/physics) on the same models.
 #include <benchmark/benchmark.h>
 
+#include <vector>
+
 #include "sinew/physics.hpp"
 #include "sinew/xml.hpp"
 
@@ -115,6 +117,43 @@ void BM_RagdollStepFixedPasses(benchmark::State& bench) {
   report(bench, 240);
 }
 BENCHMARK(BM_RagdollStepFixedPasses)->Unit(benchmark::kMillisecond);
+
+// A hundred living humans standing in a 10 x 10 grid, 1.5 m apart, for 2 s (480 steps, after an
+// untimed stand-up); every quarter second the argument's number of them is shoved (40 N s at the
+// pelvis), and those take every pass while the others stand in slow steps.
+void BM_StandingCrowd(benchmark::State& bench) {
+  const int shoved = static_cast<int>(bench.range(0));
+  sinew::World w(awake());
+  const auto rig = human();
+  std::vector<int> crowd;
+  for (int k = 0; k < 100; ++k) {
+    sinew::CharacterDef def;
+    def.body.translation = sinew::Vec3(1.5 * (k % 10), 0.03, 1.5 * (k / 10));
+    crowd.push_back(w.add_character(rig, def).value());
+  }
+  int next = 0;
+  for (auto _ : bench) {
+    bench.PauseTiming();
+    for (const int c : crowd) {
+      sinew::Skeleton& s = w.skeleton(c);
+      if (!s.contract("tibialis_anterior_l", 0.9) || !s.contract("tibialis_anterior_r", 0.9)) std::abort();
+      s.update(0.0);
+      w.reset_pose(c);
+    }
+    bench.ResumeTiming();
+    for (int k = 1; k <= 480; ++k) {
+      if (k % 60 == 0) {
+        for (int n = 0; n < shoved; ++n) {
+          const int c = crowd[static_cast<std::size_t>(next++ % 100)];
+          if (!w.apply_impulse(c, 0, w.bone_center(c, 0), sinew::Vec3(0, 0, 40))) std::abort();
+        }
+      }
+      benchmark::DoNotOptimize(w.step());
+    }
+  }
+  report(bench, 100 * 480);
+}
+BENCHMARK(BM_StandingCrowd)->Arg(0)->Arg(1)->Arg(10)->Arg(100)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

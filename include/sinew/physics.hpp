@@ -5,7 +5,7 @@
 //
 // The solver is extended position-based dynamics for rigid bodies (Müller et al. 2020, "Detailed
 // Rigid Body Simulation with Extended Position Based Dynamics"): substeps of a few constraint
-// passes each, one pass in a slow step. Rigid bodies rather than Jakobsen's particles because a
+// passes each, one pass for a slow character. Rigid bodies rather than Jakobsen's particles because a
 // bone with an orientation makes a hinge axis, an angle limit and a weld one small angular
 // constraint each, and bone lengths are exact by construction instead of relaxed toward.
 #pragma once
@@ -30,12 +30,13 @@ struct PhysicsSettings {
   double step = 1.0 / 240.0;      // seconds a step() advances
   int substeps = 8;               // XPBD substeps a step
   int iterations = 3;             // passes a substep: contacts, then joints (alternating order)
-  // A slow step (every awake bone's points slower than slow_speed, an animated one's by its
-  // clip, and no awake projectile) starts each substep with its constraints nearly met, and
-  // takes min_iterations passes a substep instead. The substeps stay as long, so slow motion
-  // changes little, though it is less converged (docs/format.md, "The physics"); an island
-  // woken mid-step takes every pass from then on. min_iterations = iterations, or slow_speed 0,
-  // takes every pass in every step.
+  // A slow character (every bone's points slower than slow_speed, an animated one's by its
+  // clip) starts each substep with its constraints nearly met, and takes min_iterations passes a
+  // substep instead, unless it touched something with more in the last step (its island). The
+  // substeps stay as long, so slow motion changes little, though it is less converged
+  // (docs/format.md, "The physics"). Awake projectiles take every pass; so does, from then on,
+  // anything woken or touched mid-step by a body with more. min_iterations = iterations, or
+  // slow_speed 0, takes every pass in every step.
   int min_iterations = 1;         // clamped to [1, iterations]
   double slow_speed = 0.5;        // m/s
   bool ground = true;             // a ground plane y = ground_height
@@ -163,8 +164,10 @@ class World {
   Status step();
   double time() const { return static_cast<double>(steps_) * settings_.step; }  // s, by steps
   // Passes a substep that the last substep of the last step took: settings().iterations, or
-  // min_iterations (clamped) when the step was slow (0 before any step).
+  // min_iterations (clamped) for a slow character (0 before any step): the most of any body, and
+  // a character's own (as its group's, which a touch or a wake raises mid-step).
   int last_passes() const { return passes_; }
+  int last_passes(int character) const;
 
   int character_count() const { return static_cast<int>(chars_.size()); }
   int projectile_count() const { return static_cast<int>(proj_.size()); }
@@ -267,10 +270,10 @@ class World {
   void write_outputs(int c);
   void substep(double h, double alpha);
   void gyroscopic(int body, double h);  // a box's spin over a substep, free of torques
-  // Whether this step is slow (PhysicsSettings::slow_speed): from its bodies' speeds at its start.
-  bool slow_step(double dt) const;
+  // Whether group g is slow this step (PhysicsSettings::slow_speed), from its bodies at its start.
+  bool slow_group(int g, double dt) const;
   void solve_character(int c, double h, bool springs, bool backward);
-  void solve_contacts(double h);
+  void solve_contacts(int pass);  // the contacts of the groups that take this pass
   void damp(double h);
   void contact_velocities(double h);
   Vec3 point_velocity(int b, const Vec3& r) const;
@@ -345,7 +348,10 @@ class World {
   std::vector<Vec3> body_lo_, body_hi_;             // (bodies)
   std::vector<int> group_first_, group_count_;      // (groups)
   std::vector<Vec3> group_lo_, group_hi_;           // (groups)
-  int passes_ = 0;          // of the last step (raised mid-step by a woken island)
+  // (groups) passes a substep this step, raised mid-step for a group woken or touched by one
+  // with more; passes_ is their largest; island_passes_ is scratch.
+  std::vector<int> group_passes_, island_passes_;
+  int passes_ = 0;
   bool stepping_ = false;  // inside step()'s substeps
   long long steps_ = 0;  // steps taken: time is counted, not summed, so it does not drift
   int runaway_body_ = -1;

@@ -286,6 +286,8 @@ void World::add_group(int first, int count) {
   group_count_.push_back(count);
   group_lo_.emplace_back(0.0);
   group_hi_.emplace_back(0.0);
+  group_passes_.push_back(settings_.iterations);
+  island_passes_.push_back(0);
 }
 
 int World::add_raw_body() {
@@ -512,6 +514,7 @@ Skeleton& World::skeleton(int c) { return *chars_.at(c).driver; }
 const Skeleton& World::skeleton(int c) const { return *chars_.at(c).driver; }
 Mode World::mode(int c) const { return chars_.at(c).mode; }
 bool World::asleep(int c) const { return chars_.at(c).asleep; }
+int World::last_passes(int c) const { return steps_ > 0 ? group_passes_[group_of_[chars_.at(c).first]] : 0; }
 double World::tone(int c) const { return chars_.at(c).tone; }
 
 void World::set_targets(int c, bool start_too) {
@@ -868,7 +871,7 @@ void World::contact_patch(int b, int other, const Vec3& n, int count, const Vec3
   }
 }
 
-void World::solve_contacts(double /*h*/) {
+void World::solve_contacts(int pass) {
   const int count = static_cast<int>(b_.x.size());
   const bool ground = settings_.ground;
   const PlaneShape ground_plane{Vec3(0, 1, 0), settings_.ground_height, settings_.ground_friction};
@@ -877,7 +880,7 @@ void World::solve_contacts(double /*h*/) {
     const int kind = b_.shape[i];
     const double rad = b_.radius[i];
     const bool moving = b_.inv_mass[i] > 0.0;
-    if (!moving) continue;
+    if (!moving || pass >= group_passes_[group_of_[i]]) continue;
     const double mu_self = b_.friction[i];
     // Probe points: a capsule's two end centres, a sphere's centre, a box's corners.
     auto for_probe = [&](auto&& fn) {
@@ -993,7 +996,7 @@ void World::solve_contacts(double /*h*/) {
   };
   for (int g = 0; g < groups; ++g) {
     const int g0 = group_first_[g], g1 = g0 + group_count_[g];
-    if (settings_.self_collision && owner_[g0] >= 0) {
+    if (settings_.self_collision && owner_[g0] >= 0 && pass < group_passes_[g]) {
       const Character& C = chars_[owner_[g0]];
       const std::size_t n = C.weight.size();
       for (int i = g0; i < g1; ++i) {
@@ -1005,6 +1008,7 @@ void World::solve_contacts(double /*h*/) {
       }
     }
     for (int h = g + 1; h < groups; ++h) {
+      if (pass >= std::max(group_passes_[g], group_passes_[h])) continue;
       if (!overlap(group_lo_[g], group_hi_[g], group_lo_[h], group_hi_[h])) continue;
       const int h0 = group_first_[h], h1 = h0 + group_count_[h];
       for (int i = g0; i < g1; ++i) {
@@ -1018,6 +1022,8 @@ void World::solve_contacts(double /*h*/) {
           }
           if (!pair_contact(i, j)) continue;
           island_unite(g, h);
+          // Touching, both take the passes of the one with more (a hit on a still body).
+          group_passes_[g] = group_passes_[h] = std::max(group_passes_[g], group_passes_[h]);
         }
       }
     }
@@ -1053,11 +1059,12 @@ void World::set_group_asleep(int g, bool asleep) {
 void World::wake_island(int body) {
   const int island = sleep_island_[group_of_[body]];
   if (island < 0) return;
-  // Woken mid-step (touched), the island may be a stack or be hit: the rest of the step takes
-  // every pass. (Woken between steps, the next step's start decides.)
-  if (stepping_) passes_ = settings_.iterations;
+  // Woken mid-step (touched), the island may be a stack or be hit: it takes every pass for the
+  // rest of the step. (Woken between steps, the next step's start decides.)
   for (std::size_t g = 0; g < sleep_island_.size(); ++g) {
-    if (sleep_island_[g] == island) set_group_asleep(static_cast<int>(g), false);
+    if (sleep_island_[g] != island) continue;
+    set_group_asleep(static_cast<int>(g), false);
+    if (stepping_) group_passes_[g] = passes_ = settings_.iterations;
   }
 }
 
@@ -1324,11 +1331,15 @@ void World::substep(double h, double s) {
     }
   }
   contacts_.clear();
-  // passes_ is read at each pass: an island woken in this one takes every pass from it on.
+  // Each group (a character, a projectile) takes its own passes; the counts are read at each
+  // pass, since a group woken or touched by one with more takes as many from then on.
   for (int it = 0; it < passes_; ++it) {
-    solve_contacts(h);
+    solve_contacts(it);
     for (int c = 0; c < character_count(); ++c) {
-      if (chars_[c].mode == Mode::physics) solve_character(c, h, it == 0, (passes_ - 1 - it) % 2 == 1);
+      const int passes = group_passes_[group_of_[chars_[c].first]];
+      if (chars_[c].mode == Mode::physics && it < passes) {
+        solve_character(c, h, it == 0, (passes - 1 - it) % 2 == 1);
+      }
     }
   }
   for (int i = 0; i < count; ++i) {
@@ -1359,14 +1370,12 @@ void World::substep(double h, double s) {
   }
 }
 
-bool World::slow_step(double dt) const {
-  if (settings_.min_iterations >= settings_.iterations) return false;
-  const int count = static_cast<int>(b_.x.size());
+bool World::slow_group(int g, double dt) const {
   const double n = settings_.substeps;
-  for (int i = 0; i < count; ++i) {
+  for (int i = group_first_[g]; i < group_first_[g] + group_count_[g]; ++i) {
     if (sleeping(i)) continue;
     // Boxes and balls resting or stacked on something settle only with every pass (with fewer,
-    // a stack jitters): an awake projectile makes every step a full one.
+    // a stack jitters): an awake projectile takes them all.
     if (owner_[i] < 0) {
       if (b_.inv_mass[i] > 0.0) return false;
       continue;
@@ -1434,9 +1443,22 @@ Status World::step() {
     }
   }
   runaway_body_ = -1;
+  // Each group's passes: the fewest if it is slow, and then as many as the most of the groups it
+  // touched in the last step (its island, before the union-find starts over).
+  const int groups = static_cast<int>(group_first_.size());
+  const int most = settings_.iterations, least = std::clamp(settings_.min_iterations, 1, most);
+  std::fill(island_passes_.begin(), island_passes_.end(), 0);
+  for (int g = 0; g < groups; ++g) {
+    group_passes_[g] = least < most && slow_group(g, dt) ? least : most;
+    int& p = island_passes_[island_find(g)];
+    p = std::max(p, group_passes_[g]);
+  }
+  passes_ = 0;
+  for (int g = 0; g < groups; ++g) {
+    group_passes_[g] = island_passes_[island_find(g)];
+    passes_ = std::max(passes_, group_passes_[g]);
+  }
   for (std::size_t g = 0; g < island_root_.size(); ++g) island_root_[g] = static_cast<int>(g);
-  passes_ = slow_step(dt) ? std::clamp(settings_.min_iterations, 1, settings_.iterations)
-                          : settings_.iterations;
   const int n = settings_.substeps;
   const double h = dt / n;
   stepping_ = true;

@@ -992,8 +992,8 @@ TEST(PhysicsFriction, ABoxHoldsOnARampBelowItsFrictionAngle) {
   }
 }
 
-// A slow step (every awake bone point slower than slow_speed, no awake projectile) takes
-// min_iterations passes a substep; any faster motion takes them all.
+// A slow character (every bone point slower than slow_speed) takes min_iterations passes a
+// substep; faster motion, or an awake projectile, takes them all.
 TEST(PhysicsPasses, ASlowStepTakesFewerPassesAndAFastOneAll) {
   const PhysicsSettings set = awake();
   World w(set);
@@ -1087,10 +1087,50 @@ TEST(PhysicsPasses, JumpsAndWakingIslandsTakeEveryPass) {
   while (u.projectile(0).asleep && steps < 240 * 3) {
     ASSERT_TRUE(u.step().ok());
     ++steps;
-    if (u.projectile(0).asleep) ASSERT_EQ(u.last_passes(), u.settings().min_iterations) << steps;
+    if (u.projectile(0).asleep) {
+      ASSERT_EQ(u.last_passes(), u.settings().min_iterations) << steps;
+    }
   }
   ASSERT_FALSE(u.projectile(0).asleep);
   EXPECT_EQ(u.last_passes(), u.settings().iterations);  // woken in this step: every pass since
+}
+
+// Each character takes its own passes: a shoved one all of them, a still one far away the
+// fewest, and a still one that a ball hits all of them from the touch on.
+TEST(PhysicsPasses, EachCharacterTakesItsOwnPasses) {
+  World w(awake());
+  const int a = standing_human(w);
+  CharacterDef far;
+  far.body.translation = Vec3(5, 0.03, 0);
+  const int b = w.add_character(human(), far).value();
+  EXPECT_TRUE(w.skeleton(b).contract("tibialis_anterior_l", 0.9).ok());
+  EXPECT_TRUE(w.skeleton(b).contract("tibialis_anterior_r", 0.9).ok());
+  w.skeleton(b).update(0.0);
+  w.reset_pose(b);
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
+  const int least = w.settings().min_iterations, most = w.settings().iterations;
+  ASSERT_EQ(w.last_passes(a), least);
+  ASSERT_EQ(w.last_passes(b), least);
+  ASSERT_TRUE(w.apply_impulse(a, 0, w.bone_center(a, 0), Vec3(0, 0, 50)).ok());
+  ASSERT_TRUE(w.step().ok());
+  EXPECT_EQ(w.last_passes(a), most);
+  EXPECT_EQ(w.last_passes(b), least);
+  EXPECT_EQ(w.last_passes(), most);
+
+  // A ball at 5 m/s toward b's chest: b is slow until the step the ball reaches it.
+  const Vec3 chest = w.bone_center(b, 2);
+  ASSERT_TRUE(w.add_body(thrown_ball(0.05, 0.5, chest + Vec3(0, 0, -1.0), Vec3(0, 0, 5))).ok());
+  int before = 0;
+  for (int k = 0; k < 120 && w.projectile(0).velocity.z > 4.5; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    if (w.projectile(0).velocity.z > 4.5) {  // not yet hit
+      EXPECT_EQ(w.last_passes(b), least) << k;
+      ++before;
+    }
+  }
+  EXPECT_GT(before, 30);  // 0.75 m at 5 m/s: 36 steps
+  EXPECT_LT(w.projectile(0).velocity.z, 4.5);  // hit, and in that step:
+  EXPECT_EQ(w.last_passes(b), most);
 }
 
 // Slow steps are less converged but as long: an arm raised by its muscles follows the full
