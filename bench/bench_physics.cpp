@@ -118,9 +118,10 @@ void BM_RagdollStepFixedPasses(benchmark::State& bench) {
 }
 BENCHMARK(BM_RagdollStepFixedPasses)->Unit(benchmark::kMillisecond);
 
-// A hundred living humans standing in a 10 x 10 grid, 1.5 m apart, for 2 s (480 steps, after an
-// untimed stand-up); every quarter second the argument's number of them is shoved (40 N s at the
-// pelvis), and those take every pass while the others stand in slow steps.
+// A hundred living humans standing in a 10 x 10 grid, 1.5 m apart, for 2 s (480 steps, after a
+// stand-up that is not timed; the steps in which they settle onto their feet, taking every pass,
+// are); every quarter second the argument's number of them is shoved (40 N s at the pelvis),
+// and those take every pass while the others stand in slow steps.
 void BM_StandingCrowd(benchmark::State& bench) {
   const int shoved = static_cast<int>(bench.range(0));
   sinew::World w(awake());

@@ -31,12 +31,12 @@ struct PhysicsSettings {
   int substeps = 8;               // XPBD substeps a step
   int iterations = 3;             // passes a substep: contacts, then joints (alternating order)
   // A slow character (every bone's points slower than slow_speed, an animated one's by its
-  // clip) starts each substep with its constraints nearly met, and takes min_iterations passes a
-  // substep instead, unless it touched something with more in the last step (its island). The
-  // substeps stay as long, so slow motion changes little, though it is less converged
-  // (docs/format.md, "The physics"). Awake projectiles take every pass; so does, from then on,
-  // anything woken or touched mid-step by a body with more. min_iterations = iterations, or
-  // slow_speed 0, takes every pass in every step.
+  // clip, but not all slower than twice sleep_speed: near rest, every pass lets it settle and
+  // sleep) starts each substep with its constraints nearly met, and takes min_iterations passes
+  // a substep instead. The substeps stay as long, so slow motion changes little, though it is
+  // less converged (docs/format.md, "The physics"). Awake projectiles take every pass; anything
+  // woken or touched mid-step by a body with more takes as many from then on.
+  // min_iterations = iterations, or slow_speed 0, takes every pass in every step.
   int min_iterations = 1;         // clamped to [1, iterations]
   double slow_speed = 0.5;        // m/s
   bool ground = true;             // a ground plane y = ground_height
@@ -164,8 +164,9 @@ class World {
   Status step();
   double time() const { return static_cast<double>(steps_) * settings_.step; }  // s, by steps
   // Passes a substep that the last substep of the last step took: settings().iterations, or
-  // min_iterations (clamped) for a slow character (0 before any step): the most of any body, and
-  // a character's own (as its group's, which a touch or a wake raises mid-step).
+  // min_iterations (clamped) for a slow character. The first is the most of any body (0 before
+  // any step, or with no bodies); the second a character's own (a touch or a wake raises it
+  // mid-step; 0 before any step, and iterations for a character added since the last).
   int last_passes() const { return passes_; }
   int last_passes(int character) const;
 
@@ -349,8 +350,8 @@ class World {
   std::vector<int> group_first_, group_count_;      // (groups)
   std::vector<Vec3> group_lo_, group_hi_;           // (groups)
   // (groups) passes a substep this step, raised mid-step for a group woken or touched by one
-  // with more; passes_ is their largest; island_passes_ is scratch.
-  std::vector<int> group_passes_, island_passes_;
+  // with more; passes_ is their largest.
+  std::vector<int> group_passes_;
   int passes_ = 0;
   bool stepping_ = false;  // inside step()'s substeps
   long long steps_ = 0;  // steps taken: time is counted, not summed, so it does not drift

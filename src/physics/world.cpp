@@ -287,7 +287,6 @@ void World::add_group(int first, int count) {
   group_lo_.emplace_back(0.0);
   group_hi_.emplace_back(0.0);
   group_passes_.push_back(settings_.iterations);
-  island_passes_.push_back(0);
 }
 
 int World::add_raw_body() {
@@ -969,21 +968,21 @@ void World::solve_contacts(int pass) {
 
   // Dynamic pairs. Broad phase: bounding boxes of every body and of every group (a character's
   // bones, or one projectile); only overlapping groups are paired, body by body. Pairs run in a
-  // fixed order (groups by index, bodies by index) for determinism.
-  for (int i = 0; i < count; ++i) {
-    Vec3 ext = Vec3(b_.radius[i]);
-    if (b_.shape[i] == kCapsule) ext += glm::abs(bone_axis_world(i)) * b_.half_length[i];
-    if (b_.shape[i] == kBox) {
-      const glm::dmat3 R = glm::mat3_cast(b_.q[i]);  // columns: the box's axes
-      ext = glm::abs(R[0]) * b_.half[i].x + glm::abs(R[1]) * b_.half[i].y + glm::abs(R[2]) * b_.half[i].z;
-    }
-    body_lo_[i] = b_.x[i] - ext;
-    body_hi_[i] = b_.x[i] + ext;
-  }
+  // fixed order (groups by index, bodies by index) for determinism. A group past its passes has
+  // not moved since its last one, so its boxes stand.
   const int groups = static_cast<int>(group_first_.size());
   for (int g = 0; g < groups; ++g) {
+    if (pass >= group_passes_[g]) continue;
     Vec3 lo(1e300), hi(-1e300);
     for (int i = group_first_[g]; i < group_first_[g] + group_count_[g]; ++i) {
+      Vec3 ext = Vec3(b_.radius[i]);
+      if (b_.shape[i] == kCapsule) ext += glm::abs(bone_axis_world(i)) * b_.half_length[i];
+      if (b_.shape[i] == kBox) {
+        const glm::dmat3 R = glm::mat3_cast(b_.q[i]);  // columns: the box's axes
+        ext = glm::abs(R[0]) * b_.half[i].x + glm::abs(R[1]) * b_.half[i].y + glm::abs(R[2]) * b_.half[i].z;
+      }
+      body_lo_[i] = b_.x[i] - ext;
+      body_hi_[i] = b_.x[i] + ext;
       lo = glm::min(lo, body_lo_[i]);
       hi = glm::max(hi, body_hi_[i]);
     }
@@ -1372,6 +1371,12 @@ void World::substep(double h, double s) {
 
 bool World::slow_group(int g, double dt) const {
   const double n = settings_.substeps;
+  // Near rest (every bone slower than twice the sleep speed), a character takes every pass, so
+  // that it settles and sleeps: with one, a small spin can linger in a joint for good.
+  const int first = group_first_[g];
+  bool settling = settings_.sleep_speed > 0.0 && owner_[first] >= 0 &&
+                  chars_[owner_[first]].mode == Mode::physics;
+  bool awake = false;
   for (int i = group_first_[g]; i < group_first_[g] + group_count_[g]; ++i) {
     if (sleeping(i)) continue;
     // Boxes and balls resting or stacked on something settle only with every pass (with fewer,
@@ -1401,8 +1406,11 @@ bool World::slow_group(int g, double dt) const {
              n * glm::length(rotvec(b_.target_q0[i] * glm::conjugate(b_.q[i]))) / dt;
     }
     if (!(speed + spin * reach < settings_.slow_speed)) return false;
+    awake = true;
+    settling = settling && glm::length(b_.v[i]) < 2.0 * settings_.sleep_speed &&
+               glm::length(b_.w[i]) * 0.1 < 2.0 * settings_.sleep_speed;
   }
-  return true;
+  return !(awake && settling);
 }
 
 Status World::step() {
@@ -1443,19 +1451,11 @@ Status World::step() {
     }
   }
   runaway_body_ = -1;
-  // Each group's passes: the fewest if it is slow, and then as many as the most of the groups it
-  // touched in the last step (its island, before the union-find starts over).
-  const int groups = static_cast<int>(group_first_.size());
+  // Each group's passes: the fewest if it is slow (raised mid-step by a touch or a wake).
   const int most = settings_.iterations, least = std::clamp(settings_.min_iterations, 1, most);
-  std::fill(island_passes_.begin(), island_passes_.end(), 0);
-  for (int g = 0; g < groups; ++g) {
-    group_passes_[g] = least < most && slow_group(g, dt) ? least : most;
-    int& p = island_passes_[island_find(g)];
-    p = std::max(p, group_passes_[g]);
-  }
   passes_ = 0;
-  for (int g = 0; g < groups; ++g) {
-    group_passes_[g] = island_passes_[island_find(g)];
+  for (std::size_t g = 0; g < group_first_.size(); ++g) {
+    group_passes_[g] = least < most && slow_group(static_cast<int>(g), dt) ? least : most;
     passes_ = std::max(passes_, group_passes_[g]);
   }
   for (std::size_t g = 0; g < island_root_.size(); ++g) island_root_[g] = static_cast<int>(g);

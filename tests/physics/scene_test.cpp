@@ -88,6 +88,16 @@ TEST(BundledScenes, WallTheHandsStopAtTheWallWhileTheBodyCarriesOn) {
   EXPECT_GT(chest_max, chest_at + 0.2);  // the torso passed where it was at the touch
 }
 
+// Run on past its 2 s, the light scene's character comes to rest and sleeps: near rest a body
+// takes every pass, since with one a small spin can linger in a joint (a shoulder turning at
+// 0.48 rad/s kept it awake for good).
+TEST(BundledScenes, ProjectileLightTheCharacterComesToRestAndSleeps) {
+  auto s = bundled("projectile_light");
+  ASSERT_TRUE(s);
+  ASSERT_TRUE(advance_scene(*s, 8.0).ok());
+  EXPECT_TRUE(s->world.asleep(0));
+}
+
 TEST(BundledScenes, ProjectileLightPushesTheArmAndLeavesTheCharacterStanding) {
   auto s = bundled("projectile_light");
   ASSERT_TRUE(s);
