@@ -5,9 +5,9 @@
 //
 // The solver is extended position-based dynamics for rigid bodies (Müller et al. 2020, "Detailed
 // Rigid Body Simulation with Extended Position Based Dynamics"): substeps of a few constraint
-// passes each, one pass for a slow character. Rigid bodies rather than Jakobsen's particles because a
-// bone with an orientation makes a hinge axis, an angle limit and a weld one small angular
-// constraint each, and bone lengths are exact by construction instead of relaxed toward.
+// passes each, one pass for a slow character. Rigid bodies rather than Jakobsen's particles
+// because a bone with an orientation makes a hinge axis, an angle limit and a weld one small
+// angular constraint each, and bone lengths are exact by construction instead of relaxed toward.
 #pragma once
 
 #include <cstdint>
