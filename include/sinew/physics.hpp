@@ -326,7 +326,8 @@ class World {
   std::vector<char> island_ready_;
   int island_find(int group);
   void island_unite(int a, int b);
-  bool slow(int body) const;  // slower than sleep_speed (and its spin, times 0.1 m)
+  // Slower than factor x sleep_speed (and its spin, times 0.1 m).
+  bool slow(int body, double factor = 1.0) const;
   void set_group_asleep(int group, bool asleep);
   // Wakes at once (mid-step too: a hit on a sleeper is solved with it moving) the island that
   // body's group sleeps in; nothing if it is awake.

@@ -1029,9 +1029,9 @@ void World::solve_contacts(int pass) {
   }
 }
 
-bool World::slow(int i) const {
-  return glm::length(b_.v[i]) < settings_.sleep_speed &&
-         glm::length(b_.w[i]) * 0.1 < settings_.sleep_speed;
+bool World::slow(int i, double factor) const {
+  const double limit = factor * settings_.sleep_speed;
+  return glm::length(b_.v[i]) < limit && glm::length(b_.w[i]) * 0.1 < limit;
 }
 
 void World::set_group_asleep(int g, bool asleep) {
@@ -1377,7 +1377,7 @@ bool World::slow_group(int g, double dt) const {
   bool settling = settings_.sleep_speed > 0.0 && owner_[first] >= 0 &&
                   chars_[owner_[first]].mode == Mode::physics;
   bool awake = false;
-  for (int i = group_first_[g]; i < group_first_[g] + group_count_[g]; ++i) {
+  for (int i = first; i < first + group_count_[g]; ++i) {
     if (sleeping(i)) continue;
     // Boxes and balls resting or stacked on something settle only with every pass (with fewer,
     // a stack jitters): an awake projectile takes them all.
@@ -1407,8 +1407,7 @@ bool World::slow_group(int g, double dt) const {
     }
     if (!(speed + spin * reach < settings_.slow_speed)) return false;
     awake = true;
-    settling = settling && glm::length(b_.v[i]) < 2.0 * settings_.sleep_speed &&
-               glm::length(b_.w[i]) * 0.1 < 2.0 * settings_.sleep_speed;
+    settling = settling && slow(i, 2.0);
   }
   return !(awake && settling);
 }
