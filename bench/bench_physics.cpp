@@ -40,19 +40,29 @@ void report(benchmark::State& bench, int ragdolls) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_RagdollStep(benchmark::State& bench) {
-  const int n = static_cast<int>(bench.range(0));
+// n limp humans, a second of falling and landing: steps while the bodies move.
+void tumble(benchmark::State& bench, int n, const sinew::PhysicsSettings& set) {
   for (auto _ : bench) {
     bench.PauseTiming();
-    sinew::World w(awake());
+    sinew::World w(set);
     add_humans(w, n, 0.0);
     bench.ResumeTiming();
-    // A second of falling and landing: steps while the bodies move.
     for (int k = 0; k < 240; ++k) benchmark::DoNotOptimize(w.step());
   }
   report(bench, n * 240);
 }
+
+void BM_RagdollStep(benchmark::State& bench) { tumble(bench, static_cast<int>(bench.range(0)), awake()); }
 BENCHMARK(BM_RagdollStep)->Arg(1)->Arg(100)->Unit(benchmark::kMillisecond);
+
+// The shins' flexors lift the toes until the soles are level (as in tests/physics), and the
+// body takes the pose at rest.
+void stand_up(sinew::World& w, int c) {
+  sinew::Skeleton& s = w.skeleton(c);
+  if (!s.contract("tibialis_anterior_l", 0.9) || !s.contract("tibialis_anterior_r", 0.9)) std::abort();
+  s.update(0.0);
+  w.reset_pose(c);
+}
 
 // A living human standing on flat feet (the shins' flexors lift the toes until the soles are
 // level, as in tests/physics), the world's only body. It stands for several seconds and then
@@ -68,10 +78,7 @@ struct Standing {
     stand_up();
   }
   void stand_up() {
-    sinew::Skeleton& s = world.skeleton(character);
-    if (!s.contract("tibialis_anterior_l", 0.9) || !s.contract("tibialis_anterior_r", 0.9)) std::abort();
-    s.update(0.0);
-    world.reset_pose(character);
+    ::stand_up(world, character);
     steps = 0;
   }
   void step(benchmark::State& bench) {
@@ -107,14 +114,7 @@ BENCHMARK(BM_StandingRagdollStepFixedPasses)->Arg(1)->Arg(3)->Unit(benchmark::kM
 void BM_RagdollStepFixedPasses(benchmark::State& bench) {
   sinew::PhysicsSettings set = awake();
   set.min_iterations = set.iterations;
-  for (auto _ : bench) {
-    bench.PauseTiming();
-    sinew::World w(set);
-    add_humans(w, 1, 0.0);
-    bench.ResumeTiming();
-    for (int k = 0; k < 240; ++k) benchmark::DoNotOptimize(w.step());
-  }
-  report(bench, 240);
+  tumble(bench, 1, set);
 }
 BENCHMARK(BM_RagdollStepFixedPasses)->Unit(benchmark::kMillisecond);
 
@@ -135,12 +135,7 @@ void BM_StandingCrowd(benchmark::State& bench) {
   int next = 0;
   for (auto _ : bench) {
     bench.PauseTiming();
-    for (const int c : crowd) {
-      sinew::Skeleton& s = w.skeleton(c);
-      if (!s.contract("tibialis_anterior_l", 0.9) || !s.contract("tibialis_anterior_r", 0.9)) std::abort();
-      s.update(0.0);
-      w.reset_pose(c);
-    }
+    for (const int c : crowd) stand_up(w, c);
     bench.ResumeTiming();
     for (int k = 1; k <= 480; ++k) {
       if (k % 60 == 0) {
