@@ -177,10 +177,10 @@ TEST(PhysicsWorld, MomentumIsConservedInAHitInFreeSpace) {
 }
 
 // A living human standing on flat feet (the shins' flexors lift the toes until the sole is level).
-int standing_human(World& w, double tone = 1.0) {
+int standing_human(World& w, double tone = 1.0, double x = 0.0) {
   CharacterDef def;
   def.tone = tone;
-  def.body.translation = Vec3(0, 0.03, 0);  // the lowest capsule touches the ground
+  def.body.translation = Vec3(x, 0.03, 0);  // the lowest capsule touches the ground
   const int c = w.add_character(human(), def).value();
   EXPECT_TRUE(w.skeleton(c).contract("tibialis_anterior_l", 0.9).ok());
   EXPECT_TRUE(w.skeleton(c).contract("tibialis_anterior_r", 0.9).ok());
@@ -1100,13 +1100,7 @@ TEST(PhysicsPasses, JumpsAndWakingIslandsTakeEveryPass) {
 TEST(PhysicsPasses, EachCharacterTakesItsOwnPasses) {
   World w(awake());
   const int a = standing_human(w);
-  CharacterDef far;
-  far.body.translation = Vec3(5, 0.03, 0);
-  const int b = w.add_character(human(), far).value();
-  EXPECT_TRUE(w.skeleton(b).contract("tibialis_anterior_l", 0.9).ok());
-  EXPECT_TRUE(w.skeleton(b).contract("tibialis_anterior_r", 0.9).ok());
-  w.skeleton(b).update(0.0);
-  w.reset_pose(b);
+  const int b = standing_human(w, 1.0, 5.0);  // 5 m away
   for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
   const int least = w.settings().min_iterations, most = w.settings().iterations;
   ASSERT_EQ(w.last_passes(a), least);
