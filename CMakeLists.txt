@@ -74,11 +74,11 @@ target_include_directories(sinew_viewer_session PUBLIC apps/viewer)
 target_link_libraries(sinew_viewer_session PUBLIC sinew_io sinew_physics)
 
 # Physics: the ragdoll world over the compiled rig (XPBD rigid bodies). Depends on the core only.
-add_library(sinew_physics src/physics/world.cpp)
+add_library(sinew_physics src/physics/world.cpp src/physics/articulation.cpp)
 target_link_libraries(sinew_physics PUBLIC sinew_core)
 # Its solver's small quaternion and vector helpers inline at -O3; sqrt without errno. No
 # -ffast-math: the runaway check relies on isfinite.
-set_property(SOURCE src/physics/world.cpp APPEND PROPERTY COMPILE_OPTIONS
+set_property(SOURCE src/physics/world.cpp src/physics/articulation.cpp APPEND PROPERTY COMPILE_OPTIONS
   $<$<NOT:$<CONFIG:Debug>>:-O3> -fno-math-errno -fno-trapping-math)
 
 # Scenes: the XML reader for physics scenes (pugixml), over the physics world and the readers.

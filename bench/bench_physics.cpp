@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "sinew/articulation.hpp"
 #include "sinew/physics.hpp"
 #include "sinew/xml.hpp"
 
@@ -150,6 +151,32 @@ void BM_StandingCrowd(benchmark::State& bench) {
   report(bench, 100 * 480);
 }
 BENCHMARK(BM_StandingCrowd)->Arg(0)->Arg(1)->Arg(10)->Arg(100)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The reduced-coordinate articulation (sinew/articulation.hpp), not yet the world's solver: one
+// human, a second of falling from standing onto the ground, one step of 1/240 s a step and no
+// substeps. Argument 0: limp; 1: every joint driven toward the rest pose (300 N m/rad, at most
+// 150 N m), a stiff body that topples whole.
+void BM_ArticulationStep(benchmark::State& bench) {
+  const auto rig = human();
+  const auto radii = sinew::capsule_radii(*rig, {}, 1.0);
+  const auto bodies = sinew::capsule_bodies(*rig, 1.0, radii.value(), 1000.0);
+  std::vector<sinew::JointDrive> drives;
+  if (bench.range(0) == 1) drives.assign(rig->tendon_count(), {0.0, 300.0, 150.0, 150.0, 10.0});
+  const sinew::PlaneShape ground;
+  const sinew::ArticulationSettings set;
+  std::vector<double> rest(rig->tendon_count(), 0.0);
+  for (auto _ : bench) {
+    bench.PauseTiming();
+    sinew::Articulation a = sinew::Articulation::build(*rig, 1.0, bodies).value();
+    a.set_pose(a.center(0) + sinew::Vec3(0, 0.03, 0), a.rotation(0), rest);
+    a.apply_impulse(0, a.center(0), sinew::Vec3(0, 0, 20));  // a shove, so that it falls
+    bench.ResumeTiming();
+    for (int k = 0; k < 240; ++k) a.step(1.0 / 240.0, set, drives, {&ground, 1});
+    benchmark::DoNotOptimize(a.center(0));
+  }
+  report(bench, 240);
+}
+BENCHMARK(BM_ArticulationStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

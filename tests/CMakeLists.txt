@@ -36,7 +36,7 @@ add_dependencies(sinew_export_test sinew)
 add_subdirectory(export)
 
 # Physics: the ragdoll world, checked against physical laws rather than snapshots.
-add_executable(sinew_physics_tests physics/world_test.cpp physics/scene_test.cpp)
+add_executable(sinew_physics_tests physics/world_test.cpp physics/scene_test.cpp physics/articulation_test.cpp)
 target_include_directories(sinew_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_physics_tests PRIVATE sinew_scene GTest::gmock GTest::gtest_main)
 target_compile_definitions(sinew_physics_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

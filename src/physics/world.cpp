@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "sinew/articulation.hpp"
 #include "sinew/physics.hpp"
 
 namespace sinew {
@@ -391,25 +392,9 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
 
   // Capsule radius: the scene's, else the model's (a bone's radius attribute), else the bone's
   // thickest relaxed muscle, else a neighbour's.
-  std::vector<double> own(n, 0.0), radius(n, 0.0);
-  for (int m = 0; m < r.muscle_count(); ++m) {
-    own[r.muscle_bone[m]] = std::max(own[r.muscle_bone[m]], r.muscle_radius[m]);
-  }
-  for (int b = 0; b < n; ++b) {
-    double rad = b < static_cast<int>(def.radius.size()) ? def.radius[b] : 0.0;
-    if (!(rad > 0.0)) rad = r.bone_radius[b];
-    if (!(rad > 0.0)) rad = own[b];
-    if (!(rad > 0.0)) {
-      const int p = r.bone_parent[b];
-      if (p >= 0) rad = own[p];
-      for (int c = b + 1; c < n; ++c) {
-        if (r.bone_parent[c] == b) rad = std::max(rad, own[c]);
-      }
-    }
-    if (!(rad > 0.0)) rad = 0.05;  // the format's default muscle radius
-    if (!std::isfinite(rad)) return Diagnostic{"", {}, "bone radius must be finite"};
-    radius[b] = rad * ch.scale;
-  }
+  auto radius = capsule_radii(r, def.radius, ch.scale);
+  if (!radius) return radius.errors();
+  const std::vector<BoneBody> bodies = capsule_bodies(r, ch.scale, radius.value(), settings_.density);
 
   // Torque a muscle gives at full activation: stress * cross section * a lever of a fifth of the
   // mean attachment distance (the paper's tendons have no lever at a straight joint; a fifth
@@ -452,17 +437,15 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
     const int i = add_raw_body();
     owner_[i] = c;
     bone_[i] = bone;
-    const double L = r.bone_length[bone] * ch.scale, rad = radius[bone];
-    const double m = settings_.density * kPi * rad * rad * (L + 4.0 / 3.0 * rad);
-    b_.radius[i] = rad;
-    b_.half_length[i] = 0.5 * L;
-    b_.mass[i] = m;
+    const BoneBody& body = bodies[bone];
+    b_.radius[i] = body.radius;
+    b_.half_length[i] = 0.5 * r.bone_length[bone] * ch.scale;
+    b_.mass[i] = body.mass;
     b_.friction[i] = settings_.ground_friction;
-    // As a solid cylinder of the bone's length (axis x, then the two across), doubled: slightly
-    // slower spins for a joint solve that converges under impacts (measured: hinges and
-    // limits within 1 degree in a 20 m/s wall slam at the default 8 x 3 passes).
-    const double ix = 0.5 * m * rad * rad, iy = m * (3.0 * rad * rad + L * L) / 12.0;
-    b_.inv_inertia[i] = Vec3(1.0 / ix, 1.0 / iy, 1.0 / iy) / 2.0;
+    // The capsule's solid-cylinder inertia, doubled: slightly slower spins for a joint solve
+    // that converges under impacts (measured: hinges and limits within 1 degree in a 20 m/s
+    // wall slam at the default 8 x 3 passes).
+    b_.inv_inertia[i] = 1.0 / (2.0 * body.inertia);
   }
   // A short connector bone between two long ones (a ball joint split into two hinges) would
   // have a tiny inertia, and a light body between heavy ones makes Gauss-Seidel converge

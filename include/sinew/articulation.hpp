@@ -1,0 +1,163 @@
+// A character's skeleton as one articulated rigid body in reduced coordinates: the root bone's
+// pose and velocity (6 degrees of freedom) and one flexion angle a tendon. Each bone is a rigid
+// body joined at its parent's end: a tendon's bone turns about the tendon's hinge axis, the other
+// bones are welded. Joints therefore hold exactly, by construction, with no solver passes.
+//
+// A step is semi-implicit Euler on the joint-space equations of motion M(q) u' = tau - C(q, u):
+// M by the composite rigid body algorithm, C (velocity products and gravity) by a recursive
+// Newton-Euler pass, and M factored as L^T D L with the tree's own sparsity (Featherstone 2005,
+// "Efficient factorization of the joint-space inertia matrix for branched kinematic trees").
+// Joint springs and dampers (the muscles) are implicit in M, so that any stiffness is stable at
+// any step length. Joint limits and contacts are velocity constraints solved by projected
+// Gauss-Seidel on that implicit system, speculatively (a gap may close within the step, no
+// more), as in Box2D (Catto 2013, "Continuous Collision").
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+
+#include "sinew/diagnostics.hpp"
+#include "sinew/math.hpp"
+#include "sinew/rig.hpp"
+
+namespace sinew {
+
+struct PlaneShape;
+
+// A bone's rigid body: mass and capsule. Its local frame has +x along the bone.
+struct BoneBody {
+  double mass = 1.0;     // kg, > 0
+  Vec3 inertia{1.0};     // kg m^2 about the centre, principal (local axes), > 0
+  double radius = 0.05;  // m, capsule radius
+};
+
+// Each bone's capsule radius, world units: given[b] (when > 0), else the bone's radius attribute,
+// else its thickest relaxed muscle, else its thickest neighbour's, else the format's default
+// muscle radius (0.05); model radii are scaled by scale. Fails on a non-finite radius.
+Result<std::vector<double>> capsule_radii(const Rig& rig, std::span<const double> given, double scale);
+
+// Each bone's body: a capsule of the bone's length (scaled) and its radius at density (kg/m^3),
+// with the inertia of a solid cylinder of the bone's length (axis x, then the two across).
+std::vector<BoneBody> capsule_bodies(const Rig& rig, double scale, std::span<const double> radii,
+                                     double density);
+
+// One tendon's joint drive over a step: an implicit spring-damper toward target, whose spring
+// torque is capped on each side (the muscles' strength).
+struct JointDrive {
+  double target = 0.0;     // rad, flexion
+  double stiffness = 0.0;  // N m/rad
+  double flex_max = 0.0;   // N m: the largest torque toward more flexion
+  double ext_max = 0.0;    // N m: the largest toward less
+  double damping = 0.0;    // N m s/rad, against the joint's rate, uncapped
+};
+
+struct ArticulationSettings {
+  Vec3 gravity{0.0, -9.81, 0.0};  // m/s^2
+  int iterations = 8;             // projected Gauss-Seidel passes over limits and contacts
+  double contact_margin = 0.02;   // m: gaps narrower than this are contacts (speculative)
+  double limit_margin = 0.1;      // rad: joints nearer a limit than this are held by it
+  double correction = 0.2;        // share of a penetration or limit overrun undone a step
+  double max_push = 1.0;          // m/s: the fastest a penetration is pushed out
+};
+
+class Articulation {
+ public:
+  // The rig's bones with the given bodies, scaled by scale (> 0) from model units to metres.
+  // Bone 0 must be the only root. Flexion is measured from the rest pose, as State::flexion.
+  static Result<Articulation> build(const Rig& rig, double scale, std::span<const BoneBody> bodies);
+
+  int bone_count() const { return static_cast<int>(parent_.size()); }
+  int tendon_count() const { return static_cast<int>(axis_.size()); }
+  int dof_count() const { return static_cast<int>(lambda_.size()); }  // 6 + tendons
+
+  // The pose: the root bone's centre (m) and rotation (from its local frame), each tendon's
+  // flexion (rad); velocities: the root centre's (m/s), its spin (rad/s), flexion rates (rad/s).
+  void set_pose(const Vec3& root_center, const Quat& root_rotation, std::span<const double> flexion);
+  void set_velocity(const Vec3& root_velocity, const Vec3& root_spin, std::span<const double> rates);
+  // A fixed root holds its pose whatever acts on it (a chain pinned to the world); its
+  // velocities are zeroed.
+  void set_fixed_root(bool fixed);
+  bool fixed_root() const { return fixed_root_; }
+
+  // One step of h seconds. drives: one a tendon, or empty (no drives).
+  void step(double h, const ArticulationSettings& settings, std::span<const JointDrive> drives,
+            std::span<const PlaneShape> planes);
+
+  // An impulse (N s) at a world point on bone b, taking effect at once.
+  void apply_impulse(int bone, const Vec3& point, const Vec3& impulse);
+
+  double flexion(int tendon) const { return theta_[tendon]; }
+  double flexion_rate(int tendon) const { return u_[6 + tendon]; }
+  Vec3 center(int bone) const { return x_[bone]; }
+  Quat rotation(int bone) const { return q_[bone]; }
+  Vec3 velocity(int bone) const { return v_[bone]; }        // of the centre, m/s
+  Vec3 spin(int bone) const { return w_[bone]; }            // rad/s
+  Vec3 joint_point(int bone) const { return start(bone); }  // its start: the parent's end
+  Vec3 start(int bone) const { return x_[bone] - half_[bone] * rot_[bone][0]; }
+  Vec3 end(int bone) const { return x_[bone] + half_[bone] * rot_[bone][0]; }
+  double radius(int bone) const { return radius_[bone]; }
+  double mass(int bone) const { return mass_[bone]; }
+  Vec3 inertia(int bone) const { return inertia_[bone]; }  // kg m^2, local principal
+
+  double kinetic_energy() const;                  // J
+  Vec3 momentum() const;                          // kg m/s
+  Vec3 angular_momentum(const Vec3& about) const; // kg m^2/s
+  Vec3 center_of_mass() const;                    // m
+
+  // The joint-space inertia matrix at the current pose (dof_count()^2, row-major): for tests.
+  std::vector<double> mass_matrix() const;
+  // The generalized velocities: root velocity, root spin, then the tendons' rates.
+  std::span<const double> velocities() const { return u_; }
+
+ private:
+  void kinematics();                   // bones' poses, velocities and bias accelerations
+  void composite(const Vec3& gravity); // subtree inertias, bias forces, M (lower triangle)
+  void factor();                       // M -> L^T D L in place
+  void solve(double* x) const;         // x <- M^-1 x with the factored M
+  // J^T of a unit force along dir at world point p on bone b, into out (dof_count()).
+  void point_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const;
+  // J u for a row whose nonzeros lie in the root's six and the chain from degree chain down.
+  double dot_u(const double* row, int chain) const;
+
+  // Model, (bones) unless marked.
+  std::vector<int> parent_;       // parent bone, -1 for the root (bone 0)
+  std::vector<int> dof_;          // the bone's own hinge degree of freedom, or -1 (welded, root)
+  std::vector<int> chain_;        // the last degree of freedom that moves it (5 for the root)
+  std::vector<double> mass_;      // kg
+  std::vector<Vec3> inertia_;     // kg m^2, local principal
+  std::vector<double> half_;      // m, half the bone length
+  std::vector<double> radius_;    // m
+  std::vector<Quat> weld_;        // parent-local to bone-local frame at zero flexion
+  std::vector<Vec3> axis_;        // (tendons) hinge axis in the end bone's local frame
+  std::vector<double> lo_, hi_;   // (tendons) flexion limits, rad
+  std::vector<int> lambda_;       // (dofs) parent degree of freedom, -1 for the first
+  std::vector<int> dof_bone_;     // (dofs) the bone a hinge turns, -1 for the root's six
+
+  // State: the root's centre and rotation, flexions, generalized velocities (dofs).
+  Vec3 root_x_{0.0};
+  Quat root_q_{1, 0, 0, 0};
+  std::vector<double> theta_, u_;
+
+  // Derived each step, (bones): pose, rotation matrix, velocities, bias accelerations (those of
+  // the velocities alone), world inertia, subtree sums about the root centre.
+  std::vector<Vec3> x_, v_, w_, acc_, alpha_;
+  std::vector<Quat> q_;
+  std::vector<glm::dmat3> rot_, inertia_world_;
+  std::vector<Vec3> axis_world_, joint_;  // (bones) hinge axis and joint point, world
+  std::vector<double> sub_mass_;
+  std::vector<Vec3> sub_first_, sub_force_, sub_torque_;  // m r, bias force and its torque
+  std::vector<glm::dmat3> sub_inertia_;
+  std::vector<double> m_;     // (dofs^2) M, then its factors, lower triangle
+  std::vector<double> bias_;  // (dofs) C(q, u)
+  std::vector<double> scratch_;  // (dofs)
+  bool fixed_root_ = false;
+  // Constraint rows of a step: Jacobian, M^-1 J^T, bounds and state, (rows x dofs) and (rows).
+  std::vector<double> row_j_, row_w_;
+  std::vector<double> row_diag_, row_target_, row_lambda_, row_mu_;
+  std::vector<int> row_normal_;  // friction rows: the normal row bounding them, else -1
+  std::vector<int> row_chain_;   // the row's last degree of freedom (dot_u)
+};
+
+}  // namespace sinew

@@ -1,0 +1,509 @@
+#include "sinew/articulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/matrix.hpp>
+
+#include "sinew/physics.hpp"
+
+namespace sinew {
+namespace {
+
+glm::dmat3 skew(const Vec3& v) {  // skew(v) x = v x x; glm is column-major
+  return glm::dmat3(0.0, v.z, -v.y, -v.z, 0.0, v.x, v.y, -v.x, 0.0);
+}
+
+// m (r.r I - r r^T): a point mass's inertia about a point r away.
+glm::dmat3 parallel_axis(double m, const Vec3& r) {
+  glm::dmat3 out = glm::outerProduct(r, r) * -m;
+  const double rr = m * glm::dot(r, r);
+  out[0][0] += rr, out[1][1] += rr, out[2][2] += rr;
+  return out;
+}
+
+void turn(Quat& q, const Vec3& dw) {  // q advanced by the rotation vector dw
+  const double angle = glm::length(dw);
+  if (angle < 1e-15) return;
+  q = glm::normalize(glm::angleAxis(angle, dw / angle) * q);
+}
+
+}  // namespace
+
+Result<std::vector<double>> capsule_radii(const Rig& r, std::span<const double> given, double scale) {
+  const int n = r.bone_count();
+  std::vector<double> own(n, 0.0), radius(n, 0.0);
+  for (int m = 0; m < r.muscle_count(); ++m) {
+    own[r.muscle_bone[m]] = std::max(own[r.muscle_bone[m]], r.muscle_radius[m]);
+  }
+  for (int b = 0; b < n; ++b) {
+    if (b < static_cast<int>(given.size()) && given[b] > 0.0) {
+      radius[b] = given[b] * scale;
+    } else {
+      double rad = r.bone_radius[b];
+      if (!(rad > 0.0)) rad = own[b];
+      if (!(rad > 0.0)) {
+        const int p = r.bone_parent[b];
+        if (p >= 0) rad = own[p];
+        for (int c = b + 1; c < n; ++c) {
+          if (r.bone_parent[c] == b) rad = std::max(rad, own[c]);
+        }
+      }
+      if (!(rad > 0.0)) rad = 0.05;
+      radius[b] = rad * scale;
+    }
+    if (!std::isfinite(radius[b])) return Diagnostic{"", {}, "bone radius must be finite"};
+  }
+  return radius;
+}
+
+std::vector<BoneBody> capsule_bodies(const Rig& r, double scale, std::span<const double> radii,
+                                     double density) {
+  std::vector<BoneBody> out(r.bone_count());
+  for (int b = 0; b < r.bone_count(); ++b) {
+    const double L = r.bone_length[b] * scale, rad = radii[b];
+    const double m = density * kPi * rad * rad * (L + 4.0 / 3.0 * rad);
+    out[b].mass = m;
+    out[b].radius = rad;
+    out[b].inertia = Vec3(0.5 * m * rad * rad, m * (3.0 * rad * rad + L * L) / 12.0,
+                          m * (3.0 * rad * rad + L * L) / 12.0);
+  }
+  return out;
+}
+
+Result<Articulation> Articulation::build(const Rig& rig, double scale,
+                                         std::span<const BoneBody> bodies) {
+  const int n = rig.bone_count();
+  if (n == 0) return Diagnostic{"", {}, "an articulation needs at least one bone"};
+  if (static_cast<int>(bodies.size()) != n) {
+    return Diagnostic{"", {}, "an articulation needs one body a bone"};
+  }
+  if (!(scale > 0.0 && std::isfinite(scale))) {
+    return Diagnostic{"", {}, "an articulation's scale must be positive and finite"};
+  }
+  for (int b = 1; b < n; ++b) {
+    if (rig.bone_parent[b] < 0) {
+      return Diagnostic{"", {}, "bone '" + rig.bone_id[b] +
+                                    "' is a second root: an articulation has one root, bone 0; "
+                                    "give it a parent"};
+    }
+  }
+  for (int b = 0; b < n; ++b) {
+    const BoneBody& body = bodies[b];
+    if (!(body.mass > 0.0 && body.inertia.x > 0.0 && body.inertia.y > 0.0 &&
+          body.inertia.z > 0.0 && body.radius >= 0.0 && std::isfinite(body.mass) &&
+          std::isfinite(body.inertia.x + body.inertia.y + body.inertia.z + body.radius))) {
+      return Diagnostic{"", {}, "bone '" + rig.bone_id[b] +
+                                    "' needs a positive, finite mass and inertia"};
+    }
+  }
+  Articulation a;
+  const int tendons = rig.tendon_count();
+  a.parent_ = rig.bone_parent;
+  a.dof_.assign(n, -1);
+  a.chain_.assign(n, 5);
+  a.weld_.assign(n, Quat(1, 0, 0, 0));
+  a.axis_.resize(tendons);
+  a.lo_.resize(tendons);
+  a.hi_.resize(tendons);
+  a.lambda_ = {-1, 0, 1, 2, 3, 4};
+  a.dof_bone_.assign(6, -1);
+  for (int b = 0; b < n; ++b) {
+    a.mass_.push_back(bodies[b].mass);
+    a.inertia_.push_back(bodies[b].inertia);
+    a.radius_.push_back(bodies[b].radius);
+    a.half_.push_back(0.5 * rig.bone_length[b] * scale);
+    const int p = rig.bone_parent[b];
+    if (p < 0) continue;
+    a.weld_[b] = glm::conjugate(rig.bone_rest_frame[p]) * rig.bone_rest_frame[b];
+    a.chain_[b] = a.chain_[p];
+    const int t = rig.bone_tendon[b];
+    if (t < 0) continue;
+    a.dof_[b] = 6 + t;
+    a.chain_[b] = 6 + t;
+    a.axis_[t] = glm::conjugate(rig.bone_rest_frame[b]) * rig.tendon_axis[t];
+    // Flexion f measured from the rest pose: the limits lie at rest - max and rest - min.
+    a.lo_[t] = rig.tendon_rest_angle[t] - rig.tendon_max_angle[t];
+    a.hi_[t] = rig.tendon_rest_angle[t] - rig.tendon_min_angle[t];
+  }
+  // Degrees of freedom: the root's six, then the tendons', which the rig orders by end bone only
+  // if tendons are declared in bone order; the factorisation needs parents first, so each
+  // tendon's parent degree of freedom must come before it.
+  a.lambda_.resize(6 + tendons, -1);
+  a.dof_bone_.resize(6 + tendons, -1);
+  for (int t = 0; t < tendons; ++t) {
+    const int b = rig.tendon_end[t];
+    a.dof_bone_[6 + t] = b;
+    a.lambda_[6 + t] = a.chain_[a.parent_[b]];
+    if (a.lambda_[6 + t] >= 6 + t) {
+      return Diagnostic{"", {}, "tendon '" + rig.tendon_id[t] +
+                                    "' comes before the tendon of a bone above it: declare "
+                                    "tendons from the root outward"};
+    }
+  }
+  const int dofs = 6 + tendons;
+  a.theta_.assign(tendons, 0.0);
+  a.u_.assign(dofs, 0.0);
+  a.x_.assign(n, Vec3(0.0));
+  a.v_ = a.w_ = a.acc_ = a.alpha_ = a.axis_world_ = a.joint_ = a.sub_first_ = a.sub_force_ =
+      a.sub_torque_ = a.x_;
+  a.q_.assign(n, Quat(1, 0, 0, 0));
+  a.rot_.assign(n, glm::dmat3(1.0));
+  a.inertia_world_ = a.sub_inertia_ = a.rot_;
+  a.sub_mass_.assign(n, 0.0);
+  a.m_.assign(static_cast<std::size_t>(dofs) * dofs, 0.0);
+  a.bias_.assign(dofs, 0.0);
+  a.scratch_.assign(dofs, 0.0);
+  // The rest pose, standing where the rig's model units put it.
+  a.set_pose(0.5 * (rig.bone_rest_start[0] + rig.bone_rest_end[0]) * scale,
+             rig.bone_rest_frame[0], a.theta_);
+  return a;
+}
+
+void Articulation::set_pose(const Vec3& root_center, const Quat& root_rotation,
+                            std::span<const double> flexion) {
+  SINEW_ASSERT(static_cast<int>(flexion.size()) == tendon_count());
+  root_x_ = root_center;
+  root_q_ = glm::normalize(root_rotation);
+  std::copy(flexion.begin(), flexion.end(), theta_.begin());
+  kinematics();
+}
+
+void Articulation::set_velocity(const Vec3& root_velocity, const Vec3& root_spin,
+                                std::span<const double> rates) {
+  SINEW_ASSERT(static_cast<int>(rates.size()) == tendon_count());
+  for (int k = 0; k < 3; ++k) u_[k] = root_velocity[k], u_[3 + k] = root_spin[k];
+  std::copy(rates.begin(), rates.end(), u_.begin() + 6);
+  kinematics();
+}
+
+void Articulation::set_fixed_root(bool fixed) {
+  fixed_root_ = fixed;
+  if (fixed) std::fill(u_.begin(), u_.begin() + 6, 0.0);
+  kinematics();
+}
+
+void Articulation::kinematics() {
+  // One forward loop: each bone from its parent. Bias accelerations are those the velocities
+  // alone cause (u' = 0): the spin of a moving hinge axis, and centripetal terms.
+  for (int b = 0; b < bone_count(); ++b) {
+    const int p = parent_[b];
+    if (p < 0) {
+      q_[b] = root_q_;
+      rot_[b] = glm::mat3_cast(root_q_);
+      x_[b] = root_x_;
+      v_[b] = Vec3(u_[0], u_[1], u_[2]);
+      w_[b] = Vec3(u_[3], u_[4], u_[5]);
+      acc_[b] = alpha_[b] = Vec3(0.0);
+      joint_[b] = start(b);
+    } else {
+      const Vec3 o = x_[p] + half_[p] * rot_[p][0];
+      Quat q = q_[p] * weld_[b];
+      Vec3 w = w_[p], alpha = alpha_[p];
+      if (dof_[b] >= 0) {
+        const int t = dof_[b] - 6;
+        q = q * glm::angleAxis(theta_[t], axis_[t]);
+        const Vec3 rate = u_[dof_[b]] * (q * axis_[t]);
+        axis_world_[b] = q * axis_[t];
+        w += rate;
+        alpha += glm::cross(w_[p], rate);
+      }
+      q_[b] = q;
+      rot_[b] = glm::mat3_cast(q);
+      x_[b] = o + half_[b] * rot_[b][0];
+      joint_[b] = o;
+      const Vec3 rp = o - x_[p], rc = x_[b] - o;
+      v_[b] = v_[p] + glm::cross(w_[p], rp) + glm::cross(w, rc);
+      const Vec3 acc_o = acc_[p] + glm::cross(alpha_[p], rp) + glm::cross(w_[p], glm::cross(w_[p], rp));
+      acc_[b] = acc_o + glm::cross(alpha, rc) + glm::cross(w, glm::cross(w, rc));
+      w_[b] = w;
+      alpha_[b] = alpha;
+    }
+    const glm::dmat3& R = rot_[b];
+    inertia_world_[b] = inertia_[b].x * glm::outerProduct(R[0], R[0]) +
+                        inertia_[b].y * glm::outerProduct(R[1], R[1]) +
+                        inertia_[b].z * glm::outerProduct(R[2], R[2]);
+  }
+}
+
+void Articulation::composite(const Vec3& gravity) {
+  const int n = bone_count(), dofs = dof_count();
+  const Vec3 ref = root_x_;
+  // Each bone's own inertia and bias wrench (about ref), then summed into its parent: leaves
+  // first, so each bone holds its subtree's.
+  for (int b = 0; b < n; ++b) {
+    const Vec3 r = x_[b] - ref;
+    const Vec3 f = mass_[b] * (acc_[b] - gravity);
+    const Vec3 iw = inertia_world_[b] * w_[b];
+    sub_mass_[b] = mass_[b];
+    sub_first_[b] = mass_[b] * r;
+    sub_inertia_[b] = inertia_world_[b] + parallel_axis(mass_[b], r);
+    sub_force_[b] = f;
+    sub_torque_[b] = inertia_world_[b] * alpha_[b] + glm::cross(w_[b], iw) + glm::cross(r, f);
+  }
+  for (int b = n - 1; b > 0; --b) {
+    const int p = parent_[b];
+    sub_mass_[p] += sub_mass_[b];
+    sub_first_[p] += sub_first_[b];
+    sub_inertia_[p] += sub_inertia_[b];
+    sub_force_[p] += sub_force_[b];
+    sub_torque_[p] += sub_torque_[b];
+  }
+  // Bias forces: each degree of freedom's share of its subtree's wrench.
+  for (int k = 0; k < 3; ++k) bias_[k] = sub_force_[0][k], bias_[3 + k] = sub_torque_[0][k];
+  for (int k = 6; k < dofs; ++k) {
+    const int b = dof_bone_[k];
+    const Vec3 d = joint_[b] - ref;
+    bias_[k] = glm::dot(axis_world_[b], sub_torque_[b] - glm::cross(d, sub_force_[b]));
+  }
+  // M, lower triangle. The root block: mass, first moment and inertia of the whole body. A
+  // hinge's column: the momentum (p, and L about ref) of its subtree turning at a unit rate,
+  // paired with each ancestor degree of freedom's motion.
+  std::fill(m_.begin(), m_.end(), 0.0);
+  auto at = [&](int row, int col) -> double& { return m_[static_cast<std::size_t>(row) * dofs + col]; };
+  const glm::dmat3 h = skew(sub_first_[0]);  // (h x e_k)_i
+  for (int i = 0; i < 3; ++i) {
+    at(i, i) = sub_mass_[0];
+    for (int k = 0; k < 3; ++k) at(3 + i, k) = h[k][i];
+    for (int k = 0; k <= i; ++k) at(3 + i, 3 + k) = sub_inertia_[0][k][i];
+  }
+  for (int k = 6; k < dofs; ++k) {
+    const int b = dof_bone_[k];
+    const Vec3 a = axis_world_[b], d = joint_[b] - ref;
+    const Vec3 p = glm::cross(a, sub_first_[b] - sub_mass_[b] * d);
+    const Vec3 L = sub_inertia_[b] * a - glm::cross(sub_first_[b], glm::cross(a, d));
+    for (int j = k; j >= 6; j = lambda_[j]) {
+      const int bj = dof_bone_[j];
+      const Vec3 aj = axis_world_[bj], dj = joint_[bj] - ref;
+      at(k, j) = glm::dot(aj, L) - glm::dot(glm::cross(aj, dj), p);
+    }
+    for (int i = 0; i < 3; ++i) at(k, i) = p[i], at(k, 3 + i) = L[i];
+  }
+  // A fixed root: its six rows and columns decouple, with unit mass, and it never moves.
+  if (fixed_root_) {
+    for (int k = 0; k < dofs; ++k) {
+      for (int j = 0; j < std::min(k + 1, 6); ++j) at(k, j) = k == j ? 1.0 : 0.0;
+    }
+  }
+}
+
+void Articulation::factor() {
+  // L^T D L in place (Featherstone 2005, LTDL): no fill-in beyond the tree's own pattern.
+  const int dofs = dof_count();
+  for (int k = dofs - 1; k >= 0; --k) {
+    double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
+    for (int i = lambda_[k]; i >= 0; i = lambda_[i]) {
+      const double a = row_k[i] / row_k[k];
+      double* row_i = &m_[static_cast<std::size_t>(i) * dofs];
+      for (int j = i; j >= 0; j = lambda_[j]) row_i[j] -= a * row_k[j];
+      row_k[i] = a;
+    }
+  }
+}
+
+void Articulation::solve(double* x) const {
+  const int dofs = dof_count();
+  for (int k = dofs - 1; k >= 0; --k) {
+    if (x[k] == 0.0) continue;  // a contact's J^T is zero off its bone's chain
+    const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
+    for (int i = lambda_[k]; i >= 0; i = lambda_[i]) x[i] -= row_k[i] * x[k];
+  }
+  for (int k = 0; k < dofs; ++k) x[k] /= m_[static_cast<std::size_t>(k) * dofs + k];
+  for (int k = 0; k < dofs; ++k) {
+    const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
+    for (int i = lambda_[k]; i >= 0; i = lambda_[i]) x[k] -= row_k[i] * x[i];
+  }
+}
+
+void Articulation::point_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const {
+  std::fill(out, out + dof_count(), 0.0);
+  const Vec3 torque = glm::cross(p - root_x_, dir);
+  if (!fixed_root_) {
+    for (int k = 0; k < 3; ++k) out[k] = dir[k], out[3 + k] = torque[k];
+  }
+  for (int j = chain_[bone]; j >= 6; j = lambda_[j]) {
+    const int b = dof_bone_[j];
+    out[j] = glm::dot(axis_world_[b], glm::cross(p - joint_[b], dir));
+  }
+}
+
+double Articulation::dot_u(const double* row, int chain) const {
+  double s = 0.0;
+  for (int k = 0; k < 6; ++k) s += row[k] * u_[k];
+  for (int j = chain; j >= 6; j = lambda_[j]) s += row[j] * u_[j];
+  return s;
+}
+
+void Articulation::step(double h, const ArticulationSettings& set,
+                        std::span<const JointDrive> drives, std::span<const PlaneShape> planes) {
+  SINEW_ASSERT(h > 0.0);
+  SINEW_ASSERT(drives.empty() || static_cast<int>(drives.size()) == tendon_count());
+  const int dofs = dof_count();
+  composite(set.gravity);
+  // The right-hand side M u + h (tau - C), then the implicit drives on the diagonal.
+  std::vector<double>& rhs = bias_;  // reused in place: C is needed only here
+  std::vector<double>& mu = scratch_;
+  std::fill(mu.begin(), mu.end(), 0.0);
+  for (int k = 0; k < dofs; ++k) {
+    const double* row = &m_[static_cast<std::size_t>(k) * dofs];
+    for (int j = 0; j < k; ++j) mu[k] += row[j] * u_[j], mu[j] += row[j] * u_[k];
+    mu[k] += row[k] * u_[k];
+  }
+  for (int k = 0; k < dofs; ++k) rhs[k] = mu[k] - h * rhs[k];
+  if (fixed_root_) std::fill(rhs.begin(), rhs.begin() + 6, 0.0);
+  for (int t = 0; t < static_cast<int>(drives.size()); ++t) {
+    const JointDrive& d = drives[t];
+    const int k = 6 + t;
+    // Implicit: M (u+ - u) = h (K (target - theta - h u+) - c u+), unless the spring would pull
+    // harder than the muscles can, when it pulls with their strength.
+    const double ahead = d.target - (theta_[t] + h * u_[k]);
+    double stiffness = d.stiffness, torque = d.stiffness * (d.target - theta_[t]);
+    if (d.stiffness * ahead > d.flex_max) stiffness = 0.0, torque = d.flex_max;
+    if (d.stiffness * ahead < -d.ext_max) stiffness = 0.0, torque = -d.ext_max;
+    m_[static_cast<std::size_t>(k) * dofs + k] += h * (d.damping + h * stiffness);
+    rhs[k] += h * torque;
+  }
+  factor();
+  solve(rhs.data());
+  std::copy(rhs.begin(), rhs.end(), u_.begin());
+
+  // Constraint rows: limits that the step would pass, contacts within the margin.
+  int rows = 0;
+  auto add_row = [&](double target, double friction, int normal, int chain) -> double* {
+    if (static_cast<int>(row_diag_.size()) <= rows) {
+      row_diag_.resize(rows + 1), row_target_.resize(rows + 1), row_lambda_.resize(rows + 1);
+      row_mu_.resize(rows + 1), row_normal_.resize(rows + 1), row_chain_.resize(rows + 1);
+      row_j_.resize(static_cast<std::size_t>(rows + 1) * dofs);
+      row_w_.resize(static_cast<std::size_t>(rows + 1) * dofs);
+    }
+    row_target_[rows] = target, row_mu_[rows] = friction, row_normal_[rows] = normal;
+    row_chain_[rows] = chain;
+    row_lambda_[rows] = 0.0;
+    return &row_j_[static_cast<std::size_t>(rows++) * dofs];
+  };
+  // A gap g >= 0 may close by g this step, no more; an overrun is undone by its share a step.
+  auto gap_speed = [&](double gap) {
+    return gap >= 0.0 ? -gap / h : std::min(-set.correction * gap / h, set.max_push);
+  };
+  for (int t = 0; t < tendon_count(); ++t) {
+    const int k = 6 + t;
+    const double next = theta_[t] + h * u_[k];
+    for (int side = 0; side < 2; ++side) {
+      // Within the margin now or after the free step: the contacts' pushes may turn it further.
+      const double gap = side == 0 ? theta_[t] - lo_[t] : hi_[t] - theta_[t];
+      const double gap_next = side == 0 ? next - lo_[t] : hi_[t] - next;
+      if (std::min(gap, gap_next) > set.limit_margin) continue;
+      double* j = add_row(gap_speed(gap), 0.0, -1, k);
+      std::fill(j, j + dofs, 0.0);
+      j[k] = side == 0 ? 1.0 : -1.0;
+    }
+  }
+  for (const PlaneShape& plane : planes) {
+    for (int b = 0; b < bone_count(); ++b) {
+      // Each bone's end, and its start where its parent's end does not cover it (the root's,
+      // or a child thicker than its parent).
+      const int p = parent_[b];
+      for (int e = p >= 0 && radius_[p] >= radius_[b] ? 1 : 0; e < 2; ++e) {
+        const Vec3 c = e == 0 ? start(b) : end(b);
+        const double gap = glm::dot(plane.normal, c) - plane.offset - radius_[b];
+        if (gap > set.contact_margin) continue;
+        const Vec3 at = c - radius_[b] * plane.normal;
+        const int normal = rows, chain = chain_[b];
+        point_jacobian(b, at, plane.normal, add_row(gap_speed(gap), 0.0, -1, chain));
+        const Vec3 t1 = any_perpendicular(plane.normal), t2 = glm::cross(plane.normal, t1);
+        point_jacobian(b, at, t1, add_row(0.0, plane.friction, normal, chain));
+        point_jacobian(b, at, t2, add_row(0.0, plane.friction, normal, chain));
+      }
+    }
+  }
+  for (int r = 0; r < rows; ++r) {
+    const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
+    double* w = &row_w_[static_cast<std::size_t>(r) * dofs];
+    std::copy(j, j + dofs, w);
+    solve(w);
+    double diag = 0.0;
+    for (int k = 0; k < dofs; ++k) diag += j[k] * w[k];
+    row_diag_[r] = diag;
+  }
+  for (int it = 0; it < set.iterations && rows > 0; ++it) {
+    for (int r = 0; r < rows; ++r) {
+      const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
+      const double* w = &row_w_[static_cast<std::size_t>(r) * dofs];
+      if (!(row_diag_[r] > 0.0)) continue;
+      double lambda = row_lambda_[r] + (row_target_[r] - dot_u(j, row_chain_[r])) / row_diag_[r];
+      if (row_normal_[r] < 0) {
+        lambda = std::max(lambda, 0.0);
+      } else {
+        const double bound = row_mu_[r] * row_lambda_[row_normal_[r]];
+        lambda = std::clamp(lambda, -bound, bound);
+      }
+      const double delta = lambda - row_lambda_[r];
+      row_lambda_[r] = lambda;
+      for (int k = 0; k < dofs; ++k) u_[k] += w[k] * delta;
+    }
+  }
+
+  // Positions from the new velocities (semi-implicit Euler).
+  if (!fixed_root_) {
+    root_x_ += h * Vec3(u_[0], u_[1], u_[2]);
+    turn(root_q_, h * Vec3(u_[3], u_[4], u_[5]));
+  }
+  for (int t = 0; t < tendon_count(); ++t) theta_[t] += h * u_[6 + t];
+  kinematics();
+}
+
+void Articulation::apply_impulse(int bone, const Vec3& point, const Vec3& impulse) {
+  const double len = glm::length(impulse);
+  if (!(len > 0.0)) return;
+  composite(Vec3(0.0));
+  factor();
+  std::vector<double>& du = scratch_;
+  point_jacobian(bone, point, impulse / len, du.data());
+  solve(du.data());
+  for (int k = 0; k < dof_count(); ++k) u_[k] += len * du[k];
+  kinematics();
+}
+
+std::vector<double> Articulation::mass_matrix() const {
+  Articulation copy = *this;
+  copy.composite(Vec3(0.0));
+  const int dofs = dof_count();
+  std::vector<double> full(copy.m_);
+  for (int k = 0; k < dofs; ++k) {
+    for (int j = 0; j < k; ++j) full[static_cast<std::size_t>(j) * dofs + k] = full[static_cast<std::size_t>(k) * dofs + j];
+  }
+  return full;
+}
+
+double Articulation::kinetic_energy() const {
+  double e = 0.0;
+  for (int b = 0; b < bone_count(); ++b) {
+    e += 0.5 * mass_[b] * glm::dot(v_[b], v_[b]) + 0.5 * glm::dot(w_[b], inertia_world_[b] * w_[b]);
+  }
+  return e;
+}
+
+Vec3 Articulation::momentum() const {
+  Vec3 p(0.0);
+  for (int b = 0; b < bone_count(); ++b) p += mass_[b] * v_[b];
+  return p;
+}
+
+Vec3 Articulation::angular_momentum(const Vec3& about) const {
+  Vec3 L(0.0);
+  for (int b = 0; b < bone_count(); ++b) {
+    L += inertia_world_[b] * w_[b] + mass_[b] * glm::cross(x_[b] - about, v_[b]);
+  }
+  return L;
+}
+
+Vec3 Articulation::center_of_mass() const {
+  Vec3 s(0.0);
+  double m = 0.0;
+  for (int b = 0; b < bone_count(); ++b) s += mass_[b] * x_[b], m += mass_[b];
+  return s / m;
+}
+
+}  // namespace sinew

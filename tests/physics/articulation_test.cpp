@@ -1,0 +1,234 @@
+// The reduced-coordinate articulation against mechanics worked by hand: the kinetic energy of
+// the joint-space inertia, impulses and momentum, free fall, a pendulum's period, a spring's
+// equilibrium against gravity, and resting contact with joint limits.
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "sinew/articulation.hpp"
+#include "sinew/physics.hpp"
+#include "test_util.hpp"
+
+namespace sinew {
+namespace {
+
+using test::load_or_fail;
+using test::models_dir;
+using test::rig_from;
+
+Articulation build(const Rig& rig, double density = 1000.0) {
+  const auto radii = capsule_radii(rig, {}, 1.0);
+  EXPECT_TRUE(radii.ok());
+  auto a = Articulation::build(rig, 1.0, capsule_bodies(rig, 1.0, radii.value(), density));
+  EXPECT_TRUE(a.ok());
+  return a.value();
+}
+
+ArticulationSettings weightless() {
+  ArticulationSettings s;
+  s.gravity = Vec3(0.0);
+  return s;
+}
+
+// The human in a tumbling pose: every joint bent a little within its limits and turning.
+struct Tumbling {
+  std::shared_ptr<const Rig> rig = load_or_fail(models_dir() + "/human.xml");
+  Articulation a = build(*rig);
+  explicit Tumbling(double spin = 1.0) {
+    std::vector<double> flex(a.tendon_count()), rates(a.tendon_count());
+    for (int t = 0; t < a.tendon_count(); ++t) {
+      const double lo = rig->tendon_rest_angle[t] - rig->tendon_max_angle[t];
+      const double hi = rig->tendon_rest_angle[t] - rig->tendon_min_angle[t];
+      flex[t] = lo + (0.3 + 0.4 * ((t * 7) % 5) / 4.0) * (hi - lo);
+      rates[t] = spin * (0.5 - ((t * 3) % 4) / 3.0);
+    }
+    a.set_pose(Vec3(0.2, 1.0, -0.1), glm::normalize(Quat(0.9, 0.2, -0.3, 0.1)), flex);
+    a.set_velocity(Vec3(0.3, -0.2, 0.5), spin * Vec3(0.4, -1.0, 0.7), rates);
+  }
+};
+
+TEST(Articulation, JointSpaceInertiaGivesTheBodiesKineticEnergy) {
+  Tumbling h;
+  const std::vector<double> M = h.a.mass_matrix();
+  const std::span<const double> u = h.a.velocities();
+  const int n = h.a.dof_count();
+  double e = 0.0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) e += 0.5 * u[i] * M[i * n + j] * u[j];
+  }
+  EXPECT_GT(h.a.kinetic_energy(), 1.0);
+  EXPECT_NEAR(e, h.a.kinetic_energy(), 1e-10 * h.a.kinetic_energy());
+}
+
+TEST(Articulation, JointsHoldByConstruction) {
+  Tumbling h;
+  for (int k = 0; k < 240; ++k) h.a.step(1.0 / 240.0, weightless(), {}, {});
+  const Rig& r = *h.rig;
+  for (int b = 1; b < r.bone_count(); ++b) {
+    EXPECT_LT(glm::length(h.a.start(b) - h.a.end(r.bone_parent[b])), 1e-12) << r.bone_id[b];
+    EXPECT_NEAR(glm::length(h.a.end(b) - h.a.start(b)), r.bone_length[b], 1e-12);
+  }
+}
+
+// An impulse changes the momentum by itself and the angular momentum about any point by its
+// moment, whichever bone it strikes: the factorised solve is M^-1 exactly.
+TEST(Articulation, AnImpulseChangesMomentumByItself) {
+  for (const int bone : {0, 4, 9, 19, 24}) {
+    Tumbling h;
+    const Vec3 about(1.0, -2.0, 0.5);
+    const Vec3 p0 = h.a.momentum(), L0 = h.a.angular_momentum(about);
+    const Vec3 point = h.a.end(bone) + Vec3(0.01, 0.02, -0.01), impulse(3.0, -1.0, 2.0);
+    h.a.apply_impulse(bone, point, impulse);
+    EXPECT_LT(glm::length(h.a.momentum() - p0 - impulse), 1e-10) << bone;
+    EXPECT_LT(glm::length(h.a.angular_momentum(about) - L0 - glm::cross(point - about, impulse)),
+              1e-10)
+        << bone;
+  }
+}
+
+// Internal forces cancel: in free flight the centre of mass falls as g t^2 / 2, and without
+// gravity the angular momentum about it holds while the limbs flail. Semi-implicit Euler in
+// joint space keeps neither exactly (its velocity-product forces are explicit): its errors are
+// first order, halving with the step, which a wrong force term would not do.
+struct FlightErrors {
+  double velocity = 0.0, drop = 0.0, spin = 0.0;  // m/s, m, kg m^2/s
+};
+FlightErrors fly(double dt) {
+  FlightErrors e;
+  const int steps = static_cast<int>(std::lround(1.0 / dt));
+  const ArticulationSettings set;
+  Tumbling h;
+  double total = 0.0;
+  for (int b = 0; b < h.a.bone_count(); ++b) total += h.a.mass(b);
+  const Vec3 c0 = h.a.center_of_mass(), vc0 = h.a.momentum() / total;
+  for (int k = 0; k < steps; ++k) h.a.step(dt, set, {}, {});
+  e.velocity = glm::length(h.a.momentum() / total - (vc0 + set.gravity));
+  e.drop = glm::length(h.a.center_of_mass() - (c0 + vc0 + 0.5 * set.gravity));
+  Tumbling spin;
+  const Vec3 L0 = spin.a.angular_momentum(spin.a.center_of_mass());
+  for (int k = 0; k < steps; ++k) spin.a.step(dt, weightless(), {}, {});
+  e.spin = glm::length(spin.a.angular_momentum(spin.a.center_of_mass()) - L0) / glm::length(L0);
+  return e;
+}
+
+TEST(Articulation, FreeFlightKeepsMomentumAndFallsAsGravitySays) {
+  const FlightErrors coarse = fly(1.0 / 240.0), fine = fly(1.0 / 480.0);
+  EXPECT_LT(coarse.velocity, 1e-3 * 9.81);  // after 1 s
+  EXPECT_LT(coarse.drop, 0.01 * 0.5 * 9.81);
+  EXPECT_LT(coarse.spin, 0.01);
+  EXPECT_LT(fine.velocity, 0.6 * coarse.velocity);
+  EXPECT_LT(fine.drop, 0.6 * coarse.drop);
+  EXPECT_LT(fine.spin, 0.6 * coarse.spin);
+}
+
+// A rod (1 m, 2 cm thick) on a short pivot bone that points up and right: at rest the rod
+// hangs straight down.
+const char* kPendulumXml = R"(<skeleton name="pendulum" version="1">
+  <bone id="pivot" start="-0.1 -0.1 0" end="0 0 0"/>
+  <bone id="rod" parent="pivot" end="0 -1 0" radius="0.02"/>
+  <tendon id="swing" start="pivot" end="rod"/>
+</skeleton>)";
+
+// The same rod held out level from a pivot that points straight up.
+const char* kArmXml = R"(<skeleton name="level" version="1">
+  <bone id="pivot" start="0 -0.1 0" end="0 0 0"/>
+  <bone id="rod" parent="pivot" end="1 0 0" radius="0.02"/>
+  <tendon id="lift" start="pivot" end="rod"/>
+</skeleton>)";
+
+// A rod pinned at one end: its small swings take 2 pi sqrt(I / (m g d)), I about the pin.
+TEST(Articulation, APinnedRodSwingsWithThePendulumsPeriod) {
+  const auto rig = rig_from(kPendulumXml);
+  ASSERT_NE(rig, nullptr);
+  Articulation a = build(*rig);
+  a.set_fixed_root(true);
+  const double d = 0.5, I = a.inertia(1).y + a.mass(1) * d * d;
+  const double period = 2.0 * kPi * std::sqrt(I / (a.mass(1) * 9.81 * d));
+  a.set_pose(a.center(0), a.rotation(0), std::vector<double>{3.0 * kDegToRad});  // released
+  const double dt = 1.0 / 240.0;
+  std::vector<double> crossings;  // downward zero crossings of the flexion, interpolated
+  double last = a.flexion(0);
+  for (int k = 1; k <= 240 * 10; ++k) {
+    a.step(dt, ArticulationSettings{}, {}, {});
+    const double now = a.flexion(0);
+    if (last > 0.0 && now <= 0.0) crossings.push_back((k - 1 + last / (last - now)) * dt);
+    last = now;
+  }
+  ASSERT_GE(crossings.size(), 4u);
+  const double measured = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  EXPECT_NEAR(measured, period, 0.01 * period);
+}
+
+// A spring holding the rod out against gravity settles where its torque meets gravity's:
+// K (0 - f) = m g d cos f for a rod raised by f, with the elevation e = s f (s = +-1, the
+// hinge's sense, from the pose).
+TEST(Articulation, ASpringHoldsTheRodWhereItsTorqueMeetsGravitys) {
+  const auto rig = rig_from(kArmXml);
+  ASSERT_NE(rig, nullptr);
+  Articulation a = build(*rig);
+  a.set_fixed_root(true);
+  const Vec3 root = a.center(0);
+  const Quat turn = a.rotation(0);
+  a.set_pose(root, turn, std::vector<double>{0.1});
+  const double s = a.end(1).y > 0.0 ? 1.0 : -1.0;
+  a.set_pose(root, turn, std::vector<double>{0.0});
+  const double mgd = a.mass(1) * 9.81 * 0.5, K = 4.0 * mgd;
+  JointDrive drive{0.0, K, 1e9, 1e9, 0.5 * K};
+  for (int k = 0; k < 240 * 5; ++k) a.step(1.0 / 240.0, ArticulationSettings{}, {&drive, 1}, {});
+  double lo = -1.0, hi = 1.0;  // -K f - s m g d cos f, decreasing in f, is 0 between
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (-K * mid - s * mgd * std::cos(mid) > 0.0 ? lo : hi) = mid;
+  }
+  EXPECT_NEAR(a.flexion(0), lo, 1e-4);
+  EXPECT_LT(s * a.flexion(0), -0.2);  // it sags
+  EXPECT_LT(std::abs(a.flexion_rate(0)), 1e-4);
+  // Muscles half as strong as the level rod's weight hold it where that weight's torque has
+  // fallen to half: 60 degrees down.
+  drive.flex_max = drive.ext_max = 0.5 * mgd;
+  drive.damping = 0.05 * K;
+  for (int k = 0; k < 240 * 10; ++k) a.step(1.0 / 240.0, ArticulationSettings{}, {&drive, 1}, {});
+  EXPECT_NEAR(s * a.flexion(0), -kPi / 3.0, 1e-3);
+}
+
+// A limp human dropped tumbling onto the ground comes to rest on it: no bone sinks more than a
+// millimetre, no joint passes a limit by more than a degree, and its energy drains away.
+TEST(Articulation, ALimpHumanLandsAndRestsOnTheGround) {
+  Tumbling h(1.0);
+  const PlaneShape ground;
+  double worst_sink = 0.0, worst_limit = 0.0;
+  const Rig& r = *h.rig;
+  for (int k = 0; k < 240 * 4; ++k) {
+    h.a.step(1.0 / 240.0, ArticulationSettings{}, {}, {&ground, 1});
+    for (int b = 0; b < h.a.bone_count(); ++b) {
+      const double low = std::min(h.a.start(b).y, h.a.end(b).y) - h.a.radius(b);
+      if (k > 240) worst_sink = std::max(worst_sink, -low);
+    }
+    for (int t = 0; t < h.a.tendon_count(); ++t) {
+      const double lo = r.tendon_rest_angle[t] - r.tendon_max_angle[t];
+      const double hi = r.tendon_rest_angle[t] - r.tendon_min_angle[t];
+      worst_limit = std::max({worst_limit, lo - h.a.flexion(t), h.a.flexion(t) - hi});
+    }
+  }
+  EXPECT_LT(worst_sink, 1e-3);
+  EXPECT_LT(worst_limit * kRadToDeg, 1.0);
+  EXPECT_LT(h.a.kinetic_energy(), 1e-3);
+  EXPECT_LT(h.a.center_of_mass().y, 0.3);
+}
+
+TEST(Articulation, BuildRefusesASecondRoot) {
+  const auto rig = rig_from(R"(<skeleton name="two" version="1">
+  <bone id="a" start="0 0 0" end="1 0 0"/>
+  <bone id="b" start="0 1 0" end="1 1 0"/>
+</skeleton>)");
+  ASSERT_NE(rig, nullptr);
+  const auto bodies = capsule_bodies(*rig, 1.0, capsule_radii(*rig, {}, 1.0).value(), 1000.0);
+  const auto a = Articulation::build(*rig, 1.0, bodies);
+  ASSERT_FALSE(a.ok());
+  EXPECT_NE(a.errors()[0].message.find("second root"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sinew
