@@ -158,6 +158,9 @@ class Articulation {
   std::vector<double> row_diag_, row_target_, row_lambda_, row_mu_;
   std::vector<int> row_normal_;  // friction rows: the normal row bounding them, else -1
   std::vector<int> row_chain_;   // the row's last degree of freedom (dot_u)
+  std::vector<std::size_t> row_key_;  // its constraint's index into warm_
+  // (tendons x 2 sides, then planes x bones x 2 ends x 3 directions) last step's multipliers
+  std::vector<double> warm_;
 };
 
 }  // namespace sinew

@@ -371,36 +371,32 @@ void Articulation::step(double h, const ArticulationSettings& set,
 
   // Constraint rows: limits that the step would pass, contacts within the margin.
   int rows = 0;
-  auto add_row = [&](double target, double friction, int normal, int chain) -> double* {
+  // Warm starting: each row begins from the multiplier its constraint (a limit's side, or a
+  // bone end's contact with a plane) had last step, so that a few passes suffice.
+  const std::size_t keys = 2 * static_cast<std::size_t>(tendon_count()) +
+                           6 * static_cast<std::size_t>(bone_count()) * planes.size();
+  if (warm_.size() != keys) warm_.assign(keys, 0.0);
+  auto add_row = [&](double target, double friction, int normal, int chain,
+                     std::size_t key) -> double* {
     if (static_cast<int>(row_diag_.size()) <= rows) {
       row_diag_.resize(rows + 1), row_target_.resize(rows + 1), row_lambda_.resize(rows + 1);
       row_mu_.resize(rows + 1), row_normal_.resize(rows + 1), row_chain_.resize(rows + 1);
+      row_key_.resize(rows + 1);
       row_j_.resize(static_cast<std::size_t>(rows + 1) * dofs);
       row_w_.resize(static_cast<std::size_t>(rows + 1) * dofs);
     }
     row_target_[rows] = target, row_mu_[rows] = friction, row_normal_[rows] = normal;
     row_chain_[rows] = chain;
-    row_lambda_[rows] = 0.0;
+    row_key_[rows] = key;
+    row_lambda_[rows] = warm_[key];
     return &row_j_[static_cast<std::size_t>(rows++) * dofs];
   };
   // A gap g >= 0 may close by g this step, no more; an overrun is undone by its share a step.
   auto gap_speed = [&](double gap) {
     return gap >= 0.0 ? -gap / h : std::min(-set.correction * gap / h, set.max_push);
   };
-  for (int t = 0; t < tendon_count(); ++t) {
-    const int k = 6 + t;
-    const double next = theta_[t] + h * u_[k];
-    for (int side = 0; side < 2; ++side) {
-      // Within the margin now or after the free step: the contacts' pushes may turn it further.
-      const double gap = side == 0 ? theta_[t] - lo_[t] : hi_[t] - theta_[t];
-      const double gap_next = side == 0 ? next - lo_[t] : hi_[t] - next;
-      if (std::min(gap, gap_next) > set.limit_margin) continue;
-      double* j = add_row(gap_speed(gap), 0.0, -1, k);
-      std::fill(j, j + dofs, 0.0);
-      j[k] = side == 0 ? 1.0 : -1.0;
-    }
-  }
-  for (const PlaneShape& plane : planes) {
+  for (std::size_t pl = 0; pl < planes.size(); ++pl) {
+    const PlaneShape& plane = planes[pl];
     for (int b = 0; b < bone_count(); ++b) {
       // Each bone's end, and its start where its parent's end does not cover it (the root's,
       // or a child thicker than its parent).
@@ -411,11 +407,26 @@ void Articulation::step(double h, const ArticulationSettings& set,
         if (gap > set.contact_margin) continue;
         const Vec3 at = c - radius_[b] * plane.normal;
         const int normal = rows, chain = chain_[b];
-        point_jacobian(b, at, plane.normal, add_row(gap_speed(gap), 0.0, -1, chain));
+        const std::size_t key = 2 * static_cast<std::size_t>(tendon_count()) +
+                                6 * (pl * static_cast<std::size_t>(bone_count()) + b) + 3 * e;
+        point_jacobian(b, at, plane.normal, add_row(gap_speed(gap), 0.0, -1, chain, key));
         const Vec3 t1 = any_perpendicular(plane.normal), t2 = glm::cross(plane.normal, t1);
-        point_jacobian(b, at, t1, add_row(0.0, plane.friction, normal, chain));
-        point_jacobian(b, at, t2, add_row(0.0, plane.friction, normal, chain));
+        point_jacobian(b, at, t1, add_row(0.0, plane.friction, normal, chain, key + 1));
+        point_jacobian(b, at, t2, add_row(0.0, plane.friction, normal, chain, key + 2));
       }
+    }
+  }
+  for (int t = 0; t < tendon_count(); ++t) {
+    const int k = 6 + t;
+    const double next = theta_[t] + h * u_[k];
+    for (int side = 0; side < 2; ++side) {
+      // Within the margin now or after the free step: the contacts' pushes may turn it further.
+      const double gap = side == 0 ? theta_[t] - lo_[t] : hi_[t] - theta_[t];
+      const double gap_next = side == 0 ? next - lo_[t] : hi_[t] - next;
+      if (std::min(gap, gap_next) > set.limit_margin) continue;
+      double* j = add_row(gap_speed(gap), 0.0, -1, k, 2 * t + side);
+      std::fill(j, j + dofs, 0.0);
+      j[k] = side == 0 ? 1.0 : -1.0;
     }
   }
   for (int r = 0; r < rows; ++r) {
@@ -426,6 +437,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
     double diag = 0.0;
     for (int k = 0; k < dofs; ++k) diag += j[k] * w[k];
     row_diag_[r] = diag;
+    for (int k = 0; k < dofs; ++k) u_[k] += w[k] * row_lambda_[r];
   }
   for (int it = 0; it < set.iterations && rows > 0; ++it) {
     for (int r = 0; r < rows; ++r) {
@@ -444,6 +456,9 @@ void Articulation::step(double h, const ArticulationSettings& set,
       for (int k = 0; k < dofs; ++k) u_[k] += w[k] * delta;
     }
   }
+
+  std::fill(warm_.begin(), warm_.end(), 0.0);
+  for (int r = 0; r < rows; ++r) warm_[row_key_[r]] = row_lambda_[r];
 
   // Positions from the new velocities (semi-implicit Euler).
   if (!fixed_root_) {
