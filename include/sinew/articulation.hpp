@@ -7,12 +7,14 @@
 // M by the composite rigid body algorithm, C (velocity products and gravity) by a recursive
 // Newton-Euler pass, and M factored as L^T D L with the tree's own sparsity (Featherstone 2005,
 // "Efficient factorization of the joint-space inertia matrix for branched kinematic trees").
-// Joint springs and dampers (the muscles) are implicit in M, so that any stiffness is stable at
-// any step length. Joint limits and contacts are velocity constraints solved by projected
+// Joint springs and dampers (the muscles) are implicit in M, so that a spring of any stiffness
+// is stable at any step length (a spring at its cap, gravity and the velocity terms are
+// explicit). Joint limits and contacts are velocity constraints solved by projected
 // Gauss-Seidel on that implicit system, speculatively (a gap may close within the step, no
 // more), as in Box2D (Catto 2013, "Continuous Collision").
 #pragma once
 
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -25,6 +27,8 @@
 namespace sinew {
 
 struct PlaneShape;
+
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // A bone's rigid body: mass and capsule. Its local frame has +x along the bone.
 struct BoneBody {
@@ -47,10 +51,10 @@ std::vector<BoneBody> capsule_bodies(const Rig& rig, double scale, std::span<con
 // torque is capped on each side (the muscles' strength).
 struct JointDrive {
   double target = 0.0;     // rad, flexion
-  double stiffness = 0.0;  // N m/rad
-  double flex_max = 0.0;   // N m: the largest torque toward more flexion
-  double ext_max = 0.0;    // N m: the largest toward less
-  double damping = 0.0;    // N m s/rad, against the joint's rate, uncapped
+  double stiffness = 0.0;  // N m/rad, >= 0
+  double flex_max = kInfinity;  // N m, >= 0: the largest torque toward more flexion
+  double ext_max = kInfinity;   // N m, >= 0: the largest toward less
+  double damping = 0.0;    // N m s/rad, >= 0, against the joint's rate, uncapped
 };
 
 struct ArticulationSettings {
@@ -59,7 +63,7 @@ struct ArticulationSettings {
   double contact_margin = 0.02;   // m: gaps narrower than this are contacts (speculative)
   double limit_margin = 0.1;      // rad: joints nearer a limit than this are held by it
   double correction = 0.2;        // share of a penetration or limit overrun undone a step
-  double max_push = 1.0;          // m/s: the fastest a penetration is pushed out
+  double max_push = 1.0;          // m/s (rad/s for limits): the fastest an overrun is undone
 };
 
 class Articulation {
@@ -106,7 +110,8 @@ class Articulation {
   Vec3 angular_momentum(const Vec3& about) const; // kg m^2/s
   Vec3 center_of_mass() const;                    // m
 
-  // The joint-space inertia matrix at the current pose (dof_count()^2, row-major): for tests.
+  // The joint-space inertia matrix at the current pose (dof_count()^2, row-major; a fixed
+  // root's block is the identity): for tests.
   std::vector<double> mass_matrix() const;
   // The generalized velocities: root velocity, root spin, then the tendons' rates.
   std::span<const double> velocities() const { return u_; }

@@ -167,15 +167,18 @@ void Articulation::set_pose(const Vec3& root_center, const Quat& root_rotation,
   SINEW_ASSERT(static_cast<int>(flexion.size()) == tendon_count());
   root_x_ = root_center;
   root_q_ = glm::normalize(root_rotation);
-  std::copy(flexion.begin(), flexion.end(), theta_.begin());
+  if (flexion.data() != theta_.data()) std::copy(flexion.begin(), flexion.end(), theta_.begin());
   kinematics();
 }
 
 void Articulation::set_velocity(const Vec3& root_velocity, const Vec3& root_spin,
                                 std::span<const double> rates) {
   SINEW_ASSERT(static_cast<int>(rates.size()) == tendon_count());
-  for (int k = 0; k < 3; ++k) u_[k] = root_velocity[k], u_[3 + k] = root_spin[k];
-  std::copy(rates.begin(), rates.end(), u_.begin() + 6);
+  for (int k = 0; k < 3; ++k) {
+    u_[k] = fixed_root_ ? 0.0 : root_velocity[k];
+    u_[3 + k] = fixed_root_ ? 0.0 : root_spin[k];
+  }
+  if (rates.data() != u_.data() + 6) std::copy(rates.begin(), rates.end(), u_.begin() + 6);
   kinematics();
 }
 
@@ -338,7 +341,7 @@ double Articulation::dot_u(const double* row, int chain) const {
 
 void Articulation::step(double h, const ArticulationSettings& set,
                         std::span<const JointDrive> drives, std::span<const PlaneShape> planes) {
-  SINEW_ASSERT(h > 0.0);
+  SINEW_ASSERT(h > 0.0 && bone_count() > 0);
   SINEW_ASSERT(drives.empty() || static_cast<int>(drives.size()) == tendon_count());
   const int dofs = dof_count();
   composite(set.gravity);
@@ -355,6 +358,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
   if (fixed_root_) std::fill(rhs.begin(), rhs.begin() + 6, 0.0);
   for (int t = 0; t < static_cast<int>(drives.size()); ++t) {
     const JointDrive& d = drives[t];
+    SINEW_ASSERT(d.stiffness >= 0.0 && d.damping >= 0.0 && d.flex_max >= 0.0 && d.ext_max >= 0.0);
     const int k = 6 + t;
     // Implicit: M (u+ - u) = h (K (target - theta - h u+) - c u+), unless the spring would pull
     // harder than the muscles can, when it pulls with their strength.
@@ -365,6 +369,8 @@ void Articulation::step(double h, const ArticulationSettings& set,
     m_[static_cast<std::size_t>(k) * dofs + k] += h * (d.damping + h * stiffness);
     rhs[k] += h * torque;
   }
+  double largest = 0.0;  // M's largest diagonal entry: the scale of its inverse's smallest
+  for (int k = 0; k < dofs; ++k) largest = std::max(largest, m_[static_cast<std::size_t>(k) * dofs + k]);
   factor();
   solve(rhs.data());
   std::copy(rhs.begin(), rhs.end(), u_.begin());
@@ -404,8 +410,10 @@ void Articulation::step(double h, const ArticulationSettings& set,
       for (int e = p >= 0 && radius_[p] >= radius_[b] ? 1 : 0; e < 2; ++e) {
         const Vec3 c = e == 0 ? start(b) : end(b);
         const double gap = glm::dot(plane.normal, c) - plane.offset - radius_[b];
-        if (gap > set.contact_margin) continue;
         const Vec3 at = c - radius_[b] * plane.normal;
+        // Within the margin, or closing faster than would keep it there this step.
+        const double closing = glm::dot(plane.normal, v_[b] + glm::cross(w_[b], at - x_[b]));
+        if (gap + h * std::min(closing, 0.0) > set.contact_margin) continue;
         const int normal = rows, chain = chain_[b];
         const std::size_t key = 2 * static_cast<std::size_t>(tendon_count()) +
                                 6 * (pl * static_cast<std::size_t>(bone_count()) + b) + 3 * e;
@@ -434,9 +442,12 @@ void Articulation::step(double h, const ArticulationSettings& set,
     double* w = &row_w_[static_cast<std::size_t>(r) * dofs];
     std::copy(j, j + dofs, w);
     solve(w);
-    double diag = 0.0;
-    for (int k = 0; k < dofs; ++k) diag += j[k] * w[k];
-    row_diag_[r] = diag;
+    double diag = 0.0, jj = 0.0;
+    for (int k = 0; k < dofs; ++k) diag += j[k] * w[k], jj += j[k] * j[k];
+    // A row that barely moves anything (a fixed root's contact along a hinge axis) would take
+    // an unbounded impulse: it is dropped.
+    row_diag_[r] = diag > 1e-9 * jj / largest ? diag : 0.0;
+    if (row_diag_[r] == 0.0) row_lambda_[r] = 0.0;
     for (int k = 0; k < dofs; ++k) u_[k] += w[k] * row_lambda_[r];
   }
   for (int it = 0; it < set.iterations && rows > 0; ++it) {
@@ -448,7 +459,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
       if (row_normal_[r] < 0) {
         lambda = std::max(lambda, 0.0);
       } else {
-        const double bound = row_mu_[r] * row_lambda_[row_normal_[r]];
+        const double bound = std::max(row_mu_[r], 0.0) * row_lambda_[row_normal_[r]];
         lambda = std::clamp(lambda, -bound, bound);
       }
       const double delta = lambda - row_lambda_[r];

@@ -9,6 +9,7 @@
 
 #include "sinew/articulation.hpp"
 #include "sinew/physics.hpp"
+#include "sinew/solver.hpp"
 #include "test_util.hpp"
 
 namespace sinew {
@@ -62,13 +63,23 @@ TEST(Articulation, JointSpaceInertiaGivesTheBodiesKineticEnergy) {
   EXPECT_NEAR(e, h.a.kinetic_energy(), 1e-10 * h.a.kinetic_energy());
 }
 
-TEST(Articulation, JointsHoldByConstruction) {
+// With the root where the rest pose puts it, the bones lie where the core's forward kinematics
+// puts them for the same flexions (State::flexion's convention), and stay joined in flight.
+TEST(Articulation, BonesFollowTheCoresKinematicsAndStayJoined) {
   Tumbling h;
-  for (int k = 0; k < 240; ++k) h.a.step(1.0 / 240.0, weightless(), {}, {});
   const Rig& r = *h.rig;
+  Articulation rest = build(r);
+  State s = make_state(r);
+  for (int t = 0; t < r.tendon_count(); ++t) s.flexion[t] = h.a.flexion(t);
+  update_bones(r, s);
+  rest.set_pose(rest.center(0), rest.rotation(0), s.flexion);
+  for (int b = 0; b < r.bone_count(); ++b) {
+    EXPECT_LT(glm::length(rest.start(b) - s.start[b]), 1e-12) << r.bone_id[b];
+    EXPECT_LT(glm::length(rest.end(b) - s.end[b]), 1e-12) << r.bone_id[b];
+  }
+  for (int k = 0; k < 240; ++k) h.a.step(1.0 / 240.0, weightless(), {}, {});
   for (int b = 1; b < r.bone_count(); ++b) {
     EXPECT_LT(glm::length(h.a.start(b) - h.a.end(r.bone_parent[b])), 1e-12) << r.bone_id[b];
-    EXPECT_NEAR(glm::length(h.a.end(b) - h.a.start(b)), r.bone_length[b], 1e-12);
   }
 }
 
@@ -158,7 +169,7 @@ TEST(Articulation, APinnedRodSwingsWithThePendulumsPeriod) {
   }
   ASSERT_GE(crossings.size(), 4u);
   const double measured = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
-  EXPECT_NEAR(measured, period, 0.01 * period);
+  EXPECT_NEAR(measured, period, 1e-3 * period);  // 3 degrees lengthen it by about 2e-4
 }
 
 // A spring holding the rod out against gravity settles where its torque meets gravity's:
@@ -175,7 +186,8 @@ TEST(Articulation, ASpringHoldsTheRodWhereItsTorqueMeetsGravitys) {
   const double s = a.end(1).y > 0.0 ? 1.0 : -1.0;
   a.set_pose(root, turn, std::vector<double>{0.0});
   const double mgd = a.mass(1) * 9.81 * 0.5, K = 4.0 * mgd;
-  JointDrive drive{0.0, K, 1e9, 1e9, 0.5 * K};
+  // Only the lifting side's muscles may pull (s > 0: toward more flexion).
+  JointDrive drive{0.0, K, s > 0.0 ? kInfinity : 0.0, s > 0.0 ? 0.0 : kInfinity, 0.5 * K};
   for (int k = 0; k < 240 * 5; ++k) a.step(1.0 / 240.0, ArticulationSettings{}, {&drive, 1}, {});
   double lo = -1.0, hi = 1.0;  // -K f - s m g d cos f, decreasing in f, is 0 between
   for (int k = 0; k < 60; ++k) {
@@ -187,24 +199,27 @@ TEST(Articulation, ASpringHoldsTheRodWhereItsTorqueMeetsGravitys) {
   EXPECT_LT(std::abs(a.flexion_rate(0)), 1e-4);
   // Muscles half as strong as the level rod's weight hold it where that weight's torque has
   // fallen to half: 60 degrees down.
-  drive.flex_max = drive.ext_max = 0.5 * mgd;
+  (s > 0.0 ? drive.flex_max : drive.ext_max) = 0.5 * mgd;
   drive.damping = 0.05 * K;
   for (int k = 0; k < 240 * 10; ++k) a.step(1.0 / 240.0, ArticulationSettings{}, {&drive, 1}, {});
   EXPECT_NEAR(s * a.flexion(0), -kPi / 3.0, 1e-3);
 }
 
-// A limp human dropped tumbling onto the ground comes to rest on it: no bone sinks more than a
-// millimetre, no joint passes a limit by more than a degree, and its energy drains away.
+// A limp human dropped tumbling onto the ground comes to rest on it: once down (after its first
+// second) no bone sinks more than a millimetre, no joint passes a limit by more than a degree,
+// and its energy drains away. The landing itself sinks deeper, since 8 passes do not converge
+// an impact (3.2 mm measured): it is held to 5 mm.
 TEST(Articulation, ALimpHumanLandsAndRestsOnTheGround) {
   Tumbling h(1.0);
   const PlaneShape ground;
-  double worst_sink = 0.0, worst_limit = 0.0;
+  double worst_sink = 0.0, landing_sink = 0.0, worst_limit = 0.0;
   const Rig& r = *h.rig;
   for (int k = 0; k < 240 * 4; ++k) {
     h.a.step(1.0 / 240.0, ArticulationSettings{}, {}, {&ground, 1});
     for (int b = 0; b < h.a.bone_count(); ++b) {
       const double low = std::min(h.a.start(b).y, h.a.end(b).y) - h.a.radius(b);
-      if (k > 240) worst_sink = std::max(worst_sink, -low);
+      double& sink = k < 240 ? landing_sink : worst_sink;
+      sink = std::max(sink, -low);
     }
     for (int t = 0; t < h.a.tendon_count(); ++t) {
       const double lo = r.tendon_rest_angle[t] - r.tendon_max_angle[t];
@@ -213,6 +228,7 @@ TEST(Articulation, ALimpHumanLandsAndRestsOnTheGround) {
     }
   }
   EXPECT_LT(worst_sink, 1e-3);
+  EXPECT_LT(landing_sink, 5e-3);
   EXPECT_LT(worst_limit * kRadToDeg, 1.0);
   EXPECT_LT(h.a.kinetic_energy(), 1e-3);
   EXPECT_LT(h.a.center_of_mass().y, 0.3);
