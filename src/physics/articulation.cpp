@@ -375,7 +375,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
   solve(rhs.data());
   std::copy(rhs.begin(), rhs.end(), u_.begin());
 
-  // Constraint rows: limits that the step would pass, contacts within the margin.
+  // Constraint rows: contacts within their margin or closing on it, limits within theirs.
   int rows = 0;
   // Warm starting: each row begins from the multiplier its constraint (a limit's side, or a
   // bone end's contact with a plane) had last step, so that a few passes suffice.
