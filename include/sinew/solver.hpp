@@ -53,6 +53,15 @@ inline double joint_angle(const Rig& rig, const State& state, int tendon) {
   return rig.tendon_rest_angle[tendon] - state.flexion[tendon];
 }
 
+// A tendon's flexion limits, radians: flexion is the rest angle less the joint angle, so
+// max_angle bounds it from below and min_angle from above.
+inline double min_flexion(const Rig& rig, int tendon) {
+  return rig.tendon_rest_angle[tendon] - rig.tendon_max_angle[tendon];
+}
+inline double max_flexion(const Rig& rig, int tendon) {
+  return rig.tendon_rest_angle[tendon] - rig.tendon_min_angle[tendon];
+}
+
 // Where a tendon attaches: on its start bone (origin) and its end bone (insertion), model units.
 struct TendonPoints {
   Vec3 origin{0.0};

@@ -8,6 +8,7 @@
 #include <glm/matrix.hpp>
 
 #include "sinew/physics.hpp"
+#include "sinew/solver.hpp"
 
 namespace sinew {
 namespace {
@@ -124,9 +125,8 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
     a.dof_[b] = 6 + t;
     a.chain_[b] = 6 + t;
     a.axis_[t] = glm::conjugate(rig.bone_rest_frame[b]) * rig.tendon_axis[t];
-    // Flexion f measured from the rest pose: the limits lie at rest - max and rest - min.
-    a.lo_[t] = rig.tendon_rest_angle[t] - rig.tendon_max_angle[t];
-    a.hi_[t] = rig.tendon_rest_angle[t] - rig.tendon_min_angle[t];
+    a.lo_[t] = min_flexion(rig, t);
+    a.hi_[t] = max_flexion(rig, t);
   }
   // Degrees of freedom: the root's six, then the tendons', which the rig orders by end bone only
   // if tendons are declared in bone order; the factorisation needs parents first, so each

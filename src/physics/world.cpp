@@ -786,8 +786,7 @@ void World::solve_character(int c, double h, bool springs, bool backward) {
     // The limits hold whatever the tone.
     if (!springs && surely_within_limits(c, t)) continue;  // nothing more to do this pass
     const double f = flexion(c, t);
-    const double fmin = r.tendon_rest_angle[t] - r.tendon_max_angle[t];
-    const double fmax = r.tendon_rest_angle[t] - r.tendon_min_angle[t];
+    const double fmin = min_flexion(r, t), fmax = max_flexion(r, t);
     const Vec3 axis = b_.q[p] * C.axis_start[t];
     if (f < fmin) {
       angular(p, i, (fmin - f) * axis, 0.0);

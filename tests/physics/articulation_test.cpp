@@ -40,8 +40,7 @@ struct Tumbling {
   explicit Tumbling(double spin = 1.0) {
     std::vector<double> flex(a.tendon_count()), rates(a.tendon_count());
     for (int t = 0; t < a.tendon_count(); ++t) {
-      const double lo = rig->tendon_rest_angle[t] - rig->tendon_max_angle[t];
-      const double hi = rig->tendon_rest_angle[t] - rig->tendon_min_angle[t];
+      const double lo = min_flexion(*rig, t), hi = max_flexion(*rig, t);
       flex[t] = lo + (0.3 + 0.4 * ((t * 7) % 5) / 4.0) * (hi - lo);
       rates[t] = spin * (0.5 - ((t * 3) % 4) / 3.0);
     }
@@ -222,9 +221,8 @@ TEST(Articulation, ALimpHumanLandsAndRestsOnTheGround) {
       sink = std::max(sink, -low);
     }
     for (int t = 0; t < h.a.tendon_count(); ++t) {
-      const double lo = r.tendon_rest_angle[t] - r.tendon_max_angle[t];
-      const double hi = r.tendon_rest_angle[t] - r.tendon_min_angle[t];
-      worst_limit = std::max({worst_limit, lo - h.a.flexion(t), h.a.flexion(t) - hi});
+      worst_limit = std::max({worst_limit, min_flexion(r, t) - h.a.flexion(t),
+                              h.a.flexion(t) - max_flexion(r, t)});
     }
   }
   EXPECT_LT(worst_sink, 1e-3);
