@@ -28,8 +28,6 @@ namespace sinew {
 
 struct PlaneShape;
 
-inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
 // A bone's rigid body: mass and capsule. Its local frame has +x along the bone.
 struct BoneBody {
   double mass = 1.0;     // kg, > 0
@@ -52,8 +50,9 @@ std::vector<BoneBody> capsule_bodies(const Rig& rig, double scale, std::span<con
 struct JointDrive {
   double target = 0.0;     // rad, flexion
   double stiffness = 0.0;  // N m/rad, >= 0
-  double flex_max = kInfinity;  // N m, >= 0: the largest torque toward more flexion
-  double ext_max = kInfinity;   // N m, >= 0: the largest toward less
+  // N m, >= 0: the largest torques toward more flexion and toward less (none by default)
+  double flex_max = std::numeric_limits<double>::infinity();
+  double ext_max = std::numeric_limits<double>::infinity();
   double damping = 0.0;    // N m s/rad, >= 0, against the joint's rate, uncapped
 };
 

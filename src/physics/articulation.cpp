@@ -13,10 +13,6 @@
 namespace sinew {
 namespace {
 
-glm::dmat3 skew(const Vec3& v) {  // skew(v) x = v x x; glm is column-major
-  return glm::dmat3(0.0, v.z, -v.y, -v.z, 0.0, v.x, v.y, -v.x, 0.0);
-}
-
 // m (r.r I - r r^T): a point mass's inertia about a point r away.
 glm::dmat3 parallel_axis(double m, const Vec3& r) {
   glm::dmat3 out = glm::outerProduct(r, r) * -m;
@@ -266,10 +262,14 @@ void Articulation::composite(const Vec3& gravity) {
   // paired with each ancestor degree of freedom's motion.
   std::fill(m_.begin(), m_.end(), 0.0);
   auto at = [&](int row, int col) -> double& { return m_[static_cast<std::size_t>(row) * dofs + col]; };
-  const glm::dmat3 h = skew(sub_first_[0]);  // (h x e_k)_i
+  for (int k = 0; k < 3; ++k) {
+    at(k, k) = sub_mass_[0];
+    Vec3 e(0.0);
+    e[k] = 1.0;
+    const Vec3 spin_p = glm::cross(sub_first_[0], e);  // L about ref of a unit root velocity
+    for (int i = 0; i < 3; ++i) at(3 + i, k) = spin_p[i];
+  }
   for (int i = 0; i < 3; ++i) {
-    at(i, i) = sub_mass_[0];
-    for (int k = 0; k < 3; ++k) at(3 + i, k) = h[k][i];
     for (int k = 0; k <= i; ++k) at(3 + i, 3 + k) = sub_inertia_[0][k][i];
   }
   for (int k = 6; k < dofs; ++k) {
@@ -347,14 +347,14 @@ void Articulation::step(double h, const ArticulationSettings& set,
   composite(set.gravity);
   // The right-hand side M u + h (tau - C), then the implicit drives on the diagonal.
   std::vector<double>& rhs = bias_;  // reused in place: C is needed only here
-  std::vector<double>& mu = scratch_;
-  std::fill(mu.begin(), mu.end(), 0.0);
+  std::vector<double>& m_u = scratch_;  // M u, from M's lower triangle
+  std::fill(m_u.begin(), m_u.end(), 0.0);
   for (int k = 0; k < dofs; ++k) {
     const double* row = &m_[static_cast<std::size_t>(k) * dofs];
-    for (int j = 0; j < k; ++j) mu[k] += row[j] * u_[j], mu[j] += row[j] * u_[k];
-    mu[k] += row[k] * u_[k];
+    for (int j = 0; j < k; ++j) m_u[k] += row[j] * u_[j], m_u[j] += row[j] * u_[k];
+    m_u[k] += row[k] * u_[k];
   }
-  for (int k = 0; k < dofs; ++k) rhs[k] = mu[k] - h * rhs[k];
+  for (int k = 0; k < dofs; ++k) rhs[k] = m_u[k] - h * rhs[k];
   if (fixed_root_) std::fill(rhs.begin(), rhs.begin() + 6, 0.0);
   for (int t = 0; t < static_cast<int>(drives.size()); ++t) {
     const JointDrive& d = drives[t];

@@ -2,6 +2,7 @@
 // the joint-space inertia, impulses and momentum, free fall, a pendulum's period, a spring's
 // equilibrium against gravity, and resting contact with joint limits.
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -186,7 +187,8 @@ TEST(Articulation, ASpringHoldsTheRodWhereItsTorqueMeetsGravitys) {
   a.set_pose(root, turn, std::vector<double>{0.0});
   const double mgd = a.mass(1) * 9.81 * 0.5, K = 4.0 * mgd;
   // Only the lifting side's muscles may pull (s > 0: toward more flexion).
-  JointDrive drive{0.0, K, s > 0.0 ? kInfinity : 0.0, s > 0.0 ? 0.0 : kInfinity, 0.5 * K};
+  const double none = std::numeric_limits<double>::infinity();
+  JointDrive drive{0.0, K, s > 0.0 ? none : 0.0, s > 0.0 ? 0.0 : none, 0.5 * K};
   for (int k = 0; k < 240 * 5; ++k) a.step(1.0 / 240.0, ArticulationSettings{}, {&drive, 1}, {});
   double lo = -1.0, hi = 1.0;  // -K f - s m g d cos f, decreasing in f, is 0 between
   for (int k = 0; k < 60; ++k) {
