@@ -153,8 +153,9 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
   a.bias_.assign(dofs, 0.0);
   a.scratch_.assign(dofs, 0.0);
   // The rest pose, standing where the rig's model units put it.
-  a.set_pose(0.5 * (rig.bone_rest_start[0] + rig.bone_rest_end[0]) * scale,
-             rig.bone_rest_frame[0], a.theta_);
+  a.root_x_ = 0.5 * (rig.bone_rest_start[0] + rig.bone_rest_end[0]) * scale;
+  a.root_q_ = rig.bone_rest_frame[0];
+  a.kinematics();
   return a;
 }
 
@@ -163,7 +164,7 @@ void Articulation::set_pose(const Vec3& root_center, const Quat& root_rotation,
   SINEW_ASSERT(static_cast<int>(flexion.size()) == tendon_count());
   root_x_ = root_center;
   root_q_ = glm::normalize(root_rotation);
-  if (flexion.data() != theta_.data()) std::copy(flexion.begin(), flexion.end(), theta_.begin());
+  std::copy(flexion.begin(), flexion.end(), theta_.begin());
   kinematics();
 }
 
@@ -174,6 +175,7 @@ void Articulation::set_velocity(const Vec3& root_velocity, const Vec3& root_spin
     u_[k] = fixed_root_ ? 0.0 : root_velocity[k];
     u_[3 + k] = fixed_root_ ? 0.0 : root_spin[k];
   }
+  // rates may be velocities().subspan(6) itself
   if (rates.data() != u_.data() + 6) std::copy(rates.begin(), rates.end(), u_.begin() + 6);
   kinematics();
 }
