@@ -165,13 +165,18 @@ void BM_ArticulationStep(benchmark::State& bench) {
   const sinew::PlaneShape ground;
   const sinew::ArticulationSettings set;
   std::vector<double> rest(rig->tendon_count(), 0.0);
+  std::vector<sinew::ArticulationContact> contacts;
   for (auto _ : bench) {
     bench.PauseTiming();
     sinew::Articulation a = sinew::Articulation::build(*rig, 1.0, bodies).value();
     a.set_pose(a.center(0) + sinew::Vec3(0, 0.03, 0), a.rotation(0), rest);
     a.apply_impulse(0, a.center(0), sinew::Vec3(0, 0, 20));  // a shove, so that it falls
     bench.ResumeTiming();
-    for (int k = 0; k < 240; ++k) a.step(1.0 / 240.0, set, drives, {&ground, 1});
+    for (int k = 0; k < 240; ++k) {
+      contacts.clear();
+      sinew::plane_contacts(a, {&ground, 1}, contacts);
+      a.step(1.0 / 240.0, set, drives, contacts);
+    }
     benchmark::DoNotOptimize(a.center(0));
   }
   report(bench, 240);

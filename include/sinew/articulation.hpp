@@ -14,6 +14,7 @@
 // more), as in Box2D (Catto 2013, "Continuous Collision").
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <vector>
@@ -65,6 +66,33 @@ struct ArticulationSettings {
   double max_push = 1.0;          // m/s (rad/s for limits): the fastest an overrun is undone
 };
 
+// A contact of a step: a point on a bone's capsule and the unit normal along which it is pushed
+// (away from what it touches), with the gap between them (m, < 0 overlapping). The other side is
+// the static world, another bone of the same articulation (self-collision) or one of the step's
+// free bodies; either is pushed back along -normal at other_point.
+struct ArticulationContact {
+  int bone = 0;
+  Vec3 point{0.0};
+  Vec3 normal{0.0, 1.0, 0.0};
+  double gap = 0.0;
+  double friction = 0.8;  // Coulomb coefficient
+  int other_bone = -1;    // a bone of the articulation, or -1
+  int body = -1;          // an index into the step's free bodies, or -1
+  Vec3 other_point{0.0};  // on the other bone or body, world
+  // Names the contact from one step to the next (its multipliers start from last step's); two
+  // contacts of a step must not share one.
+  std::uint64_t key = 0;
+};
+
+// A free rigid body that a step's contacts may push (a projectile). The step reads velocity and
+// spin as they will be without contacts this step, and leaves them as the contacts make them.
+struct FreeBody {
+  Vec3 center{0.0};
+  Vec3 velocity{0.0}, spin{0.0};
+  double inv_mass = 0.0;              // 1/kg, 0: immovable
+  glm::dmat3 inv_inertia{0.0};        // world, 1/(kg m^2)
+};
+
 class Articulation {
  public:
   // The rig's bones with the given bodies, scaled by scale (> 0) from model units to metres.
@@ -84,9 +112,21 @@ class Articulation {
   void set_fixed_root(bool fixed);
   bool fixed_root() const { return fixed_root_; }
 
-  // One step of h seconds. drives: one a tendon, or empty (no drives).
+  // One step of h seconds. drives: one a tendon, or empty (no drives). contacts: the candidates
+  // (a candidate whose gap stays wider than the contact margin this step makes no row), whose
+  // free bodies are bodies.
   void step(double h, const ArticulationSettings& settings, std::span<const JointDrive> drives,
-            std::span<const PlaneShape> planes);
+            std::span<const ArticulationContact> contacts, std::span<FreeBody> bodies = {});
+  // The root's drive for the next step: an implicit spring-damper pulling the root bone toward
+  // a pose, its torque capped (a game ragdoll's balance, or a root partly animated).
+  struct RootDrive {
+    Vec3 center{0.0};
+    Quat rotation{1, 0, 0, 0};
+    double stiffness = 0.0, damping = 0.0;                // N/m, N s/m
+    double angular_stiffness = 0.0, angular_damping = 0.0;  // N m/rad, N m s/rad
+    double max_torque = std::numeric_limits<double>::infinity();  // N m
+  };
+  void set_root_drive(const RootDrive& drive) { root_drive_ = drive; }
 
   // An impulse (N s) at a world point on bone b, taking effect at once.
   void apply_impulse(int bone, const Vec3& point, const Vec3& impulse);
@@ -101,6 +141,7 @@ class Articulation {
   Vec3 start(int bone) const { return x_[bone] - half_[bone] * rot_[bone][0]; }
   Vec3 end(int bone) const { return x_[bone] + half_[bone] * rot_[bone][0]; }
   double radius(int bone) const { return radius_[bone]; }
+  int parent(int bone) const { return parent_[bone]; }
   double mass(int bone) const { return mass_[bone]; }
   Vec3 inertia(int bone) const { return inertia_[bone]; }  // kg m^2, local principal
 
@@ -120,10 +161,10 @@ class Articulation {
   void composite(const Vec3& gravity); // subtree inertias, bias forces, M (lower triangle)
   void factor();                       // M -> L^T D L in place
   void solve(double* x) const;         // x <- M^-1 x with the factored M
-  // J^T of a unit force along dir at world point p on bone b, into out (dof_count()).
+  // J^T of a force along dir at world point p on bone b, added into out (dof_count()).
   void point_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const;
-  // J u for a row whose nonzeros lie in the root's six and the chain from degree chain down.
-  double dot_u(const double* row, int chain) const;
+  // J u for a row whose nonzeros lie in the root's six and the chains from degrees a and b down.
+  double dot_u(const double* row, int a, int b) const;
 
   // Model, (bones) unless marked.
   std::vector<int> parent_;       // parent bone, -1 for the root (bone 0)
@@ -161,10 +202,20 @@ class Articulation {
   std::vector<double> row_j_, row_w_;
   std::vector<double> row_diag_, row_target_, row_lambda_, row_mu_;
   std::vector<int> row_normal_;  // friction rows: the normal row bounding them, else -1
-  std::vector<int> row_chain_;   // the row's last degree of freedom (dot_u)
-  std::vector<std::size_t> row_key_;  // its constraint's index into warm_
-  // (tendons x 2 sides, then planes x bones x 2 ends x 3 directions) last step's multipliers
-  std::vector<double> warm_;
+  std::vector<int> row_chain_, row_chain2_;  // the row's last degrees of freedom (dot_u)
+  std::vector<std::uint64_t> row_key_;  // its constraint's key (warm_)
+  // A row's free body (-1: none), and the body's velocity and spin per unit multiplier.
+  std::vector<int> row_body_;
+  std::vector<Vec3> row_body_dir_, row_body_arm_, row_body_dv_, row_body_dw_;
+  // Last step's multipliers by key, sorted: contacts' (key x 3 + direction) and limits'.
+  std::vector<std::pair<std::uint64_t, double>> warm_, warm_next_;
+  RootDrive root_drive_;
 };
+
+// Candidate contacts of the bones with the planes: each bone's end, and its start where its
+// parent's end does not cover it (the root's, or a child thicker than its parent), appended to
+// out with keys below planes x bones x 2.
+void plane_contacts(const Articulation& a, std::span<const PlaneShape> planes,
+                    std::vector<ArticulationContact>& out);
 
 }  // namespace sinew

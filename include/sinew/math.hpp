@@ -38,6 +38,9 @@ Quat shortest_arc(const Vec3& from, const Vec3& to);
 // it divides by the largest component first, so neither 1e200 nor 1e-200 overflows.
 std::optional<Vec3> safe_normalize(const Vec3& v);
 
+// The rotation vector (unit axis times angle, the angle in [0, pi]) of a unit quaternion.
+Vec3 rotation_vector(const Quat& q);
+
 // A unit vector perpendicular to v (v need not be unit, must be nonzero).
 Vec3 any_perpendicular(const Vec3& v);
 

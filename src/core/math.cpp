@@ -47,6 +47,15 @@ std::optional<Vec3> safe_normalize(const Vec3& v) {
   return w / glm::length(w);
 }
 
+Vec3 rotation_vector(const Quat& q) {
+  const Vec3 v(q.x, q.y, q.z);
+  const double s = glm::length(v);
+  if (s == 0.0) return Vec3(0.0);
+  // q and -q are one rotation: the shorter way round.
+  const double angle = 2.0 * std::atan2(s, std::abs(q.w));
+  return (q.w < 0.0 ? -angle : angle) / s * v;
+}
+
 Vec3 any_perpendicular(const Vec3& v) {
   // Cross with the coordinate axis least aligned with v.
   const Vec3 a = std::abs(v.x) <= std::abs(v.y) && std::abs(v.x) <= std::abs(v.z) ? Vec3(1, 0, 0)

@@ -323,26 +323,33 @@ void Articulation::solve(double* x) const {
 }
 
 void Articulation::point_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const {
-  std::fill(out, out + dof_count(), 0.0);
   const Vec3 torque = glm::cross(p - root_x_, dir);
   if (!fixed_root_) {
-    for (int k = 0; k < 3; ++k) out[k] = dir[k], out[3 + k] = torque[k];
+    for (int k = 0; k < 3; ++k) out[k] += dir[k], out[3 + k] += torque[k];
   }
   for (int j = chain_[bone]; j >= 6; j = lambda_[j]) {
     const int b = dof_bone_[j];
-    out[j] = glm::dot(axis_world_[b], glm::cross(p - joint_[b], dir));
+    out[j] += glm::dot(axis_world_[b], glm::cross(p - joint_[b], dir));
   }
 }
 
-double Articulation::dot_u(const double* row, int chain) const {
+double Articulation::dot_u(const double* row, int a, int b) const {
   double s = 0.0;
   for (int k = 0; k < 6; ++k) s += row[k] * u_[k];
-  for (int j = chain; j >= 6; j = lambda_[j]) s += row[j] * u_[j];
+  // The union of the two chains, each degree once: parents come first, so stepping the deeper
+  // of the two up its chain meets their common part.
+  while (a >= 6 || b >= 6) {
+    const int k = std::max(a, b);
+    s += row[k] * u_[k];
+    if (a == k) a = lambda_[a];
+    if (b == k) b = lambda_[b];
+  }
   return s;
 }
 
 void Articulation::step(double h, const ArticulationSettings& set,
-                        std::span<const JointDrive> drives, std::span<const PlaneShape> planes) {
+                        std::span<const JointDrive> drives,
+                        std::span<const ArticulationContact> contacts, std::span<FreeBody> bodies) {
   SINEW_ASSERT(h > 0.0 && bone_count() > 0);
   SINEW_ASSERT(drives.empty() || static_cast<int>(drives.size()) == tendon_count());
   const int dofs = dof_count();
@@ -357,72 +364,97 @@ void Articulation::step(double h, const ArticulationSettings& set,
     m_u[k] += row[k] * u_[k];
   }
   for (int k = 0; k < dofs; ++k) rhs[k] = m_u[k] - h * rhs[k];
-  if (fixed_root_) std::fill(rhs.begin(), rhs.begin() + 6, 0.0);
+  auto diag = [&](int k) -> double& { return m_[static_cast<std::size_t>(k) * dofs + k]; };
+  // Implicit: M (u+ - u) = h (K (target - x - h u+) - c u+), unless the spring would pull harder
+  // than its cap, when it pulls with the cap.
   for (int t = 0; t < static_cast<int>(drives.size()); ++t) {
     const JointDrive& d = drives[t];
     SINEW_ASSERT(d.stiffness >= 0.0 && d.damping >= 0.0 && d.flex_max >= 0.0 && d.ext_max >= 0.0);
     const int k = 6 + t;
-    // Implicit: M (u+ - u) = h (K (target - theta - h u+) - c u+), unless the spring would pull
-    // harder than the muscles can, when it pulls with their strength.
     const double ahead = d.target - (theta_[t] + h * u_[k]);
     double stiffness = d.stiffness, torque = d.stiffness * (d.target - theta_[t]);
     if (d.stiffness * ahead > d.flex_max) stiffness = 0.0, torque = d.flex_max;
     if (d.stiffness * ahead < -d.ext_max) stiffness = 0.0, torque = -d.ext_max;
-    m_[static_cast<std::size_t>(k) * dofs + k] += h * (d.damping + h * stiffness);
+    diag(k) += h * (d.damping + h * stiffness);
     rhs[k] += h * torque;
   }
+  if (!fixed_root_) {
+    // The root's drive, isotropic, so that it adds to the diagonal alone.
+    const RootDrive& d = root_drive_;
+    const Vec3 to = d.center - root_x_;
+    const Vec3 turn_to = rotation_vector(d.rotation * glm::conjugate(root_q_));
+    const Vec3 w(u_[3], u_[4], u_[5]);
+    double ks = d.angular_stiffness;
+    Vec3 torque = ks * turn_to;
+    const double ahead = ks * glm::length(turn_to - h * w);
+    if (ahead > d.max_torque) ks = 0.0, torque = d.max_torque * glm::normalize(turn_to - h * w);
+    for (int k = 0; k < 3; ++k) {
+      diag(k) += h * (d.damping + h * d.stiffness);
+      rhs[k] += h * d.stiffness * to[k];
+      diag(3 + k) += h * (d.angular_damping + h * ks);
+      rhs[3 + k] += h * torque[k];
+    }
+  }
+  if (fixed_root_) std::fill(rhs.begin(), rhs.begin() + 6, 0.0);
   double largest = 0.0;  // M's largest diagonal entry: the scale of its inverse's smallest
-  for (int k = 0; k < dofs; ++k) largest = std::max(largest, m_[static_cast<std::size_t>(k) * dofs + k]);
+  for (int k = 0; k < dofs; ++k) largest = std::max(largest, diag(k));
   factor();
   solve(rhs.data());
   std::copy(rhs.begin(), rhs.end(), u_.begin());
 
-  // Constraint rows: contacts within their margin or closing on it, limits within theirs.
+  // Constraint rows: contacts within their margin or closing on it, limits within theirs. Each
+  // row starts from the multiplier its key had last step (warm starting), so that a few passes
+  // suffice.
   int rows = 0;
-  // Warm starting: each row begins from the multiplier its constraint (a limit's side, or a
-  // bone end's contact with a plane) had last step, so that a few passes suffice.
-  const std::size_t keys = 2 * static_cast<std::size_t>(tendon_count()) +
-                           6 * static_cast<std::size_t>(bone_count()) * planes.size();
-  if (warm_.size() != keys) warm_.assign(keys, 0.0);
-  auto add_row = [&](double target, double friction, int normal, int chain,
-                     std::size_t key) -> double* {
+  auto add_row = [&](double target, double friction, int normal, int chain, int chain2,
+                     std::uint64_t key) -> double* {
     if (static_cast<int>(row_diag_.size()) <= rows) {
-      row_diag_.resize(rows + 1), row_target_.resize(rows + 1), row_lambda_.resize(rows + 1);
-      row_mu_.resize(rows + 1), row_normal_.resize(rows + 1), row_chain_.resize(rows + 1);
-      row_key_.resize(rows + 1);
-      row_j_.resize(static_cast<std::size_t>(rows + 1) * dofs);
-      row_w_.resize(static_cast<std::size_t>(rows + 1) * dofs);
+      const int n = rows + 1;
+      row_diag_.resize(n), row_target_.resize(n), row_lambda_.resize(n), row_mu_.resize(n);
+      row_normal_.resize(n), row_chain_.resize(n), row_chain2_.resize(n), row_key_.resize(n);
+      row_body_.resize(n), row_body_dir_.resize(n), row_body_arm_.resize(n);
+      row_body_dv_.resize(n), row_body_dw_.resize(n);
+      row_j_.resize(static_cast<std::size_t>(n) * dofs);
+      row_w_.resize(static_cast<std::size_t>(n) * dofs);
     }
     row_target_[rows] = target, row_mu_[rows] = friction, row_normal_[rows] = normal;
-    row_chain_[rows] = chain;
+    row_chain_[rows] = chain, row_chain2_[rows] = chain2;
     row_key_[rows] = key;
-    row_lambda_[rows] = warm_[key];
-    return &row_j_[static_cast<std::size_t>(rows++) * dofs];
+    row_body_[rows] = -1;
+    const auto it = std::lower_bound(warm_.begin(), warm_.end(), std::make_pair(key, -1e300));
+    row_lambda_[rows] = it != warm_.end() && it->first == key ? it->second : 0.0;
+    double* j = &row_j_[static_cast<std::size_t>(rows++) * dofs];
+    std::fill(j, j + dofs, 0.0);
+    return j;
   };
   // A gap g >= 0 may close by g this step, no more; an overrun is undone by its share a step.
   auto gap_speed = [&](double gap) {
     return gap >= 0.0 ? -gap / h : std::min(-set.correction * gap / h, set.max_push);
   };
-  for (std::size_t pl = 0; pl < planes.size(); ++pl) {
-    const PlaneShape& plane = planes[pl];
-    for (int b = 0; b < bone_count(); ++b) {
-      // Each bone's end, and its start where its parent's end does not cover it (the root's,
-      // or a child thicker than its parent).
-      const int p = parent_[b];
-      for (int e = p >= 0 && radius_[p] >= radius_[b] ? 1 : 0; e < 2; ++e) {
-        const Vec3 c = e == 0 ? start(b) : end(b);
-        const double gap = glm::dot(plane.normal, c) - plane.offset - radius_[b];
-        const Vec3 at = c - radius_[b] * plane.normal;
-        // Within the margin, or closing faster than would keep it there this step.
-        const double closing = glm::dot(plane.normal, v_[b] + glm::cross(w_[b], at - x_[b]));
-        if (gap + h * std::min(closing, 0.0) > set.contact_margin) continue;
-        const int normal = rows, chain = chain_[b];
-        const std::size_t key = 2 * static_cast<std::size_t>(tendon_count()) +
-                                6 * (pl * static_cast<std::size_t>(bone_count()) + b) + 3 * e;
-        point_jacobian(b, at, plane.normal, add_row(gap_speed(gap), 0.0, -1, chain, key));
-        const Vec3 t1 = any_perpendicular(plane.normal), t2 = glm::cross(plane.normal, t1);
-        point_jacobian(b, at, t1, add_row(0.0, plane.friction, normal, chain, key + 1));
-        point_jacobian(b, at, t2, add_row(0.0, plane.friction, normal, chain, key + 2));
+  for (const ArticulationContact& c : contacts) {
+    const int b = c.bone, o = c.other_bone;
+    const FreeBody* body = c.body >= 0 ? &bodies[c.body] : nullptr;
+    // Within the margin, or closing faster than would keep it there this step.
+    Vec3 rel = v_[b] + glm::cross(w_[b], c.point - x_[b]);
+    if (o >= 0) rel -= v_[o] + glm::cross(w_[o], c.other_point - x_[o]);
+    if (body) rel -= body->velocity + glm::cross(body->spin, c.other_point - body->center);
+    const double closing = glm::dot(c.normal, rel);
+    if (c.gap + h * std::min(closing, 0.0) > set.contact_margin) continue;
+    const int normal = rows, chain = chain_[b], chain2 = o >= 0 ? chain_[o] : -1;
+    const Vec3 t1 = any_perpendicular(c.normal), t2 = glm::cross(c.normal, t1);
+    const Vec3 dirs[3] = {c.normal, t1, t2};
+    for (int d = 0; d < 3; ++d) {
+      double* j = add_row(d == 0 ? gap_speed(c.gap) : 0.0, d == 0 ? 0.0 : c.friction,
+                          d == 0 ? -1 : normal, chain, chain2, 3 * c.key + d);
+      point_jacobian(b, c.point, dirs[d], j);
+      if (o >= 0) point_jacobian(o, c.other_point, -dirs[d], j);
+      if (body && body->inv_mass > 0.0) {
+        const int r = rows - 1;
+        row_body_[r] = c.body;
+        row_body_dir_[r] = -dirs[d];
+        row_body_arm_[r] = glm::cross(c.other_point - body->center, -dirs[d]);
+        row_body_dv_[r] = body->inv_mass * row_body_dir_[r];
+        row_body_dw_[r] = body->inv_inertia * row_body_arm_[r];
       }
     }
   }
@@ -434,30 +466,49 @@ void Articulation::step(double h, const ArticulationSettings& set,
       const double gap = side == 0 ? theta_[t] - lo_[t] : hi_[t] - theta_[t];
       const double gap_next = side == 0 ? next - lo_[t] : hi_[t] - next;
       if (std::min(gap, gap_next) > set.limit_margin) continue;
-      double* j = add_row(gap_speed(gap), 0.0, -1, k, 2 * t + side);
-      std::fill(j, j + dofs, 0.0);
-      j[k] = side == 0 ? 1.0 : -1.0;
+      const std::uint64_t key = ~std::uint64_t{0} - (2 * static_cast<std::uint64_t>(t) + side);
+      add_row(gap_speed(gap), 0.0, -1, k, -1, key)[k] = side == 0 ? 1.0 : -1.0;
     }
   }
+  // A row's velocity: J u, less its free body's motion along it.
+  auto row_speed = [&](int r) {
+    double s = dot_u(&row_j_[static_cast<std::size_t>(r) * dofs], row_chain_[r], row_chain2_[r]);
+    if (row_body_[r] >= 0) {
+      const FreeBody& fb = bodies[row_body_[r]];
+      s += glm::dot(row_body_dir_[r], fb.velocity) + glm::dot(row_body_arm_[r], fb.spin);
+    }
+    return s;
+  };
+  auto apply = [&](int r, double delta) {
+    const double* w = &row_w_[static_cast<std::size_t>(r) * dofs];
+    for (int k = 0; k < dofs; ++k) u_[k] += w[k] * delta;
+    if (row_body_[r] >= 0) {
+      FreeBody& fb = bodies[row_body_[r]];
+      fb.velocity += row_body_dv_[r] * delta;
+      fb.spin += row_body_dw_[r] * delta;
+    }
+  };
   for (int r = 0; r < rows; ++r) {
     const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
     double* w = &row_w_[static_cast<std::size_t>(r) * dofs];
     std::copy(j, j + dofs, w);
     solve(w);
-    double diag = 0.0, jj = 0.0;
-    for (int k = 0; k < dofs; ++k) diag += j[k] * w[k], jj += j[k] * j[k];
+    double d = 0.0, jj = 0.0;
+    for (int k = 0; k < dofs; ++k) d += j[k] * w[k], jj += j[k] * j[k];
     // A row that barely moves anything (a fixed root's contact along a hinge axis) would take
     // an unbounded impulse: it is dropped.
-    row_diag_[r] = diag > 1e-9 * jj / largest ? diag : 0.0;
+    d = d > 1e-9 * jj / largest ? d : 0.0;
+    if (row_body_[r] >= 0) {
+      d += glm::dot(row_body_dir_[r], row_body_dv_[r]) + glm::dot(row_body_arm_[r], row_body_dw_[r]);
+    }
+    row_diag_[r] = d;
     if (row_diag_[r] == 0.0) row_lambda_[r] = 0.0;
-    for (int k = 0; k < dofs; ++k) u_[k] += w[k] * row_lambda_[r];
+    apply(r, row_lambda_[r]);
   }
   for (int it = 0; it < set.iterations && rows > 0; ++it) {
     for (int r = 0; r < rows; ++r) {
-      const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
-      const double* w = &row_w_[static_cast<std::size_t>(r) * dofs];
       if (!(row_diag_[r] > 0.0)) continue;
-      double lambda = row_lambda_[r] + (row_target_[r] - dot_u(j, row_chain_[r])) / row_diag_[r];
+      double lambda = row_lambda_[r] + (row_target_[r] - row_speed(r)) / row_diag_[r];
       if (row_normal_[r] < 0) {
         lambda = std::max(lambda, 0.0);
       } else {
@@ -466,12 +517,14 @@ void Articulation::step(double h, const ArticulationSettings& set,
       }
       const double delta = lambda - row_lambda_[r];
       row_lambda_[r] = lambda;
-      for (int k = 0; k < dofs; ++k) u_[k] += w[k] * delta;
+      apply(r, delta);
     }
   }
 
-  std::fill(warm_.begin(), warm_.end(), 0.0);
-  for (int r = 0; r < rows; ++r) warm_[row_key_[r]] = row_lambda_[r];
+  warm_next_.clear();
+  for (int r = 0; r < rows; ++r) warm_next_.emplace_back(row_key_[r], row_lambda_[r]);
+  std::sort(warm_next_.begin(), warm_next_.end());
+  warm_.swap(warm_next_);
 
   // Positions from the new velocities (semi-implicit Euler).
   if (!fixed_root_) {
@@ -482,12 +535,36 @@ void Articulation::step(double h, const ArticulationSettings& set,
   kinematics();
 }
 
+void plane_contacts(const Articulation& a, std::span<const PlaneShape> planes,
+                    std::vector<ArticulationContact>& out) {
+  const int n = a.bone_count();
+  for (std::size_t pl = 0; pl < planes.size(); ++pl) {
+    const PlaneShape& plane = planes[pl];
+    for (int b = 0; b < n; ++b) {
+      const int p = a.parent(b);
+      for (int e = p >= 0 && a.radius(p) >= a.radius(b) ? 1 : 0; e < 2; ++e) {
+        const Vec3 c = e == 0 ? a.start(b) : a.end(b);
+        ArticulationContact k;
+        k.bone = b;
+        k.normal = plane.normal;
+        k.gap = glm::dot(plane.normal, c) - plane.offset - a.radius(b);
+        k.point = c - a.radius(b) * plane.normal;
+        k.other_point = k.point - k.gap * plane.normal;
+        k.friction = plane.friction;
+        k.key = 2 * (pl * static_cast<std::size_t>(n) + b) + e;
+        out.push_back(k);
+      }
+    }
+  }
+}
+
 void Articulation::apply_impulse(int bone, const Vec3& point, const Vec3& impulse) {
   const double len = glm::length(impulse);
   if (!(len > 0.0)) return;
   composite(Vec3(0.0));
   factor();
   std::vector<double>& du = scratch_;
+  std::fill(du.begin(), du.end(), 0.0);
   point_jacobian(bone, point, impulse / len, du.data());
   solve(du.data());
   for (int k = 0; k < dof_count(); ++k) u_[k] += len * du[k];

@@ -215,8 +215,11 @@ TEST(Articulation, ALimpHumanLandsAndRestsOnTheGround) {
   const PlaneShape ground;
   double worst_sink = 0.0, landing_sink = 0.0, worst_limit = 0.0;
   const Rig& r = *h.rig;
+  std::vector<ArticulationContact> contacts;
   for (int k = 0; k < 240 * 4; ++k) {
-    h.a.step(1.0 / 240.0, ArticulationSettings{}, {}, {&ground, 1});
+    contacts.clear();
+    plane_contacts(h.a, {&ground, 1}, contacts);
+    h.a.step(1.0 / 240.0, ArticulationSettings{}, {}, contacts);
     for (int b = 0; b < h.a.bone_count(); ++b) {
       const double low = std::min(h.a.start(b).y, h.a.end(b).y) - h.a.radius(b);
       double& sink = k < 240 ? landing_sink : worst_sink;
