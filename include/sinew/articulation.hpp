@@ -55,6 +55,9 @@ struct JointDrive {
   double flex_max = std::numeric_limits<double>::infinity();
   double ext_max = std::numeric_limits<double>::infinity();
   double damping = 0.0;    // N m s/rad, >= 0, against the joint's rate, uncapped
+  // N m s/rad, >= 0, against the joint's rate while the spring is within its caps (a muscle
+  // pulling with all its strength adds none)
+  double spring_damping = 0.0;
 };
 
 struct ArticulationSettings {
@@ -62,6 +65,9 @@ struct ArticulationSettings {
   int iterations = 8;             // projected Gauss-Seidel passes over limits and contacts
   double contact_margin = 0.02;   // m: gaps narrower than this are contacts (speculative)
   double limit_margin = 0.1;      // rad: joints nearer a limit than this are held by it
+  // A joint at a limit, or passing it in the step, is held there by an implicit spring whose
+  // stiffness is this times the joint's inertia over h^2 (0: by Gauss-Seidel rows alone).
+  double limit_lock = 100.0;
   double correction = 0.2;        // share of a penetration or limit overrun undone a step
   double max_push = 1.0;          // m/s (rad/s for limits): the fastest an overrun is undone
 };
@@ -79,6 +85,7 @@ struct ArticulationContact {
   int other_bone = -1;    // a bone of the articulation, or -1
   int body = -1;          // an index into the step's free bodies, or -1
   Vec3 other_point{0.0};  // on the other bone or body, world
+  double bounce = 0.0;    // m/s: the separating speed it must leave at least (restitution)
   // Names the contact from one step to the next (its multipliers start from last step's); two
   // contacts of a step must not share one.
   std::uint64_t key = 0;
@@ -127,6 +134,11 @@ class Articulation {
     double max_torque = std::numeric_limits<double>::infinity();  // N m
   };
   void set_root_drive(const RootDrive& drive) { root_drive_ = drive; }
+  // Prescribed motion (animated bones): from the next step on, the root's pose, or a tendon's
+  // flexion, reaches the given one at each step's end exactly, whatever acts on it, and the
+  // rest of the body responds to that motion. Off again with on = false.
+  void prescribe_root(bool on, const Vec3& center = Vec3(0.0), const Quat& rotation = Quat(1, 0, 0, 0));
+  void prescribe(int tendon, bool on, double flexion = 0.0);
 
   // An impulse (N s) at a world point on bone b, taking effect at once.
   void apply_impulse(int bone, const Vec3& point, const Vec3& impulse);
@@ -210,6 +222,13 @@ class Articulation {
   // Last step's multipliers by key, sorted: contacts' (key x 3 + direction) and limits'.
   std::vector<std::pair<std::uint64_t, double>> warm_, warm_next_;
   RootDrive root_drive_;
+  std::vector<char> locked_;  // (tendons) held at a limit this step
+  // (dofs) prescribed, and the velocity that reaches the prescribed pose this step; the pose
+  std::vector<char> prescribed_;
+  std::vector<double> prescribed_u_;
+  Vec3 prescribed_x_{0.0};
+  Quat prescribed_q_{1, 0, 0, 0};
+  std::vector<double> prescribed_theta_;  // (tendons)
 };
 
 // Candidate contacts of the bones with the planes: each bone's end, and its start where its

@@ -17,6 +17,7 @@
 
 #include <glm/mat3x3.hpp>
 
+#include "sinew/articulation.hpp"
 #include "sinew/diagnostics.hpp"
 #include "sinew/math.hpp"
 #include "sinew/rig.hpp"
@@ -25,7 +26,15 @@
 
 namespace sinew {
 
+// How physical characters are solved. xpbd: each bone a rigid body, the joints held by the
+// XPBD substeps and passes below. articulated: each character one articulated body in reduced
+// coordinates (sinew/articulation.hpp), its joints exact by construction, one solve a step (the
+// substeps and passes then move projectiles and animated bones alone); several times faster. Its
+// characters do not yet touch each other or animated bones (docs/format.md, "The physics").
+enum class Solver { xpbd, articulated };
+
 struct PhysicsSettings {
+  Solver solver = Solver::xpbd;
   Vec3 gravity{0.0, -9.81, 0.0};  // m/s^2
   double step = 1.0 / 240.0;      // seconds a step() advances
   int substeps = 8;               // XPBD substeps a step
@@ -53,6 +62,10 @@ struct PhysicsSettings {
   double drive_angle = 0.05;      // rad: joint error at which a drive pulls with its full strength
   double balance_torque = 300.0;  // N m at tone 1 turning a root toward its animated rotation
   double balance_angle = 0.6;     // rad: a root turned further from it has fallen and gives up
+  // m: so has a root lower than its animated one by more (the articulated solver's balance,
+  // which turns the whole body at once, would otherwise hold a falling body's root upright as
+  // its legs fold; the xpbd solver's, on the root's body alone, gives way by itself)
+  double balance_drop = 0.25;
   double joint_damping = 2.0;     // N m s/rad against relative hinge rotation, at any tone
   // Sleeping, as in every game engine: characters and projectiles touching each other form an
   // island, and an island whose bodies have all stayed slower than sleep_speed for sleep_time
@@ -234,6 +247,7 @@ class World {
     std::vector<double> blend;             // chain weight, 1 for projectiles
     std::vector<Vec3> target_x, target_x0; // animated pose at the step's end and start
     std::vector<Quat> target_q, target_q0;
+    std::vector<char> articulated;         // moved by its character's articulation, not substeps
   };
   struct Character {
     std::unique_ptr<Skeleton> driver;
@@ -259,6 +273,15 @@ class World {
     double still_for = 0.0;             // s that every bone has been slower than sleep_speed
     State state;                        // outputs
     std::vector<BoneSegment> segments;  // (bones) world
+    // The articulated solver's (else null), and its step's drives, contacts and free bodies
+    // (projectiles: free_of their indices, free_predicted the velocities they were given).
+    std::unique_ptr<Articulation> art;
+    std::vector<JointDrive> drives;
+    std::vector<ArticulationContact> contacts;
+    std::vector<FreeBody> free;
+    std::vector<int> free_of;
+    std::vector<Vec3> free_predicted;
+    std::vector<double> flexion_before;  // (tendons) at the step's start, for a runaway
   };
 
   int add_raw_body();
@@ -269,6 +292,13 @@ class World {
   void set_targets(int c, bool start_too);
   void refresh_inverse_mass(int c);
   void write_outputs(int c);
+  // The articulated solver: its state from the character's bodies (a pose, a mode or sleep
+  // change), its step, and the bodies from it.
+  void to_articulation(int c);
+  void articulation_step(int c, double h);
+  void from_articulation(int c);
+  void articulation_contacts(int c, double h);
+  std::vector<PlaneShape> all_planes_;  // planes_ and the ground, for a step
   void substep(double h, double alpha);
   void gyroscopic(int body, double h);  // a box's spin over a substep, free of torques
   // Whether group g is slow this step (PhysicsSettings::slow_speed), from its bodies at its start.
@@ -299,6 +329,9 @@ class World {
   void contact_patch(int b, int other, const Vec3& normal, int count, const Vec3* on_b,
                      const Vec3* on_other, const double* depth, double friction);
   double flexion(int c, int t) const;
+  // Whether an articulated character's root body has fallen: turned balance_angle or more from
+  // its animated rotation, or more than balance_drop lower than its animated centre.
+  bool fallen(int root_body) const;
   // Whether tendon t's flexion lies surely (by more than 1e-6 rad) inside its limits, without
   // the arc tangent: a pass with no drive to apply needs no angle then.
   bool surely_within_limits(int c, int t) const;

@@ -152,6 +152,9 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
   a.m_.assign(static_cast<std::size_t>(dofs) * dofs, 0.0);
   a.bias_.assign(dofs, 0.0);
   a.scratch_.assign(dofs, 0.0);
+  a.prescribed_.assign(dofs, 0);
+  a.prescribed_u_.assign(dofs, 0.0);
+  a.prescribed_theta_.assign(tendons, 0.0);
   // The rest pose, standing where the rig's model units put it.
   a.root_x_ = 0.5 * (rig.bone_rest_start[0] + rig.bone_rest_end[0]) * scale;
   a.root_q_ = rig.bone_rest_frame[0];
@@ -178,6 +181,17 @@ void Articulation::set_velocity(const Vec3& root_velocity, const Vec3& root_spin
   // rates may be velocities().subspan(6) itself
   if (rates.data() != u_.data() + 6) std::copy(rates.begin(), rates.end(), u_.begin() + 6);
   kinematics();
+}
+
+void Articulation::prescribe_root(bool on, const Vec3& center, const Quat& rotation) {
+  std::fill(prescribed_.begin(), prescribed_.begin() + 6, on ? 1 : 0);
+  prescribed_x_ = center;
+  prescribed_q_ = glm::normalize(rotation);
+}
+
+void Articulation::prescribe(int tendon, bool on, double flexion) {
+  prescribed_[6 + tendon] = on ? 1 : 0;
+  prescribed_theta_[tendon] = flexion;
 }
 
 void Articulation::set_fixed_root(bool fixed) {
@@ -369,13 +383,15 @@ void Articulation::step(double h, const ArticulationSettings& set,
   // than its cap, when it pulls with the cap.
   for (int t = 0; t < static_cast<int>(drives.size()); ++t) {
     const JointDrive& d = drives[t];
-    SINEW_ASSERT(d.stiffness >= 0.0 && d.damping >= 0.0 && d.flex_max >= 0.0 && d.ext_max >= 0.0);
+    SINEW_ASSERT(d.stiffness >= 0.0 && d.damping >= 0.0 && d.spring_damping >= 0.0 &&
+                 d.flex_max >= 0.0 && d.ext_max >= 0.0);
     const int k = 6 + t;
     const double ahead = d.target - (theta_[t] + h * u_[k]);
     double stiffness = d.stiffness, torque = d.stiffness * (d.target - theta_[t]);
-    if (d.stiffness * ahead > d.flex_max) stiffness = 0.0, torque = d.flex_max;
-    if (d.stiffness * ahead < -d.ext_max) stiffness = 0.0, torque = -d.ext_max;
-    diag(k) += h * (d.damping + h * stiffness);
+    double damping = d.damping + d.spring_damping;
+    if (d.stiffness * ahead > d.flex_max) stiffness = 0.0, torque = d.flex_max, damping = d.damping;
+    if (d.stiffness * ahead < -d.ext_max) stiffness = 0.0, torque = -d.ext_max, damping = d.damping;
+    diag(k) += h * (damping + h * stiffness);
     rhs[k] += h * torque;
   }
   if (!fixed_root_) {
@@ -384,16 +400,64 @@ void Articulation::step(double h, const ArticulationSettings& set,
     const Vec3 to = d.center - root_x_;
     const Vec3 turn_to = rotation_vector(d.rotation * glm::conjugate(root_q_));
     const Vec3 w(u_[3], u_[4], u_[5]);
-    double ks = d.angular_stiffness;
+    double ks = d.angular_stiffness, kd = d.angular_damping;
     Vec3 torque = ks * turn_to;
+    // Past its cap, the turn pulls with the cap, undamped (as a drive's spring).
     const double ahead = ks * glm::length(turn_to - h * w);
-    if (ahead > d.max_torque) ks = 0.0, torque = d.max_torque * glm::normalize(turn_to - h * w);
+    if (ahead > d.max_torque) ks = kd = 0.0, torque = d.max_torque * glm::normalize(turn_to - h * w);
     for (int k = 0; k < 3; ++k) {
       diag(k) += h * (d.damping + h * d.stiffness);
       rhs[k] += h * d.stiffness * to[k];
-      diag(3 + k) += h * (d.angular_damping + h * ks);
+      diag(3 + k) += h * (kd + h * ks);
       rhs[3 + k] += h * torque[k];
     }
+  }
+  // Limits: a joint at or past a limit, or about to pass it, is held there for the step by a
+  // stiff implicit spring (its inertia times limit_lock over h^2), so that the factored M
+  // carries the limit's torque along the chain at once: projected Gauss-Seidel over a chain of
+  // limit rows, from a hand on the ground to the shoulder, converges slowly.
+  locked_.assign(tendon_count(), 0);
+  for (int t = 0; t < tendon_count() && set.limit_lock > 0.0; ++t) {
+    const int k = 6 + t;
+    if (prescribed_[k]) continue;
+    const double next = theta_[t] + h * u_[k];
+    const int side = std::min(theta_[t], next) <= lo_[t] ? 0 : std::max(theta_[t], next) >= hi_[t] ? 1 : -1;
+    if (side < 0) continue;
+    const double gap = side == 0 ? theta_[t] - lo_[t] : hi_[t] - theta_[t];
+    // The turn it is given this step: to the limit, or an overrun's share back from past it.
+    const double turn_by = gap >= 0.0 ? -gap : std::min(-set.correction * gap, set.max_push * h);
+    const double stiffness = set.limit_lock * diag(k) / (h * h);
+    diag(k) += h * h * stiffness;
+    rhs[k] += h * stiffness * (side == 0 ? turn_by : -turn_by);
+    locked_[t] = 1;
+  }
+  // Prescribed degrees of freedom take the velocity that reaches their pose; their columns of M
+  // move to the right-hand side, and their rows become the identity.
+  bool any_prescribed = false;
+  if (prescribed_[0] && !fixed_root_) {
+    const Vec3 v = (prescribed_x_ - root_x_) / h;
+    const Vec3 w = rotation_vector(prescribed_q_ * glm::conjugate(root_q_)) / h;
+    for (int k = 0; k < 3; ++k) prescribed_u_[k] = v[k], prescribed_u_[3 + k] = w[k];
+  }
+  for (int t = 0; t < tendon_count(); ++t) {
+    prescribed_u_[6 + t] = (prescribed_theta_[t] - theta_[t]) / h;
+  }
+  for (int k = 0; k < dofs; ++k) {
+    if (!prescribed_[k] || (k < 6 && fixed_root_)) continue;
+    any_prescribed = true;
+    const double up = prescribed_u_[k];
+    for (int j = 0; j < dofs; ++j) {
+      if (j == k) continue;
+      double& mjk = j > k ? m_[static_cast<std::size_t>(j) * dofs + k] : m_[static_cast<std::size_t>(k) * dofs + j];
+      rhs[j] -= mjk * up;
+      mjk = 0.0;
+    }
+  }
+  for (int k = 0; k < dofs && any_prescribed; ++k) {
+    if (!prescribed_[k] || (k < 6 && fixed_root_)) continue;
+    diag(k) = 1.0;
+    rhs[k] = prescribed_u_[k];
+    if (k >= 6) locked_[k - 6] = 1;  // no limit rows either
   }
   if (fixed_root_) std::fill(rhs.begin(), rhs.begin() + 6, 0.0);
   double largest = 0.0;  // M's largest diagonal entry: the scale of its inverse's smallest
@@ -434,20 +498,28 @@ void Articulation::step(double h, const ArticulationSettings& set,
   for (const ArticulationContact& c : contacts) {
     const int b = c.bone, o = c.other_bone;
     const FreeBody* body = c.body >= 0 ? &bodies[c.body] : nullptr;
-    // Within the margin, or closing faster than would keep it there this step.
     Vec3 rel = v_[b] + glm::cross(w_[b], c.point - x_[b]);
     if (o >= 0) rel -= v_[o] + glm::cross(w_[o], c.other_point - x_[o]);
     if (body) rel -= body->velocity + glm::cross(body->spin, c.other_point - body->center);
     const double closing = glm::dot(c.normal, rel);
-    if (c.gap + h * std::min(closing, 0.0) > set.contact_margin) continue;
+    // Within the margin, or near enough to close it this step at its speed in any direction: the
+    // other rows' impulses (a limit, another contact) may turn the point toward the surface.
+    if (c.gap - h * glm::length(rel) > set.contact_margin) continue;
     const int normal = rows, chain = chain_[b], chain2 = o >= 0 ? chain_[o] : -1;
     const Vec3 t1 = any_perpendicular(c.normal), t2 = glm::cross(c.normal, t1);
     const Vec3 dirs[3] = {c.normal, t1, t2};
     for (int d = 0; d < 3; ++d) {
-      double* j = add_row(d == 0 ? gap_speed(c.gap) : 0.0, d == 0 ? 0.0 : c.friction,
+      // A bounce when it would touch within the step.
+      const bool hits = c.bounce > 0.0 && c.gap + h * closing <= 0.0;
+      const double target = d == 0 ? (hits ? std::max(gap_speed(c.gap), c.bounce) : gap_speed(c.gap)) : 0.0;
+      double* j = add_row(target, d == 0 ? 0.0 : c.friction,
                           d == 0 ? -1 : normal, chain, chain2, 3 * c.key + d);
       point_jacobian(b, c.point, dirs[d], j);
       if (o >= 0) point_jacobian(o, c.other_point, -dirs[d], j);
+      // Prescribed motion is given: its part of the row's velocity moves to the target.
+      for (int k = 0; k < dofs && any_prescribed; ++k) {
+        if (prescribed_[k] && j[k] != 0.0) row_target_[rows - 1] -= j[k] * prescribed_u_[k], j[k] = 0.0;
+      }
       if (body && body->inv_mass > 0.0) {
         const int r = rows - 1;
         row_body_[r] = c.body;
@@ -460,6 +532,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
   }
   for (int t = 0; t < tendon_count(); ++t) {
     const int k = 6 + t;
+    if (locked_[t]) continue;
     const double next = theta_[t] + h * u_[k];
     for (int side = 0; side < 2; ++side) {
       // Within the margin now or after the free step: the contacts' pushes may turn it further.
@@ -505,8 +578,11 @@ void Articulation::step(double h, const ArticulationSettings& set,
     if (row_diag_[r] == 0.0) row_lambda_[r] = 0.0;
     apply(r, row_lambda_[r]);
   }
+  // Symmetric Gauss-Seidel: odd passes run backward, so that a push spreads both ways between
+  // the contacts (first) and the limits (after them).
   for (int it = 0; it < set.iterations && rows > 0; ++it) {
-    for (int r = 0; r < rows; ++r) {
+    for (int pass = 0; pass < rows; ++pass) {
+      const int r = it % 2 == 1 ? rows - 1 - pass : pass;
       if (!(row_diag_[r] > 0.0)) continue;
       double lambda = row_lambda_[r] + (row_target_[r] - row_speed(r)) / row_diag_[r];
       if (row_normal_[r] < 0) {
@@ -526,12 +602,17 @@ void Articulation::step(double h, const ArticulationSettings& set,
   std::sort(warm_next_.begin(), warm_next_.end());
   warm_.swap(warm_next_);
 
-  // Positions from the new velocities (semi-implicit Euler).
-  if (!fixed_root_) {
+  // Positions from the new velocities (semi-implicit Euler); prescribed ones exactly.
+  if (prescribed_[0] && !fixed_root_) {
+    root_x_ = prescribed_x_;
+    root_q_ = prescribed_q_;
+  } else if (!fixed_root_) {
     root_x_ += h * Vec3(u_[0], u_[1], u_[2]);
     turn(root_q_, h * Vec3(u_[3], u_[4], u_[5]));
   }
-  for (int t = 0; t < tendon_count(); ++t) theta_[t] += h * u_[6 + t];
+  for (int t = 0; t < tendon_count(); ++t) {
+    theta_[t] = prescribed_[6 + t] ? prescribed_theta_[t] : theta_[t] + h * u_[6 + t];
+  }
   kinematics();
 }
 

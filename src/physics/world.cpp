@@ -315,6 +315,7 @@ int World::add_raw_body() {
   B.target_x0.emplace_back(0.0);
   B.target_q.emplace_back(1, 0, 0, 0);
   B.target_q0.emplace_back(1, 0, 0, 0);
+  B.articulated.push_back(0);
   owner_.push_back(-1);
   bone_.push_back(-1);
   return static_cast<int>(B.x.size()) - 1;
@@ -395,6 +396,15 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
   auto radius = capsule_radii(r, def.radius, ch.scale);
   if (!radius) return radius.errors();
   const std::vector<BoneBody> bodies = capsule_bodies(r, ch.scale, radius.value(), settings_.density);
+  if (settings_.solver == Solver::articulated) {
+    auto art = Articulation::build(r, ch.scale, bodies);
+    if (!art) {
+      return Diagnostic{"", {}, art.errors()[0].message + " (the articulated solver needs a "
+                                                          "single tree; the xpbd solver takes any)"};
+    }
+    ch.art = std::make_unique<Articulation>(std::move(art.value()));
+    ch.drives.assign(r.tendon_count(), JointDrive{});
+  }
 
   // Torque a muscle gives at full activation: stress * cross section * a lever of a fifth of the
   // mean attachment distance (the paper's tendons have no lever at a straight joint; a fifth
@@ -442,10 +452,10 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
     b_.half_length[i] = 0.5 * r.bone_length[bone] * ch.scale;
     b_.mass[i] = body.mass;
     b_.friction[i] = settings_.ground_friction;
-    // The capsule's solid-cylinder inertia, doubled: slightly slower spins for a joint solve
-    // that converges under impacts (measured: hinges and limits within 1 degree in a 20 m/s
-    // wall slam at the default 8 x 3 passes).
-    b_.inv_inertia[i] = 1.0 / (2.0 * body.inertia);
+    // The capsule's solid-cylinder inertia, doubled for XPBD: slightly slower spins for a joint
+    // solve that converges under impacts (measured: hinges and limits within 1 degree in a
+    // 20 m/s wall slam at the default 8 x 3 passes). The articulation needs no such help.
+    b_.inv_inertia[i] = 1.0 / ((ch.art ? 1.0 : 2.0) * body.inertia);
   }
   // A short connector bone between two long ones (a ball joint split into two hinges) would
   // have a tiny inertia, and a light body between heavy ones makes Gauss-Seidel converge
@@ -456,7 +466,7 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
     const Vec3& inv = b_.inv_inertia[ch.first + bone];
     largest[bone] = 1.0 / std::min({inv.x, inv.y, inv.z});
   }
-  for (int bone = 0; bone < n; ++bone) {
+  for (int bone = 0; bone < n && !ch.art; ++bone) {
     double floor = 0.0;
     for (int other = 0; other < n; ++other) {
       if (r.bone_parent[other] == bone || r.bone_parent[bone] == other) {
@@ -529,6 +539,7 @@ void World::reset_pose(int c) {
     b_.w[i] = Vec3(0.0);
   }
   refresh_inverse_mass(c);
+  to_articulation(c);
   write_outputs(c);
 }
 
@@ -539,6 +550,7 @@ void World::refresh_inverse_mass(int c) {
     const bool dynamic = C.mode == Mode::physics && C.weight[bone] > 0.0 && !C.asleep;
     b_.inv_mass[i] = dynamic ? 1.0 / b_.mass[i] : 0.0;
     b_.blend[i] = C.mode == Mode::physics ? C.weight[bone] : 0.0;
+    b_.articulated[i] = C.art && C.mode == Mode::physics ? 1 : 0;
     refresh_inertia(i);
   }
 }
@@ -569,6 +581,7 @@ void World::set_mode(int c, Mode mode) {
   if (C.asleep) wake_island(C.first);
   C.still_for = 0.0;
   refresh_inverse_mass(c);
+  to_articulation(c);
 }
 
 Status World::set_tone(int c, double value, double seconds) {
@@ -620,6 +633,11 @@ Status World::apply_impulse(int c, int bone, const Vec3& point, const Vec3& impu
   C.still_for = 0.0;
   const int i = C.first + bone;
   if (b_.inv_mass[i] == 0.0) return {};
+  if (b_.articulated[i]) {
+    C.art->apply_impulse(bone, point, impulse);
+    from_articulation(c);
+    return {};
+  }
   b_.v[i] += impulse * b_.inv_mass[i];
   b_.w[i] += inv_inertia_times(i, glm::cross(point - b_.x[i], impulse));
   return {};
@@ -805,6 +823,13 @@ void World::solve_character(int c, double h, bool springs, bool backward) {
   }
 }
 
+bool World::fallen(int i) const {
+  const Vec3 err = rotation_vector(b_.target_q[i] * glm::conjugate(b_.q[i]));
+  const double g = glm::length(settings_.gravity);
+  const double drop = g > 0.0 ? glm::dot(b_.x[i] - b_.target_x[i], settings_.gravity / g) : 0.0;
+  return glm::length(err) >= settings_.balance_angle || drop > settings_.balance_drop;
+}
+
 void World::contact(int b, const Vec3& point, const Vec3& normal, double depth, double friction,
                     int other, const Vec3& other_point) {
   const Vec3 rb = point - b_.x[b];
@@ -860,7 +885,7 @@ void World::solve_contacts(int pass) {
   for (int i = 0; i < count; ++i) {
     const int kind = b_.shape[i];
     const double rad = b_.radius[i];
-    const bool moving = b_.inv_mass[i] > 0.0;
+    const bool moving = b_.inv_mass[i] > 0.0 && !b_.articulated[i];
     if (!moving || pass >= group_passes_[group_of_[i]]) continue;
     const double mu_self = b_.friction[i];
     // Probe points: a capsule's two end centres, a sphere's centre, a box's corners.
@@ -977,6 +1002,9 @@ void World::solve_contacts(int pass) {
   };
   for (int g = 0; g < groups; ++g) {
     const int g0 = group_first_[g], g1 = g0 + group_count_[g];
+    // An articulated character's own contacts and those with projectiles are its articulation's
+    // rows (articulation_contacts); with another articulated or an animated character, none yet.
+    if (b_.articulated[g0]) continue;
     if (settings_.self_collision && owner_[g0] >= 0 && pass < group_passes_[g]) {
       const Character& C = chars_[owner_[g0]];
       const std::size_t n = C.weight.size();
@@ -989,7 +1017,7 @@ void World::solve_contacts(int pass) {
       }
     }
     for (int h = g + 1; h < groups; ++h) {
-      if (pass >= std::max(group_passes_[g], group_passes_[h])) continue;
+      if (pass >= std::max(group_passes_[g], group_passes_[h]) || b_.articulated[group_first_[h]]) continue;
       if (!overlap(group_lo_[g], group_hi_[g], group_lo_[h], group_hi_[h])) continue;
       const int h0 = group_first_[h], h1 = h0 + group_count_[h];
       for (int i = g0; i < g1; ++i) {
@@ -1027,6 +1055,7 @@ void World::set_group_asleep(int g, bool asleep) {
       for (int bone = 0; bone < group_count_[g]; ++bone) b_.v[first + bone] = b_.w[first + bone] = Vec3(0.0);
     }
     refresh_inverse_mass(c);
+    to_articulation(c);
   } else {
     proj_asleep_[bone_[first]] = asleep ? 1 : 0;
     proj_still_[bone_[first]] = 0.0;
@@ -1251,6 +1280,7 @@ void World::contact_velocities(double h) {
 void World::damp(double h) {
   for (int c = 0; c < character_count(); ++c) {
     const Character& C = chars_[c];
+    if (C.art) continue;  // its drives damp in its articulation
     const Rig& r = C.driver->rig();
     for (int t = 0; t < r.tendon_count(); ++t) {
       const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
@@ -1300,6 +1330,7 @@ void World::substep(double h, double s) {
   for (int i = 0; i < count; ++i) {
     b_.x_prev[i] = b_.x[i];
     b_.q_prev[i] = b_.q[i];
+    if (b_.articulated[i]) continue;  // stepped by its articulation
     if (b_.inv_mass[i] > 0.0) {
       b_.v[i] += h * settings_.gravity;
       b_.x[i] += h * b_.v[i];
@@ -1318,18 +1349,20 @@ void World::substep(double h, double s) {
     solve_contacts(it);
     for (int c = 0; c < character_count(); ++c) {
       const int passes = group_passes_[group_of_[chars_[c].first]];
-      if (chars_[c].mode == Mode::physics && it < passes) {
+      if (chars_[c].mode == Mode::physics && !chars_[c].art && it < passes) {
         solve_character(c, h, it == 0, (passes - 1 - it) % 2 == 1);
       }
     }
   }
   for (int i = 0; i < count; ++i) {
+    if (b_.articulated[i]) continue;
     b_.v[i] = (b_.x[i] - b_.x_prev[i]) / h;
     b_.w[i] = turn_rate(b_.q[i] * glm::conjugate(b_.q_prev[i])) / h;
   }
   contact_velocities(h);
   damp(h);
   for (int i = 0; i < count; ++i) {
+    if (b_.articulated[i]) continue;
     if (!finite(b_.x[i]) || !finite(b_.v[i]) || !finite(b_.w[i]) ||
         !std::isfinite(b_.q[i].w)) {
       b_.x[i] = b_.x_prev[i];
@@ -1356,6 +1389,7 @@ bool World::slow_group(int g, double dt) const {
   // Near rest (every bone slower than twice the sleep speed), a character takes every pass, so
   // that it settles and sleeps: with one, a small spin can linger in a joint for good.
   const int first = group_first_[g];
+  if (b_.articulated[first]) return true;  // no passes of its own
   bool settling = settings_.sleep_speed > 0.0 && owner_[first] >= 0 &&
                   chars_[owner_[first]].mode == Mode::physics;
   bool awake = false;
@@ -1440,10 +1474,34 @@ Status World::step() {
     passes_ = std::max(passes_, group_passes_[g]);
   }
   for (std::size_t g = 0; g < island_root_.size(); ++g) island_root_[g] = static_cast<int>(g);
+  stepping_ = true;
+  // Articulated characters first, pushing the projectiles they touch, which the substeps then
+  // move; those are skipped when nothing else moves (every body articulated, or asleep).
+  for (int c = 0; c < character_count(); ++c) {
+    Character& C = chars_[c];
+    if (!C.art || C.mode != Mode::physics) continue;
+    // A sleeping one wakes when an awake projectile comes near (the substeps do not see it).
+    for (std::size_t p = 0; p < proj_.size() && C.asleep; ++p) {
+      const int j = proj_[p];
+      if (proj_asleep_[p]) continue;
+      const double reach = (b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j]) +
+                           dt * glm::length(b_.v[j]) + ArticulationSettings{}.contact_margin;
+      for (int bone = 0; bone < C.art->bone_count() && C.asleep; ++bone) {
+        const Vec3 e0 = C.art->start(bone), e1 = C.art->end(bone);
+        const Vec3 on = e0 + segment_param(e0, e1, b_.x[j]) * (e1 - e0);
+        if (glm::length(on - b_.x[j]) < reach + C.art->radius(bone)) wake_island(C.first);
+      }
+    }
+    if (!C.asleep) articulation_step(c, dt);
+  }
+  bool substeps = false;
+  for (std::size_t i = 0; i < b_.x.size(); ++i) {
+    substeps = substeps || (!b_.articulated[i] && !sleeping(static_cast<int>(i)) &&
+                            (b_.inv_mass[i] > 0.0 || owner_[i] >= 0));
+  }
   const int n = settings_.substeps;
   const double h = dt / n;
-  stepping_ = true;
-  for (int k = 1; k <= n; ++k) substep(h, static_cast<double>(k) / n);
+  for (int k = 1; k <= n && substeps; ++k) substep(h, static_cast<double>(k) / n);
   stepping_ = false;
   ++steps_;
   for (int c = 0; c < character_count(); ++c) {
@@ -1492,6 +1550,251 @@ void World::write_outputs(int c) {
     s.rotation[bone] = glm::normalize(b_.q[i] * glm::conjugate(r.bone_rest_frame[bone]));
   }
   for (int t = 0; t < r.tendon_count(); ++t) s.flexion[t] = flexion(c, t);
+}
+
+void World::to_articulation(int c) {
+  Character& C = chars_[c];
+  if (!C.art) return;
+  const Rig& r = C.driver->rig();
+  const int i = C.first;
+  std::vector<double> flex(r.tendon_count()), rates(r.tendon_count());
+  for (int t = 0; t < r.tendon_count(); ++t) {
+    flex[t] = flexion(c, t);
+    const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
+    rates[t] = glm::dot(b_.w[e] - b_.w[p], b_.q[p] * C.axis_start[t]);
+  }
+  C.art->set_pose(b_.x[i], b_.q[i], flex);
+  C.art->set_velocity(b_.v[i], b_.w[i], rates);
+  from_articulation(c);  // the bodies as the articulation holds them: joined exactly
+}
+
+void World::from_articulation(int c) {
+  Character& C = chars_[c];
+  const Articulation& a = *C.art;
+  for (int bone = 0; bone < a.bone_count(); ++bone) {
+    const int i = C.first + bone;
+    b_.x[i] = a.center(bone);
+    b_.q[i] = a.rotation(bone);
+    b_.v[i] = a.velocity(bone);
+    b_.w[i] = a.spin(bone);
+    refresh_inertia(i);
+  }
+}
+
+void World::articulation_contacts(int c, double h) {
+  Character& C = chars_[c];
+  const Articulation& a = *C.art;
+  const int n = a.bone_count();
+  C.contacts.clear();
+  C.free.clear();
+  C.free_of.clear();
+  C.free_predicted.clear();
+  const double margin = ArticulationSettings{}.contact_margin;
+  const double gravity = glm::length(settings_.gravity);
+  const double mu_self = settings_.ground_friction;
+  // Candidates: gaps that the bodies' speeds might close this step (twice over, for safety).
+  auto fast = [&](int i) {
+    return glm::length(b_.v[i]) + glm::length(b_.w[i]) * (b_.half_length[i] + b_.radius[i]);
+  };
+  std::uint64_t base = 0;
+  all_planes_.assign(planes_.begin(), planes_.end());
+  if (settings_.ground) {
+    all_planes_.push_back({Vec3(0, 1, 0), settings_.ground_height, settings_.ground_friction});
+  }
+  for (PlaneShape& p : all_planes_) p.friction = std::sqrt(p.friction * mu_self);
+  plane_contacts(a, all_planes_, C.contacts);
+  base += 2 * all_planes_.size() * static_cast<std::size_t>(n);
+  for (int bone = 0; bone < n; ++bone) {
+    const int i = C.first + bone;
+    const double rad = a.radius(bone);
+    const Vec3 e0 = a.start(bone), e1 = a.end(bone);
+    const double slack = margin + 2.0 * h * (fast(i) + h * gravity);
+    auto add = [&](const Vec3& on_bone, const Vec3& normal, double gap, double friction,
+                   const Vec3& other_point, std::uint64_t key) {
+      ArticulationContact k;
+      k.bone = bone;
+      k.point = on_bone - normal * rad;
+      k.normal = normal;
+      k.gap = gap;
+      k.friction = friction;
+      k.other_point = other_point;
+      k.key = key;
+      C.contacts.push_back(k);
+      return &C.contacts.back();
+    };
+    for (std::size_t x = 0; x < boxes_.size(); ++x) {
+      const BoxShape& X = boxes_[x];
+      const Vec3 probes[3] = {e0, e1, segment_near_box(e0, e1, X.center, X.rotation, X.half)};
+      for (int k = 0; k < 3; ++k) {
+        const BoxHit bh = box_point(X.center, X.rotation, X.half, probes[k]);
+        if (bh.distance - rad > slack) continue;
+        add(probes[k], bh.normal, bh.distance - rad, std::sqrt(X.friction * mu_self), bh.surface,
+            base + 3 * (x * n + bone) + k);
+      }
+    }
+    std::uint64_t next = base + 3 * boxes_.size() * static_cast<std::size_t>(n);
+    for (std::size_t k = 0; k < spheres_.size(); ++k) {
+      const SphereShape& S = spheres_[k];
+      const Vec3 on = e0 + segment_param(e0, e1, S.center) * (e1 - e0);
+      const Vec3 d = on - S.center;
+      const double len = glm::length(d);
+      if (!(len > kTiny) || len - rad - S.radius > slack) continue;
+      add(on, d / len, len - rad - S.radius, std::sqrt(S.friction * mu_self),
+          S.center + d / len * S.radius, next + k * n + bone);
+    }
+    next += spheres_.size() * static_cast<std::size_t>(n);
+    for (std::size_t p = 0; p < proj_.size(); ++p) {
+      const int j = proj_[p];
+      const double reach_j = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j];
+      const double slack_j = slack + 2.0 * h * (fast(j) + h * gravity);
+      // Broad phase: the projectile's bounding sphere against the bone's.
+      if (glm::length(b_.x[j] - a.center(bone)) > reach_j + rad + b_.half_length[i] + slack_j) continue;
+      Vec3 on, normal, surface;
+      double gap;
+      if (b_.shape[j] == kBox) {
+        on = segment_near_box(e0, e1, b_.x[j], b_.q[j], b_.half[j]);
+        const BoxHit bh = box_point(b_.x[j], b_.q[j], b_.half[j], on);
+        normal = bh.normal, surface = bh.surface, gap = bh.distance - rad;
+      } else {
+        on = e0 + segment_param(e0, e1, b_.x[j]) * (e1 - e0);
+        const Vec3 d = on - b_.x[j];
+        const double len = glm::length(d);
+        if (!(len > kTiny)) continue;
+        normal = d / len, surface = b_.x[j] + normal * b_.radius[j], gap = len - rad - b_.radius[j];
+      }
+      if (gap > slack_j) continue;
+      // A touch wakes a sleeping projectile before it is solved, and joins the two's islands.
+      if (gap <= margin) {
+        if (sleeping(j)) wake_island(j);
+        island_unite(group_of_[C.first], group_of_[j]);
+      }
+      int f = 0;
+      while (f < static_cast<int>(C.free_of.size()) && C.free_of[f] != static_cast<int>(p)) ++f;
+      if (f == static_cast<int>(C.free_of.size())) {
+        const Vec3 predicted = b_.v[j] + (b_.inv_mass[j] > 0.0 ? h * settings_.gravity : Vec3(0.0));
+        C.free.push_back({b_.x[j], predicted, b_.w[j], b_.inv_mass[j], b_.inv_inertia_world[j]});
+        C.free_of.push_back(static_cast<int>(p));
+        C.free_predicted.push_back(predicted);
+      }
+      ArticulationContact* k = add(on, normal, gap, std::sqrt(b_.friction[j] * mu_self), surface,
+                                   next + p * n + bone);
+      k->body = f;
+      // Restitution, as between bodies (bounce()): the projectile's, of a fast enough approach.
+      const Vec3 rel = a.velocity(bone) + glm::cross(a.spin(bone), k->point - a.center(bone)) -
+                       (C.free[f].velocity + glm::cross(b_.w[j], surface - b_.x[j]));
+      const double approach = glm::dot(rel, normal);
+      if (b_.restitution[j] > 0.0 && approach < -settings_.bounce_speed) {
+        k->bounce = -b_.restitution[j] * approach;
+      }
+    }
+    next += proj_.size() * static_cast<std::size_t>(n);
+    if (!settings_.self_collision) continue;
+    for (int other = bone + 1; other < n; ++other) {
+      if (C.no_collide[static_cast<std::size_t>(bone) * n + other]) continue;
+      Vec3 c1, c2;
+      segments_closest(e0, e1, a.start(other), a.end(other), c1, c2);
+      const Vec3 d = c1 - c2;
+      const double len = glm::length(d);
+      const double gap = len - rad - a.radius(other);
+      if (!(len > kTiny) || gap > slack + 2.0 * h * fast(C.first + other)) continue;
+      ArticulationContact* k = add(c1, d / len, gap, mu_self, c2 + d / len * a.radius(other),
+                                   next + static_cast<std::size_t>(bone) * n + other);
+      k->other_bone = other;
+    }
+  }
+}
+
+void World::articulation_step(int c, double h) {
+  Character& C = chars_[c];
+  Articulation& a = *C.art;
+  const Rig& r = C.driver->rig();
+  const State& s = C.driver->state();
+  // The muscles: a spring toward the driver's angle, as strong as they are each way, damped by
+  // the joint's friction and, short of their full strength, the muscles' own damping (a
+  // twentieth of a second at their stiffness, as the xpbd solver's). A partly animated chain (weight below 1) is pulled toward its clip as well,
+  // with the xpbd solver's stiffness, (1 - weight) / weight x 1e4 N m/rad, however strong its
+  // muscles.
+  for (int t = 0; t < r.tendon_count(); ++t) {
+    JointDrive& d = C.drives[t];
+    const double k = std::max(C.drive_flex[t], C.drive_ext[t]) / settings_.drive_angle;
+    d.target = s.flexion[t];
+    d.stiffness = k;
+    d.flex_max = C.drive_flex[t];
+    d.ext_max = C.drive_ext[t];
+    d.damping = settings_.joint_damping;
+    d.spring_damping = 0.05 * k;
+    const double w = C.weight[r.tendon_end[t]];
+    a.prescribe(t, w == 0.0, s.flexion[t]);  // animated: the clip's angle, exactly
+    if (w > 0.0 && w < 1.0) {
+      const double animated = (1.0 - w) / std::max(w, 1e-3) * 1e4;
+      d.stiffness += animated;
+      d.spring_damping += 0.05 * animated;
+      d.flex_max = d.ext_max = std::numeric_limits<double>::infinity();
+    }
+  }
+  // The root: balance (the xpbd solver's "hand of god", a torque of at most tone x
+  // balance_torque toward the animated root's rotation, given up once fallen), or a
+  // partly animated root's pull toward its clip.
+  Articulation::RootDrive root;
+  const int i0 = C.first;
+  root.center = b_.target_x[i0];
+  root.rotation = b_.target_q[i0];
+  const double w0 = C.weight[0];
+  const double tau = C.tone * settings_.balance_torque;
+  a.prescribe_root(w0 == 0.0, root.center, root.rotation);
+  if (w0 > 0.0 && w0 < 1.0) {
+    const double animated = (1.0 - w0) / std::max(w0, 1e-3) * 1e4 * r.bone_count();
+    root.stiffness = root.angular_stiffness = animated;
+    root.damping = root.angular_damping = 0.05 * animated;
+  } else if (tau > 0.0 && !fallen(i0)) {
+    root.angular_stiffness = tau / settings_.drive_angle;
+    root.angular_damping = 0.05 * root.angular_stiffness;
+    root.max_torque = tau;
+  }
+  a.set_root_drive(root);
+  articulation_contacts(c, h);
+  ArticulationSettings set;
+  set.gravity = settings_.gravity;
+  // The state before, for a step that runs away.
+  const Vec3 x0 = b_.x[i0];
+  const Quat q0 = b_.q[i0];
+  std::vector<double>& before = C.flexion_before;
+  before.resize(r.tendon_count());
+  for (int t = 0; t < r.tendon_count(); ++t) before[t] = a.flexion(t);
+  for (int bone = 0; bone < a.bone_count(); ++bone) {
+    b_.x_prev[C.first + bone] = b_.x[C.first + bone];
+    b_.q_prev[C.first + bone] = b_.q[C.first + bone];
+  }
+  a.step(h, set, C.drives, C.contacts, C.free);
+  // Runaways: a non-finite step is undone and stopped; a bone faster than max_speed (or
+  // spinning faster than 1000 rad/s) slows the whole body by the same factor.
+  bool ok = true;
+  double factor = 1.0;
+  for (int bone = 0; bone < a.bone_count(); ++bone) {
+    const Vec3 v = a.velocity(bone), w = a.spin(bone), x = a.center(bone);
+    if (!finite(v) || !finite(w) || !finite(x)) ok = false;
+    const double speed = glm::length(v), spin = glm::length(w);
+    if (speed > settings_.max_speed) factor = std::min(factor, settings_.max_speed / speed);
+    if (spin > 1000.0) factor = std::min(factor, 1000.0 / spin);
+  }
+  if (!ok) {
+    const std::vector<double> still(r.tendon_count(), 0.0);
+    a.set_pose(x0, q0, before);
+    a.set_velocity(Vec3(0.0), Vec3(0.0), still);
+  } else if (factor < 1.0) {
+    std::vector<double> rates(a.velocities().begin() + 6, a.velocities().end());
+    for (double& u : rates) u *= factor;
+    const std::span<const double> u = a.velocities();
+    a.set_velocity(factor * Vec3(u[0], u[1], u[2]), factor * Vec3(u[3], u[4], u[5]), rates);
+  }
+  if ((!ok || factor < 1.0) && runaway_body_ < 0) runaway_body_ = C.first;
+  from_articulation(c);
+  for (std::size_t f = 0; f < C.free.size(); ++f) {
+    const int j = proj_[C.free_of[f]];
+    if (b_.inv_mass[j] == 0.0) continue;
+    b_.v[j] += C.free[f].velocity - C.free_predicted[f];
+    b_.w[j] = C.free[f].spin;
+  }
 }
 
 const State& World::character_state(int c) const { return chars_.at(c).state; }
