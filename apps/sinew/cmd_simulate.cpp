@@ -14,7 +14,7 @@ namespace sinew::cli {
 namespace {
 
 struct SimulateArgs {
-  std::string scene, time, fps;
+  std::string scene, time, fps, solver;
   bool hash = false;
   CLI::App* cmd = nullptr;
 };
@@ -99,7 +99,13 @@ int run_simulate(const SimulateArgs& a) {
   const double fps = a.cmd->count("--fps") > 0 ? number_arg("--fps", a.fps, 1.0, 1e5) : 0.0;
   const bool timed = a.cmd->count("--time") > 0;
   const double given = timed ? number_arg("--time", a.time, 0.0, 3600.0) : 0.0;
-  Result<std::unique_ptr<Scene>> loaded = load_scene(a.scene, fps);
+  std::optional<Solver> solver;
+  if (a.solver == "xpbd") solver = Solver::xpbd;
+  if (a.solver == "articulated") solver = Solver::articulated;
+  if (!a.solver.empty() && !solver) {
+    throw UsageError("--solver must be xpbd or articulated, not '" + a.solver + "'");
+  }
+  Result<std::unique_ptr<Scene>> loaded = load_scene(a.scene, fps, solver);
   if (!loaded) throw InputError(loaded.errors());
   Scene& scene = *loaded.value();
   const double t = timed ? given : scene.duration;
@@ -141,6 +147,10 @@ Runner add_simulate(CLI::App& app) {
       ->type_name("T");
   cmd->add_option("--fps", a->fps, "Physics steps a second, in [1, 100000]; default: the scene's rate")
       ->type_name("F");
+  cmd->add_option("--solver", a->solver,
+                  "Character solver, xpbd or articulated (docs/format.md, \"The physics\"); default: "
+                  "the scene's")
+      ->type_name("S");
   cmd->add_flag("--hash", a->hash, "Print a hash of the final state instead of the JSON");
   return [a] { return run_simulate(*a); };
 }

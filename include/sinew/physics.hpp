@@ -282,6 +282,7 @@ class World {
     std::vector<int> free_of;
     std::vector<Vec3> free_predicted;
     std::vector<double> flexion_before;  // (tendons) at the step's start, for a runaway
+    std::vector<double> rates;           // (tendons) scratch
   };
 
   int add_raw_body();

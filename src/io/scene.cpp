@@ -439,7 +439,8 @@ struct Builder {
 }  // namespace
 
 Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::string& source,
-                                           const std::string& base_dir, double rate) {
+                                           const std::string& base_dir, double rate,
+                                           std::optional<Solver> solver) {
   Errors errors{source, {}};
   Reader r(text, errors);
   pugi::xml_node root = r.parse();
@@ -448,7 +449,7 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
   // First the world's settings, which the world is built with.
   PhysicsSettings set;
   Element top(r, root, {"name", "version", "duration", "rate", "substeps", "iterations",
-                        "min_iterations", "slow_speed", "self_collision"});
+                        "min_iterations", "slow_speed", "self_collision", "solver"});
   const std::string name = top.text("name", false);
   if (pugi::xml_attribute v = root.attribute("version"); v && std::strcmp(v.value(), "1") != 0) {
     top.error(r.value_loc(v), "version=\"" + std::string(v.value()) + "\" is not supported; this sinew reads version=\"1\"");
@@ -474,6 +475,8 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
   set.iterations = static_cast<int>(iterations);
   set.min_iterations = static_cast<int>(min_iterations);
   set.self_collision = top.flag("self_collision", false);
+  set.solver = top.choice("solver", {"xpbd", "articulated"}, 0) == 0 ? Solver::xpbd : Solver::articulated;
+  if (solver) set.solver = *solver;
   for (pugi::xml_node n : root.children()) {
     if (n.type() != pugi::node_element) continue;
     const std::string tag = n.name();
@@ -535,10 +538,12 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
   return std::move(b.scene);
 }
 
-Result<std::unique_ptr<Scene>> load_scene(const std::string& path, double rate) {
+Result<std::unique_ptr<Scene>> load_scene(const std::string& path, double rate,
+                                          std::optional<Solver> solver) {
   Result<std::string> text = read_text_file(path);
   if (!text) return text.errors();
-  return parse_scene(text.value(), path, std::filesystem::path(path).parent_path().string(), rate);
+  return parse_scene(text.value(), path, std::filesystem::path(path).parent_path().string(), rate,
+                     solver);
 }
 
 Status advance_scene(Scene& scene, double t) {

@@ -481,7 +481,7 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
   add_group(C.first, n);
 
   // Bone pairs that never collide with each other: joined, siblings at one joint, or touching
-  // in the rest pose (their capsules were built overlapping).
+  // in the rest pose (their capsules were built overlapping or touching).
   C.no_collide.assign(static_cast<std::size_t>(n) * n, 0);
   reset_pose(c);
   for (int i = 0; i < n; ++i) {
@@ -494,7 +494,11 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
         const Vec3 ai = bone_axis_world(bi) * b_.half_length[bi];
         const Vec3 aj = bone_axis_world(bj) * b_.half_length[bj];
         segments_closest(b_.x[bi] - ai, b_.x[bi] + ai, b_.x[bj] - aj, b_.x[bj] + aj, c1, c2);
-        skip = glm::length(c1 - c2) < b_.radius[bi] + b_.radius[bj];
+        // Touching counts to within the articulated solver's contact margin: a pair that
+        // touches at rest through a short bone between them (the pelvis and the chest about the
+        // spine) can move apart along their normal only to second order, and a contact there
+        // would ask for unbounded joint speeds.
+        skip = glm::length(c1 - c2) < b_.radius[bi] + b_.radius[bj] + ArticulationSettings{}.contact_margin;
       }
       C.no_collide[static_cast<std::size_t>(i) * n + j] = skip ? 1 : 0;
     }
@@ -1557,7 +1561,10 @@ void World::to_articulation(int c) {
   if (!C.art) return;
   const Rig& r = C.driver->rig();
   const int i = C.first;
-  std::vector<double> flex(r.tendon_count()), rates(r.tendon_count());
+  std::vector<double>& flex = C.flexion_before;  // scratch, so that a switch allocates nothing
+  std::vector<double>& rates = C.rates;
+  flex.resize(r.tendon_count());
+  rates.resize(r.tendon_count());
   for (int t = 0; t < r.tendon_count(); ++t) {
     flex[t] = flexion(c, t);
     const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
@@ -1565,7 +1572,12 @@ void World::to_articulation(int c) {
   }
   C.art->set_pose(b_.x[i], b_.q[i], flex);
   C.art->set_velocity(b_.v[i], b_.w[i], rates);
-  from_articulation(c);  // the bodies as the articulation holds them: joined exactly
+  // The bodies' velocities as the articulation holds them (the joints' share of the motion);
+  // their poses stay, equal to its own to rounding, so that a switch does not move a bone.
+  for (int bone = 0; bone < C.art->bone_count(); ++bone) {
+    b_.v[C.first + bone] = C.art->velocity(bone);
+    b_.w[C.first + bone] = C.art->spin(bone);
+  }
 }
 
 void World::from_articulation(int c) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "sinew/physics.hpp"
+#include "solver_util.hpp"
 #include "test_util.hpp"
 
 namespace {
@@ -50,7 +51,7 @@ namespace sinew {
 namespace {
 
 TEST(PhysicsAllocation, StepsAllocateNothing) {
-  World w;
+  World w{test::physics_settings()};
   w.add_box({Vec3(0, 0.5, 1.0), Quat(1, 0, 0, 0), Vec3(1, 0.5, 0.2), 0.8});
   CharacterDef def;
   def.tone = 0.5;

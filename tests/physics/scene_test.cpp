@@ -6,13 +6,14 @@
 
 #include "sinew/scene.hpp"
 #include "box_util.hpp"
+#include "solver_util.hpp"
 #include "test_util.hpp"
 
 namespace sinew {
 namespace {
 
 std::unique_ptr<Scene> bundled(const std::string& name) {
-  Result<std::unique_ptr<Scene>> s = load_scene(test::models_dir() + "/scenes/" + name + ".xml");
+  Result<std::unique_ptr<Scene>> s = load_scene(test::models_dir() + "/scenes/" + name + ".xml", 0.0, test::kSolver);
   if (!s) {
     ADD_FAILURE() << format(s.errors().front());
     return nullptr;

@@ -8,6 +8,7 @@
 #include "sinew/physics.hpp"
 #include "sinew/xml.hpp"
 #include "box_util.hpp"
+#include "solver_util.hpp"
 #include "test_util.hpp"
 
 namespace sinew {
@@ -26,7 +27,7 @@ const char* kStickXml = R"(<skeleton name="stick" version="1">
 
 // No ground and no gravity: bodies in free space.
 PhysicsSettings free_space() {
-  PhysicsSettings s;
+  PhysicsSettings s = test::physics_settings();
   s.ground = false;
   s.gravity = Vec3(0.0);
   return s;
@@ -78,7 +79,7 @@ TEST(PhysicsWorld, ABonesRadiusAttributeIsItsCapsule) {
   ASSERT_NE(thick, nullptr);
   EXPECT_EQ(thick->bone_radius[0], 0.2);
   for (const double scene_radius : {0.0, 0.08}) {
-    World w;
+    World w{test::physics_settings()};
     CharacterDef def;
     def.body.translation = Vec3(0, 0.3, 0);
     if (scene_radius > 0) def.radius = {scene_radius};
@@ -88,13 +89,13 @@ TEST(PhysicsWorld, ABonesRadiusAttributeIsItsCapsule) {
     for (int k = 0; k < 240 * 2; ++k) ASSERT_TRUE(w.step().ok());
     EXPECT_NEAR(w.bone_center(c, 0).y, expected, 1e-3);  // resting on its capsule
   }
-  World w;
+  World w{test::physics_settings()};
   const int c = w.add_character(rig_from(kStickXml), CharacterDef{}).value();
   EXPECT_EQ(w.bone_radius(c, 0), 0.05);  // no muscles, no attribute: the default
 }
 
 TEST(PhysicsWorld, FreeFallMatchesHalfGTSquared) {
-  PhysicsSettings set;
+  PhysicsSettings set = test::physics_settings();
   set.ground = false;
   World w(set);
   CharacterDef def;
@@ -110,7 +111,7 @@ TEST(PhysicsWorld, FreeFallMatchesHalfGTSquared) {
 }
 
 TEST(PhysicsWorld, BodyOnTheGroundComesToRest) {
-  World w;
+  World w{test::physics_settings()};
   CharacterDef def;
   def.body.translation = Vec3(0, 0.06, 0);  // 1 cm above the ground (radius 0.05)
   const int c = w.add_character(rig_from(kStickXml), def).value();
@@ -130,7 +131,7 @@ TEST(PhysicsWorld, BodyOnTheGroundComesToRest) {
 }
 
 TEST(PhysicsWorld, LimpHumanCollapsesAndComesToRest) {
-  World w;
+  World w{test::physics_settings()};
   CharacterDef def;
   def.tone = 0.0;  // dead: it crumples from standing
   def.body.translation = Vec3(0, 0.03, 0);
@@ -190,7 +191,7 @@ int standing_human(World& w, double tone = 1.0, double x = 0.0) {
 }
 
 TEST(PhysicsWorld, BonesStayRigidAndJointsHoldInATwentyMetreASecondImpact) {
-  World w;
+  World w{test::physics_settings()};
   const int c = standing_human(w);
   BodyDef ball;
   ball.radius = 0.1;
@@ -220,7 +221,7 @@ TEST(PhysicsWorld, BonesStayRigidAndJointsHoldInATwentyMetreASecondImpact) {
 }
 
 TEST(PhysicsWorld, JointLimitsAndHingesHoldInAWallSlam) {
-  World w;
+  World w{test::physics_settings()};
   w.add_box({Vec3(0, 1.5, 1.2), Quat(1, 0, 0, 0), Vec3(2, 1.5, 0.2), 0.8});
   CharacterDef def;
   def.tone = 0.2;
@@ -248,13 +249,13 @@ TEST(PhysicsWorld, JointLimitsAndHingesHoldInAWallSlam) {
 // The paper's arm hanging from a fixed shoulder (its root animated), the biceps holding the
 // elbow at the given command; returns the elbow's error from the commanded angle after 1 s.
 PhysicsSettings no_ground() {
-  PhysicsSettings s;
+  PhysicsSettings s = test::physics_settings();
   s.ground = false;
   return s;
 }
 
 struct HangingArm {
-  World w;
+  World w{test::physics_settings()};
   int c = -1;
   explicit HangingArm(double tone, const PhysicsSettings& set = no_ground()) : w(set) {
     CharacterDef def;
@@ -314,7 +315,7 @@ TEST(PhysicsMuscles, ToneFadesLinearlyToDeath) {
 }
 
 TEST(PhysicsModes, SwitchingToPhysicsKeepsPositionsAndVelocities) {
-  World w;
+  World w{test::physics_settings()};
   CharacterDef def;
   def.mode = Mode::kinematic;
   def.velocity = Vec3(2.0, 0.0, 0.0);  // walking sideways through the air, say
@@ -341,7 +342,7 @@ TEST(PhysicsModes, SwitchingToPhysicsKeepsPositionsAndVelocities) {
 }
 
 TEST(PhysicsModes, ChainWeightAnimatesTheBodyWhileOneArmIsPhysical) {
-  World w;
+  World w{test::physics_settings()};
   CharacterDef def;
   def.tone = 0.0;
   def.body.translation = Vec3(0, 0.5, 0);
@@ -364,7 +365,7 @@ TEST(PhysicsModes, ChainWeightAnimatesTheBodyWhileOneArmIsPhysical) {
 // One scripted run: a human thrown at a wall with a ball flying at it, switched from kinematic
 // to physics and with its tone faded on fixed steps.
 std::uint64_t scripted_run(int switch_step) {
-  World w;
+  World w{test::physics_settings()};
   w.add_box({Vec3(0, 1.5, 1.5), Quat(1, 0, 0, 0), Vec3(2, 1.5, 0.2), 0.8});
   CharacterDef def;
   def.mode = Mode::kinematic;
@@ -394,7 +395,7 @@ TEST(PhysicsDeterminism, TheSameRunGivesTheSameBits) {
 }
 
 TEST(PhysicsWorld, ARunawayIsReportedAndTheStateStaysFinite) {
-  PhysicsSettings set;
+  PhysicsSettings set = test::physics_settings();
   set.ground = false;
   World w(set);
   const int c = w.add_character(rig_from(kStickXml), {}).value();
@@ -422,7 +423,7 @@ TEST(PhysicsWorld, AnImpulseAtAPointPushesAndSpins) {
 // A hinged bar folding down onto the bar it hangs from: with self-collision it comes to rest on
 // it, radius on radius; without, it swings through.
 double folded_gap(bool self_collision) {
-  PhysicsSettings set;
+  PhysicsSettings set = test::physics_settings();
   set.ground = false;
   set.self_collision = self_collision;
   World w(set);
@@ -452,7 +453,7 @@ TEST(PhysicsWorld, SelfCollisionStopsABoneFoldingThroughAnother) {
 
 // Sleeping off, for checks that a body comes to rest by itself (a sleeper is still by decree).
 PhysicsSettings awake() {
-  PhysicsSettings s;
+  PhysicsSettings s = test::physics_settings();
   s.sleep_speed = 0.0;
   return s;
 }
@@ -707,7 +708,7 @@ TEST(PhysicsBoxes, ATiltedBoxLandsFlatOnABoxAddedAfterIt) {
 TEST(PhysicsBoxes, AWideBoxOffCentreOnANarrowPedestalTipsOff) {
   // Its centre of mass is 0.2 m beyond the pedestal's edge: only the clipped patch (the
   // pedestal's top, not the wide box's corners) can support it, and that one cannot.
-  World w;
+  World w{test::physics_settings()};
   w.add_box({Vec3(0, 0.5, 0), Quat(1, 0, 0, 0), Vec3(0.1, 0.5, 0.1), 0.8});
   ASSERT_TRUE(w.add_body(crate(Vec3(0.5, 0.05, 0.5), 10.0, Vec3(0.3, 1.06, 0), Vec3(0.0))).ok());
   for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
@@ -738,7 +739,7 @@ TEST(PhysicsBoxes, CrossedEdgesMeetingOffCentreConserveAngularMomentum) {
 TEST(PhysicsBoxes, ARestingStackFallsAsleepOnASlopeAndABallWakesIt) {
   // Two crates, one on the other, on a 20 degree ramp whose friction holds them (tan 20 < 0.5);
   // they sleep together, exactly still.
-  World w;
+  World w{test::physics_settings()};
   const Quat ramp = glm::angleAxis(glm::radians(20.0), Vec3(0, 0, 1));
   w.add_box({Vec3(0, 0, 0), ramp, Vec3(2, 0.5, 2), 0.5});
   ASSERT_TRUE(w.add_body(crate(Vec3(0.2, 0.1, 0.2), 5.0, ramp * Vec3(0, 0.6, 0), Vec3(0.0), ramp)).ok());
@@ -793,7 +794,7 @@ int limp_human_asleep(World& w) {
 TEST(PhysicsBoxes, ABoardAsleepOnABodyFallsWhenTheBodyIsMovedAway) {
   // A board and the lying body sleep as one island; putting the body elsewhere (reset_pose)
   // wakes the island, so the board falls instead of floating where the body was.
-  World w;
+  World w{test::physics_settings()};
   const int c = limp_human_asleep(w);
   ASSERT_TRUE(w.asleep(c));
   const Vec3 chest = w.bone_center(c, 2);
@@ -815,7 +816,7 @@ TEST(PhysicsBoxes, ABoardAsleepOnABodyFallsWhenTheBodyIsMovedAway) {
 TEST(PhysicsBoxes, ABallAsleepOnABoxWakesWhenTheBoxIsPushedSlowly) {
   // The ball and the box touch, so they sleep as one island, and a push on the box wakes both:
   // the box, pushed slower than sleep_speed, does not leave the ball floating where it slept.
-  World w;
+  World w{test::physics_settings()};
   ASSERT_TRUE(w.add_body(crate(Vec3(0.2), 10.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
   BodyDef ball;
   ball.radius = 0.05;
@@ -838,7 +839,7 @@ TEST(PhysicsBoxes, ABallAsleepOnABoxWakesWhenTheBoxIsPushedSlowly) {
 }
 
 TEST(PhysicsWorld, ABallHittingASleepingBodyWakesItAndPushesIt) {
-  World w;
+  World w{test::physics_settings()};
   const int c = limp_human_asleep(w);
   ASSERT_TRUE(w.asleep(c));  // crumpled and still
   const Vec3 chest = w.bone_center(c, 2);
@@ -872,7 +873,7 @@ double rebound(World& w, double lowest_at_rest) {
 
 TEST(PhysicsBounce, ABallAndAFlatBoxRiseToRestitutionSquaredTheirDrop) {
   for (const double e : {0.0, 0.5, 0.8, 1.0}) {
-    World w;
+    World w{test::physics_settings()};
     BodyDef ball;
     ball.radius = 0.1;
     ball.restitution = e;
@@ -882,7 +883,7 @@ TEST(PhysicsBounce, ABallAndAFlatBoxRiseToRestitutionSquaredTheirDrop) {
     // A box falling flat lands on four corners at once: one patch, solved together.
     BodyDef box = crate(Vec3(0.1), 1.0, Vec3(0, 1.1, 0), Vec3(0.0));
     box.restitution = e;
-    World u;
+    World u{test::physics_settings()};
     ASSERT_TRUE(u.add_body(box).ok());
     EXPECT_NEAR(rebound(u, 0.1), e * e * 1.0, 0.01) << "box " << e;
     EXPECT_LT(glm::length(u.projectile(0).angular_velocity), 1e-6) << "box " << e;  // no tumble
@@ -929,7 +930,10 @@ TEST(PhysicsFriction, ASlidingBoxStopsWhereCoulombSays) {
   def.velocity = Vec3(2, 0, 0);
   const int c = w.add_character(rig_from(kStickXml), def).value();
   for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
-  const double bone = 2.0 * 2.0 / (2.0 * 0.8 * 9.81);
+  // Semi-implicit Euler at one step a step (the articulated solver) moves each step at the
+  // speed friction leaves at its end, which stops it v h / 2 short of the continuous distance.
+  const double lag = test::kSolver == Solver::articulated ? 2.0 * w.settings().step / 2.0 : 0.0;
+  const double bone = 2.0 * 2.0 / (2.0 * 0.8 * 9.81) - lag;
   EXPECT_NEAR(w.bone_center(c, 0).x - 0.5, bone, 0.01 * bone);
 }
 
@@ -937,7 +941,7 @@ TEST(PhysicsBoxes, StillNeighboursThatDoNotTouchSleepApart) {
   // A cube turned 45 degrees and one set diagonally off it, 4 cm from its edge but inside its
   // bounding box, settling at different times: each sleeps on its own, and neither wakes the
   // other (they never touch).
-  World w;
+  World w{test::physics_settings()};
   const Quat turned = glm::angleAxis(glm::radians(45.0), Vec3(0, 1, 0));
   ASSERT_TRUE(w.add_body(crate(Vec3(0.1), 2.0, Vec3(0, 0.1, 0), Vec3(0.0), turned)).ok());
   ASSERT_TRUE(w.add_body(crate(Vec3(0.1), 2.0, Vec3(0.2, 0.4, 0.2), Vec3(0.0))).ok());
@@ -953,7 +957,7 @@ TEST(PhysicsBoxes, StillNeighboursThatDoNotTouchSleepApart) {
 TEST(PhysicsBounce, ABouncyStackStaysAtRest) {
   // Restitution 1 on boxes resting on each other and on the ground: their settling speeds are
   // far below bounce_speed, so nothing bounces (sleeping off, so that rest is their own).
-  PhysicsSettings set;
+  PhysicsSettings set = test::physics_settings();
   set.sleep_speed = 0.0;
   World w(set);
   for (int k = 0; k < 3; ++k) {
@@ -974,7 +978,7 @@ TEST(PhysicsFriction, ABoxHoldsOnARampBelowItsFrictionAngle) {
   // tan 20 = 0.36 < mu = 0.5: static friction holds it exactly, with sleeping off (friction on
   // velocities alone would let it creep by g sin(20) h^2 each substep, about 2 mm/s).
   for (int on_plane = 0; on_plane < 2; ++on_plane) {
-    PhysicsSettings set;
+    PhysicsSettings set = test::physics_settings();
     set.sleep_speed = 0.0;
     set.ground = false;
     World w(set);
@@ -995,6 +999,7 @@ TEST(PhysicsFriction, ABoxHoldsOnARampBelowItsFrictionAngle) {
 // A slow character (every bone point slower than slow_speed) takes min_iterations passes a
 // substep; faster motion, or an awake projectile, takes them all.
 TEST(PhysicsPasses, ASlowStepTakesFewerPassesAndAFastOneAll) {
+  if (test::kSolver != Solver::xpbd) GTEST_SKIP() << "the xpbd solver's passes";
   const PhysicsSettings set = awake();
   World w(set);
   const int c = standing_human(w);
@@ -1033,7 +1038,7 @@ TEST(PhysicsPasses, ASlowStepTakesFewerPassesAndAFastOneAll) {
 
   // A box resting on the ground takes every pass while awake (a stack jitters with fewer); once
   // it sleeps, steps are slow again.
-  World b;
+  World b{test::physics_settings()};
   ASSERT_TRUE(b.add_body(crate(Vec3(0.2), 2.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
   ASSERT_TRUE(b.step().ok());
   EXPECT_EQ(b.last_passes(), b.settings().iterations);
@@ -1055,6 +1060,7 @@ TEST(PhysicsPasses, ASlowStepTakesFewerPassesAndAFastOneAll) {
 // (the bones go to the clip over the next step), a chain weight of 0 (the bone is animated at
 // once), and a slow stick gliding into a sleeping box.
 TEST(PhysicsPasses, JumpsAndWakingIslandsTakeEveryPass) {
+  if (test::kSolver != Solver::xpbd) GTEST_SKIP() << "the xpbd solver's passes";
   World w(awake());
   CharacterDef limp;
   limp.tone = 0.0;
@@ -1074,7 +1080,7 @@ TEST(PhysicsPasses, JumpsAndWakingIslandsTakeEveryPass) {
   ASSERT_TRUE(v.step().ok());
   EXPECT_EQ(v.last_passes(), v.settings().iterations);
 
-  World u;  // sleeping on
+  World u{test::physics_settings()};  // sleeping on
   ASSERT_TRUE(u.add_body(crate(Vec3(0.2), 2.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
   for (int k = 0; k < 240 * 2 && !u.projectile(0).asleep; ++k) ASSERT_TRUE(u.step().ok());
   ASSERT_TRUE(u.projectile(0).asleep);
@@ -1098,6 +1104,7 @@ TEST(PhysicsPasses, JumpsAndWakingIslandsTakeEveryPass) {
 // Each character takes its own passes: a shoved one all of them, a still one far away the
 // fewest, and a still one that a ball hits all of them from the touch on.
 TEST(PhysicsPasses, EachCharacterTakesItsOwnPasses) {
+  if (test::kSolver != Solver::xpbd) GTEST_SKIP() << "the xpbd solver's passes";
   World w(awake());
   const int a = standing_human(w);
   const int b = standing_human(w, 1.0, 5.0);  // 5 m away
@@ -1130,6 +1137,7 @@ TEST(PhysicsPasses, EachCharacterTakesItsOwnPasses) {
 // Slow steps are less converged but as long: an arm raised by its muscles follows the full
 // passes' angle, and a standing body's pelvis their height, over the first seconds.
 TEST(PhysicsPasses, SlowStepsFollowTheFullPassesOverSeconds) {
+  if (test::kSolver != Solver::xpbd) GTEST_SKIP() << "the xpbd solver's passes";
   PhysicsSettings all = no_ground();
   all.min_iterations = all.iterations;
   HangingArm some(1.0), every(1.0, all);
