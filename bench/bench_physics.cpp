@@ -2,6 +2,7 @@
 // hundred ragdolls in one world; the bundled scenes' shapes (tests/physics) on the same models.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <vector>
 
 #include "sinew/articulation.hpp"
@@ -53,8 +54,18 @@ void tumble(benchmark::State& bench, int n, const sinew::PhysicsSettings& set) {
   report(bench, n * 240);
 }
 
-void BM_RagdollStep(benchmark::State& bench) { tumble(bench, static_cast<int>(bench.range(0)), awake()); }
-BENCHMARK(BM_RagdollStep)->Arg(1)->Arg(100)->Unit(benchmark::kMillisecond);
+// Sleeping off, with the character solver of argument 1 (0 xpbd, 1 articulated).
+sinew::PhysicsSettings awake(std::int64_t solver) {
+  sinew::PhysicsSettings s = awake();
+  s.solver = solver == 1 ? sinew::Solver::articulated : sinew::Solver::xpbd;
+  return s;
+}
+
+// Arguments: humans, solver (0 xpbd, 1 articulated).
+void BM_RagdollStep(benchmark::State& bench) {
+  tumble(bench, static_cast<int>(bench.range(0)), awake(bench.range(1)));
+}
+BENCHMARK(BM_RagdollStep)->Args({1, 0})->Args({100, 0})->Args({1, 1})->Args({100, 1})->Unit(benchmark::kMillisecond);
 
 // The shins' flexors lift the toes until the soles are level (as in tests/physics), and the
 // body takes the pose at rest.
@@ -93,12 +104,13 @@ struct Standing {
 };
 
 // Joint drives, balance and ground contacts under the feet every step.
+// Argument: solver (0 xpbd, 1 articulated).
 void BM_StandingRagdollStep(benchmark::State& bench) {
-  Standing h(awake());
+  Standing h(awake(bench.range(0)));
   for (auto _ : bench) h.step(bench);
   report(bench, 1);
 }
-BENCHMARK(BM_StandingRagdollStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StandingRagdollStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // The same with the argument's passes in every substep of every step (min_iterations =
 // iterations): 3 is the full count, which a standing body's slow steps cut to 1 by default.
@@ -121,11 +133,13 @@ BENCHMARK(BM_RagdollStepFixedPasses)->Unit(benchmark::kMillisecond);
 
 // A hundred living humans standing in a 10 x 10 grid, 1.5 m apart, for 2 s (480 steps, after a
 // stand-up that is not timed; the steps in which they settle onto their feet, taking every pass,
-// are); every quarter second the argument's number of them is shoved (40 N s at the pelvis),
-// and those take every pass while the others stand in slow steps.
+// are); every quarter second the first argument's number of them is shoved (40 N s at the
+// pelvis), and with the xpbd solver those take every pass while the others stand in slow steps.
+// Second argument: solver (0 xpbd, 1 articulated).
+
 void BM_StandingCrowd(benchmark::State& bench) {
   const int shoved = static_cast<int>(bench.range(0));
-  sinew::World w(awake());
+  sinew::World w(awake(bench.range(1)));
   const auto rig = human();
   std::vector<int> crowd;
   for (int k = 0; k < 100; ++k) {
@@ -150,9 +164,12 @@ void BM_StandingCrowd(benchmark::State& bench) {
   }
   report(bench, 100 * 480);
 }
-BENCHMARK(BM_StandingCrowd)->Arg(0)->Arg(1)->Arg(10)->Arg(100)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StandingCrowd)
+    ->ArgsProduct({{0, 1, 10, 100}, {0, 1}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
-// The reduced-coordinate articulation (sinew/articulation.hpp), not yet the world's solver: one
+// The reduced-coordinate articulation (sinew/articulation.hpp) alone, without a world: one
 // human, a second of falling from standing onto the ground, one step of 1/240 s a step and no
 // substeps. Argument 0: limp; 1: every joint driven toward the rest pose (300 N m/rad, at most
 // 150 N m), a stiff body that topples whole.

@@ -260,6 +260,12 @@ TEST(SceneReader, PassCountsMustBeWholeAndInOrder) {
   ASSERT_EQ(e.size(), 2u);
   EXPECT_NE(e[0].message.find("min_iterations must be a whole number"), std::string::npos) << e[0].message;
   EXPECT_NE(e[1].message.find("slow_speed=\"-1\" is out of range"), std::string::npos) << e[1].message;
+  // The solver is one of two, named where it is given.
+  const Diagnostics g = scene_errors(R"(<scene solver="featherstone"/>)");
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_NE(g[0].message.find("xpbd"), std::string::npos) << g[0].message;
+  EXPECT_EQ(g[0].loc.line, 1);
+  EXPECT_EQ(g[0].loc.column, 16);  // the value
   // A bad iterations is one error, not also an order error against it.
   const Diagnostics f = scene_errors(R"(<scene iterations="1.5" min_iterations="2"/>)");
   ASSERT_EQ(f.size(), 1u);
@@ -267,7 +273,7 @@ TEST(SceneReader, PassCountsMustBeWholeAndInOrder) {
 }
 
 TEST(SceneReader, ReadsEverySetting) {
-  Result<std::unique_ptr<Scene>> s = parse_scene(R"(<scene name="all" duration="1.5" rate="120" substeps="4" iterations="3" min_iterations="2" slow_speed="0.25" self_collision="true">
+  Result<std::unique_ptr<Scene>> s = parse_scene(R"(<scene name="all" duration="1.5" rate="120" substeps="4" iterations="3" min_iterations="2" slow_speed="0.25" self_collision="true" solver="articulated">
   <gravity value="0 -1.62 0"/>
   <ground height="-1" friction="0.3"/>
   <plane normal="0 0 -2" offset="-3"/>
@@ -289,6 +295,7 @@ TEST(SceneReader, ReadsEverySetting) {
   EXPECT_EQ(sc.world.settings().min_iterations, 2);
   EXPECT_EQ(sc.world.settings().slow_speed, 0.25);
   EXPECT_TRUE(sc.world.settings().self_collision);
+  EXPECT_EQ(sc.world.settings().solver, Solver::articulated);
   EXPECT_EQ(sc.world.settings().gravity, Vec3(0, -1.62, 0));
   EXPECT_EQ(sc.world.settings().ground_height, -1.0);
   ASSERT_EQ(sc.world.planes().size(), 1u);
