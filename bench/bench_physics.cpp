@@ -136,7 +136,6 @@ BENCHMARK(BM_RagdollStepFixedPasses)->Unit(benchmark::kMillisecond);
 // are); every quarter second the first argument's number of them is shoved (40 N s at the
 // pelvis), and with the xpbd solver those take every pass while the others stand in slow steps.
 // Second argument: solver (0 xpbd, 1 articulated).
-
 void BM_StandingCrowd(benchmark::State& bench) {
   const int shoved = static_cast<int>(bench.range(0));
   sinew::World w(awake(bench.range(1)));
