@@ -276,9 +276,11 @@ void Articulation::composite(const Vec3& gravity) {
   // M, lower triangle. The root block: mass, first moment and inertia of the whole body. A
   // hinge's column: the momentum (p, and L about ref) of its subtree turning at a unit rate,
   // paired with each ancestor degree of freedom's motion.
-  std::fill(m_.begin(), m_.end(), 0.0);
+  // (Entries off the tree's pattern are zero from build() on: nothing here or in factor()
+  // writes them.)
   auto at = [&](int row, int col) -> double& { return m_[static_cast<std::size_t>(row) * dofs + col]; };
   for (int k = 0; k < 3; ++k) {
+    for (int j = 0; j < k; ++j) at(k, j) = 0.0;  // on the pattern, so factor() wrote it
     at(k, k) = sub_mass_[0];
     Vec3 e(0.0);
     e[k] = 1.0;
@@ -372,9 +374,9 @@ void Articulation::step(double h, const ArticulationSettings& set,
   std::vector<double>& rhs = bias_;  // reused in place: C is needed only here
   std::vector<double>& m_u = scratch_;  // M u, from M's lower triangle
   std::fill(m_u.begin(), m_u.end(), 0.0);
-  for (int k = 0; k < dofs; ++k) {
+  for (int k = 0; k < dofs; ++k) {  // over the tree's pattern: each degree's ancestors
     const double* row = &m_[static_cast<std::size_t>(k) * dofs];
-    for (int j = 0; j < k; ++j) m_u[k] += row[j] * u_[j], m_u[j] += row[j] * u_[k];
+    for (int j = lambda_[k]; j >= 0; j = lambda_[j]) m_u[k] += row[j] * u_[j], m_u[j] += row[j] * u_[k];
     m_u[k] += row[k] * u_[k];
   }
   for (int k = 0; k < dofs; ++k) rhs[k] = m_u[k] - h * rhs[k];

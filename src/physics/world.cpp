@@ -14,6 +14,15 @@ namespace {
 constexpr int kCapsule = 0, kSphere = 1, kBox = 2;
 constexpr double kTiny = 1e-12;
 
+// An angle measured from the middle of its range, so that the far side of the range is where it
+// wraps: mid + (angle - mid) into [-pi, pi].
+double about_mid(double angle, double mid) {
+  double d = angle - mid;  // (std::remainder is slower; one wrap is usual)
+  while (d > kPi) d -= 2.0 * kPi;
+  while (d < -kPi) d += 2.0 * kPi;
+  return mid + d;
+}
+
 Vec3 rotvec(const Quat& dq) {  // small rotation vector of a unit quaternion
   const Vec3 v(dq.x, dq.y, dq.z);
   return dq.w < 0.0 ? -2.0 * v : 2.0 * v;
@@ -739,12 +748,7 @@ double World::flexion(int c, int t) const {
   const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
   const Vec3 a = b_.q[p] * C.axis_start[t], up = b_.q[p] * C.ref_start[t];
   const Vec3 ue = b_.q[e] * C.ref_end[t];
-  const double raw = std::atan2(glm::dot(a, glm::cross(up, ue)), glm::dot(up, ue));
-  // Measured from the middle of the range, so the far side of the range is where it wraps.
-  double d = raw - C.mid[t];  // into [-pi, pi] (std::remainder is slower; one wrap is usual)
-  while (d > kPi) d -= 2.0 * kPi;
-  while (d < -kPi) d += 2.0 * kPi;
-  return C.mid[t] + d;
+  return about_mid(std::atan2(glm::dot(a, glm::cross(up, ue)), glm::dot(up, ue)), C.mid[t]);
 }
 
 bool World::surely_within_limits(int c, int t) const {
@@ -1553,7 +1557,10 @@ void World::write_outputs(int c) {
     s.end[bone] = C.segments[bone].end / C.scale;
     s.rotation[bone] = glm::normalize(b_.q[i] * glm::conjugate(r.bone_rest_frame[bone]));
   }
-  for (int t = 0; t < r.tendon_count(); ++t) s.flexion[t] = flexion(c, t);
+  const bool articulated = C.art && b_.articulated[C.first];
+  for (int t = 0; t < r.tendon_count(); ++t) {
+    s.flexion[t] = articulated ? about_mid(C.art->flexion(t), C.mid[t]) : flexion(c, t);
+  }
 }
 
 void World::to_articulation(int c) {
@@ -1589,7 +1596,8 @@ void World::from_articulation(int c) {
     b_.q[i] = a.rotation(bone);
     b_.v[i] = a.velocity(bone);
     b_.w[i] = a.spin(bone);
-    refresh_inertia(i);
+    // (inv_inertia_world stays stale: only the substeps use it, and they skip these bodies;
+    // refresh_inverse_mass sets it again when the character stops being articulated.)
   }
 }
 
