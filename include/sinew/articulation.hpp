@@ -64,7 +64,7 @@ struct ArticulationSettings {
   Vec3 gravity{0.0, -9.81, 0.0};  // m/s^2
   int iterations = 8;             // projected Gauss-Seidel passes over limits and contacts
   double contact_margin = 0.02;   // m: gaps narrower than this are contacts (speculative)
-  double limit_margin = 0.02;      // rad: joints nearer a limit than this are held by it
+  double limit_margin = 0.02;     // rad: joints nearer a limit than this are held by it
   // A joint at a limit, or passing it in the step, is held there by an implicit spring whose
   // stiffness is this times the joint's inertia over h^2 (0: by Gauss-Seidel rows alone).
   double limit_lock = 100.0;

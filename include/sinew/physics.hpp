@@ -147,6 +147,8 @@ class World {
 
   // The character's kinematic driver: its clip, commands and body transform give the pose a
   // kinematic character shows and the joint angles its muscles pull toward in physics mode.
+  // Its muscles() are not kept up to date (Skeleton::set_muscle_outputs): character_state() is
+  // what to draw.
   Skeleton& skeleton(int character);
   const Skeleton& skeleton(int character) const;
   // Places the character's bones at the pose its skeleton holds now, moving with its initial

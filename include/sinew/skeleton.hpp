@@ -60,6 +60,10 @@ class Skeleton {
   const State& state() const { return state_; }
   std::span<const BoneSegment> bones() const { return bones_; }    // world space
   std::span<const Ellipsoid> muscles() const { return muscles_; }  // world space
+  // Whether update() refreshes muscles() (by default it does). A physics world's driver, whose
+  // bodies are what is drawn, turns it off (an eighth of an articulated world's step went to
+  // ellipsoids that nothing read).
+  void set_muscle_outputs(bool on) { muscle_outputs_ = on; }
   double joint_angle(int tendon) const { return sinew::joint_angle(*rig_, state_, tendon); }
   double tendon_length(int tendon) const { return sinew::tendon_length(*rig_, state_, tendon); }
 
@@ -77,6 +81,7 @@ class Skeleton {
   BodyTransform body_;
   std::vector<BoneSegment> bones_;      // (bones) world space, refreshed by update()
   std::vector<Ellipsoid> muscles_;      // (muscles) world space, refreshed by update()
+  bool muscle_outputs_ = true;
 };
 
 }  // namespace sinew

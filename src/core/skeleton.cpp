@@ -129,7 +129,7 @@ void Skeleton::step(double dt, double new_time) {
 
 void Skeleton::refresh_outputs() {
   bone_segments(*rig_, state_, body_, bones_);
-  muscle_ellipsoids(*rig_, state_, body_, muscles_);
+  if (muscle_outputs_) muscle_ellipsoids(*rig_, state_, body_, muscles_);
 }
 
 }  // namespace sinew

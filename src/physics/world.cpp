@@ -382,6 +382,7 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
   SINEW_ASSERT(rig != nullptr);
   Character ch;
   ch.driver = std::make_unique<Skeleton>(rig);
+  ch.driver->set_muscle_outputs(false);  // the bodies are drawn (character_state()), not these
   if (Status s = ch.driver->set_body_transform(def.body); !s) return s.errors();
   if (!finite(def.velocity)) return Diagnostic{"", {}, "character velocity must be finite"};
   if (!(def.tone >= 0.0 && def.tone <= 1.0)) {
