@@ -173,6 +173,7 @@ class Articulation {
   void composite(const Vec3& gravity); // subtree inertias, bias forces, M (lower triangle)
   void factor();                       // M -> L^T D L in place
   void solve(double* x) const;         // x <- M^-1 x with the factored M
+  void backward(double* x) const;      // x <- L^-T x, M = L^T D L: solve()'s first half
   // J^T of a force along dir at world point p on bone b, added into out (dof_count()).
   void point_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const;
   // J u for a row whose nonzeros lie in the root's six and the chains from degrees a and b down.
@@ -210,8 +211,12 @@ class Articulation {
   std::vector<double> bias_;  // (dofs) C(q, u)
   std::vector<double> scratch_;  // (dofs)
   bool fixed_root_ = false;
-  // Constraint rows of a step: Jacobian, M^-1 J^T, bounds and state, (rows x dofs) and (rows).
-  std::vector<double> row_j_, row_w_;
+  // Constraint rows of a step: Jacobian, its transforms, bounds and state, (rows x dofs) and
+  // (rows).
+  std::vector<double> row_j_, row_w_;  // row_w_: L^-T J^T
+  std::vector<double> row_yd_;         // D^-1 L^-T J^T
+  std::vector<double> delassus_;       // (rows x rows) J M^-1 J^T
+  std::vector<double> row_speed_;      // (rows) J u during the passes
   std::vector<double> row_diag_, row_target_, row_lambda_, row_mu_;
   std::vector<int> row_normal_;  // friction rows: the normal row bounding them, else -1
   std::vector<int> row_chain_, row_chain2_;  // the row's last degrees of freedom (dot_u)

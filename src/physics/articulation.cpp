@@ -324,13 +324,18 @@ void Articulation::factor() {
   }
 }
 
-void Articulation::solve(double* x) const {
+void Articulation::backward(double* x) const {
   const int dofs = dof_count();
   for (int k = dofs - 1; k >= 0; --k) {
     if (x[k] == 0.0) continue;  // a contact's J^T is zero off its bone's chain
     const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
     for (int i = lambda_[k]; i >= 0; i = lambda_[i]) x[i] -= row_k[i] * x[k];
   }
+}
+
+void Articulation::solve(double* x) const {
+  const int dofs = dof_count();
+  backward(x);
   for (int k = 0; k < dofs; ++k) x[k] /= m_[static_cast<std::size_t>(k) * dofs + k];
   for (int k = 0; k < dofs; ++k) {
     const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
@@ -545,40 +550,57 @@ void Articulation::step(double h, const ArticulationSettings& set,
       add_row(gap_speed(gap), 0.0, -1, k, -1, key)[k] = side == 0 ? 1.0 : -1.0;
     }
   }
-  // A row's velocity: J u, less its free body's motion along it.
-  auto row_speed = [&](int r) {
-    double s = dot_u(&row_j_[static_cast<std::size_t>(r) * dofs], row_chain_[r], row_chain2_[r]);
-    if (row_body_[r] >= 0) {
-      const FreeBody& fb = bodies[row_body_[r]];
-      s += glm::dot(row_body_dir_[r], fb.velocity) + glm::dot(row_body_arm_[r], fb.spin);
-    }
-    return s;
-  };
-  auto apply = [&](int r, double delta) {
-    const double* w = &row_w_[static_cast<std::size_t>(r) * dofs];
-    for (int k = 0; k < dofs; ++k) u_[k] += w[k] * delta;
-    if (row_body_[r] >= 0) {
-      FreeBody& fb = bodies[row_body_[r]];
-      fb.velocity += row_body_dv_[r] * delta;
-      fb.spin += row_body_dw_[r] * delta;
-    }
-  };
+  // The rows' coupled effective masses, the Delassus matrix A = J M^-1 J^T: from y = L^-T J^T,
+  // which keeps J's sparsity, A = y^T D^-1 y. Gauss-Seidel then runs on the multipliers and
+  // the rows' speeds alone, and the velocities take one solve at the end.
+  std::vector<double>& inv_d = scratch_;  // (M u is no longer needed)
+  for (int k = 0; k < dofs; ++k) inv_d[k] = 1.0 / diag(k);
+  row_yd_.resize(row_w_.size());
   for (int r = 0; r < rows; ++r) {
     const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
-    double* w = &row_w_[static_cast<std::size_t>(r) * dofs];
-    std::copy(j, j + dofs, w);
-    solve(w);
-    double d = 0.0, jj = 0.0;
-    for (int k = 0; k < dofs; ++k) d += j[k] * w[k], jj += j[k] * j[k];
-    // A row that barely moves anything (a fixed root's contact along a hinge axis) would take
-    // an unbounded impulse: it is dropped.
-    d = d > 1e-9 * jj / largest ? d : 0.0;
-    if (row_body_[r] >= 0) {
-      d += glm::dot(row_body_dir_[r], row_body_dv_[r]) + glm::dot(row_body_arm_[r], row_body_dw_[r]);
+    double* y = &row_w_[static_cast<std::size_t>(r) * dofs];
+    double* yd = &row_yd_[static_cast<std::size_t>(r) * dofs];
+    std::copy(j, j + dofs, y);
+    backward(y);
+    for (int k = 0; k < dofs; ++k) yd[k] = y[k] * inv_d[k];
+  }
+  delassus_.resize(static_cast<std::size_t>(rows) * rows);
+  auto A = [&](int r, int c) -> double& { return delassus_[static_cast<std::size_t>(r) * rows + c]; };
+  for (int r = 0; r < rows; ++r) {
+    const double* yd = &row_yd_[static_cast<std::size_t>(r) * dofs];
+    for (int c = 0; c <= r; ++c) {
+      const double* y = &row_w_[static_cast<std::size_t>(c) * dofs];
+      double a = 0.0;
+      for (int k = 0; k < dofs; ++k) a += yd[k] * y[k];
+      if (c == r) {
+        // A row that barely moves anything (a fixed root's contact along a hinge axis) would
+        // take an unbounded impulse: it is dropped.
+        const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
+        double jj = 0.0;
+        for (int k = 0; k < dofs; ++k) jj += j[k] * j[k];
+        if (!(a > 1e-9 * jj / largest)) a = 0.0;
+      }
+      if (row_body_[r] >= 0 && row_body_[r] == row_body_[c]) {
+        a += glm::dot(row_body_dir_[r], row_body_dv_[c]) + glm::dot(row_body_arm_[r], row_body_dw_[c]);
+      }
+      A(r, c) = A(c, r) = a;
     }
-    row_diag_[r] = d;
-    if (row_diag_[r] == 0.0) row_lambda_[r] = 0.0;
-    apply(r, row_lambda_[r]);
+  }
+  // Each row's speed: J u with the free step's velocities, less its free body's motion along
+  // it, then with the warm start's multipliers.
+  row_speed_.resize(rows);
+  for (int r = 0; r < rows; ++r) {
+    row_diag_[r] = A(r, r);
+    if (!(row_diag_[r] > 0.0)) row_lambda_[r] = 0.0;
+    double v = dot_u(&row_j_[static_cast<std::size_t>(r) * dofs], row_chain_[r], row_chain2_[r]);
+    if (row_body_[r] >= 0) {
+      const FreeBody& fb = bodies[row_body_[r]];
+      v += glm::dot(row_body_dir_[r], fb.velocity) + glm::dot(row_body_arm_[r], fb.spin);
+    }
+    row_speed_[r] = v;
+  }
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < rows; ++c) row_speed_[r] += A(r, c) * row_lambda_[c];
   }
   // Symmetric Gauss-Seidel: odd passes run backward, so that a push spreads both ways between
   // the contacts (first) and the limits (after them).
@@ -586,7 +608,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
     for (int pass = 0; pass < rows; ++pass) {
       const int r = it % 2 == 1 ? rows - 1 - pass : pass;
       if (!(row_diag_[r] > 0.0)) continue;
-      double lambda = row_lambda_[r] + (row_target_[r] - row_speed(r)) / row_diag_[r];
+      double lambda = row_lambda_[r] + (row_target_[r] - row_speed_[r]) / row_diag_[r];
       if (row_normal_[r] < 0) {
         lambda = std::max(lambda, 0.0);
       } else {
@@ -594,9 +616,28 @@ void Articulation::step(double h, const ArticulationSettings& set,
         lambda = std::clamp(lambda, -bound, bound);
       }
       const double delta = lambda - row_lambda_[r];
+      if (delta == 0.0) continue;
       row_lambda_[r] = lambda;
-      apply(r, delta);
+      const double* column = &delassus_[static_cast<std::size_t>(r) * rows];  // A is symmetric
+      for (int c = 0; c < rows; ++c) row_speed_[c] += column[c] * delta;
     }
+  }
+  // The velocities: u += M^-1 J^T lambda, and the free bodies' share.
+  if (rows > 0) {
+    std::vector<double>& impulse = scratch_;
+    std::fill(impulse.begin(), impulse.end(), 0.0);
+    for (int r = 0; r < rows; ++r) {
+      if (row_lambda_[r] == 0.0) continue;
+      const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
+      for (int k = 0; k < dofs; ++k) impulse[k] += j[k] * row_lambda_[r];
+      if (row_body_[r] >= 0) {
+        FreeBody& fb = bodies[row_body_[r]];
+        fb.velocity += row_body_dv_[r] * row_lambda_[r];
+        fb.spin += row_body_dw_[r] * row_lambda_[r];
+      }
+    }
+    solve(impulse.data());
+    for (int k = 0; k < dofs; ++k) u_[k] += impulse[k];
   }
 
   warm_next_.clear();
