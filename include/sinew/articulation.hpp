@@ -215,6 +215,7 @@ class Articulation {
   // (rows).
   std::vector<double> row_j_, row_w_;  // row_w_: L^-T J^T
   std::vector<double> row_yd_;         // D^-1 L^-T J^T
+  std::vector<int> row_support_, row_support_size_;  // (rows x dofs), (rows): J's nonzeros
   std::vector<double> delassus_;       // (rows x rows) J M^-1 J^T
   std::vector<double> row_speed_;      // (rows) J u during the passes
   std::vector<double> row_diag_, row_target_, row_lambda_, row_mu_;

@@ -555,11 +555,24 @@ void Articulation::step(double h, const ArticulationSettings& set,
   // the rows' speeds alone, and the velocities take one solve at the end.
   std::vector<double>& inv_d = scratch_;  // (M u is no longer needed)
   for (int k = 0; k < dofs; ++k) inv_d[k] = 1.0 / diag(k);
+  // Each row's support (where J, and so y, may be nonzero): the root's six and its chains.
   row_yd_.resize(row_w_.size());
+  row_support_.resize(row_w_.size());
+  row_support_size_.resize(rows);
   for (int r = 0; r < rows; ++r) {
     const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
     double* y = &row_w_[static_cast<std::size_t>(r) * dofs];
     double* yd = &row_yd_[static_cast<std::size_t>(r) * dofs];
+    int* support = &row_support_[static_cast<std::size_t>(r) * dofs];
+    int n = 0;
+    for (int a = row_chain_[r], b = row_chain2_[r]; a >= 6 || b >= 6;) {
+      const int k = std::max(a, b);
+      support[n++] = k;
+      if (a == k) a = lambda_[a];
+      if (b == k) b = lambda_[b];
+    }
+    for (int k = 5; k >= 0; --k) support[n++] = k;
+    row_support_size_[r] = n;
     std::copy(j, j + dofs, y);
     backward(y);
     for (int k = 0; k < dofs; ++k) yd[k] = y[k] * inv_d[k];
@@ -570,14 +583,15 @@ void Articulation::step(double h, const ArticulationSettings& set,
     const double* yd = &row_yd_[static_cast<std::size_t>(r) * dofs];
     for (int c = 0; c <= r; ++c) {
       const double* y = &row_w_[static_cast<std::size_t>(c) * dofs];
+      const int* support = &row_support_[static_cast<std::size_t>(c) * dofs];
       double a = 0.0;
-      for (int k = 0; k < dofs; ++k) a += yd[k] * y[k];
+      for (int m = 0; m < row_support_size_[c]; ++m) a += yd[support[m]] * y[support[m]];
       if (c == r) {
         // A row that barely moves anything (a fixed root's contact along a hinge axis) would
         // take an unbounded impulse: it is dropped.
         const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
         double jj = 0.0;
-        for (int k = 0; k < dofs; ++k) jj += j[k] * j[k];
+        for (int m = 0; m < row_support_size_[r]; ++m) jj += j[support[m]] * j[support[m]];
         if (!(a > 1e-9 * jj / largest)) a = 0.0;
       }
       if (row_body_[r] >= 0 && row_body_[r] == row_body_[c]) {
