@@ -152,6 +152,19 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
   a.m_.assign(static_cast<std::size_t>(dofs) * dofs, 0.0);
   a.bias_.assign(dofs, 0.0);
   a.scratch_.assign(dofs, 0.0);
+  // Room for 64 rows (about twenty points of contact), so that steps seldom allocate.
+  const std::size_t room = 64;
+  for (auto* v : {&a.row_diag_, &a.row_target_, &a.row_lambda_, &a.row_mu_, &a.row_speed_}) v->reserve(room);
+  for (auto* v : {&a.row_normal_, &a.row_chain_, &a.row_chain2_, &a.row_body_, &a.row_support_size_}) {
+    v->reserve(room);
+  }
+  for (auto* v : {&a.row_body_dir_, &a.row_body_arm_, &a.row_body_dv_, &a.row_body_dw_}) v->reserve(room);
+  for (auto* v : {&a.row_j_, &a.row_w_, &a.row_yd_}) v->reserve(room * dofs);
+  a.row_support_.reserve(room * dofs);
+  a.row_key_.reserve(room);
+  a.delassus_.reserve(room * room);
+  a.warm_.reserve(room);
+  a.warm_next_.reserve(room);
   a.prescribed_.assign(dofs, 0);
   a.prescribed_u_.assign(dofs, 0.0);
   a.prescribed_theta_.assign(tendons, 0.0);
@@ -515,7 +528,11 @@ void Articulation::step(double h, const ArticulationSettings& set,
     const int normal = rows, chain = chain_[b], chain2 = o >= 0 ? chain_[o] : -1;
     const Vec3 t1 = any_perpendicular(c.normal), t2 = glm::cross(c.normal, t1);
     const Vec3 dirs[3] = {c.normal, t1, t2};
-    for (int d = 0; d < 3; ++d) {
+    // Friction only where the gap is closed, or closes this step, to within a quarter of the
+    // margin: a contact still apart at the step's end pushes nothing, so it has nothing to rub
+    // with.
+    const int directions = c.gap + h * std::min(closing, 0.0) <= 0.25 * set.contact_margin ? 3 : 1;
+    for (int d = 0; d < directions; ++d) {
       // A bounce when it would touch within the step.
       const bool hits = c.bounce > 0.0 && c.gap + h * closing <= 0.0;
       const double target = d == 0 ? (hits ? std::max(gap_speed(c.gap), c.bounce) : gap_speed(c.gap)) : 0.0;
