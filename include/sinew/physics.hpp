@@ -3,9 +3,10 @@
 // within its limits, while the muscles keep pulling toward the angles their clip or commands ask
 // for (a blended ragdoll). Static colliders, projectiles, gravity and a ground plane complete it.
 //
-// The solver is extended position-based dynamics for rigid bodies (Müller et al. 2020, "Detailed
-// Rigid Body Simulation with Extended Position Based Dynamics"): substeps of a few constraint
-// passes each, one pass for a slow character. Rigid bodies rather than Jakobsen's particles
+// The default solver is extended position-based dynamics for rigid bodies (Müller et al. 2020,
+// "Detailed Rigid Body Simulation with Extended Position Based Dynamics"): substeps of a few
+// constraint passes each, one pass for a slow character. The other (Solver::articulated) steps
+// each character as one articulated body in reduced coordinates (sinew/articulation.hpp). Rigid bodies rather than Jakobsen's particles
 // because a bone with an orientation makes a hinge axis, an angle limit and a weld one small
 // angular constraint each, and bone lengths are exact by construction instead of relaxed toward.
 #pragma once

@@ -4,6 +4,7 @@
 
 #include <cinttypes>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -22,8 +23,9 @@ using test::CliRun;
 
 CliRun run(const std::string& args) { return test::run_sinew(args); }
 
-std::unique_ptr<Scene> in_process(const std::string& name, double t) {
-  Result<std::unique_ptr<Scene>> s = load_scene(kScenes + name);
+std::unique_ptr<Scene> in_process(const std::string& name, double t,
+                                  std::optional<Solver> solver = std::nullopt) {
+  Result<std::unique_ptr<Scene>> s = load_scene(kScenes + name, 0.0, solver);
   EXPECT_TRUE(s);
   if (!s) return nullptr;
   EXPECT_TRUE(advance_scene(*s.value(), t).ok());
@@ -71,6 +73,22 @@ TEST(CliSimulate, HashIsTheLibrarysAndTheSameOnEveryRun) {
   EXPECT_EQ(a.out, buf);
   // A different run is a different hash.
   EXPECT_NE(run("simulate " + kScenes + "wall.xml --time 0.75 --fps 480 --hash").out, a.out);
+}
+
+TEST(CliSimulate, SolverChoosesTheLibrarysSolver) {
+  const CliRun a = run("simulate " + kScenes + "wall.xml --time 0.75 --solver articulated --hash");
+  const CliRun b = run("simulate " + kScenes + "wall.xml --time 0.75 --solver articulated --hash");
+  ASSERT_EQ(a.status, 0);
+  EXPECT_EQ(a.out, b.out);
+  const auto s = in_process("wall.xml", 0.75, Solver::articulated);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->world.settings().solver, Solver::articulated);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016" PRIx64 "\n", s->world.state_hash());
+  EXPECT_EQ(a.out, buf);
+  // The scene's own solver (xpbd) is another run, and a solver that does not exist a usage error.
+  EXPECT_NE(run("simulate " + kScenes + "wall.xml --time 0.75 --solver xpbd --hash").out, a.out);
+  EXPECT_EQ(run("simulate " + kScenes + "wall.xml --solver featherstone").status, 2);
 }
 
 }  // namespace
