@@ -5,10 +5,11 @@
 //
 // The default solver is extended position-based dynamics for rigid bodies (Müller et al. 2020,
 // "Detailed Rigid Body Simulation with Extended Position Based Dynamics"): substeps of a few
-// constraint passes each, one pass for a slow character. The other (Solver::articulated) steps
-// each character as one articulated body in reduced coordinates (sinew/articulation.hpp). Rigid bodies rather than Jakobsen's particles
-// because a bone with an orientation makes a hinge axis, an angle limit and a weld one small
-// angular constraint each, and bone lengths are exact by construction instead of relaxed toward.
+// constraint passes each, one pass for a slow character. Rigid bodies rather than Jakobsen's
+// particles because a bone with an orientation makes a hinge axis, an angle limit and a weld one
+// small angular constraint each, and bone lengths are exact by construction instead of relaxed
+// toward. The other solver (Solver::articulated) steps each character as one articulated body in
+// reduced coordinates (sinew/articulation.hpp).
 #pragma once
 
 #include <cstdint>
