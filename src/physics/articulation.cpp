@@ -635,7 +635,10 @@ void Articulation::step(double h, const ArticulationSettings& set,
   }
   // Symmetric Gauss-Seidel: odd passes run backward, so that a push spreads both ways between
   // the contacts (first) and the limits (after them).
+  // A sweep that changes no row's speed by more than 1e-6 m/s (rad/s) ends them: a resting
+  // body's warm start is already its answer.
   for (int it = 0; it < set.iterations && rows > 0; ++it) {
+    double largest_change = 0.0;
     for (int pass = 0; pass < rows; ++pass) {
       const int r = it % 2 == 1 ? rows - 1 - pass : pass;
       if (!(row_diag_[r] > 0.0)) continue;
@@ -649,9 +652,11 @@ void Articulation::step(double h, const ArticulationSettings& set,
       const double delta = lambda - row_lambda_[r];
       if (delta == 0.0) continue;
       row_lambda_[r] = lambda;
+      largest_change = std::max(largest_change, std::abs(delta) * row_diag_[r]);
       const double* column = &delassus_[static_cast<std::size_t>(r) * rows];  // A is symmetric
       for (int c = 0; c < rows; ++c) row_speed_[c] += column[c] * delta;
     }
+    if (largest_change < 1e-6) break;
   }
   // The velocities: u += M^-1 J^T lambda, and the free bodies' share.
   if (rows > 0) {
