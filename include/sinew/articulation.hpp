@@ -218,6 +218,7 @@ class Articulation {
   std::vector<int> row_support_, row_support_size_;  // (rows x dofs), (rows): J's nonzeros
   std::vector<double> delassus_;       // (rows x rows) J M^-1 J^T
   std::vector<double> row_speed_;      // (rows) J u during the passes
+  std::vector<double> row_inv_diag_;   // (rows) 1 / A's diagonal, 0 for a dropped row
   std::vector<double> row_diag_, row_target_, row_lambda_, row_mu_;
   std::vector<int> row_normal_;  // friction rows: the normal row bounding them, else -1
   std::vector<int> row_chain_, row_chain2_;  // the row's last degrees of freedom (dot_u)

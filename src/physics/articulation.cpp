@@ -154,7 +154,9 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
   a.scratch_.assign(dofs, 0.0);
   // Room for 64 rows (about twenty points of contact), so that steps seldom allocate.
   const std::size_t room = 64;
-  for (auto* v : {&a.row_diag_, &a.row_target_, &a.row_lambda_, &a.row_mu_, &a.row_speed_}) v->reserve(room);
+  for (auto* v : {&a.row_diag_, &a.row_inv_diag_, &a.row_target_, &a.row_lambda_, &a.row_mu_, &a.row_speed_}) {
+    v->reserve(room);
+  }
   for (auto* v : {&a.row_normal_, &a.row_chain_, &a.row_chain2_, &a.row_body_, &a.row_support_size_}) {
     v->reserve(room);
   }
@@ -620,9 +622,11 @@ void Articulation::step(double h, const ArticulationSettings& set,
   // Each row's speed: J u with the free step's velocities, less its free body's motion along
   // it, then with the warm start's multipliers.
   row_speed_.resize(rows);
+  row_inv_diag_.resize(rows);
   for (int r = 0; r < rows; ++r) {
     row_diag_[r] = A(r, r);
     if (!(row_diag_[r] > 0.0)) row_lambda_[r] = 0.0;
+    row_inv_diag_[r] = row_diag_[r] > 0.0 ? 1.0 / row_diag_[r] : 0.0;
     double v = dot_u(&row_j_[static_cast<std::size_t>(r) * dofs], row_chain_[r], row_chain2_[r]);
     if (row_body_[r] >= 0) {
       const FreeBody& fb = bodies[row_body_[r]];
@@ -642,7 +646,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
     for (int pass = 0; pass < rows; ++pass) {
       const int r = it % 2 == 1 ? rows - 1 - pass : pass;
       if (!(row_diag_[r] > 0.0)) continue;
-      double lambda = row_lambda_[r] + (row_target_[r] - row_speed_[r]) / row_diag_[r];
+      double lambda = row_lambda_[r] + (row_target_[r] - row_speed_[r]) * row_inv_diag_[r];
       if (row_normal_[r] < 0) {
         lambda = std::max(lambda, 0.0);
       } else {
