@@ -176,8 +176,6 @@ class Articulation {
   void backward(double* x) const;      // x <- L^-T x, M = L^T D L: solve()'s first half
   // J^T of a force along dir at world point p on bone b, added into out (dof_count()).
   void point_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const;
-  // J u for a row whose nonzeros lie in the root's six and the chains from degrees a and b down.
-  double dot_u(const double* row, int a, int b) const;
 
   // Model, (bones) unless marked.
   std::vector<int> parent_;       // parent bone, -1 for the root (bone 0)
@@ -221,7 +219,7 @@ class Articulation {
   std::vector<double> row_inv_diag_;   // (rows) 1 / A's diagonal, 0 for a dropped row
   std::vector<double> row_diag_, row_target_, row_lambda_, row_mu_;
   std::vector<int> row_normal_;  // friction rows: the normal row bounding them, else -1
-  std::vector<int> row_chain_, row_chain2_;  // the row's last degrees of freedom (dot_u)
+  std::vector<int> row_chain_, row_chain2_;  // the row's last degrees of freedom (its support)
   std::vector<std::uint64_t> row_key_;  // its constraint's key (warm_)
   // A row's free body (-1: none), and the body's velocity and spin per unit multiplier.
   std::vector<int> row_body_;

@@ -303,6 +303,7 @@ class World {
   void articulation_step(int c, double h);
   void from_articulation(int c);
   void articulation_contacts(int c, double h);
+  void prescribe_animated(int c);  // chains of weight 0 follow the clip
   std::vector<PlaneShape> all_planes_;  // planes_ and the ground, for a step
   void substep(double h, double alpha);
   void gyroscopic(int body, double h);  // a box's spin over a substep, free of torques

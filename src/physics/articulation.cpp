@@ -369,20 +369,6 @@ void Articulation::point_jacobian(int bone, const Vec3& p, const Vec3& dir, doub
   }
 }
 
-double Articulation::dot_u(const double* row, int a, int b) const {
-  double s = 0.0;
-  for (int k = 0; k < 6; ++k) s += row[k] * u_[k];
-  // The union of the two chains, each degree once: parents come first, so stepping the deeper
-  // of the two up its chain meets their common part.
-  while (a >= 6 || b >= 6) {
-    const int k = std::max(a, b);
-    s += row[k] * u_[k];
-    if (a == k) a = lambda_[a];
-    if (b == k) b = lambda_[b];
-  }
-  return s;
-}
-
 void Articulation::step(double h, const ArticulationSettings& set,
                         std::span<const JointDrive> drives,
                         std::span<const ArticulationContact> contacts, std::span<FreeBody> bodies) {
@@ -446,7 +432,10 @@ void Articulation::step(double h, const ArticulationSettings& set,
     const int side = std::min(theta_[t], next) <= lo_[t] ? 0 : std::max(theta_[t], next) >= hi_[t] ? 1 : -1;
     if (side < 0) continue;
     const double gap = side == 0 ? theta_[t] - lo_[t] : hi_[t] - theta_[t];
-    // The turn it is given this step: to the limit, or an overrun's share back from past it.
+    // The turn it is given this step (inward positive): to the limit, or from past it an
+    // overrun's share back. A joint leaving its limit is held too, for this step: limits are
+    // inelastic, as contacts are (a rebound off one would keep a body resting on its limits from
+    // ever coming to rest).
     const double turn_by = gap >= 0.0 ? -gap : std::min(-set.correction * gap, set.max_push * h);
     const double stiffness = set.limit_lock * diag(k) / (h * h);
     diag(k) += h * h * stiffness;
@@ -546,13 +535,14 @@ void Articulation::step(double h, const ArticulationSettings& set,
       for (int k = 0; k < dofs && any_prescribed; ++k) {
         if (prescribed_[k] && j[k] != 0.0) row_target_[rows - 1] -= j[k] * prescribed_u_[k], j[k] = 0.0;
       }
-      if (body && body->inv_mass > 0.0) {
+      if (body) {  // its motion counts in the row's speed, and an immovable one takes no push
         const int r = rows - 1;
+        const bool moves = body->inv_mass > 0.0;
         row_body_[r] = c.body;
         row_body_dir_[r] = -dirs[d];
         row_body_arm_[r] = glm::cross(c.other_point - body->center, -dirs[d]);
-        row_body_dv_[r] = body->inv_mass * row_body_dir_[r];
-        row_body_dw_[r] = body->inv_inertia * row_body_arm_[r];
+        row_body_dv_[r] = moves ? body->inv_mass * row_body_dir_[r] : Vec3(0.0);
+        row_body_dw_[r] = moves ? body->inv_inertia * row_body_arm_[r] : Vec3(0.0);
       }
     }
   }
@@ -583,6 +573,8 @@ void Articulation::step(double h, const ArticulationSettings& set,
     double* y = &row_w_[static_cast<std::size_t>(r) * dofs];
     double* yd = &row_yd_[static_cast<std::size_t>(r) * dofs];
     int* support = &row_support_[static_cast<std::size_t>(r) * dofs];
+    // The union of its two chains, each degree once: parents come first, so stepping the deeper
+    // of the two up its chain meets their common part.
     int n = 0;
     for (int a = row_chain_[r], b = row_chain2_[r]; a >= 6 || b >= 6;) {
       const int k = std::max(a, b);
@@ -627,7 +619,10 @@ void Articulation::step(double h, const ArticulationSettings& set,
     row_diag_[r] = A(r, r);
     if (!(row_diag_[r] > 0.0)) row_lambda_[r] = 0.0;
     row_inv_diag_[r] = row_diag_[r] > 0.0 ? 1.0 / row_diag_[r] : 0.0;
-    double v = dot_u(&row_j_[static_cast<std::size_t>(r) * dofs], row_chain_[r], row_chain2_[r]);
+    const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
+    const int* support = &row_support_[static_cast<std::size_t>(r) * dofs];
+    double v = 0.0;
+    for (int m = 0; m < row_support_size_[r]; ++m) v += j[support[m]] * u_[support[m]];
     if (row_body_[r] >= 0) {
       const FreeBody& fb = bodies[row_body_[r]];
       v += glm::dot(row_body_dir_[r], fb.velocity) + glm::dot(row_body_arm_[r], fb.spin);
@@ -726,10 +721,20 @@ void Articulation::apply_impulse(int bone, const Vec3& point, const Vec3& impuls
   const double len = glm::length(impulse);
   if (!(len > 0.0)) return;
   composite(Vec3(0.0));
+  // Prescribed degrees of freedom do not respond: their rows and columns decouple.
+  const int dofs = dof_count();
+  for (int k = 0; k < dofs; ++k) {
+    if (!prescribed_[k]) continue;
+    for (int j = 0; j < dofs; ++j) {
+      (j > k ? m_[static_cast<std::size_t>(j) * dofs + k] : m_[static_cast<std::size_t>(k) * dofs + j]) =
+          j == k ? 1.0 : 0.0;
+    }
+  }
   factor();
   std::vector<double>& du = scratch_;
   std::fill(du.begin(), du.end(), 0.0);
   point_jacobian(bone, point, impulse / len, du.data());
+  for (int k = 0; k < dofs; ++k) du[k] = prescribed_[k] ? 0.0 : du[k];
   solve(du.data());
   for (int k = 0; k < dof_count(); ++k) u_[k] += len * du[k];
   kinematics();

@@ -648,6 +648,7 @@ Status World::apply_impulse(int c, int bone, const Vec3& point, const Vec3& impu
   const int i = C.first + bone;
   if (b_.inv_mass[i] == 0.0) return {};
   if (b_.articulated[i]) {
+    prescribe_animated(c);  // (a chain weight may have changed since the last step)
     C.art->apply_impulse(bone, point, impulse);
     from_articulation(c);
     return {};
@@ -1685,17 +1686,23 @@ void World::articulation_contacts(int c, double h) {
       }
       if (gap > slack_j) continue;
       // A touch wakes a sleeping projectile before it is solved, and joins the two's islands.
-      if (gap <= margin) {
-        if (sleeping(j)) wake_island(j);
-        island_unite(group_of_[C.first], group_of_[j]);
-      }
+      const bool woken = gap <= margin && sleeping(j);
+      if (woken) wake_island(j);
+      if (gap <= margin) island_unite(group_of_[C.first], group_of_[j]);
       int f = 0;
       while (f < static_cast<int>(C.free_of.size()) && C.free_of[f] != static_cast<int>(p)) ++f;
-      if (f == static_cast<int>(C.free_of.size())) {
+      if (f == static_cast<int>(C.free_of.size()) || woken) {
+        // (again when an earlier bone's candidate found it asleep)
         const Vec3 predicted = b_.v[j] + (b_.inv_mass[j] > 0.0 ? h * settings_.gravity : Vec3(0.0));
-        C.free.push_back({b_.x[j], predicted, b_.w[j], b_.inv_mass[j], b_.inv_inertia_world[j]});
-        C.free_of.push_back(static_cast<int>(p));
-        C.free_predicted.push_back(predicted);
+        const FreeBody body{b_.x[j], predicted, b_.w[j], b_.inv_mass[j], b_.inv_inertia_world[j]};
+        if (f == static_cast<int>(C.free_of.size())) {
+          C.free.push_back(body);
+          C.free_of.push_back(static_cast<int>(p));
+          C.free_predicted.push_back(predicted);
+        } else {
+          C.free[f] = body;
+          C.free_predicted[f] = predicted;
+        }
       }
       ArticulationContact* k = add(on, normal, gap, std::sqrt(b_.friction[j] * mu_self), surface,
                                    next + p * n + bone);
@@ -1725,6 +1732,16 @@ void World::articulation_contacts(int c, double h) {
   }
 }
 
+void World::prescribe_animated(int c) {
+  // Chains of weight 0 follow the clip exactly: their joints' angles, and the root's pose.
+  Character& C = chars_[c];
+  const Rig& r = C.driver->rig();
+  for (int t = 0; t < r.tendon_count(); ++t) {
+    C.art->prescribe(t, C.weight[r.tendon_end[t]] == 0.0, C.driver->state().flexion[t]);
+  }
+  C.art->prescribe_root(C.weight[0] == 0.0, b_.target_x[C.first], b_.target_q[C.first]);
+}
+
 void World::articulation_step(int c, double h) {
   Character& C = chars_[c];
   Articulation& a = *C.art;
@@ -1745,7 +1762,6 @@ void World::articulation_step(int c, double h) {
     d.damping = settings_.joint_damping;
     d.spring_damping = 0.05 * k;
     const double w = C.weight[r.tendon_end[t]];
-    a.prescribe(t, w == 0.0, s.flexion[t]);  // animated: the clip's angle, exactly
     if (w > 0.0 && w < 1.0) {
       const double animated = (1.0 - w) / std::max(w, 1e-3) * 1e4;
       d.stiffness += animated;
@@ -1762,7 +1778,6 @@ void World::articulation_step(int c, double h) {
   root.rotation = b_.target_q[i0];
   const double w0 = C.weight[0];
   const double tau = C.tone * settings_.balance_torque;
-  a.prescribe_root(w0 == 0.0, root.center, root.rotation);
   if (w0 > 0.0 && w0 < 1.0) {
     const double animated = (1.0 - w0) / std::max(w0, 1e-3) * 1e4 * r.bone_count();
     root.stiffness = root.angular_stiffness = animated;
@@ -1773,6 +1788,7 @@ void World::articulation_step(int c, double h) {
     root.max_torque = tau;
   }
   a.set_root_drive(root);
+  prescribe_animated(c);
   articulation_contacts(c, h);
   ArticulationSettings set;
   set.gravity = settings_.gravity;
@@ -1787,26 +1803,32 @@ void World::articulation_step(int c, double h) {
     b_.q_prev[C.first + bone] = b_.q[C.first + bone];
   }
   a.step(h, set, C.drives, C.contacts, C.free);
-  // Runaways: a non-finite step is undone and stopped; a bone faster than max_speed (or
-  // spinning faster than 1000 rad/s) slows the whole body by the same factor.
+  // Runaways: a non-finite step is undone and stopped; a simulated bone faster than max_speed
+  // (or spinning faster than 1000 rad/s) slows the body's simulated motion by the same factor.
+  // An animated bone may jump (a chain weight of 0 snaps it to the clip), as with xpbd.
   bool ok = true;
   double factor = 1.0;
   for (int bone = 0; bone < a.bone_count(); ++bone) {
     const Vec3 v = a.velocity(bone), w = a.spin(bone), x = a.center(bone);
     if (!finite(v) || !finite(w) || !finite(x)) ok = false;
+    if (C.weight[bone] == 0.0) continue;
     const double speed = glm::length(v), spin = glm::length(w);
     if (speed > settings_.max_speed) factor = std::min(factor, settings_.max_speed / speed);
     if (spin > 1000.0) factor = std::min(factor, 1000.0 / spin);
   }
+  std::vector<double>& rates = C.rates;
+  rates.resize(r.tendon_count());
   if (!ok) {
-    const std::vector<double> still(r.tendon_count(), 0.0);
+    std::fill(rates.begin(), rates.end(), 0.0);
     a.set_pose(x0, q0, before);
-    a.set_velocity(Vec3(0.0), Vec3(0.0), still);
+    a.set_velocity(Vec3(0.0), Vec3(0.0), rates);
   } else if (factor < 1.0) {
-    std::vector<double> rates(a.velocities().begin() + 6, a.velocities().end());
-    for (double& u : rates) u *= factor;
     const std::span<const double> u = a.velocities();
-    a.set_velocity(factor * Vec3(u[0], u[1], u[2]), factor * Vec3(u[3], u[4], u[5]), rates);
+    for (int t = 0; t < r.tendon_count(); ++t) {
+      rates[t] = u[6 + t] * (C.weight[r.tendon_end[t]] == 0.0 ? 1.0 : factor);
+    }
+    const double f0 = C.weight[0] == 0.0 ? 1.0 : factor;
+    a.set_velocity(f0 * Vec3(u[0], u[1], u[2]), f0 * Vec3(u[3], u[4], u[5]), rates);
   }
   if ((!ok || factor < 1.0) && runaway_body_ < 0) runaway_body_ = C.first;
   from_articulation(c);

@@ -362,6 +362,32 @@ TEST(PhysicsModes, ChainWeightAnimatesTheBodyWhileOneArmIsPhysical) {
   EXPECT_LT(worst_joint_gap(w, c), 1e-3);
 }
 
+// An animated chain may jump (a chain weight of 0 snaps a lying body back to its clip's pose):
+// that is no runaway. And an impulse moves the physical bones only, not the animated ones.
+TEST(PhysicsModes, AnAnimatedJumpIsNoRunawayAndAnImpulseLeavesAnimatedBones) {
+  World w{test::physics_settings()};
+  CharacterDef def;
+  def.tone = 0.0;
+  def.body.translation = Vec3(0, 0.03, 0);
+  const int c = w.add_character(human(), def).value();
+  const Rig& r = w.skeleton(c).rig();
+  for (int k = 0; k < 240 * 3; ++k) ASSERT_TRUE(w.step().ok());
+  ASSERT_LT(w.bone_center(c, 0).y, 0.3);  // lying down
+  ASSERT_TRUE(w.set_chain_weight(c, 0, 0.0).ok());
+  EXPECT_TRUE(w.step().ok());  // the whole body jumps up to the standing clip
+  EXPECT_GT(w.bone_center(c, 0).y, 0.9);
+  ASSERT_TRUE(w.set_chain_weight(c, r.bone_index.find("clavicle_l"), 1.0).ok());
+  for (int k = 0; k < 24; ++k) ASSERT_TRUE(w.step().ok());
+  const int hand = r.bone_index.find("hand_l");
+  const Vec3 root_velocity = w.bone_velocity(c, 0), hand_velocity = w.bone_velocity(c, hand);
+  // Forward, the way the shoulder's flexion swings the hanging arm.
+  ASSERT_TRUE(w.apply_impulse(c, hand, w.bone_center(c, hand), Vec3(0, 0, 1)).ok());
+  EXPECT_EQ(w.bone_velocity(c, 0), root_velocity);  // animated: unmoved
+  // 1 N s on the 0.62 kg hand: 1.6 m/s with xpbd (the hand's body alone, its joints share it
+  // out in the step), 1.3 m/s articulated (shared along the arm at once).
+  EXPECT_GT(w.bone_velocity(c, hand).z - hand_velocity.z, 0.5);
+}
+
 // One scripted run: a human thrown at a wall with a ball flying at it, switched from kinematic
 // to physics and with its tone faded on fixed steps.
 std::uint64_t scripted_run(int switch_step) {
