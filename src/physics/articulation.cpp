@@ -584,9 +584,17 @@ void Articulation::step(double h, const ArticulationSettings& set,
     }
     for (int k = 5; k >= 0; --k) support[n++] = k;
     row_support_size_[r] = n;
+    // y = L^-T J^T over the support alone (in its order, deepest first: each degree passes its
+    // value to its ancestors, which follow it there), and D^-1 y.
     std::copy(j, j + dofs, y);
-    backward(y);
-    for (int k = 0; k < dofs; ++k) yd[k] = y[k] * inv_d[k];
+    for (int m = 0; m < n; ++m) {
+      const int k = support[m];
+      if (y[k] == 0.0) continue;
+      const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
+      for (int i = lambda_[k]; i >= 0; i = lambda_[i]) y[i] -= row_k[i] * y[k];
+    }
+    std::fill(yd, yd + dofs, 0.0);  // (the entries a dot with another row's support may read)
+    for (int m = 0; m < n; ++m) yd[support[m]] = y[support[m]] * inv_d[support[m]];
   }
   delassus_.resize(static_cast<std::size_t>(rows) * rows);
   auto A = [&](int r, int c) -> double& { return delassus_[static_cast<std::size_t>(r) * rows + c]; };
