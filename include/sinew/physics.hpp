@@ -31,8 +31,8 @@ namespace sinew {
 // How physical characters are solved. xpbd: each bone a rigid body, the joints held by the
 // XPBD substeps and passes below. articulated: each character one articulated body in reduced
 // coordinates (sinew/articulation.hpp), its joints exact by construction, one solve a step (the
-// substeps and passes then move projectiles and animated bones alone); several times faster. Its
-// characters do not yet touch each other or animated bones (docs/format.md, "The physics").
+// substeps and passes then move projectiles and animated bones alone); several times faster. Two
+// of its characters do not yet touch each other (docs/format.md, "The physics").
 enum class Solver { xpbd, articulated };
 
 struct PhysicsSettings {
@@ -278,7 +278,8 @@ class World {
     State state;                        // outputs
     std::vector<BoneSegment> segments;  // (bones) world
     // The articulated solver's (else null), and its step's drives, contacts and free bodies
-    // (projectiles: free_of their indices, free_predicted the velocities they were given).
+    // (projectiles and kinematic characters' bones: free_of their body indices,
+    // free_predicted the velocities they were given).
     std::unique_ptr<Articulation> art;
     std::vector<JointDrive> drives;
     std::vector<ArticulationContact> contacts;

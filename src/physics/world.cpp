@@ -1490,12 +1490,13 @@ Status World::step() {
   for (int c = 0; c < character_count(); ++c) {
     Character& C = chars_[c];
     if (!C.art || C.mode != Mode::physics) continue;
-    // A sleeping one wakes when an awake projectile comes near (the substeps do not see it).
-    for (std::size_t p = 0; p < proj_.size() && C.asleep; ++p) {
-      const int j = proj_[p];
-      if (proj_asleep_[p]) continue;
-      const double reach = (b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j]) +
-                           dt * glm::length(b_.v[j]) + ArticulationSettings{}.contact_margin;
+    // A sleeping one wakes when an awake projectile or a kinematic character's bone comes near
+    // (the substeps do not see it): a sphere about the projectile's centre, or about the bone's.
+    for (std::size_t j = 0; j < b_.x.size() && C.asleep; ++j) {
+      const bool projectile = owner_[j] < 0 && !proj_asleep_[bone_[j]];
+      if (!projectile && !(owner_[j] >= 0 && chars_[owner_[j]].mode == Mode::kinematic)) continue;
+      const double size = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j] + b_.half_length[j];
+      const double reach = size + dt * glm::length(b_.v[j]) + ArticulationSettings{}.contact_margin;
       for (int bone = 0; bone < C.art->bone_count() && C.asleep; ++bone) {
         const Vec3 e0 = C.art->start(bone), e1 = C.art->end(bone);
         const Vec3 on = e0 + segment_param(e0, e1, b_.x[j]) * (e1 - e0);
@@ -1690,14 +1691,14 @@ void World::articulation_contacts(int c, double h) {
       if (woken) wake_island(j);
       if (gap <= margin) island_unite(group_of_[C.first], group_of_[j]);
       int f = 0;
-      while (f < static_cast<int>(C.free_of.size()) && C.free_of[f] != static_cast<int>(p)) ++f;
+      while (f < static_cast<int>(C.free_of.size()) && C.free_of[f] != j) ++f;
       if (f == static_cast<int>(C.free_of.size()) || woken) {
         // (again when an earlier bone's candidate found it asleep)
         const Vec3 predicted = b_.v[j] + (b_.inv_mass[j] > 0.0 ? h * settings_.gravity : Vec3(0.0));
         const FreeBody body{b_.x[j], predicted, b_.w[j], b_.inv_mass[j], b_.inv_inertia_world[j]};
         if (f == static_cast<int>(C.free_of.size())) {
           C.free.push_back(body);
-          C.free_of.push_back(static_cast<int>(p));
+          C.free_of.push_back(j);
           C.free_predicted.push_back(predicted);
         } else {
           C.free[f] = body;
@@ -1716,6 +1717,36 @@ void World::articulation_contacts(int c, double h) {
       }
     }
     next += proj_.size() * static_cast<std::size_t>(n);
+    // Kinematic characters' bones: moving obstacles, never pushed (they follow their clips).
+    for (int o = 0; o < character_count(); ++o) {
+      const Character& K = chars_[o];
+      if (o == c || K.mode != Mode::kinematic) continue;
+      for (int kb = 0; kb < K.driver->rig().bone_count(); ++kb) {
+        const int j = K.first + kb;
+        const double slack_j = slack + 2.0 * h * fast(j);
+        const double reach = b_.half_length[j] + b_.radius[j] + b_.half_length[i] + rad + slack_j;
+        if (glm::length(b_.x[j] - a.center(bone)) > reach) continue;
+        const Vec3 axis = bone_axis_world(j) * b_.half_length[j];
+        Vec3 c1, c2;
+        segments_closest(e0, e1, b_.x[j] - axis, b_.x[j] + axis, c1, c2);
+        const Vec3 d = c1 - c2;
+        const double len = glm::length(d), gap = len - rad - b_.radius[j];
+        if (!(len > kTiny) || gap > slack_j) continue;
+        int f = 0;
+        while (f < static_cast<int>(C.free_of.size()) && C.free_of[f] != j) ++f;
+        if (f == static_cast<int>(C.free_of.size())) {
+          C.free.push_back({b_.x[j], b_.v[j], b_.w[j], 0.0, glm::dmat3(0.0)});
+          C.free_of.push_back(j);
+          C.free_predicted.push_back(b_.v[j]);
+        }
+        ArticulationContact* k = add(c1, d / len, gap, mu_self, c2 + d / len * b_.radius[j],
+                                     next + static_cast<std::size_t>(n) * n +
+                                         static_cast<std::size_t>(j) * n + bone);
+        k->body = f;
+        // Touching a kinematic body, as with xpbd, it does not sleep (its island never does).
+        if (gap <= margin) island_unite(group_of_[C.first], group_of_[j]);
+      }
+    }
     if (!settings_.self_collision) continue;
     for (int other = bone + 1; other < n; ++other) {
       if (C.no_collide[static_cast<std::size_t>(bone) * n + other]) continue;
@@ -1833,8 +1864,8 @@ void World::articulation_step(int c, double h) {
   if ((!ok || factor < 1.0) && runaway_body_ < 0) runaway_body_ = C.first;
   from_articulation(c);
   for (std::size_t f = 0; f < C.free.size(); ++f) {
-    const int j = proj_[C.free_of[f]];
-    if (b_.inv_mass[j] == 0.0) continue;
+    const int j = C.free_of[f];
+    if (b_.inv_mass[j] == 0.0) continue;  // asleep, or an animated bone
     b_.v[j] += C.free[f].velocity - C.free_predicted[f];
     b_.w[j] = C.free[f].spin;
   }

@@ -388,6 +388,25 @@ TEST(PhysicsModes, AnAnimatedJumpIsNoRunawayAndAnImpulseLeavesAnimatedBones) {
   EXPECT_GT(w.bone_velocity(c, hand).z - hand_velocity.z, 0.5);
 }
 
+// A kinematic character walking sideways (its clip's pose, moved at 1 m/s) sweeps a stick lying
+// in its way along the ground: animated bones push physical ones and are not pushed back.
+TEST(PhysicsModes, AKinematicCharacterPushesAPhysicalOne) {
+  World w{test::physics_settings()};
+  CharacterDef walker;
+  walker.mode = Mode::kinematic;
+  walker.velocity = Vec3(1, 0, 0);
+  walker.body.translation = Vec3(-1, 0.03, 0);
+  const int k = w.add_character(human(), walker).value();
+  CharacterDef lying;
+  lying.body.translation = Vec3(0.5, 0.05, 0);  // along x from 0.5 to 1.5, on its radius
+  const int c = w.add_character(rig_from(kStickXml), lying).value();
+  const Vec3 start = w.bone_center(c, 0), walker_start = w.bone_center(k, 0);
+  for (int t = 0; t < 240 * 3; ++t) ASSERT_TRUE(w.step().ok());
+  EXPECT_GT(w.bone_center(c, 0).x - start.x, 0.5);  // pushed on ahead of the walker
+  // The walker went its 3 m regardless (the clip's pose, moved by its velocity).
+  EXPECT_NEAR(w.bone_center(k, 0).x - walker_start.x, 3.0, 1e-6);
+}
+
 // One scripted run: a human thrown at a wall with a ball flying at it, switched from kinematic
 // to physics and with its tone faded on fixed steps.
 std::uint64_t scripted_run(int switch_step) {
