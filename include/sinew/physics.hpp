@@ -306,6 +306,7 @@ class World {
   void articulation_contacts(int c, double h);
   void prescribe_animated(int c);  // chains of weight 0 follow the clip
   std::vector<PlaneShape> all_planes_;  // planes_ and the ground, for a step
+  std::vector<int> kinematic_;          // the characters in kinematic mode, for a step
   void substep(double h, double alpha);
   void gyroscopic(int body, double h);  // a box's spin over a substep, free of torques
   // Whether group g is slow this step (PhysicsSettings::slow_speed), from its bodies at its start.

@@ -487,6 +487,7 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
     for (int k = 0; k < 3; ++k) inv[k] = std::min(inv[k], 1.0 / std::max(floor, 1.0 / inv[k]));
   }
   chars_.push_back(std::move(ch));
+  kinematic_.reserve(chars_.size());  // (so that a step need not allocate for it)
   Character& C = chars_.back();
   add_group(C.first, n);
 
@@ -1487,6 +1488,10 @@ Status World::step() {
   stepping_ = true;
   // Articulated characters first, pushing the projectiles they touch, which the substeps then
   // move; those are skipped when nothing else moves (every body articulated, or asleep).
+  kinematic_.clear();
+  for (int c = 0; c < character_count(); ++c) {
+    if (chars_[c].mode == Mode::kinematic) kinematic_.push_back(c);
+  }
   for (int c = 0; c < character_count(); ++c) {
     Character& C = chars_[c];
     if (!C.art || C.mode != Mode::physics) continue;
@@ -1718,9 +1723,8 @@ void World::articulation_contacts(int c, double h) {
     }
     next += proj_.size() * static_cast<std::size_t>(n);
     // Kinematic characters' bones: moving obstacles, never pushed (they follow their clips).
-    for (int o = 0; o < character_count(); ++o) {
+    for (const int o : kinematic_) {
       const Character& K = chars_[o];
-      if (o == c || K.mode != Mode::kinematic) continue;
       for (int kb = 0; kb < K.driver->rig().bone_count(); ++kb) {
         const int j = K.first + kb;
         const double slack_j = slack + 2.0 * h * fast(j);
