@@ -305,6 +305,10 @@ class World {
   void from_articulation(int c);
   void articulation_contacts(int c, double h);
   void prescribe_animated(int c);  // chains of weight 0 follow the clip
+  // The index in character c's step of body j as a free body (a projectile, or an animated bone
+  // of a kinematic character), added if new.
+  int free_body(int c, int j, double h);
+  FreeBody free_body_now(int j, double h) const;  // body j as a free body, as it is now
   std::vector<PlaneShape> all_planes_;  // planes_ and the ground, for a step
   std::vector<int> kinematic_;          // the characters in kinematic mode, for a step
   void substep(double h, double alpha);

@@ -1495,17 +1495,31 @@ Status World::step() {
   for (int c = 0; c < character_count(); ++c) {
     Character& C = chars_[c];
     if (!C.art || C.mode != Mode::physics) continue;
-    // A sleeping one wakes when an awake projectile or a kinematic character's bone comes near
-    // (the substeps do not see it): a sphere about the projectile's centre, or about the bone's.
-    for (std::size_t j = 0; j < b_.x.size() && C.asleep; ++j) {
-      const bool projectile = owner_[j] < 0 && !proj_asleep_[bone_[j]];
-      if (!projectile && !(owner_[j] >= 0 && chars_[owner_[j]].mode == Mode::kinematic)) continue;
-      const double size = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j] + b_.half_length[j];
-      const double reach = size + dt * glm::length(b_.v[j]) + ArticulationSettings{}.contact_margin;
-      for (int bone = 0; bone < C.art->bone_count() && C.asleep; ++bone) {
-        const Vec3 e0 = C.art->start(bone), e1 = C.art->end(bone);
+    // A sleeping one wakes when an awake projectile (a sphere about its centre) or a kinematic
+    // character's bone (its capsule) comes within reach this step: the substeps do not see it.
+    const double margin = ArticulationSettings{}.contact_margin;
+    for (int bone = 0; bone < C.art->bone_count() && C.asleep; ++bone) {
+      const Vec3 e0 = C.art->start(bone), e1 = C.art->end(bone);
+      const double rad = C.art->radius(bone);
+      for (std::size_t p = 0; p < proj_.size() && C.asleep; ++p) {
+        const int j = proj_[p];
+        if (proj_asleep_[p]) continue;
+        const double size = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j];
         const Vec3 on = e0 + segment_param(e0, e1, b_.x[j]) * (e1 - e0);
-        if (glm::length(on - b_.x[j]) < reach + C.art->radius(bone)) wake_island(C.first);
+        if (glm::length(on - b_.x[j]) < size + rad + margin + dt * glm::length(b_.v[j])) wake_island(C.first);
+      }
+      for (const int o : kinematic_) {
+        const Character& K = chars_[o];
+        for (int kb = 0; kb < K.driver->rig().bone_count() && C.asleep; ++kb) {
+          const int j = K.first + kb;
+          const Vec3 axis = bone_axis_world(j) * b_.half_length[j];
+          Vec3 c1, c2;
+          segments_closest(e0, e1, b_.x[j] - axis, b_.x[j] + axis, c1, c2);
+          const double moves = glm::length(b_.target_x[j] - b_.x[j]) +
+                               glm::length(rotation_vector(b_.target_q[j] * glm::conjugate(b_.q[j]))) *
+                                   b_.half_length[j];
+          if (glm::length(c1 - c2) < b_.radius[j] + rad + margin + moves) wake_island(C.first);
+        }
       }
     }
     if (!C.asleep) articulation_step(c, dt);
@@ -1692,24 +1706,11 @@ void World::articulation_contacts(int c, double h) {
       }
       if (gap > slack_j) continue;
       // A touch wakes a sleeping projectile before it is solved, and joins the two's islands.
-      const bool woken = gap <= margin && sleeping(j);
-      if (woken) wake_island(j);
-      if (gap <= margin) island_unite(group_of_[C.first], group_of_[j]);
-      int f = 0;
-      while (f < static_cast<int>(C.free_of.size()) && C.free_of[f] != j) ++f;
-      if (f == static_cast<int>(C.free_of.size()) || woken) {
-        // (again when an earlier bone's candidate found it asleep)
-        const Vec3 predicted = b_.v[j] + (b_.inv_mass[j] > 0.0 ? h * settings_.gravity : Vec3(0.0));
-        const FreeBody body{b_.x[j], predicted, b_.w[j], b_.inv_mass[j], b_.inv_inertia_world[j]};
-        if (f == static_cast<int>(C.free_of.size())) {
-          C.free.push_back(body);
-          C.free_of.push_back(j);
-          C.free_predicted.push_back(predicted);
-        } else {
-          C.free[f] = body;
-          C.free_predicted[f] = predicted;
-        }
+      if (gap <= margin) {
+        if (sleeping(j)) wake_island(j);
+        island_unite(group_of_[C.first], group_of_[j]);
       }
+      const int f = free_body(c, j, h);
       ArticulationContact* k = add(on, normal, gap, std::sqrt(b_.friction[j] * mu_self), surface,
                                    next + p * n + bone);
       k->body = f;
@@ -1736,13 +1737,7 @@ void World::articulation_contacts(int c, double h) {
         const Vec3 d = c1 - c2;
         const double len = glm::length(d), gap = len - rad - b_.radius[j];
         if (!(len > kTiny) || gap > slack_j) continue;
-        int f = 0;
-        while (f < static_cast<int>(C.free_of.size()) && C.free_of[f] != j) ++f;
-        if (f == static_cast<int>(C.free_of.size())) {
-          C.free.push_back({b_.x[j], b_.v[j], b_.w[j], 0.0, glm::dmat3(0.0)});
-          C.free_of.push_back(j);
-          C.free_predicted.push_back(b_.v[j]);
-        }
+        const int f = free_body(c, j, h);
         ArticulationContact* k = add(c1, d / len, gap, mu_self, c2 + d / len * b_.radius[j],
                                      next + static_cast<std::size_t>(n) * n +
                                          static_cast<std::size_t>(j) * n + bone);
@@ -1765,6 +1760,40 @@ void World::articulation_contacts(int c, double h) {
       k->other_bone = other;
     }
   }
+  // A projectile registered asleep and woken by a later touch (its own or an island-mate's)
+  // moves this step: its free body again, as it is now.
+  for (std::size_t f = 0; f < C.free.size(); ++f) {
+    const int j = C.free_of[f];
+    if (owner_[j] >= 0 || C.free[f].inv_mass == b_.inv_mass[j]) continue;
+    C.free[f] = free_body_now(j, h);
+    C.free_predicted[f] = C.free[f].velocity;
+  }
+}
+
+int World::free_body(int c, int j, double h) {
+  Character& C = chars_[c];
+  for (std::size_t f = 0; f < C.free_of.size(); ++f) {
+    if (C.free_of[f] == j) return static_cast<int>(f);
+  }
+  C.free.push_back(free_body_now(j, h));
+  C.free_of.push_back(j);
+  C.free_predicted.push_back(C.free.back().velocity);
+  return static_cast<int>(C.free.size()) - 1;
+}
+
+FreeBody World::free_body_now(int j, double h) const {
+  FreeBody body;
+  body.center = b_.x[j];
+  if (owner_[j] < 0) {  // a projectile, with the gravity it gains this step
+    body.velocity = b_.v[j] + (b_.inv_mass[j] > 0.0 ? h * settings_.gravity : Vec3(0.0));
+    body.spin = b_.w[j];
+    body.inv_mass = b_.inv_mass[j];
+    body.inv_inertia = b_.inv_inertia_world[j];
+  } else {  // an animated bone, immovable, moving as its clip does this step
+    body.velocity = (b_.target_x[j] - b_.x[j]) / settings_.step;
+    body.spin = rotation_vector(b_.target_q[j] * glm::conjugate(b_.q[j])) / settings_.step;
+  }
+  return body;
 }
 
 void World::prescribe_animated(int c) {
@@ -1867,7 +1896,7 @@ void World::articulation_step(int c, double h) {
   }
   if ((!ok || factor < 1.0) && runaway_body_ < 0) runaway_body_ = C.first;
   from_articulation(c);
-  for (std::size_t f = 0; f < C.free.size(); ++f) {
+  for (std::size_t f = 0; f < C.free.size() && ok; ++f) {  // (an undone step pushed nothing)
     const int j = C.free_of[f];
     if (b_.inv_mass[j] == 0.0) continue;  // asleep, or an animated bone
     b_.v[j] += C.free[f].velocity - C.free_predicted[f];

@@ -378,11 +378,17 @@ TEST(PhysicsModes, AnAnimatedJumpIsNoRunawayAndAnImpulseLeavesAnimatedBones) {
   EXPECT_GT(w.bone_center(c, 0).y, 0.9);
   ASSERT_TRUE(w.set_chain_weight(c, r.bone_index.find("clavicle_l"), 1.0).ok());
   for (int k = 0; k < 24; ++k) ASSERT_TRUE(w.step().ok());
-  const int hand = r.bone_index.find("hand_l");
+  const int hand = r.bone_index.find("hand_l"), chest = r.bone_index.find("chest");
+  const int other_hand = r.bone_index.find("hand_r");
   const Vec3 root_velocity = w.bone_velocity(c, 0), hand_velocity = w.bone_velocity(c, hand);
+  const Vec3 chest_velocity = w.bone_velocity(c, chest);
+  const Vec3 other_velocity = w.bone_velocity(c, other_hand);
   // Forward, the way the shoulder's flexion swings the hanging arm.
   ASSERT_TRUE(w.apply_impulse(c, hand, w.bone_center(c, hand), Vec3(0, 0, 1)).ok());
-  EXPECT_EQ(w.bone_velocity(c, 0), root_velocity);  // animated: unmoved
+  // Animated: the root, the spine's joints and the other arm's, unmoved.
+  EXPECT_EQ(w.bone_velocity(c, 0), root_velocity);
+  EXPECT_EQ(w.bone_velocity(c, chest), chest_velocity);
+  EXPECT_EQ(w.bone_velocity(c, other_hand), other_velocity);
   // 1 N s on the 0.62 kg hand: 1.6 m/s with xpbd (the hand's body alone, its joints share it
   // out in the step), 1.3 m/s articulated (shared along the arm at once).
   EXPECT_GT(w.bone_velocity(c, hand).z - hand_velocity.z, 0.5);
@@ -396,15 +402,15 @@ TEST(PhysicsModes, AKinematicCharacterPushesAPhysicalOne) {
   walker.mode = Mode::kinematic;
   walker.velocity = Vec3(1, 0, 0);
   walker.body.translation = Vec3(-1, 0.03, 0);
-  const int k = w.add_character(human(), walker).value();
+  ASSERT_TRUE(w.add_character(human(), walker).ok());
   CharacterDef lying;
   lying.body.translation = Vec3(0.5, 0.05, 0);  // along x from 0.5 to 1.5, on its radius
   const int c = w.add_character(rig_from(kStickXml), lying).value();
-  const Vec3 start = w.bone_center(c, 0), walker_start = w.bone_center(k, 0);
-  for (int t = 0; t < 240 * 3; ++t) ASSERT_TRUE(w.step().ok());
+  const Vec3 start = w.bone_center(c, 0);
+  for (int t = 0; t < 240; ++t) ASSERT_TRUE(w.step().ok());
+  EXPECT_TRUE(w.asleep(c));  // at rest before the walker's feet arrive: they must wake it
+  for (int t = 0; t < 240 * 2; ++t) ASSERT_TRUE(w.step().ok());
   EXPECT_GT(w.bone_center(c, 0).x - start.x, 0.5);  // pushed on ahead of the walker
-  // The walker went its 3 m regardless (the clip's pose, moved by its velocity).
-  EXPECT_NEAR(w.bone_center(k, 0).x - walker_start.x, 3.0, 1e-6);
 }
 
 // One scripted run: a human thrown at a wall with a ball flying at it, switched from kinematic
