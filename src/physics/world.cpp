@@ -1813,9 +1813,9 @@ void World::articulation_step(int c, double h) {
   const State& s = C.driver->state();
   // The muscles: a spring toward the driver's angle, as strong as they are each way, damped by
   // the joint's friction and, short of their full strength, the muscles' own damping (a
-  // twentieth of a second at their stiffness, as the xpbd solver's). A partly animated chain (weight below 1) is pulled toward its clip as well,
-  // with the xpbd solver's stiffness, (1 - weight) / weight x 1e4 N m/rad, however strong its
-  // muscles.
+  // twentieth of a second at their stiffness, as the xpbd solver's). A partly animated chain
+  // (weight below 1) is pulled toward its clip as well, with the xpbd solver's stiffness,
+  // (1 - weight) / weight x 1e4 N m/rad, however strong its muscles.
   for (int t = 0; t < r.tendon_count(); ++t) {
     JointDrive& d = C.drives[t];
     const double k = std::max(C.drive_flex[t], C.drive_ext[t]) / settings_.drive_angle;
@@ -1862,23 +1862,23 @@ void World::articulation_step(int c, double h) {
   std::vector<double>& before = C.flexion_before;
   before.resize(r.tendon_count());
   for (int t = 0; t < r.tendon_count(); ++t) before[t] = a.flexion(t);
-  for (int bone = 0; bone < a.bone_count(); ++bone) {
-    b_.x_prev[C.first + bone] = b_.x[C.first + bone];
-    b_.q_prev[C.first + bone] = b_.q[C.first + bone];
-  }
   a.step(h, set, C.drives, C.contacts, C.free);
   // Runaways: a non-finite step is undone and stopped; a simulated bone faster than max_speed
   // (or spinning faster than 1000 rad/s) slows the body's simulated motion by the same factor.
   // An animated bone may jump (a chain weight of 0 snaps it to the clip), as with xpbd.
   bool ok = true;
   double factor = 1.0;
+  int worst = 0;  // the bone to name
   for (int bone = 0; bone < a.bone_count(); ++bone) {
     const Vec3 v = a.velocity(bone), w = a.spin(bone), x = a.center(bone);
-    if (!finite(v) || !finite(w) || !finite(x)) ok = false;
+    if (!finite(v) || !finite(w) || !finite(x)) {
+      if (ok) worst = bone;
+      ok = false;
+    }
     if (C.weight[bone] == 0.0) continue;
     const double speed = glm::length(v), spin = glm::length(w);
-    if (speed > settings_.max_speed) factor = std::min(factor, settings_.max_speed / speed);
-    if (spin > 1000.0) factor = std::min(factor, 1000.0 / spin);
+    const double slower = std::min(settings_.max_speed / speed, 1000.0 / spin);
+    if (slower < factor) factor = slower, worst = ok ? bone : worst;
   }
   std::vector<double>& rates = C.rates;
   rates.resize(r.tendon_count());
@@ -1894,7 +1894,7 @@ void World::articulation_step(int c, double h) {
     const double f0 = C.weight[0] == 0.0 ? 1.0 : factor;
     a.set_velocity(f0 * Vec3(u[0], u[1], u[2]), f0 * Vec3(u[3], u[4], u[5]), rates);
   }
-  if ((!ok || factor < 1.0) && runaway_body_ < 0) runaway_body_ = C.first;
+  if ((!ok || factor < 1.0) && runaway_body_ < 0) runaway_body_ = C.first + worst;
   from_articulation(c);
   for (std::size_t f = 0; f < C.free.size() && ok; ++f) {  // (an undone step pushed nothing)
     const int j = C.free_of[f];
