@@ -9,9 +9,12 @@
 // "Efficient factorization of the joint-space inertia matrix for branched kinematic trees").
 // Joint springs and dampers (the muscles) are implicit in M, so that a spring of any stiffness
 // is stable at any step length (a spring at its cap, gravity and the velocity terms are
-// explicit). Joint limits and contacts are velocity constraints solved by projected
-// Gauss-Seidel on that implicit system, speculatively (a gap may close within the step, no
-// more), as in Box2D (Catto 2013, "Continuous Collision").
+// explicit); so are a joint's limit, while the joint is at it or passes it in the step (a stiff
+// spring that carries the limit's torque along the chain through the factors), prescribed
+// (animated) joints, and the root's drive. Contacts and joints near a limit are velocity
+// constraints solved speculatively (a gap may close within the step, no more), as in Box2D
+// (Catto 2013, "Continuous Collision"), by projected Gauss-Seidel on their coupled effective
+// masses, the Delassus matrix J M^-1 J^T.
 #pragma once
 
 #include <cstdint>
@@ -64,7 +67,7 @@ struct ArticulationSettings {
   Vec3 gravity{0.0, -9.81, 0.0};  // m/s^2
   int iterations = 8;             // projected Gauss-Seidel passes over limits and contacts
   double contact_margin = 0.02;   // m: gaps narrower than this are contacts (speculative)
-  double limit_margin = 0.02;     // rad: joints nearer a limit than this are held by it
+  double limit_margin = 0.02;     // rad: joints nearer a limit than this get a limit row
   // A joint at a limit, or passing it in the step, is held there by an implicit spring whose
   // stiffness is this times the joint's inertia over h^2 (0: by Gauss-Seidel rows alone).
   double limit_lock = 100.0;
