@@ -214,7 +214,7 @@ class Articulation {
   bool fixed_root_ = false;
   // Constraint rows of a step: Jacobian, its transforms, bounds and state, (rows x dofs) and
   // (rows).
-  std::vector<double> row_j_, row_w_;  // row_w_: L^-T J^T
+  std::vector<double> row_j_, row_y_;  // J, and L^-T J^T (M = L^T D L)
   std::vector<double> row_yd_;         // D^-1 L^-T J^T
   std::vector<int> row_support_, row_support_size_;  // (rows x dofs), (rows): J's nonzeros
   std::vector<double> delassus_;       // (rows x rows) J M^-1 J^T

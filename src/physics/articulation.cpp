@@ -161,7 +161,7 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
     v->reserve(room);
   }
   for (auto* v : {&a.row_body_dir_, &a.row_body_arm_, &a.row_body_dv_, &a.row_body_dw_}) v->reserve(room);
-  for (auto* v : {&a.row_j_, &a.row_w_, &a.row_yd_}) v->reserve(room * dofs);
+  for (auto* v : {&a.row_j_, &a.row_y_, &a.row_yd_}) v->reserve(room * dofs);
   a.row_support_.reserve(room * dofs);
   a.row_key_.reserve(room);
   a.delassus_.reserve(room * room);
@@ -490,7 +490,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
       row_body_.resize(n), row_body_dir_.resize(n), row_body_arm_.resize(n);
       row_body_dv_.resize(n), row_body_dw_.resize(n);
       row_j_.resize(static_cast<std::size_t>(n) * dofs);
-      row_w_.resize(static_cast<std::size_t>(n) * dofs);
+      row_y_.resize(static_cast<std::size_t>(n) * dofs);
     }
     row_target_[rows] = target, row_mu_[rows] = friction, row_normal_[rows] = normal;
     row_chain_[rows] = chain, row_chain2_[rows] = chain2;
@@ -565,12 +565,12 @@ void Articulation::step(double h, const ArticulationSettings& set,
   std::vector<double>& inv_d = scratch_;  // (M u is no longer needed)
   for (int k = 0; k < dofs; ++k) inv_d[k] = 1.0 / diag(k);
   // Each row's support (where J, and so y, may be nonzero): the root's six and its chains.
-  row_yd_.resize(row_w_.size());
-  row_support_.resize(row_w_.size());
+  row_yd_.resize(row_y_.size());
+  row_support_.resize(row_y_.size());
   row_support_size_.resize(rows);
   for (int r = 0; r < rows; ++r) {
     const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
-    double* y = &row_w_[static_cast<std::size_t>(r) * dofs];
+    double* y = &row_y_[static_cast<std::size_t>(r) * dofs];
     double* yd = &row_yd_[static_cast<std::size_t>(r) * dofs];
     int* support = &row_support_[static_cast<std::size_t>(r) * dofs];
     // The union of its two chains, each degree once: parents come first, so stepping the deeper
@@ -601,7 +601,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
   for (int r = 0; r < rows; ++r) {
     const double* yd = &row_yd_[static_cast<std::size_t>(r) * dofs];
     for (int c = 0; c <= r; ++c) {
-      const double* y = &row_w_[static_cast<std::size_t>(c) * dofs];
+      const double* y = &row_y_[static_cast<std::size_t>(c) * dofs];
       const int* support = &row_support_[static_cast<std::size_t>(c) * dofs];
       double a = 0.0;
       for (int m = 0; m < row_support_size_[c]; ++m) a += yd[support[m]] * y[support[m]];
