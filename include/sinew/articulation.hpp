@@ -177,6 +177,10 @@ class Articulation {
   void factor();                       // M -> L^T D L in place
   void solve(double* x) const;         // x <- M^-1 x with the factored M
   void backward(double* x) const;      // x <- L^-T x, M = L^T D L: solve()'s first half
+  // Prescribed degrees of freedom out of M (before factor()): their rows and columns become the
+  // identity's, and, given a right-hand side rhs, their velocities move into it (rhs: theirs,
+  // the others' less M's column times them). Returns whether any is prescribed.
+  bool decouple_prescribed(double* rhs);
   // J^T of a force along dir at world point p on bone b, added into out (dof_count()).
   void point_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const;
 

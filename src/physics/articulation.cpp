@@ -209,6 +209,27 @@ void Articulation::prescribe(int tendon, bool on, double flexion) {
   prescribed_theta_[tendon] = flexion;
 }
 
+bool Articulation::decouple_prescribed(double* rhs) {
+  const int dofs = dof_count();
+  bool any = false;
+  for (int k = 0; k < dofs; ++k) {
+    if (!prescribed_[k] || (k < 6 && fixed_root_)) continue;  // (a fixed root is decoupled)
+    any = true;
+    for (int j = 0; j < dofs; ++j) {
+      if (j == k) continue;
+      double& mjk = j > k ? m_[static_cast<std::size_t>(j) * dofs + k] : m_[static_cast<std::size_t>(k) * dofs + j];
+      if (rhs) rhs[j] -= mjk * prescribed_u_[k];
+      mjk = 0.0;
+    }
+  }
+  for (int k = 0; k < dofs && any; ++k) {
+    if (!prescribed_[k] || (k < 6 && fixed_root_)) continue;
+    m_[static_cast<std::size_t>(k) * dofs + k] = 1.0;
+    if (rhs) rhs[k] = prescribed_u_[k];
+  }
+  return any;
+}
+
 void Articulation::set_fixed_root(bool fixed) {
   fixed_root_ = fixed;
   if (fixed) std::fill(u_.begin(), u_.begin() + 6, 0.0);
@@ -444,7 +465,6 @@ void Articulation::step(double h, const ArticulationSettings& set,
   }
   // Prescribed degrees of freedom take the velocity that reaches their pose; their columns of M
   // move to the right-hand side, and their rows become the identity.
-  bool any_prescribed = false;
   if (prescribed_[0] && !fixed_root_) {
     const Vec3 v = (prescribed_x_ - root_x_) / h;
     const Vec3 w = rotation_vector(prescribed_q_ * glm::conjugate(root_q_)) / h;
@@ -453,22 +473,9 @@ void Articulation::step(double h, const ArticulationSettings& set,
   for (int t = 0; t < tendon_count(); ++t) {
     prescribed_u_[6 + t] = (prescribed_theta_[t] - theta_[t]) / h;
   }
-  for (int k = 0; k < dofs; ++k) {
-    if (!prescribed_[k] || (k < 6 && fixed_root_)) continue;
-    any_prescribed = true;
-    const double up = prescribed_u_[k];
-    for (int j = 0; j < dofs; ++j) {
-      if (j == k) continue;
-      double& mjk = j > k ? m_[static_cast<std::size_t>(j) * dofs + k] : m_[static_cast<std::size_t>(k) * dofs + j];
-      rhs[j] -= mjk * up;
-      mjk = 0.0;
-    }
-  }
-  for (int k = 0; k < dofs && any_prescribed; ++k) {
-    if (!prescribed_[k] || (k < 6 && fixed_root_)) continue;
-    diag(k) = 1.0;
-    rhs[k] = prescribed_u_[k];
-    if (k >= 6) locked_[k - 6] = 1;  // no limit rows either
+  const bool any_prescribed = decouple_prescribed(rhs.data());
+  for (int t = 0; t < tendon_count() && any_prescribed; ++t) {
+    if (prescribed_[6 + t]) locked_[t] = 1;  // no limit rows either
   }
   if (fixed_root_) std::fill(rhs.begin(), rhs.begin() + 6, 0.0);
   double largest = 0.0;  // M's largest diagonal entry: the scale of its inverse's smallest
@@ -729,15 +736,8 @@ void Articulation::apply_impulse(int bone, const Vec3& point, const Vec3& impuls
   const double len = glm::length(impulse);
   if (!(len > 0.0)) return;
   composite(Vec3(0.0));
-  // Prescribed degrees of freedom do not respond: their rows and columns decouple.
+  decouple_prescribed(nullptr);  // prescribed degrees of freedom do not respond
   const int dofs = dof_count();
-  for (int k = 0; k < dofs; ++k) {
-    if (!prescribed_[k]) continue;
-    for (int j = 0; j < dofs; ++j) {
-      (j > k ? m_[static_cast<std::size_t>(j) * dofs + k] : m_[static_cast<std::size_t>(k) * dofs + j]) =
-          j == k ? 1.0 : 0.0;
-    }
-  }
   factor();
   std::vector<double>& du = scratch_;
   std::fill(du.begin(), du.end(), 0.0);
