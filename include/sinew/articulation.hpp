@@ -94,13 +94,20 @@ struct ArticulationContact {
   std::uint64_t key = 0;
 };
 
-// A free rigid body that a step's contacts may push (a projectile). The step reads velocity and
-// spin as they will be without contacts this step, and leaves them as the contacts make them.
+// A free body that a step's contacts may push: a rigid one (a projectile), or another
+// articulation's bone (Articulation::free_body). The step reads velocity and spin as they will be
+// without contacts this step, and leaves them as the contacts make them, adding the impulse it
+// gave the body to impulse and angular_impulse.
 struct FreeBody {
   Vec3 center{0.0};
   Vec3 velocity{0.0}, spin{0.0};
   double inv_mass = 0.0;              // 1/kg, 0: immovable
   glm::dmat3 inv_inertia{0.0};        // world, 1/(kg m^2)
+  // Beyond a rigid body's: more velocity per unit impulse (world, 1/kg), and spin per unit
+  // impulse (1/(kg m)); the velocity per unit angular impulse is its transpose. With these, the
+  // body's response at its centre is any symmetric 6 x 6 one, as a bone's in a tree is.
+  glm::dmat3 inv_linear{0.0}, inv_cross{0.0};
+  Vec3 impulse{0.0}, angular_impulse{0.0};  // N s, and N m s about center
 };
 
 class Articulation {
@@ -145,6 +152,17 @@ class Articulation {
 
   // An impulse (N s) at a world point on bone b, taking effect at once.
   void apply_impulse(int bone, const Vec3& point, const Vec3& impulse);
+  // Impulses at bones' centres, and angular impulses (N m s), taking effect at once, together.
+  struct BoneImpulse {
+    int bone = 0;
+    Vec3 impulse{0.0}, angular{0.0};
+  };
+  void apply_impulses(std::span<const BoneImpulse> impulses);
+  // Bone b as a free body for another articulation's step (two characters touching): its centre,
+  // velocity and spin now, and its apparent inverse inertia, J M^-1 J^T at its centre with the
+  // prescribed degrees of freedom held. What that step gives the body's impulse and
+  // angular_impulse, apply_impulses() then gives this articulation.
+  FreeBody free_body(int bone);
 
   double flexion(int tendon) const { return theta_[tendon]; }
   double flexion_rate(int tendon) const { return u_[6 + tendon]; }
@@ -183,6 +201,10 @@ class Articulation {
   bool decouple_prescribed(double* rhs);
   // J^T of a force along dir at world point p on bone b, added into out (dof_count()).
   void point_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const;
+  void angular_jacobian(int bone, const Vec3& torque, double* out) const;  // of a torque on b
+  // M at the current pose, prescribed degrees of freedom decoupled, factored into m_ (once
+  // until the pose or what is prescribed changes): for impulses and free_body().
+  void factor_now();
 
   // Model, (bones) unless marked.
   std::vector<int> parent_;       // parent bone, -1 for the root (bone 0)
@@ -216,6 +238,7 @@ class Articulation {
   std::vector<double> bias_;  // (dofs) C(q, u)
   std::vector<double> scratch_;  // (dofs)
   bool fixed_root_ = false;
+  bool factored_ = false;  // m_ holds factor_now()'s factors
   // Constraint rows of a step: Jacobian, its transforms, bounds and state, (rows x dofs) and
   // (rows).
   std::vector<double> row_j_, row_y_;  // J, and L^-T J^T (M = L^T D L)

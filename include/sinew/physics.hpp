@@ -278,8 +278,8 @@ class World {
     State state;                        // outputs
     std::vector<BoneSegment> segments;  // (bones) world
     // The articulated solver's (else null), and its step's drives, contacts and free bodies
-    // (projectiles and kinematic characters' bones: free_of their body indices,
-    // free_predicted the velocities they were given).
+    // (projectiles, kinematic characters' bones and other articulated characters' bones:
+    // free_of their body indices, free_predicted the velocities they were given).
     std::unique_ptr<Articulation> art;
     std::vector<JointDrive> drives;
     std::vector<ArticulationContact> contacts;
@@ -288,6 +288,9 @@ class World {
     std::vector<Vec3> free_predicted;
     std::vector<double> flexion_before;  // (tendons) at the step's start, for a runaway
     std::vector<double> rates;           // (tendons) scratch
+    bool stepped = false;                // its articulation has stepped in this world step
+    Vec3 lo{0.0}, hi{0.0};               // its bones' box at the step's start, and the reach
+                                         // of their speeds over the step
   };
 
   int add_raw_body();
@@ -305,12 +308,14 @@ class World {
   void from_articulation(int c);
   void articulation_contacts(int c, double h);
   void prescribe_animated(int c);  // chains of weight 0 follow the clip
-  // The index in character c's step of body j as a free body (a projectile, or an animated bone
-  // of a kinematic character), added if new.
+  // The index in character c's step of body j as a free body (a projectile, an animated bone
+  // of a kinematic character, or another articulated character's bone), added if new.
   int free_body(int c, int j, double h);
   FreeBody free_body_now(int j, double h) const;  // body j as a free body, as it is now
   std::vector<PlaneShape> all_planes_;  // planes_ and the ground, for a step
   std::vector<int> kinematic_;          // the characters in kinematic mode, for a step
+  std::vector<int> others_;             // the characters whose bones a character's step meets
+  std::vector<Articulation::BoneImpulse> bone_impulses_;  // scratch
   void substep(double h, double alpha);
   void gyroscopic(int body, double h);  // a box's spin over a substep, free of torques
   // Whether group g is slow this step (PhysicsSettings::slow_speed), from its bodies at its start.

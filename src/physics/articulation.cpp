@@ -183,6 +183,7 @@ void Articulation::set_pose(const Vec3& root_center, const Quat& root_rotation,
   root_x_ = root_center;
   root_q_ = glm::normalize(root_rotation);
   std::copy(flexion.begin(), flexion.end(), theta_.begin());
+  factored_ = false;
   kinematics();
 }
 
@@ -200,11 +201,13 @@ void Articulation::set_velocity(const Vec3& root_velocity, const Vec3& root_spin
 
 void Articulation::prescribe_root(bool on, const Vec3& center, const Quat& rotation) {
   std::fill(prescribed_.begin(), prescribed_.begin() + 6, on ? 1 : 0);
+  factored_ = false;
   prescribed_x_ = center;
   prescribed_q_ = glm::normalize(rotation);
 }
 
 void Articulation::prescribe(int tendon, bool on, double flexion) {
+  factored_ = factored_ && prescribed_[6 + tendon] == (on ? 1 : 0);
   prescribed_[6 + tendon] = on ? 1 : 0;
   prescribed_theta_[tendon] = flexion;
 }
@@ -232,6 +235,7 @@ bool Articulation::decouple_prescribed(double* rhs) {
 
 void Articulation::set_fixed_root(bool fixed) {
   fixed_root_ = fixed;
+  factored_ = false;
   if (fixed) std::fill(u_.begin(), u_.begin() + 6, 0.0);
   kinematics();
 }
@@ -390,12 +394,20 @@ void Articulation::point_jacobian(int bone, const Vec3& p, const Vec3& dir, doub
   }
 }
 
+void Articulation::angular_jacobian(int bone, const Vec3& torque, double* out) const {
+  if (!fixed_root_) {
+    for (int k = 0; k < 3; ++k) out[3 + k] += torque[k];
+  }
+  for (int j = chain_[bone]; j >= 6; j = lambda_[j]) out[j] += glm::dot(axis_world_[dof_bone_[j]], torque);
+}
+
 void Articulation::step(double h, const ArticulationSettings& set,
                         std::span<const JointDrive> drives,
                         std::span<const ArticulationContact> contacts, std::span<FreeBody> bodies) {
   SINEW_ASSERT(h > 0.0 && bone_count() > 0);
   SINEW_ASSERT(drives.empty() || static_cast<int>(drives.size()) == tendon_count());
   const int dofs = dof_count();
+  factored_ = false;  // (m_ takes this step's drives and limits)
   composite(set.gravity);
   // The right-hand side M u + h (tau - C), then the implicit drives on the diagonal.
   std::vector<double>& rhs = bias_;  // reused in place: C is needed only here
@@ -544,12 +556,12 @@ void Articulation::step(double h, const ArticulationSettings& set,
       }
       if (body) {  // its motion counts in the row's speed, and an immovable one takes no push
         const int r = rows - 1;
-        const bool moves = body->inv_mass > 0.0;
+        const Vec3 f = -dirs[d], t = glm::cross(c.other_point - body->center, f);
         row_body_[r] = c.body;
-        row_body_dir_[r] = -dirs[d];
-        row_body_arm_[r] = glm::cross(c.other_point - body->center, -dirs[d]);
-        row_body_dv_[r] = moves ? body->inv_mass * row_body_dir_[r] : Vec3(0.0);
-        row_body_dw_[r] = moves ? body->inv_inertia * row_body_arm_[r] : Vec3(0.0);
+        row_body_dir_[r] = f;
+        row_body_arm_[r] = t;
+        row_body_dv_[r] = body->inv_mass * f + body->inv_linear * f + glm::transpose(body->inv_cross) * t;
+        row_body_dw_[r] = body->inv_inertia * t + body->inv_cross * f;
       }
     }
   }
@@ -684,6 +696,8 @@ void Articulation::step(double h, const ArticulationSettings& set,
         FreeBody& fb = bodies[row_body_[r]];
         fb.velocity += row_body_dv_[r] * row_lambda_[r];
         fb.spin += row_body_dw_[r] * row_lambda_[r];
+        fb.impulse += row_body_dir_[r] * row_lambda_[r];
+        fb.angular_impulse += row_body_arm_[r] * row_lambda_[r];
       }
     }
     solve(impulse.data());
@@ -732,20 +746,76 @@ void plane_contacts(const Articulation& a, std::span<const PlaneShape> planes,
   }
 }
 
-void Articulation::apply_impulse(int bone, const Vec3& point, const Vec3& impulse) {
-  const double len = glm::length(impulse);
-  if (!(len > 0.0)) return;
+void Articulation::factor_now() {
+  if (factored_) return;
   composite(Vec3(0.0));
   decouple_prescribed(nullptr);  // prescribed degrees of freedom do not respond
-  const int dofs = dof_count();
   factor();
+  factored_ = true;
+}
+
+void Articulation::apply_impulse(int bone, const Vec3& point, const Vec3& impulse) {
+  const BoneImpulse one{bone, impulse, glm::cross(point - x_[bone], impulse)};
+  apply_impulses({&one, 1});
+}
+
+void Articulation::apply_impulses(std::span<const BoneImpulse> impulses) {
+  const int dofs = dof_count();
   std::vector<double>& du = scratch_;
   std::fill(du.begin(), du.end(), 0.0);
-  point_jacobian(bone, point, impulse / len, du.data());
+  bool any = false;
+  for (const BoneImpulse& i : impulses) {
+    if (i.impulse == Vec3(0.0) && i.angular == Vec3(0.0)) continue;
+    point_jacobian(i.bone, x_[i.bone], i.impulse, du.data());
+    angular_jacobian(i.bone, i.angular, du.data());
+    any = true;
+  }
+  if (!any) return;
+  factor_now();
   for (int k = 0; k < dofs; ++k) du[k] = prescribed_[k] ? 0.0 : du[k];
   solve(du.data());
-  for (int k = 0; k < dof_count(); ++k) u_[k] += len * du[k];
+  for (int k = 0; k < dofs; ++k) u_[k] += du[k];
   kinematics();
+}
+
+FreeBody Articulation::free_body(int bone) {
+  factor_now();
+  const int dofs = dof_count();
+  // y = L^-T J^T for the six unit impulses at the centre (three forces, three torques); the
+  // response is y^T D^-1 y.
+  std::vector<double>& y = row_yd_;  // (scratch outside a step)
+  y.assign(static_cast<std::size_t>(6) * dofs, 0.0);
+  for (int a = 0; a < 6; ++a) {
+    double* ya = &y[static_cast<std::size_t>(a) * dofs];
+    Vec3 e(0.0);
+    e[a % 3] = 1.0;
+    if (a < 3) point_jacobian(bone, x_[bone], e, ya);
+    else angular_jacobian(bone, e, ya);
+    for (int k = 0; k < dofs; ++k) ya[k] = prescribed_[k] ? 0.0 : ya[k];
+    backward(ya);
+  }
+  double phi[6][6];
+  for (int a = 0; a < 6; ++a) {
+    for (int b = 0; b <= a; ++b) {
+      const double* ya = &y[static_cast<std::size_t>(a) * dofs];
+      const double* yb = &y[static_cast<std::size_t>(b) * dofs];
+      double sum = 0.0;
+      for (int k = 0; k < dofs; ++k) sum += ya[k] * yb[k] / m_[static_cast<std::size_t>(k) * dofs + k];
+      phi[a][b] = phi[b][a] = sum;
+    }
+  }
+  FreeBody out;
+  out.center = x_[bone];
+  out.velocity = v_[bone];
+  out.spin = w_[bone];
+  for (int col = 0; col < 3; ++col) {  // glm: [column][row]
+    for (int row = 0; row < 3; ++row) {
+      out.inv_linear[col][row] = phi[row][col];
+      out.inv_cross[col][row] = phi[3 + row][col];  // spin per unit impulse
+      out.inv_inertia[col][row] = phi[3 + row][3 + col];
+    }
+  }
+  return out;
 }
 
 std::vector<double> Articulation::mass_matrix() const {

@@ -1489,8 +1489,23 @@ Status World::step() {
   // Articulated characters first, pushing the projectiles they touch, which the substeps then
   // move; those are skipped when nothing else moves (every body articulated, or asleep).
   kinematic_.clear();
+  const double reach_margin = ArticulationSettings{}.contact_margin;
   for (int c = 0; c < character_count(); ++c) {
-    if (chars_[c].mode == Mode::kinematic) kinematic_.push_back(c);
+    Character& C = chars_[c];
+    if (C.mode == Mode::kinematic) kinematic_.push_back(c);
+    C.stepped = false;
+    if (!C.art || C.mode != Mode::physics) continue;
+    // Its bones' box, and as far again as their speeds (twice over) and gravity take them.
+    C.lo = Vec3(1e300), C.hi = Vec3(-1e300);
+    const double g = glm::length(settings_.gravity);
+    for (int bone = 0; bone < C.art->bone_count(); ++bone) {
+      const int i = C.first + bone;
+      const double fast = glm::length(b_.v[i]) + glm::length(b_.w[i]) * (b_.half_length[i] + b_.radius[i]);
+      const Vec3 ext = glm::abs(bone_axis_world(i)) * b_.half_length[i] +
+                       Vec3(b_.radius[i] + reach_margin + 2.0 * dt * (fast + dt * g));
+      C.lo = glm::min(C.lo, b_.x[i] - ext);
+      C.hi = glm::max(C.hi, b_.x[i] + ext);
+    }
   }
   for (int c = 0; c < character_count(); ++c) {
     Character& C = chars_[c];
@@ -1522,7 +1537,7 @@ Status World::step() {
         }
       }
     }
-    if (!C.asleep) articulation_step(c, dt);
+    if (!C.asleep) articulation_step(c, dt), C.stepped = true;
   }
   bool substeps = false;
   for (std::size_t i = 0; i < b_.x.size(); ++i) {
@@ -1634,6 +1649,13 @@ void World::articulation_contacts(int c, double h) {
   const double margin = ArticulationSettings{}.contact_margin;
   const double gravity = glm::length(settings_.gravity);
   const double mu_self = settings_.ground_friction;
+  others_.assign(kinematic_.begin(), kinematic_.end());
+  for (int o = 0; o < character_count(); ++o) {
+    const Character& K = chars_[o];
+    if (o == c || !K.art || K.mode != Mode::physics || K.stepped) continue;
+    if (glm::any(glm::lessThan(C.hi, K.lo)) || glm::any(glm::lessThan(K.hi, C.lo))) continue;
+    others_.push_back(o);
+  }
   // Candidates: gaps that the bodies' speeds might close this step (twice over, for safety).
   auto fast = [&](int i) {
     return glm::length(b_.v[i]) + glm::length(b_.w[i]) * (b_.half_length[i] + b_.radius[i]);
@@ -1723,8 +1745,10 @@ void World::articulation_contacts(int c, double h) {
       }
     }
     next += proj_.size() * static_cast<std::size_t>(n);
-    // Kinematic characters' bones: moving obstacles, never pushed (they follow their clips).
-    for (const int o : kinematic_) {
+    // Other characters' bones: a kinematic one's are moving obstacles, never pushed (they follow
+    // their clips); an articulated one's are its articulation's free bodies (the pair's contacts
+    // are solved in the step of whichever of the two steps first).
+    for (const int o : others_) {
       const Character& K = chars_[o];
       for (int kb = 0; kb < K.driver->rig().bone_count(); ++kb) {
         const int j = K.first + kb;
@@ -1737,13 +1761,17 @@ void World::articulation_contacts(int c, double h) {
         const Vec3 d = c1 - c2;
         const double len = glm::length(d), gap = len - rad - b_.radius[j];
         if (!(len > kTiny) || gap > slack_j) continue;
+        // Touching, a sleeping character wakes before the touch is solved, and the two's islands
+        // join (a kinematic one's never sleeps, as with xpbd).
+        if (gap <= margin) {
+          if (sleeping(j)) wake_island(j);
+          island_unite(group_of_[C.first], group_of_[j]);
+        }
         const int f = free_body(c, j, h);
         ArticulationContact* k = add(c1, d / len, gap, mu_self, c2 + d / len * b_.radius[j],
                                      next + static_cast<std::size_t>(n) * n +
                                          static_cast<std::size_t>(j) * n + bone);
         k->body = f;
-        // Touching a kinematic body, as with xpbd, it does not sleep (its island never does).
-        if (gap <= margin) island_unite(group_of_[C.first], group_of_[j]);
       }
     }
     if (!settings_.self_collision) continue;
@@ -1775,7 +1803,9 @@ int World::free_body(int c, int j, double h) {
   for (std::size_t f = 0; f < C.free_of.size(); ++f) {
     if (C.free_of[f] == j) return static_cast<int>(f);
   }
-  C.free.push_back(free_body_now(j, h));
+  // Another articulated character's bone: its apparent inertia, moving as it does now.
+  const bool articulated = owner_[j] >= 0 && b_.articulated[j];
+  C.free.push_back(articulated ? chars_[owner_[j]].art->free_body(bone_[j]) : free_body_now(j, h));
   C.free_of.push_back(j);
   C.free_predicted.push_back(C.free.back().velocity);
   return static_cast<int>(C.free.size()) - 1;
@@ -1898,9 +1928,29 @@ void World::articulation_step(int c, double h) {
   from_articulation(c);
   for (std::size_t f = 0; f < C.free.size() && ok; ++f) {  // (an undone step pushed nothing)
     const int j = C.free_of[f];
-    if (b_.inv_mass[j] == 0.0) continue;  // asleep, or an animated bone
+    if (owner_[j] >= 0 || b_.inv_mass[j] == 0.0) continue;  // a bone, or asleep
     b_.v[j] += C.free[f].velocity - C.free_predicted[f];
     b_.w[j] = C.free[f].spin;
+  }
+  // Other articulated characters take the impulses this step gave their bones, each at once
+  // (equal and opposite to this one's: momentum is kept). A push wakes a sleeper.
+  for (std::size_t f = 0; f < C.free.size() && ok; ++f) {
+    const int j = C.free_of[f];
+    if (owner_[j] < 0 || !b_.articulated[j]) continue;
+    const int o = owner_[j];
+    bool first = true;  // o's first free body: o's impulses are applied from there, once
+    for (std::size_t g = 0; g < f && first; ++g) first = owner_[C.free_of[g]] != o;
+    if (!first) continue;
+    bone_impulses_.clear();
+    for (std::size_t g = f; g < C.free.size(); ++g) {
+      const int k = C.free_of[g];
+      if (owner_[k] != o || (C.free[g].impulse == Vec3(0.0) && C.free[g].angular_impulse == Vec3(0.0))) continue;
+      bone_impulses_.push_back({bone_[k], C.free[g].impulse, C.free[g].angular_impulse});
+    }
+    if (bone_impulses_.empty()) continue;
+    if (sleeping(j)) wake_island(j);
+    chars_[o].art->apply_impulses(bone_impulses_);
+    from_articulation(o);
   }
 }
 

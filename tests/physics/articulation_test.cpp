@@ -99,6 +99,40 @@ TEST(Articulation, AnImpulseChangesMomentumByItself) {
   }
 }
 
+// A bone as a free body for another articulation's contacts: its apparent inverse inertia is
+// how its centre's velocity and spin answer an impulse and an angular impulse there (what
+// apply_impulses() then does), symmetric and positive; a prescribed joint takes none of it.
+TEST(Articulation, ABonesApparentInertiaIsHowItAnswersAnImpulse) {
+  for (const bool prescribed : {false, true}) {
+    for (const int bone : {0, 4, 9, 19, 24}) {
+      Tumbling h;
+      if (prescribed) h.a.prescribe(2, true, h.a.flexion(2));
+      const FreeBody fb = h.a.free_body(bone);
+      EXPECT_EQ(fb.center, h.a.center(bone));
+      EXPECT_EQ(fb.velocity, h.a.velocity(bone));
+      const Vec3 f(3.0, -1.0, 2.0), tau(-0.5, 0.8, 0.3);
+      const Vec3 dv = fb.inv_linear * f + glm::transpose(fb.inv_cross) * tau;
+      const Vec3 dw = fb.inv_cross * f + fb.inv_inertia * tau;
+      const Vec3 v0 = h.a.velocity(bone), w0 = h.a.spin(bone);
+      const double rate0 = h.a.flexion_rate(2);
+      const Articulation::BoneImpulse hit{bone, f, tau};
+      h.a.apply_impulses({&hit, 1});
+      EXPECT_LT(glm::length(h.a.velocity(bone) - v0 - dv), 1e-10 * glm::length(dv)) << bone;
+      EXPECT_LT(glm::length(h.a.spin(bone) - w0 - dw), 1e-10 * glm::length(dw)) << bone;
+      if (prescribed) {
+        EXPECT_EQ(h.a.flexion_rate(2), rate0);
+      }
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          EXPECT_NEAR(fb.inv_linear[i][j], fb.inv_linear[j][i], 1e-12);
+          EXPECT_NEAR(fb.inv_inertia[i][j], fb.inv_inertia[j][i], 1e-9);
+        }
+      }
+      EXPECT_GT(glm::dot(f, dv) + glm::dot(tau, dw), 0.0);  // work done on it
+    }
+  }
+}
+
 // Internal forces cancel: in free flight the centre of mass falls as g t^2 / 2, and without
 // gravity the angular momentum about it holds while the limbs flail. Semi-implicit Euler in
 // joint space keeps neither exactly (its velocity-product forces are explicit): its errors are

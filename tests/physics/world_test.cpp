@@ -177,6 +177,87 @@ TEST(PhysicsWorld, MomentumIsConservedInAHitInFreeSpace) {
   EXPECT_LT(w.projectile(0).velocity.z, 9.0);
 }
 
+// Deepest overlap between a bone of character a and one of character b, m (0 when apart).
+double worst_overlap(const World& w, int a, int b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < w.bones(a).size(); ++i) {
+    for (std::size_t j = 0; j < w.bones(b).size(); ++j) {
+      const BoneSegment &s = w.bones(a)[i], &t = w.bones(b)[j];
+      // Closest points of the two segments, by sampling one and projecting on the other.
+      double nearest = 1e300;
+      for (int k = 0; k <= 64; ++k) {
+        const Vec3 p = s.start + (s.end - s.start) * (k / 64.0);
+        const Vec3 d = t.end - t.start;
+        const double u = std::clamp(glm::dot(p - t.start, d) / glm::dot(d, d), 0.0, 1.0);
+        nearest = std::min(nearest, glm::length(p - (t.start + u * d)));
+      }
+      const double depth = w.bone_radius(a, static_cast<int>(i)) + w.bone_radius(b, static_cast<int>(j)) - nearest;
+      worst = std::max(worst, depth);
+    }
+  }
+  return worst;
+}
+
+// Two limp bodies in free space, one thrown side-on into the other: they do not pass through
+// each other, and the hit keeps their momentum.
+TEST(PhysicsWorld, ARagdollThrownIntoAnotherPushesItAndKeepsTheMomentum) {
+  World w(free_space());
+  CharacterDef def;
+  def.tone = 0.0;
+  def.velocity = Vec3(4, 0, 0);
+  const int a = w.add_character(human(), def).value();
+  def.velocity = Vec3(0.0);
+  def.body.translation = Vec3(0.8, 0.0, 0.0);  // side by side, a shoulder's width apart
+  const int b = w.add_character(human(), def).value();
+  const Vec3 p0 = w.momentum();
+  double overlap = 0.0;
+  for (int k = 0; k < 240; ++k) {
+    ASSERT_TRUE(w.step().ok());
+    overlap = std::max(overlap, worst_overlap(w, a, b));
+  }
+  EXPECT_LT(glm::length(w.momentum() - p0), 0.01 * glm::length(p0));
+  // The hit pushed b along a's path, and a stayed on its own side.
+  double mass_b = 0.0, mass_a = 0.0;
+  Vec3 pb(0.0), xa(0.0), xb(0.0);
+  for (int bone = 0; bone < w.skeleton(b).rig().bone_count(); ++bone) {
+    pb += w.bone_mass(b, bone) * w.bone_velocity(b, bone);
+    xa += w.bone_mass(a, bone) * w.bone_center(a, bone);
+    xb += w.bone_mass(b, bone) * w.bone_center(b, bone);
+    mass_a += w.bone_mass(a, bone), mass_b += w.bone_mass(b, bone);
+  }
+  EXPECT_GT(pb.x, 0.25 * p0.x);
+  EXPECT_LT(xa.x / mass_a, xb.x / mass_b - 0.2);
+  EXPECT_LT(overlap, 0.02);  // capsules sink into each other by less than 2 cm
+}
+
+// A stick dropped across a sleeping one wakes it and comes to rest on top of it; then the two
+// sleep together.
+TEST(PhysicsWorld, ABodyDroppedOnASleepingOneWakesItAndRestsOnIt) {
+  World w{test::physics_settings()};
+  CharacterDef lying;
+  lying.body.translation = Vec3(-0.5, 0.05, 0);  // along x from -0.5 to 0.5, on its radius
+  const int below = w.add_character(rig_from(kStickXml), lying).value();
+  for (int t = 0; t < 240; ++t) ASSERT_TRUE(w.step().ok());
+  ASSERT_TRUE(w.asleep(below));
+  const Vec3 rest = w.bone_center(below, 0);
+  CharacterDef across;  // along z, 0.3 m above the lying one
+  across.body.translation = Vec3(0, 0.45, 0.5);
+  across.body.rotation = glm::angleAxis(kPi / 2, Vec3(0, 1, 0));
+  const int above = w.add_character(rig_from(kStickXml), across).value();
+  bool woken = false;
+  for (int t = 0; t < 240 * 3; ++t) {
+    ASSERT_TRUE(w.step().ok());
+    woken = woken || !w.asleep(below);
+  }
+  EXPECT_TRUE(woken);
+  // On top: the two radii above the lower one's centre, within 2 mm; and the lower one stayed.
+  EXPECT_NEAR(w.bone_center(above, 0).y, w.bone_center(below, 0).y + 0.1, 0.002);
+  EXPECT_NEAR(std::abs(w.bone_center(above, 0).z), 0.0, 0.1);
+  EXPECT_LT(glm::length(w.bone_center(below, 0) - rest), 0.02);
+  EXPECT_TRUE(w.asleep(below));
+  EXPECT_TRUE(w.asleep(above));
+}
+
 // A living human standing on flat feet (the shins' flexors lift the toes until the sole is level).
 int standing_human(World& w, double tone = 1.0, double x = 0.0) {
   CharacterDef def;
