@@ -2,6 +2,7 @@
 // hundred ragdolls in one world; the bundled scenes' shapes (tests/physics) on the same models.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -66,6 +67,28 @@ void BM_RagdollStep(benchmark::State& bench) {
   tumble(bench, static_cast<int>(bench.range(0)), awake(bench.range(1)));
 }
 BENCHMARK(BM_RagdollStep)->Args({1, 0})->Args({100, 0})->Args({1, 1})->Args({100, 1})->Unit(benchmark::kMillisecond);
+
+// Five limp humans dropped lying, one above another 0.6 m apart (a little offset), for 2 s:
+// each lands on the one below and slides or rolls off, so that most steps solve contacts
+// between characters. Argument: solver (0 xpbd, 1 articulated).
+void BM_RagdollPile(benchmark::State& bench) {
+  const auto rig = human();
+  for (auto _ : bench) {
+    bench.PauseTiming();
+    sinew::World w(awake(bench.range(0)));
+    for (int k = 0; k < 5; ++k) {
+      sinew::CharacterDef def;
+      def.tone = 0.0;
+      def.body.translation = sinew::Vec3(0.1 * k, 0.3 + 0.6 * k, 0);
+      def.body.rotation = sinew::Quat(std::sqrt(0.5), std::sqrt(0.5), 0, 0);  // lying, face down
+      if (!w.add_character(rig, def)) std::abort();
+    }
+    bench.ResumeTiming();
+    for (int k = 0; k < 480; ++k) benchmark::DoNotOptimize(w.step());
+  }
+  report(bench, 5 * 480);
+}
+BENCHMARK(BM_RagdollPile)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The shins' flexors lift the toes until the soles are level (as in tests/physics), and the
 // body takes the pose at rest.

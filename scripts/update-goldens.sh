@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Re-renders the golden images of tests/golden/cases.txt with the release build's sinew, and
-# records which OpenGL renderer made them. Run after a change meant to alter the pictures; look
-# at each image before committing it.
+# records which OpenGL renderer made them; and records each bundled scene's state hash after a
+# second with each solver (tests/golden/scene_hashes.txt). Run after a change meant to alter the
+# pictures or the motion; look at each image, and the scenes, before committing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sinew=build/release/apps/sinew/sinew
@@ -15,3 +16,15 @@ while IFS='|' read -r name args; do
 done < tests/golden/cases.txt
 echo "${renderer#sinew: OpenGL: }" > tests/golden/RENDERER
 echo "update-goldens: made with $(cat tests/golden/RENDERER)"
+hashes=tests/golden/scene_hashes.txt
+{
+  echo "# Each bundled scene's state hash after 1 s (sinew simulate SCENE --time 1 --solver S --hash),"
+  echo "# checked by tests/physics/scene_test.cpp. Regenerate with scripts/update-goldens.sh."
+  for solver in xpbd articulated; do
+    for scene in models/scenes/*.xml; do
+      echo "$solver $(basename "$scene" .xml) $("$sinew" simulate "$scene" --time 1 --solver "$solver" --hash)"
+    done
+  done
+} > "$hashes.new"
+mv "$hashes.new" "$hashes"
+echo "update-goldens: $hashes"

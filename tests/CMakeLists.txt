@@ -39,13 +39,15 @@ add_subdirectory(export)
 add_executable(sinew_physics_tests physics/world_test.cpp physics/scene_test.cpp physics/articulation_test.cpp)
 target_include_directories(sinew_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_physics_tests PRIVATE sinew_scene GTest::gmock GTest::gtest_main)
-target_compile_definitions(sinew_physics_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_definitions(sinew_physics_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+                                                  SINEW_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(sinew_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # The same world and scene checks with the articulated character solver (solver_util.hpp).
 add_executable(sinew_physics_articulated_tests physics/world_test.cpp physics/scene_test.cpp)
 target_include_directories(sinew_physics_articulated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_physics_articulated_tests PRIVATE sinew_scene GTest::gmock GTest::gtest_main)
-target_compile_definitions(sinew_physics_articulated_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models" SINEW_TEST_ARTICULATED)
+target_compile_definitions(sinew_physics_articulated_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+                                                              SINEW_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden" SINEW_TEST_ARTICULATED)
 gtest_discover_tests(sinew_physics_articulated_tests TEST_PREFIX "Articulated." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Steps allocate nothing: its own binary, since it replaces the global operator new.

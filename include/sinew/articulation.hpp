@@ -94,19 +94,22 @@ struct ArticulationContact {
   std::uint64_t key = 0;
 };
 
-// A free body that a step's contacts may push: a rigid one (a projectile), or another
-// articulation's bone (Articulation::free_body). The step reads velocity and spin as they will be
-// without contacts this step, and leaves them as the contacts make them, adding the impulse it
-// gave the body to impulse and angular_impulse.
+class Articulation;
+
+// A free body that a step's contacts may push: a rigid one (a projectile), or a bone of another
+// articulation (Articulation::free_body). The step reads velocity and spin as they will be
+// without contacts this step, and adds the impulse it gave the body to impulse and
+// angular_impulse. A rigid body's velocity and spin it leaves as the contacts make them; a bone's
+// it leaves, for its articulation's apply_impulses() to answer the impulses.
 struct FreeBody {
   Vec3 center{0.0};
   Vec3 velocity{0.0}, spin{0.0};
   double inv_mass = 0.0;              // 1/kg, 0: immovable
   glm::dmat3 inv_inertia{0.0};        // world, 1/(kg m^2)
-  // Beyond a rigid body's: more velocity per unit impulse (world, 1/kg), and spin per unit
-  // impulse (1/(kg m)); the velocity per unit angular impulse is its transpose. With these, the
-  // body's response at its centre is any symmetric 6 x 6 one, as a bone's in a tree is.
-  glm::dmat3 inv_linear{0.0}, inv_cross{0.0};
+  // A bone of this articulation instead: contacts on it, and on others of its bones, move the
+  // articulation's degrees of freedom, coupled through its inertia (J M^-1 J^T).
+  Articulation* tree = nullptr;
+  int tree_bone = -1;
   Vec3 impulse{0.0}, angular_impulse{0.0};  // N s, and N m s about center
 };
 
@@ -159,9 +162,9 @@ class Articulation {
   };
   void apply_impulses(std::span<const BoneImpulse> impulses);
   // Bone b as a free body for another articulation's step (two characters touching): its centre,
-  // velocity and spin now, and its apparent inverse inertia, J M^-1 J^T at its centre with the
-  // prescribed degrees of freedom held. What that step gives the body's impulse and
-  // angular_impulse, apply_impulses() then gives this articulation.
+  // velocity and spin now, and this articulation as its tree (its prescribed degrees of freedom
+  // held). What that step gives the body's impulse and angular_impulse, apply_impulses() then
+  // gives this articulation; nothing may change it in between.
   FreeBody free_body(int bone);
 
   double flexion(int tendon) const { return theta_[tendon]; }
@@ -203,8 +206,11 @@ class Articulation {
   void point_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const;
   void angular_jacobian(int bone, const Vec3& torque, double* out) const;  // of a torque on b
   // M at the current pose, prescribed degrees of freedom decoupled, factored into m_ (once
-  // until the pose or what is prescribed changes): for impulses and free_body().
+  // until the pose or what is prescribed changes): for impulses and another's step.
   void factor_now();
+  // L^-T J^T of a force along dir at p on bone b, with the prescribed degrees of freedom held,
+  // into out (dof_count(), overwritten): a row's half-solve, after factor_now().
+  void half_solved_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const;
 
   // Model, (bones) unless marked.
   std::vector<int> parent_;       // parent bone, -1 for the root (bone 0)
@@ -251,8 +257,11 @@ class Articulation {
   std::vector<int> row_normal_;  // friction rows: the normal row bounding them, else -1
   std::vector<int> row_chain_, row_chain2_;  // the row's last degrees of freedom (its support)
   std::vector<std::uint64_t> row_key_;  // its constraint's key (warm_)
-  // A row's free body (-1: none), and the body's velocity and spin per unit multiplier.
+  // A row's free body (-1: none), and the body's velocity and spin per unit multiplier; for a
+  // bone of another articulation, its tree and L^-T J^T there (rows x the largest tree's dofs).
   std::vector<int> row_body_;
+  std::vector<const Articulation*> row_tree_;
+  std::vector<double> row_z_;
   std::vector<Vec3> row_body_dir_, row_body_arm_, row_body_dv_, row_body_dw_;
   // Last step's multipliers by key, sorted: contacts' (key x 3 + direction) and limits'.
   std::vector<std::pair<std::uint64_t, double>> warm_, warm_next_;

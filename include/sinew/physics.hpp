@@ -31,8 +31,8 @@ namespace sinew {
 // How physical characters are solved. xpbd: each bone a rigid body, the joints held by the
 // XPBD substeps and passes below. articulated: each character one articulated body in reduced
 // coordinates (sinew/articulation.hpp), its joints exact by construction, one solve a step (the
-// substeps and passes then move projectiles and animated bones alone); several times faster. Two
-// of its characters do not yet touch each other (docs/format.md, "The physics").
+// substeps and passes then move projectiles and animated bones alone); several times faster
+// (docs/format.md, "The physics").
 enum class Solver { xpbd, articulated };
 
 struct PhysicsSettings {

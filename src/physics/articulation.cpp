@@ -200,8 +200,8 @@ void Articulation::set_velocity(const Vec3& root_velocity, const Vec3& root_spin
 }
 
 void Articulation::prescribe_root(bool on, const Vec3& center, const Quat& rotation) {
+  factored_ = factored_ && prescribed_[0] == (on ? 1 : 0);
   std::fill(prescribed_.begin(), prescribed_.begin() + 6, on ? 1 : 0);
-  factored_ = false;
   prescribed_x_ = center;
   prescribed_q_ = glm::normalize(rotation);
 }
@@ -408,6 +408,13 @@ void Articulation::step(double h, const ArticulationSettings& set,
   SINEW_ASSERT(drives.empty() || static_cast<int>(drives.size()) == tendon_count());
   const int dofs = dof_count();
   factored_ = false;  // (m_ takes this step's drives and limits)
+  int tree_dofs = 0;  // the largest of the free bodies' trees
+  for (FreeBody& b : bodies) {
+    if (!b.tree) continue;
+    SINEW_ASSERT(b.tree != this);
+    b.tree->factor_now();
+    tree_dofs = std::max(tree_dofs, b.tree->dof_count());
+  }
   composite(set.gravity);
   // The right-hand side M u + h (tau - C), then the implicit drives on the diagonal.
   std::vector<double>& rhs = bias_;  // reused in place: C is needed only here
@@ -507,7 +514,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
       row_diag_.resize(n), row_target_.resize(n), row_lambda_.resize(n), row_mu_.resize(n);
       row_normal_.resize(n), row_chain_.resize(n), row_chain2_.resize(n), row_key_.resize(n);
       row_body_.resize(n), row_body_dir_.resize(n), row_body_arm_.resize(n);
-      row_body_dv_.resize(n), row_body_dw_.resize(n);
+      row_body_dv_.resize(n), row_body_dw_.resize(n), row_tree_.resize(n);
       row_j_.resize(static_cast<std::size_t>(n) * dofs);
       row_y_.resize(static_cast<std::size_t>(n) * dofs);
     }
@@ -515,6 +522,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
     row_chain_[rows] = chain, row_chain2_[rows] = chain2;
     row_key_[rows] = key;
     row_body_[rows] = -1;
+    row_tree_[rows] = nullptr;
     const auto it = std::lower_bound(warm_.begin(), warm_.end(), std::make_pair(key, -1e300));
     row_lambda_[rows] = it != warm_.end() && it->first == key ? it->second : 0.0;
     double* j = &row_j_[static_cast<std::size_t>(rows++) * dofs];
@@ -560,8 +568,16 @@ void Articulation::step(double h, const ArticulationSettings& set,
         row_body_[r] = c.body;
         row_body_dir_[r] = f;
         row_body_arm_[r] = t;
-        row_body_dv_[r] = body->inv_mass * f + body->inv_linear * f + glm::transpose(body->inv_cross) * t;
-        row_body_dw_[r] = body->inv_inertia * t + body->inv_cross * f;
+        row_body_dv_[r] = body->inv_mass * f;
+        row_body_dw_[r] = body->inv_inertia * t;
+        if (body->tree) {  // its part of the row, half-solved in its tree
+          row_tree_[r] = body->tree;
+          if (row_z_.size() < static_cast<std::size_t>(rows) * tree_dofs) {
+            row_z_.resize(static_cast<std::size_t>(std::max(rows, 64)) * tree_dofs);
+          }
+          body->tree->half_solved_jacobian(body->tree_bone, c.other_point, f,
+                                           &row_z_[static_cast<std::size_t>(r) * tree_dofs]);
+        }
       }
     }
   }
@@ -632,7 +648,13 @@ void Articulation::step(double h, const ArticulationSettings& set,
         for (int m = 0; m < row_support_size_[r]; ++m) jj += j[support[m]] * j[support[m]];
         if (!(a > 1e-9 * jj / largest)) a = 0.0;
       }
-      if (row_body_[r] >= 0 && row_body_[r] == row_body_[c]) {
+      if (row_tree_[r] && row_tree_[r] == row_tree_[c]) {  // through the other tree: z^T D^-1 z
+        const Articulation& o = *row_tree_[r];
+        const double* zr = &row_z_[static_cast<std::size_t>(r) * tree_dofs];
+        const double* zc = &row_z_[static_cast<std::size_t>(c) * tree_dofs];
+        const int n = o.dof_count();
+        for (int k = 0; k < n; ++k) a += zr[k] * zc[k] / o.m_[static_cast<std::size_t>(k) * n + k];
+      } else if (!row_tree_[r] && row_body_[r] >= 0 && row_body_[r] == row_body_[c]) {
         a += glm::dot(row_body_dir_[r], row_body_dv_[c]) + glm::dot(row_body_arm_[r], row_body_dw_[c]);
       }
       A(r, c) = A(c, r) = a;
@@ -694,8 +716,10 @@ void Articulation::step(double h, const ArticulationSettings& set,
       for (int k = 0; k < dofs; ++k) impulse[k] += j[k] * row_lambda_[r];
       if (row_body_[r] >= 0) {
         FreeBody& fb = bodies[row_body_[r]];
-        fb.velocity += row_body_dv_[r] * row_lambda_[r];
-        fb.spin += row_body_dw_[r] * row_lambda_[r];
+        if (!fb.tree) {
+          fb.velocity += row_body_dv_[r] * row_lambda_[r];
+          fb.spin += row_body_dw_[r] * row_lambda_[r];
+        }
         fb.impulse += row_body_dir_[r] * row_lambda_[r];
         fb.angular_impulse += row_body_arm_[r] * row_lambda_[r];
       }
@@ -780,42 +804,22 @@ void Articulation::apply_impulses(std::span<const BoneImpulse> impulses) {
 
 FreeBody Articulation::free_body(int bone) {
   factor_now();
-  const int dofs = dof_count();
-  // y = L^-T J^T for the six unit impulses at the centre (three forces, three torques); the
-  // response is y^T D^-1 y.
-  std::vector<double>& y = row_yd_;  // (scratch outside a step)
-  y.assign(static_cast<std::size_t>(6) * dofs, 0.0);
-  for (int a = 0; a < 6; ++a) {
-    double* ya = &y[static_cast<std::size_t>(a) * dofs];
-    Vec3 e(0.0);
-    e[a % 3] = 1.0;
-    if (a < 3) point_jacobian(bone, x_[bone], e, ya);
-    else angular_jacobian(bone, e, ya);
-    for (int k = 0; k < dofs; ++k) ya[k] = prescribed_[k] ? 0.0 : ya[k];
-    backward(ya);
-  }
-  double phi[6][6];
-  for (int a = 0; a < 6; ++a) {
-    for (int b = 0; b <= a; ++b) {
-      const double* ya = &y[static_cast<std::size_t>(a) * dofs];
-      const double* yb = &y[static_cast<std::size_t>(b) * dofs];
-      double sum = 0.0;
-      for (int k = 0; k < dofs; ++k) sum += ya[k] * yb[k] / m_[static_cast<std::size_t>(k) * dofs + k];
-      phi[a][b] = phi[b][a] = sum;
-    }
-  }
   FreeBody out;
   out.center = x_[bone];
   out.velocity = v_[bone];
   out.spin = w_[bone];
-  for (int col = 0; col < 3; ++col) {  // glm: [column][row]
-    for (int row = 0; row < 3; ++row) {
-      out.inv_linear[col][row] = phi[row][col];
-      out.inv_cross[col][row] = phi[3 + row][col];  // spin per unit impulse
-      out.inv_inertia[col][row] = phi[3 + row][3 + col];
-    }
-  }
+  out.tree = this;
+  out.tree_bone = bone;
   return out;
+}
+
+void Articulation::half_solved_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const {
+  SINEW_ASSERT(factored_);
+  const int dofs = dof_count();
+  std::fill(out, out + dofs, 0.0);
+  point_jacobian(bone, p, dir, out);
+  for (int k = 0; k < dofs; ++k) out[k] = prescribed_[k] ? 0.0 : out[k];
+  backward(out);
 }
 
 std::vector<double> Articulation::mass_matrix() const {

@@ -1803,9 +1803,18 @@ int World::free_body(int c, int j, double h) {
   for (std::size_t f = 0; f < C.free_of.size(); ++f) {
     if (C.free_of[f] == j) return static_cast<int>(f);
   }
-  // Another articulated character's bone: its apparent inertia, moving as it does now.
-  const bool articulated = owner_[j] >= 0 && b_.articulated[j];
-  C.free.push_back(articulated ? chars_[owner_[j]].art->free_body(bone_[j]) : free_body_now(j, h));
+  // Another articulated character's bone: solved through its articulation, with its animated
+  // chains prescribed as they are now (as for an impulse), moving as it does now and, awake
+  // with a free root, falling as it will this step.
+  if (owner_[j] >= 0 && b_.articulated[j]) {
+    const int o = owner_[j];
+    Character& K = chars_[o];
+    prescribe_animated(o);
+    C.free.push_back(K.art->free_body(bone_[j]));
+    if (!K.asleep && K.weight[0] != 0.0) C.free.back().velocity += h * settings_.gravity;
+  } else {
+    C.free.push_back(free_body_now(j, h));
+  }
   C.free_of.push_back(j);
   C.free_predicted.push_back(C.free.back().velocity);
   return static_cast<int>(C.free.size()) - 1;

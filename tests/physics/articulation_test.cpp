@@ -99,38 +99,67 @@ TEST(Articulation, AnImpulseChangesMomentumByItself) {
   }
 }
 
-// A bone as a free body for another articulation's contacts: its apparent inverse inertia is
-// how its centre's velocity and spin answer an impulse and an angular impulse there (what
-// apply_impulses() then does), symmetric and positive; a prescribed joint takes none of it.
-TEST(Articulation, ABonesApparentInertiaIsHowItAnswersAnImpulse) {
-  for (const bool prescribed : {false, true}) {
-    for (const int bone : {0, 4, 9, 19, 24}) {
-      Tumbling h;
-      if (prescribed) h.a.prescribe(2, true, h.a.flexion(2));
-      const FreeBody fb = h.a.free_body(bone);
-      EXPECT_EQ(fb.center, h.a.center(bone));
-      EXPECT_EQ(fb.velocity, h.a.velocity(bone));
-      const Vec3 f(3.0, -1.0, 2.0), tau(-0.5, 0.8, 0.3);
-      const Vec3 dv = fb.inv_linear * f + glm::transpose(fb.inv_cross) * tau;
-      const Vec3 dw = fb.inv_cross * f + fb.inv_inertia * tau;
-      const Vec3 v0 = h.a.velocity(bone), w0 = h.a.spin(bone);
-      const double rate0 = h.a.flexion_rate(2);
-      const Articulation::BoneImpulse hit{bone, f, tau};
-      h.a.apply_impulses({&hit, 1});
-      EXPECT_LT(glm::length(h.a.velocity(bone) - v0 - dv), 1e-10 * glm::length(dv)) << bone;
-      EXPECT_LT(glm::length(h.a.spin(bone) - w0 - dw), 1e-10 * glm::length(dw)) << bone;
-      if (prescribed) {
-        EXPECT_EQ(h.a.flexion_rate(2), rate0);
-      }
-      for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) {
-          EXPECT_NEAR(fb.inv_linear[i][j], fb.inv_linear[j][i], 1e-12);
-          EXPECT_NEAR(fb.inv_inertia[i][j], fb.inv_inertia[j][i], 1e-9);
-        }
-      }
-      EXPECT_GT(glm::dot(f, dv) + glm::dot(tau, dw), 0.0);  // work done on it
-    }
+// A stick laid on a jointed rod and pressed into it: its contacts with the rod's four bones are
+// rows of the stick's step that move the rod's degrees of freedom through the rod's own inertia
+// (its bones are free bodies with the rod as their tree). What the solve assumed the rod would do
+// is what apply_impulses() then makes it do: every contact that pushes ends at no speed along its
+// normal (inelastic), none closing, and the two keep their momentum.
+TEST(Articulation, ContactsWithAnotherArticulationMoveItThroughItsTree) {
+  const auto stick_rig = rig_from(R"(<skeleton name="stick" version="1">
+  <bone id="stick" start="0 0.1 0" end="1 0.1 0" radius="0.05"/>
+</skeleton>)");
+  const auto rod_rig = rig_from(R"(<skeleton name="rod" version="1">
+  <bone id="a" start="0 0 0" end="0.25 0 0" radius="0.05"/>
+  <bone id="b" parent="a" end="0.5 0 0" radius="0.05"/>
+  <bone id="c" parent="b" end="0.75 0 0" radius="0.05"/>
+  <bone id="d" parent="c" end="1 0 0" radius="0.05"/>
+  <tendon id="ab" start="a" end="b" axis="0 0 1"/>
+  <tendon id="bc" start="b" end="c" axis="0 0 1"/>
+  <tendon id="cd" start="c" end="d" axis="0 0 1"/>
+</skeleton>)");
+  ASSERT_TRUE(stick_rig && rod_rig);
+  Articulation stick = build(*stick_rig, 4000.0), rod = build(*rod_rig);
+  stick.set_velocity(Vec3(0, -1, 0), Vec3(0.0), {});
+  std::vector<double> rates(rod.tendon_count(), 0.0);
+  rates[0] = 0.5;  // the rod flexing, so that its bones move apart
+  rod.set_velocity(Vec3(0.1, 0.2, 0), Vec3(0, 0, 0.3), rates);
+  std::vector<FreeBody> bodies;
+  std::vector<ArticulationContact> contacts;
+  for (int b = 0; b < rod.bone_count(); ++b) {
+    bodies.push_back(rod.free_body(b));
+    ArticulationContact k;
+    k.bone = 0;
+    k.point = Vec3(rod.center(b).x, 0.05, 0);
+    k.normal = Vec3(0, 1, 0);
+    k.gap = 0.0;
+    k.friction = 0.0;
+    k.body = b;
+    k.other_point = k.point;
+    k.key = static_cast<std::uint64_t>(b);
+    contacts.push_back(k);
   }
+  const Vec3 p0 = stick.momentum() + rod.momentum(), rod_p0 = rod.momentum();
+  ArticulationSettings set = weightless();
+  set.iterations = 200;
+  stick.step(1.0 / 240.0, set, {}, contacts, bodies);
+  std::vector<Articulation::BoneImpulse> hits;
+  for (const FreeBody& fb : bodies) hits.push_back({fb.tree_bone, fb.impulse, fb.angular_impulse});
+  rod.apply_impulses(hits);
+  EXPECT_LT(glm::length(stick.momentum() + rod.momentum() - p0), 1e-9);
+  EXPECT_GT(glm::length(rod.momentum() - rod_p0), 0.5);  // pushed
+  int pushing = 0;
+  for (const ArticulationContact& k : contacts) {
+    // Each point's velocity as each body moves now.
+    const Vec3 vs = stick.velocity(0) + glm::cross(stick.spin(0), k.point - stick.center(0));
+    const Vec3 vr = rod.velocity(k.body) + glm::cross(rod.spin(k.body), k.other_point - rod.center(k.body));
+    const double separating = glm::dot(vs - vr, k.normal);
+    EXPECT_GT(separating, -1e-6) << k.key;
+    if (bodies[k.body].impulse.y < 0.0) {  // pushed
+      EXPECT_NEAR(separating, 0.0, 1e-6) << k.key;
+    }
+    pushing += bodies[k.body].impulse.y < 0.0 ? 1 : 0;
+  }
+  EXPECT_GE(pushing, 2);  // the hit spreads over several bones
 }
 
 // Internal forces cancel: in free flight the centre of mass falls as g t^2 / 2, and without

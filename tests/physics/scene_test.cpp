@@ -1,5 +1,10 @@
 // The bundled scenes do what their comments claim, and the scene reader reports bad scenes.
+#include <cinttypes>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -193,6 +198,35 @@ TEST(BundledScenes, TheSameSceneGivesTheSameHash) {
   ASSERT_TRUE(advance_scene(*a, 1.0).ok());
   ASSERT_TRUE(advance_scene(*b, 1.0).ok());
   EXPECT_EQ(a->world.state_hash(), b->world.state_hash());
+}
+
+// Each bundled scene's state after a second is the one recorded in tests/golden/scene_hashes.txt,
+// to the bit, in every build of this code (release, and under the sanitizers): a change that
+// moves any body shows. A change meant to alter the motion records the new hashes with
+// scripts/update-goldens.sh.
+TEST(BundledScenes, EachGivesItsRecordedHash) {
+  const std::string path = std::string(SINEW_GOLDEN_DIR) + "/scene_hashes.txt";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << "cannot read " << path;
+  const std::string solver = test::kSolver == Solver::xpbd ? "xpbd" : "articulated";
+  int checked = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string which, scene, recorded;
+    ASSERT_TRUE(fields >> which >> scene >> recorded) << path << ": " << line;
+    if (which != solver) continue;
+    auto s = bundled(scene);
+    ASSERT_TRUE(s);
+    ASSERT_TRUE(advance_scene(*s, 1.0).ok()) << scene;
+    char hash[32];
+    std::snprintf(hash, sizeof hash, "%016" PRIx64, s->world.state_hash());
+    EXPECT_EQ(hash, recorded) << scene << " with " << solver
+                              << ": if the change means to alter the motion, run "
+                                 "scripts/update-goldens.sh";
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);  // the six bundled scenes
 }
 
 Diagnostics scene_errors(const std::string& xml) {

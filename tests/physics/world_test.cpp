@@ -230,6 +230,47 @@ TEST(PhysicsWorld, ARagdollThrownIntoAnotherPushesItAndKeepsTheMomentum) {
   EXPECT_LT(overlap, 0.02);  // capsules sink into each other by less than 2 cm
 }
 
+// A heavy stick thrown flat against a light rod of four welded bones, in free space: they move
+// off together (a hit without bounce), with the momentum they had, whichever was added first
+// (with the articulated solver, the pair is solved in the first one's step).
+TEST(PhysicsWorld, AStickHittingARodFlatMovesOffWithItWhicheverIsFirst) {
+  const auto rod = rig_from(R"(<skeleton name="rod" version="1">
+  <bone id="a" start="0 0 0" end="0.25 0 0" radius="0.05"/>
+  <bone id="b" parent="a" end="0.5 0 0" radius="0.05"/>
+  <bone id="c" parent="b" end="0.75 0 0" radius="0.05"/>
+  <bone id="d" parent="c" end="1 0 0" radius="0.05"/>
+</skeleton>)");
+  const auto stick = rig_from(R"(<skeleton name="stick" version="1">
+  <bone id="stick" start="0 0 0" end="1 0 0" radius="0.15"/>
+</skeleton>)");
+  ASSERT_TRUE(rod && stick);
+  for (const bool stick_first : {true, false}) {
+    SCOPED_TRACE(stick_first ? "stick first" : "rod first");
+    World w(free_space());
+    CharacterDef thrown, still;
+    thrown.body.translation = Vec3(0, 0.3, 0);  // 0.1 m above the rod
+    thrown.velocity = Vec3(0, -1, 0);
+    int s = 0, r = 0;
+    if (stick_first) {
+      s = w.add_character(stick, thrown).value();
+      r = w.add_character(rod, still).value();
+    } else {
+      r = w.add_character(rod, still).value();
+      s = w.add_character(stick, thrown).value();
+    }
+    const Vec3 p0 = w.momentum();
+    for (int k = 0; k < 120; ++k) ASSERT_TRUE(w.step().ok());
+    EXPECT_LT(glm::length(w.momentum() - p0), 1e-6 * glm::length(p0));
+    Vec3 rod_v(0.0);
+    double rod_m = 0.0;
+    for (int b = 0; b < 4; ++b) rod_v += w.bone_mass(r, b) * w.bone_velocity(r, b), rod_m += w.bone_mass(r, b);
+    rod_v /= rod_m;
+    const double together = p0.y / (rod_m + w.bone_mass(s, 0));  // the inelastic hit's speed
+    EXPECT_NEAR(w.bone_velocity(s, 0).y, together, 0.02 * std::abs(together));
+    EXPECT_NEAR(rod_v.y, together, 0.02 * std::abs(together));
+  }
+}
+
 // A stick dropped across a sleeping one wakes it and comes to rest on top of it; then the two
 // sleep together.
 TEST(PhysicsWorld, ABodyDroppedOnASleepingOneWakesItAndRestsOnIt) {
