@@ -1,9 +1,11 @@
 // A step allocates nothing once the world is built (after its first steps have sized the
 // contact list): counted by replacing the global operator new, in a test binary of its own.
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 
+#include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 
 #include "sinew/physics.hpp"
@@ -75,6 +77,33 @@ TEST(PhysicsAllocation, StepsAllocateNothing) {
   g_counting = false;
   EXPECT_TRUE(ok);
   EXPECT_EQ(g_allocations.load(), 0);
+}
+
+// A body lying across another (with the articulated solver, the pair's contacts run through the
+// lower one's articulation), kept awake.
+TEST(PhysicsAllocation, StepsOfTwoCharactersTouchingAllocateNothing) {
+  PhysicsSettings set = test::physics_settings();
+  set.sleep_speed = 0.0;
+  World w{set};
+  const auto human = test::load_or_fail(test::models_dir() + "/human.xml");
+  CharacterDef lower;
+  lower.tone = 0.0;
+  lower.body.translation = Vec3(0, 0.3, 0);
+  lower.body.rotation = Quat(std::sqrt(0.5), std::sqrt(0.5), 0, 0);  // lying along z, face down
+  ASSERT_TRUE(w.add_character(human, lower).ok());
+  CharacterDef upper = lower;  // along x, across the lower one's back
+  upper.body.translation = Vec3(-1.0, 0.7, 1.2);
+  upper.body.rotation = glm::angleAxis(kPi / 2, Vec3(0, 1, 0)) * lower.body.rotation;
+  ASSERT_TRUE(w.add_character(human, upper).ok());
+  for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());  // the lists find their sizes
+  g_allocations = 0;
+  g_counting = true;
+  bool ok = true;
+  for (int k = 0; k < 240; ++k) ok = ok && w.step().ok();
+  g_counting = false;
+  EXPECT_TRUE(ok);
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_GT(w.bone_center(1, 0).y, 0.3);  // the upper one's pelvis on the lower one's back
 }
 
 }  // namespace
