@@ -79,6 +79,9 @@ struct ArticulationSettings {
 // (away from what it touches), with the gap between them (m, < 0 overlapping). The other side is
 // the static world, another bone of the same articulation (self-collision) or one of the step's
 // free bodies; either is pushed back along -normal at other_point.
+// With bone -1, the contact is the free body's alone, with the static world (its support): the
+// step solves it along with its own contacts, so that they push the body as it will be held, and
+// counts nothing of it in the body's velocity or impulse (the body's own step solves it again).
 struct ArticulationContact {
   int bone = 0;
   Vec3 point{0.0};
@@ -261,6 +264,7 @@ class Articulation {
   // bone of another articulation, its tree and L^-T J^T there (rows x the largest tree's dofs).
   std::vector<int> row_body_;
   std::vector<const Articulation*> row_tree_;
+  std::vector<char> row_counted_;  // its impulse counts on its body (not a body's own support)
   std::vector<double> row_z_;
   std::vector<Vec3> row_body_dir_, row_body_arm_, row_body_dv_, row_body_dw_;
   // Last step's multipliers by key, sorted: contacts' (key x 3 + direction) and limits'.

@@ -307,6 +307,12 @@ class World {
   void articulation_step(int c, double h);
   void from_articulation(int c);
   void articulation_contacts(int c, double h);
+  // Character c's candidate contacts with the static world (the ground, planes, boxes, spheres),
+  // appended to out with keys below static_keys(its bones); all_planes_ set for the step.
+  void static_contacts(int c, double h, std::vector<ArticulationContact>& out) const;
+  std::uint64_t static_keys(int bones) const;
+  std::vector<ArticulationContact> support_;  // scratch
+  std::vector<char> near_;                    // scratch, (bones)
   void prescribe_animated(int c);  // chains of weight 0 follow the clip
   // The index in character c's step of body j as a free body (a projectile, an animated bone
   // of a kinematic character, or another articulated character's bone), added if new.

@@ -514,7 +514,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
       row_diag_.resize(n), row_target_.resize(n), row_lambda_.resize(n), row_mu_.resize(n);
       row_normal_.resize(n), row_chain_.resize(n), row_chain2_.resize(n), row_key_.resize(n);
       row_body_.resize(n), row_body_dir_.resize(n), row_body_arm_.resize(n);
-      row_body_dv_.resize(n), row_body_dw_.resize(n), row_tree_.resize(n);
+      row_body_dv_.resize(n), row_body_dw_.resize(n), row_tree_.resize(n), row_counted_.resize(n);
       row_j_.resize(static_cast<std::size_t>(n) * dofs);
       row_y_.resize(static_cast<std::size_t>(n) * dofs);
     }
@@ -536,14 +536,15 @@ void Articulation::step(double h, const ArticulationSettings& set,
   for (const ArticulationContact& c : contacts) {
     const int b = c.bone, o = c.other_bone;
     const FreeBody* body = c.body >= 0 ? &bodies[c.body] : nullptr;
-    Vec3 rel = v_[b] + glm::cross(w_[b], c.point - x_[b]);
+    SINEW_ASSERT(b >= 0 || (body && o < 0));
+    Vec3 rel = b >= 0 ? v_[b] + glm::cross(w_[b], c.point - x_[b]) : Vec3(0.0);
     if (o >= 0) rel -= v_[o] + glm::cross(w_[o], c.other_point - x_[o]);
     if (body) rel -= body->velocity + glm::cross(body->spin, c.other_point - body->center);
     const double closing = glm::dot(c.normal, rel);
     // Within the margin, or near enough to close it this step at its speed in any direction: the
     // other rows' impulses (a limit, another contact) may turn the point toward the surface.
     if (c.gap - h * glm::length(rel) > set.contact_margin) continue;
-    const int normal = rows, chain = chain_[b], chain2 = o >= 0 ? chain_[o] : -1;
+    const int normal = rows, chain = b >= 0 ? chain_[b] : -1, chain2 = o >= 0 ? chain_[o] : -1;
     const Vec3 t1 = any_perpendicular(c.normal), t2 = glm::cross(c.normal, t1);
     const Vec3 dirs[3] = {c.normal, t1, t2};
     // Friction only where the gap is closed, or closes this step, to within a quarter of the
@@ -556,7 +557,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
       const double target = d == 0 ? (hits ? std::max(gap_speed(c.gap), c.bounce) : gap_speed(c.gap)) : 0.0;
       double* j = add_row(target, d == 0 ? 0.0 : c.friction,
                           d == 0 ? -1 : normal, chain, chain2, 3 * c.key + d);
-      point_jacobian(b, c.point, dirs[d], j);
+      if (b >= 0) point_jacobian(b, c.point, dirs[d], j);
       if (o >= 0) point_jacobian(o, c.other_point, -dirs[d], j);
       // Prescribed motion is given: its part of the row's velocity moves to the target.
       for (int k = 0; k < dofs && any_prescribed; ++k) {
@@ -566,6 +567,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
         const int r = rows - 1;
         const Vec3 f = -dirs[d], t = glm::cross(c.other_point - body->center, f);
         row_body_[r] = c.body;
+        row_counted_[r] = b >= 0;
         row_body_dir_[r] = f;
         row_body_arm_[r] = t;
         row_body_dv_[r] = body->inv_mass * f;
@@ -617,7 +619,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
       if (a == k) a = lambda_[a];
       if (b == k) b = lambda_[b];
     }
-    for (int k = 5; k >= 0; --k) support[n++] = k;
+    for (int k = 5; k >= 0 && (row_chain_[r] >= 0 || row_chain2_[r] >= 0); --k) support[n++] = k;
     row_support_size_[r] = n;
     // y = L^-T J^T over the support alone (in its order, deepest first: each degree passes its
     // value to its ancestors, which follow it there), and D^-1 y.
@@ -714,7 +716,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
       if (row_lambda_[r] == 0.0) continue;
       const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
       for (int k = 0; k < dofs; ++k) impulse[k] += j[k] * row_lambda_[r];
-      if (row_body_[r] >= 0) {
+      if (row_body_[r] >= 0 && row_counted_[r]) {
         FreeBody& fb = bodies[row_body_[r]];
         if (!fb.tree) {
           fb.velocity += row_body_dv_[r] * row_lambda_[r];

@@ -1638,6 +1638,60 @@ void World::from_articulation(int c) {
   }
 }
 
+std::uint64_t World::static_keys(int bones) const {
+  return (2 * all_planes_.size() + 3 * boxes_.size() + spheres_.size()) * static_cast<std::size_t>(bones);
+}
+
+void World::static_contacts(int c, double h, std::vector<ArticulationContact>& out) const {
+  const Character& C = chars_[c];
+  const Articulation& a = *C.art;
+  const int n = a.bone_count();
+  const double margin = ArticulationSettings{}.contact_margin;
+  const double gravity = glm::length(settings_.gravity);
+  const double mu_self = settings_.ground_friction;
+  plane_contacts(a, all_planes_, out);
+  const std::uint64_t planes = 2 * all_planes_.size() * static_cast<std::size_t>(n);
+  const std::uint64_t spheres = planes + 3 * boxes_.size() * static_cast<std::size_t>(n);
+  for (int bone = 0; bone < n; ++bone) {
+    const int i = C.first + bone;
+    const double rad = a.radius(bone);
+    const Vec3 e0 = a.start(bone), e1 = a.end(bone);
+    const double fast = glm::length(b_.v[i]) + glm::length(b_.w[i]) * (b_.half_length[i] + b_.radius[i]);
+    const double slack = margin + 2.0 * h * (fast + h * gravity);
+    auto add = [&](const Vec3& on_bone, const Vec3& normal, double gap, double friction,
+                   const Vec3& other_point, std::uint64_t key) {
+      ArticulationContact k;
+      k.bone = bone;
+      k.point = on_bone - normal * rad;
+      k.normal = normal;
+      k.gap = gap;
+      k.friction = friction;
+      k.other_point = other_point;
+      k.key = key;
+      out.push_back(k);
+    };
+    for (std::size_t x = 0; x < boxes_.size(); ++x) {
+      const BoxShape& X = boxes_[x];
+      const Vec3 probes[3] = {e0, e1, segment_near_box(e0, e1, X.center, X.rotation, X.half)};
+      for (int k = 0; k < 3; ++k) {
+        const BoxHit bh = box_point(X.center, X.rotation, X.half, probes[k]);
+        if (bh.distance - rad > slack) continue;
+        add(probes[k], bh.normal, bh.distance - rad, std::sqrt(X.friction * mu_self), bh.surface,
+            planes + 3 * (x * n + bone) + k);
+      }
+    }
+    for (std::size_t k = 0; k < spheres_.size(); ++k) {
+      const SphereShape& S = spheres_[k];
+      const Vec3 on = e0 + segment_param(e0, e1, S.center) * (e1 - e0);
+      const Vec3 d = on - S.center;
+      const double len = glm::length(d);
+      if (!(len > kTiny) || len - rad - S.radius > slack) continue;
+      add(on, d / len, len - rad - S.radius, std::sqrt(S.friction * mu_self),
+          S.center + d / len * S.radius, spheres + k * n + bone);
+    }
+  }
+}
+
 void World::articulation_contacts(int c, double h) {
   Character& C = chars_[c];
   const Articulation& a = *C.art;
@@ -1660,14 +1714,13 @@ void World::articulation_contacts(int c, double h) {
   auto fast = [&](int i) {
     return glm::length(b_.v[i]) + glm::length(b_.w[i]) * (b_.half_length[i] + b_.radius[i]);
   };
-  std::uint64_t base = 0;
   all_planes_.assign(planes_.begin(), planes_.end());
   if (settings_.ground) {
     all_planes_.push_back({Vec3(0, 1, 0), settings_.ground_height, settings_.ground_friction});
   }
   for (PlaneShape& p : all_planes_) p.friction = std::sqrt(p.friction * mu_self);
-  plane_contacts(a, all_planes_, C.contacts);
-  base += 2 * all_planes_.size() * static_cast<std::size_t>(n);
+  static_contacts(c, h, C.contacts);
+  const std::uint64_t base = static_keys(n);
   for (int bone = 0; bone < n; ++bone) {
     const int i = C.first + bone;
     const double rad = a.radius(bone);
@@ -1686,27 +1739,7 @@ void World::articulation_contacts(int c, double h) {
       C.contacts.push_back(k);
       return &C.contacts.back();
     };
-    for (std::size_t x = 0; x < boxes_.size(); ++x) {
-      const BoxShape& X = boxes_[x];
-      const Vec3 probes[3] = {e0, e1, segment_near_box(e0, e1, X.center, X.rotation, X.half)};
-      for (int k = 0; k < 3; ++k) {
-        const BoxHit bh = box_point(X.center, X.rotation, X.half, probes[k]);
-        if (bh.distance - rad > slack) continue;
-        add(probes[k], bh.normal, bh.distance - rad, std::sqrt(X.friction * mu_self), bh.surface,
-            base + 3 * (x * n + bone) + k);
-      }
-    }
-    std::uint64_t next = base + 3 * boxes_.size() * static_cast<std::size_t>(n);
-    for (std::size_t k = 0; k < spheres_.size(); ++k) {
-      const SphereShape& S = spheres_[k];
-      const Vec3 on = e0 + segment_param(e0, e1, S.center) * (e1 - e0);
-      const Vec3 d = on - S.center;
-      const double len = glm::length(d);
-      if (!(len > kTiny) || len - rad - S.radius > slack) continue;
-      add(on, d / len, len - rad - S.radius, std::sqrt(S.friction * mu_self),
-          S.center + d / len * S.radius, next + k * n + bone);
-    }
-    next += spheres_.size() * static_cast<std::size_t>(n);
+    std::uint64_t next = base;
     for (std::size_t p = 0; p < proj_.size(); ++p) {
       const int j = proj_[p];
       const double reach_j = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j];
@@ -1786,6 +1819,43 @@ void World::articulation_contacts(int c, double h) {
       ArticulationContact* k = add(c1, d / len, gap, mu_self, c2 + d / len * a.radius(other),
                                    next + static_cast<std::size_t>(bone) * n + other);
       k->other_bone = other;
+    }
+  }
+  // Another articulated character touched: its own contacts with the static world, under the
+  // bones touched and their neighbours, join this step's solve (bone -1 rows), so that what holds
+  // it up holds it here too (a body lying on another presses it into the ground, not through
+  // it, and the ground's friction holds it as it is rubbed).
+  const std::uint64_t supports = base + (static_cast<std::uint64_t>(n) + b_.x.size()) * n;
+  const std::uint64_t stride = static_keys(1);
+  for (const int o : others_) {
+    const Character& K = chars_[o];
+    if (!K.art || K.mode != Mode::physics) continue;  // (a kinematic one needs no support)
+    // The touched bones and their neighbours' supports (those that carry most of the push).
+    const Rig& r = K.driver->rig();
+    near_.assign(r.bone_count(), 0);
+    bool touched = false;
+    for (const int j : C.free_of) {
+      if (owner_[j] != o) continue;
+      touched = true;
+      const int b = bone_[j];
+      near_[b] = 1;
+      if (r.bone_parent[b] >= 0) near_[r.bone_parent[b]] = 1;
+    }
+    if (!touched) continue;
+    for (int b = 0; b < r.bone_count(); ++b) {
+      if (r.bone_parent[b] >= 0 && near_[r.bone_parent[b]] == 1 && !near_[b]) near_[b] = 2;  // children
+    }
+    support_.clear();
+    static_contacts(o, h, support_);
+    for (ArticulationContact k : support_) {
+      if (!near_[k.bone]) continue;
+      const int j = K.first + k.bone;
+      k.key = supports + static_cast<std::uint64_t>(K.first) * stride + k.key;
+      k.body = free_body(c, j, h);
+      k.bone = -1;
+      k.normal = -k.normal;
+      std::swap(k.point, k.other_point);  // (other_point: on the body's capsule)
+      C.contacts.push_back(k);
     }
   }
   // A projectile registered asleep and woken by a later touch (its own or an island-mate's)

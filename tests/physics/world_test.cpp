@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 
 #include "sinew/physics.hpp"
@@ -271,6 +272,46 @@ TEST(PhysicsWorld, AStickHittingARodFlatMovesOffWithItWhicheverIsFirst) {
   }
 }
 
+// A limp body lying across another's back, whichever steps first: the lower one holds it up,
+// pressed into the ground (not sunk into it), and neither sinks into the other. (With the
+// articulated solver the pair is solved in the first one's step: the ground under the lower one
+// takes part in it.)
+TEST(PhysicsWorld, ABodyLyingAcrossAnotherRestsOnItWhicheverIsFirst) {
+  for (const bool upper_first : {false, true}) {
+    SCOPED_TRACE(upper_first ? "upper first" : "lower first");
+    World w{test::physics_settings()};
+    CharacterDef lower;
+    lower.tone = 0.0;
+    lower.body.translation = Vec3(0, 0.3, 0);
+    lower.body.rotation = Quat(std::sqrt(0.5), std::sqrt(0.5), 0, 0);  // lying along z, face down
+    CharacterDef upper = lower;  // along x, across the lower one's back
+    upper.body.translation = Vec3(-1.0, 0.7, 1.2);
+    upper.body.rotation = glm::angleAxis(kPi / 2, Vec3(0, 1, 0)) * lower.body.rotation;
+    int lo = 0, hi = 0;
+    if (upper_first) {
+      hi = w.add_character(human(), upper).value();
+      lo = w.add_character(human(), lower).value();
+    } else {
+      lo = w.add_character(human(), lower).value();
+      hi = w.add_character(human(), upper).value();
+    }
+    double overlap = 0.0, sink = 0.0;
+    for (int k = 0; k < 240 * 4; ++k) {
+      ASSERT_TRUE(w.step().ok());
+      if (k < 240) continue;  // (landing)
+      overlap = std::max(overlap, worst_overlap(w, lo, hi));
+      for (int b = 0; b < w.skeleton(lo).rig().bone_count(); ++b) {
+        const BoneSegment& s = w.bones(lo)[b];
+        sink = std::max(sink, w.bone_radius(lo, b) - std::min(s.start.y, s.end.y));
+      }
+    }
+    EXPECT_GT(w.bone_center(hi, 0).y, 0.3);  // the upper one's pelvis on the lower one's back
+    EXPECT_LT(overlap, 0.002);
+    EXPECT_LT(sink, 0.001);
+    EXPECT_TRUE(w.asleep(lo) && w.asleep(hi));
+  }
+}
+
 // A stick dropped across a sleeping one wakes it and comes to rest on top of it; then the two
 // sleep together.
 TEST(PhysicsWorld, ABodyDroppedOnASleepingOneWakesItAndRestsOnIt) {
@@ -291,8 +332,8 @@ TEST(PhysicsWorld, ABodyDroppedOnASleepingOneWakesItAndRestsOnIt) {
     woken = woken || !w.asleep(below);
   }
   EXPECT_TRUE(woken);
-  // On top: the two radii above the lower one's centre, within 2 mm; and the lower one stayed.
-  EXPECT_NEAR(w.bone_center(above, 0).y, w.bone_center(below, 0).y + 0.1, 0.002);
+  // On top: the two radii above the lower one's centre, within 0.5 mm; and the lower one stayed.
+  EXPECT_NEAR(w.bone_center(above, 0).y, w.bone_center(below, 0).y + 0.1, 0.0005);
   EXPECT_NEAR(std::abs(w.bone_center(above, 0).z), 0.0, 0.1);
   EXPECT_LT(glm::length(w.bone_center(below, 0) - rest), 0.02);
   EXPECT_TRUE(w.asleep(below));
