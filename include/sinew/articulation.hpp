@@ -281,8 +281,9 @@ class Articulation {
 
 // Candidate contacts of the bones with the planes: each bone's end, and its start where its
 // parent's end does not cover it (the root's, or a child thicker than its parent), appended to
-// out with keys below planes x bones x 2.
+// out with keys below planes x bones x 2; those with a gap wider than max_gap (m) are left out.
 void plane_contacts(const Articulation& a, std::span<const PlaneShape> planes,
-                    std::vector<ArticulationContact>& out);
+                    std::vector<ArticulationContact>& out,
+                    double max_gap = std::numeric_limits<double>::infinity());
 
 }  // namespace sinew

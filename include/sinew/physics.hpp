@@ -304,12 +304,13 @@ class World {
   // The articulated solver: its state from the character's bodies (a pose, a mode or sleep
   // change), its step, and the bodies from it.
   void to_articulation(int c);
-  void articulation_step(int c, double h);
+  bool articulation_step(int c, double h);  // false: the step was undone (it ran away)
   void from_articulation(int c);
   void articulation_contacts(int c, double h);
   // Character c's candidate contacts with the static world (the ground, planes, boxes, spheres),
   // appended to out with keys below static_keys(its bones); all_planes_ set for the step.
-  void static_contacts(int c, double h, std::vector<ArticulationContact>& out) const;
+  void static_contacts(int c, double h, std::vector<ArticulationContact>& out);
+  std::vector<double> slack_;  // scratch, (bones)
   std::uint64_t static_keys(int bones) const;
   std::vector<ArticulationContact> support_;  // scratch
   std::vector<char> near_;                    // scratch, (bones)

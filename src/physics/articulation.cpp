@@ -750,7 +750,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
 }
 
 void plane_contacts(const Articulation& a, std::span<const PlaneShape> planes,
-                    std::vector<ArticulationContact>& out) {
+                    std::vector<ArticulationContact>& out, double max_gap) {
   const int n = a.bone_count();
   for (std::size_t pl = 0; pl < planes.size(); ++pl) {
     const PlaneShape& plane = planes[pl];
@@ -758,10 +758,12 @@ void plane_contacts(const Articulation& a, std::span<const PlaneShape> planes,
       const int p = a.parent(b);
       for (int e = p >= 0 && a.radius(p) >= a.radius(b) ? 1 : 0; e < 2; ++e) {
         const Vec3 c = e == 0 ? a.start(b) : a.end(b);
+        const double gap = glm::dot(plane.normal, c) - plane.offset - a.radius(b);
+        if (gap > max_gap) continue;
         ArticulationContact k;
         k.bone = b;
         k.normal = plane.normal;
-        k.gap = glm::dot(plane.normal, c) - plane.offset - a.radius(b);
+        k.gap = gap;
         k.point = c - a.radius(b) * plane.normal;
         k.other_point = k.point - k.gap * plane.normal;
         k.friction = plane.friction;

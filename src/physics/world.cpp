@@ -1537,7 +1537,8 @@ Status World::step() {
         }
       }
     }
-    if (!C.asleep) articulation_step(c, dt), C.stepped = true;
+    // (An undone step leaves its pairs to the other's step.)
+    if (!C.asleep) C.stepped = articulation_step(c, dt);
   }
   bool substeps = false;
   for (std::size_t i = 0; i < b_.x.size(); ++i) {
@@ -1642,22 +1643,30 @@ std::uint64_t World::static_keys(int bones) const {
   return (2 * all_planes_.size() + 3 * boxes_.size() + spheres_.size()) * static_cast<std::size_t>(bones);
 }
 
-void World::static_contacts(int c, double h, std::vector<ArticulationContact>& out) const {
+void World::static_contacts(int c, double h, std::vector<ArticulationContact>& out) {
   const Character& C = chars_[c];
   const Articulation& a = *C.art;
   const int n = a.bone_count();
   const double margin = ArticulationSettings{}.contact_margin;
   const double gravity = glm::length(settings_.gravity);
   const double mu_self = settings_.ground_friction;
-  plane_contacts(a, all_planes_, out);
-  const std::uint64_t planes = 2 * all_planes_.size() * static_cast<std::size_t>(n);
-  const std::uint64_t spheres = planes + 3 * boxes_.size() * static_cast<std::size_t>(n);
+  // Candidates: gaps that the bodies' speeds might close this step (twice over, for safety); for
+  // the planes, the fastest bone's.
+  std::vector<double>& slack = slack_;
+  slack.resize(n);
+  double widest = 0.0;
   for (int bone = 0; bone < n; ++bone) {
     const int i = C.first + bone;
+    const double fast = glm::length(b_.v[i]) + glm::length(b_.w[i]) * (b_.half_length[i] + b_.radius[i]);
+    slack[bone] = margin + 2.0 * h * (fast + h * gravity);
+    widest = std::max(widest, slack[bone]);
+  }
+  plane_contacts(a, all_planes_, out, widest);
+  const std::uint64_t planes = 2 * all_planes_.size() * static_cast<std::size_t>(n);
+  const std::uint64_t spheres = planes + 3 * boxes_.size() * static_cast<std::size_t>(n);
+  for (int bone = 0; bone < n && (!boxes_.empty() || !spheres_.empty()); ++bone) {
     const double rad = a.radius(bone);
     const Vec3 e0 = a.start(bone), e1 = a.end(bone);
-    const double fast = glm::length(b_.v[i]) + glm::length(b_.w[i]) * (b_.half_length[i] + b_.radius[i]);
-    const double slack = margin + 2.0 * h * (fast + h * gravity);
     auto add = [&](const Vec3& on_bone, const Vec3& normal, double gap, double friction,
                    const Vec3& other_point, std::uint64_t key) {
       ArticulationContact k;
@@ -1675,7 +1684,7 @@ void World::static_contacts(int c, double h, std::vector<ArticulationContact>& o
       const Vec3 probes[3] = {e0, e1, segment_near_box(e0, e1, X.center, X.rotation, X.half)};
       for (int k = 0; k < 3; ++k) {
         const BoxHit bh = box_point(X.center, X.rotation, X.half, probes[k]);
-        if (bh.distance - rad > slack) continue;
+        if (bh.distance - rad > slack[bone]) continue;
         add(probes[k], bh.normal, bh.distance - rad, std::sqrt(X.friction * mu_self), bh.surface,
             planes + 3 * (x * n + bone) + k);
       }
@@ -1685,7 +1694,7 @@ void World::static_contacts(int c, double h, std::vector<ArticulationContact>& o
       const Vec3 on = e0 + segment_param(e0, e1, S.center) * (e1 - e0);
       const Vec3 d = on - S.center;
       const double len = glm::length(d);
-      if (!(len > kTiny) || len - rad - S.radius > slack) continue;
+      if (!(len > kTiny) || len - rad - S.radius > slack[bone]) continue;
       add(on, d / len, len - rad - S.radius, std::sqrt(S.friction * mu_self),
           S.center + d / len * S.radius, spheres + k * n + bone);
     }
@@ -1915,7 +1924,7 @@ void World::prescribe_animated(int c) {
   C.art->prescribe_root(C.weight[0] == 0.0, b_.target_x[C.first], b_.target_q[C.first]);
 }
 
-void World::articulation_step(int c, double h) {
+bool World::articulation_step(int c, double h) {
   Character& C = chars_[c];
   Articulation& a = *C.art;
   const Rig& r = C.driver->rig();
@@ -2031,6 +2040,7 @@ void World::articulation_step(int c, double h) {
     chars_[o].art->apply_impulses(bone_impulses_);
     from_articulation(o);
   }
+  return ok;
 }
 
 const State& World::character_state(int c) const { return chars_.at(c).state; }
