@@ -733,6 +733,9 @@ void Articulation::step(double h, const ArticulationSettings& set,
   warm_next_.clear();
   for (int r = 0; r < rows; ++r) warm_next_.emplace_back(row_key_[r], row_lambda_[r]);
   std::sort(warm_next_.begin(), warm_next_.end());
+  for (std::size_t r = 1; r < warm_next_.size(); ++r) {
+    SINEW_ASSERT(warm_next_[r - 1].first != warm_next_[r].first);  // (keys name one row each)
+  }
   warm_.swap(warm_next_);
 
   // Positions from the new velocities (semi-implicit Euler); prescribed ones exactly.

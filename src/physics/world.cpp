@@ -1013,8 +1013,8 @@ void World::solve_contacts(int pass) {
   };
   for (int g = 0; g < groups; ++g) {
     const int g0 = group_first_[g], g1 = g0 + group_count_[g];
-    // An articulated character's own contacts and those with projectiles are its articulation's
-    // rows (articulation_contacts); with another articulated or an animated character, none yet.
+    // An articulated character's contacts (with the static world, projectiles, animated and
+    // other articulated characters, itself) are its articulation's rows (articulation_contacts).
     if (b_.articulated[g0]) continue;
     if (settings_.self_collision && owner_[g0] >= 0 && pass < group_passes_[g]) {
       const Character& C = chars_[owner_[g0]];
@@ -1729,7 +1729,10 @@ void World::articulation_contacts(int c, double h) {
   }
   for (PlaneShape& p : all_planes_) p.friction = std::sqrt(p.friction * mu_self);
   static_contacts(c, h, C.contacts);
-  const std::uint64_t base = static_keys(n);
+  // Keys, each kind in its own range (a body's index never changes, so that a key names its
+  // contact from step to step): the static world's below static_keys(n), and these.
+  constexpr std::uint64_t kProjectileKeys = 1ull << 56, kBoneKeys = 2ull << 56,
+                          kSelfKeys = 3ull << 56, kSupportKeys = 4ull << 56;
   for (int bone = 0; bone < n; ++bone) {
     const int i = C.first + bone;
     const double rad = a.radius(bone);
@@ -1748,7 +1751,6 @@ void World::articulation_contacts(int c, double h) {
       C.contacts.push_back(k);
       return &C.contacts.back();
     };
-    std::uint64_t next = base;
     for (std::size_t p = 0; p < proj_.size(); ++p) {
       const int j = proj_[p];
       const double reach_j = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j];
@@ -1776,7 +1778,7 @@ void World::articulation_contacts(int c, double h) {
       }
       const int f = free_body(c, j, h);
       ArticulationContact* k = add(on, normal, gap, std::sqrt(b_.friction[j] * mu_self), surface,
-                                   next + p * n + bone);
+                                   kProjectileKeys + p * n + bone);
       k->body = f;
       // Restitution, as between bodies (bounce()): the projectile's, of a fast enough approach.
       const Vec3 rel = a.velocity(bone) + glm::cross(a.spin(bone), k->point - a.center(bone)) -
@@ -1786,7 +1788,6 @@ void World::articulation_contacts(int c, double h) {
         k->bounce = -b_.restitution[j] * approach;
       }
     }
-    next += proj_.size() * static_cast<std::size_t>(n);
     // Other characters' bones: a kinematic one's are moving obstacles, never pushed (they follow
     // their clips); an articulated one's are its articulation's free bodies (the pair's contacts
     // are solved in the step of whichever of the two steps first).
@@ -1811,8 +1812,7 @@ void World::articulation_contacts(int c, double h) {
         }
         const int f = free_body(c, j, h);
         ArticulationContact* k = add(c1, d / len, gap, mu_self, c2 + d / len * b_.radius[j],
-                                     next + static_cast<std::size_t>(n) * n +
-                                         static_cast<std::size_t>(j) * n + bone);
+                                     kBoneKeys + static_cast<std::size_t>(j) * n + bone);
         k->body = f;
       }
     }
@@ -1826,7 +1826,7 @@ void World::articulation_contacts(int c, double h) {
       const double gap = len - rad - a.radius(other);
       if (!(len > kTiny) || gap > slack + 2.0 * h * fast(C.first + other)) continue;
       ArticulationContact* k = add(c1, d / len, gap, mu_self, c2 + d / len * a.radius(other),
-                                   next + static_cast<std::size_t>(bone) * n + other);
+                                   kSelfKeys + static_cast<std::size_t>(bone) * n + other);
       k->other_bone = other;
     }
   }
@@ -1834,7 +1834,6 @@ void World::articulation_contacts(int c, double h) {
   // bones touched and their neighbours, join this step's solve (bone -1 rows), so that what holds
   // it up holds it here too (a body lying on another presses it into the ground, not through
   // it, and the ground's friction holds it as it is rubbed).
-  const std::uint64_t supports = base + (static_cast<std::uint64_t>(n) + b_.x.size()) * n;
   const std::uint64_t stride = static_keys(1);
   for (const int o : others_) {
     const Character& K = chars_[o];
@@ -1859,13 +1858,20 @@ void World::articulation_contacts(int c, double h) {
     for (ArticulationContact k : support_) {
       if (!near_[k.bone]) continue;
       const int j = K.first + k.bone;
-      k.key = supports + static_cast<std::uint64_t>(K.first) * stride + k.key;
+      k.key = kSupportKeys + static_cast<std::uint64_t>(K.first) * stride + k.key;
       k.body = free_body(c, j, h);
       k.bone = -1;
       k.normal = -k.normal;
       std::swap(k.point, k.other_point);  // (other_point: on the body's capsule)
       C.contacts.push_back(k);
     }
+  }
+  // Another articulated character's bones fall as they will this step if it is to step after
+  // this one (awake, with a free root, later in the order; woken by now, or not).
+  for (std::size_t f = 0; f < C.free.size(); ++f) {
+    const int o = owner_[C.free_of[f]];
+    if (o < 0 || !C.free[f].tree) continue;
+    if (o > c && !chars_[o].asleep && chars_[o].weight[0] != 0.0) C.free[f].velocity += h * settings_.gravity;
   }
   // A projectile registered asleep and woken by a later touch (its own or an island-mate's)
   // moves this step: its free body again, as it is now.
@@ -1883,14 +1889,13 @@ int World::free_body(int c, int j, double h) {
     if (C.free_of[f] == j) return static_cast<int>(f);
   }
   // Another articulated character's bone: solved through its articulation, with its animated
-  // chains prescribed as they are now (as for an impulse), moving as it does now and, awake
-  // with a free root, falling as it will this step.
+  // chains prescribed as they are now (as for an impulse), moving as it does now (and falling as
+  // it will this step, added at articulation_contacts' end, once whether it is awake is known).
   if (owner_[j] >= 0 && b_.articulated[j]) {
     const int o = owner_[j];
     Character& K = chars_[o];
     prescribe_animated(o);
     C.free.push_back(K.art->free_body(bone_[j]));
-    if (!K.asleep && K.weight[0] != 0.0) C.free.back().velocity += h * settings_.gravity;
   } else {
     C.free.push_back(free_body_now(j, h));
   }

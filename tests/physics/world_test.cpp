@@ -287,6 +287,12 @@ TEST(PhysicsWorld, ABodyLyingAcrossAnotherRestsOnItWhicheverIsFirst) {
     CharacterDef upper = lower;  // along x, across the lower one's back
     upper.body.translation = Vec3(-1.0, 0.7, 1.2);
     upper.body.rotation = glm::angleAxis(kPi / 2, Vec3(0, 1, 0)) * lower.body.rotation;
+    // Balls added first, and resting apart, so that the characters' bodies come after theirs.
+    for (int b = 0; b < 10; ++b) {
+      BodyDef ball;
+      ball.position = Vec3(3.0 + 0.5 * b, 0.1, 0);
+      ASSERT_TRUE(w.add_body(ball).ok());
+    }
     int lo = 0, hi = 0;
     if (upper_first) {
       hi = w.add_character(human(), upper).value();
