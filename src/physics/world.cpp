@@ -69,6 +69,22 @@ void turn(Quat& q, const Vec3& dw) {  // q advanced by the small rotation dw, re
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
+// An articulated bone's contact at on_bone, a point on its axis (its capsule's surface point is
+// a radius rad along -normal), appended to out.
+ArticulationContact& add_contact(std::vector<ArticulationContact>& out, int bone, double rad,
+                                 const Vec3& on_bone, const Vec3& normal, double gap,
+                                 double friction, const Vec3& other_point, std::uint64_t key) {
+  ArticulationContact& k = out.emplace_back();
+  k.bone = bone;
+  k.point = on_bone - normal * rad;
+  k.normal = normal;
+  k.gap = gap;
+  k.friction = friction;
+  k.other_point = other_point;
+  k.key = key;
+  return k;
+}
+
 // Closest point to p on segment a-b, as the fraction along it.
 double segment_param(const Vec3& a, const Vec3& b, const Vec3& p) {
   const Vec3 d = b - a;
@@ -1669,15 +1685,7 @@ void World::static_contacts(int c, double h, std::vector<ArticulationContact>& o
     const Vec3 e0 = a.start(bone), e1 = a.end(bone);
     auto add = [&](const Vec3& on_bone, const Vec3& normal, double gap, double friction,
                    const Vec3& other_point, std::uint64_t key) {
-      ArticulationContact k;
-      k.bone = bone;
-      k.point = on_bone - normal * rad;
-      k.normal = normal;
-      k.gap = gap;
-      k.friction = friction;
-      k.other_point = other_point;
-      k.key = key;
-      out.push_back(k);
+      add_contact(out, bone, rad, on_bone, normal, gap, friction, other_point, key);
     };
     for (std::size_t x = 0; x < boxes_.size(); ++x) {
       const BoxShape& X = boxes_[x];
@@ -1740,16 +1748,7 @@ void World::articulation_contacts(int c, double h) {
     const double slack = margin + 2.0 * h * (fast(i) + h * gravity);
     auto add = [&](const Vec3& on_bone, const Vec3& normal, double gap, double friction,
                    const Vec3& other_point, std::uint64_t key) {
-      ArticulationContact k;
-      k.bone = bone;
-      k.point = on_bone - normal * rad;
-      k.normal = normal;
-      k.gap = gap;
-      k.friction = friction;
-      k.other_point = other_point;
-      k.key = key;
-      C.contacts.push_back(k);
-      return &C.contacts.back();
+      return &add_contact(C.contacts, bone, rad, on_bone, normal, gap, friction, other_point, key);
     };
     for (std::size_t p = 0; p < proj_.size(); ++p) {
       const int j = proj_[p];
