@@ -1502,8 +1502,9 @@ Status World::step() {
   }
   for (std::size_t g = 0; g < island_root_.size(); ++g) island_root_[g] = static_cast<int>(g);
   stepping_ = true;
-  // Articulated characters first, pushing the projectiles they touch, which the substeps then
-  // move; those are skipped when nothing else moves (every body articulated, or asleep).
+  // Articulated characters first, in order, pushing the projectiles they touch (which the
+  // substeps then move; those are skipped when nothing else moves: every body articulated, or
+  // asleep) and the articulated characters after them that they touch.
   kinematic_.clear();
   const double reach_margin = ArticulationSettings{}.contact_margin;
   for (int c = 0; c < character_count(); ++c) {
@@ -1831,8 +1832,8 @@ void World::articulation_contacts(int c, double h) {
   }
   // Another articulated character touched: its own contacts with the static world, under the
   // bones touched and their neighbours, join this step's solve (bone -1 rows), so that what holds
-  // it up holds it here too (a body lying on another presses it into the ground, not through
-  // it, and the ground's friction holds it as it is rubbed).
+  // it up holds it here too (what lies on it is held up as the ground holds it, and the ground's
+  // friction holds it as it is rubbed).
   const std::uint64_t stride = static_keys(1);
   for (const int o : others_) {
     const Character& K = chars_[o];
