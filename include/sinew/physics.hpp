@@ -312,6 +312,9 @@ class World {
   void static_contacts(int c, double h, std::vector<ArticulationContact>& out);
   std::vector<double> slack_;  // scratch, (bones)
   std::uint64_t static_keys(int bones) const;
+  // A bound on the speed of any point of body i's capsule: its centre's, and its spin's at the
+  // capsule's far end.
+  double fastest_point_speed(int i) const;
   std::vector<ArticulationContact> support_;  // scratch
   std::vector<char> near_;                    // scratch, (bones)
   void prescribe_animated(int c);  // chains of weight 0 follow the clip

@@ -1517,7 +1517,7 @@ Status World::step() {
     const double g = glm::length(settings_.gravity);
     for (int bone = 0; bone < C.art->bone_count(); ++bone) {
       const int i = C.first + bone;
-      const double fast = glm::length(b_.v[i]) + glm::length(b_.w[i]) * (b_.half_length[i] + b_.radius[i]);
+      const double fast = fastest_point_speed(i);
       const Vec3 ext = glm::abs(bone_axis_world(i)) * b_.half_length[i] +
                        Vec3(b_.radius[i] + reach_margin + 2.0 * dt * (fast + dt * g));
       C.lo = glm::min(C.lo, b_.x[i] - ext);
@@ -1656,6 +1656,10 @@ void World::from_articulation(int c) {
   }
 }
 
+double World::fastest_point_speed(int i) const {
+  return glm::length(b_.v[i]) + glm::length(b_.w[i]) * (b_.half_length[i] + b_.radius[i]);
+}
+
 std::uint64_t World::static_keys(int bones) const {
   return (2 * all_planes_.size() + 3 * boxes_.size() + spheres_.size()) * static_cast<std::size_t>(bones);
 }
@@ -1674,7 +1678,7 @@ void World::static_contacts(int c, double h, std::vector<ArticulationContact>& o
   double widest = 0.0;
   for (int bone = 0; bone < n; ++bone) {
     const int i = C.first + bone;
-    const double fast = glm::length(b_.v[i]) + glm::length(b_.w[i]) * (b_.half_length[i] + b_.radius[i]);
+    const double fast = fastest_point_speed(i);
     slack[bone] = margin + 2.0 * h * (fast + h * gravity);
     widest = std::max(widest, slack[bone]);
   }
@@ -1729,9 +1733,7 @@ void World::articulation_contacts(int c, double h) {
     others_.push_back(o);
   }
   // Candidates: gaps that the bodies' speeds might close this step (twice over, for safety).
-  auto fast = [&](int i) {
-    return glm::length(b_.v[i]) + glm::length(b_.w[i]) * (b_.half_length[i] + b_.radius[i]);
-  };
+  auto fast = [&](int i) { return fastest_point_speed(i); };
   all_planes_.assign(planes_.begin(), planes_.end());
   if (settings_.ground) {
     all_planes_.push_back({Vec3(0, 1, 0), settings_.ground_height, settings_.ground_friction});
