@@ -60,13 +60,14 @@ def make_mjcf(human_xml):
     return "\n".join(lines)
 
 
-def build_harness():
+def build_harness(name="mj_kinematics"):
+    """Builds bench/mujoco/NAME.cpp against the wheel's libmujoco into build/mujoco/NAME."""
     import mujoco
     pkg = os.path.dirname(mujoco.__file__)
     lib = [f for f in os.listdir(pkg) if f.startswith("libmujoco.so")][0]
-    out = os.path.join(ROOT, "build", "mujoco", "mj_kinematics")
+    out = os.path.join(ROOT, "build", "mujoco", name)
     os.makedirs(os.path.dirname(out), exist_ok=True)
-    subprocess.run(["g++", "-O2", "-std=c++17", os.path.join(ROOT, "bench", "mujoco", "mj_kinematics.cpp"),
+    subprocess.run(["g++", "-O2", "-std=c++17", os.path.join(ROOT, "bench", "mujoco", name + ".cpp"),
                     "-I", os.path.join(pkg, "include"), os.path.join(pkg, lib),
                     f"-Wl,-rpath,{pkg}", "-o", out], check=True)
     return out

@@ -1,30 +1,15 @@
 // Times mj_kinematics on one model: the median over repetitions of the mean ns per call, in
 // the thread's CPU time, as google-benchmark times sinew's single-threaded cases.
 // Built by bench/mujoco/compare.py against the libmujoco of the PyPI wheel.
-#include <mujoco/mujoco.h>
-
 #include <algorithm>
-#include <ctime>
 #include <cstdio>
 #include <vector>
 
-static double cpu_ns() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
-}
+#include "mj_harness.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: mj_kinematics MODEL.xml\n");
-    return 2;
-  }
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(argv[1], nullptr, error, sizeof error);
-  if (!m) {
-    std::fprintf(stderr, "%s: %s\n", argv[1], error);
-    return 2;
-  }
+  mjModel* m = load_model(argc, argv, "mj_kinematics");
+  if (!m) return 2;
   mjData* d = mj_makeData(m);
   constexpr int kRepetitions = 9, kCalls = 200000;
   std::vector<double> ns;

@@ -2,30 +2,15 @@
 // the same falling and landing as sinew's BM_RagdollStep/1; the median over repetitions of the
 // mean ns per step, in the thread's CPU time, as google-benchmark times sinew's cases.
 // Built by bench/mujoco/ragdoll.py against the libmujoco of the PyPI wheel.
-#include <mujoco/mujoco.h>
-
 #include <algorithm>
 #include <cstdio>
-#include <ctime>
 #include <vector>
 
-static double cpu_ns() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
-}
+#include "mj_harness.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: mj_ragdoll MODEL.xml\n");
-    return 2;
-  }
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(argv[1], nullptr, error, sizeof error);
-  if (!m) {
-    std::fprintf(stderr, "%s: %s\n", argv[1], error);
-    return 2;
-  }
+  mjModel* m = load_model(argc, argv, "mj_ragdoll");
+  if (!m) return 2;
   mjData* d = mj_makeData(m);
   constexpr int kRepetitions = 15, kSteps = 240;
   std::vector<double> ns;

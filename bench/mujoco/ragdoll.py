@@ -14,20 +14,11 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from compare import build_harness  # noqa: E402  (the same builder, for mj_ragdoll.cpp)
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 BUILD = os.path.join(ROOT, "build", "release", "bench")
-
-
-def build_harness():
-    import mujoco
-    pkg = os.path.dirname(mujoco.__file__)
-    lib = [f for f in os.listdir(pkg) if f.startswith("libmujoco.so")][0]
-    out = os.path.join(ROOT, "build", "mujoco", "mj_ragdoll")
-    os.makedirs(os.path.dirname(out), exist_ok=True)
-    subprocess.run(["g++", "-O2", "-std=c++17", os.path.join(ROOT, "bench", "mujoco", "mj_ragdoll.cpp"),
-                    "-I", os.path.join(pkg, "include"), os.path.join(pkg, lib),
-                    f"-Wl,-rpath,{pkg}", "-o", out], check=True)
-    return out
 
 
 def sinew_figures():
@@ -51,7 +42,7 @@ def main():
     with open(mjcf, "w") as f:  # standing, its lowest capsule touching the ground (as the bench)
         subprocess.run([os.path.join(BUILD, "sinew_ragdoll_mjcf"), os.path.join(ROOT, "models", "human.xml"),
                         "0.03"], check=True, stdout=f)
-    mj = json.loads(subprocess.run([build_harness(), mjcf], check=True, capture_output=True,
+    mj = json.loads(subprocess.run([build_harness("mj_ragdoll"), mjcf], check=True, capture_output=True,
                                    text=True).stdout)
     sinew = sinew_figures()
     print(f"MuJoCo {mj['mujoco']} mj_step, human ragdoll ({mj['ngeom'] - 1} capsules, {mj['njnt'] - 1} hinges "
