@@ -3,6 +3,7 @@
 // Loading one from XML is the IO edge's job: load_skeleton() and parse_skeleton() in xml.hpp.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -59,6 +60,9 @@ class Skeleton {
 
   const State& state() const { return state_; }
   std::span<const BoneSegment> bones() const { return bones_; }    // world space
+  // Changes whenever the state's bone pose or bones() change (an update that turned a joint, a
+  // new body transform): a reader of the pose may skip its work while it stays the same.
+  std::uint64_t pose_version() const { return pose_version_; }
   std::span<const Ellipsoid> muscles() const { return muscles_; }  // world space
   // Whether update() refreshes muscles() (by default it does). A physics world's driver, whose
   // bodies are what is drawn, turns it off (an eighth of an articulated world's step went to
@@ -80,6 +84,10 @@ class Skeleton {
   double time_ = 0.0;
   BodyTransform body_;
   std::vector<BoneSegment> bones_;      // (bones) world space, refreshed by update()
+  // (tendons) the flexions that the bones were last posed from (NaN before the first update):
+  // an update that leaves every flexion as it was leaves the bones as they are.
+  std::vector<double> posed_flexion_;
+  std::uint64_t pose_version_ = 0;
   std::vector<Ellipsoid> muscles_;      // (muscles) world space, refreshed by update()
   bool muscle_outputs_ = true;
 };

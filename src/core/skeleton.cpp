@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 namespace sinew {
 
@@ -11,6 +13,7 @@ Skeleton::Skeleton(std::shared_ptr<const Rig> rig) : rig_(std::move(rig)) {
   override_value_.assign(rig_->muscle_count(), 0.0);
   overridden_.assign(rig_->muscle_count(), 0);
   bones_.resize(rig_->bone_count());
+  posed_flexion_.assign(rig_->tendon_count(), std::numeric_limits<double>::quiet_NaN());
   muscles_.resize(rig_->muscle_count());
   refresh_outputs();
 }
@@ -97,6 +100,7 @@ Status Skeleton::set_body_transform(const BodyTransform& body) {
   }
   body_ = body;
   refresh_outputs();
+  ++pose_version_;
   return {};
 }
 
@@ -122,9 +126,20 @@ void Skeleton::step(double dt, double new_time) {
   for (int m = 0; m < rig_->muscle_count(); ++m) {
     if (overridden_[m]) state_.command[m] = override_value_[m];
   }
-  // The paper's order: tendons, then bones, then muscles.
-  sinew::update(*rig_, state_, dt);
+  // The paper's order (sinew::update): tendons, then bones, then muscles. The bones are a
+  // function of the flexions alone, so they are posed again only when one has changed (to the
+  // bit: most updates of a body at rest, or limp, change none).
+  step_activations(*rig_, state_, dt);
+  solve_tendons(*rig_, state_);
+  const std::size_t bytes = state_.flexion.size() * sizeof(double);
+  if (bytes > 0 && std::memcmp(state_.flexion.data(), posed_flexion_.data(), bytes) == 0) {
+    if (muscle_outputs_) muscle_ellipsoids(*rig_, state_, body_, muscles_);
+    return;
+  }
+  update_bones(*rig_, state_);
+  posed_flexion_ = state_.flexion;
   refresh_outputs();
+  ++pose_version_;
 }
 
 void Skeleton::refresh_outputs() {

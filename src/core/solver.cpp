@@ -24,6 +24,7 @@ void step_activations(const Rig& rig, State& state, double dt) {
   for (int m = 0; m < rig.muscle_count(); ++m) {
     const double c = state.command[m];
     double& a = state.activation[m];
+    if (a == c) continue;  // (what the step below leaves it, exactly: most muscles, most steps)
     const double tau = c > a ? rig.muscle_activation_time[m] : rig.muscle_deactivation_time[m];
     // da/dt = (c - a) / tau solved exactly over dt, so any step size is stable.
     a = tau > 0.0 ? c + (a - c) * std::exp(-dt / tau) : c;
