@@ -240,10 +240,12 @@ class Articulation {
   std::vector<Quat> q_;
   std::vector<glm::dmat3> rot_, inertia_world_;
   std::vector<Vec3> axis_world_, joint_;  // (bones) hinge axis and joint point, world
+  std::vector<Vec3> moment_;  // (bones) hinge axis x (joint - root centre), by composite()
   std::vector<double> sub_mass_;
   std::vector<Vec3> sub_first_, sub_force_, sub_torque_;  // m r, bias force and its torque
   std::vector<glm::dmat3> sub_inertia_;
   std::vector<double> m_;     // (dofs^2) M, then its factors, lower triangle
+  std::vector<double> inv_diag_;  // (dofs) 1 / D, by factor()
   std::vector<double> bias_;  // (dofs) C(q, u)
   std::vector<double> scratch_;  // (dofs)
   bool fixed_root_ = false;

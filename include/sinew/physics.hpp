@@ -277,6 +277,8 @@ class World {
     double still_for = 0.0;             // s that every bone has been slower than sleep_speed
     State state;                        // outputs
     std::vector<BoneSegment> segments;  // (bones) world
+    // The driver's pose_version() that the bodies' targets were last set from (~0: none).
+    std::uint64_t posed = ~std::uint64_t{0};
     // The articulated solver's (else null), and its step's drives, contacts and free bodies
     // (projectiles, kinematic characters' bones and other articulated characters' bones:
     // free_of their body indices, free_predicted the velocities they were given).

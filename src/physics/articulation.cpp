@@ -143,7 +143,7 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
   a.theta_.assign(tendons, 0.0);
   a.u_.assign(dofs, 0.0);
   a.x_.assign(n, Vec3(0.0));
-  a.v_ = a.w_ = a.acc_ = a.alpha_ = a.axis_world_ = a.joint_ = a.sub_first_ = a.sub_force_ =
+  a.v_ = a.w_ = a.acc_ = a.alpha_ = a.axis_world_ = a.joint_ = a.moment_ = a.sub_first_ = a.sub_force_ =
       a.sub_torque_ = a.x_;
   a.q_.assign(n, Quat(1, 0, 0, 0));
   a.rot_.assign(n, glm::dmat3(1.0));
@@ -151,6 +151,7 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
   a.sub_mass_.assign(n, 0.0);
   a.m_.assign(static_cast<std::size_t>(dofs) * dofs, 0.0);
   a.bias_.assign(dofs, 0.0);
+  a.inv_diag_.assign(dofs, 0.0);
   a.scratch_.assign(dofs, 0.0);
   // Room for 64 rows (about twenty points of contact), so that steps seldom allocate.
   const std::size_t room = 64;
@@ -254,32 +255,39 @@ void Articulation::kinematics() {
       acc_[b] = alpha_[b] = Vec3(0.0);
       joint_[b] = start(b);
     } else {
-      const Vec3 o = x_[p] + half_[p] * rot_[p][0];
+      const Vec3 rp = half_[p] * rot_[p][0], o = x_[p] + rp;  // from the parent's centre to its end
+      const Vec3 wp = w_[p];
       Quat q = q_[p] * weld_[b];
-      Vec3 w = w_[p], alpha = alpha_[p];
-      if (dof_[b] >= 0) {
-        const int t = dof_[b] - 6;
-        q = q * glm::angleAxis(theta_[t], axis_[t]);
-        const Vec3 rate = u_[dof_[b]] * (q * axis_[t]);
-        axis_world_[b] = q * axis_[t];
-        w += rate;
-        alpha += glm::cross(w_[p], rate);
-      }
+      if (dof_[b] >= 0) q = q * glm::angleAxis(theta_[dof_[b] - 6], axis_[dof_[b] - 6]);
       q_[b] = q;
       rot_[b] = glm::mat3_cast(q);
-      x_[b] = o + half_[b] * rot_[b][0];
+      Vec3 w = wp, alpha = alpha_[p];
+      if (dof_[b] >= 0) {
+        const Vec3 a = rot_[b] * axis_[dof_[b] - 6];  // (the hinge's turn leaves it where it is)
+        const Vec3 rate = u_[dof_[b]] * a;
+        axis_world_[b] = a;
+        w += rate;
+        alpha += glm::cross(wp, rate);
+      }
+      const Vec3 rc = half_[b] * rot_[b][0];  // from the joint to the bone's centre
+      x_[b] = o + rc;
       joint_[b] = o;
-      const Vec3 rp = o - x_[p], rc = x_[b] - o;
-      v_[b] = v_[p] + glm::cross(w_[p], rp) + glm::cross(w, rc);
-      const Vec3 acc_o = acc_[p] + glm::cross(alpha_[p], rp) + glm::cross(w_[p], glm::cross(w_[p], rp));
-      acc_[b] = acc_o + glm::cross(alpha, rc) + glm::cross(w, glm::cross(w, rc));
+      const Vec3 wp_rp = glm::cross(wp, rp), w_rc = glm::cross(w, rc);
+      v_[b] = v_[p] + wp_rp + w_rc;
+      acc_[b] = acc_[p] + glm::cross(alpha_[p], rp) + glm::cross(wp, wp_rp) + glm::cross(alpha, rc) +
+                glm::cross(w, w_rc);
       w_[b] = w;
       alpha_[b] = alpha;
     }
+    // R diag(I) R^T, symmetric.
     const glm::dmat3& R = rot_[b];
-    inertia_world_[b] = inertia_[b].x * glm::outerProduct(R[0], R[0]) +
-                        inertia_[b].y * glm::outerProduct(R[1], R[1]) +
-                        inertia_[b].z * glm::outerProduct(R[2], R[2]);
+    const Vec3 I = inertia_[b];
+    glm::dmat3& out = inertia_world_[b];
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j <= i; ++j) {
+        out[i][j] = out[j][i] = I.x * R[0][i] * R[0][j] + I.y * R[1][i] * R[1][j] + I.z * R[2][i] * R[2][j];
+      }
+    }
   }
 }
 
@@ -330,15 +338,19 @@ void Articulation::composite(const Vec3& gravity) {
   for (int i = 0; i < 3; ++i) {
     for (int k = 0; k <= i; ++k) at(3 + i, 3 + k) = sub_inertia_[0][k][i];
   }
+  // (Each hinge's a x d, the moment about ref of its unit turn's velocity, once.)
+  for (int k = 6; k < dofs; ++k) {
+    const int b = dof_bone_[k];
+    moment_[b] = glm::cross(axis_world_[b], joint_[b] - ref);
+  }
   for (int k = 6; k < dofs; ++k) {
     const int b = dof_bone_[k];
     const Vec3 a = axis_world_[b], d = joint_[b] - ref;
     const Vec3 p = glm::cross(a, sub_first_[b] - sub_mass_[b] * d);
-    const Vec3 L = sub_inertia_[b] * a - glm::cross(sub_first_[b], glm::cross(a, d));
+    const Vec3 L = sub_inertia_[b] * a - glm::cross(sub_first_[b], moment_[b]);
     for (int j = k; j >= 6; j = lambda_[j]) {
       const int bj = dof_bone_[j];
-      const Vec3 aj = axis_world_[bj], dj = joint_[bj] - ref;
-      at(k, j) = glm::dot(aj, L) - glm::dot(glm::cross(aj, dj), p);
+      at(k, j) = glm::dot(axis_world_[bj], L) - glm::dot(moment_[bj], p);
     }
     for (int i = 0; i < 3; ++i) at(k, i) = p[i], at(k, 3 + i) = L[i];
   }
@@ -352,16 +364,34 @@ void Articulation::composite(const Vec3& gravity) {
 
 void Articulation::factor() {
   // L^T D L in place (Featherstone 2005, LTDL): no fill-in beyond the tree's own pattern.
+  // Each hinge's ancestors are hinges (lambda_ from it) and then the root's six, 5 down to 0:
+  // the loops over those run a fixed count, which the compiler unrolls.
   const int dofs = dof_count();
   for (int k = dofs - 1; k >= 0; --k) {
     double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
-    for (int i = lambda_[k]; i >= 0; i = lambda_[i]) {
-      const double a = row_k[i] / row_k[k];
+    const double inv = 1.0 / row_k[k];
+    for (int i = lambda_[k]; i >= 6; i = lambda_[i]) {
+      const double a = row_k[i] * inv;
       double* row_i = &m_[static_cast<std::size_t>(i) * dofs];
-      for (int j = i; j >= 0; j = lambda_[j]) row_i[j] -= a * row_k[j];
+      for (int j = i; j >= 6; j = lambda_[j]) row_i[j] -= a * row_k[j];
+      for (int j = 0; j < 6; ++j) row_i[j] -= a * row_k[j];
       row_k[i] = a;
     }
+    auto root_block = [&](int top) {  // the root's ancestors of k, top down to 0
+      for (int i = top; i >= 0; --i) {
+        const double a = row_k[i] * inv;
+        double* row_i = &m_[static_cast<std::size_t>(i) * dofs];
+        for (int j = 0; j <= i; ++j) row_i[j] -= a * row_k[j];
+        row_k[i] = a;
+      }
+    };
+    if (k >= 6) {
+      root_block(5);
+    } else {
+      root_block(k - 1);
+    }
   }
+  for (int k = 0; k < dofs; ++k) inv_diag_[k] = 1.0 / m_[static_cast<std::size_t>(k) * dofs + k];
 }
 
 void Articulation::backward(double* x) const {
@@ -369,17 +399,30 @@ void Articulation::backward(double* x) const {
   for (int k = dofs - 1; k >= 0; --k) {
     if (x[k] == 0.0) continue;  // a contact's J^T is zero off its bone's chain
     const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
-    for (int i = lambda_[k]; i >= 0; i = lambda_[i]) x[i] -= row_k[i] * x[k];
+    const double xk = x[k];
+    for (int i = lambda_[k]; i >= 6; i = lambda_[i]) x[i] -= row_k[i] * xk;
+    if (k >= 6) {
+      for (int i = 0; i < 6; ++i) x[i] -= row_k[i] * xk;
+    } else {
+      for (int i = 0; i < k; ++i) x[i] -= row_k[i] * xk;
+    }
   }
 }
 
 void Articulation::solve(double* x) const {
   const int dofs = dof_count();
   backward(x);
-  for (int k = 0; k < dofs; ++k) x[k] /= m_[static_cast<std::size_t>(k) * dofs + k];
+  for (int k = 0; k < dofs; ++k) x[k] *= inv_diag_[k];
   for (int k = 0; k < dofs; ++k) {
     const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
-    for (int i = lambda_[k]; i >= 0; i = lambda_[i]) x[k] -= row_k[i] * x[i];
+    double xk = x[k];
+    for (int i = lambda_[k]; i >= 6; i = lambda_[i]) xk -= row_k[i] * x[i];
+    if (k >= 6) {
+      for (int i = 5; i >= 0; --i) xk -= row_k[i] * x[i];
+    } else {
+      for (int i = k - 1; i >= 0; --i) xk -= row_k[i] * x[i];
+    }
+    x[k] = xk;
   }
 }
 
@@ -422,8 +465,14 @@ void Articulation::step(double h, const ArticulationSettings& set,
   std::fill(m_u.begin(), m_u.end(), 0.0);
   for (int k = 0; k < dofs; ++k) {  // over the tree's pattern: each degree's ancestors
     const double* row = &m_[static_cast<std::size_t>(k) * dofs];
-    for (int j = lambda_[k]; j >= 0; j = lambda_[j]) m_u[k] += row[j] * u_[j], m_u[j] += row[j] * u_[k];
-    m_u[k] += row[k] * u_[k];
+    double mk = m_u[k];  // (only k's descendants, which come after it, add to m_u[k] too)
+    for (int j = lambda_[k]; j >= 6; j = lambda_[j]) mk += row[j] * u_[j], m_u[j] += row[j] * u_[k];
+    if (k >= 6) {
+      for (int j = 5; j >= 0; --j) mk += row[j] * u_[j], m_u[j] += row[j] * u_[k];
+    } else {
+      for (int j = k - 1; j >= 0; --j) mk += row[j] * u_[j], m_u[j] += row[j] * u_[k];
+    }
+    m_u[k] = mk + row[k] * u_[k];
   }
   for (int k = 0; k < dofs; ++k) rhs[k] = m_u[k] - h * rhs[k];
   auto diag = [&](int k) -> double& { return m_[static_cast<std::size_t>(k) * dofs + k]; };
@@ -599,8 +648,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
   // The rows' coupled effective masses, the Delassus matrix A = J M^-1 J^T: from y = L^-T J^T,
   // which keeps J's sparsity, A = y^T D^-1 y. Gauss-Seidel then runs on the multipliers and
   // the rows' speeds alone, and the velocities take one solve at the end.
-  std::vector<double>& inv_d = scratch_;  // (M u is no longer needed)
-  for (int k = 0; k < dofs; ++k) inv_d[k] = 1.0 / diag(k);
+  const std::vector<double>& inv_d = inv_diag_;
   // Each row's support (where J, and so y, may be nonzero): the root's six and its chains.
   row_yd_.resize(row_y_.size());
   row_support_.resize(row_y_.size());
@@ -628,7 +676,13 @@ void Articulation::step(double h, const ArticulationSettings& set,
       const int k = support[m];
       if (y[k] == 0.0) continue;
       const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
-      for (int i = lambda_[k]; i >= 0; i = lambda_[i]) y[i] -= row_k[i] * y[k];
+      const double yk = y[k];
+      for (int i = lambda_[k]; i >= 6; i = lambda_[i]) y[i] -= row_k[i] * yk;
+      if (k >= 6) {
+        for (int i = 0; i < 6; ++i) y[i] -= row_k[i] * yk;
+      } else {
+        for (int i = 0; i < k; ++i) y[i] -= row_k[i] * yk;
+      }
     }
     std::fill(yd, yd + dofs, 0.0);  // (the entries a dot with another row's support may read)
     for (int m = 0; m < n; ++m) yd[support[m]] = y[support[m]] * inv_d[support[m]];
@@ -641,7 +695,12 @@ void Articulation::step(double h, const ArticulationSettings& set,
       const double* y = &row_y_[static_cast<std::size_t>(c) * dofs];
       const int* support = &row_support_[static_cast<std::size_t>(c) * dofs];
       double a = 0.0;
-      for (int m = 0; m < row_support_size_[c]; ++m) a += yd[support[m]] * y[support[m]];
+      // (Over its support: its chains' hinges, then the root's six, 5 to 0, a fixed run.)
+      const int count = row_support_size_[c];
+      for (int m = 0; m < count - 6; ++m) a += yd[support[m]] * y[support[m]];
+      if (count >= 6) {
+        for (int k = 5; k >= 0; --k) a += yd[k] * y[k];
+      }
       if (c == r) {
         // A row that barely moves anything (a fixed root's contact along a hinge axis) would
         // take an unbounded impulse: it is dropped.
@@ -655,7 +714,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
         const double* zr = &row_z_[static_cast<std::size_t>(r) * tree_dofs];
         const double* zc = &row_z_[static_cast<std::size_t>(c) * tree_dofs];
         const int n = o.dof_count();
-        for (int k = 0; k < n; ++k) a += zr[k] * zc[k] / o.m_[static_cast<std::size_t>(k) * n + k];
+        for (int k = 0; k < n; ++k) a += zr[k] * zc[k] * o.inv_diag_[k];
       } else if (!row_tree_[r] && row_body_[r] >= 0 && row_body_[r] == row_body_[c]) {
         a += glm::dot(row_body_dir_[r], row_body_dv_[c]) + glm::dot(row_body_arm_[r], row_body_dw_[c]);
       }
@@ -715,7 +774,8 @@ void Articulation::step(double h, const ArticulationSettings& set,
     for (int r = 0; r < rows; ++r) {
       if (row_lambda_[r] == 0.0) continue;
       const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
-      for (int k = 0; k < dofs; ++k) impulse[k] += j[k] * row_lambda_[r];
+      const int* support = &row_support_[static_cast<std::size_t>(r) * dofs];
+      for (int m = 0; m < row_support_size_[r]; ++m) impulse[support[m]] += j[support[m]] * row_lambda_[r];
       if (row_body_[r] >= 0 && row_counted_[r]) {
         FreeBody& fb = bodies[row_body_[r]];
         if (!fb.tree) {

@@ -545,6 +545,16 @@ void World::set_targets(int c, bool start_too) {
   const Rig& r = C.driver->rig();
   const BodyTransform& body = C.driver->body_transform();
   const State& s = C.driver->state();
+  const std::uint64_t version = C.driver->pose_version();
+  if (!start_too && version == C.posed) {  // the driver's pose is as it was: so are the targets
+    for (int bone = 0; bone < r.bone_count(); ++bone) {
+      const int i = C.first + bone;
+      b_.target_x0[i] = b_.target_x[i];
+      b_.target_q0[i] = b_.target_q[i];
+    }
+    return;
+  }
+  C.posed = version;
   for (int bone = 0; bone < r.bone_count(); ++bone) {
     const int i = C.first + bone;
     b_.target_x0[i] = b_.target_x[i];
@@ -607,6 +617,7 @@ void World::set_mode(int c, Mode mode) {
       b_.target_x[C.first + bone] = b_.x[C.first + bone];
       b_.target_q[C.first + bone] = b_.q[C.first + bone];
     }
+    C.posed = ~std::uint64_t{0};  // (not the driver's pose: the next step sets them from it)
   }
   C.mode = mode;
   if (C.asleep) wake_island(C.first);
@@ -1604,12 +1615,13 @@ void World::write_outputs(int c) {
   s.command = d.command;
   s.activation = d.activation;
   s.target = d.target;
+  const double inv_scale = 1.0 / C.scale;
   for (int bone = 0; bone < r.bone_count(); ++bone) {
     const int i = C.first + bone;
     const Vec3 a = bone_axis_world(i) * b_.half_length[i];
     C.segments[bone] = {b_.x[i] - a, b_.x[i] + a};
-    s.start[bone] = C.segments[bone].start / C.scale;
-    s.end[bone] = C.segments[bone].end / C.scale;
+    s.start[bone] = C.segments[bone].start * inv_scale;
+    s.end[bone] = C.segments[bone].end * inv_scale;
     s.rotation[bone] = glm::normalize(b_.q[i] * glm::conjugate(r.bone_rest_frame[bone]));
   }
   const bool articulated = C.art && b_.articulated[C.first];
@@ -1748,7 +1760,7 @@ void World::articulation_contacts(int c, double h) {
     const int i = C.first + bone;
     const double rad = a.radius(bone);
     const Vec3 e0 = a.start(bone), e1 = a.end(bone);
-    const double slack = margin + 2.0 * h * (fast(i) + h * gravity);
+    const double slack = slack_[bone];  // (static_contacts' own, of this same state)
     auto add = [&](const Vec3& on_bone, const Vec3& normal, double gap, double friction,
                    const Vec3& other_point, std::uint64_t key) {
       return &add_contact(C.contacts, bone, rad, on_bone, normal, gap, friction, other_point, key);
@@ -1994,6 +2006,7 @@ bool World::articulation_step(int c, double h) {
   bool ok = true;
   double factor = 1.0;
   int worst = 0;  // the bone to name
+  const double max_speed2 = settings_.max_speed * settings_.max_speed;
   for (int bone = 0; bone < a.bone_count(); ++bone) {
     const Vec3 v = a.velocity(bone), w = a.spin(bone), x = a.center(bone);
     if (!finite(v) || !finite(w) || !finite(x)) {
@@ -2001,6 +2014,8 @@ bool World::articulation_step(int c, double h) {
       ok = false;
     }
     if (C.weight[bone] == 0.0) continue;
+    // (Well inside both bounds, as nearly every bone is, it cannot slow the body: no roots.)
+    if (glm::dot(v, v) < 0.98 * max_speed2 && glm::dot(w, w) < 0.98e6) continue;
     const double speed = glm::length(v), spin = glm::length(w);
     const double slower = std::min(settings_.max_speed / speed, 1000.0 / spin);
     if (slower < factor) factor = slower, worst = ok ? bone : worst;
