@@ -224,6 +224,7 @@ class Articulation {
   std::vector<double> half_;      // m, half the bone length
   std::vector<double> radius_;    // m
   std::vector<Quat> weld_;        // parent-local to bone-local frame at zero flexion
+  std::vector<Quat> weld_axis_;   // a hinge's weld times its axis (a pure quaternion), else 0
   std::vector<Vec3> axis_;        // (tendons) hinge axis in the end bone's local frame
   std::vector<double> lo_, hi_;   // (tendons) flexion limits, rad
   std::vector<int> lambda_;       // (dofs) parent degree of freedom, -1 for the first

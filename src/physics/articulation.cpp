@@ -102,6 +102,7 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
   a.dof_.assign(n, -1);
   a.chain_.assign(n, 5);
   a.weld_.assign(n, Quat(1, 0, 0, 0));
+  a.weld_axis_.assign(n, Quat(0, 0, 0, 0));
   a.axis_.resize(tendons);
   a.lo_.resize(tendons);
   a.hi_.resize(tendons);
@@ -121,6 +122,7 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
     a.dof_[b] = 6 + t;
     a.chain_[b] = 6 + t;
     a.axis_[t] = glm::conjugate(rig.bone_rest_frame[b]) * rig.tendon_axis[t];
+    a.weld_axis_[b] = a.weld_[b] * Quat(0.0, a.axis_[t].x, a.axis_[t].y, a.axis_[t].z);
     a.lo_[t] = min_flexion(rig, t);
     a.hi_[t] = max_flexion(rig, t);
   }
@@ -257,8 +259,13 @@ void Articulation::kinematics() {
     } else {
       const Vec3 rp = half_[p] * rot_[p][0], o = x_[p] + rp;  // from the parent's centre to its end
       const Vec3 wp = w_[p];
-      Quat q = q_[p] * weld_[b];
-      if (dof_[b] >= 0) q = q * glm::angleAxis(theta_[dof_[b] - 6], axis_[dof_[b] - 6]);
+      Quat q;
+      if (dof_[b] >= 0) {  // weld x (cos + sin axis) of half the flexion, in one product
+        const double half = 0.5 * theta_[dof_[b] - 6];
+        q = q_[p] * (std::cos(half) * weld_[b] + std::sin(half) * weld_axis_[b]);
+      } else {
+        q = q_[p] * weld_[b];
+      }
       q_[b] = q;
       rot_[b] = glm::mat3_cast(q);
       Vec3 w = wp, alpha = alpha_[p];
@@ -378,9 +385,11 @@ void Articulation::factor() {
       row_k[i] = a;
     }
     auto root_block = [&](int top) {  // the root's ancestors of k, top down to 0
+#pragma GCC unroll 6
       for (int i = top; i >= 0; --i) {
         const double a = row_k[i] * inv;
         double* row_i = &m_[static_cast<std::size_t>(i) * dofs];
+#pragma GCC unroll 6
         for (int j = 0; j <= i; ++j) row_i[j] -= a * row_k[j];
         row_k[i] = a;
       }

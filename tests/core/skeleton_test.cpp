@@ -1,6 +1,8 @@
 #include "sinew/skeleton.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -104,6 +106,64 @@ TEST(Skeleton, OneRigServesManyCharacters) {
   b.update(0.1);
   EXPECT_NEAR(a->joint_angle(0) * kRadToDeg, 30.0, 1e-9);
   EXPECT_NEAR(b.joint_angle(0) * kRadToDeg, 180.0, 1e-9);
+}
+
+// Updates that turn no joint skip posing the bones: what they leave is, to the bit, what the
+// whole update (sinew::update on a copy of the state) gives, through phases of moving and of
+// settled muscles; and pose_version() changes exactly when the pose does.
+TEST(Skeleton, AnUpdateThatTurnsNoJointLeavesTheBonesAsTheWholeUpdateWould) {
+  Result<Skeleton> sk = parse_skeleton(test::kChainXml);
+  ASSERT_TRUE(sk.ok());
+  const Rig& rig = sk->rig();
+  BodyTransform body;
+  body.translation = Vec3(1, 2, 3);
+  ASSERT_TRUE(sk->set_body_transform(body).ok());
+  State whole = sk->state();
+  std::vector<BoneSegment> segments(rig.bone_count());
+  int posed = 0, kept = 0;
+  const double dt = 1.0 / 60.0;
+  for (int k = 0; k < 600; ++k) {
+    // Phases of 150 updates: the slow flexor pulls, then the others too, then all let go, then
+    // one pulls again.
+    if (k == 0) {
+      ASSERT_TRUE(sk->contract("bc_f", 0.6).ok());
+    } else if (k == 150) {
+      ASSERT_TRUE(sk->contract("ab_f", 0.4).ok() && sk->contract("bd_f", 1.0).ok());
+    } else if (k == 300) {
+      sk->release_all();
+    } else if (k == 450) {
+      ASSERT_TRUE(sk->contract("bc_e", 0.5).ok());
+    }
+    const std::uint64_t before = sk->pose_version();
+    const std::vector<double> flexion = sk->state().flexion;
+    sk->update(dt);
+    whole.command = sk->state().command;
+    update(rig, whole, dt);
+    bone_segments(rig, whole, body, segments);
+    const State& s = sk->state();
+    for (int b = 0; b < rig.bone_count(); ++b) {
+      for (int e = 0; e < 3; ++e) {
+        ASSERT_EQ(s.start[b][e], whole.start[b][e]) << "update " << k << ", bone " << b;
+        ASSERT_EQ(s.end[b][e], whole.end[b][e]) << "update " << k << ", bone " << b;
+        ASSERT_EQ(sk->bones()[b].end[e], segments[b].end[e]) << "update " << k << ", bone " << b;
+      }
+      ASSERT_EQ(s.rotation[b], whole.rotation[b]) << "update " << k << ", bone " << b;
+    }
+    ASSERT_EQ(s.flexion, whole.flexion) << "update " << k;
+    ASSERT_EQ(s.activation, whole.activation) << "update " << k;
+    const bool turned = s.flexion != flexion;
+    EXPECT_EQ(sk->pose_version() != before, turned) << "update " << k;
+    (turned ? posed : kept) += 1;
+  }
+  // Both kinds happened: the muscles moved the joints for a while, and then settled (the slow
+  // flexor, 0.3 s to let go, settles to the bit only after hundreds of updates).
+  EXPECT_GT(posed, 40);
+  EXPECT_GT(kept, 50);
+  // A new body transform is a new pose too.
+  const std::uint64_t before = sk->pose_version();
+  body.translation.x += 1.0;
+  ASSERT_TRUE(sk->set_body_transform(body).ok());
+  EXPECT_NE(sk->pose_version(), before);
 }
 
 }  // namespace
