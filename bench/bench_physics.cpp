@@ -135,6 +135,19 @@ void BM_StandingRagdollStep(benchmark::State& bench) {
 }
 BENCHMARK(BM_StandingRagdollStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// The same body waving (models/clips/wave.xml, looped) as a blended ragdoll: the clip moves the
+// muscles' targets every step, so that the kinematic driver poses its bones every step too (a
+// body whose commands have settled skips that). Argument: solver (0 xpbd, 1 articulated).
+void BM_WavingRagdollStep(benchmark::State& bench) {
+  Standing h(awake(bench.range(0)));
+  sinew::Skeleton& s = h.world.skeleton(h.character);
+  const auto clip = sinew::load_clip(std::string(SINEW_MODELS_DIR) + "/clips/wave.xml", s.rig());
+  if (!clip || !s.play(clip.value())) std::abort();
+  for (auto _ : bench) h.step(bench);
+  report(bench, 1);
+}
+BENCHMARK(BM_WavingRagdollStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 // The same with the argument's passes in every substep of every step (min_iterations =
 // iterations): 3 is the full count, which a standing body's slow steps cut to 1 by default.
 void BM_StandingRagdollStepFixedPasses(benchmark::State& bench) {
