@@ -201,6 +201,8 @@ class Articulation {
   void factor();                       // M -> L^T D L in place
   void solve(double* x) const;         // x <- M^-1 x with the factored M
   void backward(double* x) const;      // x <- L^-T x, M = L^T D L: solve()'s first half
+  void backward_hinge(int k, double* x) const;  // backward()'s step for hinge k (k >= 6)
+  void backward_root(double* x) const;          // its steps for the root's six, after the hinges'
   // Prescribed degrees of freedom out of M (before factor()): their rows and columns become the
   // identity's, and, given a right-hand side rhs, their velocities move into it (rhs: theirs,
   // the others' less M's column times them). Returns whether any is prescribed.

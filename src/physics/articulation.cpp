@@ -13,14 +13,6 @@
 namespace sinew {
 namespace {
 
-// m (r.r I - r r^T): a point mass's inertia about a point r away.
-glm::dmat3 parallel_axis(double m, const Vec3& r) {
-  glm::dmat3 out = glm::outerProduct(r, r) * -m;
-  const double rr = m * glm::dot(r, r);
-  out[0][0] += rr, out[1][1] += rr, out[2][2] += rr;
-  return out;
-}
-
 void turn(Quat& q, const Vec3& dw) {  // q advanced by the rotation vector dw
   const double angle = glm::length(dw);
   if (angle < 1e-15) return;
@@ -286,14 +278,12 @@ void Articulation::kinematics() {
       w_[b] = w;
       alpha_[b] = alpha;
     }
-    // R diag(I) R^T, symmetric.
+    // R diag(I) R^T, symmetric: the columns of R scaled by I, times R^T.
     const glm::dmat3& R = rot_[b];
-    const Vec3 I = inertia_[b];
+    const Vec3 s0 = inertia_[b].x * R[0], s1 = inertia_[b].y * R[1], s2 = inertia_[b].z * R[2];
     glm::dmat3& out = inertia_world_[b];
     for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j <= i; ++j) {
-        out[i][j] = out[j][i] = I.x * R[0][i] * R[0][j] + I.y * R[1][i] * R[1][j] + I.z * R[2][i] * R[2][j];
-      }
+      for (int j = 0; j <= i; ++j) out[i][j] = out[j][i] = s0[i] * R[0][j] + s1[i] * R[1][j] + s2[i] * R[2][j];
     }
   }
 }
@@ -304,14 +294,22 @@ void Articulation::composite(const Vec3& gravity) {
   // Each bone's own inertia and bias wrench (about ref), then summed into its parent: leaves
   // first, so each bone holds its subtree's.
   for (int b = 0; b < n; ++b) {
-    const Vec3 r = x_[b] - ref;
-    const Vec3 f = mass_[b] * (acc_[b] - gravity);
-    const Vec3 iw = inertia_world_[b] * w_[b];
-    sub_mass_[b] = mass_[b];
-    sub_first_[b] = mass_[b] * r;
-    sub_inertia_[b] = inertia_world_[b] + parallel_axis(mass_[b], r);
+    const double m = mass_[b];
+    const Vec3 r = x_[b] - ref, mr = m * r;
+    const Vec3 f = m * (acc_[b] - gravity);
+    const glm::dmat3& I = inertia_world_[b];
+    sub_mass_[b] = m;
+    sub_first_[b] = mr;
+    // I + m (r.r 1 - r r^T), the parallel axis theorem, by its six entries
+    glm::dmat3& S = sub_inertia_[b];
+    S[0][0] = I[0][0] + (mr.y * r.y + mr.z * r.z);
+    S[1][1] = I[1][1] + (mr.x * r.x + mr.z * r.z);
+    S[2][2] = I[2][2] + (mr.x * r.x + mr.y * r.y);
+    S[0][1] = S[1][0] = I[0][1] - mr.x * r.y;
+    S[0][2] = S[2][0] = I[0][2] - mr.x * r.z;
+    S[1][2] = S[2][1] = I[1][2] - mr.y * r.z;
     sub_force_[b] = f;
-    sub_torque_[b] = inertia_world_[b] * alpha_[b] + glm::cross(w_[b], iw) + glm::cross(r, f);
+    sub_torque_[b] = I * alpha_[b] + glm::cross(w_[b], I * w_[b]) + glm::cross(r, f);
   }
   for (int b = n - 1; b > 0; --b) {
     const int p = parent_[b];
@@ -405,16 +403,27 @@ void Articulation::factor() {
 
 void Articulation::backward(double* x) const {
   const int dofs = dof_count();
-  for (int k = dofs - 1; k >= 0; --k) {
-    if (x[k] == 0.0) continue;  // a contact's J^T is zero off its bone's chain
+  for (int k = dofs - 1; k >= 6; --k) backward_hinge(k, x);
+  backward_root(x);
+}
+
+void Articulation::backward_hinge(int k, double* x) const {
+  if (x[k] == 0.0) return;  // a contact's J^T is zero off its bone's chain
+  const double* row_k = &m_[static_cast<std::size_t>(k) * dof_count()];
+  const double xk = x[k];
+  for (int i = lambda_[k]; i >= 6; i = lambda_[i]) x[i] -= row_k[i] * xk;
+  for (int i = 0; i < 6; ++i) x[i] -= row_k[i] * xk;
+}
+
+void Articulation::backward_root(double* x) const {
+  const int dofs = dof_count();
+#pragma GCC unroll 5
+  for (int k = 5; k >= 1; --k) {
+    if (x[k] == 0.0) continue;
     const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
     const double xk = x[k];
-    for (int i = lambda_[k]; i >= 6; i = lambda_[i]) x[i] -= row_k[i] * xk;
-    if (k >= 6) {
-      for (int i = 0; i < 6; ++i) x[i] -= row_k[i] * xk;
-    } else {
-      for (int i = 0; i < k; ++i) x[i] -= row_k[i] * xk;
-    }
+#pragma GCC unroll 5
+    for (int i = 0; i < k; ++i) x[i] -= row_k[i] * xk;
   }
 }
 
@@ -681,22 +690,13 @@ void Articulation::step(double h, const ArticulationSettings& set,
     // y = L^-T J^T over the support alone (in its order, deepest first: each degree passes its
     // value to its ancestors, which follow it there), and D^-1 y.
     std::copy(j, j + dofs, y);
-    for (int m = 0; m < n; ++m) {
-      const int k = support[m];
-      if (y[k] == 0.0) continue;
-      const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
-      const double yk = y[k];
-      for (int i = lambda_[k]; i >= 6; i = lambda_[i]) y[i] -= row_k[i] * yk;
-      if (k >= 6) {
-        for (int i = 0; i < 6; ++i) y[i] -= row_k[i] * yk;
-      } else {
-        for (int i = 0; i < k; ++i) y[i] -= row_k[i] * yk;
-      }
-    }
+    for (int m = 0; m < n - 6; ++m) backward_hinge(support[m], y);
+    if (n >= 6) backward_root(y);
     std::fill(yd, yd + dofs, 0.0);  // (the entries a dot with another row's support may read)
     for (int m = 0; m < n; ++m) yd[support[m]] = y[support[m]] * inv_d[support[m]];
   }
   delassus_.resize(static_cast<std::size_t>(rows) * rows);
+  const double drop = 1e-9 / largest;  // (a row is dropped below drop x |J|^2)
   auto A = [&](int r, int c) -> double& { return delassus_[static_cast<std::size_t>(r) * rows + c]; };
   for (int r = 0; r < rows; ++r) {
     const double* yd = &row_yd_[static_cast<std::size_t>(r) * dofs];
@@ -716,7 +716,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
         const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
         double jj = 0.0;
         for (int m = 0; m < row_support_size_[r]; ++m) jj += j[support[m]] * j[support[m]];
-        if (!(a > 1e-9 * jj / largest)) a = 0.0;
+        if (!(a > drop * jj)) a = 0.0;
       }
       if (row_tree_[r] && row_tree_[r] == row_tree_[c]) {  // through the other tree: z^T D^-1 z
         const Articulation& o = *row_tree_[r];
