@@ -291,8 +291,7 @@ class World {
     std::vector<double> flexion_before;  // (tendons) at the step's start, for a runaway
     std::vector<double> rates;           // (tendons) scratch
     bool stepped = false;                // its articulation has stepped in this world step
-    Vec3 lo{0.0}, hi{0.0};               // its bones' box at the step's start, and the reach
-                                         // of their speeds over the step
+    int box = -1;                        // its entry in reach_ this step (-1: none)
   };
 
   int add_raw_body();
@@ -327,6 +326,13 @@ class World {
   std::vector<PlaneShape> all_planes_;  // planes_ and the ground, for a step
   std::vector<int> kinematic_;          // the characters in kinematic mode, for a step
   std::vector<int> others_;             // the characters whose bones a character's step meets
+  // Each articulated character's bones' box at the step's start, and the reach of their speeds
+  // over the step, in character order: one small array that a crowd's pair tests scan.
+  struct CharacterBox {
+    Vec3 lo, hi;
+    int character;
+  };
+  std::vector<CharacterBox> reach_;
   std::vector<Articulation::BoneImpulse> bone_impulses_;  // scratch
   void substep(double h, double alpha);
   void gyroscopic(int body, double h);  // a box's spin over a substep, free of torques

@@ -1517,23 +1517,27 @@ Status World::step() {
   // substeps then move; those are skipped when nothing else moves: every body articulated, or
   // asleep) and the articulated characters after them that they touch.
   kinematic_.clear();
+  reach_.clear();
   const double reach_margin = ArticulationSettings{}.contact_margin;
   for (int c = 0; c < character_count(); ++c) {
     Character& C = chars_[c];
     if (C.mode == Mode::kinematic) kinematic_.push_back(c);
     C.stepped = false;
+    C.box = -1;
     if (!C.art || C.mode != Mode::physics) continue;
     // Its bones' box, and as far again as their speeds (twice over) and gravity take them.
-    C.lo = Vec3(1e300), C.hi = Vec3(-1e300);
+    Vec3 lo(1e300), hi(-1e300);
     const double g = glm::length(settings_.gravity);
     for (int bone = 0; bone < C.art->bone_count(); ++bone) {
       const int i = C.first + bone;
       const double fast = fastest_point_speed(i);
       const Vec3 ext = glm::abs(bone_axis_world(i)) * b_.half_length[i] +
                        Vec3(b_.radius[i] + reach_margin + 2.0 * dt * (fast + dt * g));
-      C.lo = glm::min(C.lo, b_.x[i] - ext);
-      C.hi = glm::max(C.hi, b_.x[i] + ext);
+      lo = glm::min(lo, b_.x[i] - ext);
+      hi = glm::max(hi, b_.x[i] + ext);
     }
+    C.box = static_cast<int>(reach_.size());
+    reach_.push_back({lo, hi, c});
   }
   for (int c = 0; c < character_count(); ++c) {
     Character& C = chars_[c];
@@ -1738,11 +1742,11 @@ void World::articulation_contacts(int c, double h) {
   const double gravity = glm::length(settings_.gravity);
   const double mu_self = settings_.ground_friction;
   others_.assign(kinematic_.begin(), kinematic_.end());
-  for (int o = 0; o < character_count(); ++o) {
-    const Character& K = chars_[o];
-    if (o == c || !K.art || K.mode != Mode::physics || K.stepped) continue;
-    if (glm::any(glm::lessThan(C.hi, K.lo)) || glm::any(glm::lessThan(K.hi, C.lo))) continue;
-    others_.push_back(o);
+  const CharacterBox& mine = reach_[C.box];
+  for (const CharacterBox& box : reach_) {
+    const int o = box.character;
+    if (o == c || glm::any(glm::lessThan(mine.hi, box.lo)) || glm::any(glm::lessThan(box.hi, mine.lo))) continue;
+    if (!chars_[o].stepped) others_.push_back(o);
   }
   // Candidates: gaps that the bodies' speeds might close this step (twice over, for safety).
   auto fast = [&](int i) { return fastest_point_speed(i); };
