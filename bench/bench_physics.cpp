@@ -90,11 +90,16 @@ void BM_RagdollPile(benchmark::State& bench) {
 }
 BENCHMARK(BM_RagdollPile)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// The shins' flexors lift the toes until the soles are level (as in tests/physics), and the
-// body takes the pose at rest.
+// The shins' flexors hold the toes up so that the soles are level (as in tests/physics), and the
+// body takes that pose at rest. They start at their command (set_activation), as in a body that
+// has been standing: every stand-up, a crowd's first as a lone body's later ones, starts from
+// the same settled pose, rather than the first with the toes still rising.
 void stand_up(sinew::World& w, int c) {
   sinew::Skeleton& s = w.skeleton(c);
-  if (!s.contract("tibialis_anterior_l", 0.9) || !s.contract("tibialis_anterior_r", 0.9)) std::abort();
+  for (const char* shin : {"tibialis_anterior_l", "tibialis_anterior_r"}) {
+    const int m = s.rig().muscle_index.find(shin);
+    if (m < 0 || !s.contract(m, 0.9) || !s.set_activation(m, 0.9)) std::abort();
+  }
   s.update(0.0);
   w.reset_pose(c);
 }
@@ -168,8 +173,8 @@ void BM_RagdollStepFixedPasses(benchmark::State& bench) {
 BENCHMARK(BM_RagdollStepFixedPasses)->Unit(benchmark::kMillisecond);
 
 // A hundred living humans standing in a 10 x 10 grid, 1.5 m apart, for 2 s (480 steps, after a
-// stand-up that is not timed; the steps in which they settle onto their feet, taking every pass,
-// are); every quarter second the first argument's number of them is shoved (40 N s at the
+// stand-up that is not timed; the steps in which their feet settle onto the ground, taking every
+// pass, are); every quarter second the first argument's number of them is shoved (40 N s at the
 // pelvis), and with the xpbd solver those take every pass while the others stand in slow steps.
 // Second argument: solver (0 xpbd, 1 articulated).
 void BM_StandingCrowd(benchmark::State& bench) {
