@@ -140,9 +140,10 @@ void BM_StandingRagdollStep(benchmark::State& bench) {
 }
 BENCHMARK(BM_StandingRagdollStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-// The same body waving (models/clips/wave.xml, looped) as a blended ragdoll: the clip moves the
-// muscles' targets every step, so that the kinematic driver poses its bones every step too (a
-// body whose commands have settled skips that). Argument: solver (0 xpbd, 1 articulated).
+// The same body waving (models/clips/wave.xml, looped) as a blended ragdoll (fully physical,
+// its muscles pulling toward the clip's pose): the clip moves the muscles' targets every step,
+// so that the kinematic driver poses its bones every step too (a body whose commands have
+// settled skips that). Argument: solver (0 xpbd, 1 articulated).
 void BM_WavingRagdollStep(benchmark::State& bench) {
   Standing h(awake(bench.range(0)));
   sinew::Skeleton& s = h.world.skeleton(h.character);

@@ -311,7 +311,10 @@ class World {
   // Character c's candidate contacts with the static world (the ground, planes, boxes, spheres),
   // appended to out with keys below static_keys(its bones); all_planes_ set for the step.
   void static_contacts(int c, double h, std::vector<ArticulationContact>& out);
-  std::vector<double> slack_;  // scratch, (bones)
+  // (bones) static_contacts()' reach of each bone of the character it last ran for: that
+  // character's articulation_contacts() reads it before the next call (for a character it
+  // touches) overwrites it.
+  std::vector<double> slack_;
   std::uint64_t static_keys(int bones) const;
   // A bound on the speed of any point of body i's capsule: its centre's, and its spin's at the
   // capsule's far end.

@@ -61,7 +61,9 @@ class Skeleton {
   const State& state() const { return state_; }
   std::span<const BoneSegment> bones() const { return bones_; }    // world space
   // Changes whenever the state's bone pose or bones() change (an update that turned a joint, a
-  // new body transform): a reader of the pose may skip its work while it stays the same.
+  // new body transform): a reader of the pose may skip its work while it stays the same. Versions
+  // are unique across skeletons (a copy keeps its original's, with its pose), so a skeleton
+  // assigned over another does not pass for it.
   std::uint64_t pose_version() const { return pose_version_; }
   std::span<const Ellipsoid> muscles() const { return muscles_; }  // world space
   // Whether update() refreshes muscles() (by default it does). A physics world's driver, whose

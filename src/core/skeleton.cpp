@@ -1,11 +1,20 @@
 #include "sinew/skeleton.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
 
 namespace sinew {
+
+namespace {
+// Pose versions come from one counter for every skeleton, so that a version names one pose
+// wherever it is found: a skeleton assigned over another never carries the same version with a
+// different pose.
+std::atomic<std::uint64_t> next_pose_version{1};
+std::uint64_t new_pose_version() { return next_pose_version.fetch_add(1, std::memory_order_relaxed); }
+}  // namespace
 
 Skeleton::Skeleton(std::shared_ptr<const Rig> rig) : rig_(std::move(rig)) {
   SINEW_ASSERT(rig_ != nullptr);
@@ -16,6 +25,7 @@ Skeleton::Skeleton(std::shared_ptr<const Rig> rig) : rig_(std::move(rig)) {
   posed_flexion_.assign(rig_->tendon_count(), std::numeric_limits<double>::quiet_NaN());
   muscles_.resize(rig_->muscle_count());
   refresh_outputs();
+  pose_version_ = new_pose_version();
 }
 
 Status Skeleton::unknown_muscle(std::string_view muscle) const {
@@ -100,7 +110,7 @@ Status Skeleton::set_body_transform(const BodyTransform& body) {
   }
   body_ = body;
   refresh_outputs();
-  ++pose_version_;
+  pose_version_ = new_pose_version();
   return {};
 }
 
@@ -139,7 +149,7 @@ void Skeleton::step(double dt, double new_time) {
   update_bones(*rig_, state_);
   posed_flexion_ = state_.flexion;
   refresh_outputs();
-  ++pose_version_;
+  pose_version_ = new_pose_version();
 }
 
 void Skeleton::refresh_outputs() {

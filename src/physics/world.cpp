@@ -1619,13 +1619,12 @@ void World::write_outputs(int c) {
   s.command = d.command;
   s.activation = d.activation;
   s.target = d.target;
-  const double inv_scale = 1.0 / C.scale;
   for (int bone = 0; bone < r.bone_count(); ++bone) {
     const int i = C.first + bone;
     const Vec3 a = bone_axis_world(i) * b_.half_length[i];
     C.segments[bone] = {b_.x[i] - a, b_.x[i] + a};
-    s.start[bone] = C.segments[bone].start * inv_scale;
-    s.end[bone] = C.segments[bone].end * inv_scale;
+    s.start[bone] = C.segments[bone].start / C.scale;
+    s.end[bone] = C.segments[bone].end / C.scale;
     s.rotation[bone] = glm::normalize(b_.q[i] * glm::conjugate(r.bone_rest_frame[bone]));
   }
   const bool articulated = C.art && b_.articulated[C.first];
@@ -2011,6 +2010,7 @@ bool World::articulation_step(int c, double h) {
   double factor = 1.0;
   int worst = 0;  // the bone to name
   const double max_speed2 = settings_.max_speed * settings_.max_speed;
+  constexpr double max_spin = 1000.0;  // rad/s
   for (int bone = 0; bone < a.bone_count(); ++bone) {
     const Vec3 v = a.velocity(bone), w = a.spin(bone), x = a.center(bone);
     if (!finite(v) || !finite(w) || !finite(x)) {
@@ -2019,9 +2019,9 @@ bool World::articulation_step(int c, double h) {
     }
     if (C.weight[bone] == 0.0) continue;
     // (Well inside both bounds, as nearly every bone is, it cannot slow the body: no roots.)
-    if (glm::dot(v, v) < 0.98 * max_speed2 && glm::dot(w, w) < 0.98e6) continue;
+    if (glm::dot(v, v) < 0.98 * max_speed2 && glm::dot(w, w) < 0.98 * max_spin * max_spin) continue;
     const double speed = glm::length(v), spin = glm::length(w);
-    const double slower = std::min(settings_.max_speed / speed, 1000.0 / spin);
+    const double slower = std::min(settings_.max_speed / speed, max_spin / spin);
     if (slower < factor) factor = slower, worst = ok ? bone : worst;
   }
   std::vector<double>& rates = C.rates;

@@ -166,5 +166,31 @@ TEST(Skeleton, AnUpdateThatTurnsNoJointLeavesTheBonesAsTheWholeUpdateWould) {
   EXPECT_NE(sk->pose_version(), before);
 }
 
+// A pose version names one pose wherever it is found: two skeletons given the same calls hold
+// different versions, and a copy holds its original's until either changes its pose. (A reader
+// that keeps a version, as a physics world does its driver's, is not fooled by a skeleton
+// assigned over the one it read.)
+TEST(Skeleton, PoseVersionsAreUniqueAcrossSkeletonsAndKeptByACopy) {
+  Result<Skeleton> a = parse_skeleton(test::kChainXml);
+  Result<Skeleton> b = parse_skeleton(test::kChainXml);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_NE(a->pose_version(), b->pose_version());
+  BodyTransform body;
+  body.translation = Vec3(1, 2, 3);
+  for (Skeleton* sk : {&a.value(), &b.value()}) {
+    ASSERT_TRUE(sk->set_body_transform(body).ok());
+    ASSERT_TRUE(sk->contract("bc_f", 0.6).ok());
+    sk->update(0.1);
+  }
+  EXPECT_NE(a->pose_version(), b->pose_version());
+  Skeleton copy = a.value();
+  EXPECT_EQ(copy.pose_version(), a->pose_version());
+  body.translation.x += 1.0;
+  ASSERT_TRUE(copy.set_body_transform(body).ok());
+  EXPECT_NE(copy.pose_version(), a->pose_version());
+  ASSERT_TRUE(a->set_body_transform(body).ok());  // the same pose, reached apart: a new version
+  EXPECT_NE(copy.pose_version(), a->pose_version());
+}
+
 }  // namespace
 }  // namespace sinew

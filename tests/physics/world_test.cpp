@@ -510,6 +510,26 @@ TEST(PhysicsModes, SwitchingToPhysicsKeepsPositionsAndVelocities) {
   }
 }
 
+TEST(PhysicsModes, AKinematicCharacterFollowsASkeletonAssignedOverItsDriver) {
+  // The world keeps its targets while the driver's pose version stays; a skeleton assigned over
+  // the driver brings its own version, so the next step follows its pose.
+  World w{test::physics_settings()};
+  CharacterDef def;
+  def.mode = Mode::kinematic;
+  def.body.translation = Vec3(0, 0.5, 0);
+  const int c = w.add_character(human(), def).value();
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(w.step().ok());
+  const Vec3 was = w.bone_center(c, 0);
+  Skeleton moved(w.skeleton(c).shared_rig());
+  BodyTransform body = def.body;
+  body.translation.x += 5.0;
+  ASSERT_TRUE(moved.set_body_transform(body).ok());
+  moved.update(0.0);
+  w.skeleton(c) = moved;
+  ASSERT_TRUE(w.step().ok());
+  EXPECT_NEAR(glm::length(w.bone_center(c, 0) - (was + Vec3(5, 0, 0))), 0.0, 1e-9);
+}
+
 TEST(PhysicsModes, ChainWeightAnimatesTheBodyWhileOneArmIsPhysical) {
   World w{test::physics_settings()};
   CharacterDef def;
