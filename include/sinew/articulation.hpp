@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -189,6 +190,13 @@ class Articulation {
   Vec3 angular_momentum(const Vec3& about) const; // kg m^2/s
   Vec3 center_of_mass() const;                    // m
 
+  // From now on this articulation's steps use other's working arrays (the step's constraint
+  // rows, Delassus matrix and subtree sums, which last no longer than a step), so that
+  // articulations stepped one after another on one thread (a world's characters) keep one
+  // set warm in the cache rather than each its own. Never for articulations stepped at the same
+  // time on different threads. A copy of either gets its own again.
+  void share_work(Articulation& other) { work_.share(other.work_); }
+
   // The joint-space inertia matrix at the current pose (dof_count()^2, row-major; a fixed
   // root's block is the identity): for tests.
   std::vector<double> mass_matrix() const;
@@ -243,35 +251,62 @@ class Articulation {
   std::vector<Quat> q_;
   std::vector<glm::dmat3> rot_, inertia_world_;
   std::vector<Vec3> axis_world_, joint_;  // (bones) hinge axis and joint point, world
-  std::vector<Vec3> moment_;  // (bones) hinge axis x (joint - root centre), by composite()
-  std::vector<double> sub_mass_;
-  std::vector<Vec3> sub_first_, sub_force_, sub_torque_;  // m r, bias force and its torque
-  std::vector<glm::dmat3> sub_inertia_;
   std::vector<double> m_;     // (dofs^2) M, then its factors, lower triangle
   std::vector<double> inv_diag_;  // (dofs) 1 / D, by factor()
   std::vector<double> bias_;  // (dofs) C(q, u)
   std::vector<double> scratch_;  // (dofs)
   bool fixed_root_ = false;
   bool factored_ = false;  // m_ holds factor_now()'s factors
-  // Constraint rows of a step: Jacobian, its transforms, bounds and state, (rows x dofs) and
-  // (rows).
-  std::vector<double> row_j_, row_y_;  // J, and L^-T J^T (M = L^T D L)
-  std::vector<double> row_yd_;         // D^-1 L^-T J^T
-  std::vector<int> row_support_, row_support_size_;  // (rows x dofs), (rows): J's nonzeros
-  std::vector<double> delassus_;       // (rows x rows) J M^-1 J^T
-  std::vector<double> row_speed_;      // (rows) J u during the passes
-  std::vector<double> row_inv_diag_;   // (rows) 1 / A's diagonal, 0 for a dropped row
-  std::vector<double> row_diag_, row_target_, row_lambda_, row_mu_;
-  std::vector<int> row_normal_;  // friction rows: the normal row bounding them, else -1
-  std::vector<int> row_chain_, row_chain2_;  // the row's last degrees of freedom (its support)
-  std::vector<std::uint64_t> row_key_;  // its constraint's key (warm_)
-  // A row's free body (-1: none), and the body's velocity and spin per unit multiplier; for a
-  // bone of another articulation, its tree and L^-T J^T there (rows x the largest tree's dofs).
-  std::vector<int> row_body_;
-  std::vector<const Articulation*> row_tree_;
-  std::vector<char> row_counted_;  // its impulse counts on its body (not a body's own support)
-  std::vector<double> row_z_;
-  std::vector<Vec3> row_body_dir_, row_body_arm_, row_body_dv_, row_body_dw_;
+  // The working arrays of composite() and of a step: nothing in them lasts from one call to
+  // the next, so articulations stepped one after another (share_work()) may use one set.
+  struct Work {
+    // composite(), (bones)
+    std::vector<Vec3> moment_;  // hinge axis x (joint - root centre)
+    std::vector<double> sub_mass_;
+    std::vector<Vec3> sub_first_, sub_force_, sub_torque_;  // m r, bias force and its torque
+    std::vector<glm::dmat3> sub_inertia_;
+    // Constraint rows of a step: Jacobian, its transforms, bounds and state, (rows x dofs) and
+    // (rows).
+    std::vector<double> row_j_, row_y_;  // J, and L^-T J^T (M = L^T D L)
+    std::vector<double> row_yd_;         // D^-1 L^-T J^T
+    std::vector<int> row_support_, row_support_size_;  // (rows x dofs), (rows): J's nonzeros
+    std::vector<double> delassus_;       // (rows x rows) J M^-1 J^T
+    std::vector<double> row_speed_;      // (rows) J u during the passes
+    std::vector<double> row_inv_diag_;   // (rows) 1 / A's diagonal, 0 for a dropped row
+    std::vector<double> row_diag_, row_target_, row_lambda_, row_mu_;
+    std::vector<int> row_normal_;  // friction rows: the normal row bounding them, else -1
+    std::vector<int> row_chain_, row_chain2_;  // the row's last degrees of freedom (its support)
+    std::vector<std::uint64_t> row_key_;  // its constraint's key (warm_)
+    // A row's free body (-1: none), and the body's velocity and spin per unit multiplier; for a
+    // bone of another articulation, its tree and L^-T J^T there (rows x the largest tree's dofs).
+    std::vector<int> row_body_;
+    std::vector<const Articulation*> row_tree_;
+    std::vector<char> row_counted_;  // its impulse counts on its body (not a body's own support)
+    std::vector<double> row_z_;
+    std::vector<Vec3> row_body_dir_, row_body_arm_, row_body_dv_, row_body_dw_;
+  };
+  // Its own Work (made at first use), or one shared by share_work(); a copy of an articulation
+  // gets its own, and one assigned over keeps its own.
+  class WorkRef {
+   public:
+    WorkRef() = default;
+    WorkRef(const WorkRef&) {}
+    WorkRef& operator=(const WorkRef&) { return *this; }
+    WorkRef(WorkRef&&) noexcept = default;
+    WorkRef& operator=(WorkRef&&) noexcept = default;
+    Work& operator*() {
+      if (!work_) work_ = std::make_shared<Work>();
+      return *work_;
+    }
+    void share(WorkRef& other) {
+      static_cast<void>(*other);  // (made now, if it was not yet)
+      work_ = other.work_;
+    }
+
+   private:
+    std::shared_ptr<Work> work_;
+  };
+  WorkRef work_;
   // Last step's multipliers by key, sorted: contacts' (key x 3 + direction) and limits'.
   std::vector<std::pair<std::uint64_t, double>> warm_, warm_next_;
   RootDrive root_drive_;

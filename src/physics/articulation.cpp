@@ -137,29 +137,28 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
   a.theta_.assign(tendons, 0.0);
   a.u_.assign(dofs, 0.0);
   a.x_.assign(n, Vec3(0.0));
-  a.v_ = a.w_ = a.acc_ = a.alpha_ = a.axis_world_ = a.joint_ = a.moment_ = a.sub_first_ = a.sub_force_ =
-      a.sub_torque_ = a.x_;
+  a.v_ = a.w_ = a.acc_ = a.alpha_ = a.axis_world_ = a.joint_ = a.x_;
   a.q_.assign(n, Quat(1, 0, 0, 0));
   a.rot_.assign(n, glm::dmat3(1.0));
-  a.inertia_world_ = a.sub_inertia_ = a.rot_;
-  a.sub_mass_.assign(n, 0.0);
+  a.inertia_world_ = a.rot_;
   a.m_.assign(static_cast<std::size_t>(dofs) * dofs, 0.0);
   a.bias_.assign(dofs, 0.0);
   a.inv_diag_.assign(dofs, 0.0);
   a.scratch_.assign(dofs, 0.0);
   // Room for 64 rows (about twenty points of contact), so that steps seldom allocate.
+  Work& a_work = *a.work_;
   const std::size_t room = 64;
-  for (auto* v : {&a.row_diag_, &a.row_inv_diag_, &a.row_target_, &a.row_lambda_, &a.row_mu_, &a.row_speed_}) {
+  for (auto* v : {&a_work.row_diag_, &a_work.row_inv_diag_, &a_work.row_target_, &a_work.row_lambda_, &a_work.row_mu_, &a_work.row_speed_}) {
     v->reserve(room);
   }
-  for (auto* v : {&a.row_normal_, &a.row_chain_, &a.row_chain2_, &a.row_body_, &a.row_support_size_}) {
+  for (auto* v : {&a_work.row_normal_, &a_work.row_chain_, &a_work.row_chain2_, &a_work.row_body_, &a_work.row_support_size_}) {
     v->reserve(room);
   }
-  for (auto* v : {&a.row_body_dir_, &a.row_body_arm_, &a.row_body_dv_, &a.row_body_dw_}) v->reserve(room);
-  for (auto* v : {&a.row_j_, &a.row_y_, &a.row_yd_}) v->reserve(room * dofs);
-  a.row_support_.reserve(room * dofs);
-  a.row_key_.reserve(room);
-  a.delassus_.reserve(room * room);
+  for (auto* v : {&a_work.row_body_dir_, &a_work.row_body_arm_, &a_work.row_body_dv_, &a_work.row_body_dw_}) v->reserve(room);
+  for (auto* v : {&a_work.row_j_, &a_work.row_y_, &a_work.row_yd_}) v->reserve(room * dofs);
+  a_work.row_support_.reserve(room * dofs);
+  a_work.row_key_.reserve(room);
+  a_work.delassus_.reserve(room * room);
   a.warm_.reserve(room);
   a.warm_next_.reserve(room);
   a.prescribed_.assign(dofs, 0);
@@ -291,6 +290,12 @@ void Articulation::kinematics() {
 void Articulation::composite(const Vec3& gravity) {
   const int n = bone_count(), dofs = dof_count();
   const Vec3 ref = root_x_;
+  Work& work = *work_;
+  if (work.sub_mass_.size() < static_cast<std::size_t>(n)) {  // (a shared Work: the largest tree)
+    work.sub_mass_.resize(n);
+    work.sub_first_.resize(n), work.sub_force_.resize(n), work.sub_torque_.resize(n), work.moment_.resize(n);
+    work.sub_inertia_.resize(n);
+  }
   // Each bone's own inertia and bias wrench (about ref), then summed into its parent: leaves
   // first, so each bone holds its subtree's.
   for (int b = 0; b < n; ++b) {
@@ -298,33 +303,33 @@ void Articulation::composite(const Vec3& gravity) {
     const Vec3 r = x_[b] - ref, mr = m * r;
     const Vec3 f = m * (acc_[b] - gravity);
     const glm::dmat3& I = inertia_world_[b];
-    sub_mass_[b] = m;
-    sub_first_[b] = mr;
+    work.sub_mass_[b] = m;
+    work.sub_first_[b] = mr;
     // I + m (r.r 1 - r r^T), the parallel axis theorem, by its six entries
-    glm::dmat3& S = sub_inertia_[b];
+    glm::dmat3& S = work.sub_inertia_[b];
     S[0][0] = I[0][0] + (mr.y * r.y + mr.z * r.z);
     S[1][1] = I[1][1] + (mr.x * r.x + mr.z * r.z);
     S[2][2] = I[2][2] + (mr.x * r.x + mr.y * r.y);
     S[0][1] = S[1][0] = I[0][1] - mr.x * r.y;
     S[0][2] = S[2][0] = I[0][2] - mr.x * r.z;
     S[1][2] = S[2][1] = I[1][2] - mr.y * r.z;
-    sub_force_[b] = f;
-    sub_torque_[b] = I * alpha_[b] + glm::cross(w_[b], I * w_[b]) + glm::cross(r, f);
+    work.sub_force_[b] = f;
+    work.sub_torque_[b] = I * alpha_[b] + glm::cross(w_[b], I * w_[b]) + glm::cross(r, f);
   }
   for (int b = n - 1; b > 0; --b) {
     const int p = parent_[b];
-    sub_mass_[p] += sub_mass_[b];
-    sub_first_[p] += sub_first_[b];
-    sub_inertia_[p] += sub_inertia_[b];
-    sub_force_[p] += sub_force_[b];
-    sub_torque_[p] += sub_torque_[b];
+    work.sub_mass_[p] += work.sub_mass_[b];
+    work.sub_first_[p] += work.sub_first_[b];
+    work.sub_inertia_[p] += work.sub_inertia_[b];
+    work.sub_force_[p] += work.sub_force_[b];
+    work.sub_torque_[p] += work.sub_torque_[b];
   }
   // Bias forces: each degree of freedom's share of its subtree's wrench.
-  for (int k = 0; k < 3; ++k) bias_[k] = sub_force_[0][k], bias_[3 + k] = sub_torque_[0][k];
+  for (int k = 0; k < 3; ++k) bias_[k] = work.sub_force_[0][k], bias_[3 + k] = work.sub_torque_[0][k];
   for (int k = 6; k < dofs; ++k) {
     const int b = dof_bone_[k];
     const Vec3 d = joint_[b] - ref;
-    bias_[k] = glm::dot(axis_world_[b], sub_torque_[b] - glm::cross(d, sub_force_[b]));
+    bias_[k] = glm::dot(axis_world_[b], work.sub_torque_[b] - glm::cross(d, work.sub_force_[b]));
   }
   // M, lower triangle. The root block: mass, first moment and inertia of the whole body. A
   // hinge's column: the momentum (p, and L about ref) of its subtree turning at a unit rate,
@@ -334,28 +339,28 @@ void Articulation::composite(const Vec3& gravity) {
   auto at = [&](int row, int col) -> double& { return m_[static_cast<std::size_t>(row) * dofs + col]; };
   for (int k = 0; k < 3; ++k) {
     for (int j = 0; j < k; ++j) at(k, j) = 0.0;  // on the pattern, so factor() wrote it
-    at(k, k) = sub_mass_[0];
+    at(k, k) = work.sub_mass_[0];
     Vec3 e(0.0);
     e[k] = 1.0;
-    const Vec3 spin_p = glm::cross(sub_first_[0], e);  // L about ref of a unit root velocity
+    const Vec3 spin_p = glm::cross(work.sub_first_[0], e);  // L about ref of a unit root velocity
     for (int i = 0; i < 3; ++i) at(3 + i, k) = spin_p[i];
   }
   for (int i = 0; i < 3; ++i) {
-    for (int k = 0; k <= i; ++k) at(3 + i, 3 + k) = sub_inertia_[0][k][i];
+    for (int k = 0; k <= i; ++k) at(3 + i, 3 + k) = work.sub_inertia_[0][k][i];
   }
   // (Each hinge's a x d, the moment about ref of its unit turn's velocity, once.)
   for (int k = 6; k < dofs; ++k) {
     const int b = dof_bone_[k];
-    moment_[b] = glm::cross(axis_world_[b], joint_[b] - ref);
+    work.moment_[b] = glm::cross(axis_world_[b], joint_[b] - ref);
   }
   for (int k = 6; k < dofs; ++k) {
     const int b = dof_bone_[k];
     const Vec3 a = axis_world_[b], d = joint_[b] - ref;
-    const Vec3 p = glm::cross(a, sub_first_[b] - sub_mass_[b] * d);
-    const Vec3 L = sub_inertia_[b] * a - glm::cross(sub_first_[b], moment_[b]);
+    const Vec3 p = glm::cross(a, work.sub_first_[b] - work.sub_mass_[b] * d);
+    const Vec3 L = work.sub_inertia_[b] * a - glm::cross(work.sub_first_[b], work.moment_[b]);
     for (int j = k; j >= 6; j = lambda_[j]) {
       const int bj = dof_bone_[j];
-      at(k, j) = glm::dot(axis_world_[bj], L) - glm::dot(moment_[bj], p);
+      at(k, j) = glm::dot(axis_world_[bj], L) - glm::dot(work.moment_[bj], p);
     }
     for (int i = 0; i < 3; ++i) at(k, i) = p[i], at(k, 3 + i) = L[i];
   }
@@ -468,6 +473,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
   SINEW_ASSERT(h > 0.0 && bone_count() > 0);
   SINEW_ASSERT(drives.empty() || static_cast<int>(drives.size()) == tendon_count());
   const int dofs = dof_count();
+  Work& work = *work_;
   factored_ = false;  // (m_ takes this step's drives and limits)
   int tree_dofs = 0;  // the largest of the free bodies' trees
   for (FreeBody& b : bodies) {
@@ -576,23 +582,25 @@ void Articulation::step(double h, const ArticulationSettings& set,
   int rows = 0;
   auto add_row = [&](double target, double friction, int normal, int chain, int chain2,
                      std::uint64_t key) -> double* {
-    if (static_cast<int>(row_diag_.size()) <= rows) {
+    // (A shared Work may hold more rows, each of a smaller tree's length.)
+    if (static_cast<int>(work.row_diag_.size()) <= rows ||
+        work.row_j_.size() < static_cast<std::size_t>(rows + 1) * dofs) {
       const int n = rows + 1;
-      row_diag_.resize(n), row_target_.resize(n), row_lambda_.resize(n), row_mu_.resize(n);
-      row_normal_.resize(n), row_chain_.resize(n), row_chain2_.resize(n), row_key_.resize(n);
-      row_body_.resize(n), row_body_dir_.resize(n), row_body_arm_.resize(n);
-      row_body_dv_.resize(n), row_body_dw_.resize(n), row_tree_.resize(n), row_counted_.resize(n);
-      row_j_.resize(static_cast<std::size_t>(n) * dofs);
-      row_y_.resize(static_cast<std::size_t>(n) * dofs);
+      work.row_diag_.resize(n), work.row_target_.resize(n), work.row_lambda_.resize(n), work.row_mu_.resize(n);
+      work.row_normal_.resize(n), work.row_chain_.resize(n), work.row_chain2_.resize(n), work.row_key_.resize(n);
+      work.row_body_.resize(n), work.row_body_dir_.resize(n), work.row_body_arm_.resize(n);
+      work.row_body_dv_.resize(n), work.row_body_dw_.resize(n), work.row_tree_.resize(n), work.row_counted_.resize(n);
+      work.row_j_.resize(static_cast<std::size_t>(n) * dofs);
+      work.row_y_.resize(static_cast<std::size_t>(n) * dofs);
     }
-    row_target_[rows] = target, row_mu_[rows] = friction, row_normal_[rows] = normal;
-    row_chain_[rows] = chain, row_chain2_[rows] = chain2;
-    row_key_[rows] = key;
-    row_body_[rows] = -1;
-    row_tree_[rows] = nullptr;
+    work.row_target_[rows] = target, work.row_mu_[rows] = friction, work.row_normal_[rows] = normal;
+    work.row_chain_[rows] = chain, work.row_chain2_[rows] = chain2;
+    work.row_key_[rows] = key;
+    work.row_body_[rows] = -1;
+    work.row_tree_[rows] = nullptr;
     const auto it = std::lower_bound(warm_.begin(), warm_.end(), std::make_pair(key, -1e300));
-    row_lambda_[rows] = it != warm_.end() && it->first == key ? it->second : 0.0;
-    double* j = &row_j_[static_cast<std::size_t>(rows++) * dofs];
+    work.row_lambda_[rows] = it != warm_.end() && it->first == key ? it->second : 0.0;
+    double* j = &work.row_j_[static_cast<std::size_t>(rows++) * dofs];
     std::fill(j, j + dofs, 0.0);
     return j;
   };
@@ -628,24 +636,24 @@ void Articulation::step(double h, const ArticulationSettings& set,
       if (o >= 0) point_jacobian(o, c.other_point, -dirs[d], j);
       // Prescribed motion is given: its part of the row's velocity moves to the target.
       for (int k = 0; k < dofs && any_prescribed; ++k) {
-        if (prescribed_[k] && j[k] != 0.0) row_target_[rows - 1] -= j[k] * prescribed_u_[k], j[k] = 0.0;
+        if (prescribed_[k] && j[k] != 0.0) work.row_target_[rows - 1] -= j[k] * prescribed_u_[k], j[k] = 0.0;
       }
       if (body) {  // its motion counts in the row's speed, and an immovable one takes no push
         const int r = rows - 1;
         const Vec3 f = -dirs[d], t = glm::cross(c.other_point - body->center, f);
-        row_body_[r] = c.body;
-        row_counted_[r] = b >= 0;
-        row_body_dir_[r] = f;
-        row_body_arm_[r] = t;
-        row_body_dv_[r] = body->inv_mass * f;
-        row_body_dw_[r] = body->inv_inertia * t;
+        work.row_body_[r] = c.body;
+        work.row_counted_[r] = b >= 0;
+        work.row_body_dir_[r] = f;
+        work.row_body_arm_[r] = t;
+        work.row_body_dv_[r] = body->inv_mass * f;
+        work.row_body_dw_[r] = body->inv_inertia * t;
         if (body->tree) {  // its part of the row, half-solved in its tree
-          row_tree_[r] = body->tree;
-          if (row_z_.size() < static_cast<std::size_t>(rows) * tree_dofs) {
-            row_z_.resize(static_cast<std::size_t>(std::max(rows, 64)) * tree_dofs);
+          work.row_tree_[r] = body->tree;
+          if (work.row_z_.size() < static_cast<std::size_t>(rows) * tree_dofs) {
+            work.row_z_.resize(static_cast<std::size_t>(std::max(rows, 64)) * tree_dofs);
           }
           body->tree->half_solved_jacobian(body->tree_bone, c.other_point, f,
-                                           &row_z_[static_cast<std::size_t>(r) * tree_dofs]);
+                                           &work.row_z_[static_cast<std::size_t>(r) * tree_dofs]);
         }
       }
     }
@@ -668,25 +676,25 @@ void Articulation::step(double h, const ArticulationSettings& set,
   // the rows' speeds alone, and the velocities take one solve at the end.
   const std::vector<double>& inv_d = inv_diag_;
   // Each row's support (where J, and so y, may be nonzero): the root's six and its chains.
-  row_yd_.resize(row_y_.size());
-  row_support_.resize(row_y_.size());
-  row_support_size_.resize(rows);
+  work.row_yd_.resize(work.row_y_.size());
+  work.row_support_.resize(work.row_y_.size());
+  work.row_support_size_.resize(rows);
   for (int r = 0; r < rows; ++r) {
-    const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
-    double* y = &row_y_[static_cast<std::size_t>(r) * dofs];
-    double* yd = &row_yd_[static_cast<std::size_t>(r) * dofs];
-    int* support = &row_support_[static_cast<std::size_t>(r) * dofs];
+    const double* j = &work.row_j_[static_cast<std::size_t>(r) * dofs];
+    double* y = &work.row_y_[static_cast<std::size_t>(r) * dofs];
+    double* yd = &work.row_yd_[static_cast<std::size_t>(r) * dofs];
+    int* support = &work.row_support_[static_cast<std::size_t>(r) * dofs];
     // The union of its two chains, each degree once: parents come first, so stepping the deeper
     // of the two up its chain meets their common part.
     int n = 0;
-    for (int a = row_chain_[r], b = row_chain2_[r]; a >= 6 || b >= 6;) {
+    for (int a = work.row_chain_[r], b = work.row_chain2_[r]; a >= 6 || b >= 6;) {
       const int k = std::max(a, b);
       support[n++] = k;
       if (a == k) a = lambda_[a];
       if (b == k) b = lambda_[b];
     }
-    for (int k = 5; k >= 0 && (row_chain_[r] >= 0 || row_chain2_[r] >= 0); --k) support[n++] = k;
-    row_support_size_[r] = n;
+    for (int k = 5; k >= 0 && (work.row_chain_[r] >= 0 || work.row_chain2_[r] >= 0); --k) support[n++] = k;
+    work.row_support_size_[r] = n;
     // y = L^-T J^T over the support alone (in its order, deepest first: each degree passes its
     // value to its ancestors, which follow it there), and D^-1 y.
     std::copy(j, j + dofs, y);
@@ -695,17 +703,17 @@ void Articulation::step(double h, const ArticulationSettings& set,
     std::fill(yd, yd + dofs, 0.0);  // (the entries a dot with another row's support may read)
     for (int m = 0; m < n; ++m) yd[support[m]] = y[support[m]] * inv_d[support[m]];
   }
-  delassus_.resize(static_cast<std::size_t>(rows) * rows);
+  work.delassus_.resize(static_cast<std::size_t>(rows) * rows);
   const double drop = 1e-9 / largest;  // (a row is dropped below drop x |J|^2)
-  auto A = [&](int r, int c) -> double& { return delassus_[static_cast<std::size_t>(r) * rows + c]; };
+  auto A = [&](int r, int c) -> double& { return work.delassus_[static_cast<std::size_t>(r) * rows + c]; };
   for (int r = 0; r < rows; ++r) {
-    const double* yd = &row_yd_[static_cast<std::size_t>(r) * dofs];
+    const double* yd = &work.row_yd_[static_cast<std::size_t>(r) * dofs];
     for (int c = 0; c <= r; ++c) {
-      const double* y = &row_y_[static_cast<std::size_t>(c) * dofs];
-      const int* support = &row_support_[static_cast<std::size_t>(c) * dofs];
+      const double* y = &work.row_y_[static_cast<std::size_t>(c) * dofs];
+      const int* support = &work.row_support_[static_cast<std::size_t>(c) * dofs];
       double a = 0.0;
       // (Over its support: its chains' hinges, then the root's six, 5 to 0, a fixed run.)
-      const int count = row_support_size_[c];
+      const int count = work.row_support_size_[c];
       for (int m = 0; m < count - 6; ++m) a += yd[support[m]] * y[support[m]];
       if (count >= 6) {
         for (int k = 5; k >= 0; --k) a += yd[k] * y[k];
@@ -713,43 +721,43 @@ void Articulation::step(double h, const ArticulationSettings& set,
       if (c == r) {
         // A row that barely moves anything (a fixed root's contact along a hinge axis) would
         // take an unbounded impulse: it is dropped.
-        const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
+        const double* j = &work.row_j_[static_cast<std::size_t>(r) * dofs];
         double jj = 0.0;
-        for (int m = 0; m < row_support_size_[r]; ++m) jj += j[support[m]] * j[support[m]];
+        for (int m = 0; m < work.row_support_size_[r]; ++m) jj += j[support[m]] * j[support[m]];
         if (!(a > drop * jj)) a = 0.0;
       }
-      if (row_tree_[r] && row_tree_[r] == row_tree_[c]) {  // through the other tree: z^T D^-1 z
-        const Articulation& o = *row_tree_[r];
-        const double* zr = &row_z_[static_cast<std::size_t>(r) * tree_dofs];
-        const double* zc = &row_z_[static_cast<std::size_t>(c) * tree_dofs];
+      if (work.row_tree_[r] && work.row_tree_[r] == work.row_tree_[c]) {  // through the other tree: z^T D^-1 z
+        const Articulation& o = *work.row_tree_[r];
+        const double* zr = &work.row_z_[static_cast<std::size_t>(r) * tree_dofs];
+        const double* zc = &work.row_z_[static_cast<std::size_t>(c) * tree_dofs];
         const int n = o.dof_count();
         for (int k = 0; k < n; ++k) a += zr[k] * zc[k] * o.inv_diag_[k];
-      } else if (!row_tree_[r] && row_body_[r] >= 0 && row_body_[r] == row_body_[c]) {
-        a += glm::dot(row_body_dir_[r], row_body_dv_[c]) + glm::dot(row_body_arm_[r], row_body_dw_[c]);
+      } else if (!work.row_tree_[r] && work.row_body_[r] >= 0 && work.row_body_[r] == work.row_body_[c]) {
+        a += glm::dot(work.row_body_dir_[r], work.row_body_dv_[c]) + glm::dot(work.row_body_arm_[r], work.row_body_dw_[c]);
       }
       A(r, c) = A(c, r) = a;
     }
   }
   // Each row's speed: J u with the free step's velocities, less its free body's motion along
   // it, then with the warm start's multipliers.
-  row_speed_.resize(rows);
-  row_inv_diag_.resize(rows);
+  work.row_speed_.resize(rows);
+  work.row_inv_diag_.resize(rows);
   for (int r = 0; r < rows; ++r) {
-    row_diag_[r] = A(r, r);
-    if (!(row_diag_[r] > 0.0)) row_lambda_[r] = 0.0;
-    row_inv_diag_[r] = row_diag_[r] > 0.0 ? 1.0 / row_diag_[r] : 0.0;
-    const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
-    const int* support = &row_support_[static_cast<std::size_t>(r) * dofs];
+    work.row_diag_[r] = A(r, r);
+    if (!(work.row_diag_[r] > 0.0)) work.row_lambda_[r] = 0.0;
+    work.row_inv_diag_[r] = work.row_diag_[r] > 0.0 ? 1.0 / work.row_diag_[r] : 0.0;
+    const double* j = &work.row_j_[static_cast<std::size_t>(r) * dofs];
+    const int* support = &work.row_support_[static_cast<std::size_t>(r) * dofs];
     double v = 0.0;
-    for (int m = 0; m < row_support_size_[r]; ++m) v += j[support[m]] * u_[support[m]];
-    if (row_body_[r] >= 0) {
-      const FreeBody& fb = bodies[row_body_[r]];
-      v += glm::dot(row_body_dir_[r], fb.velocity) + glm::dot(row_body_arm_[r], fb.spin);
+    for (int m = 0; m < work.row_support_size_[r]; ++m) v += j[support[m]] * u_[support[m]];
+    if (work.row_body_[r] >= 0) {
+      const FreeBody& fb = bodies[work.row_body_[r]];
+      v += glm::dot(work.row_body_dir_[r], fb.velocity) + glm::dot(work.row_body_arm_[r], fb.spin);
     }
-    row_speed_[r] = v;
+    work.row_speed_[r] = v;
   }
   for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < rows; ++c) row_speed_[r] += A(r, c) * row_lambda_[c];
+    for (int c = 0; c < rows; ++c) work.row_speed_[r] += A(r, c) * work.row_lambda_[c];
   }
   // Symmetric Gauss-Seidel: odd passes run backward, so that a push spreads both ways between
   // the contacts (first) and the limits (after them).
@@ -759,20 +767,20 @@ void Articulation::step(double h, const ArticulationSettings& set,
     double largest_change = 0.0;
     for (int pass = 0; pass < rows; ++pass) {
       const int r = it % 2 == 1 ? rows - 1 - pass : pass;
-      if (!(row_diag_[r] > 0.0)) continue;
-      double lambda = row_lambda_[r] + (row_target_[r] - row_speed_[r]) * row_inv_diag_[r];
-      if (row_normal_[r] < 0) {
+      if (!(work.row_diag_[r] > 0.0)) continue;
+      double lambda = work.row_lambda_[r] + (work.row_target_[r] - work.row_speed_[r]) * work.row_inv_diag_[r];
+      if (work.row_normal_[r] < 0) {
         lambda = std::max(lambda, 0.0);
       } else {
-        const double bound = std::max(row_mu_[r], 0.0) * row_lambda_[row_normal_[r]];
+        const double bound = std::max(work.row_mu_[r], 0.0) * work.row_lambda_[work.row_normal_[r]];
         lambda = std::clamp(lambda, -bound, bound);
       }
-      const double delta = lambda - row_lambda_[r];
+      const double delta = lambda - work.row_lambda_[r];
       if (delta == 0.0) continue;
-      row_lambda_[r] = lambda;
-      largest_change = std::max(largest_change, std::abs(delta) * row_diag_[r]);
-      const double* column = &delassus_[static_cast<std::size_t>(r) * rows];  // A is symmetric
-      for (int c = 0; c < rows; ++c) row_speed_[c] += column[c] * delta;
+      work.row_lambda_[r] = lambda;
+      largest_change = std::max(largest_change, std::abs(delta) * work.row_diag_[r]);
+      const double* column = &work.delassus_[static_cast<std::size_t>(r) * rows];  // A is symmetric
+      for (int c = 0; c < rows; ++c) work.row_speed_[c] += column[c] * delta;
     }
     if (largest_change < 1e-6) break;
   }
@@ -781,18 +789,18 @@ void Articulation::step(double h, const ArticulationSettings& set,
     std::vector<double>& impulse = scratch_;
     std::fill(impulse.begin(), impulse.end(), 0.0);
     for (int r = 0; r < rows; ++r) {
-      if (row_lambda_[r] == 0.0) continue;
-      const double* j = &row_j_[static_cast<std::size_t>(r) * dofs];
-      const int* support = &row_support_[static_cast<std::size_t>(r) * dofs];
-      for (int m = 0; m < row_support_size_[r]; ++m) impulse[support[m]] += j[support[m]] * row_lambda_[r];
-      if (row_body_[r] >= 0 && row_counted_[r]) {
-        FreeBody& fb = bodies[row_body_[r]];
+      if (work.row_lambda_[r] == 0.0) continue;
+      const double* j = &work.row_j_[static_cast<std::size_t>(r) * dofs];
+      const int* support = &work.row_support_[static_cast<std::size_t>(r) * dofs];
+      for (int m = 0; m < work.row_support_size_[r]; ++m) impulse[support[m]] += j[support[m]] * work.row_lambda_[r];
+      if (work.row_body_[r] >= 0 && work.row_counted_[r]) {
+        FreeBody& fb = bodies[work.row_body_[r]];
         if (!fb.tree) {
-          fb.velocity += row_body_dv_[r] * row_lambda_[r];
-          fb.spin += row_body_dw_[r] * row_lambda_[r];
+          fb.velocity += work.row_body_dv_[r] * work.row_lambda_[r];
+          fb.spin += work.row_body_dw_[r] * work.row_lambda_[r];
         }
-        fb.impulse += row_body_dir_[r] * row_lambda_[r];
-        fb.angular_impulse += row_body_arm_[r] * row_lambda_[r];
+        fb.impulse += work.row_body_dir_[r] * work.row_lambda_[r];
+        fb.angular_impulse += work.row_body_arm_[r] * work.row_lambda_[r];
       }
     }
     solve(impulse.data());
@@ -800,7 +808,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
   }
 
   warm_next_.clear();
-  for (int r = 0; r < rows; ++r) warm_next_.emplace_back(row_key_[r], row_lambda_[r]);
+  for (int r = 0; r < rows; ++r) warm_next_.emplace_back(work.row_key_[r], work.row_lambda_[r]);
   std::sort(warm_next_.begin(), warm_next_.end());
   for (std::size_t r = 1; r < warm_next_.size(); ++r) {
     SINEW_ASSERT(warm_next_[r - 1].first != warm_next_[r].first);  // (keys name one row each)

@@ -429,6 +429,13 @@ Result<int> World::add_character(std::shared_ptr<const Rig> rig, const Character
                                                           "single tree; the xpbd solver takes any)"};
     }
     ch.art = std::make_unique<Articulation>(std::move(art.value()));
+    // The characters step one after another: one set of working arrays stays in the cache.
+    for (Character& other : chars_) {
+      if (other.art) {
+        ch.art->share_work(*other.art);
+        break;
+      }
+    }
     ch.drives.assign(r.tendon_count(), JointDrive{});
   }
 

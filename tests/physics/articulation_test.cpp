@@ -300,6 +300,59 @@ TEST(Articulation, ALimpHumanLandsAndRestsOnTheGround) {
   EXPECT_LT(h.a.center_of_mass().y, 0.3);
 }
 
+// Articulations that share their working arrays (share_work(), as a world's characters do)
+// step exactly as each does alone, whatever their sizes: a tumbling human landing on the ground
+// (its contact rows come and go) stepped after a rod falling over onto the ground (a smaller
+// tree, which has more rows while the human is still in the air) and before an arm held up by
+// a drive on a fixed root. The shared ones are copies, whose work has no room reserved.
+TEST(Articulation, ArticulationsSharingTheirWorkStepAsEachAlone) {
+  Tumbling alone_human(1.0);
+  Articulation shared_human = alone_human.a;
+  const auto rod_rig = rig_from(kPendulumXml), arm_rig = rig_from(kArmXml);
+  ASSERT_NE(rod_rig, nullptr);
+  ASSERT_NE(arm_rig, nullptr);
+  Articulation alone_rod = build(*rod_rig), alone_arm = build(*arm_rig);
+  // The rod upright on its tip, 5 cm above the ground, tipping over.
+  alone_rod.set_pose(alone_rod.center(0) + Vec3(0, 1.05, 0), alone_rod.rotation(0), std::vector<double>{0.0});
+  alone_rod.set_velocity(Vec3(0.0), Vec3(0, 0, 1.0), std::vector<double>{0.0});
+  alone_arm.set_fixed_root(true);
+  Articulation shared_rod = alone_rod, shared_arm = alone_arm;
+  shared_rod.share_work(shared_human);
+  shared_arm.share_work(shared_rod);
+  const JointDrive drive{0.0, 40.0, 20.0, 20.0, 2.0};
+  const PlaneShape ground;
+  std::vector<ArticulationContact> contacts;
+  int most_rod_contacts = 0, human_airborne_steps = 0;
+  auto step = [&](Articulation& a, std::span<const JointDrive> drives, bool on_ground) {
+    contacts.clear();
+    if (on_ground) plane_contacts(a, {&ground, 1}, contacts, 0.01);
+    a.step(1.0 / 240.0, ArticulationSettings{}, drives, contacts);
+    return static_cast<int>(contacts.size());
+  };
+  auto same = [](const Articulation& x, const Articulation& y) {
+    for (int b = 0; b < x.bone_count(); ++b) {
+      if (x.center(b) != y.center(b) || x.rotation(b) != y.rotation(b) || x.velocity(b) != y.velocity(b)) return false;
+    }
+    return true;
+  };
+  for (int k = 0; k < 480; ++k) {
+    step(alone_rod, {}, true);
+    step(alone_human.a, {}, true);
+    step(alone_arm, {&drive, 1}, false);
+    const int rod_contacts = step(shared_rod, {}, true);
+    const int human_contacts = step(shared_human, {}, true);
+    step(shared_arm, {&drive, 1}, false);
+    most_rod_contacts = std::max(most_rod_contacts, rod_contacts);
+    if (human_contacts == 0 && rod_contacts > 0) ++human_airborne_steps;
+    ASSERT_TRUE(same(alone_human.a, shared_human)) << "step " << k;
+    ASSERT_TRUE(same(alone_rod, shared_rod)) << "step " << k;
+    ASSERT_TRUE(same(alone_arm, shared_arm)) << "step " << k;
+  }
+  EXPECT_GE(most_rod_contacts, 2);    // the rod touched down while the human was in the air,
+  EXPECT_GT(human_airborne_steps, 0);
+  EXPECT_LT(shared_human.center_of_mass().y, 0.3);  // and the human landed
+}
+
 TEST(Articulation, BuildRefusesASecondRoot) {
   const auto rig = rig_from(R"(<skeleton name="two" version="1">
   <bone id="a" start="0 0 0" end="1 0 0"/>
