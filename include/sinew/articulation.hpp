@@ -190,11 +190,12 @@ class Articulation {
   Vec3 angular_momentum(const Vec3& about) const; // kg m^2/s
   Vec3 center_of_mass() const;                    // m
 
-  // From now on this articulation's steps use other's working arrays (the step's constraint
-  // rows, Delassus matrix and subtree sums, which last no longer than a step), so that
-  // articulations stepped one after another on one thread (a world's characters) keep one
-  // set warm in the cache rather than each its own. Never for articulations stepped at the same
-  // time on different threads. A copy of either gets its own again.
+  // From now on this articulation uses other's working arrays (a step's constraint rows and
+  // Delassus matrix, and the subtree sums of each inertia computation, in step(), impulses and
+  // free_body(); none outlasts the call that fills it), so that articulations used one after
+  // another on one thread (a world's characters) keep one set warm in the cache rather than
+  // each its own. Never for articulations used at the same time on different threads. A copy
+  // of either gets its own again; a move hands its set over.
   void share_work(Articulation& other) { work_.share(other.work_); }
 
   // The joint-space inertia matrix at the current pose (dof_count()^2, row-major; a fixed
@@ -257,8 +258,8 @@ class Articulation {
   std::vector<double> scratch_;  // (dofs)
   bool fixed_root_ = false;
   bool factored_ = false;  // m_ holds factor_now()'s factors
-  // The working arrays of composite() and of a step: nothing in them lasts from one call to
-  // the next, so articulations stepped one after another (share_work()) may use one set.
+  // The working arrays of composite() and of step(): nothing in them outlasts the call that
+  // fills it, so articulations used one after another (share_work()) may share one set.
   struct Work {
     // composite(), (bones)
     std::vector<Vec3> moment_;  // hinge axis x (joint - root centre)
@@ -286,7 +287,7 @@ class Articulation {
     std::vector<Vec3> row_body_dir_, row_body_arm_, row_body_dv_, row_body_dw_;
   };
   // Its own Work (made at first use), or one shared by share_work(); a copy of an articulation
-  // gets its own, and one assigned over keeps its own.
+  // gets its own, one assigned over keeps its own, and a move hands it over.
   class WorkRef {
    public:
     WorkRef() = default;
