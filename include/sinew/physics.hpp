@@ -309,7 +309,7 @@ class World {
   void from_articulation(int c);
   void articulation_contacts(int c, double h);
   // Character c's candidate contacts with the static world (the ground, planes, boxes, spheres),
-  // appended to out with keys below static_keys(its bones); all_planes_ set for the step.
+  // appended to out with keys below static_keys(its bones); all_planes_ set by step().
   void static_contacts(int c, double h, std::vector<ArticulationContact>& out);
   // (bones) static_contacts()' reach of each bone of the character it last ran for: that
   // character's articulation_contacts() reads it before the next call (for a character it

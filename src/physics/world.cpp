@@ -1525,6 +1525,13 @@ Status World::step() {
   // asleep) and the articulated characters after them that they touch.
   kinematic_.clear();
   reach_.clear();
+  // The static planes and the ground, their frictions combined with a bone's, for every
+  // articulated character's contacts this step (static_contacts).
+  all_planes_.assign(planes_.begin(), planes_.end());
+  if (settings_.ground) {
+    all_planes_.push_back({Vec3(0, 1, 0), settings_.ground_height, settings_.ground_friction});
+  }
+  for (PlaneShape& p : all_planes_) p.friction = std::sqrt(p.friction * settings_.ground_friction);
   const double reach_margin = ArticulationSettings{}.contact_margin;
   for (int c = 0; c < character_count(); ++c) {
     Character& C = chars_[c];
@@ -1755,12 +1762,6 @@ void World::articulation_contacts(int c, double h) {
     if (!chars_[o].stepped) others_.push_back(o);
   }
   // Candidates: gaps that the bodies' speeds might close this step (twice over, for safety).
-  auto fast = [&](int i) { return fastest_point_speed(i); };
-  all_planes_.assign(planes_.begin(), planes_.end());
-  if (settings_.ground) {
-    all_planes_.push_back({Vec3(0, 1, 0), settings_.ground_height, settings_.ground_friction});
-  }
-  for (PlaneShape& p : all_planes_) p.friction = std::sqrt(p.friction * mu_self);
   static_contacts(c, h, C.contacts);
   // Keys, each kind in its own range (a body's index never changes, so that a key names its
   // contact from step to step): the static world's below static_keys(n), and these.
@@ -1778,7 +1779,7 @@ void World::articulation_contacts(int c, double h) {
     for (std::size_t p = 0; p < proj_.size(); ++p) {
       const int j = proj_[p];
       const double reach_j = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j];
-      const double slack_j = slack + 2.0 * h * (fast(j) + h * gravity);
+      const double slack_j = slack + 2.0 * h * (fastest_point_speed(j) + h * gravity);
       // Broad phase: the projectile's bounding sphere against the bone's.
       if (glm::length(b_.x[j] - a.center(bone)) > reach_j + rad + b_.half_length[i] + slack_j) continue;
       Vec3 on, normal, surface;
@@ -1819,7 +1820,7 @@ void World::articulation_contacts(int c, double h) {
       const Character& K = chars_[o];
       for (int kb = 0; kb < K.driver->rig().bone_count(); ++kb) {
         const int j = K.first + kb;
-        const double slack_j = slack + 2.0 * h * fast(j);
+        const double slack_j = slack + 2.0 * h * fastest_point_speed(j);
         const double reach = b_.half_length[j] + b_.radius[j] + b_.half_length[i] + rad + slack_j;
         if (glm::length(b_.x[j] - a.center(bone)) > reach) continue;
         const Vec3 axis = bone_axis_world(j) * b_.half_length[j];
@@ -1848,7 +1849,7 @@ void World::articulation_contacts(int c, double h) {
       const Vec3 d = c1 - c2;
       const double len = glm::length(d);
       const double gap = len - rad - a.radius(other);
-      if (!(len > kTiny) || gap > slack + 2.0 * h * fast(C.first + other)) continue;
+      if (!(len > kTiny) || gap > slack + 2.0 * h * fastest_point_speed(C.first + other)) continue;
       ArticulationContact* k = add(c1, d / len, gap, mu_self, c2 + d / len * a.radius(other),
                                    kSelfKeys + static_cast<std::size_t>(bone) * n + other);
       k->other_bone = other;
