@@ -18,8 +18,8 @@
 #include <random>
 #include <thread>
 
-#include "sinew/batch.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/core/batch.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "sinew/articulation.hpp"
-#include "sinew/physics.hpp"
-#include "sinew/xml.hpp"
+#include "articulation.hpp"
+#include "sinew/physics/world.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace {
 
@@ -210,7 +210,7 @@ BENCHMARK(BM_StandingCrowd)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
-// The reduced-coordinate articulation (sinew/articulation.hpp) alone, without a world: one
+// The reduced-coordinate articulation (src/physics/articulation.hpp) alone, without a world: one
 // human, a second of falling from standing onto the ground, one step of 1/240 s a step and no
 // substeps. Argument 0: limp; 1: every joint driven toward the rest pose (300 N m/rad, at most
 // 150 N m), a stiff body that topples whole.

@@ -5,10 +5,10 @@
 #include <filesystem>
 
 #include "headless.hpp"
-#include "sinew/draw.hpp"
-#include "sinew/render.hpp"
-#include "sinew/solver.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/core/draw.hpp"
+#include "sinew/render/renderer.hpp"
+#include "sinew/core/solver.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace {
 

@@ -3,9 +3,9 @@
 
 #include <random>
 
-#include "sinew/skeleton.hpp"
-#include "sinew/solver.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/core/skeleton.hpp"
+#include "sinew/core/solver.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace {
 

@@ -1,8 +1,8 @@
 // The README's example: load the bundled arm, contract the biceps, play a clip on the human.
 #include <cstdio>
 
-#include "sinew/skeleton.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/core/skeleton.hpp"
+#include "sinew/io/xml.hpp"
 
 int main(int argc, char** argv) {
   const std::string models = argc > 1 ? argv[1] : "models";

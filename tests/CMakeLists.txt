@@ -61,3 +61,6 @@ target_include_directories(sinew_physics_articulated_alloc_test PRIVATE ${CMAKE_
 target_link_libraries(sinew_physics_articulated_alloc_test PRIVATE sinew_physics sinew_io GTest::gmock GTest::gtest_main)
 target_compile_definitions(sinew_physics_articulated_alloc_test PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models" SINEW_TEST_ARTICULATED)
 gtest_discover_tests(sinew_physics_articulated_alloc_test TEST_PREFIX "Articulated." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The library as other projects take it in (tests/package).
+add_subdirectory(package)

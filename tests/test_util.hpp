@@ -10,9 +10,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "sinew/clip.hpp"
-#include "sinew/rig.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/core/clip.hpp"
+#include "sinew/core/rig.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace sinew::test {
 

@@ -11,8 +11,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "sinew/text.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/io/text.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace sinew::cli {
 

@@ -8,8 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "sinew/diagnostics.hpp"
-#include "sinew/rig.hpp"
+#include "sinew/core/diagnostics.hpp"
+#include "sinew/core/rig.hpp"
 
 namespace sinew::cli {
 

@@ -10,8 +10,8 @@
 
 #include "posing.hpp"
 #include "render_scene.hpp"
-#include "sinew/export.hpp"
-#include "sinew/scene.hpp"
+#include "sinew/io/export.hpp"
+#include "sinew/io/scene.hpp"
 
 namespace sinew::cli {
 namespace {

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "posing.hpp"
-#include "sinew/skeleton.hpp"
-#include "sinew/text.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/core/skeleton.hpp"
+#include "sinew/io/text.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace sinew::cli {
 namespace {

@@ -9,9 +9,9 @@
 #include "headless.hpp"
 #include "posing.hpp"
 #include "render_scene.hpp"
-#include "sinew/draw.hpp"
-#include "sinew/render.hpp"
-#include "sinew/text.hpp"
+#include "sinew/core/draw.hpp"
+#include "sinew/render/renderer.hpp"
+#include "sinew/io/text.hpp"
 
 namespace sinew::cli {
 namespace {

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
-#include "sinew/scene.hpp"
-#include "sinew/text.hpp"
+#include "sinew/io/scene.hpp"
+#include "sinew/io/text.hpp"
 
 namespace sinew::cli {
 namespace {

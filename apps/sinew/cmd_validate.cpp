@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "cli.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace sinew::cli {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sinew/diagnostics.hpp"
+#include "sinew/core/diagnostics.hpp"
 
 namespace sinew::cli {
 

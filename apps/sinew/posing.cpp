@@ -6,8 +6,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "sinew/text.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/io/text.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace sinew::cli {
 namespace {

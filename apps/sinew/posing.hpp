@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "sinew/skeleton.hpp"
+#include "sinew/core/skeleton.hpp"
 
 namespace sinew::cli {
 

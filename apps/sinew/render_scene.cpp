@@ -6,8 +6,8 @@
 
 #include "cli.hpp"
 #include "headless.hpp"
-#include "sinew/scene.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/io/scene.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace sinew::cli {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "sinew/render.hpp"
+#include "sinew/render/renderer.hpp"
 
 namespace sinew::cli {
 

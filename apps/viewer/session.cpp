@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include "sinew/text.hpp"
-#include "sinew/xml.hpp"
-#include "sinew/xml_write.hpp"
+#include "sinew/io/text.hpp"
+#include "sinew/io/xml.hpp"
+#include "sinew/io/xml_write.hpp"
 
 namespace sinew::viewer {
 

@@ -12,12 +12,12 @@
 #include <string_view>
 #include <vector>
 
-#include "sinew/clip.hpp"
-#include "sinew/description.hpp"
-#include "sinew/diagnostics.hpp"
-#include "sinew/draw.hpp"
-#include "sinew/physics.hpp"
-#include "sinew/skeleton.hpp"
+#include "sinew/core/clip.hpp"
+#include "sinew/core/description.hpp"
+#include "sinew/core/diagnostics.hpp"
+#include "sinew/core/draw.hpp"
+#include "sinew/physics/world.hpp"
+#include "sinew/core/skeleton.hpp"
 
 namespace sinew::viewer {
 
@@ -124,7 +124,7 @@ class Session {
   Status save_recording(const std::string& path, const std::string& name = "recording");
   const std::string& notice() const { return notice_; }  // what the last reload did to a recording
 
-  // Physics (the ragdoll of include/sinew/physics.hpp): the same character in a world with
+  // Physics (the ragdoll of include/sinew/physics/world.hpp): the same character in a world with
   // gravity and a ground, its muscles pulling toward what the sliders and the clip command (a
   // blended ragdoll). Switching on keeps the pose (no pop); switching off carries on animated
   // from where the body lies. The world runs at its fixed 240 Hz step, in step()'s time.

@@ -22,8 +22,8 @@
 
 #include "headless.hpp"
 #include "session.hpp"
-#include "sinew/render.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/render/renderer.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace sinew::viewer {
 namespace {

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "sinew/articulation.hpp"
-#include "sinew/physics.hpp"
-#include "sinew/solver.hpp"
-#include "sinew/xml.hpp"
+#include "articulation.hpp"
+#include "sinew/physics/world.hpp"
+#include "sinew/core/solver.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace {
 

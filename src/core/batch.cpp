@@ -1,4 +1,4 @@
-#include "sinew/batch.hpp"
+#include "sinew/core/batch.hpp"
 
 #include <algorithm>
 #include <array>

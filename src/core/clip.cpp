@@ -1,4 +1,4 @@
-#include "sinew/clip.hpp"
+#include "sinew/core/clip.hpp"
 
 #include <algorithm>
 #include <cmath>

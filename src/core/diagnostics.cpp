@@ -1,4 +1,4 @@
-#include "sinew/diagnostics.hpp"
+#include "sinew/core/diagnostics.hpp"
 
 #include <algorithm>
 #include <cstdio>

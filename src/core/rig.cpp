@@ -1,4 +1,4 @@
-#include "sinew/rig.hpp"
+#include "sinew/core/rig.hpp"
 
 #include <algorithm>
 #include <cmath>

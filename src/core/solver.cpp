@@ -1,4 +1,4 @@
-#include "sinew/solver.hpp"
+#include "sinew/core/solver.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "sinew/export.hpp"
+#include "sinew/io/export.hpp"
 
 namespace sinew::detail {
 

@@ -1,4 +1,4 @@
-#include "sinew/export.hpp"
+#include "sinew/io/export.hpp"
 
 namespace sinew {
 

@@ -1,4 +1,4 @@
-#include "sinew/xml.hpp"
+#include "sinew/io/xml.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -13,8 +13,8 @@
 
 #include "xml_source.hpp"
 
-#include "sinew/skeleton.hpp"
-#include "sinew/text.hpp"
+#include "sinew/core/skeleton.hpp"
+#include "sinew/io/text.hpp"
 
 namespace sinew {
 namespace {

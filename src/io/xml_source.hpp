@@ -8,8 +8,8 @@
 
 #include <pugixml.hpp>
 
-#include "sinew/diagnostics.hpp"
-#include "sinew/text.hpp"
+#include "sinew/core/diagnostics.hpp"
+#include "sinew/io/text.hpp"
 
 namespace sinew::detail {
 

@@ -1,4 +1,4 @@
-#include "sinew/xml_write.hpp"
+#include "sinew/io/xml_write.hpp"
 
 #include <cerrno>
 #include <charconv>

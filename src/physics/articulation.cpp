@@ -1,4 +1,4 @@
-#include "sinew/articulation.hpp"
+#include "articulation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/matrix.hpp>
 
-#include "sinew/physics.hpp"
-#include "sinew/solver.hpp"
+#include "sinew/physics/world.hpp"
+#include "sinew/core/solver.hpp"
 
 namespace sinew {
 namespace {

@@ -5,8 +5,8 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "sinew/articulation.hpp"
-#include "sinew/physics.hpp"
+#include "articulation.hpp"
+#include "sinew/physics/world.hpp"
 
 namespace sinew {
 namespace {

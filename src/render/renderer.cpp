@@ -1,4 +1,4 @@
-#include "sinew/render.hpp"
+#include "sinew/render/renderer.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "sinew/skeleton.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/core/skeleton.hpp"
+#include "sinew/io/xml.hpp"
 
 #include "cli_run.hpp"
 

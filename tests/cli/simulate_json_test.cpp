@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "sinew/scene.hpp"
+#include "sinew/io/scene.hpp"
 
 #include "cli_run.hpp"
 

@@ -1,4 +1,4 @@
-#include "sinew/batch.hpp"
+#include "sinew/core/batch.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -12,7 +12,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "sinew/solver.hpp"
+#include "sinew/core/solver.hpp"
 #include "test_util.hpp"
 
 // GCC sees free() in the replacement delete below inlined next to library calls of new and

@@ -1,4 +1,4 @@
-#include "sinew/draw.hpp"
+#include "sinew/core/draw.hpp"
 
 #include <cmath>
 #include <random>

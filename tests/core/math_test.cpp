@@ -1,4 +1,4 @@
-#include "sinew/math.hpp"
+#include "sinew/core/math.hpp"
 
 #include <cmath>
 #include <random>

@@ -1,4 +1,4 @@
-#include "sinew/skeleton.hpp"
+#include "sinew/core/skeleton.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "sinew/solver.hpp"
+#include "sinew/core/solver.hpp"
 
 #include <cmath>
 #include <random>
@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "sinew/skeleton.hpp"
+#include "sinew/core/skeleton.hpp"
 #include "test_util.hpp"
 
 namespace sinew {

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <string_view>
 
-#include "sinew/clip.hpp"
-#include "sinew/solver.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/core/clip.hpp"
+#include "sinew/core/solver.hpp"
+#include "sinew/io/xml.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
-#include "sinew/export.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/io/export.hpp"
+#include "sinew/io/xml.hpp"
 
 namespace sinew {
 namespace {

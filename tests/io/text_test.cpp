@@ -1,4 +1,4 @@
-#include "sinew/text.hpp"
+#include "sinew/io/text.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sinew/xml.hpp"
+#include "sinew/io/xml.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sinew/solver.hpp"
+#include "sinew/core/solver.hpp"
 #include "test_util.hpp"
 
 namespace sinew {

@@ -1,6 +1,6 @@
 // The XML writers: what they write reads back into the same description and compiles into the
 // same rig and clip, for every bundled file and for awkward values.
-#include "sinew/xml_write.hpp"
+#include "sinew/io/xml_write.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sinew/xml.hpp"
+#include "sinew/io/xml.hpp"
 #include "test_util.hpp"
 
 namespace sinew {

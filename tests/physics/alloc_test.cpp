@@ -8,7 +8,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 
-#include "sinew/physics.hpp"
+#include "sinew/physics/world.hpp"
 #include "solver_util.hpp"
 #include "test_util.hpp"
 

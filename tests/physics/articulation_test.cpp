@@ -8,9 +8,9 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "sinew/articulation.hpp"
-#include "sinew/physics.hpp"
-#include "sinew/solver.hpp"
+#include "articulation.hpp"
+#include "sinew/physics/world.hpp"
+#include "sinew/core/solver.hpp"
 #include "test_util.hpp"
 
 namespace sinew {

@@ -9,7 +9,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "sinew/scene.hpp"
+#include "sinew/io/scene.hpp"
 #include "box_util.hpp"
 #include "solver_util.hpp"
 #include "test_util.hpp"

@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "sinew/physics.hpp"
+#include "sinew/physics/world.hpp"
 
 namespace sinew::test {
 

@@ -6,8 +6,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 
-#include "sinew/physics.hpp"
-#include "sinew/xml.hpp"
+#include "sinew/physics/world.hpp"
+#include "sinew/io/xml.hpp"
 #include "box_util.hpp"
 #include "solver_util.hpp"
 #include "test_util.hpp"

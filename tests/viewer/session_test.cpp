@@ -8,7 +8,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "sinew/xml.hpp"
+#include "sinew/io/xml.hpp"
 #include "test_util.hpp"
 
 namespace sinew::viewer {

@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "sinew/diagnostics.hpp"
-#include "sinew/math.hpp"
+#include "sinew/core/diagnostics.hpp"
+#include "sinew/core/math.hpp"
 
 namespace sinew::text {
 

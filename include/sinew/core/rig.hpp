@@ -8,9 +8,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "sinew/description.hpp"
-#include "sinew/diagnostics.hpp"
-#include "sinew/math.hpp"
+#include "sinew/core/description.hpp"
+#include "sinew/core/diagnostics.hpp"
+#include "sinew/core/math.hpp"
 
 namespace sinew {
 

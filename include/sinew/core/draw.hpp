@@ -7,9 +7,9 @@
 #include <optional>
 #include <vector>
 
-#include "sinew/math.hpp"
-#include "sinew/rig.hpp"
-#include "sinew/solver.hpp"
+#include "sinew/core/math.hpp"
+#include "sinew/core/rig.hpp"
+#include "sinew/core/solver.hpp"
 
 namespace sinew {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "sinew/description.hpp"
-#include "sinew/diagnostics.hpp"
-#include "sinew/rig.hpp"
+#include "sinew/core/description.hpp"
+#include "sinew/core/diagnostics.hpp"
+#include "sinew/core/rig.hpp"
 
 namespace sinew {
 

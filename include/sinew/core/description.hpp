@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sinew/diagnostics.hpp"
-#include "sinew/math.hpp"
+#include "sinew/core/diagnostics.hpp"
+#include "sinew/core/math.hpp"
 
 namespace sinew {
 

@@ -10,10 +10,10 @@
 #include <string_view>
 #include <vector>
 
-#include "sinew/clip.hpp"
-#include "sinew/diagnostics.hpp"
-#include "sinew/rig.hpp"
-#include "sinew/solver.hpp"
+#include "sinew/core/clip.hpp"
+#include "sinew/core/diagnostics.hpp"
+#include "sinew/core/rig.hpp"
+#include "sinew/core/solver.hpp"
 
 namespace sinew {
 

@@ -1,15 +1,13 @@
-// Scenes (docs/format.md, "Scene files"): a physics world described in XML, with characters
-// loaded from their own model files, projectiles, colliders and timed events.
+// A scene: a physics world with named characters and projectiles and timed events, and the
+// driver that steps it (advance_scene). Read from XML by sinew/io/scene.hpp.
 #pragma once
 
-#include <memory>
-#include <optional>
+#include <cstddef>
 #include <string>
-#include <string_view>
 #include <vector>
 
-#include "sinew/diagnostics.hpp"
-#include "sinew/physics.hpp"
+#include "sinew/core/diagnostics.hpp"
+#include "sinew/physics/world.hpp"
 
 namespace sinew {
 
@@ -40,15 +38,6 @@ struct Scene {
 
   explicit Scene(const PhysicsSettings& settings) : world(settings) {}
 };
-
-// Reads a scene; model and clip paths are relative to the scene file's folder (base_dir for
-// parse_scene). All errors of the scene and of the files it names, in file order. A rate > 0
-// replaces the scene's steps a second, and a solver the scene's.
-Result<std::unique_ptr<Scene>> load_scene(const std::string& path, double rate = 0.0,
-                                          std::optional<Solver> solver = std::nullopt);
-Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::string& source,
-                                           const std::string& base_dir, double rate = 0.0,
-                                           std::optional<Solver> solver = std::nullopt);
 
 // Steps the world until its time reaches t (s), applying each event before the first step that
 // starts at or after the event's time. Returns the first runaway the world reported, if any.

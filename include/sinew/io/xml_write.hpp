@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "sinew/description.hpp"
-#include "sinew/diagnostics.hpp"
+#include "sinew/core/description.hpp"
+#include "sinew/core/diagnostics.hpp"
 
 namespace sinew {
 

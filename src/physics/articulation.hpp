@@ -25,9 +25,9 @@
 
 #include <glm/mat3x3.hpp>
 
-#include "sinew/diagnostics.hpp"
-#include "sinew/math.hpp"
-#include "sinew/rig.hpp"
+#include "sinew/core/diagnostics.hpp"
+#include "sinew/core/math.hpp"
+#include "sinew/core/rig.hpp"
 
 namespace sinew {
 

@@ -7,11 +7,11 @@
 #include <string>
 #include <string_view>
 
-#include "sinew/clip.hpp"
-#include "sinew/description.hpp"
-#include "sinew/diagnostics.hpp"
-#include "sinew/rig.hpp"
-#include "sinew/skeleton.hpp"
+#include "sinew/core/clip.hpp"
+#include "sinew/core/description.hpp"
+#include "sinew/core/diagnostics.hpp"
+#include "sinew/core/rig.hpp"
+#include "sinew/core/skeleton.hpp"
 
 namespace sinew {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "sinew/diagnostics.hpp"
-#include "sinew/rig.hpp"
-#include "sinew/skeleton.hpp"
+#include "sinew/core/diagnostics.hpp"
+#include "sinew/core/rig.hpp"
+#include "sinew/core/skeleton.hpp"
 
 namespace sinew {
 

@@ -5,8 +5,8 @@
 #include <span>
 #include <vector>
 
-#include "sinew/math.hpp"
-#include "sinew/rig.hpp"
+#include "sinew/core/math.hpp"
+#include "sinew/core/rig.hpp"
 
 namespace sinew {
 

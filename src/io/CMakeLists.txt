@@ -1,0 +1,13 @@
+# IO: XML readers for skeletons and clips (pugixml), the edge between files and the core.
+add_library(sinew_io
+  text.cpp
+  xml.cpp
+  xml_write.cpp
+  recording.cpp
+  gltf.cpp
+  bvh.cpp)
+target_link_libraries(sinew_io PUBLIC sinew_core PRIVATE pugixml::pugixml nlohmann_json::nlohmann_json)
+
+# Scenes: the XML reader for physics scenes (pugixml), over the physics world and the readers.
+add_library(sinew_scene scene.cpp)
+target_link_libraries(sinew_scene PUBLIC sinew_physics sinew_io PRIVATE pugixml::pugixml)

@@ -1,0 +1,12 @@
+# Physics: the ragdoll world over the compiled rig, and the scene driver. Depends on the core only.
+add_library(sinew_physics scene.cpp)
+target_link_libraries(sinew_physics PUBLIC sinew_core)
+# TEMPORARY: world.hpp still includes the private articulation.hpp.
+target_include_directories(sinew_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The world's stages.
+target_sources(sinew_physics PRIVATE world.cpp)
+# The articulated solver.
+target_sources(sinew_physics PRIVATE articulation.cpp)
+# The solvers' small quaternion and vector helpers inline at -O3; sqrt without errno. No
+# -ffast-math: the runaway check relies on isfinite.
+target_compile_options(sinew_physics PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3> -fno-math-errno -fno-trapping-math)
