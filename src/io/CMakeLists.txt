@@ -11,3 +11,6 @@ target_link_libraries(sinew_io PUBLIC sinew_core PRIVATE pugixml::pugixml nlohma
 # Scenes: the XML reader for physics scenes (pugixml), over the physics world and the readers.
 add_library(sinew_scene scene.cpp)
 target_link_libraries(sinew_scene PUBLIC sinew_physics sinew_io PRIVATE pugixml::pugixml)
+
+# Sources added by the io cleanup (file.cpp and the like).
+# target_sources(sinew_io PRIVATE ...)
