@@ -64,3 +64,8 @@ gtest_discover_tests(sinew_physics_articulated_alloc_test TEST_PREFIX "Articulat
 
 # The library as other projects take it in (tests/package).
 add_subdirectory(package)
+
+# The house limits on src/ and apps/: files of at most 700 lines, functions of at most 120, unless
+# they state why (tests/code/check_sizes.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME code.sizes COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/code/check_sizes.py ${PROJECT_SOURCE_DIR})
