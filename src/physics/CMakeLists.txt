@@ -6,7 +6,7 @@ target_include_directories(sinew_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The world's stages.
 target_sources(sinew_physics PRIVATE world.cpp)
 # The articulated solver.
-target_sources(sinew_physics PRIVATE articulation.cpp)
+target_sources(sinew_physics PRIVATE articulation.cpp articulation_step.cpp)
 # The solvers' small quaternion and vector helpers inline at -O3; sqrt without errno. No
 # -ffast-math: the runaway check relies on isfinite.
 target_compile_options(sinew_physics PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3> -fno-math-errno -fno-trapping-math)

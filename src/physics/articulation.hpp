@@ -177,8 +177,7 @@ class Articulation {
   Quat rotation(int bone) const { return q_[bone]; }
   Vec3 velocity(int bone) const { return v_[bone]; }        // of the centre, m/s
   Vec3 spin(int bone) const { return w_[bone]; }            // rad/s
-  Vec3 joint_point(int bone) const { return start(bone); }  // its start: the parent's end
-  Vec3 start(int bone) const { return x_[bone] - half_[bone] * rot_[bone][0]; }
+  Vec3 start(int bone) const { return x_[bone] - half_[bone] * rot_[bone][0]; }  // at its parent's end
   Vec3 end(int bone) const { return x_[bone] + half_[bone] * rot_[bone][0]; }
   double radius(int bone) const { return radius_[bone]; }
   int parent(int bone) const { return parent_[bone]; }
@@ -225,6 +224,42 @@ class Articulation {
   // L^-T J^T of a force along dir at p on bone b, with the prescribed degrees of freedom held,
   // into out (dof_count(), overwritten): a row's half-solve, after factor_now().
   void half_solved_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const;
+
+  // step()'s stages, in order (articulation_step.cpp). The free step: the free bodies' trees
+  // factored (returns the largest's dof_count()); bias_ <- M u - h C; the joints' and the root's
+  // drives, the limits' locks and the prescribed velocities (returns whether any) implicit in M
+  // and bias_; then M factored and u_ <- M^-1 bias_ (returns M's largest diagonal entry).
+  int factor_trees(std::span<FreeBody> bodies);
+  void free_step_rhs(double h);
+  void drive_joints(double h, std::span<const JointDrive> drives);
+  void drive_root(double h);
+  void lock_limits(double h, const ArticulationSettings& set);
+  bool hold_prescribed(double h);
+  double solve_free_step();
+  // The constraint rows, counted in rows: a contact's normal and friction rows, and a limit's;
+  // add_row() appends one, warm-started, and returns its J (dof_count(), zeroed).
+  double* add_row(int& rows, double target, double friction, int normal, int chain, int chain2,
+                  std::uint64_t key);
+  void contact_rows(int& rows, double h, const ArticulationSettings& set,
+                    std::span<const ArticulationContact> contacts, std::span<FreeBody> bodies,
+                    bool any_prescribed, int tree_dofs);
+  // Row r's free body, pushed along f by contact c.
+  void body_row(int r, const ArticulationContact& c, const FreeBody& body, const Vec3& f,
+                int tree_dofs);
+  void limit_rows(int& rows, double h, const ArticulationSettings& set);
+  // The rows' supports, y = L^-T J^T and D^-1 y; then A = J M^-1 J^T, the rows' speeds J u
+  // with the warm start's multipliers, and projected Gauss-Seidel on the multipliers.
+  void half_solve_rows(int rows);
+  void delassus(int rows, double largest, int tree_dofs);
+  void row_speeds(int rows, std::span<const FreeBody> bodies);
+  void gauss_seidel(int rows, int iterations);
+  // The multipliers' impulses into u_ and the free bodies, kept by key for the next step; then
+  // the new positions.
+  void apply_rows(int rows, std::span<FreeBody> bodies);
+  void keep_warm(int rows);
+  void integrate(double h);
+  // M's diagonal entry k.
+  double& diagonal(int k) { return m_[static_cast<std::size_t>(k) * dof_count() + k]; }
 
   // Model, (bones) unless marked.
   std::vector<int> parent_;       // parent bone, -1 for the root (bone 0)
