@@ -11,8 +11,12 @@ add_executable(sinew main.cpp cli.cpp posing.cpp cmd_validate.cpp cmd_info.cpp c
                      cmd_export.cpp cmd_view.cpp ${PROJECT_SOURCE_DIR}/apps/viewer/viewer.cpp)
 target_link_libraries(sinew PRIVATE sinew_io sinew_render sinew_headless sinew_viewer_session CLI11::CLI11
                                     nlohmann_json::nlohmann_json glfw PkgConfig::IMGUI PkgConfig::EPOXY ${CMAKE_DL_LIBS})
-# Where `sinew render` and `sinew view` find the bundled human when no MODEL is given.
+# Where `sinew render` and `sinew view` find the bundled human when no MODEL is given: installed,
+# ../share/sinew/models beside the executable (cli.cpp); in the build tree, the sources' models.
 target_compile_definitions(sinew PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+if(SINEW_INSTALL)
+  install(TARGETS sinew RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 
 # sinew simulate: physics scenes.
 target_sources(sinew PRIVATE cmd_simulate.cpp)

@@ -7,7 +7,14 @@ add_library(sinew_core
   clip.cpp
   skeleton.cpp
   draw.cpp)
-target_include_directories(sinew_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+add_library(sinew::core ALIAS sinew_core)
+set_target_properties(sinew_core PROPERTIES EXPORT_NAME core)
+# The public headers, and sinew/version.hpp generated beside them in the build tree.
+target_include_directories(sinew_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(sinew_core PUBLIC cxx_std_20)
 target_link_libraries(sinew_core PUBLIC glm::glm)
 target_compile_definitions(sinew_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 
