@@ -8,6 +8,7 @@
 #include <exception>
 
 #include "cli.hpp"
+#include "sinew/version.hpp"
 
 namespace {
 
@@ -30,7 +31,7 @@ int main(int argc, char** argv) {
                "(files, content or arguments), 1 anything else.",
                "sinew"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "sinew 0.1.0");
+  app.set_version_flag("--version", "sinew " SINEW_VERSION_STRING);
   const std::vector<std::pair<std::string, Runner>> commands = {
       {"validate", add_validate(app)}, {"info", add_info(app)}, {"pose", add_pose(app)},
       {"render", add_render(app)}, {"export", add_export(app)}, {"view", add_view(app)},
