@@ -1,5 +1,7 @@
 #include "sinew/core/batch.hpp"
 
+#include "batch_tables.hpp"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -148,9 +150,9 @@ namespace avx512vl {
 
 namespace {
 
-using Kernel = void (*)(const BatchRig&, const BatchStep&, std::size_t, int, const BatchInput&,
+using Kernel = void (*)(const BatchTables&, const BatchStep&, std::size_t, int, const BatchInput&,
                         const BatchPose&, const BlockBody&);
-using OneKernel = void (*)(const BatchRig&, const BatchStep&, const OneInput&, const OnePose&);
+using OneKernel = void (*)(const BatchTables&, const BatchStep&, const OneInput&, const OnePose&);
 
 // A kernel and its lanes an instruction, and the same instruction set's one-character kernel.
 struct Isa {
@@ -212,9 +214,132 @@ const Dispatch& dispatch_for(BatchIsa isa) {
   return isa == BatchIsa::baseline ? baseline : isa == BatchIsa::avx2 ? avx2 : best;
 }
 
-// The level kernel's tables (batch.hpp, BatchRig::level_*), when every depth fits in a vector.
-void make_levels(const Rig& rig, const std::vector<int>& depth, BatchRig& r) {
-  constexpr int L = BatchRig::kLevelLanes;
+// Level l of the level kernel's tables: its bones a lane each, their parents' lanes, their
+// floats and their tendons' taps; lane[b] becomes bone b's lane.
+void level_lanes(const Rig& rig, const std::vector<int>& level, int l, int taps,
+                 std::vector<int>& lane, BatchTables& r) {
+  constexpr int L = BatchTables::kLevelLanes;
+  r.level_width.push_back(static_cast<int>(level.size()));
+  const std::size_t tap0 = r.level_tap_sign.size(), float0 = r.level_float.size();
+  r.level_tap_sign.resize(tap0 + static_cast<std::size_t>(taps) * L, 0.0f);
+  r.level_float.resize(float0 + static_cast<std::size_t>(BatchTables::kLevelFloats) * L, 0.0f);
+  bool same = l > 0;
+  for (int j = 0; j < static_cast<int>(level.size()); ++j) {
+    same = same && lane[r.bone_parent[level[j]]] == j;
+  }
+  r.level_parent_same_lane.push_back(same ? 1 : 0);
+  for (int j = 0; j < L; ++j) {
+    const int b = j < static_cast<int>(level.size()) ? level[j] : -1;
+    r.level_bone.push_back(b);
+    r.level_offset3.push_back(b < 0 ? 1 : b * 3 * kBatchLanes);
+    r.level_offset4.push_back(b < 0 ? 1 : b * 4 * kBatchLanes);
+    r.level_parent_lane.push_back(b >= 0 && r.bone_parent[b] >= 0 ? lane[r.bone_parent[b]] : 0);
+    float* f = &r.level_float[float0 + j];
+    const auto put = [&](int i, double v) { f[i * L] = static_cast<float>(v); };
+    put(6, 1.0);  // rest frame w, and rest factors that stay finite past the width
+    for (int i = 18; i < 22; ++i) put(i, 1.0);
+    if (b < 0) continue;
+    lane[b] = j;
+    for (int c = 0; c < 3; ++c) {
+      put(c, r.bone_offset[3 * b + c]);
+      put(3 + c, r.bone_root_start[3 * b + c]);
+      put(30 + c, 2.0 * r.bone_offset[3 * b + c]);  // exact: a power of two
+    }
+    for (int c = 0; c < 4; ++c) put(6 + c, r.bone_rest_frame[4 * b + c]);
+    const int t = r.bone_tendon[b];
+    if (t < 0) continue;
+    for (int c = 0; c < 4; ++c) {
+      put(10 + c, r.tendon_p[4 * t + c]);
+      put(14 + c, r.tendon_q[4 * t + c]);
+      put(18 + c, r.tendon_factor_rest[4 * t + c]);
+      put(22 + c, r.tendon_factor_flex[4 * t + c]);
+      put(26 + c, r.tendon_factor_ext[4 * t + c]);
+    }
+    for (int k = 0; k < rig.tendon_muscle_count[t]; ++k) {
+      const int m = rig.tendon_muscles[rig.tendon_muscle_start[t] + k];
+      r.muscle_tap_slot[m] = static_cast<int>(tap0) + k * L + j;
+      r.level_tap_sign[tap0 + k * L + j] = r.muscle_sign[m];
+    }
+  }
+}
+
+// Level l's muscles, a group a vector. A muscle whose side is exactly the negative (or the same)
+// of another's on its bone, as a flexor's and its extensor's are, rides in the same lane as that
+// one in the group's second half, so the pair shares one rotation.
+void level_groups(const std::vector<int>& level, int l, const std::vector<int>& lane,
+                  BatchTables& r) {
+  constexpr int L = BatchTables::kLevelLanes;
+  r.level_group_start.push_back(static_cast<int>(r.level_group_width.size()));
+  const auto side_of = [&](int m) {  // as the kernels turn it (one_side)
+    const float* v = &r.one_side[12 * m];
+    return std::array<float, 3>{v[0], v[1], v[2]};
+  };
+  std::vector<std::array<int, 2>> pairs, singles;  // (first, second or -1)
+  std::vector<float> pair_sign;
+  for (int b : level) {
+    std::vector<int> left(r.bone_muscles.begin() + r.bone_muscle_start[b],
+                          r.bone_muscles.begin() + r.bone_muscle_start[b] + r.bone_muscle_count[b]);
+    while (!left.empty()) {
+      const int m = left.front();
+      left.erase(left.begin());
+      const std::array<float, 3> sm = side_of(m);
+      int partner = -1;
+      float sign = 1.0f;
+      for (std::size_t i = 0; i < left.size() && partner < 0; ++i) {
+        const std::array<float, 3> so = side_of(left[i]);
+        if (so == sm) partner = left[i], sign = 1.0f;
+        if (so == std::array<float, 3>{-sm[0], -sm[1], -sm[2]}) partner = left[i], sign = -1.0f;
+        if (partner >= 0) left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
+      }
+      if (partner >= 0) {
+        pairs.push_back({m, partner});
+        pair_sign.push_back(sign);
+      } else {
+        singles.push_back({m, -1});
+      }
+    }
+  }
+  std::vector<std::array<int, 2>> lanes_in_order = pairs;  // pairs first: their lanes a prefix
+  lanes_in_order.insert(lanes_in_order.end(), singles.begin(), singles.end());
+  for (std::size_t g = 0; g < lanes_in_order.size(); g += L) {
+    const int width = static_cast<int>(std::min<std::size_t>(L, lanes_in_order.size() - g));
+    const int group = static_cast<int>(r.level_group_width.size());
+    r.level_group_width.push_back(width);
+    r.group_pairs.push_back(static_cast<int>(std::min<std::size_t>(L, pairs.size() > g ? pairs.size() - g : 0)));
+    r.group_level.push_back(l);
+    bool in_lane = true;
+    for (int j = 0; j < width; ++j) in_lane = in_lane && lane[r.muscle_bone[lanes_in_order[g + j][0]]] == j;
+    r.group_same_lane.push_back(in_lane ? 1 : 0);
+    const std::size_t float1 = r.group_float.size();
+    r.group_float.resize(float1 + static_cast<std::size_t>(BatchTables::kGroupFloats) * L, 0.0f);
+    for (int j = 0; j < L; ++j) {
+      const std::array<int, 2> mm = j < width ? lanes_in_order[g + j] : std::array<int, 2>{-1, -1};
+      for (int h = 0; h < 2; ++h) {
+        const int m = mm[h];
+        r.group_muscle[h].push_back(m < 0 ? 0 : m);
+        r.group_offset1[h].push_back(m < 0 ? 1 : m * kBatchLanes);
+        r.group_offset3[h].push_back(m < 0 ? 1 : m * 3 * kBatchLanes);
+        r.group_offset4[h].push_back(m < 0 ? 1 : m * 4 * kBatchLanes);
+        if (m >= 0) r.muscle_group_slot[m] = (2 * group + h) * L + j;
+      }
+      r.group_lane.push_back(mm[0] < 0 ? 0 : lane[r.muscle_bone[mm[0]]]);
+      if (mm[0] < 0) continue;
+      const std::array<float, 3> side = side_of(mm[0]);
+      float* f = &r.group_float[float1 + j];
+      f[0] = side[0], f[L] = side[1], f[2 * L] = side[2];
+      f[8 * L] = 2 * side[0], f[9 * L] = 2 * side[1], f[10 * L] = 2 * side[2];
+      f[3 * L] = r.muscle_radius[mm[0]], f[4 * L] = r.muscle_radius_bulge[mm[0]];
+      if (mm[1] < 0) continue;
+      f[5 * L] = r.muscle_radius[mm[1]], f[6 * L] = r.muscle_radius_bulge[mm[1]];
+      f[7 * L] = 0.5f * pair_sign[g + j];
+    }
+  }
+}
+
+// The level kernel's tables (batch_tables.hpp, BatchTables::level_*), when every depth fits in
+// a vector.
+void make_levels(const Rig& rig, const std::vector<int>& depth, BatchTables& r) {
+  constexpr int L = BatchTables::kLevelLanes;
   const int levels = r.bones == 0 ? 0 : *std::max_element(depth.begin(), depth.end()) + 1;
   std::vector<std::vector<int>> at(levels);
   for (int b = 0; b < r.bones; ++b) at[depth[b]].push_back(b);
@@ -223,127 +348,18 @@ void make_levels(const Rig& rig, const std::vector<int>& depth, BatchRig& r) {
   }
   int taps = 1;
   for (int t = 0; t < r.tendons; ++t) taps = std::max(taps, rig.tendon_muscle_count[t]);
-  if (levels * taps * L > BatchRig::kLevelMaxSlots || levels > BatchRig::kLevelMaxLevels) return;
+  if (levels * taps * L > BatchTables::kLevelMaxSlots || levels > BatchTables::kLevelMaxLevels) return;
   r.level_count = levels;
   r.level_taps = taps;
   r.muscle_tap_slot.assign(r.muscles, 0);
   r.muscle_group_slot.assign(r.muscles, 0);
   std::vector<int> lane(r.bones, 0);
   for (int l = 0; l < levels; ++l) {
-    const std::vector<int>& level = at[l];
-    r.level_width.push_back(static_cast<int>(level.size()));
-    const std::size_t tap0 = r.level_tap_sign.size(), float0 = r.level_float.size();
-    r.level_tap_sign.resize(tap0 + static_cast<std::size_t>(taps) * L, 0.0f);
-    r.level_float.resize(float0 + static_cast<std::size_t>(BatchRig::kLevelFloats) * L, 0.0f);
-    bool same = l > 0;
-    for (int j = 0; j < static_cast<int>(level.size()); ++j) {
-      same = same && lane[r.bone_parent[level[j]]] == j;
-    }
-    r.level_parent_same_lane.push_back(same ? 1 : 0);
-    for (int j = 0; j < L; ++j) {
-      const int b = j < static_cast<int>(level.size()) ? level[j] : -1;
-      r.level_bone.push_back(b);
-      r.level_offset3.push_back(b < 0 ? 1 : b * 3 * kBatchLanes);
-      r.level_offset4.push_back(b < 0 ? 1 : b * 4 * kBatchLanes);
-      r.level_parent_lane.push_back(b >= 0 && r.bone_parent[b] >= 0 ? lane[r.bone_parent[b]] : 0);
-      float* f = &r.level_float[float0 + j];
-      const auto put = [&](int i, double v) { f[i * L] = static_cast<float>(v); };
-      put(6, 1.0);  // rest frame w, and rest factors that stay finite past the width
-      for (int i = 18; i < 22; ++i) put(i, 1.0);
-      if (b < 0) continue;
-      lane[b] = j;
-      for (int c = 0; c < 3; ++c) {
-        put(c, r.bone_offset[3 * b + c]);
-        put(3 + c, r.bone_root_start[3 * b + c]);
-        put(30 + c, 2.0 * r.bone_offset[3 * b + c]);  // exact: a power of two
-      }
-      for (int c = 0; c < 4; ++c) put(6 + c, r.bone_rest_frame[4 * b + c]);
-      const int t = r.bone_tendon[b];
-      if (t < 0) continue;
-      for (int c = 0; c < 4; ++c) {
-        put(10 + c, r.tendon_p[4 * t + c]);
-        put(14 + c, r.tendon_q[4 * t + c]);
-        put(18 + c, r.tendon_factor_rest[4 * t + c]);
-        put(22 + c, r.tendon_factor_flex[4 * t + c]);
-        put(26 + c, r.tendon_factor_ext[4 * t + c]);
-      }
-      for (int k = 0; k < rig.tendon_muscle_count[t]; ++k) {
-        const int m = rig.tendon_muscles[rig.tendon_muscle_start[t] + k];
-        r.muscle_tap_slot[m] = static_cast<int>(tap0) + k * L + j;
-        r.level_tap_sign[tap0 + k * L + j] = r.muscle_sign[m];
-      }
-    }
-    // This level's muscles, a group a vector. A muscle whose side is exactly the negative (or
-    // the same) of another's on its bone, as a flexor's and its extensor's are, rides in the same
-    // lane as that one in the group's second half, so the pair shares one rotation.
-    r.level_group_start.push_back(static_cast<int>(r.level_group_width.size()));
-    const auto side_of = [&](int m) {  // as the kernels turn it (one_side)
-      const float* v = &r.one_side[12 * m];
-      return std::array<float, 3>{v[0], v[1], v[2]};
-    };
-    std::vector<std::array<int, 2>> pairs, singles;  // (first, second or -1)
-    std::vector<float> pair_sign;
-    for (int b : level) {
-      std::vector<int> left(r.bone_muscles.begin() + r.bone_muscle_start[b],
-                            r.bone_muscles.begin() + r.bone_muscle_start[b] + r.bone_muscle_count[b]);
-      while (!left.empty()) {
-        const int m = left.front();
-        left.erase(left.begin());
-        const std::array<float, 3> sm = side_of(m);
-        int partner = -1;
-        float sign = 1.0f;
-        for (std::size_t i = 0; i < left.size() && partner < 0; ++i) {
-          const std::array<float, 3> so = side_of(left[i]);
-          if (so == sm) partner = left[i], sign = 1.0f;
-          if (so == std::array<float, 3>{-sm[0], -sm[1], -sm[2]}) partner = left[i], sign = -1.0f;
-          if (partner >= 0) left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
-        }
-        if (partner >= 0) {
-          pairs.push_back({m, partner});
-          pair_sign.push_back(sign);
-        } else {
-          singles.push_back({m, -1});
-        }
-      }
-    }
-    std::vector<std::array<int, 2>> lanes_in_order = pairs;  // pairs first: their lanes a prefix
-    lanes_in_order.insert(lanes_in_order.end(), singles.begin(), singles.end());
-    for (std::size_t g = 0; g < lanes_in_order.size(); g += L) {
-      const int width = static_cast<int>(std::min<std::size_t>(L, lanes_in_order.size() - g));
-      const int group = static_cast<int>(r.level_group_width.size());
-      r.level_group_width.push_back(width);
-      r.group_pairs.push_back(static_cast<int>(std::min<std::size_t>(L, pairs.size() > g ? pairs.size() - g : 0)));
-      r.group_level.push_back(l);
-      bool in_lane = true;
-      for (int j = 0; j < width; ++j) in_lane = in_lane && lane[r.muscle_bone[lanes_in_order[g + j][0]]] == j;
-      r.group_same_lane.push_back(in_lane ? 1 : 0);
-      const std::size_t float1 = r.group_float.size();
-      r.group_float.resize(float1 + static_cast<std::size_t>(BatchRig::kGroupFloats) * L, 0.0f);
-      for (int j = 0; j < L; ++j) {
-        const std::array<int, 2> mm = j < width ? lanes_in_order[g + j] : std::array<int, 2>{-1, -1};
-        for (int h = 0; h < 2; ++h) {
-          const int m = mm[h];
-          r.group_muscle[h].push_back(m < 0 ? 0 : m);
-          r.group_offset1[h].push_back(m < 0 ? 1 : m * kBatchLanes);
-          r.group_offset3[h].push_back(m < 0 ? 1 : m * 3 * kBatchLanes);
-          r.group_offset4[h].push_back(m < 0 ? 1 : m * 4 * kBatchLanes);
-          if (m >= 0) r.muscle_group_slot[m] = (2 * group + h) * L + j;
-        }
-        r.group_lane.push_back(mm[0] < 0 ? 0 : lane[r.muscle_bone[mm[0]]]);
-        if (mm[0] < 0) continue;
-        const std::array<float, 3> side = side_of(mm[0]);
-        float* f = &r.group_float[float1 + j];
-        f[0] = side[0], f[L] = side[1], f[2 * L] = side[2];
-        f[8 * L] = 2 * side[0], f[9 * L] = 2 * side[1], f[10 * L] = 2 * side[2];
-        f[3 * L] = r.muscle_radius[mm[0]], f[4 * L] = r.muscle_radius_bulge[mm[0]];
-        if (mm[1] < 0) continue;
-        f[5 * L] = r.muscle_radius[mm[1]], f[6 * L] = r.muscle_radius_bulge[mm[1]];
-        f[7 * L] = 0.5f * pair_sign[g + j];
-      }
-    }
+    level_lanes(rig, at[l], l, taps, lane, r);
+    level_groups(at[l], l, lane, r);
   }
   r.level_group_start.push_back(static_cast<int>(r.level_group_width.size()));
-  r.level_fits = 2 * r.group_lane.size() <= static_cast<std::size_t>(BatchRig::kLevelMaxSlots);
+  r.level_fits = 2 * r.group_lane.size() <= static_cast<std::size_t>(BatchTables::kLevelMaxSlots);
 }
 
 }  // namespace
@@ -351,7 +367,7 @@ void make_levels(const Rig& rig, const std::vector<int>& depth, BatchRig& r) {
 const char* batch_isa_name(BatchIsa isa) { return dispatch_for(isa).full.name; }
 
 BatchRig make_batch_rig(const Rig& rig) {
-  BatchRig r;
+  BatchTables r;
   r.bones = rig.bone_count();
   r.tendons = rig.tendon_count();
   r.muscles = rig.muscle_count();
@@ -440,7 +456,9 @@ BatchRig make_batch_rig(const Rig& rig) {
   make_levels(rig, depth, r);
   r.muscle_activation_time = rig.muscle_activation_time;
   r.muscle_deactivation_time = rig.muscle_deactivation_time;
-  return r;
+  BatchRig out{r.bones, r.tendons, r.muscles, nullptr};
+  out.tables = std::make_shared<const BatchTables>(std::move(r));
+  return out;
 }
 
 BatchStep make_batch_step(const BatchRig& rig, double dt) {
@@ -448,16 +466,17 @@ BatchStep make_batch_step(const BatchRig& rig, double dt) {
   BatchStep s;
   s.dt = dt;
   const auto decay = [dt](double tau) { return static_cast<float>(tau > 0.0 ? std::exp(-dt / tau) : 0.0); };
-  for (int m = 0; m < rig.muscles; ++m) {
-    s.rise.push_back(decay(rig.muscle_activation_time[m]));
-    s.fall.push_back(decay(rig.muscle_deactivation_time[m]));
+  const BatchTables& t = *rig.tables;
+  for (int m = 0; m < t.muscles; ++m) {
+    s.rise.push_back(decay(t.muscle_activation_time[m]));
+    s.fall.push_back(decay(t.muscle_deactivation_time[m]));
   }
   return s;
 }
 
 void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
                   const BatchInput& in, const BatchPose& out, int threads, BatchIsa isa) {
-  SINEW_ASSERT(characters >= 0 && threads >= 0);
+  SINEW_ASSERT(characters >= 0 && threads >= 0 && rig.tables);
   SINEW_ASSERT(step.rise.size() == static_cast<std::size_t>(rig.muscles));
   SINEW_ASSERT(step.fall.size() == static_cast<std::size_t>(rig.muscles));
   SINEW_ASSERT(in.command.empty() || in.command.size() == batch_size(characters, rig.muscles, 1));
@@ -472,6 +491,7 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
                             out.muscle_radius.size() == batch_size(characters, rig.muscles, 1)));
   SINEW_ASSERT(out.muscle_rotation.empty() ||
                out.muscle_rotation.size() == batch_size(characters, rig.muscles, 4));
+  const BatchTables& tables = *rig.tables;
   const int blocks = batch_blocks(characters);
   const Dispatch& d = dispatch_for(isa);
   // A block reads its commands and activations, and writes its pose, in many separate streams;
@@ -495,13 +515,13 @@ void batch_update(const BatchRig& rig, const BatchStep& step, int characters,
     // the level kernel more); the bone-by-bone kernel where there is no level kernel (faster
     // there than a lane pass). Measured by bench_batch's K1 cases.
     const bool one = live == 1;
-    const bool levels = rig.level_fits && isa_k.levels != nullptr;
+    const bool levels = tables.level_fits && isa_k.levels != nullptr;
     const Kernel kernel = !one                                         ? isa_k.kernel
                           : levels && out.muscle_rotation.empty()      ? isa_k.levels
                           : levels                                     ? isa_k.kernel
                                                                        : isa_k.one;
     // (A lane pass reads the body of every lane it computes: identity past the last character.)
-    kernel(rig, step, static_cast<std::size_t>(k), lanes, in, out,
+    kernel(tables, step, static_cast<std::size_t>(k), lanes, in, out,
            load_body(in.body, k * W, characters, kernel == isa_k.kernel ? lanes : 1));
   };
 #ifdef _OPENMP
@@ -520,6 +540,7 @@ void batch_update_one(const BatchRig& rig, const BatchStep& step, const OneInput
   const auto size = [](std::span<float> f, int items, int components) {
     return f.size() == static_cast<std::size_t>(items) * components;
   };
+  SINEW_ASSERT(rig.tables);
   SINEW_ASSERT(step.rise.size() == static_cast<std::size_t>(rig.muscles));
   SINEW_ASSERT(step.fall.size() == static_cast<std::size_t>(rig.muscles));
   SINEW_ASSERT(in.command.empty() || in.command.size() == static_cast<std::size_t>(rig.muscles));
@@ -531,8 +552,9 @@ void batch_update_one(const BatchRig& rig, const BatchStep& step, const OneInput
   SINEW_ASSERT(!muscles || (size(out.muscle_center, rig.muscles, 3) && size(out.muscle_radius, rig.muscles, 1)));
   SINEW_ASSERT(out.muscle_rotation.empty() || size(out.muscle_rotation, rig.muscles, 4));
   const Isa& k = dispatch_for(isa).half;
-  const bool levels = rig.level_fits && k.one_levels != nullptr;
-  (levels ? k.one_levels : k.one_records)(rig, step, in, out);
+  const BatchTables& tables = *rig.tables;
+  const bool levels = tables.level_fits && k.one_levels != nullptr;
+  (levels ? k.one_levels : k.one_records)(tables, step, in, out);
 }
 
 BatchPose BatchBuffers::pose() {
@@ -573,16 +595,16 @@ Quat batch_quat(std::span<const float> field, int character, int item, int items
 
 Quat batch_muscle_rotation(const BatchRig& rig, std::span<const float> bone_rotation, int character,
                            int muscle) {
-  const int b = rig.muscle_bone[muscle];
-  const float* f = &rig.bone_rest_frame[4 * b];
+  const int b = rig.tables->muscle_bone[muscle];
+  const float* f = &rig.tables->bone_rest_frame[4 * b];
   return batch_quat(bone_rotation, character, b, rig.bones) * Quat(f[0], f[1], f[2], f[3]);
 }
 
 Vec3 batch_bone_start(const BatchRig& rig, std::span<const float> bone_end, const BodyTransform& body,
                       int character, int bone) {
-  const int p = rig.bone_parent[bone];
+  const int p = rig.tables->bone_parent[bone];
   if (p >= 0) return batch_vec3(bone_end, character, p, rig.bones);
-  const float* s = &rig.bone_root_start[3 * bone];
+  const float* s = &rig.tables->bone_root_start[3 * bone];
   return body.translation + body.scale * (body.rotation * Vec3(s[0], s[1], s[2]));
 }
 

@@ -14,6 +14,8 @@
 
 #include "sinew/core/solver.hpp"
 #include "test_util.hpp"
+// The kernels' tables, private to src/core: which kernel a rig takes.
+#include "../../src/core/batch_tables.hpp"
 
 // GCC sees free() in the replacement delete below inlined next to library calls of new and
 // takes them for a mismatched pair; they are a matched malloc/free pair.
@@ -433,7 +435,7 @@ TEST(BatchOne, MatchesTheSingleSkeletonPathOnEveryBundledModel) {
   for (const std::string& path : test::bundled_models()) {
     const auto rig = test::load_or_fail(path);
     ASSERT_NE(rig, nullptr);
-    ASSERT_TRUE(make_batch_rig(*rig).level_fits) << path << ": the level kernel should take it";
+    ASSERT_TRUE(make_batch_rig(*rig).tables->level_fits) << path << ": the level kernel should take it";
     check_one(*rig, rig->name);
     if (HasFatalFailure()) return;
   }
@@ -499,8 +501,8 @@ TEST(BatchOne, OddRigsMatchTheSingleSkeletonPath) {
   const auto odd = test::rig_from(odd_xml());
   ASSERT_NE(odd, nullptr);
   const BatchRig br = make_batch_rig(*odd);
-  EXPECT_TRUE(br.level_fits);
-  EXPECT_EQ(br.level_taps, 12);
+  EXPECT_TRUE(br.tables->level_fits);
+  EXPECT_EQ(br.tables->level_taps, 12);
   check_one(*odd, "odd");
   if (HasFatalFailure()) return;
   const auto bare = test::rig_from(R"(<skeleton name="bare" version="1">
@@ -547,12 +549,12 @@ TEST(Batch, OddRigsMatchTheSingleSkeletonPath) {
 TEST(BatchOne, RigsTheLevelKernelCannotTakeFallBack) {
   const auto star = test::rig_from(star_xml(10));
   ASSERT_NE(star, nullptr);
-  EXPECT_FALSE(make_batch_rig(*star).level_fits);
+  EXPECT_FALSE(make_batch_rig(*star).tables->level_fits);
   check_one(*star, "star");
   if (HasFatalFailure()) return;
   const auto deep = test::rig_from(chain_xml(100));
   ASSERT_NE(deep, nullptr);
-  EXPECT_FALSE(make_batch_rig(*deep).level_fits);
+  EXPECT_FALSE(make_batch_rig(*deep).tables->level_fits);
   check_one(*deep, "zigzag");
   if (HasFatalFailure()) return;
   const auto big = test::rig_from(star_xml(520));  // more bones than kOneMaxBones (512)

@@ -1,0 +1,323 @@
+// The batch kernels' level kernel, for 8-lane vectors with permutes: part of batch_kernel.inc
+// (included there, once per instruction set).
+
+#if SINEW_BATCH_VL == 8 && defined(SINEW_BATCH_PERMUTE)
+// The level kernel: one character (lane 0 of block `block`), one depth of the hierarchy a pass,
+// a bone a lane (BatchTables::level_*). A bone's parent is in the level above, so its rotation and
+// end come from that level's registers by one permute a component; the tendons' flexions, the
+// products and the rotations all run 8 bones at a time. Results go to the block layout one float
+// at a time, through a vector store and scalar copies (no shuffle port needed).
+using VI = int __attribute__((vector_size(VL * sizeof(int))));
+
+inline VI loadi(const int* p) {
+  VI v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline V perm(V v, VI lane) { return __builtin_shuffle(v, lane); }
+inline V4 perm(const V4& q, VI lane) {
+  return {perm(q.w, lane), perm(q.x, lane), perm(q.y, lane), perm(q.z, lane)};
+}
+inline V3 perm(const V3& v, VI lane) { return {perm(v.x, lane), perm(v.y, lane), perm(v.z, lane)}; }
+// v rotated by q, both a lane each, with w = 2v given: three multiply-adds a component.
+inline V3 rotate2(const V4& q, const V3& v, const V3& w) {
+  const V tx = q.y * w.z - q.z * w.y, ty = q.z * w.x - q.x * w.z, tz = q.x * w.y - q.y * w.x;
+  return {v.x + q.w * tx + q.y * tz - q.z * ty, v.y + q.w * ty + q.z * tx - q.x * tz,
+          v.z + q.w * tz + q.x * ty - q.y * tx};
+}
+// a * b with each component as two independent halves: shorter chains down the hierarchy.
+inline V4 mul_short(const V4& a, const V4& b) {
+  return {(a.w * b.w - a.x * b.x) - (a.y * b.y + a.z * b.z),
+          (a.w * b.x + a.x * b.w) + (a.y * b.z - a.z * b.y),
+          (a.w * b.y - a.x * b.z) + (a.y * b.w + a.z * b.x),
+          (a.w * b.z + a.x * b.y) - (a.y * b.x - a.z * b.w)};
+}
+// v rotated by q, both a lane each.
+inline V3 rotate(const V4& q, const V3& v) {
+  const V tx = 2.0f * (q.y * v.z - q.z * v.y);
+  const V ty = 2.0f * (q.z * v.x - q.x * v.z);
+  const V tz = 2.0f * (q.x * v.y - q.y * v.x);
+  return {v.x + q.w * tx + (q.y * tz - q.z * ty), v.y + q.w * ty + (q.z * tx - q.x * tz),
+          v.z + q.w * tz + (q.x * ty - q.y * tx)};
+}
+// The first n lanes of v to base[offset[j] + c * W]: stores to separate cache lines, about one
+// a cycle, are most of this kernel's time, so exactly the level's width of them, through a
+// jump into a run of stores (a level's width repeats every update, so the jump is predicted).
+// (Always inlined: as a call, the jump it makes is no longer one predicted per level.)
+template <class F>
+[[gnu::always_inline]] inline void first_lanes(int n, F f) {
+  switch (n) {
+    case 8: f(7); [[fallthrough]];
+    case 7: f(6); [[fallthrough]];
+    case 6: f(5); [[fallthrough]];
+    case 5: f(4); [[fallthrough]];
+    case 4: f(3); [[fallthrough]];
+    case 3: f(2); [[fallthrough]];
+    case 2: f(1); [[fallthrough]];
+    case 1: f(0); [[fallthrough]];
+    default: break;
+  }
+}
+[[gnu::always_inline]] inline void put(float* base, const int* offset, int n, int c, V v) {
+  alignas(32) float lanes[VL];
+  store(lanes, v);
+  base += c * W;
+  first_lanes(n, [&](int j) { base[offset[j]] = lanes[j]; });
+}
+
+// The level kernel proper, for either layout (Out: BlockOut or OneOut below). act holds the
+// activations `stride` floats apart (cmd too; cmd null: the activations are given).
+template <int stride, class Out>
+void run_levels(const BatchTables& rig, const BatchStep& step, const float* cmd, float* act,
+                const LevelBody& body, Out& out) {
+  constexpr int L = BatchTables::kLevelLanes;
+  static_assert(L == VL);
+  const int M = rig.muscles, T = rig.level_taps;
+  // Each activation also goes to its tendon's tap slot and its group's slot, so the levels load
+  // them as vectors; slots no muscle fills stay zero (their sign is zero too).
+  alignas(32) float tap[BatchTables::kLevelMaxSlots], grouped[BatchTables::kLevelMaxSlots];
+  std::memset(tap, 0, sizeof(float) * rig.level_count * T * L);
+  std::memset(grouped, 0, sizeof(float) * 2 * rig.group_lane.size());
+  const int* const tap_slot = rig.muscle_tap_slot.data();
+  const int* const group_slot = rig.muscle_group_slot.data();
+  if (cmd != nullptr) {
+    // Rising or falling by a bit mask, not a branch (see one_along); vectorised where the
+    // activations are contiguous.
+    const float* const rise = step.rise.data();
+    const float* const fall = step.fall.data();
+    for (int m = 0; m < M; ++m) {
+      const float c = cmd[m * stride], a = act[m * stride];
+      act[m * stride] = c + (a - c) * pick(c > a, rise[m], fall[m]);
+    }
+  }
+  for (int m = 0; m < M; ++m) tap[tap_slot[m]] = grouped[group_slot[m]] = act[m * stride];
+
+  const V scale = splat(body.s);
+  const int levels = rig.level_count;
+  const auto level_floats = [&](int l) {
+    return &rig.level_float[static_cast<std::size_t>(l) * BatchTables::kLevelFloats * L];
+  };
+
+  // Three passes, so no long chain waits on another: every tendon's flexion (independent of the
+  // hierarchy), then the hierarchy (a permute, a product and a rotation a level), then every
+  // muscle (independent of each other once their bones are placed).
+  alignas(32) float flexion[BatchTables::kLevelMaxLevels][4][L];
+  for (int l = 0; l < levels; ++l) {
+    const float* const f = level_floats(l);
+    const auto at = [f](int i) { return load(f + i * L); };
+    // As the lane kernel makes them; a rigid lane has no taps, so net = 0.
+    V net{};
+    for (int k = 0; k < T; ++k) {
+      const std::size_t i = (static_cast<std::size_t>(l) * T + k) * L;
+      net += load(&rig.level_tap_sign[i]) * load(&tap[i]);
+    }
+    const V kf = vmin(vmax(net, V{}), splat(1.0f)), ke = vmin(vmax(-net, V{}), splat(1.0f));
+    const auto factor = [&](int i) { return at(18 + i) + kf * at(22 + i) + ke * at(26 + i); };
+    const V ch = vsqrt(vmax(factor(0) * factor(1), V{}));
+    const V sh = vsqrt(vmax(factor(2) * factor(3), V{}));
+    const auto rest = net == 0.0f;
+    store(flexion[l][0], rest ? splat(1.0f) : ch * at(10) + sh * at(14));
+    store(flexion[l][1], rest ? V{} : ch * at(11) + sh * at(15));
+    store(flexion[l][2], rest ? V{} : ch * at(12) + sh * at(16));
+    store(flexion[l][3], rest ? V{} : ch * at(13) + sh * at(17));
+  }
+
+  alignas(32) float placed[BatchTables::kLevelMaxLevels][7][L];  // rotation and midpoint a level
+  V4 q_above{};  // the level above: rotations and ends, a bone a lane
+  V3 e_above{};
+  for (int l = 0; l < levels; ++l) {
+    const float* const f = level_floats(l);
+    const auto at = [f](int i) { return load(f + i * L); };
+    V4 q;
+    V3 s;
+    if (l == 0) {  // the roots: the body's transform
+      q = {splat(body.r[0]), splat(body.r[1]), splat(body.r[2]), splat(body.r[3])};
+      const V3 r = rotate(q, V3{at(3), at(4), at(5)});
+      s = {body.t[0] + scale * r.x, body.t[1] + scale * r.y, body.t[2] + scale * r.z};
+    } else {
+      if (rig.level_parent_same_lane[l]) {  // a chain going on in its lanes: no permute
+        q = q_above;
+        s = e_above;
+      } else {
+        const VI parent = loadi(&rig.level_parent_lane[l * L]);
+        q = perm(q_above, parent);
+        s = perm(e_above, parent);
+      }
+    }
+    q = mul_short(q, V4{load(flexion[l][0]), load(flexion[l][1]), load(flexion[l][2]),
+                        load(flexion[l][3])});
+    const V3 d = rotate2(q, V3{at(0), at(1), at(2)}, V3{at(30), at(31), at(32)});
+    const V3 e{s.x + scale * d.x, s.y + scale * d.y, s.z + scale * d.z};
+    out.bones(rig, l, q, e, s);
+    if (out.has_muscles) {  // for the muscle pass: q (it turns the sides, kept in the rest frame)
+      const V hs = 0.5f * scale;
+      store(placed[l][0], q.w), store(placed[l][1], q.x), store(placed[l][2], q.y);
+      store(placed[l][3], q.z);
+      store(placed[l][4], s.x + hs * d.x), store(placed[l][5], s.y + hs * d.y);
+      store(placed[l][6], s.z + hs * d.z);
+      if (out.has_mrot) {  // and the muscles' rotation, where this level's flexion was (it is used)
+        const V4 frame = mul(q, V4{at(6), at(7), at(8), at(9)});
+        store(flexion[l][0], frame.w), store(flexion[l][1], frame.x);
+        store(flexion[l][2], frame.y), store(flexion[l][3], frame.z);
+      }
+    }
+    q_above = q;
+    e_above = e;
+  }
+  if (!out.has_muscles) return;
+
+  const int groups = static_cast<int>(rig.level_group_width.size());
+  for (int g = 0; g < groups; ++g) {
+    const int l = rig.group_level[g];
+    const float* const gf = &rig.group_float[static_cast<std::size_t>(g) * BatchTables::kGroupFloats * L];
+    const VI lane = loadi(&rig.group_lane[g * L]);
+    const bool same = rig.group_same_lane[g];
+    const auto from = [&](int i) { return same ? load(placed[l][i]) : perm(load(placed[l][i]), lane); };
+    const V4 q{from(0), from(1), from(2), from(3)};
+    const V3 mid{from(4), from(5), from(6)};
+    const V3 side = rotate2(q, V3{load(gf), load(gf + L), load(gf + 2 * L)},
+                            V3{load(gf + 8 * L), load(gf + 9 * L), load(gf + 10 * L)});
+    V4 frame{};
+    if (out.has_mrot) {
+      const auto framed = [&](int c) { return same ? load(flexion[l][c]) : perm(load(flexion[l][c]), lane); };
+      frame = {framed(0), framed(1), framed(2), framed(3)};
+    }
+    // The first half, then its antagonists on the same side line (half_sign = +-0.5).
+    const V rr = scale * (load(gf + 3 * L) + load(gf + 4 * L) * load(&grouped[2 * g * L]));
+    const V off = 0.5f * rr;
+    out.muscle_group(rig, g, 0, {mid.x + off * side.x, mid.y + off * side.y, mid.z + off * side.z},
+                     rr, frame);
+    if (rig.group_pairs[g] == 0) continue;
+    const V rr2 = scale * (load(gf + 5 * L) + load(gf + 6 * L) * load(&grouped[(2 * g + 1) * L]));
+    const V off2 = load(gf + 7 * L) * rr2;
+    out.muscle_group(rig, g, 1, {mid.x + off2 * side.x, mid.y + off2 * side.y, mid.z + off2 * side.z},
+                     rr2, frame);
+  }
+}
+
+// The block layout: a level's lanes one float at a time, to lane 0 of their items.
+struct BlockOut {
+  float *start, *end, *rot, *center, *radius, *mrot;  // start and mrot may be null
+  bool has_muscles, has_mrot;
+  [[gnu::always_inline]] void bones(const BatchTables& rig, int l, const V4& q, const V3& e,
+                                    const V3& s) const {
+    const int* const b3 = &rig.level_offset3[l * VL];
+    const int* const b4 = &rig.level_offset4[l * VL];
+    const int n = rig.level_width[l];
+    put(rot, b4, n, 0, q.w), put(rot, b4, n, 1, q.x), put(rot, b4, n, 2, q.y), put(rot, b4, n, 3, q.z);
+    put(end, b3, n, 0, e.x), put(end, b3, n, 1, e.y), put(end, b3, n, 2, e.z);
+    if (start) put(start, b3, n, 0, s.x), put(start, b3, n, 1, s.y), put(start, b3, n, 2, s.z);
+  }
+  // Half h of group g (BatchTables::group_muscle).
+  [[gnu::always_inline]] void muscle_group(const BatchTables& rig, int g, int h, const V3& c, V rr,
+                                           const V4& r) const {
+    const int* const m1 = &rig.group_offset1[h][g * VL];
+    const int* const m3 = &rig.group_offset3[h][g * VL];
+    const int n = h == 0 ? rig.level_group_width[g] : rig.group_pairs[g];
+    put(center, m3, n, 0, c.x), put(center, m3, n, 1, c.y), put(center, m3, n, 2, c.z);
+    put(radius, m1, n, 0, rr);
+    if (mrot) {
+      const int* const m4 = &rig.group_offset4[h][g * VL];
+      put(mrot, m4, n, 0, r.w), put(mrot, m4, n, 1, r.x), put(mrot, m4, n, 2, r.y);
+      put(mrot, m4, n, 3, r.z);
+    }
+  }
+};
+
+void update_levels(const BatchTables& rig, const BatchStep& step, std::size_t block, int /*lanes*/,
+                   const BatchInput& in, const BatchPose& out, const BlockBody& body) {
+  const int M = rig.muscles, B = rig.bones;
+  const bool muscles = !out.muscle_center.empty();
+  BlockOut o;
+  o.start = out.bone_start.empty() ? nullptr : out.bone_start.data() + block * B * 3 * W;
+  o.end = out.bone_end.data() + block * B * 3 * W;
+  o.rot = out.bone_rotation.data() + block * B * 4 * W;
+  o.center = muscles ? out.muscle_center.data() + block * M * 3 * W : nullptr;
+  o.radius = muscles ? out.muscle_radius.data() + block * M * W : nullptr;
+  o.mrot = muscles && !out.muscle_rotation.empty() ? out.muscle_rotation.data() + block * M * 4 * W
+                                                   : nullptr;
+  o.has_muscles = muscles;
+  o.has_mrot = o.mrot != nullptr;
+  const LevelBody lb = lane0_body(body);
+  run_levels<W>(rig, step, in.command.empty() ? nullptr : in.command.data() + block * M * W,
+                in.activation.data() + block * M * W, lb, o);
+}
+
+// One character's own arrays (batch_update_one): each item's components together, so a level's
+// lanes are transposed to records, and each record is one store.
+struct OneOut {
+  float *start, *end, *rot, *center, *radius, *mrot;  // start and mrot may be null
+  bool has_muscles, has_mrot;
+
+  // Lanes of a, b, c, d as 4-float records: record j is half j >> 2 of r[j & 3].
+  static void transpose(V a, V b, V c, V d, V (&r)[4]) {
+    const VI lo{0, 8, 1, 9, 4, 12, 5, 13}, hi{2, 10, 3, 11, 6, 14, 7, 15};
+    const VI lo2{0, 1, 8, 9, 4, 5, 12, 13}, hi2{2, 3, 10, 11, 6, 7, 14, 15};
+    const V t0 = __builtin_shuffle(a, b, lo), t1 = __builtin_shuffle(a, b, hi);
+    const V t2 = __builtin_shuffle(c, d, lo), t3 = __builtin_shuffle(c, d, hi);
+    r[0] = __builtin_shuffle(t0, t2, lo2), r[1] = __builtin_shuffle(t0, t2, hi2);
+    r[2] = __builtin_shuffle(t1, t3, lo2), r[3] = __builtin_shuffle(t1, t3, hi2);
+  }
+  static F4 record(const V (&r)[4], int j) {
+    return j < 4 ? __builtin_shufflevector(r[j], r[j], 0, 1, 2, 3)
+                 : __builtin_shufflevector(r[j - 4], r[j - 4], 4, 5, 6, 7);
+  }
+  // x y z of v to p[0..2], p[3] untouched.
+  static void store_point(float* p, F4 v) {
+#ifdef SINEW_BATCH_MASK512
+    __builtin_ia32_storeups128_mask(p, v, 0x7);
+#else
+    __builtin_ia32_maskstoreps(reinterpret_cast<F4*>(p), I4{-1, -1, -1, 0}, v);
+#endif
+  }
+  [[gnu::always_inline]] static void quads(float* dst, const int* item, int n, const V4& q) {
+    V r[4];
+    transpose(q.w, q.x, q.y, q.z, r);
+    first_lanes(n, [&](int j) {
+      const F4 v = record(r, j);
+      std::memcpy(dst + 4 * item[j], &v, 16);
+    });
+  }
+  [[gnu::always_inline]] static void points(float* dst, const int* item, int n, const V3& v) {
+    V r[4];
+    transpose(v.x, v.y, v.z, v.z, r);
+    first_lanes(n, [&](int j) { store_point(dst + 3 * item[j], record(r, j)); });
+  }
+
+  [[gnu::always_inline]] void bones(const BatchTables& rig, int l, const V4& q, const V3& e,
+                                    const V3& s) const {
+    const int* const bone = &rig.level_bone[l * VL];
+    const int n = rig.level_width[l];
+    quads(rot, bone, n, q);
+    points(end, bone, n, e);
+    if (start) points(start, bone, n, s);
+  }
+  [[gnu::always_inline]] void muscle_group(const BatchTables& rig, int g, int h, const V3& c, V rr,
+                                           const V4& r) const {
+    const int* const muscle = &rig.group_muscle[h][g * VL];
+    const int n = h == 0 ? rig.level_group_width[g] : rig.group_pairs[g];
+    points(center, muscle, n, c);
+    alignas(32) float lanes[VL];
+    store(lanes, rr);
+    first_lanes(n, [&](int j) { radius[muscle[j]] = lanes[j]; });
+    if (mrot) quads(mrot, muscle, n, r);
+  }
+};
+
+void update_one_levels(const BatchTables& rig, const BatchStep& step, const OneInput& in,
+                       const OnePose& out) {
+  const bool muscles = !out.muscle_center.empty();
+  OneOut o;
+  o.start = out.bone_start.empty() ? nullptr : out.bone_start.data();
+  o.end = out.bone_end.data();
+  o.rot = out.bone_rotation.data();
+  o.center = muscles ? out.muscle_center.data() : nullptr;
+  o.radius = muscles ? out.muscle_radius.data() : nullptr;
+  o.mrot = muscles && !out.muscle_rotation.empty() ? out.muscle_rotation.data() : nullptr;
+  o.has_muscles = muscles;
+  o.has_mrot = o.mrot != nullptr;
+  const LevelBody lb = level_body(in.body);
+  run_levels<1>(rig, step, in.command.empty() ? nullptr : in.command.data(), in.activation.data(),
+                lb, o);
+}
+#endif
