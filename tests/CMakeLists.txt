@@ -37,14 +37,15 @@ add_subdirectory(export)
 
 # Physics: the ragdoll world, checked against physical laws rather than snapshots.
 add_executable(sinew_physics_tests physics/world_test.cpp physics/scene_test.cpp physics/articulation_test.cpp)
-target_include_directories(sinew_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# (src/physics: the private articulation.hpp and world_impl.hpp, for solver_util.hpp)
+target_include_directories(sinew_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/physics)
 target_link_libraries(sinew_physics_tests PRIVATE sinew_scene GTest::gmock GTest::gtest_main)
 target_compile_definitions(sinew_physics_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
                                                   SINEW_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(sinew_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # The same world and scene checks with the articulated character solver (solver_util.hpp).
 add_executable(sinew_physics_articulated_tests physics/world_test.cpp physics/scene_test.cpp)
-target_include_directories(sinew_physics_articulated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sinew_physics_articulated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/physics)
 target_link_libraries(sinew_physics_articulated_tests PRIVATE sinew_scene GTest::gmock GTest::gtest_main)
 target_compile_definitions(sinew_physics_articulated_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
                                                               SINEW_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden" SINEW_TEST_ARTICULATED)
@@ -52,12 +53,12 @@ gtest_discover_tests(sinew_physics_articulated_tests TEST_PREFIX "Articulated." 
 
 # Steps allocate nothing: its own binary, since it replaces the global operator new.
 add_executable(sinew_physics_alloc_test physics/alloc_test.cpp)
-target_include_directories(sinew_physics_alloc_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sinew_physics_alloc_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/physics)
 target_link_libraries(sinew_physics_alloc_test PRIVATE sinew_physics sinew_io GTest::gmock GTest::gtest_main)
 target_compile_definitions(sinew_physics_alloc_test PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 gtest_discover_tests(sinew_physics_alloc_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 add_executable(sinew_physics_articulated_alloc_test physics/alloc_test.cpp)
-target_include_directories(sinew_physics_articulated_alloc_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sinew_physics_articulated_alloc_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/physics)
 target_link_libraries(sinew_physics_articulated_alloc_test PRIVATE sinew_physics sinew_io GTest::gmock GTest::gtest_main)
 target_compile_definitions(sinew_physics_articulated_alloc_test PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models" SINEW_TEST_ARTICULATED)
 gtest_discover_tests(sinew_physics_articulated_alloc_test TEST_PREFIX "Articulated." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

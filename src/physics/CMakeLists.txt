@@ -1,10 +1,11 @@
 # Physics: the ragdoll world over the compiled rig, and the scene driver. Depends on the core only.
 add_library(sinew_physics scene.cpp)
 target_link_libraries(sinew_physics PUBLIC sinew_core)
-# TEMPORARY: world.hpp still includes the private articulation.hpp.
-target_include_directories(sinew_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The private headers (articulation.hpp, world_impl.hpp) stay here.
+target_include_directories(sinew_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The world's stages.
-target_sources(sinew_physics PRIVATE world.cpp)
+target_sources(sinew_physics PRIVATE world.cpp character.cpp broad_phase.cpp narrow_phase.cpp islands.cpp xpbd_solver.cpp
+                                     xpbd_contacts.cpp articulated.cpp articulated_contacts.cpp)
 # The articulated solver.
 target_sources(sinew_physics PRIVATE articulation.cpp articulation_step.cpp)
 # The solvers' small quaternion and vector helpers inline at -O3; sqrt without errno. No

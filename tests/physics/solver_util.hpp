@@ -1,11 +1,15 @@
 // The character solver a physics test binary checks: xpbd, or articulated when built with
 // SINEW_TEST_ARTICULATED. tests/CMakeLists.txt builds the world and scene tests once for each,
-// so that both solvers meet the same physical checks.
+// so that both solvers meet the same physical checks. And the tests' view of a world's state.
 #pragma once
 
 #include <optional>
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
 #include "sinew/physics/world.hpp"
+#include "world_impl.hpp"
 
 namespace sinew::test {
 
@@ -21,5 +25,44 @@ inline PhysicsSettings physics_settings() {
   s.solver = kSolver;
   return s;
 }
+
+// What the tests measure of a world beyond its API (World befriends it).
+struct WorldAccess {
+  // Linear momentum (kg m/s) of every dynamic body.
+  static Vec3 momentum(const World& w) {
+    const World::Impl& m = *w.impl_;
+    Vec3 p(0.0);
+    for (std::size_t i = 0; i < m.b_.x.size(); ++i) {
+      if (m.b_.inv_mass[i] > 0.0) p += m.b_.mass[i] * m.b_.v[i];
+    }
+    return p;
+  }
+  // Kinetic energy (J) of every dynamic body.
+  static double kinetic_energy(const World& w) {
+    const World::Impl& m = *w.impl_;
+    double e = 0.0;
+    for (std::size_t i = 0; i < m.b_.x.size(); ++i) {
+      if (m.b_.inv_mass[i] == 0.0) continue;
+      const Vec3 wl = glm::conjugate(m.b_.q[i]) * m.b_.w[i];
+      e += 0.5 * m.b_.mass[i] * glm::dot(m.b_.v[i], m.b_.v[i]) +
+           0.5 * glm::dot(wl, wl / m.b_.inv_inertia[i]);
+    }
+    return e;
+  }
+  // Passes a substep that the last substep of the last step took: settings().iterations, or
+  // min_iterations (clamped) for a slow character. The first is the most of any body (0 before
+  // any step, or with no bodies); the second a character's own (a touch or a wake raises it
+  // mid-step; 0 before any step, and iterations for a character added since the last).
+  static int last_passes(const World& w) { return w.impl_->passes_; }
+  static int last_passes(const World& w, int c) {
+    const World::Impl& m = *w.impl_;
+    return m.steps_ > 0 ? m.group_passes_[m.group_of_[m.chars_.at(c).first]] : 0;
+  }
+};
+
+inline Vec3 momentum(const World& w) { return WorldAccess::momentum(w); }
+inline double kinetic_energy(const World& w) { return WorldAccess::kinetic_energy(w); }
+inline int last_passes(const World& w) { return WorldAccess::last_passes(w); }
+inline int last_passes(const World& w, int c) { return WorldAccess::last_passes(w, c); }
 
 }  // namespace sinew::test

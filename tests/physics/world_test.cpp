@@ -125,7 +125,7 @@ TEST(PhysicsWorld, BodyOnTheGroundComesToRest) {
     }
   }
   EXPECT_LT(deepest, 1e-3);
-  EXPECT_LT(w.kinetic_energy(), 1e-9);
+  EXPECT_LT(test::kinetic_energy(w), 1e-9);
   const Vec3 before = w.bone_center(c, 0);
   for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
   EXPECT_LT(glm::length(w.bone_center(c, 0) - before), 1e-6);  // no jitter, no creep
@@ -149,7 +149,7 @@ TEST(PhysicsWorld, LimpHumanCollapsesAndComesToRest) {
   }
   EXPECT_LT(deepest, 1e-3);  // m below the ground, at any time
   EXPECT_LT(w.bone_center(c, 0).y, 0.3);  // it lies down
-  EXPECT_LT(w.kinetic_energy(), 1e-3);  // J
+  EXPECT_LT(test::kinetic_energy(w), 1e-3);  // J
   std::vector<Vec3> before(r.bone_count());
   for (int b = 0; b < r.bone_count(); ++b) before[b] = w.bone_center(c, b);
   for (int k = 0; k < 120; ++k) ASSERT_TRUE(w.step().ok());
@@ -169,9 +169,9 @@ TEST(PhysicsWorld, MomentumIsConservedInAHitInFreeSpace) {
   ball.position = Vec3(0, 1.35, -1.0);
   ball.velocity = Vec3(0, 0, 10);
   ASSERT_TRUE(w.add_body(ball).ok());
-  const Vec3 p0 = w.momentum();
+  const Vec3 p0 = test::momentum(w);
   for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
-  const Vec3 p1 = w.momentum();
+  const Vec3 p1 = test::momentum(w);
   EXPECT_LT(glm::length(p1 - p0), 0.01 * glm::length(p0));
   // The hit happened: the body moves along the ball's path.
   EXPECT_GT(w.bone_velocity(c, 2).z, 0.1);
@@ -210,13 +210,13 @@ TEST(PhysicsWorld, ARagdollThrownIntoAnotherPushesItAndKeepsTheMomentum) {
   def.velocity = Vec3(0.0);
   def.body.translation = Vec3(0.8, 0.0, 0.0);  // side by side, a shoulder's width apart
   const int b = w.add_character(human(), def).value();
-  const Vec3 p0 = w.momentum();
+  const Vec3 p0 = test::momentum(w);
   double overlap = 0.0;
   for (int k = 0; k < 240; ++k) {
     ASSERT_TRUE(w.step().ok());
     overlap = std::max(overlap, worst_overlap(w, a, b));
   }
-  EXPECT_LT(glm::length(w.momentum() - p0), 0.01 * glm::length(p0));
+  EXPECT_LT(glm::length(test::momentum(w) - p0), 0.01 * glm::length(p0));
   // The hit pushed b along a's path, and a stayed on its own side.
   double mass_b = 0.0, mass_a = 0.0;
   Vec3 pb(0.0), xa(0.0), xb(0.0);
@@ -259,9 +259,9 @@ TEST(PhysicsWorld, AStickHittingARodFlatMovesOffWithItWhicheverIsFirst) {
       r = w.add_character(rod, still).value();
       s = w.add_character(stick, thrown).value();
     }
-    const Vec3 p0 = w.momentum();
+    const Vec3 p0 = test::momentum(w);
     for (int k = 0; k < 120; ++k) ASSERT_TRUE(w.step().ok());
-    EXPECT_LT(glm::length(w.momentum() - p0), 1e-6 * glm::length(p0));
+    EXPECT_LT(glm::length(test::momentum(w) - p0), 1e-6 * glm::length(p0));
     Vec3 rod_v(0.0);
     double rod_m = 0.0;
     for (int b = 0; b < 4; ++b) rod_v += w.bone_mass(r, b) * w.bone_velocity(r, b), rod_m += w.bone_mass(r, b);
@@ -655,9 +655,9 @@ TEST(PhysicsWorld, AnImpulseAtAPointPushesAndSpins) {
   ASSERT_TRUE(w.apply_impulse(c, 0, w.bones(c)[0].end, Vec3(0, 0, 1)).ok());
   EXPECT_NEAR(w.bone_velocity(c, 0).z, 1.0 / m, 1e-12);
   EXPECT_LT(w.bone_angular_velocity(c, 0).y, 0.0);
-  const Vec3 p0 = w.momentum();
+  const Vec3 p0 = test::momentum(w);
   for (int k = 0; k < 24; ++k) ASSERT_TRUE(w.step().ok());
-  EXPECT_NEAR(w.momentum().z, p0.z, 1e-12);
+  EXPECT_NEAR(test::momentum(w).z, p0.z, 1e-12);
 }
 
 // A hinged bar folding down onto the bar it hangs from: with self-collision it comes to rest on
@@ -748,12 +748,12 @@ FreeSpin spin_free_box(const Vec3& half, double mass, const Vec3& w0, int steps)
   box.angular_velocity = w0;
   EXPECT_TRUE(w.add_body(box).ok());
   const Vec3 l0 = angular_momentum(w);
-  const double e0 = w.kinetic_energy();
+  const double e0 = test::kinetic_energy(w);
   FreeSpin r;
   for (int k = 0; k < steps; ++k) {
     EXPECT_TRUE(w.step().ok());
     r.momentum = std::max(r.momentum, glm::length(angular_momentum(w) - l0) / glm::length(l0));
-    r.energy = std::max(r.energy, std::abs(w.kinetic_energy() / e0 - 1.0));
+    r.energy = std::max(r.energy, std::abs(test::kinetic_energy(w) / e0 - 1.0));
     const double c = glm::dot(glm::normalize(w.projectile(0).angular_velocity), glm::normalize(w0));
     r.turned_deg = std::max(r.turned_deg, std::acos(std::clamp(c, -1.0, 1.0)) * kRadToDeg);
   }
@@ -841,7 +841,7 @@ TEST(PhysicsBoxes, ABoxDroppedOnABoxComesToRestOnItsTop) {
   EXPECT_NEAR(top.position.y, 0.4 + 0.1, 1e-3);             // on the lower box's top, not in it
   EXPECT_NEAR(std::abs(glm::dot(top.rotation * Vec3(0, 1, 0), Vec3(0, 1, 0))), 1.0, 1e-4);  // flat
   EXPECT_LT(deepest, 2e-3);
-  EXPECT_LT(w.kinetic_energy(), 1e-4);
+  EXPECT_LT(test::kinetic_energy(w), 1e-4);
 }
 
 TEST(PhysicsBoxes, AWideBoxBalancesOnANarrowPedestal) {
@@ -851,7 +851,7 @@ TEST(PhysicsBoxes, AWideBoxBalancesOnANarrowPedestal) {
   ASSERT_TRUE(w.add_body(crate(Vec3(0.5, 0.05, 0.5), 10.0, Vec3(0, 1.2, 0), Vec3(0.0))).ok());
   for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
   EXPECT_NEAR(w.projectile(0).position.y, 1.05, 1e-3);
-  EXPECT_LT(w.kinetic_energy(), 1e-4);
+  EXPECT_LT(test::kinetic_energy(w), 1e-4);
 }
 
 TEST(PhysicsBoxes, EqualBoxesMeetingHeadOnStopWithoutSpinningOrSinkingIn) {
@@ -880,19 +880,19 @@ TEST(PhysicsBoxes, AnOffsetHitConservesMomentumAndLeavesTheBoxesApart) {
   World w(free_space());
   ASSERT_TRUE(w.add_body(crate(Vec3(0.2), 3.0, Vec3(-0.6, 0.15, 0), Vec3(6, 0, 0))).ok());
   ASSERT_TRUE(w.add_body(crate(Vec3(0.2, 0.3, 0.25), 8.0, Vec3(0.4, -0.1, 0.05), Vec3(-1, 0, 0))).ok());
-  const Vec3 p0 = w.momentum(), l0 = angular_momentum(w);
-  const double e0 = w.kinetic_energy();
+  const Vec3 p0 = test::momentum(w), l0 = angular_momentum(w);
+  const double e0 = test::kinetic_energy(w);
   Vec3 l_after(0.0);
   for (int k = 0; k < 240; ++k) {
     ASSERT_TRUE(w.step().ok());
     if (k == 23) l_after = angular_momentum(w);  // the hit is over by 0.1 s
   }
-  EXPECT_LT(glm::length(w.momentum() - p0), 0.01 * glm::length(p0));
+  EXPECT_LT(glm::length(test::momentum(w) - p0), 0.01 * glm::length(p0));
   // The contact forces are equal and opposite along one line: no torque on the pair either.
   // (Measured just after the hit: a free non-cubic box then keeps its spin, not its angular
   // momentum, as the solver has no gyroscopic term.)
   EXPECT_LT(glm::length(l_after - l0), 0.01 * glm::length(l0));
-  EXPECT_LT(w.kinetic_energy(), e0);  // an inelastic hit only loses energy
+  EXPECT_LT(test::kinetic_energy(w), e0);  // an inelastic hit only loses energy
   const auto a = w.projectile(0), b = w.projectile(1);
   EXPECT_LT(corner_depth(a, b), 1e-3);
   EXPECT_LT(corner_depth(b, a), 1e-3);
@@ -942,7 +942,7 @@ TEST(PhysicsBoxes, ATiltedBoxLandsFlatOnABoxAddedAfterIt) {
   EXPECT_NEAR(std::abs(glm::dot(top.rotation * Vec3(0, 1, 0), Vec3(0, 1, 0))), 1.0, 1e-4);
   EXPECT_LT(std::abs(top.position.x), 0.3);  // still on the lower box
   EXPECT_LT(deepest, 2e-3);
-  EXPECT_LT(w.kinetic_energy(), 1e-4);
+  EXPECT_LT(test::kinetic_energy(w), 1e-4);
 }
 
 TEST(PhysicsBoxes, AWideBoxOffCentreOnANarrowPedestalTipsOff) {
@@ -967,10 +967,10 @@ TEST(PhysicsBoxes, CrossedEdgesMeetingOffCentreConserveAngularMomentum) {
   const Quat about_x = glm::angleAxis(glm::radians(45.0), Vec3(1, 0, 0));
   ASSERT_TRUE(w.add_body(crate(Vec3(0.2), 2.0, Vec3(0, 0, 0), Vec3(0, 2, 0), about_z)).ok());
   ASSERT_TRUE(w.add_body(crate(Vec3(0.2), 2.0, Vec3(0.1, 2 * reach + 0.2, 0.12), Vec3(0, -2, 0), about_x)).ok());
-  const Vec3 p0 = w.momentum(), l0 = angular_momentum(w);
+  const Vec3 p0 = test::momentum(w), l0 = angular_momentum(w);
   for (int k = 0; k < 120; ++k) ASSERT_TRUE(w.step().ok());
   EXPECT_GT(glm::length(w.projectile(1).angular_velocity), 0.5);  // the hit turned them
-  EXPECT_LT(glm::length(w.momentum() - p0), 1e-9);
+  EXPECT_LT(glm::length(test::momentum(w) - p0), 1e-9);
   EXPECT_LT(glm::length(angular_momentum(w) - l0), 0.01 * glm::length(l0));
   EXPECT_LT(corner_depth(w.projectile(0), w.projectile(1)), 1e-3);
   EXPECT_LT(corner_depth(w.projectile(1), w.projectile(0)), 1e-3);
@@ -1016,7 +1016,7 @@ TEST(PhysicsBoxes, AHitOnASleepingBallSharesTheMomentum) {
     ball.velocity = Vec3(5, 0, 0);
     ASSERT_TRUE(w.add_body(ball).ok());
     for (int k = 0; k < 120; ++k) ASSERT_TRUE(w.step().ok());
-    EXPECT_NEAR(w.momentum().x, 5.0, 0.05) << offset;
+    EXPECT_NEAR(test::momentum(w).x, 5.0, 0.05) << offset;
     EXPECT_GT(w.projectile(0).velocity.x, 2.0) << offset;  // the sleeper took its share
   }
 }
@@ -1143,11 +1143,11 @@ TEST(PhysicsBounce, ElasticEqualSpheresExchangeVelocities) {
   b.velocity = Vec3(-1, 0, 0);
   ASSERT_TRUE(w.add_body(a).ok());
   ASSERT_TRUE(w.add_body(b).ok());
-  const double e0 = w.kinetic_energy();
+  const double e0 = test::kinetic_energy(w);
   for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
   EXPECT_NEAR(w.projectile(0).velocity.x, -1.0, 1e-3);
   EXPECT_NEAR(w.projectile(1).velocity.x, 3.0, 1e-3);
-  EXPECT_NEAR(w.kinetic_energy(), e0, 1e-3 * e0);
+  EXPECT_NEAR(test::kinetic_energy(w), e0, 1e-3 * e0);
 }
 
 TEST(PhysicsFriction, ASlidingBoxStopsWhereCoulombSays) {
@@ -1244,10 +1244,10 @@ TEST(PhysicsPasses, ASlowStepTakesFewerPassesAndAFastOneAll) {
   World w(set);
   const int c = standing_human(w);
   for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
-  EXPECT_EQ(w.last_passes(), set.min_iterations);  // standing
+  EXPECT_EQ(test::last_passes(w), set.min_iterations);  // standing
   ASSERT_TRUE(w.apply_impulse(c, 0, w.bone_center(c, 0), Vec3(0, 0, 50)).ok());  // a shove
   ASSERT_TRUE(w.step().ok());
-  EXPECT_EQ(w.last_passes(), set.iterations);
+  EXPECT_EQ(test::last_passes(w), set.iterations);
 
   // A stick falling from rest is slow until |v + g dt| reaches slow_speed (0.5 m/s: 0.05 s).
   PhysicsSettings air = set;
@@ -1259,7 +1259,7 @@ TEST(PhysicsPasses, ASlowStepTakesFewerPassesAndAFastOneAll) {
     const double speed = glm::length(f.bone_velocity(s, 0) + air.step * air.gravity);
     ASSERT_TRUE(f.step().ok());
     const bool want_slow = speed < air.slow_speed;
-    ASSERT_EQ(f.last_passes(), want_slow ? air.min_iterations : air.iterations) << k;
+    ASSERT_EQ(test::last_passes(f), want_slow ? air.min_iterations : air.iterations) << k;
     (want_slow ? slow : full) += 1;
   }
   EXPECT_EQ(slow, 12);  // 9.81 m/s^2 x 12/240 s = 0.49 m/s
@@ -1273,7 +1273,7 @@ TEST(PhysicsPasses, ASlowStepTakesFewerPassesAndAFastOneAll) {
     glide.velocity = Vec3(v, 0, 0);
     ASSERT_TRUE(g.add_character(rig_from(kStickXml), glide).ok());
     for (int k = 0; k < 3; ++k) ASSERT_TRUE(g.step().ok());
-    EXPECT_EQ(g.last_passes(), v < air.slow_speed ? air.min_iterations : air.iterations) << v;
+    EXPECT_EQ(test::last_passes(g), v < air.slow_speed ? air.min_iterations : air.iterations) << v;
   }
 
   // A box resting on the ground takes every pass while awake (a stack jitters with fewer); once
@@ -1281,11 +1281,11 @@ TEST(PhysicsPasses, ASlowStepTakesFewerPassesAndAFastOneAll) {
   World b{test::physics_settings()};
   ASSERT_TRUE(b.add_body(crate(Vec3(0.2), 2.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
   ASSERT_TRUE(b.step().ok());
-  EXPECT_EQ(b.last_passes(), b.settings().iterations);
+  EXPECT_EQ(test::last_passes(b), b.settings().iterations);
   for (int k = 0; k < 240 * 2 && !b.projectile(0).asleep; ++k) ASSERT_TRUE(b.step().ok());
   ASSERT_TRUE(b.projectile(0).asleep);
   ASSERT_TRUE(b.step().ok());
-  EXPECT_EQ(b.last_passes(), b.settings().min_iterations);
+  EXPECT_EQ(test::last_passes(b), b.settings().min_iterations);
 
   // min_iterations = iterations: every step takes them all.
   PhysicsSettings fixed = set;
@@ -1293,7 +1293,7 @@ TEST(PhysicsPasses, ASlowStepTakesFewerPassesAndAFastOneAll) {
   World h(fixed);
   standing_human(h);
   for (int k = 0; k < 10; ++k) ASSERT_TRUE(h.step().ok());
-  EXPECT_EQ(h.last_passes(), fixed.iterations);
+  EXPECT_EQ(test::last_passes(h), fixed.iterations);
 }
 
 // Bones about to jump, and islands woken mid-step, take every pass: a switch to kinematic mode
@@ -1307,18 +1307,18 @@ TEST(PhysicsPasses, JumpsAndWakingIslandsTakeEveryPass) {
   limp.body.translation = Vec3(0, 0.03, 0);
   const int c = w.add_character(human(), limp).value();
   for (int k = 0; k < 240 * 3; ++k) ASSERT_TRUE(w.step().ok());
-  ASSERT_EQ(w.last_passes(), w.settings().min_iterations);  // lying still
+  ASSERT_EQ(test::last_passes(w), w.settings().min_iterations);  // lying still
   w.set_mode(c, Mode::kinematic);  // back to the standing clip, from lying
   ASSERT_TRUE(w.step().ok());
-  EXPECT_EQ(w.last_passes(), w.settings().iterations);
+  EXPECT_EQ(test::last_passes(w), w.settings().iterations);
 
   World v(awake());
   const int d = v.add_character(human(), limp).value();
   for (int k = 0; k < 240 * 3; ++k) ASSERT_TRUE(v.step().ok());
-  ASSERT_EQ(v.last_passes(), v.settings().min_iterations);
+  ASSERT_EQ(test::last_passes(v), v.settings().min_iterations);
   ASSERT_TRUE(v.set_chain_weight(d, 0, 0.0).ok());  // the whole body follows the clip now
   ASSERT_TRUE(v.step().ok());
-  EXPECT_EQ(v.last_passes(), v.settings().iterations);
+  EXPECT_EQ(test::last_passes(v), v.settings().iterations);
 
   World u{test::physics_settings()};  // sleeping on
   ASSERT_TRUE(u.add_body(crate(Vec3(0.2), 2.0, Vec3(0, 0.2, 0), Vec3(0.0))).ok());
@@ -1334,11 +1334,11 @@ TEST(PhysicsPasses, JumpsAndWakingIslandsTakeEveryPass) {
     ASSERT_TRUE(u.step().ok());
     ++steps;
     if (u.projectile(0).asleep) {
-      ASSERT_EQ(u.last_passes(), u.settings().min_iterations) << steps;
+      ASSERT_EQ(test::last_passes(u), u.settings().min_iterations) << steps;
     }
   }
   ASSERT_FALSE(u.projectile(0).asleep);
-  EXPECT_EQ(u.last_passes(), u.settings().iterations);  // woken in this step: every pass since
+  EXPECT_EQ(test::last_passes(u), u.settings().iterations);  // woken in this step: every pass since
 }
 
 // Each character takes its own passes: a shoved one all of them, a still one far away the
@@ -1350,13 +1350,13 @@ TEST(PhysicsPasses, EachCharacterTakesItsOwnPasses) {
   const int b = standing_human(w, 1.0, 5.0);  // 5 m away
   for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
   const int least = w.settings().min_iterations, most = w.settings().iterations;
-  ASSERT_EQ(w.last_passes(a), least);
-  ASSERT_EQ(w.last_passes(b), least);
+  ASSERT_EQ(test::last_passes(w, a), least);
+  ASSERT_EQ(test::last_passes(w, b), least);
   ASSERT_TRUE(w.apply_impulse(a, 0, w.bone_center(a, 0), Vec3(0, 0, 50)).ok());
   ASSERT_TRUE(w.step().ok());
-  EXPECT_EQ(w.last_passes(a), most);
-  EXPECT_EQ(w.last_passes(b), least);
-  EXPECT_EQ(w.last_passes(), most);
+  EXPECT_EQ(test::last_passes(w, a), most);
+  EXPECT_EQ(test::last_passes(w, b), least);
+  EXPECT_EQ(test::last_passes(w), most);
 
   // A ball at 5 m/s toward b's chest: b is slow until the step the ball reaches it.
   const Vec3 chest = w.bone_center(b, 2);
@@ -1365,13 +1365,13 @@ TEST(PhysicsPasses, EachCharacterTakesItsOwnPasses) {
   for (int k = 0; k < 120 && w.projectile(0).velocity.z > 4.5; ++k) {
     ASSERT_TRUE(w.step().ok());
     if (w.projectile(0).velocity.z > 4.5) {  // not yet hit
-      EXPECT_EQ(w.last_passes(b), least) << k;
+      EXPECT_EQ(test::last_passes(w, b), least) << k;
       ++before;
     }
   }
   EXPECT_GT(before, 30);  // 0.75 m at 5 m/s: 36 steps
   EXPECT_LT(w.projectile(0).velocity.z, 4.5);  // hit, and in that step:
-  EXPECT_EQ(w.last_passes(b), most);
+  EXPECT_EQ(test::last_passes(w, b), most);
 }
 
 // Slow steps are less converged but as long: an arm raised by its muscles follows the full
@@ -1386,7 +1386,7 @@ TEST(PhysicsPasses, SlowStepsFollowTheFullPassesOverSeconds) {
   for (int k = 0; k < 240; ++k) {
     some.run(some.w.settings().step);
     every.run(every.w.settings().step);
-    slow += some.w.last_passes() < all.iterations;
+    slow += test::last_passes(some.w) < all.iterations;
     worst = std::max(worst, std::abs(some.error() - every.error()));
   }
   EXPECT_GT(slow, 200);       // the arm rises slower than 0.5 m/s at its hand
@@ -1402,7 +1402,7 @@ TEST(PhysicsPasses, SlowStepsFollowTheFullPassesOverSeconds) {
   for (int k = 0; k < 240 * 2; ++k) {
     ASSERT_TRUE(a.step().ok());
     ASSERT_TRUE(b.step().ok());
-    slow += a.last_passes() < three.iterations;
+    slow += test::last_passes(a) < three.iterations;
     sag = std::max(sag, std::abs(a.bone_center(ca, 0).y - b.bone_center(cb, 0).y));
   }
   EXPECT_GT(slow, 240);

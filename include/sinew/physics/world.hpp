@@ -1,15 +1,7 @@
 // Ragdoll physics over the compiled rig: a world of rigid bodies in which a character's bones
-// become capsules joined at their joints, each tendon's joint a hinge about its carried axis
-// within its limits, while the muscles keep pulling toward the angles their clip or commands ask
-// for (a blended ragdoll). Static colliders, projectiles, gravity and a ground plane complete it.
-//
-// The default solver is extended position-based dynamics for rigid bodies (Müller et al. 2020,
-// "Detailed Rigid Body Simulation with Extended Position Based Dynamics"): substeps of a few
-// constraint passes each, one pass for a slow character. Rigid bodies rather than Jakobsen's
-// particles because a bone with an orientation makes a hinge axis, an angle limit and a weld one
-// small angular constraint each, and bone lengths are exact by construction instead of relaxed
-// toward. The other solver (Solver::articulated) steps each character as one articulated body in
-// reduced coordinates (src/physics/articulation.hpp).
+// become capsules joined at their joints, while the muscles keep pulling toward the angles their
+// clip or commands ask for (a blended ragdoll); static colliders, projectiles, gravity and a
+// ground plane complete it. Two solvers (Solver); docs/physics.md says how and why.
 #pragma once
 
 #include <cstdint>
@@ -17,9 +9,6 @@
 #include <span>
 #include <vector>
 
-#include <glm/mat3x3.hpp>
-
-#include "articulation.hpp"
 #include "sinew/core/diagnostics.hpp"
 #include "sinew/core/math.hpp"
 #include "sinew/core/rig.hpp"
@@ -76,6 +65,12 @@ struct PhysicsSettings {
   double sleep_speed = 0.03;      // m/s (and rad/s of spin, times 0.1 m)
   double sleep_time = 0.5;        // s
   double max_speed = 100.0;       // m/s: a faster body is a runaway, clamped and reported
+  // rad/s: a faster spin is clamped (xpbd, body by body), or slows the whole articulated body's
+  // motion and is reported as a runaway (articulated)
+  double max_spin = 1000.0;
+  // m: the articulated solver's contacts are speculative, gaps narrower than this; bone pairs
+  // touching at rest to within it never collide (either solver)
+  double contact_margin = 0.02;
   // Approaches slower than this do not bounce (restitution), so that resting and stacked bodies
   // stay at rest; Box2D and Jolt default to the same 1 m/s.
   double bounce_speed = 1.0;      // m/s
@@ -128,11 +123,19 @@ struct CharacterDef {
   std::vector<double> radius;    // (bones) capsule radius, model units; <= 0 or missing: derived
 };
 
+namespace test {
+struct WorldAccess;
+}
+
 class World {
  public:
   explicit World(const PhysicsSettings& settings = {});
+  ~World();
+  // Movable, not copyable (characters own their drivers).
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
 
-  const PhysicsSettings& settings() const { return settings_; }
+  const PhysicsSettings& settings() const;
 
   // Static colliders; each returns its index in its own list.
   int add_plane(const PlaneShape& plane);
@@ -179,16 +182,10 @@ class World {
   // away (a non-finite or faster-than-max_speed velocity); the state stays finite (the body is
   // stopped or its speed clamped).
   Status step();
-  double time() const { return static_cast<double>(steps_) * settings_.step; }  // s, by steps
-  // Passes a substep that the last substep of the last step took: settings().iterations, or
-  // min_iterations (clamped) for a slow character. The first is the most of any body (0 before
-  // any step, or with no bodies); the second a character's own (a touch or a wake raises it
-  // mid-step; 0 before any step, and iterations for a character added since the last).
-  int last_passes() const { return passes_; }
-  int last_passes(int character) const;
+  double time() const;  // s, counted in steps
 
-  int character_count() const { return static_cast<int>(chars_.size()); }
-  int projectile_count() const { return static_cast<int>(proj_.size()); }
+  int character_count() const;
+  int projectile_count() const;
 
   // The character's pose as a State (positions in model units of a body transform with no
   // translation or rotation and the character's scale: see character_body()), with flexion
@@ -204,6 +201,7 @@ class World {
   Vec3 bone_center(int character, int bone) const;
   Quat bone_rotation(int character, int bone) const;  // world rotation from the rest pose
 
+  // A projectile as it is now.
   struct ProjectileView {
     BodyDef::Kind kind;
     double radius;
@@ -216,13 +214,10 @@ class World {
   };
   ProjectileView projectile(int index) const;
 
-  std::span<const PlaneShape> planes() const { return planes_; }
-  std::span<const BoxShape> boxes() const { return boxes_; }
-  std::span<const SphereShape> spheres() const { return spheres_; }
-
-  // Linear momentum (kg m/s) and kinetic energy (J) of every dynamic body.
-  Vec3 momentum() const;
-  double kinetic_energy() const;
+  // The static colliders, as added.
+  std::span<const PlaneShape> planes() const;
+  std::span<const BoxShape> boxes() const;
+  std::span<const SphereShape> spheres() const;
 
   // FNV-1a (64-bit) over the raw bytes of the whole dynamic state, in a fixed order: the step
   // count (int64), then per body in the order added (a character's bones in rig order, a
@@ -233,201 +228,9 @@ class World {
   std::uint64_t state_hash() const;
 
  private:
-  // Rigid bodies in one flat list: every character's bones (a contiguous range), then
-  // projectiles. The local frame of a bone's capsule has +x along the bone.
-  struct Bodies {
-    std::vector<Vec3> x, v, w, x_prev;     // center m, velocity m/s, angular velocity rad/s
-    std::vector<Quat> q, q_prev;           // world rotation of the local frame
-    std::vector<double> inv_mass;          // 1/kg, 0 while animated
-    std::vector<double> mass;              // kg
-    std::vector<Vec3> inv_inertia;         // local diagonal, 1/(kg m^2)
-    std::vector<glm::dmat3> inv_inertia_world;  // at the substep's start, 0 while animated
-    std::vector<int> shape;                // 0 capsule, 1 sphere, 2 box
-    std::vector<double> radius;            // m
-    std::vector<double> half_length;       // m, capsules: half the bone length
-    std::vector<Vec3> half;                // m, boxes
-    std::vector<double> friction;
-    std::vector<double> restitution;       // 0 for bones
-    std::vector<double> blend;             // chain weight, 1 for projectiles
-    std::vector<Vec3> target_x, target_x0; // animated pose at the step's end and start
-    std::vector<Quat> target_q, target_q0;
-    std::vector<char> articulated;         // moved by its character's articulation, not substeps
-  };
-  struct Character {
-    std::unique_ptr<Skeleton> driver;
-    int first = 0;                      // first body
-    Mode mode = Mode::physics;
-    double scale = 1.0;
-    Vec3 velocity{0.0};                 // body transform velocity while kinematic
-    double tone = 1.0, tone_target = 1.0, tone_rate = 0.0;
-    std::vector<Vec3> ref;              // (tendons) a unit vector normal to the rest axis
-    std::vector<double> mid;            // (tendons) middle of the flexion range, rad
-    // (tendons) the hinge axis and ref in the local frames of the tendon's bones (start: the
-    // parent, end: the child), so that the solver turns each by one body rotation
-    std::vector<Vec3> axis_start, axis_end, ref_start, ref_end;
-    std::vector<Quat> weld;             // (bones) parent-local to bone-local frame at rest
-    // (tendons) cos and sin of mid, and the cosine of half the range less 1e-6 rad (-2 for a
-    // range of 2 pi or more, which nothing leaves)
-    std::vector<double> cos_mid, sin_mid, cos_inside;
-    std::vector<double> muscle_torque;  // (muscles) full-activation torque, N m
-    std::vector<double> drive_flex, drive_ext;  // (tendons) this step's strongest pull, N m
-    std::vector<unsigned char> no_collide;  // (bones x bones) pairs that never collide
-    std::vector<double> weight;         // (bones) chain weight
-    bool asleep = false, wake = false;  // wake: a request, served at the next step's start
-    double still_for = 0.0;             // s that every bone has been slower than sleep_speed
-    State state;                        // outputs
-    std::vector<BoneSegment> segments;  // (bones) world
-    // The driver's pose_version() that the bodies' targets were last set from (~0: none).
-    std::uint64_t posed = ~std::uint64_t{0};
-    // The articulated solver's (else null), and its step's drives, contacts and free bodies
-    // (projectiles, kinematic characters' bones and other articulated characters' bones:
-    // free_of their body indices, free_predicted the velocities they were given).
-    std::unique_ptr<Articulation> art;
-    std::vector<JointDrive> drives;
-    std::vector<ArticulationContact> contacts;
-    std::vector<FreeBody> free;
-    std::vector<int> free_of;
-    std::vector<Vec3> free_predicted;
-    std::vector<double> flexion_before;  // (tendons) at the step's start, for a runaway
-    std::vector<double> rates;           // (tendons) scratch
-    bool stepped = false;                // its articulation has stepped in this world step
-    int box = -1;                        // its entry in reach_ this step (-1: none)
-  };
-
-  int add_raw_body();
-  void add_group(int first, int count);
-  // Narrow phase of two bodies: whether they touch, and unless solve is false, their contact
-  // solved.
-  bool pair_contact(int i, int j, bool solve = true);
-  void set_targets(int c, bool start_too);
-  void refresh_inverse_mass(int c);
-  void write_outputs(int c);
-  // The articulated solver: its state from the character's bodies (a pose, a mode or sleep
-  // change), its step, and the bodies from it.
-  void to_articulation(int c);
-  bool articulation_step(int c, double h);  // false: the step was undone (it ran away)
-  void from_articulation(int c);
-  void articulation_contacts(int c, double h);
-  // Character c's candidate contacts with the static world (the ground, planes, boxes, spheres),
-  // appended to out with keys below static_keys(its bones); all_planes_ set by step().
-  void static_contacts(int c, double h, std::vector<ArticulationContact>& out);
-  // (bones) static_contacts()' reach of each bone of the character it last ran for: that
-  // character's articulation_contacts() reads it before the next call (for a character it
-  // touches) overwrites it.
-  std::vector<double> slack_;
-  std::uint64_t static_keys(int bones) const;
-  // A bound on the speed of any point of body i's capsule: its centre's, and its spin's at the
-  // capsule's far end.
-  double fastest_point_speed(int i) const;
-  std::vector<ArticulationContact> support_;  // scratch
-  std::vector<char> near_;                    // scratch, (bones)
-  void prescribe_animated(int c);  // chains of weight 0 follow the clip
-  // The index in character c's step of body j as a free body (a projectile, an animated bone
-  // of a kinematic character, or another articulated character's bone), added if new.
-  int free_body(int c, int j, double h);
-  FreeBody free_body_now(int j, double h) const;  // body j as a free body, as it is now
-  std::vector<PlaneShape> all_planes_;  // planes_ and the ground, for a step
-  std::vector<int> kinematic_;          // the characters in kinematic mode, for a step
-  std::vector<int> others_;             // the characters whose bones a character's step meets
-  // Each articulated character's bones' box at the step's start, and the reach of their speeds
-  // over the step, in character order: one small array that a crowd's pair tests scan.
-  struct CharacterBox {
-    Vec3 lo, hi;
-    int character;
-  };
-  std::vector<CharacterBox> reach_;
-  std::vector<Articulation::BoneImpulse> bone_impulses_;  // scratch
-  void substep(double h, double alpha);
-  void gyroscopic(int body, double h);  // a box's spin over a substep, free of torques
-  // Whether group g is slow this step (PhysicsSettings::slow_speed), from its bodies at its start.
-  bool slow_group(int g, double dt) const;
-  void solve_character(int c, double h, bool springs, bool backward);
-  void solve_contacts(int pass);  // the contacts of the groups that take this pass
-  void damp(double h);
-  void contact_velocities(double h);
-  Vec3 point_velocity(int b, const Vec3& r) const;
-  void velocity_impulse(int b1, const Vec3& r1, int b2, const Vec3& r2, const Vec3& impulse);
-  Vec3 inv_inertia_times(int b, const Vec3& v) const;
-  void refresh_inertia(int b);
-  double generalized_inv_mass(int b, const Vec3& r, const Vec3& n) const;
-  double angular_inv_mass(int b, const Vec3& n) const;
-  // Moves point r2 of body b2 by corr (and r1 of b1 by -corr, by their shares), compliance
-  // alpha (already divided by h^2); b1 may be -1 for the static world. Returns the multiplier.
-  double positional(int b1, const Vec3& r1, int b2, const Vec3& r2, const Vec3& corr, double alpha,
-                    double max_lambda = -1.0);
-  // Turns body b2 by the rotation vector corr relative to b1 (b1 turns back by its share).
-  double angular(int b1, int b2, const Vec3& corr, double alpha, double max_lambda = -1.0);
-  void contact(int b, const Vec3& point, const Vec3& normal, double depth, double friction,
-               int other, const Vec3& other_point);
-  // The normal speed (>= 0) a contact of b with other leaves by restitution (BodyDef).
-  double bounce(int b, const Vec3& rb, int other, const Vec3& ro, const Vec3& n) const;
-  // A patch of count <= 8 points with one normal (a box's face or corners on a box or a plane),
-  // solved together from one state with each point taking its share, so that a symmetric hit
-  // stays symmetric.
-  void contact_patch(int b, int other, const Vec3& normal, int count, const Vec3* on_b,
-                     const Vec3* on_other, const double* depth, double friction);
-  double flexion(int c, int t) const;
-  // Whether an articulated character's root body has fallen: turned balance_angle or more from
-  // its animated rotation, or more than balance_drop lower than its animated centre.
-  bool fallen(int root_body) const;
-  // Whether tendon t's flexion lies surely (by more than 1e-6 rad) inside its limits, without
-  // the arc tangent: a pass with no drive to apply needs no angle then.
-  bool surely_within_limits(int c, int t) const;
-  Vec3 bone_axis_world(int b) const;  // unit +x of the local frame
-
-  PhysicsSettings settings_;
-  std::vector<PlaneShape> planes_;
-  std::vector<BoxShape> boxes_;
-  std::vector<SphereShape> spheres_;
-  Bodies b_;
-  std::vector<Character> chars_;
-  std::vector<int> owner_;   // (bodies) character, or -1 for a projectile
-  std::vector<int> bone_;    // (bodies) bone index, or projectile index
-  std::vector<int> proj_;    // (projectiles) body index
-  // (projectiles) sleeping, as characters do, and seconds spent slower than sleep_speed
-  std::vector<char> proj_asleep_;
-  std::vector<double> proj_still_;
-  bool sleeping(int body) const {
-    return owner_[body] >= 0 ? chars_[owner_[body]].asleep : proj_asleep_[bone_[body]] != 0;
-  }
-  // Sleeping islands: the island each sleeping group (a character, or a projectile) fell asleep
-  // with (-1 awake); a union-find forest of the groups that touched this step, and scratch.
-  std::vector<int> group_of_;  // (bodies) group
-  std::vector<int> sleep_island_, island_root_;
-  std::vector<char> island_ready_;
-  int island_find(int group);
-  void island_unite(int a, int b);
-  // Slower than factor x sleep_speed (and its spin, times 0.1 m).
-  bool slow(int body, double factor = 1.0) const;
-  void set_group_asleep(int group, bool asleep);
-  // Wakes at once (mid-step too: a hit on a sleeper is solved with it moving) the island that
-  // body's group sleeps in; nothing if it is awake.
-  void wake_island(int body);
-  void fall_asleep();  // the step's end: islands that have all been still long enough sleep
-  // Contacts of the current substep, for the velocity pass; cleared, never shrunk, and reserved
-  // for 8 a body and pass (add_group), so that a step allocates only past that.
-  struct Contact {
-    int body, other;         // other: -1 for the static world
-    Vec3 rb, ro, normal;     // offsets from the centres, unit normal toward body
-    double lambda;           // normal position multiplier of the solve, kg m
-    double friction;
-    double bounce;           // normal speed the velocity pass leaves, m/s (>= 0: separating)
-    int patch;               // points of its patch from this one on (1: a single point)
-  };
-  void patch_velocities(const Contact* patch, int count, double h);
-  std::vector<Contact> contacts_;
-  // Broad phase, refreshed each substep: bounding boxes of bodies and of groups (a character's
-  // bones, or one projectile), m.
-  std::vector<Vec3> body_lo_, body_hi_;             // (bodies)
-  std::vector<int> group_first_, group_count_;      // (groups)
-  std::vector<Vec3> group_lo_, group_hi_;           // (groups)
-  // (groups) passes a substep this step, raised mid-step for a group woken or touched by one
-  // with more; passes_ is their largest.
-  std::vector<int> group_passes_;
-  int passes_ = 0;
-  bool stepping_ = false;  // inside step()'s substeps
-  long long steps_ = 0;  // steps taken: time is counted, not summed, so it does not drift
-  int runaway_body_ = -1;
+  friend struct test::WorldAccess;  // the physics tests' view of the state (tests/physics)
+  struct Impl;  // src/physics/world_impl.hpp
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace sinew

@@ -1,0 +1,284 @@
+// An articulated character's contact candidates for its step (the narrow phase's solver-neutral
+// list, ArticulationContact): the static world, projectiles, other characters' bones, itself,
+// and the supports of the articulated characters it touches.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "body_math.hpp"
+#include "narrow_phase.hpp"
+#include "world_impl.hpp"
+
+namespace sinew {
+namespace {
+
+// An articulated bone's contact at on_bone, a point on its axis (its capsule's surface point is
+// a radius rad along -normal), appended to out.
+ArticulationContact& add_contact(std::vector<ArticulationContact>& out, int bone, double rad,
+                                 const Vec3& on_bone, const Vec3& normal, double gap,
+                                 double friction, const Vec3& other_point, std::uint64_t key) {
+  ArticulationContact& k = out.emplace_back();
+  k.bone = bone;
+  k.point = on_bone - normal * rad;
+  k.normal = normal;
+  k.gap = gap;
+  k.friction = friction;
+  k.other_point = other_point;
+  k.key = key;
+  return k;
+}
+
+// Keys, each kind in its own range (a body's index never changes, so that a key names its
+// contact from step to step): the static world's below static_keys(bones), and these.
+constexpr std::uint64_t kProjectileKeys = 1ull << 56, kBoneKeys = 2ull << 56,
+                        kSelfKeys = 3ull << 56, kSupportKeys = 4ull << 56;
+
+}  // namespace
+
+std::uint64_t World::Impl::static_keys(int bones) const {
+  return (2 * all_planes_.size() + 3 * boxes_.size() + spheres_.size()) * static_cast<std::size_t>(bones);
+}
+
+void World::Impl::static_contacts(int c, double h, std::vector<ArticulationContact>& out) {
+  const Character& C = chars_[c];
+  const Articulation& a = *C.art;
+  const int n = a.bone_count();
+  const double mu_self = settings_.ground_friction;  // a bone's (add_character)
+  // Candidates: gaps that the bodies' speeds might close this step; for the planes, the fastest
+  // bone's.
+  std::vector<double>& slack = slack_;
+  slack.resize(n);
+  double widest = 0.0;
+  for (int bone = 0; bone < n; ++bone) {
+    const int i = C.first + bone;
+    slack[bone] = settings_.contact_margin + swept(fastest_point_speed(i), h);
+    widest = std::max(widest, slack[bone]);
+  }
+  plane_contacts(a, bone_planes_, out, widest);
+  const std::uint64_t planes = 2 * all_planes_.size() * static_cast<std::size_t>(n);
+  const std::uint64_t spheres = planes + 3 * boxes_.size() * static_cast<std::size_t>(n);
+  for (int bone = 0; bone < n && (!boxes_.empty() || !spheres_.empty()); ++bone) {
+    const double rad = a.radius(bone);
+    const Vec3 e0 = a.start(bone), e1 = a.end(bone);
+    auto add = [&](const Vec3& on_bone, const Vec3& normal, double gap, double friction,
+                   const Vec3& other_point, std::uint64_t key) {
+      add_contact(out, bone, rad, on_bone, normal, gap, friction, other_point, key);
+    };
+    for (std::size_t x = 0; x < boxes_.size(); ++x) {
+      const BoxShape& X = boxes_[x];
+      const Vec3 probes[3] = {e0, e1, segment_near_box(e0, e1, X.center, X.rotation, X.half)};
+      for (int k = 0; k < 3; ++k) {
+        const BoxHit bh = box_point(X.center, X.rotation, X.half, probes[k]);
+        if (bh.distance - rad > slack[bone]) continue;
+        add(probes[k], bh.normal, bh.distance - rad, combined_friction(X.friction, mu_self), bh.surface,
+            planes + 3 * (x * n + bone) + k);
+      }
+    }
+    for (std::size_t k = 0; k < spheres_.size(); ++k) {
+      const SphereShape& S = spheres_[k];
+      const Vec3 on = e0 + segment_param(e0, e1, S.center) * (e1 - e0);
+      const Vec3 d = on - S.center;
+      const double len = glm::length(d);
+      if (!(len > kTiny) || len - rad - S.radius > slack[bone]) continue;
+      add(on, d / len, len - rad - S.radius, combined_friction(S.friction, mu_self),
+          S.center + d / len * S.radius, spheres + k * n + bone);
+    }
+  }
+}
+
+void World::Impl::articulation_contacts(int c, double h) {
+  Character& C = chars_[c];
+  C.contacts.clear();
+  C.free.clear();
+  C.free_of.clear();
+  C.free_predicted.clear();
+  meet_others(c);
+  static_contacts(c, h, C.contacts);
+  for (int bone = 0; bone < C.art->bone_count(); ++bone) {
+    projectile_contacts(c, bone, h);
+    character_contacts(c, bone, h);
+    if (settings_.self_collision) self_contacts(c, bone, h);
+  }
+  support_contacts(c, h);
+  predict_free_bodies(c, h);
+}
+
+void World::Impl::meet_others(int c) {
+  // The kinematic characters, and the articulated ones whose reach boxes meet c's that have not
+  // stepped yet (a pair's contacts are solved in the step of whichever of the two steps first).
+  others_.assign(kinematic_.begin(), kinematic_.end());
+  const CharacterBox& mine = reach_[chars_[c].box];
+  for (const CharacterBox& box : reach_) {
+    const int o = box.character;
+    if (o == c || glm::any(glm::lessThan(mine.hi, box.lo)) || glm::any(glm::lessThan(box.hi, mine.lo))) continue;
+    if (!chars_[o].stepped) others_.push_back(o);
+  }
+}
+
+void World::Impl::touch(int c, int j, double gap) {
+  // Touching, a sleeper wakes before the touch is solved, and the two's islands join (a
+  // kinematic character never sleeps, as with xpbd).
+  if (!(gap <= settings_.contact_margin)) return;
+  if (sleeping(j)) wake_island(j);
+  island_unite(group_of_[chars_[c].first], group_of_[j]);
+}
+
+void World::Impl::projectile_contacts(int c, int bone, double h) {
+  Character& C = chars_[c];
+  const Articulation& a = *C.art;
+  const int n = a.bone_count();
+  const int i = C.first + bone;
+  const double rad = a.radius(bone);
+  const Vec3 e0 = a.start(bone), e1 = a.end(bone);
+  const double slack = slack_[bone];  // (static_contacts' own, of this same state)
+  for (std::size_t p = 0; p < proj_.size(); ++p) {
+    const int j = proj_[p];
+    const double reach_j = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j];
+    const double slack_j = slack + swept(fastest_point_speed(j), h);
+    // Broad phase: the projectile's bounding sphere against the bone's.
+    if (glm::length(b_.x[j] - a.center(bone)) > reach_j + rad + b_.half_length[i] + slack_j) continue;
+    Vec3 on, normal, surface;
+    double gap;
+    if (b_.shape[j] == kBox) {
+      on = segment_near_box(e0, e1, b_.x[j], b_.q[j], b_.half[j]);
+      const BoxHit bh = box_point(b_.x[j], b_.q[j], b_.half[j], on);
+      normal = bh.normal, surface = bh.surface, gap = bh.distance - rad;
+    } else {
+      on = e0 + segment_param(e0, e1, b_.x[j]) * (e1 - e0);
+      const Vec3 d = on - b_.x[j];
+      const double len = glm::length(d);
+      if (!(len > kTiny)) continue;
+      normal = d / len, surface = b_.x[j] + normal * b_.radius[j], gap = len - rad - b_.radius[j];
+    }
+    if (gap > slack_j) continue;
+    touch(c, j, gap);
+    const int f = free_body(c, j, h);
+    ArticulationContact& k = add_contact(C.contacts, bone, rad, on, normal, gap,
+                                         combined_friction(b_.friction[j], settings_.ground_friction),
+                                         surface, kProjectileKeys + p * n + bone);
+    k.body = f;
+    // Restitution, as between bodies (bounce()): the projectile's, of a fast enough approach.
+    const Vec3 rel = a.velocity(bone) + glm::cross(a.spin(bone), k.point - a.center(bone)) -
+                     (C.free[f].velocity + glm::cross(b_.w[j], surface - b_.x[j]));
+    const double approach = glm::dot(rel, normal);
+    if (b_.restitution[j] > 0.0 && approach < -settings_.bounce_speed) {
+      k.bounce = -b_.restitution[j] * approach;
+    }
+  }
+}
+
+void World::Impl::character_contacts(int c, int bone, double h) {
+  // A kinematic character's bones are moving obstacles, never pushed (they follow their clips);
+  // an articulated one's are its articulation's free bodies.
+  Character& C = chars_[c];
+  const Articulation& a = *C.art;
+  const int n = a.bone_count();
+  const int i = C.first + bone;
+  const double rad = a.radius(bone);
+  const Vec3 e0 = a.start(bone), e1 = a.end(bone);
+  const double slack = slack_[bone];
+  const double mu = settings_.ground_friction;  // bone on bone
+  for (const int o : others_) {
+    const Character& K = chars_[o];
+    for (int kb = 0; kb < K.driver->rig().bone_count(); ++kb) {
+      const int j = K.first + kb;
+      const double slack_j = slack + 2.0 * h * fastest_point_speed(j);
+      const double reach = b_.half_length[j] + b_.radius[j] + b_.half_length[i] + rad + slack_j;
+      if (glm::length(b_.x[j] - a.center(bone)) > reach) continue;
+      const Vec3 axis = bone_axis_world(j) * b_.half_length[j];
+      Vec3 c1, c2;
+      segments_closest(e0, e1, b_.x[j] - axis, b_.x[j] + axis, c1, c2);
+      const Vec3 d = c1 - c2;
+      const double len = glm::length(d), gap = len - rad - b_.radius[j];
+      if (!(len > kTiny) || gap > slack_j) continue;
+      touch(c, j, gap);
+      const int f = free_body(c, j, h);
+      add_contact(C.contacts, bone, rad, c1, d / len, gap, mu, c2 + d / len * b_.radius[j],
+                  kBoneKeys + static_cast<std::size_t>(j) * n + bone)
+          .body = f;
+    }
+  }
+}
+
+void World::Impl::self_contacts(int c, int bone, double h) {
+  Character& C = chars_[c];
+  const Articulation& a = *C.art;
+  const int n = a.bone_count();
+  const double rad = a.radius(bone);
+  const Vec3 e0 = a.start(bone), e1 = a.end(bone);
+  const double slack = slack_[bone];
+  for (int other = bone + 1; other < n; ++other) {
+    if (C.no_collide[static_cast<std::size_t>(bone) * n + other]) continue;
+    Vec3 c1, c2;
+    segments_closest(e0, e1, a.start(other), a.end(other), c1, c2);
+    const Vec3 d = c1 - c2;
+    const double len = glm::length(d);
+    const double gap = len - rad - a.radius(other);
+    if (!(len > kTiny) || gap > slack + 2.0 * h * fastest_point_speed(C.first + other)) continue;
+    add_contact(C.contacts, bone, rad, c1, d / len, gap, settings_.ground_friction,
+                c2 + d / len * a.radius(other), kSelfKeys + static_cast<std::size_t>(bone) * n + other)
+        .other_bone = other;
+  }
+}
+
+void World::Impl::support_contacts(int c, double h) {
+  // Another articulated character touched: its own contacts with the static world, under the
+  // bones touched and their neighbours, join this step's solve (bone -1 rows), so that what holds
+  // it up holds it here too (what lies on it is held up as the ground holds it, and the ground's
+  // friction holds it as it is rubbed).
+  Character& C = chars_[c];
+  const std::uint64_t stride = static_keys(1);
+  for (const int o : others_) {
+    const Character& K = chars_[o];
+    if (!K.art || K.mode != Mode::physics) continue;  // (a kinematic one needs no support)
+    // The touched bones and their neighbours' supports (those that carry most of the push).
+    const Rig& r = K.driver->rig();
+    near_.assign(r.bone_count(), 0);
+    bool touched = false;
+    for (const int j : C.free_of) {
+      if (owner_[j] != o) continue;
+      touched = true;
+      const int b = bone_[j];
+      near_[b] = 1;
+      if (r.bone_parent[b] >= 0) near_[r.bone_parent[b]] = 1;
+    }
+    if (!touched) continue;
+    for (int b = 0; b < r.bone_count(); ++b) {
+      if (r.bone_parent[b] >= 0 && near_[r.bone_parent[b]] == 1 && !near_[b]) near_[b] = 2;  // children
+    }
+    support_.clear();
+    static_contacts(o, h, support_);
+    for (ArticulationContact k : support_) {
+      if (!near_[k.bone]) continue;
+      const int j = K.first + k.bone;
+      k.key = kSupportKeys + static_cast<std::uint64_t>(K.first) * stride + k.key;
+      k.body = free_body(c, j, h);
+      k.bone = -1;
+      k.normal = -k.normal;
+      std::swap(k.point, k.other_point);  // (other_point: on the body's capsule)
+      C.contacts.push_back(k);
+    }
+  }
+}
+
+void World::Impl::predict_free_bodies(int c, double h) {
+  Character& C = chars_[c];
+  // Another articulated character's bones fall as they will this step if it is to step after
+  // this one (awake, with a free root, later in the order; woken by now, or not).
+  for (std::size_t f = 0; f < C.free.size(); ++f) {
+    const int o = owner_[C.free_of[f]];
+    if (o < 0 || !C.free[f].tree) continue;
+    if (o > c && !chars_[o].asleep && chars_[o].weight[0] != 0.0) C.free[f].velocity += h * settings_.gravity;
+  }
+  // A projectile registered asleep and woken by a later touch (its own or an island-mate's)
+  // moves this step: its free body again, as it is now.
+  for (std::size_t f = 0; f < C.free.size(); ++f) {
+    const int j = C.free_of[f];
+    if (owner_[j] >= 0 || C.free[f].inv_mass == b_.inv_mass[j]) continue;
+    C.free[f] = free_body_now(j, h);
+    C.free_predicted[f] = C.free[f].velocity;
+  }
+}
+
+}  // namespace sinew

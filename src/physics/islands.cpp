@@ -1,0 +1,140 @@
+// Islands and sleep: groups (a character, a projectile) that touched in a step form an island,
+// which sleeps once all of it has been still for sleep_time, and wakes whole.
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+
+#include "body_math.hpp"
+#include "narrow_phase.hpp"
+#include "world_impl.hpp"
+
+namespace sinew {
+
+bool World::Impl::slow(int i, double factor) const {
+  const double limit = factor * settings_.sleep_speed;
+  return glm::length(b_.v[i]) < limit && glm::length(b_.w[i]) * 0.1 < limit;
+}
+
+void World::Impl::set_group_asleep(int g, bool asleep) {
+  const int first = group_first_[g];
+  if (owner_[first] >= 0) {
+    const int c = owner_[first];
+    Character& C = chars_[c];
+    C.asleep = asleep;
+    C.still_for = 0.0;
+    if (asleep) {
+      for (int bone = 0; bone < group_count_[g]; ++bone) b_.v[first + bone] = b_.w[first + bone] = Vec3(0.0);
+    }
+    refresh_inverse_mass(c);
+    to_articulation(c);
+  } else {
+    proj_asleep_[bone_[first]] = asleep ? 1 : 0;
+    proj_still_[bone_[first]] = 0.0;
+    if (asleep) b_.v[first] = b_.w[first] = Vec3(0.0);
+    b_.inv_mass[first] = asleep ? 0.0 : 1.0 / b_.mass[first];
+    refresh_inertia(first);
+  }
+  sleep_island_[g] = asleep ? sleep_island_[g] : -1;
+}
+
+void World::Impl::wake_island(int body) {
+  const int island = sleep_island_[group_of_[body]];
+  if (island < 0) return;
+  // Woken mid-step (touched), the island may be a stack or be hit: it takes every pass for the
+  // rest of the step. (Woken between steps, the next step's start decides.)
+  for (std::size_t g = 0; g < sleep_island_.size(); ++g) {
+    if (sleep_island_[g] != island) continue;
+    set_group_asleep(static_cast<int>(g), false);
+    if (stepping_) group_passes_[g] = passes_ = settings_.iterations;
+  }
+}
+
+int World::Impl::island_find(int g) {
+  while (island_root_[g] != g) g = island_root_[g] = island_root_[island_root_[g]];
+  return g;
+}
+
+void World::Impl::island_unite(int a, int b) {
+  const int ra = island_find(a), rb = island_find(b);
+  if (ra != rb) island_root_[std::max(ra, rb)] = std::min(ra, rb);
+}
+
+void World::Impl::fall_asleep() {
+  // Islands: the groups that touched this step, united as they touched (island_unite). One
+  // sleeps when each of its groups may sleep (a physical character or a projectile, awake) and
+  // has been still for sleep_time. Its id is its root group's index, which no other sleeping
+  // island can hold (the root sleeps in it), and two sleeping islands never touch (a touch
+  // wakes).
+  const int groups = static_cast<int>(group_first_.size());
+  for (int g = 0; g < groups; ++g) island_ready_[g] = 1;
+  auto ready = [&](int g) {
+    const int first = group_first_[g];
+    if (owner_[first] < 0) {
+      return proj_asleep_[bone_[first]] == 0 && proj_still_[bone_[first]] >= settings_.sleep_time;
+    }
+    const Character& C = chars_[owner_[first]];
+    return C.mode == Mode::physics && !C.asleep && C.still_for >= settings_.sleep_time;
+  };
+  for (int g = 0; g < groups; ++g) {
+    if (!ready(g)) island_ready_[island_find(g)] = 0;
+  }
+  for (int g = 0; g < groups; ++g) {
+    const int r = island_find(g);
+    if (!island_ready_[r]) continue;
+    set_group_asleep(g, true);
+    sleep_island_[g] = r;
+  }
+}
+
+void World::Impl::begin_islands() {
+  for (std::size_t g = 0; g < island_root_.size(); ++g) island_root_[g] = static_cast<int>(g);
+}
+
+void World::Impl::wake_approached(int c, double dt) {
+  // An awake projectile by a sphere about its centre; a kinematic bone by its capsule, grown by
+  // how far its clip moves it this step.
+  Character& C = chars_[c];
+  const double margin = settings_.contact_margin;
+  for (int bone = 0; bone < C.art->bone_count() && C.asleep; ++bone) {
+    const Vec3 e0 = C.art->start(bone), e1 = C.art->end(bone);
+    const double rad = C.art->radius(bone);
+    for (std::size_t p = 0; p < proj_.size() && C.asleep; ++p) {
+      const int j = proj_[p];
+      if (proj_asleep_[p]) continue;
+      const double size = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j];
+      const Vec3 on = e0 + segment_param(e0, e1, b_.x[j]) * (e1 - e0);
+      if (glm::length(on - b_.x[j]) < size + rad + margin + dt * glm::length(b_.v[j])) wake_island(C.first);
+    }
+    for (const int o : kinematic_) {
+      const Character& K = chars_[o];
+      for (int kb = 0; kb < K.driver->rig().bone_count() && C.asleep; ++kb) {
+        const int j = K.first + kb;
+        const Vec3 axis = bone_axis_world(j) * b_.half_length[j];
+        Vec3 c1, c2;
+        segments_closest(e0, e1, b_.x[j] - axis, b_.x[j] + axis, c1, c2);
+        const double moves = glm::length(b_.target_x[j] - b_.x[j]) +
+                             glm::length(rotation_vector(b_.target_q[j] * glm::conjugate(b_.q[j]))) *
+                                 b_.half_length[j];
+        if (glm::length(c1 - c2) < b_.radius[j] + rad + margin + moves) wake_island(C.first);
+      }
+    }
+  }
+}
+
+void World::Impl::count_stillness(double dt) {
+  for (int c = 0; c < character_count(); ++c) {
+    Character& C = chars_[c];
+    if (C.mode == Mode::physics && !C.asleep) {
+      bool still = true;
+      for (int bone = 0; bone < C.driver->rig().bone_count() && still; ++bone) still = slow(C.first + bone);
+      C.still_for = still ? C.still_for + dt : 0.0;
+    }
+  }
+  for (std::size_t p = 0; p < proj_.size(); ++p) {
+    const int i = proj_[p];
+    if (proj_asleep_[p]) continue;
+    proj_still_[p] = slow(i) ? proj_still_[p] + dt : 0.0;
+  }
+}
+
+}  // namespace sinew
