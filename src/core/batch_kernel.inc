@@ -108,6 +108,54 @@ inline V3 rotate_record(const V4& q, const float* c) {
           vz + q.w * tz + q.x * ty - q.y * tx};
 }
 
+// The activations of the first N * VL characters of a block, cmd and act at its muscle 0: the
+// exact first-order response, its exp worked out per muscle in make_batch_step.
+template <int N>
+[[gnu::always_inline]] inline void advance_lanes(const BatchStep& step, int M, const float* cmd,
+                                                 float* act) {
+  const float* __restrict const rise_m = step.rise.data();
+  const float* __restrict const fall_m = step.fall.data();
+  for (int m = 0; m < M; ++m) {
+    const V rise = splat(rise_m[m]), fall = splat(fall_m[m]);
+#pragma GCC unroll 4
+    for (int h = 0; h < N * VL; h += VL) {
+      const V c = load(cmd + m * W + h), a = load(act + m * W + h);
+      store(act + m * W + h, c + (a - c) * (c > a ? rise : fall));
+    }
+  }
+}
+
+// q, a lane each, turned by a tendon's flexion at the net activation net: from the tendon's
+// four factors at rest (fr) and their steps to the flexed and extended limits (ff, fe), its P
+// and Q, and its axis kind (BatchTables::tendon_*).
+[[gnu::always_inline]] inline V4 flexed(const V4& q, V net, const float* fr, const float* ff,
+                                        const float* fe, const float* P, const float* Q, int kind) {
+  // The interpolation toward the limit the net points to: one of kf, ke is zero.
+  const V kf = vmin(vmax(net, V{}), splat(1.0f)), ke = vmin(vmax(-net, V{}), splat(1.0f));
+  const auto factor = [&](int i) { return fr[i] + kf * ff[i] + ke * fe[i]; };
+  // The clamp keeps a factor that rounds below zero at a limit out of the sqrt.
+  const V floor = splat(kSqrtFloor);
+  const V ch = vsqrt_floor(vmax(factor(0) * factor(1), floor));  // 2 sqrt(ab) cos(w/2)
+  const V sh = vsqrt_floor(vmax(factor(2) * factor(3), floor));  // 2 sqrt(ab) sin(w/2)
+  // Relaxed (or balanced) muscles hold the rest angle exactly, as solve_tendons does.
+  const auto rest = net == 0.0f;
+  // f is unit to a few ulps, so the product is not normalised: the drift down a chain of
+  // bones stays far below the 1e-5 the results are held to.
+  if (kind >= 0) {
+    // f = (w, s e_k), so q f = w q + s (q e_k), and q e_k is q's components shuffled and
+    // signed: e_x (-x, w, z, -y), e_y (-y, -z, w, x), e_z (-z, y, -x, w).
+    const V w = rest ? splat(1.0f) : ch * P[0] + sh * Q[0];
+    const V sa = rest ? V{} : ch * P[1 + kind] + sh * Q[1 + kind];
+    const V4 e = kind == 0   ? V4{-q.x, q.w, q.z, -q.y}
+                 : kind == 1 ? V4{-q.y, -q.z, q.w, q.x}
+                             : V4{-q.z, q.y, -q.x, q.w};
+    return {w * q.w + sa * e.w, w * q.x + sa * e.x, w * q.y + sa * e.y, w * q.z + sa * e.z};
+  }
+  const V4 f{rest ? splat(1.0f) : ch * P[0] + sh * Q[0], rest ? V{} : ch * P[1] + sh * Q[1],
+             rest ? V{} : ch * P[2] + sh * Q[2], rest ? V{} : ch * P[3] + sh * Q[3]};
+  return mul(q, f);
+}
+
 // The first N * VL characters of block `block`, one rig item at a time, VL lanes at once. Lanes
 // past the last character compute on whatever their storage holds and are never read back;
 // lanes from N * VL on are left alone. N is a compile-time count, so the lane loop unrolls
@@ -119,20 +167,7 @@ void update_lanes(const BatchTables& rig, const BatchStep& step, std::size_t blo
   const int M = rig.muscles, B = rig.bones;
   float* const act = in.activation.data() + block * M * W;
 
-  // Activations: the exact first-order response, its exp worked out per muscle in make_batch_step.
-  if (!in.command.empty()) {
-    const float* const cmd = in.command.data() + block * M * W;
-    const float* __restrict const rise_m = step.rise.data();
-    const float* __restrict const fall_m = step.fall.data();
-    for (int m = 0; m < M; ++m) {
-      const V rise = splat(rise_m[m]), fall = splat(fall_m[m]);
-#pragma GCC unroll 4
-      for (int h = 0; h < N * VL; h += VL) {
-        const V c = load(cmd + m * W + h), a = load(act + m * W + h);
-        store(act + m * W + h, c + (a - c) * (c > a ? rise : fall));
-      }
-    }
-  }
+  if (!in.command.empty()) advance_lanes<N>(step, M, in.command.data() + block * M * W, act);
 
   const int* __restrict const bone_parent = rig.bone_parent.data();
   const int* __restrict const bone_tendon = rig.bone_tendon.data();
@@ -197,37 +232,8 @@ void update_lanes(const BatchTables& rig, const BatchStep& step, std::size_t blo
           const int m = tendon_muscles[k];
           net += muscle_sign[m] * load(act + m * W + h);
         }
-        const float* fr = &tendon_factor_rest[4 * t];
-        const float* ff = &tendon_factor_flex[4 * t];
-        const float* fe = &tendon_factor_ext[4 * t];
-        const float* P = &tendon_p[4 * t];
-        const float* Q = &tendon_q[4 * t];
-        // The interpolation toward the limit the net points to: one of kf, ke is zero.
-        const V kf = vmin(vmax(net, V{}), splat(1.0f)), ke = vmin(vmax(-net, V{}), splat(1.0f));
-        const auto factor = [&](int i) { return fr[i] + kf * ff[i] + ke * fe[i]; };
-        // The clamp keeps a factor that rounds below zero at a limit out of the sqrt.
-        const V floor = splat(kSqrtFloor);
-        const V ch = vsqrt_floor(vmax(factor(0) * factor(1), floor));  // 2 sqrt(ab) cos(w/2)
-        const V sh = vsqrt_floor(vmax(factor(2) * factor(3), floor));  // 2 sqrt(ab) sin(w/2)
-        // Relaxed (or balanced) muscles hold the rest angle exactly, as solve_tendons does.
-        const auto rest = net == 0.0f;
-        // f is unit to a few ulps, so the product is not normalised: the drift down a chain of
-        // bones stays far below the 1e-5 the results are held to.
-        const int kind = tendon_axis_kind[t];
-        if (kind >= 0) {
-          // f = (w, s e_k), so q f = w q + s (q e_k), and q e_k is q's components shuffled and
-          // signed: e_x (-x, w, z, -y), e_y (-y, -z, w, x), e_z (-z, y, -x, w).
-          const V w = rest ? splat(1.0f) : ch * P[0] + sh * Q[0];
-          const V sa = rest ? V{} : ch * P[1 + kind] + sh * Q[1 + kind];
-          const V4 e = kind == 0   ? V4{-q.x, q.w, q.z, -q.y}
-                       : kind == 1 ? V4{-q.y, -q.z, q.w, q.x}
-                                   : V4{-q.z, q.y, -q.x, q.w};
-          q = {w * q.w + sa * e.w, w * q.x + sa * e.x, w * q.y + sa * e.y, w * q.z + sa * e.z};
-        } else {
-          const V4 f{rest ? splat(1.0f) : ch * P[0] + sh * Q[0], rest ? V{} : ch * P[1] + sh * Q[1],
-                     rest ? V{} : ch * P[2] + sh * Q[2], rest ? V{} : ch * P[3] + sh * Q[3]};
-          q = mul(q, f);
-        }
+        q = flexed(q, net, &tendon_factor_rest[4 * t], &tendon_factor_flex[4 * t],
+                   &tendon_factor_ext[4 * t], &tendon_p[4 * t], &tendon_q[4 * t], tendon_axis_kind[t]);
       }
 
       const V3 d = rotate_record(q, v);

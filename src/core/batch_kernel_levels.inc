@@ -80,16 +80,7 @@ void run_levels(const BatchTables& rig, const BatchStep& step, const float* cmd,
   std::memset(grouped, 0, sizeof(float) * 2 * rig.group_lane.size());
   const int* const tap_slot = rig.muscle_tap_slot.data();
   const int* const group_slot = rig.muscle_group_slot.data();
-  if (cmd != nullptr) {
-    // Rising or falling by a bit mask, not a branch (see one_along); vectorised where the
-    // activations are contiguous.
-    const float* const rise = step.rise.data();
-    const float* const fall = step.fall.data();
-    for (int m = 0; m < M; ++m) {
-      const float c = cmd[m * stride], a = act[m * stride];
-      act[m * stride] = c + (a - c) * pick(c > a, rise[m], fall[m]);
-    }
-  }
+  if (cmd != nullptr) advance_one<stride>(step, M, cmd, act);
   for (int m = 0; m < M; ++m) tap[tap_slot[m]] = grouped[group_slot[m]] = act[m * stride];
 
   const V scale = splat(body.s);

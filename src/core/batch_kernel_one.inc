@@ -68,6 +68,21 @@ inline LevelBody lane0_body(const BlockBody& b) {
   return {{b.t[0][0], b.t[1][0], b.t[2][0]}, {b.r[0][0], b.r[1][0], b.r[2][0], b.r[3][0]}, b.s[0]};
 }
 
+// One character's activations, `stride` floats apart (the commands too), rising or falling by a
+// bit mask, not a branch: commands cross activations at random, and a mispredicted branch a
+// muscle would cost more than the rest of its work. The rate is exactly rise or fall, as the
+// lane kernel picks it; vectorised where the activations are contiguous (stride 1).
+template <int stride>
+[[gnu::always_inline]] inline void advance_one(const BatchStep& step, int M, const float* cmd,
+                                               float* act) {
+  const float* const rise = step.rise.data();
+  const float* const fall = step.fall.data();
+  for (int m = 0; m < M; ++m) {
+    const float c = cmd[m * stride], a = act[m * stride];
+    act[m * stride] = c + (a - c) * pick(c > a, rise[m], fall[m]);
+  }
+}
+
 // One character along its bones (update_one and, for one character's own arrays, the fallback
 // of batch_update_one): CS is the distance between an item's components, W in the block layout
 // and 1 in records; an item's are C * CS apart. cmd null: the activations are given.
@@ -76,17 +91,7 @@ void one_along(const BatchTables& rig, const BatchStep& step, const float* cmd, 
                const LevelBody& body, float* start, float* end, float* rot, float* center,
                float* radius, float* mrot) {
   const int M = rig.muscles, B = rig.bones;
-  if (cmd != nullptr) {
-    // Rising or falling by a bit mask, not a branch: commands cross activations at random, and
-    // a mispredicted branch a muscle would cost more than the rest of its work. The rate is
-    // exactly rise or fall, as the other kernels pick it.
-    const float* const rise = step.rise.data();
-    const float* const fall = step.fall.data();
-    for (int m = 0; m < M; ++m) {
-      const float c = cmd[m * CS], a = act[m * CS];
-      act[m * CS] = c + (a - c) * pick(c > a, rise[m], fall[m]);
-    }
-  }
+  if (cmd != nullptr) advance_one<CS>(step, M, cmd, act);
   const bool muscles = center != nullptr;
   const auto put3 = [](float* p, F4 v) { p[0] = v[0], p[CS] = v[1], p[2 * CS] = v[2]; };
   const auto put4 = [](float* p, F4 v) { p[0] = v[0], p[CS] = v[1], p[2 * CS] = v[2], p[3 * CS] = v[3]; };
