@@ -1,3 +1,6 @@
+// The articulated solver apart from its step: capsules, build, pose and prescribed motion, forward
+// kinematics, M and its L^T D L factors and solves, Jacobians, impulses and the momenta (the step
+// by stage is articulation_step.cpp).
 #include "articulation.hpp"
 
 #include <algorithm>
