@@ -77,7 +77,7 @@ void World::Impl::static_contacts(int c, double h, std::vector<ArticulationConta
     }
     for (std::size_t k = 0; k < spheres_.size(); ++k) {
       const SphereShape& S = spheres_[k];
-      const Vec3 on = e0 + segment_param(e0, e1, S.center) * (e1 - e0);
+      const Vec3 on = segment_point(e0, e1, S.center);
       const Vec3 d = on - S.center;
       const double len = glm::length(d);
       if (!(len > kTiny) || len - rad - S.radius > slack[bone]) continue;
@@ -145,7 +145,7 @@ void World::Impl::projectile_contacts(int c, int bone, double h) {
       const BoxHit bh = box_point(b_.x[j], b_.q[j], b_.half[j], on);
       normal = bh.normal, surface = bh.surface, gap = bh.distance - rad;
     } else {
-      on = e0 + segment_param(e0, e1, b_.x[j]) * (e1 - e0);
+      on = segment_point(e0, e1, b_.x[j]);
       const Vec3 d = on - b_.x[j];
       const double len = glm::length(d);
       if (!(len > kTiny)) continue;

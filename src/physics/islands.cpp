@@ -102,7 +102,7 @@ void World::Impl::wake_approached(int c, double dt) {
       const int j = proj_[p];
       if (proj_asleep_[p]) continue;
       const double size = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j];
-      const Vec3 on = e0 + segment_param(e0, e1, b_.x[j]) * (e1 - e0);
+      const Vec3 on = segment_point(e0, e1, b_.x[j]);
       if (glm::length(on - b_.x[j]) < size + rad + margin + dt * glm::length(b_.v[j])) wake_island(C.first);
     }
     for (const int o : kinematic_) {

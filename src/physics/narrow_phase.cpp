@@ -62,7 +62,7 @@ Vec3 segment_near_box(const Vec3& a, const Vec3& b, const Vec3& center, const Qu
   Vec3 s = 0.5 * (a + b);
   for (int k = 0; k < 4; ++k) {
     const Vec3 local = glm::clamp(glm::conjugate(rot) * (s - center), -half, half);
-    s = a + segment_param(a, b, center + rot * local) * (b - a);
+    s = segment_point(a, b, center + rot * local);
   }
   return s;
 }

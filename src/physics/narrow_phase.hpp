@@ -16,6 +16,11 @@ inline double segment_param(const Vec3& a, const Vec3& b, const Vec3& p) {
   return dd > kTiny ? std::clamp(glm::dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
 }
 
+// The point of segment a-b closest to p.
+inline Vec3 segment_point(const Vec3& a, const Vec3& b, const Vec3& p) {
+  return a + segment_param(a, b, p) * (b - a);
+}
+
 // Closest points of segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection 5.1.9).
 void segments_closest(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2, Vec3& c1,
                       Vec3& c2);

@@ -149,7 +149,7 @@ void World::Impl::solve_static_contacts(int i) {
     if (kind == kCapsule) {
       const Vec3 a = bone_axis_world(i) * b_.half_length[i];
       const Vec3 e0 = b_.x[i] - a, e1 = b_.x[i] + a;
-      hit(e0 + segment_param(e0, e1, S.center) * (e1 - e0), rad);
+      hit(segment_point(e0, e1, S.center), rad);
     } else if (kind == kSphere) {
       hit(b_.x[i], rad);
     } else {

@@ -19,11 +19,11 @@ namespace sinew {
 
 // How physical characters are solved. xpbd: each bone a rigid body, the joints held by the
 // XPBD substeps and passes below. articulated: each character one articulated body in reduced
-// coordinates (src/physics/articulation.hpp), its joints exact by construction, one solve a step (the
-// substeps and passes then move projectiles and animated bones alone); several times faster
-// (docs/format.md, "The physics").
+// coordinates, its joints exact by construction, one solve a step (the substeps and passes then
+// move projectiles and animated bones alone); several times faster (docs/physics.md).
 enum class Solver { xpbd, articulated };
 
+// A world's settings, fixed when it is made; SI units.
 struct PhysicsSettings {
   Solver solver = Solver::xpbd;
   Vec3 gravity{0.0, -9.81, 0.0};  // m/s^2
@@ -83,6 +83,7 @@ struct PlaneShape {
   double friction = 0.8;
 };
 
+// A static box.
 struct BoxShape {
   Vec3 center{0.0};           // m
   Quat rotation{1, 0, 0, 0};  // unit
@@ -90,6 +91,7 @@ struct BoxShape {
   double friction = 0.8;
 };
 
+// A static sphere.
 struct SphereShape {
   Vec3 center{0.0};  // m
   double radius = 0.5;
@@ -113,8 +115,10 @@ struct BodyDef {
   double restitution = 0.0;
 };
 
+// kinematic: a character follows its driver exactly; physics: its bones are simulated.
 enum class Mode { kinematic, physics };
 
+// How a character enters the world.
 struct CharacterDef {
   BodyTransform body;            // where the rest pose stands; scale > 0
   Vec3 velocity{0.0};            // m/s of every bone at the start
@@ -127,6 +131,7 @@ namespace test {
 struct WorldAccess;
 }
 
+// The ragdoll world: static colliders, projectiles and characters, stepped together.
 class World {
  public:
   explicit World(const PhysicsSettings& settings = {});
@@ -135,7 +140,7 @@ class World {
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
 
-  const PhysicsSettings& settings() const;
+  const PhysicsSettings& settings() const;  // as given
 
   // Static colliders; each returns its index in its own list.
   int add_plane(const PlaneShape& plane);
@@ -184,8 +189,8 @@ class World {
   Status step();
   double time() const;  // s, counted in steps
 
-  int character_count() const;
-  int projectile_count() const;
+  int character_count() const;   // characters added
+  int projectile_count() const;  // projectiles added
 
   // The character's pose as a State (positions in model units of a body transform with no
   // translation or rotation and the character's scale: see character_body()), with flexion
