@@ -1,20 +1,30 @@
 # The two commands of the README, over the CMake presets. Each installs what is missing first.
-#   make run    builds and opens the viewer on the bundled human (headless picture without a display)
-#   make test   builds and runs every test
-# Also: make build, make bench, make asan (tests under AddressSanitizer/UBSan), make clean.
+#   make run    builds the sinew tool and opens the viewer on the bundled human (headless picture
+#               without a display); installs only what building and the viewer need
+#   make test   builds everything and runs every test; installs the test tools too
+# Also: make build, make bench, make asan (tests under AddressSanitizer/UBSan), make deb (the
+# .deb, in build/release/deb), make clean.
+# Both share build/release: `make run` configures it without the tests and benchmarks (so it
+# needs none of their packages), `make test` with them; objects built by one serve the other.
 
 SINEW := build/release/apps/sinew/sinew
+ALL := -DSINEW_BUILD_TESTS=ON -DSINEW_BUILD_BENCH=ON
 
-.PHONY: run test build deps bench asan clean
+.PHONY: run test build deps deps-run bench asan deb clean
+
+deps-run:
+	@bash scripts/install-deps.sh run >&2
 
 deps:
-	@bash scripts/install-deps.sh >&2
+	@bash scripts/install-deps.sh test >&2
 
 build: deps
-	@cmake --preset release >&2
+	@cmake --preset release $(ALL) >&2
 	@cmake --build --preset release >&2
 
-run: build
+run: deps-run
+	@cmake --preset release -DSINEW_BUILD_TESTS=OFF -DSINEW_BUILD_BENCH=OFF >&2
+	@cmake --build --preset release --target sinew >&2
 	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
 	  $(SINEW) view; \
 	else \
@@ -35,6 +45,10 @@ asan: deps
 	@cmake --preset debug >/dev/null
 	@cmake --build --preset debug
 	ctest --preset debug -j2
+
+deb: build
+	rm -rf build/release/deb
+	cpack --preset deb
 
 clean:
 	rm -rf build
