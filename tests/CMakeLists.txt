@@ -9,6 +9,7 @@ add_executable(sinew_tests
   core/skeleton_test.cpp
   core/draw_test.cpp
   core/batch_test.cpp
+  io/file_test.cpp
   io/text_test.cpp
   io/xml_test.cpp
   io/xml_write_test.cpp

@@ -1,16 +1,12 @@
 #include "cli.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
 
-#include <fcntl.h>
-#include <unistd.h>
-
+#include "sinew/io/file.hpp"
 #include "sinew/io/text.hpp"
 #include "sinew/io/xml.hpp"
 
@@ -44,24 +40,10 @@ std::shared_ptr<const Rig> load_rig_or_throw(const std::string& path) {
 }
 
 void check_output_writable(const std::string& option, const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (fs::is_directory(st)) throw UsageError(option + " '" + path + "' is a folder; give a file name in it");
-  if (fs::exists(st) && !fs::is_regular_file(st)) {
-    throw UsageError(option + " '" + path + "' is not a regular file; sinew replaces outputs whole, so give a file name");
+  if (Status st = check_writable(path); !st) {
+    const std::string& why = st.errors().front().message;  // "'PATH' is ..." or "'PATH': ..."
+    throw UsageError(option + " " + why);
   }
-  const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
-  if (!fs::is_directory(dir, ec)) {
-    throw UsageError(option + " '" + path + "': the folder '" + dir.string() + "' does not exist");
-  }
-  const fs::path probe = dir / (".sinew-probe-" + std::to_string(::getpid()));
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
-  if (fd < 0) {
-    throw UsageError(option + " '" + path + "': cannot create files in '" + dir.string() + "': " + std::strerror(errno));
-  }
-  ::close(fd);
-  ::unlink(probe.c_str());
 }
 
 std::string frame_path(const std::string& pattern, long long i) {
@@ -81,12 +63,12 @@ std::string bundled_model(const std::string& name) {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) dirs.push_back(exe.parent_path().parent_path() / "share" / "sinew" / "models");
-  std::string looked;
+  std::vector<std::string> looked;
   for (const fs::path& d : dirs) {
     if (fs::is_regular_file(d / name, ec)) return (d / name).string();
-    looked += (looked.empty() ? "" : ", ") + d.string();
+    looked.push_back(d.string());
   }
-  throw UsageError("the bundled model '" + name + "' is not in " + looked +
+  throw UsageError("the bundled model '" + name + "' is not in " + text::join(looked) +
                    "; give MODEL.xml, or set SINEW_MODELS to the folder of sinew's models/");
 }
 

@@ -1,16 +1,14 @@
 // sinew export MODEL.xml ... -o OUT.gltf|OUT.glb|OUT.bvh: samples the pose or a clip and writes
 // it for other tools (docs/export.md).
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-
-#include <unistd.h>  // getpid
 
 #include "posing.hpp"
 #include "render_scene.hpp"
 #include "sinew/io/export.hpp"
+#include "sinew/io/file.hpp"
+#include "sinew/io/text.hpp"
 #include "sinew/io/scene.hpp"
 
 namespace sinew::cli {
@@ -34,32 +32,6 @@ Format format_of(const std::string& out) {
   if (ext == ".glb") return Format::glb;
   if (ext == ".bvh") return Format::bvh;
   throw UsageError("-o '" + out + "': write a .gltf (glTF 2.0, buffer embedded), a .glb (binary glTF) or a .bvh");
-}
-
-// The temporary file beside path that an export is written to before it is renamed.
-std::string temp_name(const std::string& path) {
-  const std::filesystem::path p(path);
-  return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(::getpid()))).string();
-}
-
-// Writes to a temporary file beside path, then renames it: a failed export leaves no partial file.
-void write_atomic(const std::string& path, const std::string& bytes) {
-  const std::string tmp = temp_name(path);
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
-  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  const int err = errno;
-  ok = (std::fclose(f) == 0) && ok;
-  if (!ok) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err != 0 ? err : EIO));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write '" + path + "': " + ec.message());
-  }
 }
 
 Result<std::string> write_format(const Recording& rec, Format format) {
@@ -98,10 +70,10 @@ int run_export_scene(const ExportArgs& a, Format format) {
     const auto& ids = scene.character_id;
     const auto it = std::find(ids.begin(), ids.end(), a.character);
     if (it == ids.end()) {
-      std::string all;
-      for (const std::string& id : ids) all += (all.empty() ? "'" : ", '") + id + "'";
+      std::vector<std::string> quoted;
+      for (const std::string& id : ids) quoted.push_back("'" + id + "'");
       throw UsageError("--character '" + a.character + "': scene '" + scene.name + "' has no such character" +
-                       did_you_mean(a.character, ids) + "; its characters are " + all);
+                       did_you_mean(a.character, ids) + "; its characters are " + text::join(quoted));
     }
     c = static_cast<int>(it - ids.begin());
   }
@@ -127,7 +99,7 @@ int run_export_scene(const ExportArgs& a, Format format) {
   }
   Result<std::string> bytes = write_format(rec, format);
   if (!bytes) throw UsageError(bytes.errors().front().message);
-  write_atomic(a.output, bytes.value());
+  if (Status st = write_file(a.output, bytes.value()); !st) throw std::runtime_error(st.errors().front().message);
   std::printf("wrote %s: character '%s' of scene '%s', %s at %g fps, %s\n", a.output.c_str(),
               scene.character_id[c].c_str(), scene.name.c_str(), count(frames, "frame").c_str(), fps,
               count(w.skeleton(c).rig().bone_count(), "bone").c_str());
@@ -160,20 +132,7 @@ int run_export(const ExportArgs& a) {
   if (end >= 0 && std::floor((end - start) * fps + 1e-9) + 1 > kMaxFrames) {
     throw UsageError("that is more than 100000 frames; lower --fps or shorten --start..--end");
   }
-  const std::filesystem::path out(a.output);
-  const std::filesystem::path dir = out.parent_path().empty() ? "." : out.parent_path();
-  if (!std::filesystem::is_directory(dir)) {
-    throw UsageError("-o '" + a.output + "': the folder '" + dir.string() + "' does not exist");
-  }
-  if (std::filesystem::is_directory(out)) throw UsageError("-o '" + a.output + "' is a folder; name a file in it");
-  // Try the temporary file now, so an unwritable place fails before any work.
-  const std::string tmp = temp_name(a.output);
-  if (std::FILE* probe = std::fopen(tmp.c_str(), "wb")) {
-    std::fclose(probe);
-    std::remove(tmp.c_str());
-  } else {
-    throw UsageError("-o '" + a.output + "': cannot write in '" + dir.string() + "': " + std::strerror(errno));
-  }
+  check_output_writable("-o", a.output);
 
   std::optional<std::string> first_time;
   if (animated) {
@@ -200,7 +159,7 @@ int run_export(const ExportArgs& a) {
   }
   Result<std::string> bytes = write_format(rec, format);
   if (!bytes) throw UsageError(bytes.errors().front().message);
-  write_atomic(a.output, bytes.value());
+  if (Status st = write_file(a.output, bytes.value()); !st) throw std::runtime_error(st.errors().front().message);
   std::printf("wrote %s: %s at %g fps, %s\n", a.output.c_str(), count(frames, "frame").c_str(), fps,
               count(sk.rig().bone_count(), "bone").c_str());
   return kExitOk;

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli.hpp"
+#include "sinew/io/file.hpp"
 #include "sinew/io/xml.hpp"
 
 namespace sinew::cli {

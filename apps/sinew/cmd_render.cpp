@@ -11,6 +11,7 @@
 #include "render_scene.hpp"
 #include "sinew/core/draw.hpp"
 #include "sinew/render/renderer.hpp"
+#include "sinew/io/file.hpp"
 #include "sinew/io/text.hpp"
 
 namespace sinew::cli {
@@ -55,27 +56,23 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
-// Frames piped to ffmpeg as raw RGB, encoded into a temporary file renamed onto the output
-// when all went well.
+// Frames piped to ffmpeg as raw RGB, encoded into the temporary file of a PendingFile that is
+// renamed onto the output when all went well.
 class Encoder {
  public:
   Encoder(const std::string& out, Output kind, int width, int height, double fps) : out_(out) {
-    const std::filesystem::path p(out);
-    tmp_ = (p.parent_path() / ("." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string())).string();
     char geometry[64];
     std::snprintf(geometry, sizeof geometry, "-s %dx%d -r %.9g", width, height, fps);
     const std::string encode = kind == Output::mp4
                                    ? "-c:v libx264 -pix_fmt yuv420p -crf 20"
                                    : "-vf 'split[a][b];[a]palettegen[p];[b][p]paletteuse'";
     const std::string cmd = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 " + std::string(geometry) +
-                            " -i - " + encode + " " + shell_quote(tmp_);
+                            " -i - " + encode + " " + shell_quote(out_.temp_path());
     pipe_ = ::popen(cmd.c_str(), "w");
     if (pipe_ == nullptr) throw std::runtime_error("cannot start ffmpeg");
   }
   ~Encoder() {
     if (pipe_ != nullptr) ::pclose(pipe_);
-    std::error_code ec;
-    std::filesystem::remove(tmp_, ec);
   }
   void add(const std::vector<std::uint8_t>& rgb) {
     if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_) != rgb.size()) throw std::runtime_error("ffmpeg stopped taking frames");
@@ -83,12 +80,12 @@ class Encoder {
   void finish() {
     const int status = ::pclose(pipe_);
     pipe_ = nullptr;
-    if (status != 0) throw std::runtime_error("ffmpeg could not write '" + out_ + "'");
-    std::filesystem::rename(tmp_, out_);
+    if (status != 0) throw std::runtime_error(out_.fail("ffmpeg failed to encode it (see its messages above)").errors().front().message);
+    if (Status st = out_.commit(); !st) throw std::runtime_error(st.errors().front().message);
   }
 
  private:
-  std::string out_, tmp_;
+  PendingFile out_;
   std::FILE* pipe_ = nullptr;
 };
 
@@ -128,7 +125,7 @@ RenderLayers parse_layers(const std::string& text) {
     else {
       const std::vector<std::string> names = {"muscles", "bones", "joints", "tendons", "grid", "shadows"};
       throw UsageError("--layers: unknown layer '" + name + "'" + did_you_mean(name, names) +
-                       "; the layers are muscles, bones, joints, tendons, grid, shadows");
+                       "; the layers are " + text::join(names));
     }
     at = comma + 1;
   }

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli.hpp"
+#include "sinew/io/file.hpp"
 #include "sinew/io/xml.hpp"
 
 namespace sinew::cli {

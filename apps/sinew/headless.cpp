@@ -1,14 +1,15 @@
 #include "headless.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 #include <png.h>
-#include <unistd.h>
+
+#include "sinew/io/file.hpp"
 
 namespace sinew::cli {
 
@@ -105,15 +106,15 @@ std::string HeadlessGl::renderer_name() const {
 }
 
 Status write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) return Diagnostic{"", {}, "cannot write '" + path + "': " + std::strerror(errno)};
+  PendingFile out(path);
+  Result<std::FILE*> f = out.open();
+  if (!f) return f.errors();
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
   volatile bool ok = png != nullptr && info != nullptr;  // volatile: it outlives a longjmp
   if (ok && setjmp(png_jmpbuf(png)) != 0) ok = false;  // libpng reports errors by longjmp
   if (ok) {
-    png_init_io(png, f);
+    png_init_io(png, f.value());
     png_set_compression_level(png, 1);  // fast: encoding dominates a frame otherwise
     png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -124,18 +125,8 @@ Status write_png(const std::string& path, int width, int height, const std::vect
     png_write_end(png, nullptr);
   }
   png_destroy_write_struct(&png, &info);
-  ok = (std::fclose(f) == 0) && ok;
-  if (!ok) {
-    std::remove(tmp.c_str());
-    return Diagnostic{"", {}, "cannot write '" + path + "': the PNG could not be written"};
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    return Diagnostic{"", {}, "cannot write '" + path + "': " + ec.message()};
-  }
-  return {};
+  if (!ok) return out.fail(std::string("the PNG could not be written: ") + std::strerror(errno != 0 ? errno : EIO), errno);
+  return out.commit();
 }
 
 }  // namespace sinew::cli

@@ -33,8 +33,8 @@ class HeadlessGl {
   int width_ = 0, height_ = 0;
 };
 
-// Writes RGB rows as a PNG file, atomically: a temporary file beside it, then a rename, so a
-// failure never leaves a partial file under the name.
+// Writes RGB rows as a PNG file, atomically (a PendingFile of sinew/io/file.hpp): a failure
+// never leaves a partial file under the name.
 Status write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
 
 }  // namespace sinew::cli

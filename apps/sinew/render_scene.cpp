@@ -6,8 +6,8 @@
 
 #include "cli.hpp"
 #include "headless.hpp"
+#include "sinew/io/file.hpp"
 #include "sinew/io/scene.hpp"
-#include "sinew/io/xml.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -70,10 +70,12 @@ void scene_draw_list(const Scene& scene, DrawList& all, DrawList& one) {
 
 bool is_scene_file(const std::string& path) {
   Result<std::string> text = read_text_file(path);
-  if (!text) return false;
+  return text && is_scene_text(text.value());
+}
+
+bool is_scene_text(std::string_view s) {
   // The first element's name, past the declaration, comments and whitespace.
-  const std::string& s = text.value();
-  for (std::size_t at = s.find('<'); at != std::string::npos; at = s.find('<', at + 1)) {
+  for (std::size_t at = s.find('<'); at != std::string_view::npos; at = s.find('<', at + 1)) {
     if (at + 1 < s.size() && (s[at + 1] == '?' || s[at + 1] == '!')) continue;
     return s.compare(at + 1, 5, "scene") == 0 &&
            (at + 6 >= s.size() || s[at + 6] == ' ' || s[at + 6] == '>' || s[at + 6] == '\t' ||

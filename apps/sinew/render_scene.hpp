@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "sinew/render/renderer.hpp"
 
@@ -11,6 +12,8 @@ namespace sinew::cli {
 // Whether the file's root element is <scene> (false for anything else, even unreadable files:
 // the skeleton path then reports them).
 bool is_scene_file(const std::string& path);
+// Whether an XML text's first element is <scene>.
+bool is_scene_text(std::string_view text);
 
 struct SceneRenderArgs {
   std::string scene, output;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sinew/io/file.hpp"
 #include "sinew/io/text.hpp"
 #include "sinew/io/xml.hpp"
 #include "sinew/io/xml_write.hpp"
@@ -467,7 +468,7 @@ Status Session::save_recording(const std::string& path, const std::string& name)
   if (recorder.active()) {
     if (Result<std::shared_ptr<const Clip>> check = compile_clip(desc, rig()); !check) return check.errors();
   }
-  if (Status st = write_text_file(path, write_clip_xml(desc)); !st) return st;  // still recording
+  if (Status st = write_file(path, write_clip_xml(desc)); !st) return st;  // still recording
   recorder.stop();
   pending_take_.reset();
   notice_.clear();

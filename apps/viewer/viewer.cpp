@@ -23,6 +23,7 @@
 #include "headless.hpp"
 #include "session.hpp"
 #include "sinew/render/renderer.hpp"
+#include "sinew/io/file.hpp"
 #include "sinew/io/xml.hpp"
 
 namespace sinew::viewer {

@@ -17,4 +17,4 @@ set_target_properties(sinew_scene PROPERTIES EXPORT_NAME scene)
 target_link_libraries(sinew_scene PUBLIC sinew_physics sinew_io PRIVATE pugixml::pugixml)
 
 # Sources added by the io cleanup (file.cpp and the like).
-# target_sources(sinew_io PRIVATE ...)
+target_sources(sinew_io PRIVATE file.cpp line_index.cpp)

@@ -12,18 +12,13 @@
 #include <glm/geometric.hpp>
 #include <pugixml.hpp>
 
+#include "sinew/io/file.hpp"
 #include "sinew/io/text.hpp"
 #include "sinew/io/xml.hpp"
 #include "xml_source.hpp"
 
 namespace sinew {
 namespace {
-
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
 
 // Diagnostics keyed by the scene position they belong to, sorted into file order at the end.
 struct Errors {
@@ -49,7 +44,7 @@ class Reader : public detail::XmlSource {
   Reader(std::string_view text, Errors& errors) : XmlSource(text), errors_(errors) {}
 
   pugi::xml_node parse() {
-    if (const std::optional<std::size_t> bad = text::invalid_utf8(buffer_)) {
+    if (const std::optional<std::size_t> bad = detail::invalid_utf8(buffer_)) {
       errors_.add(lines_.at(*bad), "the file is not UTF-8; save it as UTF-8");
       return {};
     }
@@ -87,7 +82,7 @@ class Element {
       const auto k = std::find(known_.begin(), known_.end(), std::string(a.name()));
       if (k == known_.end()) {
         r.errors().add(r.loc(a), "unknown attribute '" + std::string(a.name()) + "' on <" + node.name() +
-                                     ">" + did_you_mean(a.name(), known_) + "; it takes " + join(known_));
+                                     ">" + did_you_mean(a.name(), known_) + "; it takes " + text::join(known_));
       } else if (seen[k - known_.begin()]) {
         r.errors().add(r.loc(a), "attribute '" + std::string(a.name()) + "' is given twice on <" +
                                      node.name() + ">");
@@ -205,7 +200,7 @@ class Element {
     for (std::size_t k = 0; k < names.size(); ++k) {
       if (names[k] == a.value()) return static_cast<int>(k);
     }
-    error(r_.value_loc(a), std::string(name) + "=\"" + a.value() + "\" is not one of " + join(names) +
+    error(r_.value_loc(a), std::string(name) + "=\"" + a.value() + "\" is not one of " + text::join(names) +
                                did_you_mean(a.value(), names));
     return def;
   }
@@ -490,7 +485,7 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
       set.ground_friction = e.number("friction", set.ground_friction, 0.0, 1e3);
     } else if (std::find(kTags.begin(), kTags.end(), tag) == kTags.end()) {
       top.error(r.loc(n), "unknown element <" + tag + "> in <scene>" + did_you_mean(tag, kTags) +
-                              "; it takes " + join(kTags));
+                              "; it takes " + text::join(kTags));
     }
   }
 

@@ -1,12 +1,9 @@
 #include "sinew/io/xml.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <initializer_list>
 
 #include <pugixml.hpp>
@@ -14,12 +11,11 @@
 #include "xml_source.hpp"
 
 #include "sinew/core/skeleton.hpp"
+#include "sinew/io/file.hpp"
 #include "sinew/io/text.hpp"
 
 namespace sinew {
 namespace {
-
-constexpr std::size_t kMaxFileBytes = std::size_t{64} << 20;  // larger inputs are refused
 
 // What a malformed document most likely needs, by pugixml's status.
 std::string xml_hint(pugi::xml_parse_status status) {
@@ -60,7 +56,7 @@ class Document : public detail::XmlSource {
  public:
   Document(std::string_view text, std::string source, Diagnostics& errors)
       : XmlSource(text), source_(std::move(source)), errors_(errors) {
-    if (const std::optional<std::size_t> bad = text::invalid_utf8(text)) {
+    if (const std::optional<std::size_t> bad = detail::invalid_utf8(text)) {
       char buf[16];
       std::snprintf(buf, sizeof buf, "0x%02X", static_cast<unsigned char>(text[*bad]));
       error(lines_.at(*bad), std::string("byte ") + buf +
@@ -130,12 +126,6 @@ class Document : public detail::XmlSource {
   bool parsed_ = false;
 };
 
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 // Whether an ID is one printable word: no spaces or control characters (C0, DEL, C1).
 bool plain_id(const char* s) {
   for (; *s != '\0'; ++s) {
@@ -164,7 +154,7 @@ class Element {
         // A near miss ("prent") is probably the attribute meant, so its value counts as missing.
         typo_ |= !hint.empty();
         doc_.error(doc_.loc(a), "unknown attribute '" + name + "' on <" + tag + ">" + hint +
-                                    "; it takes " + join(known_));
+                                    "; it takes " + text::join(known_));
       } else if (seen[k - known_.begin()]) {
         doc_.error(doc_.loc(a), "attribute '" + name + "' is given twice on <" + tag + ">");
       } else {
@@ -195,7 +185,7 @@ class Element {
       out.loc = doc_.value_loc(a);
       if (out.value.empty()) {
         doc_.error(out.loc, std::string(name) + " must not be empty");
-      } else if (text::invalid_utf8(out.value)) {
+      } else if (detail::invalid_utf8(out.value)) {
         doc_.error(out.loc, std::string(name) + " holds a character reference that is not a Unicode character");
       } else if (!plain_id(a.value())) {
         doc_.error(out.loc, std::string(name) + "=\"" + out.value +
@@ -212,7 +202,7 @@ class Element {
     if (pugi::xml_attribute a = attr(name, false, "")) {
       out.value = a.value();
       out.loc = doc_.value_loc(a);
-      if (text::invalid_utf8(out.value)) {
+      if (detail::invalid_utf8(out.value)) {
         doc_.error(out.loc, std::string(name) + " holds a character reference that is not a Unicode character");
       }
     }
@@ -267,7 +257,7 @@ class Element {
       }
       names.emplace_back(text);
     }
-    doc_.error(out.loc, std::string(name) + "=\"" + a.value() + "\" is not one of " + join(names) +
+    doc_.error(out.loc, std::string(name) + "=\"" + a.value() + "\" is not one of " + text::join(names) +
                             did_you_mean(a.value(), names));
   }
 
@@ -290,7 +280,7 @@ class Element {
       if (std::find(names.begin(), names.end(), tag) == names.end()) {
         doc_.error(doc_.loc(c), "unknown element <" + tag + "> in <" + node_.name() + ">" +
                                     (names.empty() ? "; it takes no child elements"
-                                                   : did_you_mean(tag, names) + "; it takes " + join(names)));
+                                                   : did_you_mean(tag, names) + "; it takes " + text::join(names)));
         continue;
       }
       f(c, tag);
@@ -313,35 +303,6 @@ void read_version(Document& doc, Element& e) {
     }
   }
 }
-
-}  // namespace
-
-Result<std::string> read_text_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    return Diagnostic{"", {}, "'" + path + "' is a directory, not a file"};
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Diagnostic{"", {}, "cannot open '" + path + "': " + std::strerror(errno)};
-  // Read in chunks up to the cap: devices and pipes have no size to ask for.
-  std::string text;
-  char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes) {
-      return Diagnostic{path, {1, 1}, "the file is larger than 64 MiB; sinew reads smaller files"};
-    }
-  }
-  if (in.bad()) return Diagnostic{"", {}, "cannot read '" + path + "': " + std::strerror(errno)};
-  if (text.empty()) return Diagnostic{path, {1, 1}, "the file is empty; expected an XML document"};
-  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
-    return Diagnostic{path, text::LineIndex(text).at(nul),
-                      "the file contains NUL bytes; it is not a UTF-8 XML text file (binary, or UTF-16?)"};
-  }
-  return text;
-}
-
-namespace {
 
 SkeletonDesc read_skeleton_body(Document& doc, pugi::xml_node root, const std::string& source) {
   SkeletonDesc desc;
@@ -448,6 +409,16 @@ Result<Out> merge(Diagnostics reading, Result<Out> checked) {
   return sorted(std::move(reading));
 }
 
+// The clip reader's half of read_skeleton_xml(), for compile_clip_xml() and parse_clip_xml().
+std::optional<ClipDesc> read_clip_xml(std::string_view text, const std::string& source,
+                                      Diagnostics& errors) {
+  Document doc(text, source, errors);
+  if (!doc.parsed()) return std::nullopt;
+  pugi::xml_node root = doc.root("animation");
+  if (!root) return std::nullopt;
+  return read_clip_body(doc, root, source);
+}
+
 }  // namespace
 
 std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::string& source,
@@ -459,14 +430,6 @@ std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::
   return read_skeleton_body(doc, root, source);
 }
 
-std::optional<ClipDesc> read_clip_xml(std::string_view text, const std::string& source,
-                                      Diagnostics& errors) {
-  Document doc(text, source, errors);
-  if (!doc.parsed()) return std::nullopt;
-  pugi::xml_node root = doc.root("animation");
-  if (!root) return std::nullopt;
-  return read_clip_body(doc, root, source);
-}
 
 Result<CheckedXml> check_xml(std::string_view text, const std::string& source, const Rig* rig) {
   Diagnostics errors;
@@ -519,11 +482,6 @@ Result<std::shared_ptr<const Clip>> compile_clip_xml(std::string_view text, cons
                                                      const Rig& rig) {
   return read_then<ClipDesc, std::shared_ptr<const Clip>>(
       read_clip_xml, text, source, [&rig](const ClipDesc& d) { return compile_clip(d, rig); });
-}
-
-Result<SkeletonDesc> parse_skeleton_xml(std::string_view text, const std::string& source) {
-  return read_then<SkeletonDesc, SkeletonDesc>(read_skeleton_xml, text, source,
-                                               [](SkeletonDesc& d) -> Result<SkeletonDesc> { return std::move(d); });
 }
 
 Result<ClipDesc> parse_clip_xml(std::string_view text, const std::string& source) {

@@ -9,7 +9,7 @@
 #include <pugixml.hpp>
 
 #include "sinew/core/diagnostics.hpp"
-#include "sinew/io/text.hpp"
+#include "line_index.hpp"
 
 namespace sinew::detail {
 
@@ -43,7 +43,7 @@ class XmlSource {
   explicit XmlSource(std::string_view text) : buffer_(text), lines_(text) {}
 
   std::string buffer_;      // parsed in place: names and values keep their offsets
-  text::LineIndex lines_;   // over the caller's unmodified text
+  detail::LineIndex lines_;   // over the caller's unmodified text
 };
 
 }  // namespace sinew::detail

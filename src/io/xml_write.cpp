@@ -1,14 +1,9 @@
 #include "sinew/io/xml_write.hpp"
 
-#include <cerrno>
 #include <charconv>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <sstream>
 
 #include <pugixml.hpp>
-#include <unistd.h>
 
 namespace sinew {
 namespace {
@@ -99,24 +94,6 @@ std::string write_clip_xml(const ClipDesc& d) {
     }
   }
   return to_text(doc);
-}
-
-Status write_text_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  const auto fail = [&](const std::string& why) {
-    std::remove(tmp.c_str());
-    return Status(Diagnostic{"", {}, "cannot write '" + path + "': " + why});
-  };
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) return fail(std::strerror(errno));
-  const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const int saved = errno;
-  const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
-  if (std::fclose(f) != 0 || !wrote || !flushed) return fail(std::strerror(wrote ? errno : saved));
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return fail(ec.message());
-  return {};
 }
 
 }  // namespace sinew

@@ -38,9 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         "<animation name=\"c\"><track muscle=\"m\"><key time=\"0\" value=\"1\"/></track></animation>";
     (void)sinew::check_xml(kClip, "clip.xml", checked->rig.get());
   }
-  sinew::Diagnostics clip_errors;
-  if (std::optional<sinew::ClipDesc> clip = sinew::read_clip_xml(text, "fuzz.xml", clip_errors)) {
-    (void)sinew::check_clip(*clip);
-  }
+  // A clip alone, read and checked (check_xml above reads and checks it too, in the same parse).
+  (void)sinew::parse_clip_xml(text, "fuzz.xml");
   return 0;
 }

@@ -39,15 +39,11 @@ TEST(ParseNumbers, FourForAnAxisAngle) {
   EXPECT_FALSE(parse_numbers("0,1,0", v));
 }
 
-TEST(LineIndex, LinesAndUtf8Columns) {
-  const std::string text = "ab\ncd\n\xc3\xa9x";  // third line: e-acute (2 bytes), then x
-  LineIndex idx(text);
-  EXPECT_EQ(idx.at(0).line, 1);
-  EXPECT_EQ(idx.at(1).column, 2);
-  EXPECT_EQ(idx.at(3).line, 2);
-  EXPECT_EQ(idx.at(3).column, 1);
-  EXPECT_EQ(idx.at(8).line, 3);
-  EXPECT_EQ(idx.at(8).column, 2);  // 'x' is the second character
+TEST(Join, ListsForMessages) {
+  EXPECT_EQ(join({}), "");
+  EXPECT_EQ(join({"a"}), "a");
+  EXPECT_EQ(join({"a", "b", "c"}), "a, b, c");
+  EXPECT_EQ(join({"x", "y"}, " | "), "x | y");
 }
 
 }  // namespace

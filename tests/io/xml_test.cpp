@@ -205,6 +205,14 @@ TEST(XmlErrors, ColumnsPointAtTheValue) {
   EXPECT_EQ(e[0].loc.column, 30);  // the first character inside end="..."
 }
 
+TEST(XmlErrors, ColumnsCountCharactersNotBytes) {
+  // The id's e-acute is two bytes and one column: the value starts where it does after "b".
+  const Diagnostics e = test::errors_of(skeleton("<bone id=\"\xc3\xa9\" parent=\"a\" end=\"0 x 0\"/>"));
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].loc.line, 3);
+  EXPECT_EQ(e[0].loc.column, 30);
+}
+
 TEST(XmlErrors, ReportsEveryErrorNotOnlyTheFirst) {
   const Diagnostics parse = test::errors_of(skeleton(
       "<bone id=\"b\" parent=\"a\" end=\"0 x 0\"/>\n<bone id=\"c\" prent=\"a\" end=\"0 3 0\"/>\n<muscel/>"));

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sinew/io/file.hpp"
 #include "sinew/io/xml.hpp"
 #include "test_util.hpp"
 
@@ -19,6 +20,14 @@ std::string read_file(const std::string& path) {
   Result<std::string> text = read_text_file(path);
   EXPECT_TRUE(text) << path;
   return text ? text.value() : std::string();
+}
+
+// The description read_skeleton_xml() fills in, or its reading errors.
+Result<SkeletonDesc> read_desc(const std::string& text, const std::string& source) {
+  Diagnostics errors;
+  std::optional<SkeletonDesc> desc = read_skeleton_xml(text, source, errors);
+  if (!errors.empty()) return errors;
+  return std::move(*desc);
 }
 
 // Exact equality of values (not source positions).
@@ -76,10 +85,10 @@ void expect_same(const ClipDesc& a, const ClipDesc& b) {
 
 TEST(XmlWrite, EveryBundledSkeletonRoundTrips) {
   for (const std::string& path : test::bundled_models()) {
-    Result<SkeletonDesc> a = parse_skeleton_xml(read_file(path), path);
+    Result<SkeletonDesc> a = read_desc(read_file(path), path);
     ASSERT_TRUE(a) << path;
     const std::string xml = write_skeleton_xml(a.value());
-    Result<SkeletonDesc> b = parse_skeleton_xml(xml, "written.xml");
+    Result<SkeletonDesc> b = read_desc(xml, "written.xml");
     ASSERT_TRUE(b) << format(b.errors().front()) << "\n" << xml;
     expect_same(a.value(), b.value());
     EXPECT_EQ(write_skeleton_xml(b.value()), xml);  // a fixed point
@@ -130,7 +139,7 @@ TEST(XmlWrite, AwkwardValuesComeBackExactly) {
   m.action.value = MuscleAction::extend;
   m.radius.value = 0.07000000000000001;
   s.muscles = {m};
-  Result<SkeletonDesc> back = parse_skeleton_xml(write_skeleton_xml(s), "odd.xml");
+  Result<SkeletonDesc> back = read_desc(write_skeleton_xml(s), "odd.xml");
   ASSERT_TRUE(back) << format(back.errors().front());
   expect_same(s, back.value());
 
@@ -151,22 +160,6 @@ TEST(XmlWrite, AwkwardValuesComeBackExactly) {
   Result<ClipDesc> cb = parse_clip_xml(write_clip_xml(c), "odd.xml");
   ASSERT_TRUE(cb) << format(cb.errors().front());
   expect_same(c, cb.value());
-}
-
-TEST(XmlWrite, FilesAreReplacedWholeOrNotAtAll) {
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "sinew_write_test";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / "clip.xml").string();
-  ASSERT_TRUE(write_text_file(path, "first"));
-  ASSERT_TRUE(write_text_file(path, "second, longer"));
-  EXPECT_EQ(read_file(path), "second, longer");
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);  // no temporary left
-  const Status bad = write_text_file((dir / "no" / "such.xml").string(), "x");
-  ASSERT_FALSE(bad);
-  EXPECT_NE(bad.errors().front().message.find("cannot write '"), std::string::npos);
-  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "sinew/io/file.hpp"
 #include "sinew/io/xml.hpp"
 #include "test_util.hpp"
 

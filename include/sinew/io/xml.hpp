@@ -15,20 +15,13 @@
 
 namespace sinew {
 
-// The whole content of a file; a missing, unreadable, empty, binary or huge (> 64 MiB) file is
-// an error naming it.
-Result<std::string> read_text_file(const std::string& path);
-
 // Reads a <skeleton> document into a description. Errors go to errors, and elements with errors
 // are marked broken, so compile() can still find the others. nullopt when the document cannot be
 // read at all (not UTF-8, malformed XML, another root element).
 std::optional<SkeletonDesc> read_skeleton_xml(std::string_view text, const std::string& source,
                                               Diagnostics& errors);
-std::optional<ClipDesc> read_clip_xml(std::string_view text, const std::string& source,
-                                      Diagnostics& errors);
 
-// The description alone, or every reading error.
-Result<SkeletonDesc> parse_skeleton_xml(std::string_view text, const std::string& source);
+// A clip's description alone, or every reading error.
 Result<ClipDesc> parse_clip_xml(std::string_view text, const std::string& source);
 
 // Reads and compiles a skeleton: every reading and compiling error, in file order.

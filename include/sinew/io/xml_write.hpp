@@ -16,8 +16,4 @@ std::string write_skeleton_xml(const SkeletonDesc& desc);
 // An <animation> document of desc.
 std::string write_clip_xml(const ClipDesc& desc);
 
-// Writes text to path atomically: a temporary file beside it, flushed, then renamed over path,
-// so a failure never leaves a partial file under the name. The error names path and the cause.
-Status write_text_file(const std::string& path, const std::string& text);
-
 }  // namespace sinew
