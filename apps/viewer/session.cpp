@@ -88,23 +88,75 @@ ClipDesc Recorder::take(const Rig& rig, const std::string& name) const {
 
 namespace {
 
+using Action = ScriptStep::Action;
+
 struct ActionSpec {
   const char* name;
+  Action action;
   int min_args, max_args;
+  const char* example;  // a whole step, for messages
 };
 constexpr ActionSpec kActions[] = {
-    {"contract", 1, 2}, {"release", 1, 1}, {"relax", 0, 0},  {"select", 1, 1},     {"click", 2, 2},
-    {"play", 0, 0},     {"pause", 0, 0},   {"seek", 1, 1},   {"speed", 1, 1},      {"loop", 1, 1},
-    {"record", 0, 0},   {"save", 1, 1},    {"screenshot", 1, 1}, {"quit", 0, 0},
-    {"physics", 1, 1},  {"tone", 1, 1},    {"throw", 2, 2}};
+    {"contract", Action::contract, 1, 2, "10 contract biceps 0.5"},
+    {"release", Action::release, 1, 1, "10 release biceps"},
+    {"relax", Action::relax, 0, 0, "10 relax"},
+    {"select", Action::select, 1, 1, "10 select biceps"},
+    {"click", Action::click, 2, 2, "10 click 640 360"},
+    {"play", Action::play, 0, 0, "10 play"},
+    {"pause", Action::pause, 0, 0, "10 pause"},
+    {"seek", Action::seek, 1, 1, "10 seek 1.5"},
+    {"speed", Action::speed, 1, 1, "10 speed 0.5"},
+    {"loop", Action::loop, 1, 1, "10 loop on"},
+    {"record", Action::record, 0, 0, "10 record"},
+    {"save", Action::save, 1, 1, "10 save take.xml"},
+    {"screenshot", Action::screenshot, 1, 1, "10 screenshot shot.png"},
+    {"quit", Action::quit, 0, 0, "10 quit"},
+    {"physics", Action::physics, 1, 1, "10 physics on"},
+    {"tone", Action::tone, 1, 1, "10 tone 0.2"},
+    {"throw", Action::throw_ball, 2, 2, "10 throw 640 360"}};
+
+const ActionSpec& spec_of(Action a) {
+  for (const ActionSpec& s : kActions) {
+    if (s.action == a) return s;
+  }
+  SINEW_ASSERT(false);
+  return kActions[0];
+}
+
+// What a numeric argument holds and the range it must lie in.
+struct NumberSpec {
+  const char* what;  // "a command in [0, 1]"
+  double lo, hi;
+};
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr NumberSpec kCommand{"a command in [0, 1]", 0.0, 1.0};
+constexpr NumberSpec kPlayTime{"a play time in seconds", -kInf, kInf};
+constexpr NumberSpec kSpeed{"a play speed in [0.05, 8]", 0.05, 8.0};
+constexpr NumberSpec kTone{"a tone in [0, 1]", 0.0, 1.0};
+constexpr NumberSpec kPixel{"a pixel's X Y from the window's top left", -kInf, kInf};
+
+bool in_range(double v, const NumberSpec& n) { return v >= n.lo && v <= n.hi; }
+
+// "contract takes a command in [0, 1], not 2", as parse_script() and Session::apply() say it.
+std::string out_of_range(Action a, const NumberSpec& n, const std::string& given) {
+  return std::string(spec_of(a).name) + " takes " + n.what + ", not " + given;
+}
+
+std::vector<std::string> action_names() {
+  std::vector<std::string> names;
+  for (const ActionSpec& a : kActions) names.emplace_back(a.name);
+  return names;
+}
 
 }  // namespace
+
+const char* script_action_name(ScriptStep::Action action) { return spec_of(action).name; }
 
 Result<std::vector<ScriptStep>> parse_script(std::string_view text, const std::string& source) {
   std::vector<ScriptStep> steps;
   Diagnostics errors;
-  std::vector<std::string> names;
-  for (const ActionSpec& a : kActions) names.emplace_back(a.name);
+  const std::vector<std::string> names = action_names();
+  const std::string all = text::join(names);
   int line_no = 0;
   std::size_t at = 0;
   while (at <= text.size()) {
@@ -125,6 +177,7 @@ Result<std::vector<ScriptStep>> parse_script(std::string_view text, const std::s
     }
     at = nl + 1;
     if (words.empty()) continue;
+    const std::size_t errors_before = errors.size();
     const auto error = [&](int col, const std::string& message) {
       errors.push_back({source, {line_no, col}, message});
     };
@@ -134,50 +187,77 @@ Result<std::vector<ScriptStep>> parse_script(std::string_view text, const std::s
       continue;
     }
     if (words.size() < 2) {
-      error(words[0].second, "frame " + words[0].first + " has no action; the actions are contract, release, relax, "
-                             "select, click, play, pause, seek, speed, loop, record, save, physics, tone, throw, "
-                             "screenshot, quit");
+      error(words[0].second, "frame " + words[0].first + " has no action; the actions are " + all);
       continue;
     }
-    const std::string& action = words[1].first;
+    const std::string& word = words[1].first;
     const ActionSpec* spec = nullptr;
     for (const ActionSpec& a : kActions) {
-      if (action == a.name) spec = &a;
+      if (word == a.name) spec = &a;
     }
     if (spec == nullptr) {
-      error(words[1].second, "unknown action '" + action + "'" + did_you_mean(action, names) +
-                                 "; the actions are contract, release, relax, select, click, play, pause, "
-                                 "seek, speed, loop, record, save, physics, tone, throw, screenshot, quit");
+      error(words[1].second, "unknown action '" + word + "'" + did_you_mean(word, names) + "; the actions are " + all);
       continue;
     }
     const int nargs = static_cast<int>(words.size()) - 2;
     if (nargs < spec->min_args || nargs > spec->max_args) {
-      error(words[1].second, "'" + action + "' takes " +
+      error(words[1].second, "'" + word + "' takes " +
                                  (spec->min_args == spec->max_args ? std::to_string(spec->min_args)
                                                                    : std::to_string(spec->min_args) + " or " +
                                                                          std::to_string(spec->max_args)) +
-                                 " argument" + (spec->max_args == 1 ? "" : "s") + ", not " + std::to_string(nargs));
+                                 " argument" + (spec->max_args == 1 ? "" : "s") + ", not " + std::to_string(nargs) +
+                                 "; write it as '" + spec->example + "'");
       continue;
     }
     ScriptStep step;
     step.frame = static_cast<long long>(*frame);
-    step.action = action;
+    step.action = spec->action;
     step.loc = {line_no, words[1].second};
-    bool good = true;
-    for (std::size_t w = 2; w < words.size(); ++w) {
-      step.args.push_back(words[w].first);
-      const bool numeric = (action == "contract" && w == 3) || action == "seek" || action == "speed" ||
-                           action == "click" || action == "tone" || action == "throw";
-      if (numeric && !text::parse_number(words[w].first)) {
-        error(words[w].second, "'" + words[w].first + "' is not a number");
-        good = false;
+    // The typed arguments: each number read once here, never a silent 0 later.
+    const auto word_at = [&](int i) -> const std::pair<std::string, int>& { return words[static_cast<std::size_t>(i) + 2]; };
+    const auto number = [&](int i, const NumberSpec& n) {
+      const auto& [w, col] = word_at(i);
+      const std::optional<double> v = text::parse_number(w);
+      if (!v) {
+        error(col, "'" + w + "' is not a number; " + word + " takes " + n.what + ", as '" + spec->example + "'");
+        return 0.0;
       }
+      if (!in_range(*v, n)) error(col, out_of_range(spec->action, n, w));
+      return *v;
+    };
+    const auto on_off = [&](int i) {
+      const auto& [w, col] = word_at(i);
+      if (w != "on" && w != "off") error(col, word + " takes on or off, not '" + w + "'");
+      return w == "on";
+    };
+    switch (spec->action) {
+      case Action::contract:
+        step.muscle = word_at(0).first;
+        step.value = nargs > 1 ? number(1, kCommand) : 1.0;
+        break;
+      case Action::release:
+      case Action::select:
+        step.muscle = word_at(0).first;
+        break;
+      case Action::seek: step.value = number(0, kPlayTime); break;
+      case Action::speed: step.value = number(0, kSpeed); break;
+      case Action::tone: step.value = number(0, kTone); break;
+      case Action::loop:
+      case Action::physics: step.on = on_off(0); break;
+      case Action::click:
+      case Action::throw_ball:
+        step.x = number(0, kPixel);
+        step.y = number(1, kPixel);
+        break;
+      case Action::save:
+      case Action::screenshot: step.file = word_at(0).first; break;
+      case Action::relax:
+      case Action::play:
+      case Action::pause:
+      case Action::record:
+      case Action::quit: break;
     }
-    if ((action == "loop" || action == "physics") && step.args[0] != "on" && step.args[0] != "off") {
-      error(words[2].second, action + " takes on or off, not '" + step.args[0] + "'");
-      good = false;
-    }
-    if (good) steps.push_back(std::move(step));
+    if (errors.size() == errors_before) steps.push_back(std::move(step));
   }
   if (!errors.empty()) return errors;
   std::stable_sort(steps.begin(), steps.end(), [](const ScriptStep& a, const ScriptStep& b) { return a.frame < b.frame; });
@@ -476,49 +556,55 @@ Status Session::save_recording(const std::string& path, const std::string& name)
 }
 
 Status Session::apply(const ScriptStep& step) {
-  const auto muscle = [&](const std::string& id, int& m) -> Status {
-    m = rig().muscle_index.find(id);
+  const auto muscle = [&](int& m) -> Status {
+    m = rig().muscle_index.find(step.muscle);
     if (m >= 0) return {};
-    return Diagnostic{"", step.loc, "unknown muscle '" + id + "'" + did_you_mean(id, rig().muscle_id)};
+    return Diagnostic{"", step.loc, "unknown muscle '" + step.muscle + "'" + did_you_mean(step.muscle, rig().muscle_id)};
   };
-  const auto num = [&](std::size_t i) { return text::parse_number(step.args[i]).value_or(0.0); };
+  // Steps built in code skip parse_script()'s checks: the ranges are checked again here.
+  const auto range = [&](const NumberSpec& n) -> Status {
+    if (in_range(step.value, n)) return {};
+    return Diagnostic{"", step.loc, out_of_range(step.action, n, format_number(step.value))};
+  };
   int m = -1;
-  const std::string& a = step.action;
-  if (a == "contract") {
-    if (Status st = muscle(step.args[0], m); !st) return st;
-    const double c = step.args.size() > 1 ? num(1) : 1.0;
-    if (!(c >= 0 && c <= 1)) return Diagnostic{"", step.loc, "contract takes a command in [0, 1], not " + step.args[1]};
-    set_command(m, c);
-  } else if (a == "release") {
-    if (Status st = muscle(step.args[0], m); !st) return st;
-    release(m);
-  } else if (a == "select") {
-    if (Status st = muscle(step.args[0], m); !st) return st;
-    selected = m;
-  } else if (a == "relax") {
-    relax_all();
-  } else if (a == "play" || a == "pause") {
-    playing = a == "play";
-  } else if (a == "seek") {
-    seek(num(0));
-  } else if (a == "speed") {
-    if (!(num(0) >= 0.05 && num(0) <= 8)) return Diagnostic{"", step.loc, "speed takes a value in [0.05, 8], not " + step.args[0]};
-    speed = num(0);
-  } else if (a == "loop") {
-    loop = step.args[0] == "on";
-  } else if (a == "record") {
-    start_recording();
-  } else if (a == "physics") {
-    return set_physics(step.args[0] == "on");
-  } else if (a == "tone") {
-    if (!(num(0) >= 0 && num(0) <= 1)) return Diagnostic{"", step.loc, "tone takes a value in [0, 1], not " + step.args[0]};
-    return set_tone(num(0));
-  } else if (a == "save") {
-    return save_recording(step.args[0]);
-  } else {
-    return Diagnostic{"", step.loc, "'" + a + "' needs the window"};
+  switch (step.action) {
+    case Action::contract:
+      if (Status st = muscle(m); !st) return st;
+      if (Status st = range(kCommand); !st) return st;
+      set_command(m, step.value);
+      return {};
+    case Action::release:
+      if (Status st = muscle(m); !st) return st;
+      release(m);
+      return {};
+    case Action::select:
+      if (Status st = muscle(m); !st) return st;
+      selected = m;
+      return {};
+    case Action::relax: relax_all(); return {};
+    case Action::play:
+    case Action::pause: playing = step.action == Action::play; return {};
+    case Action::seek:
+      if (Status st = range(kPlayTime); !st) return st;
+      seek(step.value);
+      return {};
+    case Action::speed:
+      if (Status st = range(kSpeed); !st) return st;
+      speed = step.value;
+      return {};
+    case Action::loop: loop = step.on; return {};
+    case Action::record: start_recording(); return {};
+    case Action::physics: return set_physics(step.on);
+    case Action::tone:
+      if (Status st = range(kTone); !st) return st;
+      return set_tone(step.value);
+    case Action::save: return save_recording(step.file);
+    case Action::click:
+    case Action::throw_ball:
+    case Action::screenshot:
+    case Action::quit: break;
   }
-  return {};
+  return Diagnostic{"", step.loc, "'" + std::string(script_action_name(step.action)) + "' needs the window"};
 }
 
 }  // namespace sinew::viewer

@@ -52,13 +52,28 @@ class Recorder {
   std::vector<double> commands_;  // (frames x muscles)
 };
 
-// One line of a viewer script: at frame N (counting from 0), do an action.
+// One line of a viewer script, read into its action and typed arguments (as scene events are):
+// at frame N (counting from 0), do the action. parse_script() checks every value; steps made in
+// code are checked again by Session::apply().
 struct ScriptStep {
+  enum class Action {
+    contract, release, relax, select, click, play, pause, seek, speed, loop, record, save,
+    screenshot, quit, physics, tone, throw_ball,
+  };
   long long frame = 0;
-  std::string action;             // one of kScriptActions
-  std::vector<std::string> args;
-  SourceLoc loc;                  // of the action word
+  Action action = Action::play;
+  std::string muscle;       // contract, release, select: the muscle's ID
+  std::string file;         // save, screenshot: where to write
+  double value = 0.0;       // contract: command in [0, 1] (default 1); seek: play time, s;
+                            // speed: play s per s, in [0.05, 8]; tone: in [0, 1]
+  double x = 0.0, y = 0.0;  // click, throw: window pixel, from the top left
+  bool on = false;          // loop, physics
+  SourceLoc loc;            // of the action word
 };
+
+// The word a script writes for action ("throw" for throw_ball).
+const char* script_action_name(ScriptStep::Action action);
+
 inline constexpr const char* kScriptHelp =
     "Viewer script: one step a line, FRAME ACTION [ARGS], frames counted from 0, '#' comments.\n"
     "  contract MUSCLE [C]  hold a muscle at command C (default 1) over any clip\n"
@@ -69,9 +84,12 @@ inline constexpr const char* kScriptHelp =
     "  record               start recording             save FILE.xml   stop and save the recording\n"
     "  physics on|off       ragdoll physics             tone T      1 alive .. 0 limp, fades in 0.5 s\n"
     "  throw X Y            a ball from the eye through pixel X Y\n"
-    "  screenshot FILE.png  save the window's picture   quit        close the viewer";
+    "  screenshot FILE.png  save the window's picture   quit        close the viewer\n"
+    "Every step is checked before the window opens: a mistake is an error at its line and column.";
 
-// Parses a script; every mistake is reported with its line and column.
+// Reads a script into typed steps, ordered by frame (ties in file order); every mistake (a bad
+// frame, an unknown action, a missing or extra argument, a value that is not a number or out
+// of its range) is reported at its line and column, with how to write it.
 Result<std::vector<ScriptStep>> parse_script(std::string_view text, const std::string& source);
 
 class Session {
@@ -144,8 +162,8 @@ class Session {
   int grabbed() const { return grab_bone_; }
   Vec3 grab_point() const;  // world point of the grabbed bone held by the spring
 
-  // Runs a session-level script step (everything but click, screenshot and quit, which need the
-  // window): false with an error when its muscle is unknown or its value is out of range.
+  // Runs a session-level script step (everything but click, throw, screenshot and quit, which
+  // need the window): an error at the step when its muscle is unknown or its value out of range.
   Status apply(const ScriptStep& step);
 
  private:

@@ -520,21 +520,21 @@ int run_viewer(const ViewerOptions& o) {
       bool quit = false;
       for (; next < script.size() && script[next].frame <= frame; ++next) {
         const ScriptStep& st = script[next];
-        if (st.action == "click") {
-          app.click(std::atof(st.args[0].c_str()), std::atof(st.args[1].c_str()));
+        if (st.action == ScriptStep::Action::click) {
+          app.click(st.x, st.y);
           const int m = app.session->selected;
-          std::fprintf(stderr, "sinew view: frame %lld: click %s %s selects %s\n", frame, st.args[0].c_str(),
-                       st.args[1].c_str(), m >= 0 ? app.session->rig().muscle_id[m].c_str() : "nothing");
-        } else if (st.action == "throw") {
-          app.throw_ball(std::atof(st.args[0].c_str()), std::atof(st.args[1].c_str()));
+          std::fprintf(stderr, "sinew view: frame %lld: click %g %g selects %s\n", frame, st.x, st.y,
+                       m >= 0 ? app.session->rig().muscle_id[m].c_str() : "nothing");
+        } else if (st.action == ScriptStep::Action::throw_ball) {
+          app.throw_ball(st.x, st.y);
           if (!app.message.empty()) {
             std::fprintf(stderr, "%s:%d:%d: error: %s\n", o.script.c_str(), st.loc.line, st.loc.column, app.message.c_str());
             status = 2;
             quit = true;
           }
-        } else if (st.action == "screenshot") {
-          shots.push_back(st.args[0]);
-        } else if (st.action == "quit") {
+        } else if (st.action == ScriptStep::Action::screenshot) {
+          shots.push_back(st.file);
+        } else if (st.action == ScriptStep::Action::quit) {
           quit = true;
         } else if (Status r = app.session->apply(st); !r) {
           Diagnostic d = r.errors().front();

@@ -359,12 +359,42 @@ TEST(ViewerScript, ParsesStepsInFrameOrder) {
       "30 quit\n", "s.txt");
   ASSERT_TRUE(steps) << format(steps.errors().front());
   ASSERT_EQ(steps.value().size(), 4u);
-  EXPECT_EQ(steps.value()[0].action, "select");
+  EXPECT_EQ(steps.value()[0].action, ScriptStep::Action::select);
+  EXPECT_EQ(steps.value()[0].muscle, "biceps");
   EXPECT_EQ(steps.value()[1].frame, 10);
-  EXPECT_EQ(steps.value()[1].args, (std::vector<std::string>{"biceps", "0.5"}));
+  EXPECT_EQ(steps.value()[1].action, ScriptStep::Action::contract);
+  EXPECT_EQ(steps.value()[1].muscle, "biceps");
+  EXPECT_EQ(steps.value()[1].value, 0.5);
   EXPECT_EQ(steps.value()[1].loc.line, 2);
   EXPECT_EQ(steps.value()[1].loc.column, 4);
-  EXPECT_EQ(steps.value()[3].action, "quit");  // same frame: file order
+  EXPECT_EQ(steps.value()[2].file, "out.png");
+  EXPECT_EQ(steps.value()[3].action, ScriptStep::Action::quit);  // same frame: file order
+}
+
+// Every action with its arguments read into their types.
+TEST(ViewerScript, ArgumentsAreTyped) {
+  Result<std::vector<ScriptStep>> steps = parse_script(
+      "0 contract biceps\n1 seek 1.25\n2 speed 0.5\n3 tone 0\n4 loop off\n5 physics on\n"
+      "6 click 480 270.5\n7 throw -3 1e2\n8 save take.xml\n9 relax\n", "s.txt");
+  ASSERT_TRUE(steps) << format(steps.errors().front());
+  const std::vector<ScriptStep>& s = steps.value();
+  ASSERT_EQ(s.size(), 10u);
+  EXPECT_EQ(s[0].value, 1.0);  // contract's default command
+  EXPECT_EQ(s[1].action, ScriptStep::Action::seek);
+  EXPECT_EQ(s[1].value, 1.25);
+  EXPECT_EQ(s[2].value, 0.5);
+  EXPECT_EQ(s[3].value, 0.0);
+  EXPECT_FALSE(s[4].on);
+  EXPECT_TRUE(s[5].on);
+  EXPECT_EQ(s[6].action, ScriptStep::Action::click);
+  EXPECT_EQ(s[6].x, 480.0);
+  EXPECT_EQ(s[6].y, 270.5);
+  EXPECT_EQ(s[7].action, ScriptStep::Action::throw_ball);
+  EXPECT_STREQ(script_action_name(s[7].action), "throw");
+  EXPECT_EQ(s[7].x, -3.0);
+  EXPECT_EQ(s[7].y, 100.0);
+  EXPECT_EQ(s[8].file, "take.xml");
+  EXPECT_EQ(s[9].action, ScriptStep::Action::relax);
 }
 
 TEST(ViewerScript, EveryMistakeIsReportedWithItsPlace) {
@@ -381,25 +411,125 @@ TEST(ViewerScript, EveryMistakeIsReportedWithItsPlace) {
   ASSERT_EQ(e.size(), 7u);
   EXPECT_EQ(format(e[0]), "s.txt:1:1: error: 'x' is not a frame number; a step is FRAME ACTION [ARGS], as '10 contract biceps 1'");
   EXPECT_NE(format(e[1]).find("s.txt:2:3: error: unknown action 'contrct' (did you mean 'contract'?)"), std::string::npos) << format(e[1]);
-  EXPECT_EQ(format(e[2]), "s.txt:3:8: error: 'soon' is not a number");
-  EXPECT_EQ(format(e[3]), "s.txt:4:3: error: 'release' takes 1 argument, not 0");
+  EXPECT_EQ(format(e[2]), "s.txt:3:8: error: 'soon' is not a number; seek takes a play time in seconds, as '10 seek 1.5'");
+  EXPECT_EQ(format(e[3]), "s.txt:4:3: error: 'release' takes 1 argument, not 0; write it as '10 release biceps'");
   EXPECT_EQ(format(e[4]), "s.txt:5:8: error: loop takes on or off, not 'maybe'");
   EXPECT_EQ(e[5].loc.line, 6);
   EXPECT_EQ(e[6].loc.line, 7);
 }
 
+// A bad number is an error at its own column, never a 0 that runs.
+TEST(ViewerScript, BadNumbersAreErrorsAtTheirPlace) {
+  Result<std::vector<ScriptStep>> steps = parse_script(
+      "1 contract biceps lots\n"
+      "2 contract biceps 2\n"
+      "3 speed 0\n"
+      "4 tone 1.5\n"
+      "5 click 10 y\n"
+      "6 throw nan 3\n"
+      "7 seek 1,5\n", "s.txt");
+  ASSERT_FALSE(steps);
+  const Diagnostics& e = steps.errors();
+  ASSERT_EQ(e.size(), 7u);
+  EXPECT_EQ(format(e[0]), "s.txt:1:19: error: 'lots' is not a number; contract takes a command in [0, 1], as '10 contract biceps 0.5'");
+  EXPECT_EQ(format(e[1]), "s.txt:2:19: error: contract takes a command in [0, 1], not 2");
+  EXPECT_EQ(format(e[2]), "s.txt:3:9: error: speed takes a play speed in [0.05, 8], not 0");
+  EXPECT_EQ(format(e[3]), "s.txt:4:8: error: tone takes a tone in [0, 1], not 1.5");
+  EXPECT_EQ(format(e[4]), "s.txt:5:12: error: 'y' is not a number; click takes a pixel's X Y from the window's top left, as '10 click 640 360'");
+  EXPECT_EQ(format(e[5]), "s.txt:6:9: error: 'nan' is not a number; throw takes a pixel's X Y from the window's top left, as '10 throw 640 360'");
+  EXPECT_EQ(format(e[6]), "s.txt:7:8: error: '1,5' is not a number; seek takes a play time in seconds, as '10 seek 1.5'");
+}
+
+TEST(ViewerScript, UnknownStepsAndMissingArgumentsSayHowToWriteThem) {
+  Result<std::vector<ScriptStep>> steps = parse_script(
+      "1 jump\n"
+      "2 click 100\n"
+      "3 save\n"
+      "4 play now\n"
+      "5 contract\n", "s.txt");
+  ASSERT_FALSE(steps);
+  const Diagnostics& e = steps.errors();
+  ASSERT_EQ(e.size(), 5u);
+  EXPECT_EQ(format(e[0]), "s.txt:1:3: error: unknown action 'jump'; the actions are contract, release, relax, select, "
+                          "click, play, pause, seek, speed, loop, record, save, screenshot, quit, physics, tone, throw");
+  EXPECT_EQ(format(e[1]), "s.txt:2:3: error: 'click' takes 2 arguments, not 1; write it as '10 click 640 360'");
+  EXPECT_EQ(format(e[2]), "s.txt:3:3: error: 'save' takes 1 argument, not 0; write it as '10 save take.xml'");
+  EXPECT_EQ(format(e[3]), "s.txt:4:3: error: 'play' takes 0 arguments, not 1; write it as '10 play'");
+  EXPECT_EQ(format(e[4]), "s.txt:5:3: error: 'contract' takes 1 or 2 arguments, not 0; write it as '10 contract biceps 0.5'");
+}
+
 TEST(ViewerScript, SessionStepsCheckTheirMuscles) {
   auto s = open_or_fail(test::models_dir() + "/arm.xml");
   ASSERT_TRUE(s);
-  Result<std::vector<ScriptStep>> steps = parse_script("0 contract bicep 1\n1 contract biceps 2\n2 contract biceps\n", "s.txt");
+  Result<std::vector<ScriptStep>> steps = parse_script("0 contract bicep 1\n2 contract biceps\n", "s.txt");
   ASSERT_TRUE(steps);
   const Status a = s->apply(steps.value()[0]);
   ASSERT_FALSE(a);
   EXPECT_NE(a.errors().front().message.find("did you mean 'biceps'"), std::string::npos);
-  EXPECT_FALSE(s->apply(steps.value()[1]));
-  EXPECT_TRUE(s->apply(steps.value()[2]));
+  // A step made in code skips the parser: its value is checked when it runs.
+  ScriptStep too_much;
+  too_much.action = ScriptStep::Action::contract;
+  too_much.muscle = "biceps";
+  too_much.value = 2.0;
+  too_much.loc = {1, 3};
+  const Status b = s->apply(too_much);
+  ASSERT_FALSE(b);
+  EXPECT_EQ(b.errors().front().message, "contract takes a command in [0, 1], not 2");
+  EXPECT_EQ(b.errors().front().loc.column, 3);
+  EXPECT_TRUE(s->apply(steps.value()[1]));
   s->step(1.0 / 60);
   EXPECT_DOUBLE_EQ(s->skeleton().state().command[s->rig().muscle_index.find("biceps")], 1.0);
+}
+
+// A good script runs through apply() as before: a clip paused, sought, sped up, a muscle held
+// and given back, a recording saved.
+TEST(ViewerScript, AGoodScriptRunsItsSteps) {
+  TempDir dir("sinew_viewer_script_run");
+  auto s = open_or_fail(dir.write("arm.xml", kSlowArm), dir.write("curl.xml", kCurl));
+  ASSERT_TRUE(s);
+  const std::string take = (dir.path / "take.xml").string();
+  Result<std::vector<ScriptStep>> steps = parse_script(
+      "0 record\n0 pause\n0 seek 0.25\n1 contract triceps 0.4\n1 select triceps\n2 speed 2\n2 play\n"
+      "3 loop on\n4 release triceps\n5 tone 0.5\n6 save " + take + "\n", "s.txt");
+  ASSERT_TRUE(steps) << format(steps.errors().front());
+  const int triceps = s->rig().muscle_index.find("triceps");
+  std::size_t next = 0;
+  for (long long frame = 0; frame < 8; ++frame) {
+    for (; next < steps.value().size() && steps.value()[next].frame <= frame; ++next) {
+      ASSERT_TRUE(s->apply(steps.value()[next])) << next;
+    }
+    if (frame == 0) {
+      EXPECT_FALSE(s->playing);
+      EXPECT_DOUBLE_EQ(s->time(), 0.25);
+      EXPECT_TRUE(s->recorder.active());
+    }
+    if (frame == 1) {
+      EXPECT_EQ(s->selected, triceps);
+      EXPECT_TRUE(s->skeleton().overridden(triceps));
+    }
+    if (frame == 3) {
+      EXPECT_TRUE(s->playing);
+      EXPECT_DOUBLE_EQ(s->speed, 2.0);
+      EXPECT_TRUE(s->loop);
+    }
+    if (frame == 4) {
+      EXPECT_FALSE(s->skeleton().overridden(triceps));
+    }
+    if (frame == 5) {
+      EXPECT_DOUBLE_EQ(s->tone(), 0.5);
+    }
+    s->step(0.1);
+  }
+  EXPECT_FALSE(s->recorder.active());
+  Result<std::string> text = read_text_file(take);
+  ASSERT_TRUE(text);
+  EXPECT_NE(text.value().find("muscle=\"triceps\""), std::string::npos);
+  // The window's steps are not the session's to run.
+  Result<std::vector<ScriptStep>> window = parse_script("0 click 1 2\n", "s.txt");
+  ASSERT_TRUE(window);
+  const Status st = s->apply(window.value()[0]);
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.errors().front().message, "'click' needs the window");
 }
 
 }  // namespace
