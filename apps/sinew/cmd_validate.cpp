@@ -1,8 +1,12 @@
-// sinew validate FILE... [--skeleton FILE]: checks skeletons and clips, reporting every error.
+// sinew validate FILE... [--skeleton FILE]: checks skeletons, clips and scenes, reporting every
+// error.
 #include <cstdio>
+#include <filesystem>
 
 #include "cli.hpp"
+#include "render_scene.hpp"
 #include "sinew/io/file.hpp"
+#include "sinew/io/scene.hpp"
 #include "sinew/io/xml.hpp"
 
 namespace sinew::cli {
@@ -26,6 +30,20 @@ bool validate_file(const std::string& path, const Rig* rig, const std::string& r
   if (!text) {
     print_diagnostics(text.errors());
     return false;
+  }
+  if (is_scene_text(text.value())) {
+    // The scene reader loads the models and clips it names: their errors come at their own files.
+    Result<std::unique_ptr<Scene>> scene =
+        parse_scene(text.value(), path, std::filesystem::path(path).parent_path().string());
+    if (!scene) {
+      print_diagnostics(scene.errors());
+      return false;
+    }
+    const Scene& sc = *scene.value();
+    std::printf("ok %s: scene '%s', %s, %s\n", path.c_str(), escape_controls(sc.name).c_str(),
+                count(static_cast<long long>(sc.character_id.size()), "character").c_str(),
+                count(static_cast<long long>(sc.projectile_id.size()), "projectile").c_str());
+    return true;
   }
   Result<CheckedXml> checked = check_xml(text.value(), path, rig);
   if (!checked) {
@@ -57,11 +75,14 @@ Runner add_validate(CLI::App& app) {
   auto args = std::make_shared<ValidateArgs>();
   CLI::App* cmd = app.add_subcommand(
       "validate",
-      "Check skeleton and animation files: prints an 'ok' line with its counts for each valid "
-      "file, and every error found in the others. Exit 0 when all are valid, 2 when any is not.");
-  cmd->add_option("files", args->files, "Skeleton or animation XML files")->required()->type_name("FILE");
+      "Check skeleton, animation and scene files: prints an 'ok' line with its counts for each "
+      "valid file, and every error found in the others. A scene is checked with the model and "
+      "clip files it names, each error at its own file's line and column. Exit 0 when all are "
+      "valid, 2 when any is not.");
+  cmd->add_option("files", args->files, "Skeleton, animation or scene XML files")->required()->type_name("FILE");
   args->skeleton_option =
-      cmd->add_option("--skeleton", args->skeleton, "Skeleton to check the clips' muscle ids against")
+      cmd->add_option("--skeleton", args->skeleton,
+                      "Skeleton to check the clips' muscle ids against (scenes name their own models)")
           ->type_name("FILE");
   return [args] {
     std::shared_ptr<const Rig> rig;

@@ -59,6 +59,19 @@ sinew_cli_test(validate_unknown_attribute EXIT 2
 sinew_cli_test(validate_not_utf8 EXIT 2 STDERR "latin1.xml:1:20: error: byte 0xE9 is not UTF-8" ARGS validate ${D}/latin1.xml)
 sinew_cli_test(validate_wrong_root_position EXIT 2 STDERR "wrong_root.xml:2:1: error: root element <rig> is neither"
   ARGS validate ${D}/wrong_root.xml)
+# Every file sinew reads validates, scenes with the models and clips they name (the glob sorts
+# by path: clips/ before dog.xml and human.xml, scenes/ last).
+file(GLOB bundled CONFIGURE_DEPENDS ${M}/*.xml ${M}/*/*.xml)
+sinew_cli_test(validate_every_bundled_file EXIT 0
+  STDOUT "ok .*wave.xml: animation 'wave'.*ok .*human.xml: skeleton 'human'.*ok .*cliff.xml: scene 'cliff', 1 character, 0 projectiles.*ok .*crates.xml: scene 'crates', 1 character, 3 projectiles"
+  ARGS validate ${bundled})
+sinew_cli_test(validate_scene_with_bad_model EXIT 2
+  STDERR "many_errors.xml:4:35: error: end=.0 x 0. is not a vector.*many_errors.xml:5:16: error: unknown attribute .parnet.*many_errors.xml:6:3: error: unknown element <muscel>.*bad_clip.xml:3:[0-9]+: error: key time 0.5 is not after"
+  ARGS validate ${D}/scene_bad_model.xml)
+sinew_cli_test(validate_bad_scene EXIT 2 NO_STDOUT
+  STDERR "bad_scene.xml:2:29: error: half must be three numbers > 0.*bad_scene.xml:4:39: error: character has no bone 'chset'"
+  ARGS validate ${D}/bad_scene.xml)
+sinew_cli_test(validate_help EXIT 0 STDOUT "skeleton, animation and scene files.*model and clip files it names" ARGS validate --help)
 
 # info
 sinew_cli_test(info_human EXIT 0 STDOUT "skeleton 'human'.*bones.*pelvis.*tendons.*rest .*limits.*muscles"
