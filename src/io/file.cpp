@@ -29,8 +29,11 @@ std::string fix_for(int err, const std::string& path) {
   const std::string dir = folder_of(path).string();
   switch (err) {
     case ENOENT:
-    case ENOTDIR:
-      return "check that the folder '" + dir + "' exists, or write somewhere else";
+    case ENOTDIR: {
+      std::error_code ec;
+      if (!fs::is_directory(dir, ec)) return "the folder '" + dir + "' does not exist: create it, or write somewhere else";
+      return "the folder '" + dir + "' does not take new files: write somewhere else";  // e.g. /proc
+    }
     case EACCES:
     case EPERM:
     case EROFS:

@@ -39,8 +39,8 @@ TEST(File, WritesReplaceTheFileWholeOrNotAtAll) {
   const Status bad = write_file(missing, "x");
   ASSERT_FALSE(bad);
   EXPECT_EQ(bad.errors().front().message,
-            "cannot write '" + missing + "': No such file or directory; check that the folder '" +
-                (dir.path / "no").string() + "' exists, or write somewhere else");
+            "cannot write '" + missing + "': No such file or directory; the folder '" +
+                (dir.path / "no").string() + "' does not exist: create it, or write somewhere else");
   EXPECT_FALSE(fs::exists(dir.path / "no"));
   // A folder in the way: the rename fails, the folder stays and the temporary goes.
   fs::create_directories(dir.path / "taken.xml" / "inside");
