@@ -117,6 +117,7 @@ struct App {
   }
 
   void panel();
+  void muscle_panel();  // the panel's muscle list, sliders and selection
   void overlay();
 };
 
@@ -167,41 +168,7 @@ void App::panel() {
     }
   }
 
-  if (ImGui::CollapsingHeader("Muscles", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::SetNextItemWidth(180);
-    ImGui::InputTextWithHint("##filter", "filter by name", &filter);
-    ImGui::SameLine();
-    if (ImGui::Button("Relax all")) s.relax_all();
-    if (s.selected >= 0) {
-      const int m = s.selected, t = rig.muscle_tendon[m];
-      ImGui::Separator();
-      ImGui::Text("selected: %s", rig.muscle_id[m].c_str());
-      ImGui::Text("bone %s, tendon %s, %s", rig.bone_id[rig.muscle_bone[m]].c_str(), rig.tendon_id[t].c_str(),
-                  rig.muscle_sign[m] > 0 ? "flexor" : "extensor");
-      ImGui::Text("command %.3f%s, activation %.3f", s.skeleton().state().command[m],
-                  s.skeleton().overridden(m) ? " (held)" : "", s.skeleton().state().activation[m]);
-      ImGui::Text("joint angle %.1f deg", s.skeleton().joint_angle(t) * kRadToDeg);
-      ImGui::Separator();
-    }
-    ImGui::BeginChild("muscle list", ImVec2(0, 240), true);
-    for (int m = 0; m < rig.muscle_count(); ++m) {
-      const std::string& id = rig.muscle_id[m];
-      if (!filter.empty() && id.find(filter) == std::string::npos) continue;
-      ImGui::PushID(m);
-      const bool held = s.skeleton().overridden(m);
-      float c = static_cast<float>(held ? s.skeleton().override_value(m) : s.skeleton().state().command[m]);
-      if (ImGui::RadioButton("##sel", s.selected == m)) s.selected = m;
-      ImGui::SameLine();
-      ImGui::SetNextItemWidth(150);
-      if (ImGui::SliderFloat(id.c_str(), &c, 0.0f, 1.0f, "%.2f")) s.set_command(m, c);
-      if (held) {
-        ImGui::SameLine();
-        if (ImGui::SmallButton("release")) s.release(m);
-      }
-      ImGui::PopID();
-    }
-    ImGui::EndChild();
-  }
+  muscle_panel();
 
   if (ImGui::CollapsingHeader("Physics", ImGuiTreeNodeFlags_DefaultOpen)) {
     bool on = s.physics();
@@ -266,6 +233,46 @@ void App::panel() {
     if (ImGui::Button("Help (H)")) help = !help;
   }
   ImGui::End();
+}
+
+void App::muscle_panel() {
+  Session& s = *session;
+  const Rig& rig = s.rig();
+  if (ImGui::CollapsingHeader("Muscles", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::SetNextItemWidth(180);
+    ImGui::InputTextWithHint("##filter", "filter by name", &filter);
+    ImGui::SameLine();
+    if (ImGui::Button("Relax all")) s.relax_all();
+    if (s.selected >= 0) {
+      const int m = s.selected, t = rig.muscle_tendon[m];
+      ImGui::Separator();
+      ImGui::Text("selected: %s", rig.muscle_id[m].c_str());
+      ImGui::Text("bone %s, tendon %s, %s", rig.bone_id[rig.muscle_bone[m]].c_str(), rig.tendon_id[t].c_str(),
+                  rig.muscle_sign[m] > 0 ? "flexor" : "extensor");
+      ImGui::Text("command %.3f%s, activation %.3f", s.skeleton().state().command[m],
+                  s.skeleton().overridden(m) ? " (held)" : "", s.skeleton().state().activation[m]);
+      ImGui::Text("joint angle %.1f deg", s.skeleton().joint_angle(t) * kRadToDeg);
+      ImGui::Separator();
+    }
+    ImGui::BeginChild("muscle list", ImVec2(0, 240), true);
+    for (int m = 0; m < rig.muscle_count(); ++m) {
+      const std::string& id = rig.muscle_id[m];
+      if (!filter.empty() && id.find(filter) == std::string::npos) continue;
+      ImGui::PushID(m);
+      const bool held = s.skeleton().overridden(m);
+      float c = static_cast<float>(held ? s.skeleton().override_value(m) : s.skeleton().state().command[m]);
+      if (ImGui::RadioButton("##sel", s.selected == m)) s.selected = m;
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(150);
+      if (ImGui::SliderFloat(id.c_str(), &c, 0.0f, 1.0f, "%.2f")) s.set_command(m, c);
+      if (held) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton("release")) s.release(m);
+      }
+      ImGui::PopID();
+    }
+    ImGui::EndChild();
+  }
 }
 
 void App::overlay() {
@@ -419,26 +426,79 @@ int fail(const Diagnostics& d) {
   return 2;
 }
 
+// The script of o.script read and checked (none when o.script is empty), with a warning for each
+// step after the last of --frames.
+Result<std::vector<ScriptStep>> read_script(const ViewerOptions& o) {
+  if (o.script.empty()) return std::vector<ScriptStep>{};
+  Result<std::string> text = read_text_file(o.script);
+  if (!text) return text.errors();
+  Result<std::vector<ScriptStep>> steps = parse_script(text.value(), o.script);
+  if (!steps) return steps;
+  for (const ScriptStep& st : steps.value()) {
+    if (o.frames > 0 && st.frame >= o.frames) {
+      std::fprintf(stderr, "%s:%d:%d: warning: frame %lld comes after the last of --frames %lld; it will not run\n",
+                   o.script.c_str(), st.loc.line, st.loc.column, st.frame, o.frames);
+    }
+  }
+  return steps;
+}
+
+// Runs one script step at frame: the window's own (click, throw, screenshot, queued into shots,
+// quit) here, the rest through the session. The exit status it calls for: 0, or 2 for a step
+// that failed (reported, and quit set).
+int run_step(App& app, const ScriptStep& st, long long frame, const std::string& script,
+             std::vector<std::string>& shots, bool& quit) {
+  using Action = ScriptStep::Action;
+  if (st.action == Action::click) {
+    app.click(st.x, st.y);
+    const int m = app.session->selected;
+    std::fprintf(stderr, "sinew view: frame %lld: click %g %g selects %s\n", frame, st.x, st.y,
+                 m >= 0 ? app.session->rig().muscle_id[m].c_str() : "nothing");
+  } else if (st.action == Action::throw_ball) {
+    app.throw_ball(st.x, st.y);
+    if (!app.message.empty()) {
+      std::fprintf(stderr, "%s:%d:%d: error: %s\n", script.c_str(), st.loc.line, st.loc.column, app.message.c_str());
+      quit = true;
+      return 2;
+    }
+  } else if (st.action == Action::screenshot) {
+    shots.push_back(st.file);
+  } else if (st.action == Action::quit) {
+    quit = true;
+  } else if (Status r = app.session->apply(st); !r) {
+    Diagnostic d = r.errors().front();
+    if (d.file.empty() && d.loc.line > 0) d.file = script;
+    print({d});
+    quit = true;
+    return 2;
+  }
+  return 0;
+}
+
+// An OpenGL 3.3 core window, multisampled where the display offers it; null when none opens.
+GLFWwindow* create_window(const ViewerOptions& o, const std::string& title) {
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  GLFWwindow* window = glfwCreateWindow(o.width, o.height, title.c_str(), nullptr, nullptr);
+  if (window == nullptr) {
+    glfwWindowHint(GLFW_SAMPLES, 0);  // some X servers offer no multisampled visual
+    window = glfwCreateWindow(o.width, o.height, title.c_str(), nullptr, nullptr);
+  }
+  return window;
+}
+
 }  // namespace
 
 int run_viewer(const ViewerOptions& o) {
   // Everything that can be checked without a window first: the files and the script.
   Result<std::unique_ptr<Session>> opened = Session::open(o.model, o.clip);
   if (!opened) return fail(opened.errors());
-  std::vector<ScriptStep> script;
-  if (!o.script.empty()) {
-    Result<std::string> text = read_text_file(o.script);
-    if (!text) return fail(text.errors());
-    Result<std::vector<ScriptStep>> steps = parse_script(text.value(), o.script);
-    if (!steps) return fail(steps.errors());
-    script = std::move(steps.value());
-    for (const ScriptStep& st : script) {
-      if (o.frames > 0 && st.frame >= o.frames) {
-        std::fprintf(stderr, "%s:%d:%d: warning: frame %lld comes after the last of --frames %lld; it will not run\n",
-                     o.script.c_str(), st.loc.line, st.loc.column, st.frame, o.frames);
-      }
-    }
-  }
+  Result<std::vector<ScriptStep>> read = read_script(o);
+  if (!read) return fail(read.errors());
+  const std::vector<ScriptStep>& script = read.value();
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   const bool has_display = (display != nullptr && *display != '\0') || (wayland != nullptr && *wayland != '\0');
@@ -448,20 +508,10 @@ int run_viewer(const ViewerOptions& o) {
                  has_display ? " (GLFW could not start)" : " (DISPLAY is not set)");
     return 1;
   }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
   App app;
   app.session = std::move(opened.value());
   app.clip_path = o.clip;
-  const std::string title = "sinew view: " + app.session->rig().name;
-  app.window = glfwCreateWindow(o.width, o.height, title.c_str(), nullptr, nullptr);
-  if (app.window == nullptr) {
-    glfwWindowHint(GLFW_SAMPLES, 0);  // some X servers offer no multisampled visual
-    app.window = glfwCreateWindow(o.width, o.height, title.c_str(), nullptr, nullptr);
-  }
+  app.window = create_window(o, "sinew view: " + app.session->rig().name);
   if (app.window == nullptr) {
     std::fprintf(stderr, "sinew: error: could not open an OpenGL 3.3 window here; draw without one: "
                          "sinew render MODEL.xml -o out.png\n");
@@ -519,30 +569,7 @@ int run_viewer(const ViewerOptions& o) {
       std::vector<std::string> shots;
       bool quit = false;
       for (; next < script.size() && script[next].frame <= frame; ++next) {
-        const ScriptStep& st = script[next];
-        if (st.action == ScriptStep::Action::click) {
-          app.click(st.x, st.y);
-          const int m = app.session->selected;
-          std::fprintf(stderr, "sinew view: frame %lld: click %g %g selects %s\n", frame, st.x, st.y,
-                       m >= 0 ? app.session->rig().muscle_id[m].c_str() : "nothing");
-        } else if (st.action == ScriptStep::Action::throw_ball) {
-          app.throw_ball(st.x, st.y);
-          if (!app.message.empty()) {
-            std::fprintf(stderr, "%s:%d:%d: error: %s\n", o.script.c_str(), st.loc.line, st.loc.column, app.message.c_str());
-            status = 2;
-            quit = true;
-          }
-        } else if (st.action == ScriptStep::Action::screenshot) {
-          shots.push_back(st.file);
-        } else if (st.action == ScriptStep::Action::quit) {
-          quit = true;
-        } else if (Status r = app.session->apply(st); !r) {
-          Diagnostic d = r.errors().front();
-          if (d.file.empty() && d.loc.line > 0) d.file = o.script;
-          print({d});
-          status = 2;
-          quit = true;
-        }
+        status = std::max(status, run_step(app, script[next], frame, o.script, shots, quit));
       }
       app.session->step(dt);
 

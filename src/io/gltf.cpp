@@ -206,43 +206,22 @@ json sinew_extras(const Recording& rec) {
           {"tendons", tendons}};
 }
 
-}  // namespace
+// The one material, the muscles': relaxed colour, the contracted one in its extras.
+json muscle_materials() {
+  return json::array({{{"name", "muscle"},
+                       {"pbrMetallicRoughness",
+                        {{"baseColorFactor", {kRelaxed.x, kRelaxed.y, kRelaxed.z, 1.0}},
+                         {"metallicFactor", 0.0},
+                         {"roughnessFactor", 0.6}}},
+                       {"extras", {{"sinew", {{"contracted_color", vec(kContracted)}}}}}}});
+}
 
-Result<std::string> export_gltf(const Recording& rec, GltfContainer container) {
+// The nodes: bones 0..bones-1 (node index = bone index), each root's index added to roots, then
+// the muscles, each a child of its bone.
+json make_nodes(const Recording& rec, json& roots) {
   const Rig& rig = *rec.rig;
-  const int bones = rig.bone_count(), muscles = rig.muscle_count(), frames = rec.frame_count();
-  if (frames < 1) return Diagnostic{"", {}, "nothing to export: the recording has no frames"};
-  if (bones + muscles > 65535 || frames > 10'000'000) {
-    return Diagnostic{"", {}, "too large to export as glTF: at most 65535 bones and muscles, 1e7 frames"};
-  }
-  Buffers buf;
-  json root;
-  root["asset"] = {{"version", "2.0"}, {"generator", "sinew 0.1.0"}};
-  root["extras"] = {{"sinew", sinew_extras(rec)}};
-
-  // The shared unit sphere.
-  std::vector<float> positions;
-  std::vector<std::uint16_t> indices;
-  sphere(positions, indices);
-  buf.view(kArrayBuffer);
-  const int position_acc = buf.floats(positions, 3, "VEC3", true);
-  buf.view(kArrayBuffer);
-  const int normal_acc = buf.floats(positions, 3, "VEC3", false);
-  buf.view(kElementArrayBuffer);
-  const int index_acc = buf.indices(indices);
-  root["materials"] = json::array({{{"name", "muscle"},
-                                    {"pbrMetallicRoughness",
-                                     {{"baseColorFactor", {kRelaxed.x, kRelaxed.y, kRelaxed.z, 1.0}},
-                                      {"metallicFactor", 0.0},
-                                      {"roughnessFactor", 0.6}}},
-                                    {"extras", {{"sinew", {{"contracted_color", vec(kContracted)}}}}}}});
-  root["meshes"] = json::array({{{"name", "muscle_ellipsoid"},
-                                 {"primitives", json::array({{{"attributes", {{"POSITION", position_acc}, {"NORMAL", normal_acc}}},
-                                                              {"indices", index_acc},
-                                                              {"material", 0}}})}}});
-
-  // Nodes: bones 0..bones-1 (node index = bone index), then muscles.
-  json nodes = json::array(), roots = json::array();
+  const int bones = rig.bone_count(), muscles = rig.muscle_count();
+  json nodes = json::array();
   for (int b = 0; b < bones; ++b) {
     const int p = rig.bone_parent[b];
     json n = {{"name", rig.bone_id[b]}, {"translation", vec(rest_translation(rec, b))}};
@@ -285,6 +264,63 @@ Result<std::string> export_gltf(const Recording& rec, GltfContainer container) {
     }
     if (!children.empty()) nodes[b]["children"] = children;
   }
+  return nodes;
+}
+
+// GLB (glTF 2.0 specification, section 4.4): a 12-byte header, a JSON chunk padded with spaces
+// and a BIN chunk padded with zeros, each chunk 4-byte aligned.
+Result<std::string> pack_glb(std::string text, const std::vector<std::uint8_t>& bytes) {
+  text.resize((text.size() + 3) / 4 * 4, ' ');
+  std::string glb;
+  const auto u32 = [&glb](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) glb += static_cast<char>((v >> (8 * i)) & 0xFF);
+  };
+  const std::size_t total = 12 + 8 + text.size() + 8 + bytes.size();
+  if (total > 0xFFFFFFFFu) return Diagnostic{"", {}, "too large for a .glb (over 4 GiB): export fewer frames"};
+  u32(0x46546C67);  // "glTF"
+  u32(2);
+  u32(static_cast<std::uint32_t>(total));
+  u32(static_cast<std::uint32_t>(text.size()));
+  u32(0x4E4F534A);  // "JSON"
+  glb += text;
+  u32(static_cast<std::uint32_t>(bytes.size()));
+  u32(0x004E4942);  // "BIN\0"
+  glb.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  return glb;
+}
+
+}  // namespace
+
+Result<std::string> export_gltf(const Recording& rec, GltfContainer container) {
+  const Rig& rig = *rec.rig;
+  const int bones = rig.bone_count(), muscles = rig.muscle_count(), frames = rec.frame_count();
+  if (frames < 1) return Diagnostic{"", {}, "nothing to export: the recording has no frames"};
+  if (bones + muscles > 65535 || frames > 10'000'000) {
+    return Diagnostic{"", {}, "too large to export as glTF: at most 65535 bones and muscles, 1e7 frames"};
+  }
+  Buffers buf;
+  json root;
+  root["asset"] = {{"version", "2.0"}, {"generator", "sinew 0.1.0"}};
+  root["extras"] = {{"sinew", sinew_extras(rec)}};
+
+  // The shared unit sphere.
+  std::vector<float> positions;
+  std::vector<std::uint16_t> indices;
+  sphere(positions, indices);
+  buf.view(kArrayBuffer);
+  const int position_acc = buf.floats(positions, 3, "VEC3", true);
+  buf.view(kArrayBuffer);
+  const int normal_acc = buf.floats(positions, 3, "VEC3", false);
+  buf.view(kElementArrayBuffer);
+  const int index_acc = buf.indices(indices);
+  root["materials"] = muscle_materials();
+  root["meshes"] = json::array({{{"name", "muscle_ellipsoid"},
+                                 {"primitives", json::array({{{"attributes", {{"POSITION", position_acc}, {"NORMAL", normal_acc}}},
+                                                              {"indices", index_acc},
+                                                              {"material", 0}}})}}});
+
+  json roots = json::array();
+  json nodes = make_nodes(rec, roots);
 
   // The skin makes the bones an armature in tools that import one (Blender); the inverse bind
   // matrices are the rest pose's.
@@ -372,25 +408,7 @@ Result<std::string> export_gltf(const Recording& rec, GltfContainer container) {
                                json::error_handler_t::replace);
   if (container == GltfContainer::gltf) return text + "\n";
 
-  // GLB (glTF 2.0 specification, section 4.4): a 12-byte header, a JSON chunk padded with spaces
-  // and a BIN chunk padded with zeros, each chunk 4-byte aligned.
-  text.resize((text.size() + 3) / 4 * 4, ' ');
-  std::string glb;
-  const auto u32 = [&glb](std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) glb += static_cast<char>((v >> (8 * i)) & 0xFF);
-  };
-  const std::size_t total = 12 + 8 + text.size() + 8 + bytes.size();
-  if (total > 0xFFFFFFFFu) return Diagnostic{"", {}, "too large for a .glb (over 4 GiB): export fewer frames"};
-  u32(0x46546C67);  // "glTF"
-  u32(2);
-  u32(static_cast<std::uint32_t>(total));
-  u32(static_cast<std::uint32_t>(text.size()));
-  u32(0x4E4F534A);  // "JSON"
-  glb += text;
-  u32(static_cast<std::uint32_t>(bytes.size()));
-  u32(0x004E4942);  // "BIN\0"
-  glb.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  return glb;
+  return pack_glb(std::move(text), bytes);
 }
 
 }  // namespace sinew
