@@ -329,6 +329,13 @@ TEST(Viewer, BadScriptsAndFilesFailBeforeAWindow) {
   std::string out = run_output("env -u DISPLAY " + std::string(SINEW_BIN) + " view " + kModels + "/arm.xml --script " + script, status);
   EXPECT_EQ(status, 2);
   EXPECT_NE(out.find("sinew_view_bad.txt:2:3: error: unknown action 'jump'"), std::string::npos) << out;
+  // A bad number stops the run before a window too, at its own column.
+  const std::string number = write_text("sinew_view_number.txt", "1 speed fast\n2 contract biceps 3\n");
+  out = run_output("env -u DISPLAY " + std::string(SINEW_BIN) + " view " + kModels + "/arm.xml --script " + number, status);
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(out.find("sinew_view_number.txt:1:9: error: 'fast' is not a number; speed takes a play speed in [0.05, 8]"),
+            std::string::npos) << out;
+  EXPECT_NE(out.find("sinew_view_number.txt:2:19: error: contract takes a command in [0, 1], not 3"), std::string::npos) << out;
   out = run_output("env -u DISPLAY " + std::string(SINEW_BIN) + " view " + kModels + "/nope.xml", status);
   EXPECT_EQ(status, 2);
   EXPECT_NE(out.find("nope.xml"), std::string::npos) << out;
