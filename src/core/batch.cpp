@@ -462,7 +462,7 @@ BatchRig make_batch_rig(const Rig& rig) {
 }
 
 BatchStep make_batch_step(const BatchRig& rig, double dt) {
-  SINEW_ASSERT(dt >= 0.0 && std::isfinite(dt));
+  SINEW_ASSERT(dt >= 0.0 && std::isfinite(dt) && rig.tables);
   BatchStep s;
   s.dt = dt;
   const auto decay = [dt](double tau) { return static_cast<float>(tau > 0.0 ? std::exp(-dt / tau) : 0.0); };
