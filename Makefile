@@ -4,8 +4,9 @@
 #   make test   builds everything and runs every test; installs the test tools too
 # Also: make build, make bench, make asan (tests under AddressSanitizer/UBSan), make deb (the
 # .deb, in build/release/deb), make clean.
-# Both share build/release: `make run` configures it without the tests and benchmarks (so it
-# needs none of their packages), `make test` with them; objects built by one serve the other.
+# Both share build/release: `make run` on a fresh tree configures it without the tests and
+# benchmarks (so it needs none of their packages) and leaves an existing configuration as it is;
+# `make test` turns them on. Objects built by one serve the other.
 
 SINEW := build/release/apps/sinew/sinew
 ALL := -DSINEW_BUILD_TESTS=ON -DSINEW_BUILD_BENCH=ON
@@ -23,7 +24,8 @@ build: deps
 	@cmake --build --preset release >&2
 
 run: deps-run
-	@cmake --preset release -DSINEW_BUILD_TESTS=OFF -DSINEW_BUILD_BENCH=OFF >&2
+	@if [ -f build/release/CMakeCache.txt ]; then cmake --preset release >&2; \
+	 else cmake --preset release -DSINEW_BUILD_TESTS=OFF -DSINEW_BUILD_BENCH=OFF >&2; fi
 	@cmake --build --preset release --target sinew >&2
 	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
 	  $(SINEW) view; \

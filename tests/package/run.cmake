@@ -91,7 +91,8 @@ elseif(STEP STREQUAL "subdirectory")
   consumer(subdirectory -DSINEW_FROM=subdirectory -DSINEW_SOURCE_DIR=${SOURCE} ${not_needed})
 elseif(STEP STREQUAL "fetchcontent")
   # The committed tree as a user's clone gets it (so a file left out of git fails here).
-  run(git -C ${SOURCE} rev-parse HEAD)
+  find_package(Git REQUIRED)
+  run(${GIT_EXECUTABLE} -C ${SOURCE} rev-parse HEAD)
   string(STRIP "${out}" head)
   consumer(fetchcontent -DSINEW_FROM=fetchcontent -DSINEW_GIT_REPOSITORY=file://${SOURCE} -DSINEW_GIT_TAG=${head}
            -DFETCHCONTENT_QUIET=OFF ${not_needed})
