@@ -140,13 +140,12 @@ void World::Impl::set_drives(int c) {
   // with the xpbd solver's stiffness (kAnimatedStiffness), however strong its muscles.
   for (int t = 0; t < r.tendon_count(); ++t) {
     JointDrive& d = C.drives[t];
-    const double k = muscle_stiffness(C, t);
     d.target = s.flexion[t];
-    d.stiffness = k;
+    d.stiffness = muscle_stiffness(C, t);
     d.flex_max = C.drive_flex[t];
     d.ext_max = C.drive_ext[t];
     d.damping = settings_.joint_damping;
-    d.spring_damping = kDriveDampingTime * k;
+    d.spring_damping = muscle_damping(C, t);
     const double w = C.weight[r.tendon_end[t]];
     if (w > 0.0 && w < 1.0) {
       const double animated = (1.0 - w) / std::max(w, 1e-3) * kAnimatedStiffness;

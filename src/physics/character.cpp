@@ -169,11 +169,6 @@ void World::Impl::muscle_strengths(Character& C) const {
   }
 }
 
-double World::Impl::muscle_stiffness(const Character& C, int t) const {
-  return std::max(C.drive_flex[t], C.drive_ext[t]) / settings_.drive_angle;
-}
-
-double World::Impl::balance_torque(const Character& C) const { return C.tone * settings_.balance_torque; }
 
 void World::Impl::set_targets(int c, bool start_too) {
   Character& C = chars_[c];

@@ -1,7 +1,6 @@
 // The world's API and its step: the stages in order, each in its own file (world_impl.hpp).
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -56,20 +55,21 @@ Status World::apply_impulse(int c, int bone, const Vec3& point, const Vec3& impu
 }
 
 Status World::step() {
+  // The stages of docs/physics.md, "A step, stage by stage".
   Impl& w = *impl_;
   const double dt = w.settings_.step;
-  w.drive_characters(dt);
+  w.drive_characters(dt);  // tone, clips, targets, the muscles' strengths
   w.runaway_body_ = -1;
-  w.choose_passes(dt);
+  w.choose_passes(dt);     // xpbd: each group's passes
   w.begin_islands();
   w.stepping_ = true;
   w.collect_planes();
-  w.reach_boxes(dt);
-  w.step_articulated(dt);
-  w.substeps(dt);
+  w.reach_boxes(dt);       // broad phase: the articulated characters' boxes
+  w.step_articulated(dt);  // each articulated character: its contacts, then its step
+  w.substeps(dt);          // xpbd: bodies, projectiles and animated bones
   w.stepping_ = false;
   ++w.steps_;
-  w.count_stillness(dt);
+  w.count_stillness(dt);   // islands and sleep
   w.fall_asleep();
   for (int c = 0; c < w.character_count(); ++c) w.write_outputs(c);
   return w.runaway_status();

@@ -4,6 +4,7 @@
 // articulated.cpp and articulated_contacts.cpp (the articulated solver's world side).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -128,9 +129,16 @@ struct World::Impl {
   void fade_tone(Character& C, double dt) const;
   void muscle_strengths(Character& C) const;
   // N m/rad: the muscles' stiffness at tendon t, their strongest pull at drive_angle.
-  double muscle_stiffness(const Character& C, int t) const;
+  double muscle_stiffness(const Character& C, int t) const {
+    return std::max(C.drive_flex[t], C.drive_ext[t]) / settings_.drive_angle;
+  }
+  // N m s/rad: the muscles' own damping at tendon t, on top of the joint's (joint_damping). The
+  // articulated solver drops it while they pull with all their strength (JointDrive).
+  double muscle_damping(const Character& C, int t) const {
+    return kDriveDampingTime * muscle_stiffness(C, t);
+  }
   // N m: balance's strongest torque, by tone.
-  double balance_torque(const Character& C) const;
+  double balance_torque(const Character& C) const { return C.tone * settings_.balance_torque; }
   // Whether a character's root body has fallen, so that balance gives up: turned balance_angle
   // or more from its animated rotation. xpbd measures the turn as rotvec(), the small-angle
   // vector its balance corrects along; the articulated solver measures the angle exactly and

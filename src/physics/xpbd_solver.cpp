@@ -177,8 +177,7 @@ void World::Impl::damp(double h) {
       const double w = angular_inv_mass(p, a) + angular_inv_mass(e, a);
       if (w <= 0.0) continue;
       // Joint friction plus the muscles' own damping (as the articulated solver's drives).
-      const double k = muscle_stiffness(C, t);
-      const double d = settings_.joint_damping + kDriveDampingTime * k;
+      const double d = settings_.joint_damping + muscle_damping(C, t);
       const double rel = glm::dot(b_.w[e] - b_.w[p], a);
       // Implicit, so that any damping only ever slows the joint: impulse <= what stops it.
       const double J = -rel * (d * h / (1.0 + d * h * w));
