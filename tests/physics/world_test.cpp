@@ -1,6 +1,7 @@
 // Physical checks of the ragdoll world: analytic free fall, resting contact, conservation of
 // momentum, rigid bones, joint limits and hinges that hold, muscles that hold and recover.
 #include <cmath>
+#include <type_traits>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -69,6 +70,34 @@ double worst_hinge_tilt(const World& w, int c) {
     worst = std::max(worst, std::acos(std::clamp(glm::dot(ap, ac), -1.0, 1.0)) * kRadToDeg);
   }
   return worst;
+}
+
+// A world moves (its state with it) and does not copy: a moved world steps on exactly as the
+// one it was moved from would have.
+static_assert(std::is_nothrow_move_constructible_v<World> && std::is_nothrow_move_assignable_v<World>);
+static_assert(!std::is_copy_constructible_v<World> && !std::is_copy_assignable_v<World>);
+TEST(PhysicsWorld, AMovedWorldStepsOnAsBefore) {
+  auto make = [] {
+    World w{test::physics_settings()};
+    CharacterDef def;
+    def.body.translation = Vec3(0, 0.5, 0);
+    EXPECT_TRUE(w.add_character(human(), def).ok());
+    def.body.translation = Vec3(0.0, 0.5, 2.0);
+    EXPECT_TRUE(w.add_character(human(), def).ok());  // (the second shares the first's work)
+    BodyDef ball;
+    ball.position = Vec3(0.3, 2.0, 0.0);
+    EXPECT_TRUE(w.add_body(ball).ok());
+    return w;
+  };
+  World a = make(), b = make();
+  for (int k = 0; k < 30; ++k) ASSERT_TRUE(a.step().ok() && b.step().ok());
+  World c = std::move(b);
+  World d{test::physics_settings()};
+  d = std::move(c);
+  for (int k = 0; k < 60; ++k) ASSERT_TRUE(a.step().ok() && d.step().ok());
+  EXPECT_EQ(a.state_hash(), d.state_hash());
+  EXPECT_EQ(d.character_count(), 2);
+  EXPECT_EQ(d.projectile_count(), 1);
 }
 
 // A bone's radius attribute is its capsule's radius: a thick stick rests on it, a thin one on its
