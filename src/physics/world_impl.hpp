@@ -110,6 +110,12 @@ struct World::Impl {
   // with a bone's (the articulated solver's static contacts).
   void collect_planes();
   std::uint64_t state_hash() const;
+  // The runaway guard's report, for both solvers: the first body of a step that ran away, which
+  // step() names.
+  void note_runaway(int body) {
+    if (runaway_body_ < 0) runaway_body_ = body;
+  }
+  Status runaway_status() const;
   int character_count() const { return static_cast<int>(chars_.size()); }
   double time() const { return static_cast<double>(steps_) * settings_.step; }
 
@@ -150,11 +156,6 @@ struct World::Impl {
   // the arc tangent: a pass with no drive to apply needs no angle then.
   bool surely_within_limits(int c, int t) const;
   Vec3 bone_axis_world(int b) const { return b_.q[b] * Vec3(1.0, 0.0, 0.0); }  // unit +x
-  // The runaway guard's report: the first body of a step that ran away, named by step().
-  void note_runaway(int body) {
-    if (runaway_body_ < 0) runaway_body_ = body;
-  }
-  Status runaway_status() const;
 
   // broad_phase.cpp. Bounding boxes of bodies and groups for xpbd's pass (the groups that take
   // it); each articulated character's reach box for the step.
@@ -267,7 +268,7 @@ struct World::Impl {
   void articulation_contacts(int c, double h);
   void meet_others(int c);  // others_: the characters whose bones c's step meets
   // Character c's candidate contacts with the static world (the ground, planes, boxes, spheres),
-  // appended to out with keys below static_keys(its bones); bone_planes_ set by step().
+  // appended to out with keys below static_keys(its bones), from bone_planes_ (collect_planes()).
   void static_contacts(int c, double h, std::vector<ArticulationContact>& out);
   std::uint64_t static_keys(int bones) const;
   void projectile_contacts(int c, int bone, double h);
