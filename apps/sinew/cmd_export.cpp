@@ -43,12 +43,7 @@ Result<std::string> write_format(const Recording& rec, Format format) {
 // rate), one character's bones and muscles sampled from --start to --end at --fps.
 int run_export_scene(const ExportArgs& a, Format format) {
   const PoseArgs& pose = a.pose;
-  for (const char* o : {"--set", "--animation", "--translate", "--rotate", "--scale", "--steps", "--dt"}) {
-    if (pose.cmd->count(o) > 0) {
-      throw UsageError(std::string(o) + " poses a skeleton; a scene file sets its own characters (export "
-                       "MODEL.xml to use it)");
-    }
-  }
+  reject_pose_options_for_scene(pose, "export MODEL.xml to use it");
   const bool range = pose.given("--start") || pose.given("--end");
   if (range && pose.given("--time")) throw UsageError("--time exports one frame; with --start and --end leave it out");
   const double fps = pose.given("--fps") ? number_arg("--fps", pose.fps, 0.0, 1e6, true) : 60.0;

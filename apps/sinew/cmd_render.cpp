@@ -146,9 +146,7 @@ int run_render(RenderArgs& a) {
   }
   const Output kind = output_kind(a.output);
   if (is_scene_file(a.pose.model)) {  // a physics scene: simulated, then drawn
-    for (const char* o : {"--set", "--animation", "--translate", "--rotate", "--scale", "--steps", "--dt"}) {
-      if (a.pose.cmd->count(o) > 0) throw UsageError(std::string(o) + " poses a skeleton; a scene file sets its own characters");
-    }
+    reject_pose_options_for_scene(a.pose);
     const auto opt = [&](const char* name, const std::string& v) {
       return a.pose.cmd->count(name) > 0 ? v.c_str() : nullptr;
     };

@@ -44,6 +44,15 @@ void add_pose_options(CLI::App* cmd, PoseArgs& a, bool model_optional) {
               "clip tracks) are run; more is refused.");
 }
 
+void reject_pose_options_for_scene(const PoseArgs& a, const std::string& how) {
+  for (const char* o : {"--set", "--animation", "--translate", "--rotate", "--scale", "--steps", "--dt"}) {
+    if (a.cmd->count(o) > 0) {
+      throw UsageError(std::string(o) + " poses a skeleton; a scene file sets its own characters" +
+                       (how.empty() ? "" : " (" + how + ")"));
+    }
+  }
+}
+
 void use_bundled_defaults(PoseArgs& a, bool one_frame) {
   if (!a.model.empty()) return;
   a.model = bundled_model("human.xml");

@@ -1,4 +1,4 @@
-// The options that pose a skeleton, shared by `sinew pose` and `sinew render`.
+// The options that pose a skeleton, shared by `sinew pose`, `sinew render` and `sinew export`.
 #pragma once
 
 #include <algorithm>
@@ -32,6 +32,11 @@ void add_pose_options(CLI::App* cmd, PoseArgs& args, bool model_optional = false
 // With no MODEL: the bundled human; with no clip or muscle commands either, it waving (the
 // bundled wave clip) at --time 1.25 s unless one_frame is false or --time is given.
 void use_bundled_defaults(PoseArgs& args, bool one_frame);
+
+// Throws UsageError when an option that poses a skeleton (--set, --animation, the body transform,
+// --steps, --dt) is given for a scene, which sets its own characters; how, when given, says what
+// to do instead.
+void reject_pose_options_for_scene(const PoseArgs& args, const std::string& how = "");
 
 // The body transform the options give.
 BodyTransform body_from(const PoseArgs& args);
