@@ -78,11 +78,10 @@ void World::Impl::static_contacts(int c, double h, std::vector<ArticulationConta
     for (std::size_t k = 0; k < spheres_.size(); ++k) {
       const SphereShape& S = spheres_[k];
       const Vec3 on = segment_point(e0, e1, S.center);
-      const Vec3 d = on - S.center;
-      const double len = glm::length(d);
-      if (!(len > kTiny) || len - rad - S.radius > slack[bone]) continue;
-      add(on, d / len, len - rad - S.radius, combined_friction(S.friction, mu_self),
-          S.center + d / len * S.radius, spheres + k * n + bone);
+      const SphereHit sh = sphere_point(S.center, S.radius, on);
+      if (!(sh.distance > kTiny) || sh.distance - rad - S.radius > slack[bone]) continue;
+      add(on, sh.normal, sh.distance - rad - S.radius, combined_friction(S.friction, mu_self),
+          sh.surface, spheres + k * n + bone);
     }
   }
 }
@@ -146,10 +145,9 @@ void World::Impl::projectile_contacts(int c, int bone, double h) {
       normal = bh.normal, surface = bh.surface, gap = bh.distance - rad;
     } else {
       on = segment_point(e0, e1, b_.x[j]);
-      const Vec3 d = on - b_.x[j];
-      const double len = glm::length(d);
-      if (!(len > kTiny)) continue;
-      normal = d / len, surface = b_.x[j] + normal * b_.radius[j], gap = len - rad - b_.radius[j];
+      const SphereHit sh = sphere_point(b_.x[j], b_.radius[j], on);
+      if (!(sh.distance > kTiny)) continue;
+      normal = sh.normal, surface = sh.surface, gap = sh.distance - rad - b_.radius[j];
     }
     if (gap > slack_j) continue;
     touch(c, j, gap);
@@ -186,7 +184,7 @@ void World::Impl::character_contacts(int c, int bone, double h) {
       const double slack_j = slack + 2.0 * h * fastest_point_speed(j);
       const double reach = b_.half_length[j] + b_.radius[j] + b_.half_length[i] + rad + slack_j;
       if (glm::length(b_.x[j] - a.center(bone)) > reach) continue;
-      const Vec3 axis = bone_axis_world(j) * b_.half_length[j];
+      const Vec3 axis = half_axis(j);
       Vec3 c1, c2;
       segments_closest(e0, e1, b_.x[j] - axis, b_.x[j] + axis, c1, c2);
       const Vec3 d = c1 - c2;

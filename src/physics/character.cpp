@@ -109,8 +109,8 @@ void World::Impl::find_no_collide(int c) {
       if (!skip) {
         const int bi = C.first + i, bj = C.first + j;
         Vec3 c1, c2;
-        const Vec3 ai = bone_axis_world(bi) * b_.half_length[bi];
-        const Vec3 aj = bone_axis_world(bj) * b_.half_length[bj];
+        const Vec3 ai = half_axis(bi);
+        const Vec3 aj = half_axis(bj);
         segments_closest(b_.x[bi] - ai, b_.x[bi] + ai, b_.x[bj] - aj, b_.x[bj] + aj, c1, c2);
         // Touching counts to within the contact margin: a pair that touches at rest through a
         // short bone between them (the pelvis and the chest about the spine) can move apart
@@ -253,7 +253,7 @@ void World::Impl::write_outputs(int c) {
   s.target = d.target;
   for (int bone = 0; bone < r.bone_count(); ++bone) {
     const int i = C.first + bone;
-    const Vec3 a = bone_axis_world(i) * b_.half_length[i];
+    const Vec3 a = half_axis(i);
     C.segments[bone] = {b_.x[i] - a, b_.x[i] + a};
     s.start[bone] = C.segments[bone].start / scale;
     s.end[bone] = C.segments[bone].end / scale;

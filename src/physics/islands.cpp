@@ -109,7 +109,7 @@ void World::Impl::wake_approached(int c, double dt) {
       const Character& K = chars_[o];
       for (int kb = 0; kb < K.driver->rig().bone_count() && C.asleep; ++kb) {
         const int j = K.first + kb;
-        const Vec3 axis = bone_axis_world(j) * b_.half_length[j];
+        const Vec3 axis = half_axis(j);
         Vec3 c1, c2;
         segments_closest(e0, e1, b_.x[j] - axis, b_.x[j] + axis, c1, c2);
         const double moves = glm::length(b_.target_x[j] - b_.x[j]) +

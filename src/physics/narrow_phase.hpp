@@ -33,6 +33,19 @@ struct BoxHit {
 };
 BoxHit box_point(const Vec3& center, const Quat& rot, const Vec3& half, const Vec3& p);
 
+// A point against a sphere: the unit normal from the centre toward the point, the surface point
+// under it, and its distance from the centre (no normal when it is within kTiny of the centre).
+struct SphereHit {
+  Vec3 normal, surface;
+  double distance;
+};
+inline SphereHit sphere_point(const Vec3& center, double radius, const Vec3& p) {
+  const Vec3 d = p - center;
+  const double len = glm::length(d);
+  const Vec3 n = d / len;
+  return {n, center + n * radius, len};
+}
+
 // The point of segment a-b nearest a box, by alternating projections (they converge for two
 // convex sets); a few rounds suffice for contact.
 Vec3 segment_near_box(const Vec3& a, const Vec3& b, const Vec3& center, const Quat& rot,

@@ -156,6 +156,7 @@ struct World::Impl {
   // the arc tangent: a pass with no drive to apply needs no angle then.
   bool surely_within_limits(int c, int t) const;
   Vec3 bone_axis_world(int b) const { return b_.q[b] * Vec3(1.0, 0.0, 0.0); }  // unit +x
+  Vec3 half_axis(int b) const { return bone_axis_world(b) * b_.half_length[b]; }  // centre to end
 
   // broad_phase.cpp. Bounding boxes of bodies and groups for xpbd's pass (the groups that take
   // it); each articulated character's reach box for the step.

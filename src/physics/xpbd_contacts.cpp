@@ -82,7 +82,7 @@ void World::Impl::solve_static_contacts(int i) {
   // Probe points: a capsule's two end centres, a sphere's centre, a box's corners.
   auto for_probe = [&](auto&& fn) {
     if (kind == kCapsule) {
-      const Vec3 a = bone_axis_world(i) * b_.half_length[i];
+      const Vec3 a = half_axis(i);
       fn(b_.x[i] - a, rad);
       fn(b_.x[i] + a, rad);
     } else if (kind == kSphere) {
@@ -132,22 +132,20 @@ void World::Impl::solve_static_contacts(int i) {
     }
     for_probe(hit);
     if (kind == kCapsule) {
-      const Vec3 a = bone_axis_world(i) * b_.half_length[i];
+      const Vec3 a = half_axis(i);
       hit(segment_near_box(b_.x[i] - a, b_.x[i] + a, X.center, X.rotation, X.half), rad);
     }
   }
   for (const SphereShape& S : spheres_) {
     auto hit = [&](const Vec3& c, double r) {
-      const Vec3 d = c - S.center;
-      const double len = glm::length(d);
-      if (len < r + S.radius && len > kTiny) {
-        const Vec3 n = d / len;
-        contact(i, c - n * r, n, r + S.radius - len, combined_friction(S.friction, mu_self), -1,
-                S.center + n * S.radius);
+      const SphereHit sh = sphere_point(S.center, S.radius, c);
+      if (sh.distance < r + S.radius && sh.distance > kTiny) {
+        contact(i, c - sh.normal * r, sh.normal, r + S.radius - sh.distance,
+                combined_friction(S.friction, mu_self), -1, sh.surface);
       }
     };
     if (kind == kCapsule) {
-      const Vec3 a = bone_axis_world(i) * b_.half_length[i];
+      const Vec3 a = half_axis(i);
       const Vec3 e0 = b_.x[i] - a, e1 = b_.x[i] + a;
       hit(segment_point(e0, e1, S.center), rad);
     } else if (kind == kSphere) {
@@ -209,8 +207,8 @@ bool World::Impl::pair_contact(int i, int j, bool solve) {
   const int ki = b_.shape[i], kj = b_.shape[j];
   const double mu = combined_friction(b_.friction[i], b_.friction[j]);
   if (ki != kBox && kj != kBox) {  // capsules and spheres: segments with radii
-    const Vec3 ai = ki == kCapsule ? bone_axis_world(i) * b_.half_length[i] : Vec3(0.0);
-    const Vec3 aj = kj == kCapsule ? bone_axis_world(j) * b_.half_length[j] : Vec3(0.0);
+    const Vec3 ai = ki == kCapsule ? half_axis(i) : Vec3(0.0);
+    const Vec3 aj = kj == kCapsule ? half_axis(j) : Vec3(0.0);
     Vec3 ci, cj;
     segments_closest(b_.x[i] - ai, b_.x[i] + ai, b_.x[j] - aj, b_.x[j] + aj, ci, cj);
     const Vec3 d = cj - ci;
@@ -229,7 +227,7 @@ bool World::Impl::pair_contact(int i, int j, bool solve) {
   const int box = ki == kBox ? i : j, other = ki == kBox ? j : i;
   Vec3 c = b_.x[other];
   if (b_.shape[other] == kCapsule) {
-    const Vec3 a = bone_axis_world(other) * b_.half_length[other];
+    const Vec3 a = half_axis(other);
     c = segment_near_box(b_.x[other] - a, b_.x[other] + a, b_.x[box], b_.q[box], b_.half[box]);
   }
   const BoxHit bh = box_point(b_.x[box], b_.q[box], b_.half[box], c);

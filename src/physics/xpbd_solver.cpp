@@ -122,8 +122,8 @@ void World::Impl::solve_character(int c, double h, bool springs, bool backward) 
     const int p = C.first + pb;
     if (b_.inv_mass[i] == 0.0 && b_.inv_mass[p] == 0.0) continue;
     // The joint: the child's start stays on the parent's end.
-    const Vec3 rp = bone_axis_world(p) * b_.half_length[p];
-    const Vec3 rc = -bone_axis_world(i) * b_.half_length[i];
+    const Vec3 rp = half_axis(p);
+    const Vec3 rc = -half_axis(i);
     positional(p, rp, i, rc, (b_.x[p] + rp) - (b_.x[i] + rc), 0.0);
     const int t = r.bone_tendon[bone];
     if (t < 0) {  // no tendon: a rigid joint
