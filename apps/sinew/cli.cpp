@@ -1,6 +1,7 @@
 #include "cli.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -44,6 +45,16 @@ void check_output_writable(const std::string& option, const std::string& path) {
     const std::string& why = st.errors().front().message;  // "'PATH' is ..." or "'PATH': ..."
     throw UsageError(option + " " + why);
   }
+}
+
+long long frame_count(double start, double end, double fps) {
+  constexpr double kMaxFrames = 100000;
+  const double n = std::floor((end - start) * fps + 1e-9) + 1;  // 1e-9: an end on a frame is one
+  if (n > kMaxFrames) {
+    throw UsageError("that is " + std::to_string(static_cast<long long>(n)) +
+                     " frames; at most 100000: lower --fps or shorten --start..--end");
+  }
+  return static_cast<long long>(n);
 }
 
 std::string frame_path(const std::string& pattern, long long i) {

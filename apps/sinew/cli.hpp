@@ -50,6 +50,10 @@ std::shared_ptr<const Rig> load_rig_or_throw(const std::string& path);
 // under a temporary name and renamed, so this is checked before any work.
 void check_output_writable(const std::string& option, const std::string& path);
 
+// The frames a sampled range makes: one at start, then one every 1/fps up to end (s), as render
+// and export sample; more than 100000 throws UsageError.
+long long frame_count(double start, double end, double fps);
+
 // A frame pattern's file name for frame i: "frames/%04d.png", 7 -> "frames/0007.png".
 std::string frame_path(const std::string& pattern, long long i);
 

@@ -14,8 +14,6 @@
 namespace sinew::cli {
 namespace {
 
-constexpr double kMaxFrames = 100000;
-
 struct ExportArgs {
   PoseArgs pose;
   std::string output;
@@ -73,12 +71,7 @@ int run_export_scene(const ExportArgs& a, Format format) {
     c = static_cast<int>(it - ids.begin());
   }
   if (end < 0) end = std::max(start, scene.duration);
-  const double n = std::floor((end - start) * fps + 1e-9) + 1;
-  if (n > kMaxFrames) {
-    throw UsageError("that is " + std::to_string(static_cast<long long>(n)) + " frames; at most 100000: lower "
-                     "--fps or shorten --start..--end");
-  }
-  const long long frames = static_cast<long long>(n);
+  const long long frames = frame_count(start, end, fps);
   Recording rec(w.skeleton(c).shared_rig(), fps);
   rec.clip = scene.name;
   for (long long i = 0; i < frames; ++i) {
@@ -124,9 +117,7 @@ int run_export(const ExportArgs& a) {
     if (end < start) throw UsageError("--end " + a.end + " comes before --start " + a.start + ": give T0 <= T1");
   }
   if (pose.given("--time")) start = end = number_arg("--time", pose.time, 0.0, 1e9);
-  if (end >= 0 && std::floor((end - start) * fps + 1e-9) + 1 > kMaxFrames) {
-    throw UsageError("that is more than 100000 frames; lower --fps or shorten --start..--end");
-  }
+  if (end >= 0) (void)frame_count(start, end, fps);
   check_output_writable("-o", a.output);
 
   std::optional<std::string> first_time;
@@ -138,12 +129,7 @@ int run_export(const ExportArgs& a) {
   }
   Skeleton sk = posed_skeleton(pose, first_time);
   if (animated && end < 0) end = std::max(start, sk.clip()->duration);
-  long long frames = 1;
-  if (animated) {
-    const double n = std::floor((end - start) * fps + 1e-9) + 1;
-    if (n > kMaxFrames) throw UsageError("that is " + std::to_string(static_cast<long long>(n)) + " frames; at most 100000");
-    frames = static_cast<long long>(n);
-  }
+  const long long frames = animated ? frame_count(start, end, fps) : 1;
   Recording rec(sk.shared_rig(), fps);
   if (sk.clip() != nullptr) rec.clip = sk.clip()->name;
   rec.add(sk);

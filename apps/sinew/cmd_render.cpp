@@ -17,8 +17,6 @@
 namespace sinew::cli {
 namespace {
 
-constexpr double kMaxFrames = 100000;
-
 struct RenderArgs {
   PoseArgs pose;
   std::string output = "sinew.png";
@@ -170,9 +168,7 @@ int run_render(RenderArgs& a) {
     start = number_arg("--start", a.start, 0.0, 1e9);
     end = number_arg("--end", a.end, start, 1e9);
     if (a.pose.cmd->count("--fps") > 0) fps = number_arg("--fps", a.pose.fps, 0.0, 1e6, true);
-    const double n = std::floor((end - start) * fps + 1e-9) + 1;
-    if (n > kMaxFrames) throw UsageError("that is " + std::to_string(static_cast<long long>(n)) + " frames; at most 100000");
-    frames = static_cast<long long>(n);
+    frames = frame_count(start, end, fps);
   }
   if (kind == Output::mp4 && (width % 2 != 0 || height % 2 != 0)) {
     throw UsageError("--size " + a.size + ": an .mp4 needs an even width and height");

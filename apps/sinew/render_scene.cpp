@@ -104,9 +104,7 @@ int render_scene(const SceneRenderArgs& a) {
     end = number_arg("--end", a.end, start, 3600.0);
     if (a.fps) fps = number_arg("--fps", a.fps, 0.0, 1e6, true);
   }
-  const double n = std::floor((end - start) * fps + 1e-9) + 1;
-  if (n > 100000) throw UsageError("that is " + std::to_string(static_cast<long long>(n)) + " frames; at most 100000");
-  const long long frames = static_cast<long long>(n);
+  const long long frames = frame_count(start, end, fps);
 
   auto advance = [&](double t) {
     if (Status s = advance_scene(scene, t); !s) {

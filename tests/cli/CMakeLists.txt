@@ -167,7 +167,7 @@ sinew_cli_test(export_start_negative EXIT 2 STDERR "--start -1 is out of range"
 sinew_cli_test(export_range_without_clip EXIT 2 STDERR "--start and --end play a clip" ARGS export ${M}/arm.xml --end 1 -o x.bvh)
 sinew_cli_test(export_time_and_range EXIT 2 STDERR "--time exports one frame"
   ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --time 1 --end 2 -o x.bvh)
-sinew_cli_test(export_too_many_frames EXIT 2 STDERR "more than 100000 frames"
+sinew_cli_test(export_too_many_frames EXIT 2 STDERR "that is 60000001 frames; at most 100000: lower --fps or shorten --start..--end"
   ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --end 1e6 -o x.bvh)
 sinew_cli_test(export_bvh EXIT 0 STDOUT "wrote .*wave.bvh: 31 frames at 30 fps, 25 bones"
   ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --fps 30 --end 1 -o ${CMAKE_CURRENT_BINARY_DIR}/wave.bvh)
