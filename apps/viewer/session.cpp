@@ -109,11 +109,11 @@ constexpr ActionSpec kActions[] = {
     {"loop", Action::loop, 1, 1, "10 loop on"},
     {"record", Action::record, 0, 0, "10 record"},
     {"save", Action::save, 1, 1, "10 save take.xml"},
-    {"screenshot", Action::screenshot, 1, 1, "10 screenshot shot.png"},
-    {"quit", Action::quit, 0, 0, "10 quit"},
     {"physics", Action::physics, 1, 1, "10 physics on"},
     {"tone", Action::tone, 1, 1, "10 tone 0.2"},
-    {"throw", Action::throw_ball, 2, 2, "10 throw 640 360"}};
+    {"throw", Action::throw_ball, 2, 2, "10 throw 640 360"},
+    {"screenshot", Action::screenshot, 1, 1, "10 screenshot shot.png"},
+    {"quit", Action::quit, 0, 0, "10 quit"}};  // the order the messages list them in
 
 const ActionSpec& spec_of(Action a) {
   for (const ActionSpec& s : kActions) {

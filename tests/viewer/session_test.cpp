@@ -451,7 +451,7 @@ TEST(ViewerScript, UnknownStepsAndMissingArgumentsSayHowToWriteThem) {
   const Diagnostics& e = steps.errors();
   ASSERT_EQ(e.size(), 5u);
   EXPECT_EQ(format(e[0]), "s.txt:1:3: error: unknown action 'jump'; the actions are contract, release, relax, select, "
-                          "click, play, pause, seek, speed, loop, record, save, screenshot, quit, physics, tone, throw");
+                          "click, play, pause, seek, speed, loop, record, save, physics, tone, throw, screenshot, quit");
   EXPECT_EQ(format(e[1]), "s.txt:2:3: error: 'click' takes 2 arguments, not 1; write it as '10 click 640 360'");
   EXPECT_EQ(format(e[2]), "s.txt:3:3: error: 'save' takes 1 argument, not 0; write it as '10 save take.xml'");
   EXPECT_EQ(format(e[3]), "s.txt:4:3: error: 'play' takes 0 arguments, not 1; write it as '10 play'");
