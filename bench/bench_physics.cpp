@@ -157,7 +157,7 @@ BENCHMARK(BM_WavingRagdollStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 // The same with the argument's passes in every substep of every step (min_iterations =
 // iterations): 3 is the full count, which a standing body's slow steps cut to 1 by default.
 void BM_StandingRagdollStepFixedPasses(benchmark::State& bench) {
-  sinew::PhysicsSettings set = awake();
+  sinew::PhysicsSettings set = awake(0);
   set.iterations = set.min_iterations = static_cast<int>(bench.range(0));
   Standing h(set);
   for (auto _ : bench) h.step(bench);
@@ -167,7 +167,7 @@ BENCHMARK(BM_StandingRagdollStepFixedPasses)->Arg(1)->Arg(3)->Unit(benchmark::kM
 
 // A tumbling limp human with every pass in every step, against BM_RagdollStep/1.
 void BM_RagdollStepFixedPasses(benchmark::State& bench) {
-  sinew::PhysicsSettings set = awake();
+  sinew::PhysicsSettings set = awake(0);
   set.min_iterations = set.iterations;
   tumble(bench, 1, set);
 }

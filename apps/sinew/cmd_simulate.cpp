@@ -148,8 +148,8 @@ Runner add_simulate(CLI::App& app) {
   cmd->add_option("--fps", a->fps, "Physics steps a second, in [1, 100000]; default: the scene's rate")
       ->type_name("F");
   cmd->add_option("--solver", a->solver,
-                  "Character solver, xpbd or articulated (docs/format.md, \"The physics\"); default: "
-                  "the scene's")
+                  "Character solver, articulated or xpbd (docs/physics.md says which to pick); default: "
+                  "the scene's, else articulated")
       ->type_name("S");
   cmd->add_flag("--hash", a->hash, "Print a hash of the final state instead of the JSON");
   return [a] { return run_simulate(*a); };

@@ -375,6 +375,9 @@ Status Session::set_physics(bool on) {
     return st;
   }
   PhysicsSettings settings;
+  // The articulated solver (the default) takes one tree; a rig with several roots takes xpbd.
+  const auto& parents = rig().bone_parent;
+  if (std::count(parents.begin(), parents.end(), -1) > 1) settings.solver = Solver::xpbd;
   settings.ground_height = std::min(0.0, list_.bounds.empty() ? 0.0 : list_.bounds.lo.y);
   auto world = std::make_unique<World>(settings);
   CharacterDef def;

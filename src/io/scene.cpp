@@ -470,7 +470,7 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
   set.iterations = static_cast<int>(iterations);
   set.min_iterations = static_cast<int>(min_iterations);
   set.self_collision = top.flag("self_collision", false);
-  set.solver = top.choice("solver", {"xpbd", "articulated"}, 0) == 0 ? Solver::xpbd : Solver::articulated;
+  set.solver = top.choice("solver", {"xpbd", "articulated"}, 1) == 0 ? Solver::xpbd : Solver::articulated;
   if (solver) set.solver = *solver;
   for (pugi::xml_node n : root.children()) {
     if (n.type() != pugi::node_element) continue;

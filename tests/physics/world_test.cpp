@@ -100,6 +100,34 @@ TEST(PhysicsWorld, AMovedWorldStepsOnAsBefore) {
   EXPECT_EQ(d.projectile_count(), 1);
 }
 
+// The articulated solver is the default, and it takes one tree: a rig with two roots is refused
+// with the fix (xpbd), which then takes it and drops both bones as free bodies.
+TEST(PhysicsWorld, TheDefaultSolverIsArticulatedAndTwoRootsNeedXpbd) {
+  EXPECT_EQ(PhysicsSettings{}.solver, Solver::articulated);
+  const auto two = rig_from(R"(<skeleton name="two" version="1">
+  <bone id="a" start="0 1 0" end="1 1 0"/>
+  <bone id="b" start="0 2 0" end="1 2 0"/>
+</skeleton>)");
+  ASSERT_NE(two, nullptr);
+  World art;
+  const Result<int> refused = art.add_character(two, CharacterDef{});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.errors()[0].message.find("bone 'b' is a second root"), std::string::npos);
+  EXPECT_NE(refused.errors()[0].message.find("the xpbd solver takes any"), std::string::npos);
+  EXPECT_EQ(art.character_count(), 0);
+
+  PhysicsSettings set;
+  set.solver = Solver::xpbd;
+  set.ground = false;
+  World xpbd(set);
+  ASSERT_TRUE(xpbd.add_character(two, CharacterDef{}).ok());
+  const double t = 0.25;
+  for (int k = 0; k < 60; ++k) ASSERT_TRUE(xpbd.step().ok());
+  // Both roots fall freely, each by g t^2 / 2.
+  EXPECT_NEAR(xpbd.bone_center(0, 0).y, 1.0 - 0.5 * 9.81 * t * t, 2e-3);
+  EXPECT_NEAR(xpbd.bone_center(0, 1).y, 2.0 - 0.5 * 9.81 * t * t, 2e-3);
+}
+
 // A bone's radius attribute is its capsule's radius: a thick stick rests on it, a thin one on its
 // own, and a scene's radius still overrides the model's.
 TEST(PhysicsWorld, ABonesRadiusAttributeIsItsCapsule) {

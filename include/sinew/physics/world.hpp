@@ -17,15 +17,16 @@
 
 namespace sinew {
 
-// How physical characters are solved. xpbd: each bone a rigid body, the joints held by the
-// XPBD substeps and passes below. articulated: each character one articulated body in reduced
-// coordinates, its joints exact by construction, one solve a step (the substeps and passes then
-// move projectiles and animated bones alone); several times faster (docs/physics.md).
+// How physical characters are solved. articulated (the default): each character one articulated
+// body in reduced coordinates, its joints exact by construction, one solve a step (the substeps
+// and passes then move projectiles and animated bones alone); several times faster, and its rig
+// must have one root. xpbd: each bone a rigid body, the joints held by the XPBD substeps and
+// passes below; any rig, several roots too (docs/physics.md says which to pick).
 enum class Solver { xpbd, articulated };
 
 // A world's settings, fixed when it is made; SI units.
 struct PhysicsSettings {
-  Solver solver = Solver::xpbd;
+  Solver solver = Solver::articulated;
   Vec3 gravity{0.0, -9.81, 0.0};  // m/s^2
   double step = 1.0 / 240.0;      // seconds a step() advances
   int substeps = 8;               // XPBD substeps a step
