@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "export_detail.hpp"
+#include "sinew/version.hpp"
 
 namespace sinew {
 namespace {
@@ -300,7 +301,7 @@ Result<std::string> export_gltf(const Recording& rec, GltfContainer container) {
   }
   Buffers buf;
   json root;
-  root["asset"] = {{"version", "2.0"}, {"generator", "sinew 0.1.0"}};
+  root["asset"] = {{"version", "2.0"}, {"generator", "sinew " SINEW_VERSION_STRING}};
   root["extras"] = {{"sinew", sinew_extras(rec)}};
 
   // The shared unit sphere.

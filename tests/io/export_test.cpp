@@ -17,6 +17,7 @@
 
 #include "sinew/io/export.hpp"
 #include "sinew/io/xml.hpp"
+#include "sinew/version.hpp"
 
 namespace sinew {
 namespace {
@@ -139,6 +140,7 @@ void check(const Case& c, const BodyTransform& body, GltfContainer container) {
   ASSERT_TRUE(ok) << err;
   EXPECT_EQ(err, "");
   EXPECT_EQ(warn, "");
+  EXPECT_EQ(m.asset.generator, "sinew " SINEW_VERSION_STRING);  // the one version
   ASSERT_EQ(m.nodes.size(), static_cast<std::size_t>(rig.bone_count() + rig.muscle_count()));
   // Names are IDs; find nodes by name, not by the exporter's order.
   const auto node = [&](const std::string& name) {
