@@ -7,7 +7,7 @@ add_executable(sinew_bench_render bench_render.cpp)
 target_link_libraries(sinew_bench_render PRIVATE sinew_io sinew_render sinew_headless benchmark::benchmark)
 target_compile_definitions(sinew_bench_render PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
-# The crowd path: K1/K2/K3 and the streaming-copy memory bound (bench/results/, README).
+# The crowd path: K1/K2/K3 and the streaming-copy memory bound (bench/results/, docs/performance.md).
 add_executable(sinew_bench_batch bench_batch.cpp)
 target_link_libraries(sinew_bench_batch PRIVATE sinew_io benchmark::benchmark)
 target_compile_definitions(sinew_bench_batch PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

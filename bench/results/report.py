@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Turns one machine's raw benchmark JSON into the markdown table of bench/results/ and the README.
+"""Turns one machine's raw benchmark JSON into the markdown table of bench/results/ and docs/performance.md.
 
   python3 bench/results/report.py bench/results/NAME > bench/results/NAME.md
 
