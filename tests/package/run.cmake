@@ -1,6 +1,6 @@
 # The packaging checks of tests/package, one STEP a run:
 #   cmake -DSTEP=<step> -DSOURCE=<sinew source> -DBUILD=<sinew build> -DWORK=<scratch folder>
-#         [-DGENERATOR=...] [-DCXX=...] [-DCXX_FLAGS=...] [-DLAUNCHER=...] -P run.cmake
+#         -DGENERATOR=... -DCXX=... [-DBUILD_TYPE=...] [-DCXX_FLAGS=...] [-DLAUNCHER=...] -P run.cmake
 # install      cmake --install into WORK/prefix; its files and its sinew tool checked
 # find_package tests/consumer against WORK/prefix (find_package)
 # pkg_config   examples/quickstart.cpp compiled with `pkg-config --cflags --libs sinew-io` from WORK/prefix
@@ -10,9 +10,13 @@
 cmake_minimum_required(VERSION 3.25)
 
 set(prefix ${WORK}/prefix)
+if(NOT BUILD_TYPE)
+  set(BUILD_TYPE Release)
+endif()
 # What the consumer prints on the bundled arm: the elbow at the biceps' limit, and 0.1 s of free
-# fall (g t^2 / 2 = 0.049 m) before anything but gravity acts on it.
-set(consumer_output "^sinew 0\\.2\\.0\nelbow at 35\\.0 degrees\nafter 0\\.10 s the upper arm fell 0\\.049 m\n$")
+# fall before anything but gravity acts on it: g t^2 / 2 = 0.049 m, give or take the stepping's
+# first-order error (up to h g t = 0.004 m with one step h = 1/240 s).
+set(consumer_output "^sinew 0\\.2\\.0\nelbow at 35\\.0 degrees\nafter 0\\.10 s the upper arm fell 0\\.0(4[5-9]|5[0-3]) m\n$")
 
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -32,7 +36,8 @@ endfunction()
 
 # Configures, builds and runs tests/consumer in WORK/<dir> with the given cache entries.
 function(consumer dir)
-  set(args -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX} "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
+  # sinew's build type and flags (a sanitizer build's consumers link instrumented libraries).
+  set(args -G ${GENERATOR} -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CXX} "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
   if(LAUNCHER)
     list(APPEND args -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
   endif()
