@@ -71,3 +71,7 @@ add_subdirectory(package)
 # they state why (tests/code/check_sizes.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME code.sizes COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/code/check_sizes.py ${PROJECT_SOURCE_DIR})
+
+# One version: the README's, `sinew --version`'s and the glTF generator's (tests/io) are project()'s.
+add_test(NAME docs.version COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                                   -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/code/docs_version.cmake)

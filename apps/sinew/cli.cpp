@@ -70,10 +70,11 @@ std::string bundled_model(const std::string& name) {
   namespace fs = std::filesystem;
   std::vector<fs::path> dirs;
   if (const char* env = std::getenv("SINEW_MODELS"); env != nullptr && *env != '\0') dirs.emplace_back(env);
-  dirs.emplace_back(SINEW_MODELS_DIR);
+  // An installed tool's own models first (a build tree has no share/ beside its binary).
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) dirs.push_back(exe.parent_path().parent_path() / "share" / "sinew" / "models");
+  dirs.emplace_back(SINEW_MODELS_DIR);
   std::vector<std::string> looked;
   for (const fs::path& d : dirs) {
     if (fs::is_regular_file(d / name, ec)) return (d / name).string();

@@ -58,8 +58,8 @@ long long frame_count(double start, double end, double fps);
 std::string frame_path(const std::string& pattern, long long i);
 
 // The path of a bundled file (e.g. "human.xml", "clips/wave.xml") under the first models folder
-// found: $SINEW_MODELS, the source tree's models/ this binary was built from, then
-// ../share/sinew/models beside the binary. Throws UsageError naming where it looked.
+// found: $SINEW_MODELS, ../share/sinew/models beside the binary (an installed tool's), then the
+// source tree's models/ this binary was built from. Throws UsageError naming where it looked.
 std::string bundled_model(const std::string& name);
 
 // The subcommands: each registers itself on app and returns the function that runs it.

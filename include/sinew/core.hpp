@@ -11,3 +11,4 @@
 #include "sinew/core/rig.hpp"
 #include "sinew/core/skeleton.hpp"
 #include "sinew/core/solver.hpp"
+#include "sinew/version.hpp"

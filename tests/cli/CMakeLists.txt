@@ -22,6 +22,7 @@ endfunction()
 
 # Help and usage.
 sinew_cli_test(help EXIT 0 STDOUT "validate.*info.*pose.*render" ARGS --help)
+sinew_cli_test(version EXIT 0 STDOUT "^sinew ${PROJECT_VERSION}\n$" ARGS --version)
 sinew_cli_test(render_help EXIT 0 STDOUT "--size.*--camera.*--layers" ARGS render --help)
 sinew_cli_test(render_bad_size EXIT 2 STDERR "sinew: error: --size '10x10' must be WxH, whole numbers of pixels from 16 to 8192"
   ARGS render ${M}/arm.xml --size 10x10)

@@ -12,7 +12,7 @@ function(sinew_package_test step)
   add_test(NAME package.${step}
            COMMAND ${CMAKE_COMMAND} -DSTEP=${step} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
                    -DWORK=${work} -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
-                   -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                   -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DVERSION=${PROJECT_VERSION}
                    "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLAUNCHER=${launcher}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run.cmake)
   set_tests_properties(package.${step} PROPERTIES LABELS package TIMEOUT 1200 RESOURCE_LOCK sinew_package ${ARGN})

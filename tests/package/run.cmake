@@ -1,6 +1,6 @@
 # The packaging checks of tests/package, one STEP a run:
 #   cmake -DSTEP=<step> -DSOURCE=<sinew source> -DBUILD=<sinew build> -DWORK=<scratch folder>
-#         -DGENERATOR=... -DCXX=... [-DBUILD_TYPE=...] [-DCXX_FLAGS=...] [-DLAUNCHER=...] -P run.cmake
+#         -DGENERATOR=... -DCXX=... -DVERSION=X.Y.Z [-DBUILD_TYPE=...] [-DCXX_FLAGS=...] [-DLAUNCHER=...] -P run.cmake
 # install      cmake --install into WORK/prefix; its files and its sinew tool checked
 # find_package tests/consumer against WORK/prefix (find_package)
 # pkg_config   examples/quickstart.cpp compiled with `pkg-config --cflags --libs sinew-io` from WORK/prefix
@@ -16,7 +16,8 @@ endif()
 # What the consumer prints on the bundled arm: the elbow at the biceps' limit, and 0.1 s of free
 # fall before anything but gravity acts on it: g t^2 / 2 = 0.049 m, give or take the stepping's
 # first-order error (up to h g t = 0.004 m with one step h = 1/240 s).
-set(consumer_output "^sinew 0\\.2\\.0\nelbow at 35\\.0 degrees\nafter 0\\.10 s the upper arm fell 0\\.0(4[5-9]|5[0-3]) m\n$")
+string(REPLACE "." "\\." version_re "${VERSION}")
+set(consumer_output "^sinew ${version_re}\nelbow at 35\\.0 degrees\nafter 0\\.10 s the upper arm fell 0\\.0(4[5-9]|5[0-3]) m\n$")
 
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -75,7 +76,7 @@ if(STEP STREQUAL "install")
     endif()
   endforeach()
   run(${prefix}/bin/sinew --version)
-  expect("sinew --version" "${out}" "^sinew 0\\.2\\.0\n$")
+  expect("sinew --version" "${out}" "^sinew ${version_re}\n$")
   run(${prefix}/bin/sinew validate ${prefix}/share/sinew/models/arm.xml)
   expect("installed sinew on its installed arm" "${out}" "ok .*arm.xml: skeleton 'arm'")
 elseif(STEP STREQUAL "find_package")
@@ -83,7 +84,7 @@ elseif(STEP STREQUAL "find_package")
 elseif(STEP STREQUAL "pkg_config")
   set(ENV{PKG_CONFIG_PATH} ${prefix}/lib/pkgconfig)
   run(pkg-config --modversion sinew-core sinew-io)
-  expect("pkg-config --modversion" "${out}" "^0\\.2\\.0\n0\\.2\\.0\n$")
+  expect("pkg-config --modversion" "${out}" "^${version_re}\n${version_re}\n$")
   run(pkg-config --cflags --libs sinew-io)
   string(STRIP "${out}" flags)
   separate_arguments(flags UNIX_COMMAND "${flags}")
@@ -113,7 +114,7 @@ elseif(STEP STREQUAL "deb")
   run(dpkg-deb -I ${deb})
   message(STATUS "dpkg-deb -I:\n${out}")
   expect("the package's name" "${out}" "\n Package: sinew\n")
-  expect("the package's version" "${out}" "\n Version: 0\\.2\\.0\n")
+  expect("the package's version" "${out}" "\n Version: ${version_re}\n")
   expect("the package's Depends (dpkg-shlibdeps)" "${out}" "\n Depends: [^\n]*libc6[^\n]*libpugixml")
   run(dpkg-deb -c ${deb})
   foreach(f usr/bin/sinew usr/share/sinew/models/human.xml usr/include/sinew/version.hpp
@@ -124,7 +125,7 @@ elseif(STEP STREQUAL "deb")
   run(dpkg-deb -x ${deb} ${root})
   # Static libraries: the tool needs no LD_LIBRARY_PATH.
   run(${root}/usr/bin/sinew --version)
-  expect("the packaged sinew --version" "${out}" "^sinew 0\\.2\\.0\n$")
+  expect("the packaged sinew --version" "${out}" "^sinew ${version_re}\n$")
   run(${root}/usr/bin/sinew validate ${root}/usr/share/sinew/models/dog.xml)
   expect("the packaged sinew on its dog" "${out}" "ok .*dog.xml: skeleton 'dog'")
 else()
