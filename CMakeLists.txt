@@ -67,21 +67,10 @@ add_subdirectory(src/physics)
 add_subdirectory(src/io)
 add_subdirectory(src/render)
 
-# sinew_physics's target lives in src/physics; its public names are given here, like the others'.
-add_library(sinew::physics ALIAS sinew_physics)
-set_target_properties(sinew_physics PROPERTIES EXPORT_NAME physics)
-target_compile_features(sinew_physics PUBLIC cxx_std_20)
-# For each library: built shared, it is versioned by project()'s version (0.x: the ABI is the
-# minor's); a folder of the sources among its public include dirs serves the build tree only (it
-# is not installed), so it is kept out of the exported package (src/ headers stay private).
+# Each library, built shared, is versioned by project()'s version (0.x: the ABI is the minor's).
 foreach(_sinew_lib IN ITEMS sinew_core sinew_io sinew_scene sinew_physics sinew_render)
   set_target_properties(${_sinew_lib} PROPERTIES VERSION ${PROJECT_VERSION}
                         SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-  get_target_property(_sinew_dirs ${_sinew_lib} INTERFACE_INCLUDE_DIRECTORIES)
-  if(_sinew_dirs)
-    list(TRANSFORM _sinew_dirs REPLACE "^(${PROJECT_SOURCE_DIR}/src(/.*)?)$" "$<BUILD_INTERFACE:\\1>")
-    set_target_properties(${_sinew_lib} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_sinew_dirs}")
-  endif()
 endforeach()
 
 if(SINEW_BUILD_APPS)

@@ -8,6 +8,7 @@
 #include <exception>
 
 #include "cli.hpp"
+#include "sinew/io/text.hpp"
 #include "sinew/version.hpp"
 
 namespace {
@@ -40,15 +41,11 @@ int main(int argc, char** argv) {
   // An unknown first word is a mistyped command, not a stray argument.
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;
-    std::string list;
-    for (const auto& [name, run] : commands) {
-      names.push_back(name);
-      list += (list.empty() ? "" : ", ") + name;
-    }
+    for (const auto& [name, run] : commands) names.push_back(name);
     if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
       std::fprintf(stderr, "sinew: error: unknown command '%s'%s; the commands are %s (see sinew --help)\n",
                    sinew::escape_controls(argv[1]).c_str(), sinew::did_you_mean(argv[1], names).c_str(),
-                   list.c_str());
+                   sinew::text::join(names).c_str());
       return kExitBadInput;
     }
   }

@@ -76,6 +76,12 @@ bool is_scene_file(const std::string& path) {
 bool is_scene_text(std::string_view s) {
   // The first element's name, past the declaration, comments and whitespace.
   for (std::size_t at = s.find('<'); at != std::string_view::npos; at = s.find('<', at + 1)) {
+    // Skip a comment whole (it may hold a '<scene>' of its own), a declaration or a DOCTYPE.
+    if (s.compare(at, 4, "<!--") == 0) {
+      at = s.find("-->", at + 4);
+      if (at == std::string_view::npos) return false;
+      continue;
+    }
     if (at + 1 < s.size() && (s[at + 1] == '?' || s[at + 1] == '!')) continue;
     return s.compare(at + 1, 5, "scene") == 0 &&
            (at + 6 >= s.size() || s[at + 6] == ' ' || s[at + 6] == '>' || s[at + 6] == '\t' ||

@@ -1,5 +1,8 @@
-# IO: XML readers for skeletons and clips (pugixml), the edge between files and the core.
+# IO: the edge between files and the core: the one file reader and atomic writer, XML readers and
+# writers for skeletons and clips (pugixml), the glTF (nlohmann_json) and BVH exports.
 add_library(sinew_io
+  file.cpp
+  line_index.cpp
   text.cpp
   xml.cpp
   xml_write.cpp
@@ -15,6 +18,3 @@ add_library(sinew_scene scene.cpp)
 add_library(sinew::scene ALIAS sinew_scene)
 set_target_properties(sinew_scene PROPERTIES EXPORT_NAME scene)
 target_link_libraries(sinew_scene PUBLIC sinew_physics sinew_io PRIVATE pugixml::pugixml)
-
-# Sources added by the io cleanup (file.cpp and the like).
-target_sources(sinew_io PRIVATE file.cpp line_index.cpp)

@@ -1,5 +1,7 @@
 # Physics: the ragdoll world over the compiled rig, and the scene driver. Depends on the core only.
 add_library(sinew_physics scene.cpp)
+add_library(sinew::physics ALIAS sinew_physics)
+set_target_properties(sinew_physics PROPERTIES EXPORT_NAME physics)
 target_link_libraries(sinew_physics PUBLIC sinew_core)
 # The private headers (articulation.hpp, world_impl.hpp) stay here.
 target_include_directories(sinew_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

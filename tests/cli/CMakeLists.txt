@@ -72,6 +72,9 @@ sinew_cli_test(validate_scene_with_bad_model EXIT 2
 sinew_cli_test(validate_bad_scene EXIT 2 NO_STDOUT
   STDERR "bad_scene.xml:2:29: error: half must be three numbers > 0.*bad_scene.xml:4:39: error: character has no bone 'chset'"
   ARGS validate ${D}/bad_scene.xml)
+# A comment that names <scene> before a skeleton's root leaves it a skeleton.
+sinew_cli_test(validate_commented_scene EXIT 0 STDOUT "ok .*commented_scene.xml: skeleton 'stick'"
+  ARGS validate ${D}/commented_scene.xml)
 sinew_cli_test(validate_help EXIT 0 STDOUT "skeleton, animation and scene files.*model and clip files it names" ARGS validate --help)
 
 # info

@@ -13,11 +13,11 @@ set(prefix ${WORK}/prefix)
 if(NOT BUILD_TYPE)
   set(BUILD_TYPE Release)
 endif()
-# What the consumer prints on the bundled arm: the elbow at the biceps' limit, and 0.1 s of free
-# fall before anything but gravity acts on it: g t^2 / 2 = 0.049 m, give or take the stepping's
-# first-order error (up to h g t = 0.004 m with one step h = 1/240 s).
+# What the consumer prints on the bundled arm and cliff scene: the elbow at the biceps' limit, and
+# 24 steps of 1/240 s of free fall by semi-implicit Euler, g h^2 n (n + 1) / 2 = 0.0511 m
+# (tests/consumer/consumer.cpp); the scene's one character after 0.1 s.
 string(REPLACE "." "\\." version_re "${VERSION}")
-set(consumer_output "^sinew ${version_re}\nelbow at 35\\.0 degrees\nafter 0\\.10 s the upper arm fell 0\\.0(4[5-9]|5[0-3]) m\n$")
+set(consumer_output "^sinew ${version_re}\nelbow at 35\\.0 degrees\nafter 0\\.10 s the upper arm fell 0\\.051 m\nscene 'cliff': 1 character at 0\\.10 s\n$")
 
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
