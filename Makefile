@@ -41,6 +41,7 @@ bench: build
 	build/release/bench/sinew_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	build/release/bench/sinew_bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	build/release/bench/sinew_bench_batch --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	build/release/bench/sinew_bench_physics --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	bash bench/mujoco/run.sh
 
 asan: deps
