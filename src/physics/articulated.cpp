@@ -176,29 +176,33 @@ void World::Impl::set_drives(int c) {
 }
 
 bool World::Impl::guard_articulation(int c, const Vec3& x0, const Quat& q0) {
-  // A non-finite step is undone and stopped; a simulated bone faster than max_speed (or
-  // spinning faster than max_spin) slows the body's simulated motion by the same factor, so
-  // that its joints stay as they were. An animated bone may jump (a chain weight of 0 snaps it
-  // to the clip), as with xpbd.
+  // The bounds of overspeed(), for the whole body (xpbd's guard takes each body alone): a
+  // non-finite step is undone and stopped; a simulated bone faster than max_speed or spinning
+  // faster than max_spin slows the body's simulated motion by the one factor that brings every
+  // bone within both, so that its joints stay as they were; either is reported. An animated bone
+  // may jump (a chain weight of 0 snaps it to the clip), as with xpbd.
   Character& C = chars_[c];
   Articulation& a = *C.art;
   bool ok = true;
   double factor = 1.0;
-  int worst = 0;  // the bone to name
+  int worst = 0;  // the bone to name, and the bound it passed
+  Runaway bound = Runaway::non_finite;
   const double max_speed2 = settings_.max_speed * settings_.max_speed;
   const double max_spin = settings_.max_spin;
   for (int bone = 0; bone < a.bone_count(); ++bone) {
     const Vec3 v = a.velocity(bone), w = a.spin(bone), x = a.center(bone);
-    if (!finite(v) || !finite(w) || !finite(x)) {
+    if (!finite_motion(x, v, w)) {
       if (ok) worst = bone;
       ok = false;
     }
     if (C.weight[bone] == 0.0) continue;
     // (Well inside both bounds, as nearly every bone is, it cannot slow the body: no roots.)
     if (glm::dot(v, v) < 0.98 * max_speed2 && glm::dot(w, w) < 0.98 * max_spin * max_spin) continue;
-    const double speed = glm::length(v), spin = glm::length(w);
-    const double slower = std::min(settings_.max_speed / speed, max_spin / spin);
-    if (slower < factor) factor = slower, worst = ok ? bone : worst;
+    const Overspeed o = overspeed(v, w);
+    const double slower = std::min(o.speed_factor, o.spin_factor);
+    if (!(slower < factor)) continue;
+    factor = slower;
+    if (ok) worst = bone, bound = o.spin_factor < o.speed_factor ? Runaway::spin : Runaway::speed;
   }
   const Rig& r = C.driver->rig();
   std::vector<double>& rates = C.rates;
@@ -215,7 +219,7 @@ bool World::Impl::guard_articulation(int c, const Vec3& x0, const Quat& q0) {
     const double f0 = C.weight[0] == 0.0 ? 1.0 : factor;
     a.set_velocity(f0 * Vec3(u[0], u[1], u[2]), f0 * Vec3(u[3], u[4], u[5]), rates);
   }
-  if (!ok || factor < 1.0) note_runaway(C.first + worst);
+  if (!ok || factor < 1.0) note_runaway(C.first + worst, ok ? bound : Runaway::non_finite);
   return ok;
 }
 

@@ -8,6 +8,7 @@
 
 #include "body_math.hpp"
 #include "narrow_phase.hpp"
+#include "static_contacts.hpp"
 #include "world_impl.hpp"
 
 namespace sinew {
@@ -44,7 +45,7 @@ void World::Impl::static_contacts(int c, double h, std::vector<ArticulationConta
   const Character& C = chars_[c];
   const Articulation& a = *C.art;
   const int n = a.bone_count();
-  const double mu_self = settings_.ground_friction;  // a bone's (add_character)
+  const std::span<const double> friction(b_.friction.data() + C.first, n);  // (bones) their own
   // Candidates: gaps that the bodies' speeds might close this step; for the planes, the fastest
   // bone's.
   std::vector<double>& slack = slack_;
@@ -55,34 +56,20 @@ void World::Impl::static_contacts(int c, double h, std::vector<ArticulationConta
     slack[bone] = settings_.contact_margin + swept(fastest_point_speed(i), h);
     widest = std::max(widest, slack[bone]);
   }
-  plane_contacts(a, bone_planes_, out, widest);
+  // The planes plane by plane, then each bone's boxes and spheres (static_contacts.hpp's probes).
+  plane_contacts(a, all_planes_, out, widest, friction);
   const std::uint64_t planes = 2 * all_planes_.size() * static_cast<std::size_t>(n);
   const std::uint64_t spheres = planes + 3 * boxes_.size() * static_cast<std::size_t>(n);
+  const StaticWorld world{{}, boxes_, spheres_};
   for (int bone = 0; bone < n && (!boxes_.empty() || !spheres_.empty()); ++bone) {
     const double rad = a.radius(bone);
-    const Vec3 e0 = a.start(bone), e1 = a.end(bone);
-    auto add = [&](const Vec3& on_bone, const Vec3& normal, double gap, double friction,
-                   const Vec3& other_point, std::uint64_t key) {
-      add_contact(out, bone, rad, on_bone, normal, gap, friction, other_point, key);
-    };
-    for (std::size_t x = 0; x < boxes_.size(); ++x) {
-      const BoxShape& X = boxes_[x];
-      const Vec3 probes[3] = {e0, e1, segment_near_box(e0, e1, X.center, X.rotation, X.half)};
-      for (int k = 0; k < 3; ++k) {
-        const BoxHit bh = box_point(X.center, X.rotation, X.half, probes[k]);
-        if (bh.distance - rad > slack[bone]) continue;
-        add(probes[k], bh.normal, bh.distance - rad, combined_friction(X.friction, mu_self), bh.surface,
-            planes + 3 * (x * n + bone) + k);
-      }
-    }
-    for (std::size_t k = 0; k < spheres_.size(); ++k) {
-      const SphereShape& S = spheres_[k];
-      const Vec3 on = segment_point(e0, e1, S.center);
-      const SphereHit sh = sphere_point(S.center, S.radius, on);
-      if (!(sh.distance > kTiny) || sh.distance - rad - S.radius > slack[bone]) continue;
-      add(on, sh.normal, sh.distance - rad - S.radius, combined_friction(S.friction, mu_self),
-          sh.surface, spheres + k * n + bone);
-    }
+    for_static_candidates(ArticulationProbeBody{a, bone, friction}, world, [&](const StaticProbe& p) {
+      const double gap = p.distance - rad - p.shape_radius;
+      if (gap > slack[bone]) return;
+      const std::uint64_t key = p.kind == StaticKind::box ? planes + 3 * (p.shape * n + bone) + p.probe
+                                                          : spheres + p.shape * n + bone;
+      add_contact(out, bone, rad, p.on_body, p.normal, gap, p.friction, p.surface, key);
+    });
   }
 }
 
@@ -153,7 +140,7 @@ void World::Impl::projectile_contacts(int c, int bone, double h) {
     touch(c, j, gap);
     const int f = free_body(c, j, h);
     ArticulationContact& k = add_contact(C.contacts, bone, rad, on, normal, gap,
-                                         combined_friction(b_.friction[j], settings_.ground_friction),
+                                         combined_friction(b_.friction[j], b_.friction[i]),
                                          surface, kProjectileKeys + p * n + bone);
     k.body = f;
     // Restitution, as between bodies (bounce()): the projectile's, of a fast enough approach.

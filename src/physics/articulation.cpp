@@ -12,6 +12,7 @@
 
 #include "sinew/physics/world.hpp"
 #include "sinew/core/solver.hpp"
+#include "static_contacts.hpp"
 
 namespace sinew {
 
@@ -462,26 +463,24 @@ void Articulation::angular_jacobian(int bone, const Vec3& torque, double* out) c
 }
 
 void plane_contacts(const Articulation& a, std::span<const PlaneShape> planes,
-                    std::vector<ArticulationContact>& out, double max_gap) {
+                    std::vector<ArticulationContact>& out, double max_gap,
+                    std::span<const double> friction) {
   const int n = a.bone_count();
   for (std::size_t pl = 0; pl < planes.size(); ++pl) {
-    const PlaneShape& plane = planes[pl];
     for (int b = 0; b < n; ++b) {
-      const int p = a.parent(b);
-      for (int e = p >= 0 && a.radius(p) >= a.radius(b) ? 1 : 0; e < 2; ++e) {
-        const Vec3 c = e == 0 ? a.start(b) : a.end(b);
-        const double gap = glm::dot(plane.normal, c) - plane.offset - a.radius(b);
-        if (gap > max_gap) continue;
+      plane_probes(ArticulationProbeBody{a, b, friction}, planes[pl], pl, [&](const StaticProbe& p) {
+        const double gap = p.distance - a.radius(b);
+        if (gap > max_gap) return;
         ArticulationContact k;
         k.bone = b;
-        k.normal = plane.normal;
+        k.normal = p.normal;
         k.gap = gap;
-        k.point = c - a.radius(b) * plane.normal;
-        k.other_point = k.point - k.gap * plane.normal;
-        k.friction = plane.friction;
-        k.key = 2 * (pl * static_cast<std::size_t>(n) + b) + e;
+        k.point = p.on_body - a.radius(b) * p.normal;
+        k.other_point = k.point - k.gap * p.normal;
+        k.friction = p.friction;
+        k.key = 2 * (pl * static_cast<std::size_t>(n) + b) + p.probe;
         out.push_back(k);
-      }
+      });
     }
   }
 }

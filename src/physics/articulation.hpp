@@ -177,8 +177,9 @@ class Articulation {
   Quat rotation(int bone) const { return q_[bone]; }
   Vec3 velocity(int bone) const { return v_[bone]; }        // of the centre, m/s
   Vec3 spin(int bone) const { return w_[bone]; }            // rad/s
-  Vec3 start(int bone) const { return x_[bone] - half_[bone] * rot_[bone][0]; }  // at its parent's end
-  Vec3 end(int bone) const { return x_[bone] + half_[bone] * rot_[bone][0]; }
+  Vec3 half_axis(int bone) const { return half_[bone] * rot_[bone][0]; }  // centre to end, m
+  Vec3 start(int bone) const { return x_[bone] - half_axis(bone); }  // at its parent's end
+  Vec3 end(int bone) const { return x_[bone] + half_axis(bone); }
   double radius(int bone) const { return radius_[bone]; }
   int parent(int bone) const { return parent_[bone]; }
   double mass(int bone) const { return mass_[bone]; }
@@ -355,11 +356,14 @@ class Articulation {
   std::vector<double> prescribed_theta_;  // (tendons)
 };
 
-// Candidate contacts of the bones with the planes: each bone's end, and its start where its
-// parent's end does not cover it (the root's, or a child thicker than its parent), appended to
-// out with keys below planes x bones x 2; those with a gap wider than max_gap (m) are left out.
+// Candidate contacts of the bones with the planes, plane by plane: each bone's end, and its start
+// where its parent's end does not cover it (the root's, or a child thicker than its parent:
+// static_contacts.hpp), appended to out with keys below planes x bones x 2; those with a gap
+// wider than max_gap (m) are left out. Their friction is the plane's combined with the bone's
+// own in friction (bones), or without it the plane's as given.
 void plane_contacts(const Articulation& a, std::span<const PlaneShape> planes,
                     std::vector<ArticulationContact>& out,
-                    double max_gap = std::numeric_limits<double>::infinity());
+                    double max_gap = std::numeric_limits<double>::infinity(),
+                    std::span<const double> friction = {});
 
 }  // namespace sinew

@@ -66,7 +66,7 @@ void World::Impl::add_bone_bodies(int c, Character& C, std::span<const BoneBody>
     b_.radius[i] = body.radius;
     b_.half_length[i] = 0.5 * r.bone_length[bone] * scale;
     b_.mass[i] = body.mass;
-    b_.friction[i] = settings_.ground_friction;
+    b_.friction[i] = settings_.ground_friction;  // a bone's own, for both solvers' contacts
     b_.inv_inertia[i] = 1.0 / ((C.art ? 1.0 : kXpbdInertiaFactor) * body.inertia);
   }
 }

@@ -402,22 +402,33 @@ void World::Impl::collect_planes() {
   if (settings_.ground) {
     all_planes_.push_back({Vec3(0, 1, 0), settings_.ground_height, settings_.ground_friction});
   }
-  // A bone's friction is the ground's (add_character).
-  bone_planes_.assign(all_planes_.begin(), all_planes_.end());
-  for (PlaneShape& p : bone_planes_) p.friction = combined_friction(p.friction, settings_.ground_friction);
 }
 
 Status World::Impl::runaway_status() const {
   if (runaway_body_ < 0) return {};
   const int i = runaway_body_;
-  std::string what = owner_[i] >= 0 ? "bone '" + chars_[owner_[i]].driver->rig().bone_id[bone_[i]] +
-                                          "' of character " + std::to_string(owner_[i])
-                                    : "projectile " + std::to_string(bone_[i]);
-  return Diagnostic{"", {}, what + " ran away at t = " + format_number(time()) +
-                                " s (a non-finite or faster than " +
-                                format_number(settings_.max_speed) +
-                                " m/s velocity); it was stopped or slowed. Use smaller "
-                                "velocities or impulses, or more substeps"};
+  const bool character = owner_[i] >= 0;
+  const std::string what = character ? "bone '" + chars_[owner_[i]].driver->rig().bone_id[bone_[i]] +
+                                           "' of character " + std::to_string(owner_[i])
+                                     : "projectile " + std::to_string(bone_[i]);
+  std::string bound;
+  switch (runaway_bound_) {
+    case Runaway::non_finite: bound = "a non-finite position or velocity"; break;
+    case Runaway::speed: bound = "a speed over max_speed, " + format_number(settings_.max_speed) + " m/s"; break;
+    case Runaway::spin: bound = "a spin over max_spin, " + format_number(settings_.max_spin) + " rad/s"; break;
+  }
+  // What the guard did (xpbd body by body, the articulated solver the character as a whole).
+  std::string done;
+  if (b_.articulated[i]) {
+    done = runaway_bound_ == Runaway::non_finite ? "its character's step was undone and its motion stopped"
+                                                 : "its character's motion was slowed within the bounds";
+  } else {
+    done = runaway_bound_ == Runaway::non_finite ? "it was stopped at its last finite state"
+                                                 : "its speed was clamped to max_speed";
+  }
+  return Diagnostic{"", {}, what + " ran away at t = " + format_number(time()) + " s (" + bound +
+                                "); " + done + ". Use smaller velocities or impulses" +
+                                (b_.articulated[i] ? "" : ", or more substeps")};
 }
 
 }  // namespace sinew

@@ -13,6 +13,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "articulation.hpp"
+#include "body_math.hpp"
 #include "sinew/physics/world.hpp"
 
 namespace sinew {
@@ -106,14 +107,31 @@ struct World::Impl {
   Status set_tone(int c, double value, double seconds);
   Status set_chain_weight(int c, int bone, double weight);
   Status apply_impulse(int c, int bone, const Vec3& point, const Vec3& impulse);
-  // The step's planes: planes_ and the ground, as given (xpbd) and with their frictions combined
-  // with a bone's (the articulated solver's static contacts).
+  // The step's planes: planes_, then the ground.
   void collect_planes();
   std::uint64_t state_hash() const;
-  // The runaway guard's report, for both solvers: the first body of a step that ran away, which
-  // step() names.
-  void note_runaway(int body) {
-    if (runaway_body_ < 0) runaway_body_ = body;
+  // The runaway guard's bounds, for both solvers (what each does past one differs: xpbd clamps
+  // the body, the articulated solver slows its whole character): a body's position and
+  // velocities finite, its speed within max_speed, its spin within max_spin.
+  enum class Runaway { non_finite, speed, spin };
+  struct Overspeed {
+    bool speed = false, spin = false;              // past max_speed, past max_spin
+    double speed_factor = 1.0, spin_factor = 1.0;  // what brings each back within
+  };
+  static bool finite_motion(const Vec3& x, const Vec3& v, const Vec3& w) {
+    return finite(x) && finite(v) && finite(w);
+  }
+  Overspeed overspeed(const Vec3& v, const Vec3& w) const {
+    Overspeed o;
+    const double speed = glm::length(v), spin = glm::length(w);
+    if (speed > settings_.max_speed) o.speed = true, o.speed_factor = settings_.max_speed / speed;
+    if (spin > settings_.max_spin) o.spin = true, o.spin_factor = settings_.max_spin / spin;
+    return o;
+  }
+  // The runaway guard's report: the first body of a step that ran away and the bound it passed,
+  // which step() names.
+  void note_runaway(int body, Runaway bound) {
+    if (runaway_body_ < 0) runaway_body_ = body, runaway_bound_ = bound;
   }
   Status runaway_status() const;
   int character_count() const { return static_cast<int>(chars_.size()); }
@@ -222,6 +240,7 @@ struct World::Impl {
   // xpbd_contacts.cpp: contacts found and solved in each pass, and their velocity pass.
   void solve_contacts(int pass);  // the contacts of the groups that take this pass
   void solve_static_contacts(int i);  // body i's with the planes, boxes and spheres
+  void solve_static_box(int i);       // a box's: patches
   void solve_pairs(int pass);
   // Narrow phase of two bodies: whether they touch, and unless solve is false, their contact
   // solved.
@@ -269,7 +288,7 @@ struct World::Impl {
   void articulation_contacts(int c, double h);
   void meet_others(int c);  // others_: the characters whose bones c's step meets
   // Character c's candidate contacts with the static world (the ground, planes, boxes, spheres),
-  // appended to out with keys below static_keys(its bones), from bone_planes_ (collect_planes()).
+  // appended to out with keys below static_keys(its bones).
   void static_contacts(int c, double h, std::vector<ArticulationContact>& out);
   std::uint64_t static_keys(int bones) const;
   void projectile_contacts(int c, int bone, double h);
@@ -312,8 +331,9 @@ struct World::Impl {
   bool stepping_ = false;  // inside step()'s substeps
   long long steps_ = 0;  // steps taken: time is counted, not summed, so that it does not drift
   int runaway_body_ = -1;
+  Runaway runaway_bound_ = Runaway::non_finite;
   // The step's planes (collect_planes()).
-  std::vector<PlaneShape> all_planes_, bone_planes_;
+  std::vector<PlaneShape> all_planes_;
   std::vector<int> kinematic_;          // the characters in kinematic mode, for a step
   std::vector<int> others_;             // the characters whose bones a character's step meets
   // Each articulated character's bones' box at the step's start, and the reach of their speeds

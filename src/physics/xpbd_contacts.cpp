@@ -8,6 +8,7 @@
 
 #include "body_math.hpp"
 #include "narrow_phase.hpp"
+#include "static_contacts.hpp"
 #include "world_impl.hpp"
 
 namespace sinew {
@@ -74,89 +75,61 @@ void World::Impl::solve_contacts(int pass) {
 }
 
 // Each contact is solved as it is found, so that a probe after it sees the body moved (the
-// articulated solver instead gathers every candidate from one state: static_contacts()).
+// articulated solver instead gathers every candidate from one state: static_contacts()). A
+// capsule's and a sphere's probes are both solvers' (static_contacts.hpp); a box's are patches.
 void World::Impl::solve_static_contacts(int i) {
-  const int kind = b_.shape[i];
+  if (b_.shape[i] == kBox) return solve_static_box(i);
+  struct Body {  // as it is at each probe
+    const Impl& w;
+    int i;
+    bool capsule() const { return w.b_.shape[i] == kCapsule; }
+    Vec3 center() const { return w.b_.x[i]; }
+    Vec3 half_axis() const { return w.half_axis(i); }
+    bool start_covered() const { return false; }  // (each bone its own body: joints not exact)
+    double friction(double surface) const { return static_friction(surface, w.b_.friction[i]); }
+  };
   const double rad = b_.radius[i];
+  for_static_candidates(Body{*this, i}, {all_planes_, boxes_, spheres_}, [&](const StaticProbe& p) {
+    if (!(p.distance < rad + p.shape_radius)) return;
+    contact(i, p.on_body - p.normal * rad, p.normal, rad + p.shape_radius - p.distance, p.friction,
+            -1, p.surface);
+  });
+}
+
+void World::Impl::solve_static_box(int i) {
+  // The corners against a plane, the separating axes against a box, the nearest point to a
+  // sphere's centre.
   const double mu_self = b_.friction[i];
-  // Probe points: a capsule's two end centres, a sphere's centre, a box's corners.
-  auto for_probe = [&](auto&& fn) {
-    if (kind == kCapsule) {
-      const Vec3 a = half_axis(i);
-      fn(b_.x[i] - a, rad);
-      fn(b_.x[i] + a, rad);
-    } else if (kind == kSphere) {
-      fn(b_.x[i], rad);
-    } else {
-      for (int k = 0; k < 8; ++k) {
-        const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
-        fn(b_.x[i] + b_.q[i] * (s * b_.half[i]), 0.0);
-      }
+  auto corners = [&](auto&& fn) {
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+      fn(b_.x[i] + b_.q[i] * (s * b_.half[i]));
     }
   };
-  for (const PlaneShape& P : all_planes_) {
-    const double mu = combined_friction(P.friction, mu_self);
-    if (kind == kBox) {  // the corners below the plane: one patch, as on a box
-      Vec3 on_box[8], on_plane[8];
-      double depth[8];
-      int below = 0;
-      for_probe([&](const Vec3& c, double) {
-        const double d = glm::dot(P.normal, c) - P.offset;
-        if (d < 0.0) on_box[below] = c, on_plane[below] = c - P.normal * d, depth[below++] = -d;
-      });
-      if (below > 0) contact_patch(i, -1, P.normal, below, on_box, on_plane, depth, mu);
-      continue;
-    }
-    for_probe([&](const Vec3& c, double r) {
+  for (const PlaneShape& P : all_planes_) {  // the corners below the plane: one patch
+    Vec3 on_box[8], on_plane[8];
+    double depth[8];
+    int below = 0;
+    corners([&](const Vec3& c) {
       const double d = glm::dot(P.normal, c) - P.offset;
-      if (d < r) {
-        const Vec3 pt = c - P.normal * r;
-        contact(i, pt, P.normal, r - d, mu, -1, pt);
-      }
+      if (d < 0.0) on_box[below] = c, on_plane[below] = c - P.normal * d, depth[below++] = -d;
     });
+    if (below > 0) {
+      contact_patch(i, -1, P.normal, below, on_box, on_plane, depth, static_friction(P.friction, mu_self));
+    }
   }
   for (const BoxShape& X : boxes_) {
-    auto hit = [&](const Vec3& c, double r) {
-      const BoxHit bh = box_point(X.center, X.rotation, X.half, c);
-      if (bh.distance < r) {
-        contact(i, c - bh.normal * r, bh.normal, r - bh.distance,
-                combined_friction(X.friction, mu_self), -1, bh.surface);
-      }
-    };
-    if (kind == kBox) {  // box against box: the separating axes, as between two bodies
-      BoxBoxHit bb;
-      if (!box_box(X.center, X.rotation, X.half, b_.x[i], b_.q[i], b_.half[i], bb)) continue;
-      contact_patch(i, -1, bb.normal, bb.count, bb.on_b, bb.on_a, bb.depth,
-                    combined_friction(X.friction, mu_self));
-      continue;
-    }
-    for_probe(hit);
-    if (kind == kCapsule) {
-      const Vec3 a = half_axis(i);
-      hit(segment_near_box(b_.x[i] - a, b_.x[i] + a, X.center, X.rotation, X.half), rad);
-    }
+    BoxBoxHit bb;
+    if (!box_box(X.center, X.rotation, X.half, b_.x[i], b_.q[i], b_.half[i], bb)) continue;
+    contact_patch(i, -1, bb.normal, bb.count, bb.on_b, bb.on_a, bb.depth,
+                  static_friction(X.friction, mu_self));
   }
   for (const SphereShape& S : spheres_) {
-    auto hit = [&](const Vec3& c, double r) {
-      const SphereHit sh = sphere_point(S.center, S.radius, c);
-      if (sh.distance < r + S.radius && sh.distance > kTiny) {
-        contact(i, c - sh.normal * r, sh.normal, r + S.radius - sh.distance,
-                combined_friction(S.friction, mu_self), -1, sh.surface);
-      }
-    };
-    if (kind == kCapsule) {
-      const Vec3 a = half_axis(i);
-      const Vec3 e0 = b_.x[i] - a, e1 = b_.x[i] + a;
-      hit(segment_point(e0, e1, S.center), rad);
-    } else if (kind == kSphere) {
-      hit(b_.x[i], rad);
-    } else {
-      const BoxHit bh = box_point(b_.x[i], b_.q[i], b_.half[i], S.center);
-      if (bh.distance < S.radius) {
-        const Vec3 n = -bh.normal;  // pushes the box away from the sphere
-        contact(i, bh.surface, n, S.radius - bh.distance, combined_friction(S.friction, mu_self), -1,
-                S.center + n * S.radius);
-      }
+    const BoxHit bh = box_point(b_.x[i], b_.q[i], b_.half[i], S.center);
+    if (bh.distance < S.radius) {
+      const Vec3 n = -bh.normal;  // pushes the box away from the sphere
+      contact(i, bh.surface, n, S.radius - bh.distance, static_friction(S.friction, mu_self), -1,
+              S.center + n * S.radius);
     }
   }
 }

@@ -274,28 +274,27 @@ void World::Impl::derive_velocities(double h) {
 }
 
 void World::Impl::guard_runaways() {
-  // Body by body: a non-finite one is stopped at its last state, a faster one clamped to
-  // max_speed (reported if simulated), a faster spin clamped to max_spin (not reported).
+  // Body by body, past the bounds of overspeed(): a non-finite one is stopped at its last state
+  // (reported), a faster one clamped to max_speed (reported if simulated), a faster spin clamped
+  // to max_spin without a report (docs/physics.md, "The runaway guard").
   const int count = static_cast<int>(b_.x.size());
   for (int i = 0; i < count; ++i) {
     if (b_.articulated[i]) continue;
-    if (!finite(b_.x[i]) || !finite(b_.v[i]) || !finite(b_.w[i]) ||
-        !std::isfinite(b_.q[i].w)) {
+    if (!finite_motion(b_.x[i], b_.v[i], b_.w[i]) || !std::isfinite(b_.q[i].w)) {
       b_.x[i] = b_.x_prev[i];
       b_.q[i] = b_.q_prev[i];
       b_.v[i] = b_.w[i] = Vec3(0.0);
-      note_runaway(i);
+      note_runaway(i, Runaway::non_finite);
       continue;
     }
-    const double speed = glm::length(b_.v[i]);
-    if (speed > settings_.max_speed) {
-      b_.v[i] *= settings_.max_speed / speed;
+    const Overspeed o = overspeed(b_.v[i], b_.w[i]);
+    if (o.speed) {
+      b_.v[i] *= o.speed_factor;
       // An animated bone may jump (a switch to kinematic mode snaps it to the clip): only a
       // simulated one running away is an error.
-      if (b_.inv_mass[i] > 0.0) note_runaway(i);
+      if (b_.inv_mass[i] > 0.0) note_runaway(i, Runaway::speed);
     }
-    const double spin = glm::length(b_.w[i]);
-    if (spin > settings_.max_spin) b_.w[i] *= settings_.max_spin / spin;
+    if (o.spin) b_.w[i] *= o.spin_factor;
   }
 }
 
