@@ -234,8 +234,9 @@ Result<int> World::Impl::add_character(std::shared_ptr<const Rig> rig, const Cha
   if (settings_.solver == Solver::articulated) {
     auto art = Articulation::build(r, scale, bodies);
     if (!art) {
-      return Diagnostic{"", {}, art.errors()[0].message + " (the articulated solver needs a "
-                                                          "single tree; the xpbd solver takes any)"};
+      return Diagnostic{"", {}, art.errors()[0].message +
+                                    " (the articulated solver needs a single tree; the xpbd solver "
+                                    "takes any: solver=\"xpbd\" on the <scene>, or --solver xpbd)"};
     }
     ch.art = std::make_unique<Articulation>(std::move(art.value()));
     // The characters step one after another: one set of working arrays stays in the cache.

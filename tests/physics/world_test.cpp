@@ -113,7 +113,7 @@ TEST(PhysicsWorld, TheDefaultSolverIsArticulatedAndTwoRootsNeedXpbd) {
   const Result<int> refused = art.add_character(two, CharacterDef{});
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.errors()[0].message.find("bone 'b' is a second root"), std::string::npos);
-  EXPECT_NE(refused.errors()[0].message.find("the xpbd solver takes any"), std::string::npos);
+  EXPECT_NE(refused.errors()[0].message.find("the xpbd solver takes any: solver=\"xpbd\""), std::string::npos);
   EXPECT_EQ(art.character_count(), 0);
 
   PhysicsSettings set;
