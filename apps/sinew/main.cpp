@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstring>
 #include <exception>
+#include <string_view>
 
 #include "cli.hpp"
 #include "sinew/io/text.hpp"
@@ -37,6 +38,16 @@ int main(int argc, char** argv) {
       {"validate", add_validate(app)}, {"info", add_info(app)}, {"pose", add_pose(app)},
       {"render", add_render(app)}, {"export", add_export(app)}, {"view", add_view(app)},
       {"simulate", add_simulate(app)}};
+
+  // An empty or blank argument is never a path, a number or a name: refused before any work (a
+  // blank path would otherwise stand for the bundled model, or for a file that cannot be found).
+  for (int i = 1; i < argc; ++i) {
+    if (std::string_view(argv[i]).find_first_not_of(" \t\r\n") != std::string_view::npos) continue;
+    const std::string after = i > 1 ? " (after '" + sinew::escape_controls(argv[i - 1]) + "')" : "";
+    std::fprintf(stderr, "sinew: error: argument %d%s is empty; give a file path or a value there, or leave it out\n",
+                 i, after.c_str());
+    return kExitBadInput;
+  }
 
   // An unknown first word is a mistyped command, not a stray argument.
   if (argc > 1 && argv[1][0] != '-') {

@@ -121,6 +121,14 @@ add_test(NAME cli.output_to_full_disk_message COMMAND sh -c "$<TARGET_FILE:sinew
 set_tests_properties(cli.output_to_full_disk_message PROPERTIES LABELS cli)
 
 # JSON content of `sinew pose`, compared with the library's own update loop.
+# Arguments refused before any work (args_test.cpp).
+add_executable(sinew_cli_args_test args_test.cpp)
+target_link_libraries(sinew_cli_args_test PRIVATE GTest::gtest_main)
+target_compile_definitions(sinew_cli_args_test PRIVATE SINEW_BIN="$<TARGET_FILE:sinew>"
+                                                      SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+add_dependencies(sinew_cli_args_test sinew)
+gtest_discover_tests(sinew_cli_args_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
 add_executable(sinew_cli_json_test cli_json_test.cpp)
 target_link_libraries(sinew_cli_json_test PRIVATE sinew_io nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(sinew_cli_json_test PRIVATE SINEW_BIN="$<TARGET_FILE:sinew>"

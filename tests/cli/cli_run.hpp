@@ -10,12 +10,26 @@ namespace sinew::test {
 
 struct CliRun {
   int status = -1;  // exit status, or -1 when it did not exit normally
-  std::string out;  // all of stdout; stderr is dropped
+  std::string out;  // all of stdout (stderr dropped), or of stderr for run_sinew_stderr
 };
 
 inline CliRun run_sinew(const std::string& args) {
   CliRun r;
   const std::string cmd = std::string(SINEW_BIN) + " " + args + " 2>/dev/null";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[65536];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int w = ::pclose(p);
+  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
+  return r;
+}
+
+// The same, reading stderr instead (stdout dropped).
+inline CliRun run_sinew_stderr(const std::string& args) {
+  CliRun r;
+  const std::string cmd = std::string(SINEW_BIN) + " " + args + " 2>&1 >/dev/null";
   FILE* p = ::popen(cmd.c_str(), "r");
   if (p == nullptr) return r;
   char buf[65536];
