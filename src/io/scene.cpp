@@ -25,8 +25,17 @@ struct Errors {
   std::string source;
   std::vector<std::pair<SourceLoc, Diagnostic>> list;
   void add(SourceLoc at, std::string message) { list.push_back({at, {source, at, std::move(message)}}); }
-  void add_from(SourceLoc at, const Diagnostics& other) {
-    for (const Diagnostic& d : other) list.push_back({at, d});
+  // Errors of a file the scene names, at the attribute that names it. One with no place of its
+  // own (the file could not be read) takes that attribute's place in the scene.
+  void add_from(SourceLoc at, const std::string& attribute, const Diagnostics& other) {
+    for (const Diagnostic& d : other) {
+      if (d.file.empty()) {
+        list.push_back({at, {source, at, attribute + ": " + d.message +
+                                              " (paths are relative to the scene file's folder)"}});
+      } else {
+        list.push_back({at, d});
+      }
+    }
   }
   Diagnostics sorted() {
     std::stable_sort(list.begin(), list.end(), [](const auto& a, const auto& b) {
@@ -268,14 +277,14 @@ struct Builder {
     if (model.empty()) return false;
     Result<std::shared_ptr<const Rig>> rig = load_rig(resolve(model));
     if (!rig) {
-      r.errors().add_from(e.value_loc("model"), rig.errors());
+      r.errors().add_from(e.value_loc("model"), "model=\"" + model + "\"", rig.errors());
       return false;
     }
     std::shared_ptr<const Clip> bound;
     if (!clip.empty()) {
       Result<std::shared_ptr<const Clip>> c = load_clip(resolve(clip), *rig.value());
       if (!c) {
-        r.errors().add_from(e.value_loc("clip"), c.errors());
+        r.errors().add_from(e.value_loc("clip"), "clip=\"" + clip + "\"", c.errors());
       } else {
         bound = c.value();
       }

@@ -69,6 +69,10 @@ sinew_cli_test(validate_every_bundled_file EXIT 0
 sinew_cli_test(validate_scene_with_bad_model EXIT 2
   STDERR "many_errors.xml:4:35: error: end=.0 x 0. is not a vector.*many_errors.xml:5:16: error: unknown attribute .parnet.*many_errors.xml:6:3: error: unknown element <muscel>.*bad_clip.xml:3:[0-9]+: error: key time 0.5 is not after"
   ARGS validate ${D}/scene_bad_model.xml)
+# A file a scene names that cannot be read is reported at the attribute that names it.
+sinew_cli_test(simulate_missing_files EXIT 2 NO_STDOUT
+  STDERR "missing_files_scene.xml:2:28: error: model=.no_such_model.xml.: cannot open '[^']*no_such_model.xml': No such file or directory \\(paths are relative to the scene file's folder\\).*missing_files_scene.xml:3:59: error: clip=.no_such_clip.xml.: cannot open"
+  ARGS simulate ${D}/missing_files_scene.xml)
 sinew_cli_test(validate_bad_scene EXIT 2 NO_STDOUT
   STDERR "bad_scene.xml:2:29: error: half must be three numbers > 0.*bad_scene.xml:4:39: error: character has no bone 'chset'"
   ARGS validate ${D}/bad_scene.xml)
