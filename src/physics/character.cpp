@@ -210,13 +210,18 @@ void World::Impl::refresh_inverse_mass(int c) {
   }
 }
 
-double World::Impl::flexion(int c, int t) const {
+glm::dvec2 World::Impl::hinge_cos_sin(int c, int t) const {
   const Character& C = chars_[c];
   const Rig& r = C.driver->rig();
   const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
   const Vec3 a = b_.q[p] * C.axis_start[t], up = b_.q[p] * C.ref_start[t];
   const Vec3 ue = b_.q[e] * C.ref_end[t];
-  return about_mid(std::atan2(glm::dot(a, glm::cross(up, ue)), glm::dot(up, ue)), C.mid[t]);
+  return {glm::dot(up, ue), glm::dot(a, glm::cross(up, ue))};
+}
+
+double World::Impl::flexion(int c, int t) const {
+  const glm::dvec2 xy = hinge_cos_sin(c, t);
+  return about_mid(std::atan2(xy.y, xy.x), chars_[c].mid[t]);
 }
 
 bool World::Impl::surely_within_limits(int c, int t) const {
@@ -224,11 +229,8 @@ bool World::Impl::surely_within_limits(int c, int t) const {
   // cos d > cos(half range), and cos d = cos(raw - mid) needs no angle: (x cos mid + y sin mid)
   // over the length of (x, y), the arc tangent's arguments.
   const Character& C = chars_[c];
-  const Rig& r = C.driver->rig();
-  const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
-  const Vec3 a = b_.q[p] * C.axis_start[t], up = b_.q[p] * C.ref_start[t];
-  const Vec3 ue = b_.q[e] * C.ref_end[t];
-  const double y = glm::dot(a, glm::cross(up, ue)), x = glm::dot(up, ue);
+  const glm::dvec2 xy = hinge_cos_sin(c, t);
+  const double x = xy.x, y = xy.y;
   return x * C.cos_mid[t] + y * C.sin_mid[t] > C.cos_inside[t] * std::sqrt(x * x + y * y);
 }
 

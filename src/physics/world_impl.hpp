@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <glm/mat3x3.hpp>
+#include <glm/vec2.hpp>
 
 #include "articulation.hpp"
 #include "body_math.hpp"
@@ -169,6 +170,9 @@ struct World::Impl {
   // also gives up on a root more than balance_drop lower than its animated centre (its balance
   // turns the whole body, and would hold a falling body's root upright as its legs fold).
   bool fallen(int root_body, Solver solver) const;
+  // Tendon t's raw hinge angle as the arc tangent's arguments: (x, y), its cosine and sine times
+  // one length, from the two bones' carried reference vectors.
+  glm::dvec2 hinge_cos_sin(int c, int t) const;
   double flexion(int c, int t) const;
   // Whether tendon t's flexion lies surely (by more than 1e-6 rad) inside its limits, without
   // the arc tangent: a pass with no drive to apply needs no angle then.
