@@ -1,7 +1,10 @@
 // Helpers shared by the tests: inline rigs and the bundled models.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <random>
 #include <string>
@@ -33,6 +36,28 @@ inline Diagnostics errors_of(const std::string& xml) {
 }
 
 inline std::string models_dir() { return SINEW_MODELS_DIR; }
+
+// A fresh, empty folder under the test's temporary directory, removed with everything in it.
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& name) : path(std::filesystem::path(::testing::TempDir()) / name) {
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  // Writes text to the file name in it; returns its path.
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::filesystem::path p = path / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  // How many files and folders it holds.
+  std::size_t entries() const {
+    return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(path), {}));
+  }
+};
 
 // Every bundled skeleton (models/*.xml).
 inline std::vector<std::string> bundled_models() {

@@ -7,20 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include "test_util.hpp"
+
 namespace sinew {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::path(::testing::TempDir()) / name) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::size_t entries() const { return static_cast<std::size_t>(std::distance(fs::directory_iterator(path), {})); }
-};
+using test::TempDir;
 
 std::string read_back(const fs::path& p) {
   Result<std::string> text = read_text_file(p.string());

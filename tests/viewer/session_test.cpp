@@ -36,19 +36,7 @@ const char* kCurl = R"(<animation name="curl" loop="false">
 </animation>
 )";
 
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::path(::testing::TempDir()) / name) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-};
+using test::TempDir;
 
 // Writes a file so that its stamp surely differs from the last write's (size or time).
 void rewrite(const std::string& path, const std::string& text) {
