@@ -14,7 +14,13 @@ inline VI loadi(const int* p) {
   std::memcpy(&v, p, sizeof v);
   return v;
 }
+// v's lanes picked by lane: GCC's generic permute (it may fold it into AVX-512's two-source
+// permutes); clang has none for vector extensions, so there AVX2's vpermps by its builtin.
+#if defined(__clang__)
+inline V perm(V v, VI lane) { return __builtin_ia32_permvarsf256(v, lane); }
+#else
 inline V perm(V v, VI lane) { return __builtin_shuffle(v, lane); }
+#endif
 inline V4 perm(const V4& q, VI lane) {
   return {perm(q.w, lane), perm(q.x, lane), perm(q.y, lane), perm(q.z, lane)};
 }
@@ -242,12 +248,19 @@ struct OneOut {
 
   // Lanes of a, b, c, d as 4-float records: record j is half j >> 2 of r[j & 3].
   static void transpose(V a, V b, V c, V d, V (&r)[4]) {
-    const VI lo{0, 8, 1, 9, 4, 12, 5, 13}, hi{2, 10, 3, 11, 6, 14, 7, 15};
-    const VI lo2{0, 1, 8, 9, 4, 5, 12, 13}, hi2{2, 3, 10, 11, 6, 7, 14, 15};
-    const V t0 = __builtin_shuffle(a, b, lo), t1 = __builtin_shuffle(a, b, hi);
-    const V t2 = __builtin_shuffle(c, d, lo), t3 = __builtin_shuffle(c, d, hi);
-    r[0] = __builtin_shuffle(t0, t2, lo2), r[1] = __builtin_shuffle(t0, t2, hi2);
-    r[2] = __builtin_shuffle(t1, t3, lo2), r[3] = __builtin_shuffle(t1, t3, hi2);
+    // Constant indices into the pair (8 and up: the second), unpacks of 32- then 64-bit halves.
+#define SINEW_LO(x, y) __builtin_shufflevector(x, y, 0, 8, 1, 9, 4, 12, 5, 13)
+#define SINEW_HI(x, y) __builtin_shufflevector(x, y, 2, 10, 3, 11, 6, 14, 7, 15)
+#define SINEW_LO2(x, y) __builtin_shufflevector(x, y, 0, 1, 8, 9, 4, 5, 12, 13)
+#define SINEW_HI2(x, y) __builtin_shufflevector(x, y, 2, 3, 10, 11, 6, 7, 14, 15)
+    const V t0 = SINEW_LO(a, b), t1 = SINEW_HI(a, b);
+    const V t2 = SINEW_LO(c, d), t3 = SINEW_HI(c, d);
+    r[0] = SINEW_LO2(t0, t2), r[1] = SINEW_HI2(t0, t2);
+    r[2] = SINEW_LO2(t1, t3), r[3] = SINEW_HI2(t1, t3);
+#undef SINEW_LO
+#undef SINEW_HI
+#undef SINEW_LO2
+#undef SINEW_HI2
   }
   static F4 record(const V (&r)[4], int j) {
     return j < 4 ? __builtin_shufflevector(r[j], r[j], 0, 1, 2, 3)
@@ -255,7 +268,9 @@ struct OneOut {
   }
   // x y z of v to p[0..2], p[3] untouched.
   static void store_point(float* p, F4 v) {
-#ifdef SINEW_BATCH_MASK512
+#if defined(SINEW_BATCH_MASK512) && defined(__clang__)
+    __builtin_ia32_storeups128_mask(reinterpret_cast<F4*>(p), v, 0x7);  // clang's form
+#elif defined(SINEW_BATCH_MASK512)
     __builtin_ia32_storeups128_mask(p, v, 0x7);
 #else
     __builtin_ia32_maskstoreps(reinterpret_cast<F4*>(p), I4{-1, -1, -1, 0}, v);

@@ -19,9 +19,10 @@ inline F4 f4(const float* p) {
   std::memcpy(&v, p, sizeof v);
   return v;
 }
+// v's lanes A B C D, by constant indices (__builtin_shufflevector: GCC 12 and clang both take it).
 template <int A, int B, int C, int D>
 inline F4 sh(F4 v) {
-  return __builtin_shuffle(v, I4{A, B, C, D});
+  return __builtin_shufflevector(v, v, A, B, C, D);
 }
 inline F4 bc(float x) { return F4{x, x, x, x}; }
 inline F4 vmax4(F4 x) { return x > 0.0f ? x : F4{}; }  // max(x, 0) a lane
