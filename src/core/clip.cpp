@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <unordered_map>
 
+#include "sinew/core/limits.hpp"
+
 namespace sinew {
 namespace {
 
@@ -35,8 +37,8 @@ Diagnostics check_clip(const ClipDesc& d) {
     for (const KeyDesc& key : tr.keys) {
       if (key.broken) continue;
       const double t = key.time.value, v = key.value.value;
-      if (!std::isfinite(t) || t < 0) {
-        error(key.time.loc, "key time is " + num(t) + "; it must be a finite number of seconds >= 0");
+      if (!limits::kTime.contains(t)) {
+        error(key.time.loc, "key time is " + num(t) + "; it must lie in " + limits::kTime.text() + " seconds");
       } else if (previous != nullptr && !(t > previous->time.value)) {
         error(key.time.loc, "key time " + num(t) + " is not after the previous key's " +
                                 num(previous->time.value) + "; keys must be in increasing time");
@@ -44,14 +46,14 @@ Diagnostics check_clip(const ClipDesc& d) {
       if (!std::isfinite(v) || v < 0 || v > 1) {
         error(key.value.loc, "key value is " + num(v) + "; a contraction must lie in [0, 1]");
       }
-      if (std::isfinite(t)) last = std::max(last, t);
+      if (limits::kTime.contains(t)) last = std::max(last, t);
       previous = &key;
     }
   }
   if (d.duration.value) {
     const double dur = *d.duration.value;
-    if (!std::isfinite(dur) || dur < 0) {
-      error(d.duration.loc, "duration is " + num(dur) + "; it must be a finite number of seconds >= 0");
+    if (!limits::kTime.contains(dur)) {
+      error(d.duration.loc, "duration is " + num(dur) + "; it must lie in " + limits::kTime.text() + " seconds");
     } else if (dur < last) {
       error(d.duration.loc, "duration " + num(dur) + " ends before the last key at " + num(last) +
                                 "; lengthen it or remove the later keys");

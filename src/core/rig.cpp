@@ -8,6 +8,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "sinew/core/limits.hpp"
+
 namespace sinew {
 namespace {
 
@@ -16,12 +18,11 @@ constexpr double kJoinTolerance = 1e-6;      // a child's start vs its parent's 
 constexpr double kStraightTolerance = 1e-3;  // |u x v| / (|u||v|) below this is straight
 constexpr double kAxisTolerance = 1e-3;      // |dot(axis, bone direction)| allowed; also the
                                              // distance a given axis may lie from the implied one
-constexpr double kMinLength = 1e-9;          // shorter bones are zero-length, model units
-constexpr double kMaxCoordinate = 1e9;       // beyond this the solver's products could overflow
+constexpr double kMinLength = limits::kMinBoneLength;  // shorter bones are zero-length
+constexpr double kMaxCoordinate = limits::kMaxCoordinate;  // beyond this products could overflow
 constexpr double kAngleSlack = 1e-6;         // degrees, rest angle vs limits
 constexpr double kMinAttachment = 1e-6;      // attachments closer to the joint (as a fraction of
                                              // the bone) make the law of cosines ill-conditioned
-constexpr double kMaxBulge = 1e3;            // radius gain per unit activation
 
 std::string vec_str(const Vec3& v) {
   char buf[96];
@@ -446,13 +447,9 @@ class Compiler {
                                 "; it must be > 0 and at most 1e9 model units");
         good = false;
       }
-      good &= non_negative(m.bulge, name + " bulge");
-      if (m.bulge.value > kMaxBulge) {
-        error(m.bulge.loc, name + " bulge is " + num_str(m.bulge.value) + "; it must be at most 1000");
-        good = false;
-      }
-      good &= non_negative(m.activation_time, name + " activation_time");
-      good &= non_negative(m.deactivation_time, name + " deactivation_time");
+      good &= within(m.bulge, limits::kBulge, name + " bulge");
+      good &= within(m.activation_time, limits::kTime, name + " activation_time", " seconds");
+      good &= within(m.deactivation_time, limits::kTime, name + " deactivation_time", " seconds");
       if (!good || bone < 0 || tendon < 0) continue;
       rig_.muscle_index.add(m.id.value, rig_.muscle_count());
       rig_.muscle_id.push_back(m.id.value);
@@ -466,9 +463,10 @@ class Compiler {
     }
   }
 
-  bool non_negative(const Attr<double>& x, const std::string& what) {
-    if (std::isfinite(x.value) && x.value >= 0) return true;
-    error(x.loc, what + " is " + num_str(x.value) + "; it must be >= 0");
+  bool within(const Attr<double>& x, const limits::Range& range, const std::string& what,
+              const char* units = "") {
+    if (range.contains(x.value)) return true;
+    error(x.loc, what + " is " + num_str(x.value) + "; it must lie in " + range.text() + units);
     return false;
   }
 

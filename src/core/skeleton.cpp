@@ -6,6 +6,8 @@
 #include <cstring>
 #include <limits>
 
+#include "sinew/core/limits.hpp"
+
 namespace sinew {
 
 namespace {
@@ -84,8 +86,9 @@ Status Skeleton::play(std::shared_ptr<const Clip> clip, double start) {
                                     rig_->name + "'; compile it against this skeleton's rig"};
     }
   }
-  if (!(start >= 0.0 && std::isfinite(start))) {
-    return Diagnostic{"", {}, "clip start time must be a finite number of seconds >= 0"};
+  if (!limits::kTime.contains(start)) {
+    return Diagnostic{"", {}, "clip start time is " + format_number(start) + " s; it must lie in " +
+                                  limits::kTime.text() + " seconds"};
   }
   clip_ = std::move(clip);
   time_ = start;
@@ -98,15 +101,18 @@ Status Skeleton::set_body_transform(const BodyTransform& body) {
   const Vec3& t = body.translation;
   const Quat& q = body.rotation;
   const double qn = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-  if (!(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.z))) {
-    return Diagnostic{"", {}, "body translation must be three finite numbers"};
+  const limits::Range reach{-limits::kMaxTranslation, limits::kMaxTranslation};
+  if (!(reach.contains(t.x) && reach.contains(t.y) && reach.contains(t.z))) {
+    return Diagnostic{"", {}, "body translation (" + format_number(t.x) + " " + format_number(t.y) + " " +
+                                  format_number(t.z) + ") must be three numbers in " + reach.text()};
   }
   if (!(std::abs(qn - 1.0) < 1e-6)) {
     return Diagnostic{"", {}, "body rotation must be a unit quaternion (its length is " +
                                   std::to_string(qn) + ")"};
   }
-  if (!(body.scale > 0.0 && std::isfinite(body.scale))) {
-    return Diagnostic{"", {}, "body scale must be a finite number > 0"};
+  if (!limits::kScale.contains(body.scale)) {
+    return Diagnostic{"", {}, "body scale is " + format_number(body.scale) + "; it must lie in " +
+                                  limits::kScale.text()};
   }
   body_ = body;
   refresh_outputs();

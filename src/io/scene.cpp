@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <pugixml.hpp>
 
+#include "sinew/core/limits.hpp"
 #include "sinew/io/file.hpp"
 #include "sinew/io/text.hpp"
 #include "sinew/io/xml.hpp"
@@ -57,20 +58,37 @@ class Reader : public detail::XmlSource {
       errors_.add(lines_.at(*bad), "the file is not UTF-8; save it as UTF-8");
       return {};
     }
-    const pugi::xml_parse_result r =
-        doc_.load_buffer_inplace(buffer_.data(), buffer_.size(), pugi::parse_default, pugi::encoding_utf8);
+    // Fragment mode keeps text and elements outside the root element, so that they are reported.
+    const pugi::xml_parse_result r = doc_.load_buffer_inplace(
+        buffer_.data(), buffer_.size(), pugi::parse_default | pugi::parse_fragment, pugi::encoding_utf8);
     if (!r) {
       errors_.add(lines_.at(static_cast<std::size_t>(r.offset)),
                   std::string("malformed XML (") + r.description() +
                       "): check that every element is closed and every attribute is name=\"value\"");
       return {};
     }
-    pugi::xml_node root = doc_.document_element();
+    pugi::xml_node root;
+    bool single = true;
+    for (pugi::xml_node n : doc_.children()) {
+      if (n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) {
+        errors_.add(text_loc(n), "unexpected text outside the root element");
+      } else if (n.type() == pugi::node_element && !root) {
+        root = n;
+      } else if (n.type() == pugi::node_element && single) {
+        errors_.add(loc(n), "a second root element <" + std::string(n.name()) +
+                                ">; a file holds one root element");
+        single = false;
+      }
+    }
+    if (!root) {
+      errors_.add({1, 1}, "the file has no XML element; expected a <scene> document");
+      return {};
+    }
     if (std::strcmp(root.name(), "scene") != 0) {
       errors_.add(loc(root), "expected root element <scene>, found <" + std::string(root.name()) + ">");
       return {};
     }
-    return root;
+    return single ? root : pugi::xml_node();
   }
 
   Errors& errors() { return errors_; }
@@ -108,6 +126,14 @@ class Element {
   }
 
   SourceLoc loc() const { return r_.loc(node_); }
+  // Reports every child element of an element that takes none (text is reported already).
+  void no_children() {
+    for (pugi::xml_node c : node_.children()) {
+      if (c.type() != pugi::node_element) continue;
+      error(r_.loc(c), "unknown element <" + std::string(c.name()) + "> in <" + node_.name() +
+                           ">; it takes no child elements");
+    }
+  }
   bool broken() const { return r_.errors().list.size() > first_error_; }
   bool has(const char* name) const { return bool(node_.attribute(name)); }
   void error(SourceLoc at, const std::string& message) { r_.errors().add(at, message); }
@@ -120,20 +146,17 @@ class Element {
     return a;
   }
 
-  // A number in [lo, hi] (or (lo, hi] when lo_open); def when absent.
-  double number(const char* name, double def, double lo, double hi, bool lo_open = false,
-                bool required = false) {
+  // A number in range; def when absent.
+  double number(const char* name, double def, const limits::Range& range, bool required = false) {
     pugi::xml_attribute a = attr(name, required, "1");
     if (!a) return def;
     const std::optional<double> v = text::parse_number(a.value());
-    const std::string range = std::string(lo_open ? "(" : "[") + format_number(lo) + ", " +
-                              format_number(hi) + "]";
     if (!v) {
-      error(r_.value_loc(a), std::string(name) + "=\"" + a.value() + "\" is not a finite number; write one in " + range);
+      error(r_.value_loc(a), std::string(name) + "=\"" + a.value() + "\" is not a finite number; write one in " + range.text());
       return def;
     }
-    if (*v > hi || *v < lo || (lo_open && *v == lo)) {
-      error(r_.value_loc(a), std::string(name) + "=\"" + a.value() + "\" is out of range; it must lie in " + range);
+    if (!range.contains(*v)) {
+      error(r_.value_loc(a), std::string(name) + "=\"" + a.value() + "\" is out of range; it must lie in " + range.text());
       return def;
     }
     return *v;
@@ -155,11 +178,40 @@ class Element {
     return *v;
   }
 
-  // Positive extents.
-  Vec3 extents(const char* name, Vec3 def, bool required) {
+  // A point in the world: each coordinate within +-limits::kMaxPosition metres.
+  Vec3 position(const char* name, Vec3 def, bool required = false) {
+    const std::size_t before = r_.errors().list.size();
     const Vec3 v = vec(name, def, required);
-    if (!(v.x > 0.0 && v.y > 0.0 && v.z > 0.0)) {
-      error(r_.value_loc(node_.attribute(name)), std::string(name) + " must be three numbers > 0 (half extents, m)");
+    if (r_.errors().list.size() > before || !has(name)) return v;
+    const limits::Range reach{-limits::kMaxPosition, limits::kMaxPosition};
+    if (!(reach.contains(v.x) && reach.contains(v.y) && reach.contains(v.z))) {
+      error(value_loc(name), std::string(name) + "=\"" + node_.attribute(name).value() +
+                                 "\" is out of range; each coordinate must lie in " + reach.text() + " m");
+      return def;
+    }
+    return v;
+  }
+
+  // A vector no longer than max (what: its units and the bound's name, for the message).
+  Vec3 bounded(const char* name, Vec3 def, double max, const std::string& what, bool required = false) {
+    const std::size_t before = r_.errors().list.size();
+    const Vec3 v = vec(name, def, required);
+    if (r_.errors().list.size() > before || !has(name)) return v;
+    if (!(glm::length(v) <= max)) {
+      error(value_loc(name), std::string(name) + "=\"" + node_.attribute(name).value() +
+                                 "\" is out of range; its length must be at most " + format_number(max) + " " + what);
+      return def;
+    }
+    return v;
+  }
+
+  // Extents: three numbers, each in range.
+  Vec3 extents(const char* name, Vec3 def, bool required, const limits::Range& range) {
+    const Vec3 v = vec(name, def, required);
+    if (!has(name)) return v;
+    if (!(range.contains(v.x) && range.contains(v.y) && range.contains(v.z))) {
+      error(r_.value_loc(node_.attribute(name)), std::string(name) + " must be three numbers in " + range.text() +
+                                                     " (half extents, m)");
       return def;
     }
     return v;
@@ -178,6 +230,10 @@ class Element {
     const std::optional<Vec3> axis = safe_normalize(Vec3(v[0], v[1], v[2]));
     if (!axis) {
       error(r_.value_loc(a), std::string(name) + " axis must not be zero");
+      return Quat(1, 0, 0, 0);
+    }
+    if (!(std::abs(v[3]) <= limits::kMaxAngle)) {
+      error(r_.value_loc(a), std::string(name) + " angle must lie in [-1e6, 1e6] degrees");
       return Quat(1, 0, 0, 0);
     }
     return axis_angle(*axis, v[3] * kDegToRad);
@@ -221,6 +277,18 @@ class Element {
   std::size_t first_error_ = 0;
 };
 
+// The ranges of the scene's own settings (the rest are sinew/core/limits.hpp's).
+constexpr limits::Range kDuration{0.0, 3600.0, true};  // s
+constexpr limits::Range kRate{1.0, 1e5};               // steps a second
+constexpr limits::Range kSubsteps{1.0, 1000.0};
+constexpr limits::Range kIterations{1.0, 100.0};
+constexpr limits::Range kSlowSpeed{0.0, 1e3};  // m/s
+constexpr limits::Range kReach{-limits::kMaxPosition, limits::kMaxPosition};  // m
+// A <bone radius>, model units: as a skeleton's bone radius.
+constexpr limits::Range kBoneRadius{0.0, limits::kMaxCoordinate, true};
+const char* const kSpeedUnits = "m/s (the world's max_speed)";
+const char* const kSpinUnits = "degrees/s (the world's max_spin)";
+
 const std::vector<std::string> kTags = {"gravity", "ground",     "plane", "box",  "sphere",   "character",
                                         "projectile", "hit", "tone", "mode", "contract"};
 
@@ -229,6 +297,9 @@ struct Builder {
   const std::string& base;
   std::unique_ptr<Scene> scene;
   std::vector<std::string> broken;  // characters declared with errors: events naming them are skipped
+
+  double max_speed() const { return scene->world.settings().max_speed; }
+  double max_spin_degrees() const { return scene->world.settings().max_spin * kRadToDeg; }
 
   std::string resolve(const std::string& path) const {
     const std::filesystem::path p(path);
@@ -266,14 +337,14 @@ struct Builder {
     }
     const std::string model = e.text("model", true, "../human.xml");
     CharacterDef def;
-    def.body.translation = e.vec("translate", Vec3(0.0));
+    def.body.translation = e.position("translate", Vec3(0.0));
     def.body.rotation = e.rotation("rotate");
-    def.body.scale = e.number("scale", 1.0, 0.0, 1e6, true);
-    def.velocity = e.vec("velocity", Vec3(0.0));
+    def.body.scale = e.number("scale", 1.0, limits::kScale);
+    def.velocity = e.bounded("velocity", Vec3(0.0), max_speed(), kSpeedUnits);
     def.mode = e.choice("mode", {"physics", "kinematic"}, 0) == 0 ? Mode::physics : Mode::kinematic;
-    def.tone = e.number("tone", 1.0, 0.0, 1.0);
+    def.tone = e.number("tone", 1.0, limits::kUnit);
     const std::string clip = e.text("clip", false);
-    const double clip_start = e.number("clip_start", 0.0, 0.0, 1e6);
+    const double clip_start = e.number("clip_start", 0.0, limits::kTime);
     if (model.empty()) return false;
     Result<std::shared_ptr<const Rig>> rig = load_rig(resolve(model));
     if (!rig) {
@@ -302,7 +373,8 @@ struct Builder {
       if (tag == "contract") {
         Element ce(r, c, {"muscle", "value"});
         const std::string m = ce.text("muscle", true);
-        const double v = ce.number("value", 1.0, 0.0, 1.0);
+        const double v = ce.number("value", 1.0, limits::kUnit);
+        ce.no_children();
         const int mi = m.empty() ? -1 : rr.muscle_index.find(m);
         if (!m.empty() && mi < 0) {
           ce.error(ce.value_loc("muscle"), "model '" + rr.name + "' has no muscle '" + m + "'" +
@@ -312,8 +384,9 @@ struct Builder {
       } else if (tag == "bone") {
         Element be(r, c, {"id", "radius", "weight"});
         const std::string b = be.text("id", true);
-        const double rad = be.number("radius", 0.0, 0.0, 1e6, true);
-        const double w = be.number("weight", -1.0, 0.0, 1.0);
+        const double rad = be.number("radius", 0.0, kBoneRadius);
+        const double w = be.number("weight", -1.0, limits::kUnit);
+        be.no_children();
         const int bi = b.empty() ? -1 : rr.bone_index.find(b);
         if (!b.empty() && bi < 0) {
           be.error(be.value_loc("id"), "model '" + rr.name + "' has no bone '" + b + "'" +
@@ -364,19 +437,20 @@ struct Builder {
     const std::string id = e.text("id", false);
     d.kind = e.choice("shape", {"sphere", "box"}, 0) == 0 ? BodyDef::Kind::sphere : BodyDef::Kind::box;
     if (d.kind == BodyDef::Kind::sphere) {
-      d.radius = e.number("radius", 0.1, 0.0, 1e6, true);
+      d.radius = e.number("radius", 0.1, limits::kBodySize);
       if (e.has("half")) e.error(e.value_loc("half"), "a sphere takes radius, not half; or set shape=\"box\"");
     } else {
-      d.half = e.extents("half", Vec3(0.1), true);
+      d.half = e.extents("half", Vec3(0.1), true, limits::kBodySize);
       if (e.has("radius")) e.error(e.value_loc("radius"), "a box takes half (extents), not radius");
     }
-    d.mass = e.number("mass", 1.0, 0.0, 1e9, true, true);
-    d.position = e.vec("position", Vec3(0.0), true);
+    d.mass = e.number("mass", 1.0, limits::kMass, true);
+    d.position = e.position("position", Vec3(0.0), true);
     d.rotation = e.rotation("rotate");
-    d.velocity = e.vec("velocity", Vec3(0.0));
-    d.angular_velocity = e.vec("angular_velocity", Vec3(0.0)) * kDegToRad;
-    d.friction = e.number("friction", 0.5, 0.0, 1e3);
-    d.restitution = e.number("restitution", 0.0, 0.0, 1.0);
+    d.velocity = e.bounded("velocity", Vec3(0.0), max_speed(), kSpeedUnits);
+    d.angular_velocity = e.bounded("angular_velocity", Vec3(0.0), max_spin_degrees(), kSpinUnits) * kDegToRad;
+    d.friction = e.number("friction", 0.5, limits::kFriction);
+    d.restitution = e.number("restitution", 0.0, limits::kUnit);
+    e.no_children();
     if (e.broken()) return;
     Result<int> p = scene->world.add_body(d);
     if (!p) {
@@ -391,12 +465,12 @@ struct Builder {
     if (tag == "hit") {
       Element e(r, n, {"time", "character", "bone", "point", "impulse"});
       ev.kind = SceneEvent::Kind::hit;
-      ev.time = e.number("time", 0.0, 0.0, 1e6);
+      ev.time = e.number("time", 0.0, limits::kTime);
       ev.character = find_character(e, "character");
       const std::string bone = e.text("bone", true);
       ev.at_point = e.has("point");
-      ev.point = e.vec("point", Vec3(0.0));
-      ev.impulse = e.vec("impulse", Vec3(0.0), true);
+      ev.point = e.position("point", Vec3(0.0));
+      ev.impulse = e.bounded("impulse", Vec3(0.0), limits::kMaxImpulse, "N s", true);
       if (ev.character >= 0 && !bone.empty()) {
         const Rig& rr = scene->world.skeleton(ev.character).rig();
         ev.bone = rr.bone_index.find(bone);
@@ -404,30 +478,33 @@ struct Builder {
           e.error(e.value_loc("bone"), "character has no bone '" + bone + "'" + did_you_mean(bone, rr.bone_id));
         }
       }
+      e.no_children();
       if (!e.broken() && ev.character >= 0) scene->events.push_back(ev);
     } else if (tag == "tone") {
       Element e(r, n, {"time", "character", "value", "fade"});
       ev.kind = SceneEvent::Kind::tone;
-      ev.time = e.number("time", 0.0, 0.0, 1e6);
+      ev.time = e.number("time", 0.0, limits::kTime);
       ev.character = find_character(e, "character");
-      ev.value = e.number("value", 0.0, 0.0, 1.0, false, true);
-      ev.fade = e.number("fade", 0.0, 0.0, 1e6);
+      ev.value = e.number("value", 0.0, limits::kUnit, true);
+      ev.fade = e.number("fade", 0.0, limits::kTime);
+      e.no_children();
       if (!e.broken() && ev.character >= 0) scene->events.push_back(ev);
     } else if (tag == "mode") {
       Element e(r, n, {"time", "character", "value"});
       ev.kind = SceneEvent::Kind::mode;
-      ev.time = e.number("time", 0.0, 0.0, 1e6);
+      ev.time = e.number("time", 0.0, limits::kTime);
       ev.character = find_character(e, "character");
       if (!e.has("value")) e.error(e.loc(), "<mode> needs value=\"physics\" or value=\"kinematic\"");
       ev.mode = e.choice("value", {"physics", "kinematic"}, 0) == 0 ? Mode::physics : Mode::kinematic;
+      e.no_children();
       if (!e.broken() && ev.character >= 0) scene->events.push_back(ev);
     } else {
       Element e(r, n, {"time", "character", "muscle", "value"});
       ev.kind = SceneEvent::Kind::contract;
-      ev.time = e.number("time", 0.0, 0.0, 1e6);
+      ev.time = e.number("time", 0.0, limits::kTime);
       ev.character = find_character(e, "character");
       const std::string m = e.text("muscle", true);
-      ev.value = e.number("value", 1.0, 0.0, 1.0);
+      ev.value = e.number("value", 1.0, limits::kUnit);
       if (ev.character >= 0 && !m.empty()) {
         const Rig& rr = scene->world.skeleton(ev.character).rig();
         ev.muscle = rr.muscle_index.find(m);
@@ -435,6 +512,7 @@ struct Builder {
           e.error(e.value_loc("muscle"), "character has no muscle '" + m + "'" + did_you_mean(m, rr.muscle_id));
         }
       }
+      e.no_children();
       if (!e.broken() && ev.character >= 0) scene->events.push_back(ev);
     }
   }
@@ -458,13 +536,13 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
   if (pugi::xml_attribute v = root.attribute("version"); v && std::strcmp(v.value(), "1") != 0) {
     top.error(r.value_loc(v), "version=\"" + std::string(v.value()) + "\" is not supported; this sinew reads version=\"1\"");
   }
-  const double duration = top.number("duration", 2.0, 0.0, 3600.0, true);
-  set.step = 1.0 / top.number("rate", 240.0, 1.0, 1e5);
+  const double duration = top.number("duration", 2.0, kDuration);
+  set.step = 1.0 / top.number("rate", 240.0, kRate);
   if (rate > 0.0) set.step = 1.0 / rate;
-  const double substeps = top.number("substeps", set.substeps, 1.0, 1000.0);
-  const double iterations = top.number("iterations", set.iterations, 1.0, 100.0);
-  const double min_iterations = top.number("min_iterations", set.min_iterations, 1.0, 100.0);
-  set.slow_speed = top.number("slow_speed", set.slow_speed, 0.0, 1e3);
+  const double substeps = top.number("substeps", set.substeps, kSubsteps);
+  const double iterations = top.number("iterations", set.iterations, kIterations);
+  const double min_iterations = top.number("min_iterations", set.min_iterations, kIterations);
+  set.slow_speed = top.number("slow_speed", set.slow_speed, kSlowSpeed);
   if (substeps != std::floor(substeps)) top.error(top.value_loc("substeps"), "substeps must be a whole number");
   const bool whole = iterations == std::floor(iterations);
   if (!whole) top.error(top.value_loc("iterations"), "iterations must be a whole number");
@@ -481,17 +559,30 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
   set.self_collision = top.flag("self_collision", false);
   set.solver = top.choice("solver", {"xpbd", "articulated"}, 1) == 0 ? Solver::xpbd : Solver::articulated;
   if (solver) set.solver = *solver;
+  SourceLoc gravity_at, ground_at;
   for (pugi::xml_node n : root.children()) {
     if (n.type() != pugi::node_element) continue;
     const std::string tag = n.name();
-    if (tag == "gravity") {
-      Element e(r, n, {"value"});
-      set.gravity = e.vec("value", set.gravity, true);
-    } else if (tag == "ground") {
-      Element e(r, n, {"height", "friction", "enabled"});
-      set.ground = e.flag("enabled", true);
-      set.ground_height = e.number("height", 0.0, -1e6, 1e6);
-      set.ground_friction = e.number("friction", set.ground_friction, 0.0, 1e3);
+    if (tag == "gravity" || tag == "ground") {
+      // One of each: a second would silently replace the first.
+      SourceLoc& first = tag == "gravity" ? gravity_at : ground_at;
+      if (first.line > 0) {
+        top.error(r.loc(n), "a second <" + tag + "> (the first is on line " + std::to_string(first.line) +
+                                "); a scene takes one: merge them");
+        continue;
+      }
+      first = r.loc(n);
+      if (tag == "gravity") {
+        Element e(r, n, {"value"});
+        set.gravity = e.bounded("value", set.gravity, limits::kMaxGravity, "m/s^2", true);
+        e.no_children();
+      } else {
+        Element e(r, n, {"height", "friction", "enabled"});
+        set.ground = e.flag("enabled", true);
+        set.ground_height = e.number("height", 0.0, kReach);
+        set.ground_friction = e.number("friction", set.ground_friction, limits::kFriction);
+        e.no_children();
+      }
     } else if (std::find(kTags.begin(), kTags.end(), tag) == kTags.end()) {
       top.error(r.loc(n), "unknown element <" + tag + "> in <scene>" + did_you_mean(tag, kTags) +
                               "; it takes " + text::join(kTags));
@@ -509,24 +600,27 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
       Element e(r, n, {"normal", "offset", "friction"});
       PlaneShape p;
       p.normal = e.vec("normal", p.normal, true, true);
-      p.offset = e.number("offset", 0.0, -1e6, 1e6);
-      p.friction = e.number("friction", p.friction, 0.0, 1e3);
+      p.offset = e.number("offset", 0.0, kReach);
+      p.friction = e.number("friction", p.friction, limits::kFriction);
       p.normal = glm::normalize(p.normal);
+      e.no_children();
       if (!e.broken()) b.scene->world.add_plane(p);
     } else if (tag == "box") {
       Element e(r, n, {"center", "half", "rotate", "friction"});
       BoxShape x;
-      x.center = e.vec("center", x.center, true);
-      x.half = e.extents("half", x.half, true);
+      x.center = e.position("center", x.center, true);
+      x.half = e.extents("half", x.half, true, limits::kColliderSize);
       x.rotation = e.rotation("rotate");
-      x.friction = e.number("friction", x.friction, 0.0, 1e3);
+      x.friction = e.number("friction", x.friction, limits::kFriction);
+      e.no_children();
       if (!e.broken()) b.scene->world.add_box(x);
     } else if (tag == "sphere") {
       Element e(r, n, {"center", "radius", "friction"});
       SphereShape s;
-      s.center = e.vec("center", s.center, true);
-      s.radius = e.number("radius", s.radius, 0.0, 1e6, true, true);
-      s.friction = e.number("friction", s.friction, 0.0, 1e3);
+      s.center = e.position("center", s.center, true);
+      s.radius = e.number("radius", s.radius, limits::kColliderSize, true);
+      s.friction = e.number("friction", s.friction, limits::kFriction);
+      e.no_children();
       if (!e.broken()) b.scene->world.add_sphere(s);
     } else if (tag == "character") {
       b.character(n);

@@ -5,11 +5,22 @@
 
 #include <glm/geometric.hpp>
 
+#include "sinew/core/limits.hpp"
+
 #include "body_math.hpp"
 #include "narrow_phase.hpp"
 #include "world_impl.hpp"
 
 namespace sinew {
+namespace {
+
+// Within the world's reach (sinew/core/limits.hpp): each coordinate in +-kMaxPosition, not NaN.
+bool within_reach(const Vec3& x) {
+  const limits::Range reach{-limits::kMaxPosition, limits::kMaxPosition};
+  return reach.contains(x.x) && reach.contains(x.y) && reach.contains(x.z);
+}
+
+}  // namespace
 
 World::Impl::Impl(const PhysicsSettings& settings) : settings_(settings) {
   SINEW_ASSERT(settings.step > 0.0 && settings.substeps >= 1 && settings.iterations >= 1);
@@ -158,19 +169,27 @@ int World::Impl::add_raw_body() {
 Result<int> World::Impl::add_body(const BodyDef& d) {
   const double qn = std::sqrt(d.rotation.w * d.rotation.w + d.rotation.x * d.rotation.x +
                               d.rotation.y * d.rotation.y + d.rotation.z * d.rotation.z);
+  // The ranges of sinew/core/limits.hpp, as the scene reader checks them.
+  const limits::Range& size = limits::kBodySize;
   const bool size_ok = d.kind == BodyDef::Kind::sphere
-                           ? d.radius > 0.0 && std::isfinite(d.radius)
-                           : d.half.x > 0.0 && d.half.y > 0.0 && d.half.z > 0.0 && finite(d.half);
-  if (!size_ok) return Diagnostic{"", {}, "a projectile needs a finite size > 0"};
-  if (!(d.mass > 0.0 && std::isfinite(d.mass))) {
-    return Diagnostic{"", {}, "a projectile needs a finite mass > 0"};
+                           ? size.contains(d.radius)
+                           : size.contains(d.half.x) && size.contains(d.half.y) && size.contains(d.half.z);
+  if (!size_ok) return Diagnostic{"", {}, "a projectile's radius or half extents must lie in " + size.text() + " m"};
+  if (!limits::kMass.contains(d.mass)) {
+    return Diagnostic{"", {}, "a projectile's mass must lie in " + limits::kMass.text() + " kg"};
   }
-  if (!finite(d.position) || !finite(d.velocity) || !finite(d.angular_velocity) ||
-      !(std::abs(qn - 1.0) < 1e-6) || !(d.friction >= 0.0 && std::isfinite(d.friction))) {
-    return Diagnostic{"", {}, "a projectile needs finite position and velocities, a unit rotation "
-                              "and a friction >= 0"};
+  if (!within_reach(d.position)) {
+    return Diagnostic{"", {}, "a projectile's position must lie within +-1e6 m on each axis"};
   }
-  if (!(d.restitution >= 0.0 && d.restitution <= 1.0)) {
+  if (!(glm::length(d.velocity) <= settings_.max_speed) ||
+      !(glm::length(d.angular_velocity) <= settings_.max_spin)) {
+    return Diagnostic{"", {}, "a projectile's speed must be at most max_speed (" + format_number(settings_.max_speed) +
+                                  " m/s) and its spin at most max_spin (" + format_number(settings_.max_spin) + " rad/s)"};
+  }
+  if (!(std::abs(qn - 1.0) < 1e-6) || !limits::kFriction.contains(d.friction)) {
+    return Diagnostic{"", {}, "a projectile needs a unit rotation and a friction in " + limits::kFriction.text()};
+  }
+  if (!limits::kUnit.contains(d.restitution)) {
     return Diagnostic{"", {}, "a projectile's restitution must lie in [0, 1]"};
   }
   const int i = add_raw_body();
@@ -209,13 +228,26 @@ Result<int> World::Impl::add_character(std::shared_ptr<const Rig> rig, const Cha
   ch.driver = std::make_unique<Skeleton>(rig);
   ch.driver->set_muscle_outputs(false);  // the bodies are drawn (character_state()), not these
   if (Status s = ch.driver->set_body_transform(def.body); !s) return s.errors();
-  if (!finite(def.velocity)) return Diagnostic{"", {}, "character velocity must be finite"};
+  if (!within_reach(def.body.translation)) {
+    return Diagnostic{"", {}, "a character's translation must lie within +-1e6 m on each axis"};
+  }
+  if (!(glm::length(def.velocity) <= settings_.max_speed)) {
+    return Diagnostic{"", {}, "a character's speed must be at most max_speed (" + format_number(settings_.max_speed) + " m/s)"};
+  }
   if (!(def.tone >= 0.0 && def.tone <= 1.0)) {
     return Diagnostic{"", {}, "tone must lie in [0, 1]"};
   }
   const Rig& r = *rig;
   const int n = r.bone_count();
   const double scale = def.body.scale;
+  double reach = 0.0;  // m, of the scaled rest pose from the model's origin
+  for (int b = 0; b < n; ++b) {
+    for (const Vec3& p : {r.bone_rest_start[b], r.bone_rest_end[b]}) reach = std::max(reach, scale * glm::length(p));
+  }
+  if (!(reach <= limits::kMaxPosition)) {
+    return Diagnostic{"", {}, "the character's rest pose at scale " + format_number(scale) + " reaches " +
+                                  format_number(reach) + " m from its origin; it must stay within 1e6 m"};
+  }
   ch.first = static_cast<int>(b_.x.size());
   ch.mode = def.mode;
   ch.velocity = def.velocity;
@@ -351,8 +383,8 @@ Status World::Impl::set_chain_weight(int c, int bone, double weight) {
 Status World::Impl::apply_impulse(int c, int bone, const Vec3& point, const Vec3& impulse) {
   Character& C = chars_.at(c);
   if (bone < 0 || bone >= C.driver->rig().bone_count()) return Diagnostic{"", {}, "no such bone"};
-  if (!finite(point) || !finite(impulse)) {
-    return Diagnostic{"", {}, "an impulse needs a finite point and value"};
+  if (!within_reach(point) || !(glm::length(impulse) <= limits::kMaxImpulse)) {
+    return Diagnostic{"", {}, "an impulse needs a point within +-1e6 m on each axis and a length of at most 1e6 N s"};
   }
   if (C.asleep) wake_island(C.first);
   C.still_for = 0.0;

@@ -74,7 +74,7 @@ sinew_cli_test(simulate_missing_files EXIT 2 NO_STDOUT
   STDERR "missing_files_scene.xml:2:28: error: model=.no_such_model.xml.: cannot open '[^']*no_such_model.xml': No such file or directory \\(paths are relative to the scene file's folder\\).*missing_files_scene.xml:3:59: error: clip=.no_such_clip.xml.: cannot open"
   ARGS simulate ${D}/missing_files_scene.xml)
 sinew_cli_test(validate_bad_scene EXIT 2 NO_STDOUT
-  STDERR "bad_scene.xml:2:29: error: half must be three numbers > 0.*bad_scene.xml:4:39: error: character has no bone 'chset'"
+  STDERR "bad_scene.xml:2:29: error: half must be three numbers in .0.001, 1000000..*bad_scene.xml:4:39: error: character has no bone 'chset'"
   ARGS validate ${D}/bad_scene.xml)
 # A comment that names <scene> before a skeleton's root leaves it a skeleton.
 sinew_cli_test(validate_commented_scene EXIT 0 STDOUT "ok .*commented_scene.xml: skeleton 'stick'"
@@ -113,7 +113,9 @@ sinew_cli_test(pose_translate_short EXIT 2 STDERR "--translate '1,2' is not thre
 sinew_cli_test(pose_rotate_zero_axis EXIT 2 STDERR "--rotate axis must not be zero" ARGS pose ${M}/arm.xml --rotate 0,0,0,90)
 sinew_cli_test(pose_rotate_tiny_axis EXIT 0 STDOUT "\"skeleton\": \"arm\"" ARGS pose ${M}/arm.xml --rotate 1e-200,0,0,90)
 sinew_cli_test(pose_rotate_huge_axis EXIT 0 STDOUT "\"skeleton\": \"arm\"" ARGS pose ${M}/arm.xml --rotate 1e200,0,0,90)
-sinew_cli_test(pose_scale_zero EXIT 2 STDERR "--scale 0 is out of range; give a value in .0, 1e.12." ARGS pose ${M}/arm.xml --scale 0)
+sinew_cli_test(pose_scale_zero EXIT 2 STDERR "--scale 0 is out of range; give a value in .0.001, 1000." ARGS pose ${M}/arm.xml --scale 0)
+sinew_cli_test(pose_translate_far EXIT 2 NO_STDOUT STDERR "body translation \\(1e\\+308 0 0\\) must be three numbers in \\[-1000000000, 1000000000\\]"
+  ARGS pose ${M}/arm.xml --translate 1e308,0,0)
 sinew_cli_test(pose_bad_model EXIT 2 NO_STDOUT STDERR "many_errors.xml:4:[0-9]+: error:" ARGS pose ${D}/many_errors.xml)
 sinew_cli_test(pose_bad_clip EXIT 2 NO_STDOUT STDERR "bad_clip.xml:3:[0-9]+: error: key time 0.5 is not after"
   ARGS pose ${M}/arm.xml --animation ${D}/bad_clip.xml --time 1)
@@ -197,7 +199,7 @@ sinew_cli_test(simulate_help EXIT 0 STDOUT "--time.*--fps.*--hash" ARGS simulate
 sinew_cli_test(simulate_cliff EXIT 0 STDOUT "\"scene\": \"cliff\".*\"id\": \"victim\".*\"bones\"" ARGS simulate ${M}/scenes/cliff.xml --time 0.25)
 sinew_cli_test(simulate_hash EXIT 0 STDOUT "^[0-9a-f]+\n$" ARGS simulate ${M}/scenes/stairs.xml --time 0.25 --hash)
 sinew_cli_test(simulate_bad_scene EXIT 2 NO_STDOUT
-  STDERR "bad_scene.xml:2:29: error: half must be three numbers > 0.*bad_scene.xml:4:39: error: character has no bone 'chset' \\(did you mean 'chest'\\?\\).*bad_scene.xml:5:22: error: shape=.cube. is not one of sphere, box"
+  STDERR "bad_scene.xml:2:29: error: half must be three numbers in .0.001, 1000000..*bad_scene.xml:4:39: error: character has no bone 'chset' \\(did you mean 'chest'\\?\\).*bad_scene.xml:5:22: error: shape=.cube. is not one of sphere, box"
   ARGS simulate ${D}/bad_scene.xml)
 sinew_cli_test(simulate_not_a_scene EXIT 2 STDERR "human.xml:[0-9]+:[0-9]+: error: expected root element <scene>, found <skeleton>"
   ARGS simulate ${M}/human.xml)
