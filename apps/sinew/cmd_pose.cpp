@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "json_out.hpp"
 #include "posing.hpp"
 #include "sinew/core/skeleton.hpp"
 #include "sinew/io/text.hpp"
@@ -80,7 +81,9 @@ std::string json_table(const nlohmann::ordered_json& j) {
 int run_pose(const PoseArgs& a) {
   const Skeleton sk = posed_skeleton(a);
   // Built whole before any of it is written, so a failure leaves no half-written JSON.
-  const std::string json = json_table(pose_json(sk));
+  const nlohmann::ordered_json pose = pose_json(sk);
+  require_finite(pose, "the pose");
+  const std::string json = json_table(pose);
   std::cout << json;
   std::cout.flush();
   if (!std::cout) throw std::runtime_error("cannot write the pose to standard output");

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "json_out.hpp"
 #include "sinew/io/scene.hpp"
 #include "sinew/io/text.hpp"
 
@@ -122,7 +123,9 @@ int run_simulate(const SimulateArgs& a) {
     text = buf;
   } else {
     // Built whole before any of it is written, so a failure leaves no half-written JSON.
-    text = scene_json(scene).dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+    const nlohmann::ordered_json state = scene_json(scene);
+    require_finite(state, "the scene's state");
+    text = state.dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
   }
   std::cout << text;
   std::cout.flush();

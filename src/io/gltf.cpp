@@ -5,12 +5,14 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
 #include <nlohmann/json.hpp>
 
 #include "export_detail.hpp"
+#include "sinew/io/json_check.hpp"
 #include "sinew/version.hpp"
 
 namespace sinew {
@@ -61,6 +63,10 @@ class Buffers {
   }
   // Adds float data of count elements of type ("SCALAR", "VEC3", ...): returns the accessor.
   int floats(const std::vector<float>& data, int components, const char* type, bool min_max) {
+    // A value that is not finite in single precision (NaN, or past 3.4e38) is not written.
+    for (std::size_t i = 0; i < data.size() && !non_finite_; ++i) {
+      if (!std::isfinite(data[i])) non_finite_ = accessors_.size();
+    }
     pad();
     json a = {{"bufferView", views_.size() - 1}, {"byteOffset", bytes_.size() - view_start_},
               {"componentType", kFloat}, {"count", data.size() / components}, {"type", type}};
@@ -89,6 +95,8 @@ class Buffers {
     pad();
     return bytes_;
   }
+  // The first accessor holding a value that is not finite in single precision, if any.
+  std::optional<std::size_t> non_finite() const { return non_finite_; }
   json& views() { return views_; }
   json& accessors() { return accessors_; }
 
@@ -106,6 +114,7 @@ class Buffers {
 
   std::vector<std::uint8_t> bytes_;
   std::size_t view_start_ = 0;
+  std::optional<std::size_t> non_finite_;
   json views_ = json::array(), accessors_ = json::array();
 };
 
@@ -404,6 +413,15 @@ Result<std::string> export_gltf(const Recording& rec, GltfContainer container) {
   }
   root["bufferViews"] = std::move(buf.views());
   root["accessors"] = std::move(buf.accessors());
+  // No number that is not finite is written (sinew/io/json_check.hpp): the export fails instead.
+  if (const std::optional<std::size_t> bad = buf.non_finite()) {
+    return Diagnostic{"", {}, "internal error (please report): glTF accessor " + std::to_string(*bad) +
+                                  " holds a value that is not finite in single precision; nothing was written"};
+  }
+  if (const std::optional<std::string> at = first_non_finite(root)) {
+    return Diagnostic{"", {}, "internal error (please report): the glTF JSON holds a non-finite number at "
+                              "JSON pointer '" + *at + "'; nothing was written"};
+  }
   // IDs are UTF-8 by the readers' checks; replace rather than throw should one slip by.
   std::string text = root.dump(container == GltfContainer::gltf ? 1 : -1, ' ', false,
                                json::error_handler_t::replace);
