@@ -201,6 +201,11 @@ sinew_cli_test(simulate_hash EXIT 0 STDOUT "^[0-9a-f]+\n$" ARGS simulate ${M}/sc
 sinew_cli_test(simulate_bad_scene EXIT 2 NO_STDOUT
   STDERR "bad_scene.xml:2:29: error: half must be three numbers in .0.001, 1000000..*bad_scene.xml:4:39: error: character has no bone 'chset' \\(did you mean 'chest'\\?\\).*bad_scene.xml:5:22: error: shape=.cube. is not one of sphere, box"
   ARGS simulate ${D}/bad_scene.xml)
+# A number outside its range (docs/format.md) is an error at its place, not a null in the output.
+sinew_cli_test(simulate_far_character EXIT 2 NO_STDOUT
+  STDERR "far_scene.xml:2:64: error: translate=.1e308 0 0. is out of range; each coordinate must lie in \\[-1000000, 1000000\\] m"
+  ARGS simulate ${D}/far_scene.xml)
+sinew_cli_test(validate_far_character EXIT 2 NO_STDOUT STDERR "far_scene.xml:2:64: error: translate=" ARGS validate ${D}/far_scene.xml)
 sinew_cli_test(simulate_not_a_scene EXIT 2 STDERR "human.xml:[0-9]+:[0-9]+: error: expected root element <scene>, found <skeleton>"
   ARGS simulate ${M}/human.xml)
 sinew_cli_test(simulate_missing EXIT 2 STDERR "cannot open '/no/such.xml'" ARGS simulate /no/such.xml)
