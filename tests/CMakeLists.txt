@@ -13,10 +13,12 @@ add_executable(sinew_tests
   io/text_test.cpp
   io/xml_test.cpp
   io/xml_write_test.cpp
+  io/scene_limits_test.cpp
+  io/json_check_test.cpp
   models_test.cpp
   viewer/session_test.cpp)
 target_include_directories(sinew_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sinew_tests PRIVATE sinew_io sinew_viewer_session GTest::gmock GTest::gtest_main)
+target_link_libraries(sinew_tests PRIVATE sinew_io sinew_scene sinew_viewer_session nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
 target_compile_definitions(sinew_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 gtest_discover_tests(sinew_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
