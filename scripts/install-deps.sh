@@ -2,7 +2,8 @@
 # Installs what sinew needs, from Debian's packages, by purpose:
 #   install-deps.sh run    building sinew (libraries and the sinew tool) and running the viewer
 #   install-deps.sh test   that, and the tools the tests check against (the default)
-#   install-deps.sh list run|test   prints the packages instead
+#   install-deps.sh fuzz   building sinew, and clang with libFuzzer's runtime (scripts/fuzz.sh)
+#   install-deps.sh list run|test|fuzz   prints the packages instead
 # `make run` calls the first, `make test` (and `make asan`, `make bench`) the second. Idempotent:
 # packages already present are skipped, and apt is not touched at all when nothing is missing.
 set -euo pipefail
@@ -25,12 +26,14 @@ test_packages=(
   # packaging tests: FetchContent's clone, cpack's .deb (file and dpkg-shlibdeps) and its checks
   git file dpkg-dev
 )
+fuzz_packages=(clang libclang-rt-14-dev)  # libFuzzer, ASan and UBSan for clang 14
 
-usage() { echo "usage: install-deps.sh [run|test] | install-deps.sh list run|test" >&2; exit 2; }
+usage() { echo "usage: install-deps.sh [run|test|fuzz] | install-deps.sh list run|test|fuzz" >&2; exit 2; }
 packages_for() {
   case "$1" in
     run) packages=("${run_packages[@]}") ;;
     test) packages=("${run_packages[@]}" "${test_packages[@]}") ;;
+    fuzz) packages=("${run_packages[@]}" "${fuzz_packages[@]}") ;;
     *) usage ;;
   esac
 }
