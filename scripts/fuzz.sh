@@ -27,9 +27,14 @@ esac
 bash scripts/install-deps.sh fuzz
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# One configure and build at a time: two runs side by side share build/fuzz.
+mkdir -p build/fuzz
+exec 9>build/fuzz/.build-lock
+flock 9
 cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   "${launcher[@]}" -DSINEW_FUZZ=ON -DSINEW_BUILD_TESTS=OFF -DSINEW_BUILD_BENCH=OFF >/dev/null
 cmake --build build/fuzz -j"$(nproc)" --target "${run_targets[@]/#/sinew_fuzz_}"
+flock -u 9
 
 # The target's seeds, as tests/fuzz/seeds.txt lists them, into a fresh folder (libFuzzer adds
 # what it finds to the first corpus folder, never to the sources).
