@@ -126,17 +126,39 @@ void World::Impl::projectile_contacts(int c, int bone, double h) {
     if (glm::length(b_.x[j] - a.center(bone)) > reach_j + rad + b_.half_length[i] + slack_j) continue;
     Vec3 on, normal, surface;
     double gap;
-    if (b_.shape[j] == kBox) {
+    // A fast pair (its relative motion over the step more than half the thinner one's
+    // thickness) is swept first, both moving at their present velocities: one that passes by
+    // is no contact, however near its path; a ball that hits is held at the plane of its first
+    // touch (docs/physics.md, "Fast bodies").
+    const SweptShape bone_path = body_swept(i, a.velocity(bone), a.spin(bone), h);
+    const Vec3 vj = b_.v[j] + (b_.inv_mass[j] > 0.0 ? h * settings_.gravity : Vec3(0.0));
+    const SweptShape path_j = body_swept(j, vj, b_.w[j], h);
+    bool swept_touch = false;
+    if (fast_pair(bone_path, path_j)) {
+      SweptHit hit;
+      const double tol = std::min(0.25 * std::min(rad, path_j.thickness()), settings_.contact_margin);
+      if (!sweep(bone_path, path_j, tol, hit)) continue;
+      if (b_.shape[j] != kBox) {
+        // The touch's point of the bone's axis, where it is now, and the ball's centre.
+        const Quat qt = bone_path.rotation(hit.t);
+        on = b_.x[i] + b_.q[i] * (glm::conjugate(qt) * (hit.on_a - bone_path.center(hit.t)));
+        normal = hit.normal;
+        surface = b_.x[j] + normal * b_.radius[j];
+        gap = glm::dot(on - b_.x[j], normal) - rad - b_.radius[j];
+        swept_touch = true;
+      }
+    }
+    if (!swept_touch && b_.shape[j] == kBox) {
       on = segment_near_box(e0, e1, b_.x[j], b_.q[j], b_.half[j]);
       const BoxHit bh = box_point(b_.x[j], b_.q[j], b_.half[j], on);
       normal = bh.normal, surface = bh.surface, gap = bh.distance - rad;
-    } else {
+    } else if (!swept_touch) {
       on = segment_point(e0, e1, b_.x[j]);
       const SphereHit sh = sphere_point(b_.x[j], b_.radius[j], on);
       if (!(sh.distance > kTiny)) continue;
       normal = sh.normal, surface = sh.surface, gap = sh.distance - rad - b_.radius[j];
     }
-    if (gap > slack_j) continue;
+    if (!swept_touch && gap > slack_j) continue;
     touch(c, j, gap);
     const int f = free_body(c, j, h);
     ArticulationContact& k = add_contact(C.contacts, bone, rad, on, normal, gap,
@@ -194,7 +216,7 @@ void World::Impl::self_contacts(int c, int bone, double h) {
   const Vec3 e0 = a.start(bone), e1 = a.end(bone);
   const double slack = slack_[bone];
   for (int other = bone + 1; other < n; ++other) {
-    if (C.no_collide[static_cast<std::size_t>(bone) * n + other]) continue;
+    if (never_collide(C, bone, other)) continue;
     Vec3 c1, c2;
     segments_closest(e0, e1, a.start(other), a.end(other), c1, c2);
     const Vec3 d = c1 - c2;

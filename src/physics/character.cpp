@@ -96,31 +96,45 @@ void World::Impl::floor_connector_inertia(const Character& C) {
 }
 
 void World::Impl::find_no_collide(int c) {
-  // Bone pairs that never collide with each other: joined, siblings at one joint, or touching
-  // in the rest pose (their capsules were built overlapping or touching).
+  // Bone pairs that never collide with each other: joined, siblings at one joint (both by the
+  // rule, never_collide), or touching in the rest pose (their capsules were built overlapping or
+  // touching), found by sweep and prune over the rest pose's boxes: n log n, not n^2.
   Character& C = chars_[c];
   const Rig& r = C.driver->rig();
   const int n = r.bone_count();
-  C.no_collide.assign(static_cast<std::size_t>(n) * n, 0);
+  std::vector<Vec3> lo(n), hi(n);
   for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      const int pi = r.bone_parent[i], pj = r.bone_parent[j];
-      bool skip = i == j || pi == j || pj == i || (pi >= 0 && pi == pj);
-      if (!skip) {
-        const int bi = C.first + i, bj = C.first + j;
-        Vec3 c1, c2;
-        const Vec3 ai = half_axis(bi);
-        const Vec3 aj = half_axis(bj);
-        segments_closest(b_.x[bi] - ai, b_.x[bi] + ai, b_.x[bj] - aj, b_.x[bj] + aj, c1, c2);
-        // Touching counts to within the contact margin: a pair that touches at rest through a
-        // short bone between them (the pelvis and the chest about the spine) can move apart
-        // along their normal only to second order, and a contact there would ask the
-        // articulated solver for unbounded joint speeds.
-        skip = glm::length(c1 - c2) < b_.radius[bi] + b_.radius[bj] + settings_.contact_margin;
-      }
-      C.no_collide[static_cast<std::size_t>(i) * n + j] = skip ? 1 : 0;
-    }
+    const int b = C.first + i;
+    // Touching counts to within the contact margin: a pair that touches at rest through a
+    // short bone between them (the pelvis and the chest about the spine) can move apart along
+    // their normal only to second order, and a contact there would ask the articulated solver
+    // for unbounded joint speeds.
+    const Vec3 ext = glm::abs(half_axis(b)) + Vec3(b_.radius[b] + 0.5 * settings_.contact_margin);
+    lo[i] = b_.x[b] - ext, hi[i] = b_.x[b] + ext;
   }
+  C.no_collide.clear();
+  overlapping_pairs(lo, hi, [&](int i, int j) {
+    const int pi = r.bone_parent[i], pj = r.bone_parent[j];
+    if (pi == j || pj == i || (pi >= 0 && pi == pj)) return;  // (by the rule)
+    const int bi = C.first + i, bj = C.first + j;
+    Vec3 c1, c2;
+    const Vec3 ai = half_axis(bi), aj = half_axis(bj);
+    segments_closest(b_.x[bi] - ai, b_.x[bi] + ai, b_.x[bj] - aj, b_.x[bj] + aj, c1, c2);
+    if (glm::length(c1 - c2) < b_.radius[bi] + b_.radius[bj] + settings_.contact_margin) {
+      C.no_collide.push_back(static_cast<std::uint64_t>(std::min(i, j)) << 32 | static_cast<std::uint32_t>(std::max(i, j)));
+    }
+  });
+  std::sort(C.no_collide.begin(), C.no_collide.end());
+  C.no_collide.shrink_to_fit();
+}
+
+bool World::Impl::never_collide(const Character& C, int a, int b) {
+  if (a == b) return true;
+  const Rig& r = C.driver->rig();
+  const int pa = r.bone_parent[a], pb = r.bone_parent[b];
+  if (pa == b || pb == a || (pa >= 0 && pa == pb)) return true;
+  const std::uint64_t key = static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint32_t>(std::max(a, b));
+  return std::binary_search(C.no_collide.begin(), C.no_collide.end(), key);
 }
 
 void World::Impl::drive_characters(double dt) {

@@ -15,6 +15,7 @@
 
 #include "articulation.hpp"
 #include "body_math.hpp"
+#include "swept.hpp"
 #include "sinew/physics/world.hpp"
 
 namespace sinew {
@@ -75,7 +76,9 @@ struct World::Impl {
     std::vector<double> cos_mid, sin_mid, cos_inside;
     std::vector<double> muscle_torque;  // (muscles) full-activation torque, N m
     std::vector<double> drive_flex, drive_ext;  // (tendons) this step's strongest pull, N m
-    std::vector<unsigned char> no_collide;  // (bones x bones) pairs that never collide
+    // Bone pairs (lower index in the high 32 bits), sorted, that never collide besides those
+    // joined or siblings at one joint: the pairs within contact_margin of touching at rest.
+    std::vector<std::uint64_t> no_collide;
     std::vector<double> weight;         // (bones) chain weight
     bool asleep = false, wake = false;  // wake: a request, served at the next step's start
     double still_for = 0.0;             // s that every bone has been slower than sleep_speed
@@ -145,6 +148,9 @@ struct World::Impl {
   void add_bone_bodies(int c, Character& C, std::span<const BoneBody> bodies);
   void floor_connector_inertia(const Character& C);  // xpbd: see add_character
   void find_no_collide(int c);
+  // Whether bones a and b of C never collide: the same, joined, siblings at one joint, or
+  // touching at rest (no_collide).
+  static bool never_collide(const Character& C, int a, int b);
   void set_targets(int c, bool start_too);
   void refresh_inverse_mass(int c);
   void write_outputs(int c);
@@ -188,11 +194,62 @@ struct World::Impl {
            blo.z <= ahi.z;
   }
   void reach_boxes(double dt);
+  // Calls fn(i, j) for each pair i != j whose boxes [lo, hi] overlap, by sweep and prune along
+  // the axis of widest spread: n log n plus the pairs whose spans along it meet. (Order: by the
+  // lower box's start along that axis.)
+  template <class Fn>
+  static void overlapping_pairs(std::span<const Vec3> lo, std::span<const Vec3> hi, Fn&& fn) {
+    const int n = static_cast<int>(lo.size());
+    if (n < 2) return;
+    Vec3 mn(1e300), mx(-1e300);
+    for (int i = 0; i < n; ++i) mn = glm::min(mn, lo[i]), mx = glm::max(mx, lo[i]);
+    const Vec3 spread = mx - mn;
+    const int axis = spread.x >= spread.y && spread.x >= spread.z ? 0 : (spread.y >= spread.z ? 1 : 2);
+    std::vector<int> order(n);
+    for (int i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return lo[a][axis] < lo[b][axis] || (lo[a][axis] == lo[b][axis] && a < b);
+    });
+    for (int k = 0; k < n; ++k) {
+      const int i = order[k];
+      for (int m = k + 1; m < n && lo[order[m]][axis] <= hi[i][axis]; ++m) {
+        const int j = order[m];
+        if (overlap(lo[i], hi[i], lo[j], hi[j])) fn(i, j);
+      }
+    }
+  }
   // A bound on the speed of any point of body i's capsule: its centre's, and its spin's at the
   // capsule's far end.
   double fastest_point_speed(int i) const;
   // m: how far a body moving at fast, falling, may go in h (twice over, for safety).
   double swept(double fast, double h) const;
+
+  // xpbd_ccd.cpp: continuous collision for xpbd's fast bodies, each substep (docs/physics.md,
+  // "Fast bodies"). A body moving more than half its thickness in the substep is swept from its
+  // pose at the substep's start to its pose after integrating against the static shapes and
+  // the bodies whose swept boxes meet its own; each first touch becomes a contact whose normal
+  // and points are those of the touch, solved in every pass in place of the discrete ones.
+  struct SweptContact {
+    int body, other;        // other: a body, or -1 for the static shape (kind, shape)
+    int kind;               // (static) 0 a plane of all_planes_, 1 a box, 2 a sphere
+    std::size_t shape;
+    Vec3 normal;            // unit, from the other toward body, fixed for the substep
+    Vec3 on_body, on_other; // core points in each body's frame (the static one's: world)
+    double friction;
+  };
+  SweptShape swept_shape(int i) const;  // body i from its substep's start to now
+  // Body i from where it is now, moving at v and spinning at w for h.
+  SweptShape body_swept(int i, const Vec3& v, const Vec3& w, double h) const {
+    SweptShape s = swept_shape(i);
+    s.x0 = b_.x[i], s.q0 = s.q1 = b_.q[i];
+    s.x1 = s.x0 + h * v;
+    turn(s.q1, h * w);
+    return s;
+  }
+  double moved(int i) const;  // m: a bound on how far any point of body i moved this substep
+  void find_swept();
+  void solve_swept(int pass);
+  void add_swept(int i, int other, int kind, std::size_t shape, const SweptHit& hit, double friction);
 
   // islands.cpp: sleep.
   bool sleeping(int body) const {
@@ -323,6 +380,8 @@ struct World::Impl {
   std::vector<int> sleep_island_, island_root_;
   std::vector<char> island_ready_;
   std::vector<Contact> contacts_;
+  std::vector<char> fast_;                 // (bodies) swept this substep (xpbd_ccd.cpp)
+  std::vector<SweptContact> swept_;        // this substep's
   // Broad phase, refreshed each substep: bounding boxes of bodies and of groups (a character's
   // bones, or one projectile), m.
   std::vector<Vec3> body_lo_, body_hi_;             // (bodies)

@@ -61,9 +61,12 @@ void World::Impl::contact_patch(int b, int other, const Vec3& n, int count, cons
 }
 
 void World::Impl::solve_contacts(int pass) {
+  // The fast bodies' swept contacts first, then the discrete ones of the others (a fast body's
+  // contacts are all swept).
+  solve_swept(pass);
   const int count = static_cast<int>(b_.x.size());
   for (int i = 0; i < count; ++i) {
-    const bool moving = b_.inv_mass[i] > 0.0 && !b_.articulated[i];
+    const bool moving = b_.inv_mass[i] > 0.0 && !b_.articulated[i] && !fast_[i];
     if (moving && pass < group_passes_[group_of_[i]]) solve_static_contacts(i);
   }
   // Dynamic pairs. Broad phase: bounding boxes of every body and of every group (a character's
@@ -143,10 +146,9 @@ void World::Impl::solve_pairs(int pass) {
     if (b_.articulated[g0]) continue;
     if (settings_.self_collision && owner_[g0] >= 0 && pass < group_passes_[g]) {
       const Character& C = chars_[owner_[g0]];
-      const std::size_t n = C.weight.size();
       for (int i = g0; i < g1; ++i) {
         for (int j = i + 1; j < g1; ++j) {
-          if (C.no_collide[static_cast<std::size_t>(bone_[i]) * n + bone_[j]]) continue;
+          if (fast_[i] || fast_[j] || never_collide(C, bone_[i], bone_[j])) continue;
           if (!overlap(body_lo_[i], body_hi_[i], body_lo_[j], body_hi_[j])) continue;
           pair_contact(i, j);
         }
@@ -158,7 +160,7 @@ void World::Impl::solve_pairs(int pass) {
       const int h0 = group_first_[h], h1 = h0 + group_count_[h];
       for (int i = g0; i < g1; ++i) {
         for (int j = h0; j < h1; ++j) {
-          if (!overlap(body_lo_[i], body_hi_[i], body_lo_[j], body_hi_[j])) continue;
+          if (fast_[i] || fast_[j] || !overlap(body_lo_[i], body_hi_[i], body_lo_[j], body_hi_[j])) continue;
           // An awake body touching a sleeping island wakes it before the touch is solved, so
           // that the hit is shared from the first pass (an island sleeps only as a whole, so an
           // awake body touching a sleeper has just arrived or just woken).

@@ -228,6 +228,7 @@ void World::Impl::substeps(double dt) {
 void World::Impl::substep(double h, double s) {
   integrate(h, s);
   contacts_.clear();
+  find_swept();  // the fast bodies' first touches over the substep
   // Each group (a character, a projectile) takes its own passes; the counts are read at each
   // pass, since a group woken or touched by one with more takes as many from then on.
   for (int it = 0; it < passes_; ++it) {

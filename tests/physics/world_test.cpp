@@ -696,7 +696,8 @@ TEST(PhysicsWorld, ARunawayIsReportedAndTheStateStaysFinite) {
   set.ground = false;
   World w(set);
   const int c = w.add_character(rig_from(kStickXml), {}).value();
-  ASSERT_TRUE(w.apply_impulse(c, 0, w.bone_center(c, 0), Vec3(1e9, 0, 0)).ok());
+  // The largest accepted hit (1e6 N s) on a 7.9 kg stick: over 1e5 m/s, past max_speed.
+  ASSERT_TRUE(w.apply_impulse(c, 0, w.bone_center(c, 0), Vec3(1e6, 0, 0)).ok());
   const Status s = w.step();
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.errors()[0].message.find("ran away"), std::string::npos);

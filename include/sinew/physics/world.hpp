@@ -65,7 +65,7 @@ struct PhysicsSettings {
   // body that touches it, an impulse, a tone, mode or pose change.
   double sleep_speed = 0.03;      // m/s (and rad/s of spin, times 0.1 m)
   double sleep_time = 0.5;        // s
-  double max_speed = 100.0;       // m/s: a faster body is a runaway, clamped and reported
+  double max_speed = 1e4;         // m/s: a faster body is a runaway, clamped and reported
   // rad/s: a faster spin is clamped (xpbd, body by body), or slows the whole articulated body's
   // motion and is reported as a runaway (articulated)
   double max_spin = 1000.0;

@@ -1,0 +1,150 @@
+// Continuous collision for the xpbd solver's fast bodies (docs/physics.md, "Fast bodies"): each
+// substep, a body that moved more than half its thickness is swept over the substep against the
+// static shapes and the bodies near its path; each first touch is a contact with the touch's
+// normal, solved in every pass (a plane through the touch that the body may not cross), so that
+// a fast ball stops at a thin wall or a limb instead of passing it, and pushes what it hits with
+// equal and opposite impulses.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "body_math.hpp"
+#include "static_contacts.hpp"
+#include "world_impl.hpp"
+
+namespace sinew {
+namespace {
+
+// The point of a box farthest along d (a face's middle when d is square to it).
+Vec3 box_support(const Vec3& c, const Quat& q, const Vec3& half, const Vec3& d) {
+  const Vec3 l = glm::conjugate(q) * d;
+  auto s = [](double x) { return x > 1e-9 ? 1.0 : (x < -1e-9 ? -1.0 : 0.0); };
+  return c + q * (Vec3(s(l.x), s(l.y), s(l.z)) * half);
+}
+
+}  // namespace
+
+SweptShape World::Impl::swept_shape(int i) const {
+  SweptShape s;
+  s.kind = b_.shape[i] == kBox ? SweptShape::Kind::box
+                               : (b_.shape[i] == kSphere ? SweptShape::Kind::sphere : SweptShape::Kind::capsule);
+  s.radius = b_.radius[i];
+  s.half_length = b_.half_length[i];
+  s.half = b_.half[i];
+  s.x0 = b_.x_prev[i], s.x1 = b_.x[i];
+  s.q0 = b_.q_prev[i], s.q1 = b_.q[i];
+  return s;
+}
+
+double World::Impl::moved(int i) const {
+  const double reach = b_.shape[i] == kBox ? glm::length(b_.half[i]) : (b_.shape[i] == kCapsule ? b_.half_length[i] : 0.0);
+  return glm::length(b_.x[i] - b_.x_prev[i]) + glm::length(rotvec(b_.q[i] * glm::conjugate(b_.q_prev[i]))) * reach;
+}
+
+void World::Impl::add_swept(int i, int other, int kind, std::size_t shape, const SweptHit& hit, double friction) {
+  // The touch's core points in each body's frame at the touch, so that they move with it.
+  auto local = [&](int b, const Vec3& p) {
+    const double t = hit.t;
+    const Vec3 x = glm::mix(b_.x_prev[b], b_.x[b], t);
+    const Quat q = b_.q_prev[b] == b_.q[b] ? b_.q[b] : glm::normalize(glm::slerp(b_.q_prev[b], b_.q[b], t));
+    return glm::conjugate(q) * (p - x);
+  };
+  swept_.push_back({i, other, kind, shape, hit.normal, local(i, hit.on_a), other >= 0 ? local(other, hit.on_b) : hit.on_b,
+                    friction});
+}
+
+void World::Impl::find_swept() {
+  swept_.clear();
+  const int count = static_cast<int>(b_.x.size());
+  fast_.assign(count, 0);
+  bool any = false;
+  for (int i = 0; i < count; ++i) {
+    if (b_.articulated[i] || sleeping(i) || (b_.inv_mass[i] == 0.0 && owner_[i] < 0)) continue;
+    const double thick = b_.shape[i] == kBox ? std::min({b_.half[i].x, b_.half[i].y, b_.half[i].z}) : b_.radius[i];
+    fast_[i] = moved(i) > 0.5 * thick ? 1 : 0;
+    any = any || fast_[i];
+  }
+  if (!any) return;
+  // A body's box over the substep: both poses, grown by its reach.
+  auto box = [&](int i, Vec3& lo, Vec3& hi) {
+    const double r = b_.shape[i] == kBox ? glm::length(b_.half[i]) : b_.radius[i] + b_.half_length[i];
+    lo = glm::min(b_.x_prev[i], b_.x[i]) - Vec3(r);
+    hi = glm::max(b_.x_prev[i], b_.x[i]) + Vec3(r);
+  };
+  for (int i = 0; i < count; ++i) {
+    if (!fast_[i]) continue;
+    const SweptShape a = swept_shape(i);
+    const double mu_self = b_.friction[i];
+    auto tol = [&](double other_thickness) {
+      return std::min(0.25 * std::min(a.thickness(), other_thickness), settings_.contact_margin);
+    };
+    SweptHit hit;
+    for (std::size_t k = 0; k < all_planes_.size(); ++k) {
+      SweptShape p;
+      p.kind = SweptShape::Kind::plane, p.normal = all_planes_[k].normal, p.offset = all_planes_[k].offset;
+      if (sweep(a, p, tol(1e300), hit)) add_swept(i, -1, 0, k, hit, static_friction(all_planes_[k].friction, mu_self));
+    }
+    for (std::size_t k = 0; k < boxes_.size(); ++k) {
+      SweptShape s;
+      s.kind = SweptShape::Kind::box, s.half = boxes_[k].half;
+      s.x0 = s.x1 = boxes_[k].center, s.q0 = s.q1 = boxes_[k].rotation;
+      if (sweep(a, s, tol(s.thickness()), hit)) add_swept(i, -1, 1, k, hit, static_friction(boxes_[k].friction, mu_self));
+    }
+    for (std::size_t k = 0; k < spheres_.size(); ++k) {
+      SweptShape s;
+      s.kind = SweptShape::Kind::sphere, s.radius = spheres_[k].radius;
+      s.x0 = s.x1 = spheres_[k].center;
+      if (sweep(a, s, tol(s.radius), hit)) add_swept(i, -1, 2, k, hit, static_friction(spheres_[k].friction, mu_self));
+    }
+    Vec3 lo, hi;
+    box(i, lo, hi);
+    for (int j = 0; j < count; ++j) {
+      // Each pair once: from its fast body, or the first of two fast ones.
+      if (j == i || b_.articulated[j] || (fast_[j] && j < i)) continue;
+      if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) continue;
+      if (owner_[i] >= 0 && owner_[i] == owner_[j] &&
+          (!settings_.self_collision || never_collide(chars_[owner_[i]], bone_[i], bone_[j]))) {
+        continue;
+      }
+      Vec3 lo_j, hi_j;
+      box(j, lo_j, hi_j);
+      if (!overlap(lo, hi, lo_j, hi_j)) continue;
+      const SweptShape s = swept_shape(j);
+      if (!sweep(a, s, tol(s.thickness()), hit)) continue;
+      if (sleeping(i) != sleeping(j)) wake_island(sleeping(i) ? i : j);
+      const int g = group_of_[i], h = group_of_[j];
+      if (g != h) {
+        island_unite(g, h);
+        group_passes_[g] = group_passes_[h] = std::max(group_passes_[g], group_passes_[h]);
+      }
+      add_swept(i, j, -1, 0, hit, combined_friction(b_.friction[i], b_.friction[j]));
+    }
+  }
+}
+
+void World::Impl::solve_swept(int pass) {
+  for (const SweptContact& k : swept_) {
+    const int i = k.body, o = k.other;
+    if (pass >= std::max(group_passes_[group_of_[i]], o >= 0 ? group_passes_[group_of_[o]] : 0)) continue;
+    const Vec3& n = k.normal;
+    // Each side's point that the plane of the touch holds apart: a box's farthest toward the
+    // other, a round shape's core point of the touch less its radius.
+    const Vec3 on_i = b_.shape[i] == kBox ? box_support(b_.x[i], b_.q[i], b_.half[i], -n)
+                                          : b_.x[i] + b_.q[i] * k.on_body - n * b_.radius[i];
+    Vec3 on_o;
+    if (o >= 0) {
+      on_o = b_.shape[o] == kBox ? box_support(b_.x[o], b_.q[o], b_.half[o], n)
+                                 : b_.x[o] + b_.q[o] * k.on_other + n * b_.radius[o];
+    } else if (k.kind == 0) {
+      on_o = on_i - n * (glm::dot(n, on_i) - all_planes_[k.shape].offset);
+    } else {
+      on_o = k.kind == 2 ? k.on_other + n * spheres_[k.shape].radius : k.on_other;  // (a box's surface point)
+    }
+    const double depth = glm::dot(on_o - on_i, n);
+    if (depth > 0.0) contact(i, on_i, n, depth, k.friction, o, on_o);
+  }
+}
+
+}  // namespace sinew

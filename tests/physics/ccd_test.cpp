@@ -1,0 +1,142 @@
+// Continuous collision (docs/physics.md, "Fast bodies"): fast projectiles hit what lies in
+// their path over a step, push it with the momentum they bring, and never pass through a thin
+// wall or a limb; a fast ball that passes by is not stopped. Run for each solver.
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "sinew/physics/world.hpp"
+#include "solver_util.hpp"
+#include "test_util.hpp"
+
+namespace sinew {
+namespace {
+
+using test::load_or_fail;
+using test::models_dir;
+using test::rig_from;
+
+const char* kStickXml = R"(<skeleton name="stick" version="1">
+  <bone id="stick" start="0 0 0" end="0 1 0" radius="0.03"/>
+</skeleton>)";
+
+PhysicsSettings free_space() {
+  PhysicsSettings s = test::physics_settings();
+  s.ground = false;
+  s.gravity = Vec3(0.0);
+  return s;
+}
+
+bool finite_world(const World& w) {
+  for (int c = 0; c < w.character_count(); ++c) {
+    for (const BoneSegment& b : w.bones(c)) {
+      if (!std::isfinite(b.start.x + b.start.y + b.start.z + b.end.x + b.end.y + b.end.z)) return false;
+    }
+  }
+  for (int p = 0; p < w.projectile_count(); ++p) {
+    const auto v = w.projectile(p);
+    if (!std::isfinite(v.position.x + v.position.y + v.position.z + v.velocity.x + v.velocity.y + v.velocity.z)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+BodyDef ball(double radius, double mass, const Vec3& at, const Vec3& velocity) {
+  BodyDef b;
+  b.radius = radius;
+  b.mass = mass;
+  b.position = at;
+  b.velocity = velocity;
+  return b;
+}
+
+// A 0.4 kg ball at 1000 m/s into a standing human's forearm, in free space (no gravity or ground
+// to add impulses): the step of the hit keeps the total linear momentum to 1 % of the ball's
+// with xpbd (the contact impulses are equal and opposite, and its bodies' momenta add exactly);
+// the articulated solver's impulses are equal and opposite too, but its semi-implicit Euler
+// step turns the limb's joint-space velocity through the hit's large turn of the step, an error
+// of first order in the step (measured 15, 9 and 1.5 N s at 240, 480 and 960 Hz): within 5 %.
+// The state stays finite and nothing runs away.
+TEST(PhysicsCcd, ABulletIntoAHumanKeepsTheMomentumAndStaysFinite) {
+  World w(free_space());
+  const int c = w.add_character(load_or_fail(models_dir() + "/human.xml"), {}).value();
+  (void)c;
+  ASSERT_TRUE(w.add_body(ball(0.06, 0.4, Vec3(1.2, 0.94, 0.02), Vec3(-1000, 0, 0))).ok());
+  const Vec3 before = test::momentum(w);
+  ASSERT_NEAR(before.x, -400.0, 1e-9);
+  const Status s = w.step();
+  EXPECT_TRUE(s.ok()) << s.errors()[0].message;
+  // The ball met the body this step: it is slower, and the body took the difference.
+  EXPECT_GT(w.projectile(0).velocity.x, -900.0);
+  const double share = test::kSolver == Solver::xpbd ? 0.01 : 0.05;
+  EXPECT_LT(glm::length(test::momentum(w) - before), share * 400.0);
+  for (int k = 0; k < 60; ++k) {
+    const Status t = w.step();
+    EXPECT_TRUE(t.ok()) << t.errors()[0].message;
+  }
+  EXPECT_TRUE(finite_world(w));
+}
+
+// On the ground, standing, for a second: finite, no runaway, and the body was pushed.
+TEST(PhysicsCcd, ABulletIntoAStandingHumanPushesItAndNothingRunsAway) {
+  World w(test::physics_settings());
+  CharacterDef def;
+  def.body.translation = Vec3(0, 0.03, 0);
+  const int c = w.add_character(load_or_fail(models_dir() + "/human.xml"), def).value();
+  ASSERT_TRUE(w.add_body(ball(0.06, 0.4, Vec3(1.2, 0.97, 0.02), Vec3(-1000, 0, 0))).ok());
+  for (int k = 0; k < 240; ++k) {
+    const Status t = w.step();
+    ASSERT_TRUE(t.ok()) << t.errors()[0].message;
+  }
+  EXPECT_TRUE(finite_world(w));
+  EXPECT_LT(w.bones(c)[0].start.x, -0.05);  // the hit pushed it toward -x
+}
+
+// A 1 cm ball at 50, 300 and 1000 m/s at a 1 cm thick static wall: it stops at the wall's near
+// face, never past it.
+TEST(PhysicsCcd, AFastSmallBallDoesNotPassAThinWall) {
+  for (const double speed : {50.0, 300.0, 1000.0}) {
+    World w(free_space());
+    w.add_box({Vec3(0.0), Quat(1, 0, 0, 0), Vec3(0.005, 1.0, 1.0), 0.5});
+    ASSERT_TRUE(w.add_body(ball(0.01, 0.01, Vec3(2.0, 0.1, 0.0), Vec3(-speed, 0, 0))).ok());
+    for (int k = 0; k < 60; ++k) ASSERT_TRUE(w.step().ok());
+    const auto p = w.projectile(0);
+    EXPECT_GT(p.position.x, 0.005 + 0.01 - 1e-3) << speed << " m/s";
+    EXPECT_LT(p.velocity.x, 1e-6) << speed << " m/s";  // stopped, not bounced back
+    EXPECT_TRUE(finite_world(w));
+  }
+}
+
+// A 1 cm, 10 g ball at a free 3 cm thick stick across its path: the ball stays on its near
+// side and both leave together with the ball's momentum.
+TEST(PhysicsCcd, AFastSmallBallDoesNotPassALimbAndPushesIt) {
+  for (const double speed : {50.0, 300.0, 1000.0}) {
+    World w(free_space());
+    const int c = w.add_character(rig_from(kStickXml), {}).value();
+    ASSERT_TRUE(w.add_body(ball(0.01, 0.01, Vec3(2.0, 0.5, 0.0), Vec3(-speed, 0, 0))).ok());
+    const Vec3 before = test::momentum(w);
+    for (int k = 0; k < 60; ++k) ASSERT_TRUE(w.step().ok());
+    const auto p = w.projectile(0);
+    const Vec3 stick = w.bone_center(c, 0);
+    EXPECT_GT(p.position.x - stick.x, 0.03 + 0.01 - 2e-3) << speed << " m/s";
+    EXPECT_LT(w.bone_velocity(c, 0).x, -0.01 * speed * 0.01 / w.bone_mass(c, 0)) << speed << " m/s";
+    EXPECT_LT(glm::length(test::momentum(w) - before), 0.01 * glm::length(before)) << speed << " m/s";
+    EXPECT_TRUE(finite_world(w));
+  }
+}
+
+// A 1000 m/s ball passing 5 cm beside a stick flies on untouched (no contact from its path's
+// nearness alone).
+TEST(PhysicsCcd, AFastBallPassingByIsNotStopped) {
+  World w(free_space());
+  const int c = w.add_character(rig_from(kStickXml), {}).value();
+  ASSERT_TRUE(w.add_body(ball(0.01, 0.01, Vec3(2.0, 0.5, 0.09), Vec3(-1000, 0, 0))).ok());
+  for (int k = 0; k < 4; ++k) ASSERT_TRUE(w.step().ok());
+  EXPECT_NEAR(w.projectile(0).velocity.x, -1000.0, 1e-9);
+  EXPECT_EQ(glm::length(w.bone_velocity(c, 0)), 0.0);
+}
+
+}  // namespace
+}  // namespace sinew
