@@ -83,13 +83,16 @@ void World::Impl::floor_connector_inertia(const Character& C) {
     const Vec3& inv = b_.inv_inertia[C.first + bone];
     largest[bone] = 1.0 / std::min({inv.x, inv.y, inv.z});
   }
+  // Each bone's floor from its parent and its children, in one pass over the parent links.
+  std::vector<double> floor_of(n, 0.0);
   for (int bone = 0; bone < n; ++bone) {
-    double floor = 0.0;
-    for (int other = 0; other < n; ++other) {
-      if (r.bone_parent[other] == bone || r.bone_parent[bone] == other) {
-        floor = std::max(floor, 0.25 * largest[other]);
-      }
-    }
+    const int p = r.bone_parent[bone];
+    if (p < 0) continue;
+    floor_of[bone] = std::max(floor_of[bone], 0.25 * largest[p]);
+    floor_of[p] = std::max(floor_of[p], 0.25 * largest[bone]);
+  }
+  for (int bone = 0; bone < n; ++bone) {
+    const double floor = floor_of[bone];
     Vec3& inv = b_.inv_inertia[C.first + bone];
     for (int k = 0; k < 3; ++k) inv[k] = std::min(inv[k], 1.0 / std::max(floor, 1.0 / inv[k]));
   }
