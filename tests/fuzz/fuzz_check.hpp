@@ -29,6 +29,16 @@ namespace sinew::fuzz {
 #define SINEW_FUZZ_CHECK_MSG(cond, detail) \
   ((cond) ? void() : ::sinew::fuzz::fail(#cond, __FILE__, __LINE__, (detail)))
 
+// With SINEW_FUZZ_VERBOSE set, what a target made of its input (read, rejected, stepped), on
+// stderr: for triage when replaying one file.
+inline void note(const std::string& what) {
+  static const bool verbose = std::getenv("SINEW_FUZZ_VERBOSE") != nullptr;
+  if (verbose) std::fprintf(stderr, "  %s\n", what.c_str());
+}
+inline void note_errors(const Diagnostics& errors) {
+  for (const Diagnostic& d : errors) note("error: " + format(d));
+}
+
 inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
   return {reinterpret_cast<const char*>(data), size};
 }

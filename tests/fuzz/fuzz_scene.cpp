@@ -28,11 +28,12 @@ namespace {
 
 using namespace sinew;
 
-// Paths as the bundled scenes write them, from models/scenes.
+// Paths as the bundled scenes write them, from models/scenes, and one that is not there (the
+// error for a file that cannot be opened, at the attribute that names it).
 constexpr const char* kFiles[] = {
     "../human.xml", "../arm.xml", "../dog.xml", "../centipede.xml",
     "../clips/bicep_curl.xml", "../clips/dog_walk.xml", "../clips/kick.xml",
-    "../clips/march.xml", "../clips/squat.xml", "../clips/wave.xml",
+    "../clips/march.xml", "../clips/squat.xml", "../clips/wave.xml", "no_such_file.xml",
 };
 
 bool names_only_bundled_files(std::string_view text) {
@@ -95,6 +96,7 @@ void run(std::string_view text, Solver solver) {
   Result<std::unique_ptr<Scene>> r =
       parse_scene(text, "fuzz.xml", std::string(SINEW_FUZZ_MODELS) + "/scenes", 0.0, solver);
   if (!r) {
+    fuzz::note_errors(r.errors());
     fuzz::check_errors(r.errors(), "");
     return;
   }
@@ -103,15 +105,20 @@ void run(std::string_view text, Solver solver) {
   const PhysicsSettings& set = scene.world.settings();
   double bodies = scene.world.projectile_count();
   for (int c = 0; c < scene.world.character_count(); ++c) bodies += static_cast<double>(scene.world.bones(c).size());
-  if (bodies * set.substeps * set.iterations > kMaxWork) return;
+  if (bodies * set.substeps * set.iterations > kMaxWork) {
+    fuzz::note("read; not stepped: over the work bound");
+    return;
+  }
   for (int i = 1; i <= 3; ++i) {
     const Status st = advance_scene(scene, i * set.step);
     if (!st) {  // a runaway: reported, with a message, and the run stops there
+      fuzz::note_errors(st.errors());
       for (const Diagnostic& d : st.errors()) SINEW_FUZZ_CHECK(!d.message.empty());
       return;
     }
     check_world(scene);
   }
+  fuzz::note("read and stepped 3 times, finite");
 }
 
 }  // namespace
