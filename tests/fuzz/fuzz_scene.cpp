@@ -77,6 +77,17 @@ void check_world(const Scene& scene) {
       SINEW_FUZZ_CHECK(fuzz::finite(w.bone_velocity(c, b)) && fuzz::finite(w.bone_angular_velocity(c, b)));
       SINEW_FUZZ_CHECK(fuzz::unit(w.bone_rotation(c, b)));
     }
+    // The articulated solver's joints are exact by construction: every bone keeps its length.
+    if (w.settings().solver == Solver::articulated) {
+      const Rig& rig = w.skeleton(c).rig();
+      const std::span<const BoneSegment> segs = w.bones(c);
+      for (int b = 0; b < bones; ++b) {
+        const double len = glm::length(segs[b].end - segs[b].start), rest = rig.bone_length[b] * body.scale;
+        SINEW_FUZZ_CHECK_MSG(std::abs(len - rest) <= 1e-6 * rest + 1e-9 * glm::length(segs[b].start),
+                             scene.character_id[c] + " " + rig.bone_id[b] + ": " + std::to_string(len) +
+                                 " m against " + std::to_string(rest));
+      }
+    }
     const double tone = w.tone(c);
     SINEW_FUZZ_CHECK(tone >= 0.0 && tone <= 1.0);
   }
