@@ -107,14 +107,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::check_errors(steps.errors(), "fuzz.txt");
     return 0;
   }
-  for (std::size_t i = 1; i < steps.value().size(); ++i) SINEW_FUZZ_CHECK(steps.value()[i - 1].frame <= steps.value()[i].frame);
-  const std::string models = SINEW_FUZZ_MODELS;
-  Result<std::unique_ptr<Session>> opened = Session::open(models + "/arm.xml", SINEW_FUZZ_DATA "/arm_curl.xml");
+  const std::vector<ScriptStep>& list = steps.value();
+  for (std::size_t i = 1; i < list.size(); ++i) SINEW_FUZZ_CHECK(list[i - 1].frame <= list[i].frame);
+  Result<std::unique_ptr<Session>> opened =
+      Session::open(std::string(SINEW_FUZZ_MODELS) + "/arm.xml", SINEW_FUZZ_DATA "/arm_curl.xml");
   SINEW_FUZZ_CHECK(opened.ok());
   Session& s = *opened.value();
   long long frame = 0;
   int budget = kMaxFrames;
-  for (const ScriptStep& st : steps.value()) {
+  for (const ScriptStep& st : list) {
     SINEW_FUZZ_CHECK(st.frame >= 0);
     for (long long n = std::min<long long>(st.frame - frame, budget); n > 0; --n, --budget) {
       s.step(kFrame);
