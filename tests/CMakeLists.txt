@@ -23,6 +23,14 @@ target_compile_definitions(sinew_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURC
 gtest_discover_tests(sinew_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 add_subdirectory(cli)
+# A scene that runs away is reported at the element of the body that ran away (SCENE:LINE:COL).
+foreach(solver articulated xpbd)
+  add_test(NAME cli.simulate_runaway_place_${solver} COMMAND ${CMAKE_COMMAND}
+           "-DARGS=$<TARGET_FILE:sinew>|simulate|${CMAKE_CURRENT_SOURCE_DIR}/physics/data/runaway_scene.xml|--solver|${solver}"
+           -DEXIT=2 "-DSTDERR=runaway_scene.xml:5:3: error: bone '[a-z_]+' of character 'victim' ran away at t = "
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
+  set_tests_properties(cli.simulate_runaway_place_${solver} PROPERTIES LABELS cli)
+endforeach()
 add_subdirectory(fuzz)  # the fuzz targets' replay over their seeds and regressions
 
 # Exports read back by tools no one here wrote: tinygltf (C++), the Khronos glTF validator (npm)

@@ -7,7 +7,7 @@ target_link_libraries(sinew_physics PUBLIC sinew_core)
 target_include_directories(sinew_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The world's stages.
 target_sources(sinew_physics PRIVATE world.cpp character.cpp broad_phase.cpp narrow_phase.cpp islands.cpp xpbd_solver.cpp
-                                     xpbd_contacts.cpp xpbd_ccd.cpp swept.cpp articulated.cpp
+                                     xpbd_contacts.cpp xpbd_ccd.cpp swept.cpp runaway.cpp articulated.cpp
                                      articulated_contacts.cpp)
 # The articulated solver.
 target_sources(sinew_physics PRIVATE articulation.cpp articulation_step.cpp)

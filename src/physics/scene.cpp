@@ -2,6 +2,35 @@
 #include "sinew/physics/scene.hpp"
 
 namespace sinew {
+namespace {
+
+// The world's runaway report placed at the element of the body that ran away and naming it by
+// its scene id: the world's own text names it by index ("bone 'B' of character 0 ran away at").
+Status place_runaway(const Scene& scene, const Status& s) {
+  const World::Runaway r = scene.world.last_runaway();
+  const std::string& message = s.errors()[0].message;
+  const std::size_t rest = message.find(" ran away");
+  if (rest == std::string::npos || (r.character < 0 && r.projectile < 0)) return s;
+  auto at = [](const std::vector<SourceLoc>& locs, int k) {
+    return k >= 0 && static_cast<std::size_t>(k) < locs.size() ? locs[k] : SourceLoc{};
+  };
+  auto id = [](const std::vector<std::string>& ids, int k, const char* fallback) {
+    return k >= 0 && static_cast<std::size_t>(k) < ids.size() ? ids[k] : fallback + std::to_string(k);
+  };
+  std::string what;
+  SourceLoc loc;
+  if (r.character >= 0) {
+    const Rig& rig = scene.world.skeleton(r.character).rig();
+    what = "bone '" + rig.bone_id[r.bone] + "' of character '" + id(scene.character_id, r.character, "") + "'";
+    loc = at(scene.character_loc, r.character);
+  } else {
+    what = "projectile '" + id(scene.projectile_id, r.projectile, "projectile") + "'";
+    loc = at(scene.projectile_loc, r.projectile);
+  }
+  return Diagnostic{scene.source, loc, what + message.substr(rest)};
+}
+
+}  // namespace
 
 Status advance_scene(Scene& scene, double t) {
   World& w = scene.world;
@@ -35,7 +64,7 @@ Status advance_scene(Scene& scene, double t) {
       }
     }
     const Status s = w.step();
-    if (!s && first) first = s;
+    if (!s && first) first = place_runaway(scene, s);
   }
   return first;
 }

@@ -345,5 +345,41 @@ TEST(SceneReader, ReadsEverySetting) {
   EXPECT_EQ(sc.events[1].kind, SceneEvent::Kind::mode);
 }
 
+// A runaway is reported at the scene's element of the body that ran away, by its id: a bone of
+// a character hit with the largest accepted impulse, and a projectile set moving past max_speed
+// (by the test's hand: no accepted input starts one so fast).
+TEST(SceneRunaway, IsReportedAtTheElementOfTheBodyThatRanAway) {
+  Result<std::unique_ptr<Scene>> s = parse_scene(R"(<scene version="1">
+  <character id="victim" model="../human.xml" translate="0 0.03 0"/>
+  <hit time="0.01" character="victim" bone="forearm_l" impulse="1000000 0 0"/>
+</scene>)", "s.xml", test::models_dir() + "/scenes", 0.0, test::kSolver);
+  ASSERT_TRUE(s.ok()) << format(s.errors()[0]);
+  const Status st = advance_scene(*s.value(), 0.1);
+  ASSERT_FALSE(st.ok());
+  const Diagnostic& d = st.errors()[0];
+  EXPECT_EQ(d.loc.line, 2);
+  EXPECT_EQ(d.loc.column, 3);
+  EXPECT_NE(d.message.find("of character 'victim' ran away at t = "), std::string::npos) << d.message;
+  EXPECT_EQ(d.message.rfind("bone '", 0), 0u) << d.message;
+}
+
+TEST(SceneRunaway, AProjectileIsNamedByItsIdAtItsElement) {
+  Scene sc(test::physics_settings());
+  sc.source = "p.xml";
+  BodyDef b;
+  b.radius = 0.05;
+  b.mass = 1.0;
+  b.position = Vec3(0.0, 5.0, 0.0);
+  ASSERT_TRUE(sc.world.add_body(b).ok());
+  sc.projectile_id.push_back("ball");
+  sc.projectile_loc.push_back({7, 5});
+  test::WorldAccess::set_projectile_velocity(sc.world, 0, Vec3(2.0 * sc.world.settings().max_speed, 0, 0));
+  const Status st = advance_scene(sc, sc.world.settings().step);
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.errors()[0].loc.line, 7);
+  EXPECT_EQ(st.errors()[0].loc.column, 5);
+  EXPECT_EQ(st.errors()[0].message.rfind("projectile 'ball' ran away at t = ", 0), 0u) << st.errors()[0].message;
+}
+
 }  // namespace
 }  // namespace sinew

@@ -37,6 +37,8 @@ struct WorldAccess {
     }
     return p;
   }
+  // Sets projectile p's velocity, past any check (the runaway guard's tests).
+  static void set_projectile_velocity(World& w, int p, const Vec3& v) { w.impl_->b_.v[w.impl_->proj_.at(p)] = v; }
   // Kinetic energy (J) of every dynamic body.
   static double kinetic_energy(const World& w) {
     const World::Impl& m = *w.impl_;

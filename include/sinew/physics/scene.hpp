@@ -33,6 +33,8 @@ struct Scene {
   World world;
   std::vector<std::string> character_id;   // (characters)
   std::vector<std::string> projectile_id;  // (projectiles)
+  // (characters, projectiles) each one's element in the scene file, for messages (unknown: 0:0)
+  std::vector<SourceLoc> character_loc, projectile_loc;
   std::vector<SceneEvent> events;          // by time, ties in file order
   std::size_t next_event = 0;
 
@@ -40,7 +42,9 @@ struct Scene {
 };
 
 // Steps the world until its time reaches t (s), applying each event before the first step that
-// starts at or after the event's time. Returns the first runaway the world reported, if any.
+// starts at or after the event's time. Returns the first runaway the world reported, if any, at
+// the scene file's place of the element of the body that ran away, naming it by its id (and
+// its bone's): "SCENE:LINE:COL: error: bone 'B' of character 'ID' ran away at t = ...".
 Status advance_scene(Scene& scene, double t);
 
 }  // namespace sinew

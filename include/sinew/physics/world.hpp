@@ -189,6 +189,12 @@ class World {
   // stopped or its speed clamped).
   Status step();
   double time() const;  // s, counted in steps
+  // The body that the last step's runaway guard reported (the error step() returned): its
+  // character and bone, or its projectile; all -1 after a step with none.
+  struct Runaway {
+    int character = -1, bone = -1, projectile = -1;
+  };
+  Runaway last_runaway() const;
 
   int character_count() const;   // characters added
   int projectile_count() const;  // projectiles added
