@@ -299,6 +299,20 @@ Result<std::string> pack_glb(std::string text, const std::vector<std::uint8_t>& 
   return glb;
 }
 
+// No number that is not finite is written (sinew/io/json_check.hpp): the export fails instead,
+// before any bytes.
+Status all_finite(const Buffers& buf, const json& root) {
+  if (const std::optional<std::size_t> bad = buf.non_finite()) {
+    return Diagnostic{"", {}, "internal error (please report): glTF accessor " + std::to_string(*bad) +
+                                  " holds a value that is not finite in single precision; nothing was written"};
+  }
+  if (const std::optional<std::string> at = first_non_finite(root)) {
+    return Diagnostic{"", {}, "internal error (please report): the glTF JSON holds a non-finite number at "
+                              "JSON pointer '" + *at + "'; nothing was written"};
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<std::string> export_gltf(const Recording& rec, GltfContainer container) {
@@ -413,15 +427,7 @@ Result<std::string> export_gltf(const Recording& rec, GltfContainer container) {
   }
   root["bufferViews"] = std::move(buf.views());
   root["accessors"] = std::move(buf.accessors());
-  // No number that is not finite is written (sinew/io/json_check.hpp): the export fails instead.
-  if (const std::optional<std::size_t> bad = buf.non_finite()) {
-    return Diagnostic{"", {}, "internal error (please report): glTF accessor " + std::to_string(*bad) +
-                                  " holds a value that is not finite in single precision; nothing was written"};
-  }
-  if (const std::optional<std::string> at = first_non_finite(root)) {
-    return Diagnostic{"", {}, "internal error (please report): the glTF JSON holds a non-finite number at "
-                              "JSON pointer '" + *at + "'; nothing was written"};
-  }
+  if (Status finite = all_finite(buf, root); !finite) return finite.errors();
   // IDs are UTF-8 by the readers' checks; replace rather than throw should one slip by.
   std::string text = root.dump(container == GltfContainer::gltf ? 1 : -1, ' ', false,
                                json::error_handler_t::replace);
