@@ -7,6 +7,7 @@
 #include "sinew/core/description.hpp"
 #include "sinew/core/diagnostics.hpp"
 #include "sinew/core/draw.hpp"
+#include "sinew/core/limits.hpp"
 #include "sinew/core/math.hpp"
 #include "sinew/core/rig.hpp"
 #include "sinew/core/skeleton.hpp"

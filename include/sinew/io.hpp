@@ -5,6 +5,7 @@
 #include "sinew/core.hpp"
 #include "sinew/io/export.hpp"
 #include "sinew/io/file.hpp"
+#include "sinew/io/json_check.hpp"
 #include "sinew/io/text.hpp"
 #include "sinew/io/xml.hpp"
 #include "sinew/io/xml_write.hpp"
