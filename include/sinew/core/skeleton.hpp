@@ -45,7 +45,8 @@ class Skeleton {
   const Clip* clip() const { return clip_.get(); }
   double time() const { return time_; }  // seconds of play time
 
-  // Places the whole body in the world (scale > 0, finite values, unit rotation).
+  // Places the whole body in the world: translation coordinates within +-limits::kMaxTranslation,
+  // a unit rotation, scale in limits::kScale (sinew/core/limits.hpp); others are refused.
   Status set_body_transform(const BodyTransform& body);
   const BodyTransform& body_transform() const { return body_; }
 
