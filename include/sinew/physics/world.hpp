@@ -148,8 +148,9 @@ class World {
   int add_box(const BoxShape& box);
   int add_sphere(const SphereShape& sphere);
 
-  // A dynamic sphere or box; returns its projectile index. The definition must be valid
-  // (positive sizes and mass, finite values, unit rotation).
+  // A dynamic sphere or box; returns its projectile index. The definition must lie in the ranges
+  // of sinew/core/limits.hpp (size, mass, position, friction, restitution), its speed and spin
+  // within max_speed and max_spin, its rotation a unit quaternion; others are refused.
   Result<int> add_body(const BodyDef& def);
 
   // A character over a rig: its bones become capsules in the rest pose moved by def.body (or the
@@ -180,7 +181,8 @@ class World {
   // between: pulled toward the animation with a stiffness that falls as weight rises.
   Status set_chain_weight(int character, int bone, double weight);
 
-  // An impulse (N s) at a world point on a bone, taking effect at once. Bones that are animated
+  // An impulse (N s, of length at most limits::kMaxImpulse) at a world point on a bone (within
+  // +-limits::kMaxPosition), taking effect at once. Bones that are animated
   // (kinematic mode or chain weight 0) are not moved by it.
   Status apply_impulse(int character, int bone, const Vec3& point, const Vec3& impulse);
 
