@@ -64,7 +64,44 @@ std::string temp_name(const std::string& path) {
   return (p.parent_path() / ("." + p.stem().string() + tag + p.extension().string())).string();
 }
 
+// The temporaries of live PendingFiles, for remove_pending_temporaries(): a fixed table that a
+// signal handler can walk (no allocation, no locks; a slot's state is a lock-free atomic).
+constexpr int kSlots = 16;
+constexpr std::size_t kSlotPath = 4096;
+struct Slot {
+  std::atomic<int> state{0};  // 0 free, 1 being filled or emptied, 2 holds a path
+  char path[kSlotPath];
+};
+Slot g_slots[kSlots];
+
+// Lists an absolute form of path; -1 when the table is full or the path too long.
+int list_temporary(const std::string& path) {
+  std::error_code ec;
+  const std::string abs = fs::absolute(path, ec).string();
+  if (ec || abs.size() >= kSlotPath) return -1;
+  for (int i = 0; i < kSlots; ++i) {
+    int expected = 0;
+    if (!g_slots[i].state.compare_exchange_strong(expected, 1, std::memory_order_acquire)) continue;
+    std::memcpy(g_slots[i].path, abs.c_str(), abs.size() + 1);
+    g_slots[i].state.store(2, std::memory_order_release);
+    return i;
+  }
+  return -1;
+}
+
+void unlist_temporary(int& slot) {
+  if (slot < 0) return;
+  g_slots[slot].state.store(0, std::memory_order_release);
+  slot = -1;
+}
+
 }  // namespace
+
+void remove_pending_temporaries() noexcept {
+  for (Slot& s : g_slots) {
+    if (s.state.load(std::memory_order_acquire) == 2) ::unlink(s.path);
+  }
+}
 
 Result<std::string> read_text_file(const std::string& path) {
   std::error_code ec;
@@ -91,7 +128,8 @@ Result<std::string> read_text_file(const std::string& path) {
   return text;
 }
 
-PendingFile::PendingFile(std::string path) : path_(std::move(path)), temp_(temp_name(path_)) {}
+PendingFile::PendingFile(std::string path)
+    : path_(std::move(path)), temp_(temp_name(path_)), slot_(list_temporary(temp_)) {}
 
 PendingFile::~PendingFile() {
   if (file_ != nullptr) std::fclose(file_);
@@ -99,6 +137,7 @@ PendingFile::~PendingFile() {
     std::error_code ec;
     fs::remove(temp_, ec);
   }
+  unlist_temporary(slot_);
 }
 
 Result<std::FILE*> PendingFile::open() {
@@ -117,6 +156,7 @@ Status PendingFile::fail(const std::string& cause, int err) {
   std::error_code ec;
   fs::remove(temp_, ec);
   done_ = true;
+  unlist_temporary(slot_);
   return write_error(path_, cause, err);
 }
 
@@ -129,11 +169,13 @@ Status PendingFile::commit() {
     // filesystem's business.
     std::FILE* f = file_;
     file_ = nullptr;
+    errno = 0;
     bool ok = !std::ferror(f) && std::fflush(f) == 0;
     int err = ok ? 0 : (errno != 0 ? errno : EIO);
+    errno = 0;
     if (std::fclose(f) != 0 && ok) {
       ok = false;
-      err = errno;
+      err = errno != 0 ? errno : EIO;
     }
     if (!ok) return fail(std::strerror(err), err);
   }
@@ -141,6 +183,8 @@ Status PendingFile::commit() {
   fs::rename(temp_, path_, ec);
   if (ec) return fail(ec.message(), ec.value());
   done_ = true;
+  // Unlisted after the rename: a signal between the two removes a name that is already gone.
+  unlist_temporary(slot_);
   return {};
 }
 
@@ -148,6 +192,7 @@ Status write_file(const std::string& path, std::string_view bytes) {
   PendingFile out(path);
   Result<std::FILE*> f = out.open();
   if (!f) return f.errors();
+  errno = 0;
   if (std::fwrite(bytes.data(), 1, bytes.size(), f.value()) != bytes.size()) {
     const int err = errno != 0 ? errno : EIO;
     return out.fail(std::strerror(err), err);

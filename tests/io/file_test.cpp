@@ -76,6 +76,26 @@ TEST(File, APendingFileAppearsOnlyWhenCommitted) {
   EXPECT_EQ(dir.entries(), 1u);
 }
 
+TEST(File, ASignalHandlerRemovesEveryPendingTemporaryAndNothingElse) {
+  TempDir dir("sinew_file_signal");
+  const fs::path done = dir.path / "done.glb";
+  ASSERT_TRUE(write_file(done.string(), "whole"));
+  PendingFile opened((dir.path / "a.png").string());
+  Result<std::FILE*> fp = opened.open();
+  ASSERT_TRUE(fp);
+  std::fputs("half a picture", fp.value());
+  std::fflush(fp.value());
+  PendingFile external((dir.path / "b.mp4").string());  // written by an encoder process
+  std::ofstream(external.temp_path()) << "half a video";
+  ASSERT_EQ(dir.entries(), 3u);
+  remove_pending_temporaries();  // what sinew's SIGINT handler calls
+  EXPECT_EQ(dir.entries(), 1u);
+  EXPECT_EQ(read_back(done), "whole");
+  // The writers then fail rather than rename a file that is gone.
+  EXPECT_FALSE(external.commit());
+  EXPECT_FALSE(fs::exists(dir.path / "b.mp4"));
+}
+
 TEST(File, WritabilityIsCheckedBeforeAnyWork) {
   TempDir dir("sinew_file_check");
   EXPECT_TRUE(check_writable((dir.path / "out.glb").string()));

@@ -24,7 +24,8 @@ Status check_writable(const std::string& path);
 
 // An output written in steps (an image row by row, a video by an encoder): its bytes go to a
 // temporary file beside path, hidden and with path's extension, which commit() renames over path.
-// Destroyed before a successful commit, it removes the temporary.
+// Destroyed before a successful commit, it removes the temporary. Until then its temporary is
+// listed for remove_pending_temporaries() (the first 16 pending at once, paths < 4096 bytes).
 class PendingFile {
  public:
   explicit PendingFile(std::string path);
@@ -48,6 +49,11 @@ class PendingFile {
   std::string path_, temp_;
   std::FILE* file_ = nullptr;
   bool done_ = false;
+  int slot_ = -1;  // its entry in the list of pending temporaries, or -1
 };
+
+// Removes the temporary of every PendingFile not yet committed or given up. Async-signal-safe
+// (unlink over a fixed table), for a handler of SIGINT or SIGTERM: a killed writer leaves none.
+void remove_pending_temporaries() noexcept;
 
 }  // namespace sinew
