@@ -73,6 +73,78 @@ void World::Impl::static_contacts(int c, double h, std::vector<ArticulationConta
   }
 }
 
+void World::Impl::NearLists::build(int bones, std::vector<std::pair<int, int>>& pairs) {
+  std::sort(pairs.begin(), pairs.end());
+  start.assign(bones + 1, 0);
+  items.clear();
+  for (const auto& [bone, item] : pairs) ++start[bone + 1], items.push_back(item);
+  for (int b = 0; b < bones; ++b) start[b + 1] += start[b];
+  all = false;
+}
+
+void World::Impl::near_candidates(int c, double h) {
+  // Broad phase for the bone-by-bone tests below, when they would be many (a large product of
+  // bones and projectiles, other characters' bones, or its own bones): each of c's bones' box
+  // (its capsule grown by its reach this step, slack_), the others' likewise, paired by sweep and
+  // prune (n log n); each list is in the order the tests take their candidates, so that the
+  // contacts are those of every candidate in order. Small products test every candidate.
+  const Character& C = chars_[c];
+  const Articulation& a = *C.art;
+  const int n = a.bone_count();
+  near_proj_.all = near_bones_.all = near_self_.all = true;
+  std::size_t other_bones = 0;
+  for (const int o : others_) other_bones += static_cast<std::size_t>(chars_[o].driver->rig().bone_count());
+  const bool many_proj = static_cast<std::size_t>(n) * proj_.size() > 1024;
+  const bool many_bones = static_cast<std::size_t>(n) * other_bones > 1024;
+  const bool many_self = settings_.self_collision && static_cast<std::size_t>(n) * n > 2048;
+  if (!many_proj && !many_bones && !many_self) return;
+  auto bone_box = [&](int bone, double grow) {
+    const int i = C.first + bone;
+    const Vec3 ext = Vec3(b_.half_length[i] + a.radius(bone) + slack_[bone] + grow);
+    pair_lo_.push_back(a.center(bone) - ext), pair_hi_.push_back(a.center(bone) + ext);
+  };
+  auto pairs_of = [&](int split, auto&& fn) {  // entries [0, split) are c's bones
+    swept_pairs_.clear();
+    overlapping_pairs(pair_lo_, pair_hi_, sweep_order_, [&](int x, int y) {
+      if ((x < split) == (y < split)) return;
+      fn(std::min(x, y), std::max(x, y) - split);
+    });
+  };
+  if (many_proj) {
+    pair_lo_.clear(), pair_hi_.clear();
+    for (int bone = 0; bone < n; ++bone) bone_box(bone, 0.0);
+    for (const int j : proj_) {
+      const double reach = (b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j]) + swept(fastest_point_speed(j), h);
+      pair_lo_.push_back(b_.x[j] - Vec3(reach)), pair_hi_.push_back(b_.x[j] + Vec3(reach));
+    }
+    pairs_of(n, [&](int bone, int p) { swept_pairs_.emplace_back(bone, p); });
+    near_proj_.build(n, swept_pairs_);
+  }
+  if (many_bones) {
+    pair_lo_.clear(), pair_hi_.clear(), near_body_.clear();
+    for (int bone = 0; bone < n; ++bone) bone_box(bone, 0.0);
+    for (const int o : others_) {  // (in the tests' order: others_, then bone by bone)
+      const Character& K = chars_[o];
+      for (int kb = 0; kb < K.driver->rig().bone_count(); ++kb) {
+        const int j = K.first + kb;
+        const Vec3 ext = Vec3(b_.half_length[j] + b_.radius[j] + 2.0 * h * fastest_point_speed(j));
+        pair_lo_.push_back(b_.x[j] - ext), pair_hi_.push_back(b_.x[j] + ext);
+        near_body_.push_back(j);
+      }
+    }
+    pairs_of(n, [&](int bone, int k) { swept_pairs_.emplace_back(bone, k); });
+    near_bones_.build(n, swept_pairs_);
+  }
+  if (many_self) {
+    pair_lo_.clear(), pair_hi_.clear();
+    for (int bone = 0; bone < n; ++bone) bone_box(bone, 2.0 * h * fastest_point_speed(C.first + bone));
+    swept_pairs_.clear();
+    overlapping_pairs(pair_lo_, pair_hi_, sweep_order_,
+                      [&](int x, int y) { swept_pairs_.emplace_back(std::min(x, y), std::max(x, y)); });
+    near_self_.build(n, swept_pairs_);
+  }
+}
+
 void World::Impl::articulation_contacts(int c, double h) {
   Character& C = chars_[c];
   C.contacts.clear();
@@ -81,6 +153,7 @@ void World::Impl::articulation_contacts(int c, double h) {
   C.free_predicted.clear();
   meet_others(c);
   static_contacts(c, h, C.contacts);
+  near_candidates(c, h);
   for (int bone = 0; bone < C.art->bone_count(); ++bone) {
     projectile_contacts(c, bone, h);
     character_contacts(c, bone, h);
@@ -118,7 +191,9 @@ void World::Impl::projectile_contacts(int c, int bone, double h) {
   const double rad = a.radius(bone);
   const Vec3 e0 = a.start(bone), e1 = a.end(bone);
   const double slack = slack_[bone];  // (static_contacts' own, of this same state)
-  for (std::size_t p = 0; p < proj_.size(); ++p) {
+  const std::size_t count = near_proj_.all ? proj_.size() : static_cast<std::size_t>(near_proj_.size(bone));
+  for (std::size_t m = 0; m < count; ++m) {
+    const std::size_t p = near_proj_.all ? m : static_cast<std::size_t>(near_proj_.item(bone, static_cast<int>(m)));
     const int j = proj_[p];
     const double reach_j = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j];
     const double slack_j = slack + swept(fastest_point_speed(j), h);
@@ -186,25 +261,29 @@ void World::Impl::character_contacts(int c, int bone, double h) {
   const Vec3 e0 = a.start(bone), e1 = a.end(bone);
   const double slack = slack_[bone];
   const double mu = settings_.ground_friction;  // bone on bone
+  auto test = [&](int j) {
+    const double slack_j = slack + 2.0 * h * fastest_point_speed(j);
+    const double reach = b_.half_length[j] + b_.radius[j] + b_.half_length[i] + rad + slack_j;
+    if (glm::length(b_.x[j] - a.center(bone)) > reach) return;
+    const Vec3 axis = half_axis(j);
+    Vec3 c1, c2;
+    segments_closest(e0, e1, b_.x[j] - axis, b_.x[j] + axis, c1, c2);
+    const Vec3 d = c1 - c2;
+    const double len = glm::length(d), gap = len - rad - b_.radius[j];
+    if (!(len > kTiny) || gap > slack_j) return;
+    touch(c, j, gap);
+    const int f = free_body(c, j, h);
+    add_contact(C.contacts, bone, rad, c1, d / len, gap, mu, c2 + d / len * b_.radius[j],
+                kBoneKeys + static_cast<std::size_t>(j) * n + bone)
+        .body = f;
+  };
+  if (!near_bones_.all) {
+    for (int k = 0; k < near_bones_.size(bone); ++k) test(near_body_[near_bones_.item(bone, k)]);
+    return;
+  }
   for (const int o : others_) {
     const Character& K = chars_[o];
-    for (int kb = 0; kb < K.driver->rig().bone_count(); ++kb) {
-      const int j = K.first + kb;
-      const double slack_j = slack + 2.0 * h * fastest_point_speed(j);
-      const double reach = b_.half_length[j] + b_.radius[j] + b_.half_length[i] + rad + slack_j;
-      if (glm::length(b_.x[j] - a.center(bone)) > reach) continue;
-      const Vec3 axis = half_axis(j);
-      Vec3 c1, c2;
-      segments_closest(e0, e1, b_.x[j] - axis, b_.x[j] + axis, c1, c2);
-      const Vec3 d = c1 - c2;
-      const double len = glm::length(d), gap = len - rad - b_.radius[j];
-      if (!(len > kTiny) || gap > slack_j) continue;
-      touch(c, j, gap);
-      const int f = free_body(c, j, h);
-      add_contact(C.contacts, bone, rad, c1, d / len, gap, mu, c2 + d / len * b_.radius[j],
-                  kBoneKeys + static_cast<std::size_t>(j) * n + bone)
-          .body = f;
-    }
+    for (int kb = 0; kb < K.driver->rig().bone_count(); ++kb) test(K.first + kb);
   }
 }
 
@@ -215,7 +294,9 @@ void World::Impl::self_contacts(int c, int bone, double h) {
   const double rad = a.radius(bone);
   const Vec3 e0 = a.start(bone), e1 = a.end(bone);
   const double slack = slack_[bone];
-  for (int other = bone + 1; other < n; ++other) {
+  const int count = near_self_.all ? n - bone - 1 : near_self_.size(bone);
+  for (int k = 0; k < count; ++k) {
+    const int other = near_self_.all ? bone + 1 + k : near_self_.item(bone, k);
     if (never_collide(C, bone, other)) continue;
     Vec3 c1, c2;
     segments_closest(e0, e1, a.start(other), a.end(other), c1, c2);

@@ -116,7 +116,8 @@ void World::Impl::find_no_collide(int c) {
     lo[i] = b_.x[b] - ext, hi[i] = b_.x[b] + ext;
   }
   C.no_collide.clear();
-  overlapping_pairs(lo, hi, [&](int i, int j) {
+  std::vector<int> order;
+  overlapping_pairs(lo, hi, order, [&](int i, int j) {
     const int pi = r.bone_parent[i], pj = r.bone_parent[j];
     if (pi == j || pj == i || (pi >= 0 && pi == pj)) return;  // (by the rule)
     const int bi = C.first + i, bj = C.first + j;

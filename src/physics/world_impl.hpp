@@ -198,14 +198,15 @@ struct World::Impl {
   // the axis of widest spread: n log n plus the pairs whose spans along it meet. (Order: by the
   // lower box's start along that axis.)
   template <class Fn>
-  static void overlapping_pairs(std::span<const Vec3> lo, std::span<const Vec3> hi, Fn&& fn) {
+  static void overlapping_pairs(std::span<const Vec3> lo, std::span<const Vec3> hi, std::vector<int>& order,
+                                Fn&& fn) {
     const int n = static_cast<int>(lo.size());
     if (n < 2) return;
     Vec3 mn(1e300), mx(-1e300);
     for (int i = 0; i < n; ++i) mn = glm::min(mn, lo[i]), mx = glm::max(mx, lo[i]);
     const Vec3 spread = mx - mn;
     const int axis = spread.x >= spread.y && spread.x >= spread.z ? 0 : (spread.y >= spread.z ? 1 : 2);
-    std::vector<int> order(n);
+    order.resize(n);  // (scratch, kept so that a step need not allocate)
     for (int i = 0; i < n; ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [&](int a, int b) {
       return lo[a][axis] < lo[b][axis] || (lo[a][axis] == lo[b][axis] && a < b);
@@ -248,6 +249,7 @@ struct World::Impl {
   }
   double moved(int i) const;  // m: a bound on how far any point of body i moved this substep
   void find_swept();
+  void sweep_pair(int i, int j);  // fast body i against body j, or static shape -1 - j
   void solve_swept(int pass);
   void add_swept(int i, int other, int kind, std::size_t shape, const SweptHit& hit, double friction);
 
@@ -303,6 +305,7 @@ struct World::Impl {
   void solve_static_contacts(int i);  // body i's with the planes, boxes and spheres
   void solve_static_box(int i);       // a box's: patches
   void solve_pairs(int pass);
+  void body_pairs(int g0, int g1, int h0, int h1, std::vector<std::pair<int, int>>& out);
   // Narrow phase of two bodies: whether they touch, and unless solve is false, their contact
   // solved.
   bool pair_contact(int i, int j, bool solve = true);
@@ -347,6 +350,15 @@ struct World::Impl {
 
   // articulated_contacts.cpp: an articulated character's contact candidates for its step.
   void articulation_contacts(int c, double h);
+  // Each bone's candidates among many (near_candidates): all, or a list per bone, in order.
+  struct NearLists {
+    bool all = true;
+    std::vector<int> start, items;  // (bones + 1) offsets into items
+    int size(int bone) const { return start[bone + 1] - start[bone]; }
+    int item(int bone, int k) const { return items[start[bone] + k]; }
+    void build(int bones, std::vector<std::pair<int, int>>& pairs);  // (bone, item) pairs
+  };
+  void near_candidates(int c, double h);
   void meet_others(int c);  // others_: the characters whose bones c's step meets
   // Character c's candidate contacts with the static world (the ground, planes, boxes, spheres),
   // appended to out with keys below static_keys(its bones).
@@ -382,6 +394,15 @@ struct World::Impl {
   std::vector<Contact> contacts_;
   std::vector<char> fast_;                 // (bodies) swept this substep (xpbd_ccd.cpp)
   std::vector<SweptContact> swept_;        // this substep's
+  std::vector<Vec3> swept_lo_, swept_hi_;  // scratch: find_swept's broad phase
+  std::vector<int> swept_of_;
+  std::vector<std::pair<int, int>> swept_pairs_;
+  // scratch: solve_pairs' broad phase (overlapping groups, then bodies of a pair of groups)
+  std::vector<std::pair<int, int>> group_pairs_, bodies_near_;
+  std::vector<Vec3> pair_lo_, pair_hi_;
+  std::vector<int> pair_of_, sweep_order_;
+  NearLists near_proj_, near_bones_, near_self_;  // (articulated) projectiles, others' bones, own
+  std::vector<int> near_body_;  // near_bones_' items: their bodies
   // Broad phase, refreshed each substep: bounding boxes of bodies and of groups (a character's
   // bones, or one projectile), m.
   std::vector<Vec3> body_lo_, body_hi_;             // (bodies)

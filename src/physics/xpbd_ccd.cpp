@@ -66,62 +66,105 @@ void World::Impl::find_swept() {
     fast_[i] = moved(i) > 0.5 * thick ? 1 : 0;
     any = any || fast_[i];
   }
+  // Room for every body and static shape, and 8 touches a body, taken at the first substep
+  // (and after bodies are added), so that a step with fast bodies need not allocate.
+  const std::size_t entries = static_cast<std::size_t>(count) + boxes_.size() + spheres_.size();
+  if (swept_lo_.capacity() < entries) {
+    for (auto* v : {&swept_lo_, &swept_hi_, &pair_lo_, &pair_hi_}) v->reserve(entries);
+    for (auto* v : {&swept_of_, &sweep_order_, &pair_of_}) v->reserve(entries);
+    swept_.reserve(8 * entries);
+    for (auto* v : {&swept_pairs_, &group_pairs_, &bodies_near_}) v->reserve(8 * entries);
+  }
   if (!any) return;
-  // A body's box over the substep: both poses, grown by its reach.
-  auto box = [&](int i, Vec3& lo, Vec3& hi) {
-    const double r = b_.shape[i] == kBox ? glm::length(b_.half[i]) : b_.radius[i] + b_.half_length[i];
-    lo = glm::min(b_.x_prev[i], b_.x[i]) - Vec3(r);
-    hi = glm::max(b_.x_prev[i], b_.x[i]) + Vec3(r);
-  };
+  // Broad phase: each moving body's box over both poses (grown by its reach) and the static
+  // boxes' and spheres', by sweep and prune (n log n); the planes, unbounded, for each fast body.
+  std::vector<Vec3>& lo = swept_lo_;
+  std::vector<Vec3>& hi = swept_hi_;
+  std::vector<int>& of = swept_of_;  // entries: a body's index, or -1 - k for static shape k
+  lo.clear(), hi.clear(), of.clear();
   for (int i = 0; i < count; ++i) {
-    if (!fast_[i]) continue;
-    const SweptShape a = swept_shape(i);
-    const double mu_self = b_.friction[i];
-    auto tol = [&](double other_thickness) {
-      return std::min(0.25 * std::min(a.thickness(), other_thickness), settings_.contact_margin);
-    };
-    SweptHit hit;
-    for (std::size_t k = 0; k < all_planes_.size(); ++k) {
-      SweptShape p;
-      p.kind = SweptShape::Kind::plane, p.normal = all_planes_[k].normal, p.offset = all_planes_[k].offset;
-      if (sweep(a, p, tol(1e300), hit)) add_swept(i, -1, 0, k, hit, static_friction(all_planes_[k].friction, mu_self));
+    if (b_.articulated[i]) continue;
+    const double r = b_.shape[i] == kBox ? glm::length(b_.half[i]) : b_.radius[i] + b_.half_length[i];
+    lo.push_back(glm::min(b_.x_prev[i], b_.x[i]) - Vec3(r));
+    hi.push_back(glm::max(b_.x_prev[i], b_.x[i]) + Vec3(r));
+    of.push_back(i);
+  }
+  for (std::size_t k = 0; k < boxes_.size(); ++k) {
+    const double r = glm::length(boxes_[k].half);
+    lo.push_back(boxes_[k].center - Vec3(r)), hi.push_back(boxes_[k].center + Vec3(r));
+    of.push_back(-1 - static_cast<int>(k));
+  }
+  for (std::size_t k = 0; k < spheres_.size(); ++k) {
+    const double r = spheres_[k].radius;
+    lo.push_back(spheres_[k].center - Vec3(r)), hi.push_back(spheres_[k].center + Vec3(r));
+    of.push_back(-1 - static_cast<int>(boxes_.size() + k));
+  }
+  std::vector<std::pair<int, int>>& pairs = swept_pairs_;
+  pairs.clear();
+  overlapping_pairs(lo, hi, sweep_order_, [&](int a, int b) {
+    const int i = of[a], j = of[b];
+    if ((i >= 0 && fast_[i]) || (j >= 0 && fast_[j])) pairs.emplace_back(std::max(i, j), std::min(i, j));
+  });
+  for (int i = 0; i < count; ++i) {
+    if (fast_[i]) pairs.emplace_back(i, -1 - static_cast<int>(boxes_.size() + spheres_.size()));  // planes
+  }
+  // In a fixed order (by the body, then its other: the planes, the spheres and boxes from the
+  // last, then the bodies), whatever
+  // the sweep's.
+  std::sort(pairs.begin(), pairs.end());
+  for (const auto& [i, j] : pairs) {
+    if (j >= 0 && !fast_[i]) {
+      sweep_pair(j, i);  // (the fast one's contact)
+    } else {
+      sweep_pair(i, j);
     }
-    for (std::size_t k = 0; k < boxes_.size(); ++k) {
+  }
+}
+
+void World::Impl::sweep_pair(int i, int j) {
+  // Body i, fast, against body j, or static shape -1 - j (boxes, then spheres, then every plane).
+  const SweptShape a = swept_shape(i);
+  const double mu_self = b_.friction[i];
+  auto tol = [&](double other_thickness) {
+    return std::min(0.25 * std::min(a.thickness(), other_thickness), settings_.contact_margin);
+  };
+  SweptHit hit;
+  if (j < 0) {
+    const std::size_t k = static_cast<std::size_t>(-1 - j);
+    if (k < boxes_.size()) {
       SweptShape s;
       s.kind = SweptShape::Kind::box, s.half = boxes_[k].half;
       s.x0 = s.x1 = boxes_[k].center, s.q0 = s.q1 = boxes_[k].rotation;
       if (sweep(a, s, tol(s.thickness()), hit)) add_swept(i, -1, 1, k, hit, static_friction(boxes_[k].friction, mu_self));
-    }
-    for (std::size_t k = 0; k < spheres_.size(); ++k) {
+    } else if (k < boxes_.size() + spheres_.size()) {
+      const std::size_t m = k - boxes_.size();
       SweptShape s;
-      s.kind = SweptShape::Kind::sphere, s.radius = spheres_[k].radius;
-      s.x0 = s.x1 = spheres_[k].center;
-      if (sweep(a, s, tol(s.radius), hit)) add_swept(i, -1, 2, k, hit, static_friction(spheres_[k].friction, mu_self));
-    }
-    Vec3 lo, hi;
-    box(i, lo, hi);
-    for (int j = 0; j < count; ++j) {
-      // Each pair once: from its fast body, or the first of two fast ones.
-      if (j == i || b_.articulated[j] || (fast_[j] && j < i)) continue;
-      if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) continue;
-      if (owner_[i] >= 0 && owner_[i] == owner_[j] &&
-          (!settings_.self_collision || never_collide(chars_[owner_[i]], bone_[i], bone_[j]))) {
-        continue;
+      s.kind = SweptShape::Kind::sphere, s.radius = spheres_[m].radius;
+      s.x0 = s.x1 = spheres_[m].center;
+      if (sweep(a, s, tol(s.radius), hit)) add_swept(i, -1, 2, m, hit, static_friction(spheres_[m].friction, mu_self));
+    } else {
+      for (std::size_t m = 0; m < all_planes_.size(); ++m) {
+        SweptShape p;
+        p.kind = SweptShape::Kind::plane, p.normal = all_planes_[m].normal, p.offset = all_planes_[m].offset;
+        if (sweep(a, p, tol(1e300), hit)) add_swept(i, -1, 0, m, hit, static_friction(all_planes_[m].friction, mu_self));
       }
-      Vec3 lo_j, hi_j;
-      box(j, lo_j, hi_j);
-      if (!overlap(lo, hi, lo_j, hi_j)) continue;
-      const SweptShape s = swept_shape(j);
-      if (!sweep(a, s, tol(s.thickness()), hit)) continue;
-      if (sleeping(i) != sleeping(j)) wake_island(sleeping(i) ? i : j);
-      const int g = group_of_[i], h = group_of_[j];
-      if (g != h) {
-        island_unite(g, h);
-        group_passes_[g] = group_passes_[h] = std::max(group_passes_[g], group_passes_[h]);
-      }
-      add_swept(i, j, -1, 0, hit, combined_friction(b_.friction[i], b_.friction[j]));
     }
+    return;
   }
+  if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) return;
+  if (owner_[i] >= 0 && owner_[i] == owner_[j] &&
+      (!settings_.self_collision || never_collide(chars_[owner_[i]], bone_[i], bone_[j]))) {
+    return;
+  }
+  const SweptShape s = swept_shape(j);
+  if (!sweep(a, s, tol(s.thickness()), hit)) return;
+  if (sleeping(i) != sleeping(j)) wake_island(sleeping(i) ? i : j);
+  const int g = group_of_[i], h = group_of_[j];
+  if (g != h) {
+    island_unite(g, h);
+    group_passes_[g] = group_passes_[h] = std::max(group_passes_[g], group_passes_[h]);
+  }
+  add_swept(i, j, -1, 0, hit, combined_friction(b_.friction[i], b_.friction[j]));
 }
 
 void World::Impl::solve_swept(int pass) {

@@ -137,41 +137,82 @@ void World::Impl::solve_static_box(int i) {
   }
 }
 
+void World::Impl::body_pairs(int g0, int g1, int h0, int h1, std::vector<std::pair<int, int>>& out) {
+  // Bodies [g0, g1) against [h0, h1) (the same range: each pair once, i < j) whose boxes
+  // overlap, sorted: a small product by its loops, a large one by sweep and prune (n log n).
+  out.clear();
+  const bool self = g0 == h0;
+  const long long product = static_cast<long long>(g1 - g0) * (h1 - h0);
+  if (product <= 1024) {
+    for (int i = g0; i < g1; ++i) {
+      for (int j = self ? i + 1 : h0; j < h1; ++j) {
+        if (overlap(body_lo_[i], body_hi_[i], body_lo_[j], body_hi_[j])) out.emplace_back(i, j);
+      }
+    }
+    return;
+  }
+  pair_lo_.clear(), pair_hi_.clear(), pair_of_.clear();
+  auto take = [&](int a0, int a1) {
+    for (int i = a0; i < a1; ++i) pair_lo_.push_back(body_lo_[i]), pair_hi_.push_back(body_hi_[i]), pair_of_.push_back(i);
+  };
+  take(g0, g1);
+  if (!self) take(h0, h1);
+  const int split = g1 - g0;  // entries from split on are h's
+  overlapping_pairs(pair_lo_, pair_hi_, sweep_order_, [&](int a, int b) {
+    if (!self && (a < split) == (b < split)) return;  // (both in one group)
+    const int i = pair_of_[a], j = pair_of_[b];
+    if (self) {
+      out.emplace_back(std::min(i, j), std::max(i, j));
+    } else {
+      out.emplace_back(a < split ? i : j, a < split ? j : i);
+    }
+  });
+  std::sort(out.begin(), out.end());
+}
+
 void World::Impl::solve_pairs(int pass) {
+  // Broad phase: the groups whose boxes overlap, by sweep and prune, taken in the order of
+  // (group, group) and, within a pair, (body, body), so that the result is that of every pair
+  // in order.
   const int groups = static_cast<int>(group_first_.size());
+  group_pairs_.clear();
+  overlapping_pairs(group_lo_, group_hi_, sweep_order_, [&](int a, int b) {
+    group_pairs_.emplace_back(std::min(a, b), std::max(a, b));
+  });
+  std::sort(group_pairs_.begin(), group_pairs_.end());
+  std::size_t next = 0;
   for (int g = 0; g < groups; ++g) {
     const int g0 = group_first_[g], g1 = g0 + group_count_[g];
+    const std::size_t first = next;
+    while (next < group_pairs_.size() && group_pairs_[next].first == g) ++next;
     // An articulated character's contacts (with the static world, projectiles, animated and
     // other articulated characters, itself) are its articulation's rows (articulation_contacts).
     if (b_.articulated[g0]) continue;
     if (settings_.self_collision && owner_[g0] >= 0 && pass < group_passes_[g]) {
       const Character& C = chars_[owner_[g0]];
-      for (int i = g0; i < g1; ++i) {
-        for (int j = i + 1; j < g1; ++j) {
-          if (fast_[i] || fast_[j] || never_collide(C, bone_[i], bone_[j])) continue;
-          if (!overlap(body_lo_[i], body_hi_[i], body_lo_[j], body_hi_[j])) continue;
-          pair_contact(i, j);
-        }
+      body_pairs(g0, g1, g0, g1, bodies_near_);
+      for (const auto& [i, j] : bodies_near_) {
+        if (fast_[i] || fast_[j] || never_collide(C, bone_[i], bone_[j])) continue;
+        pair_contact(i, j);
       }
     }
-    for (int h = g + 1; h < groups; ++h) {
+    for (std::size_t k = first; k < next; ++k) {
+      const int h = group_pairs_[k].second;
       if (pass >= std::max(group_passes_[g], group_passes_[h]) || b_.articulated[group_first_[h]]) continue;
-      if (!overlap(group_lo_[g], group_hi_[g], group_lo_[h], group_hi_[h])) continue;
       const int h0 = group_first_[h], h1 = h0 + group_count_[h];
-      for (int i = g0; i < g1; ++i) {
-        for (int j = h0; j < h1; ++j) {
-          if (fast_[i] || fast_[j] || !overlap(body_lo_[i], body_hi_[i], body_lo_[j], body_hi_[j])) continue;
-          // An awake body touching a sleeping island wakes it before the touch is solved, so
-          // that the hit is shared from the first pass (an island sleeps only as a whole, so an
-          // awake body touching a sleeper has just arrived or just woken).
-          if (sleeping(i) != sleeping(j) && pair_contact(i, j, false)) {
-            wake_island(sleeping(i) ? i : j);
-          }
-          if (!pair_contact(i, j)) continue;
-          island_unite(g, h);
-          // Touching, both take the passes of the one with more (a hit on a still body).
-          group_passes_[g] = group_passes_[h] = std::max(group_passes_[g], group_passes_[h]);
+      body_pairs(g0, g1, h0, h1, bodies_near_);
+      for (const auto& [i, j] : bodies_near_) {
+        if (fast_[i] || fast_[j]) continue;
+        // An awake body touching a sleeping island wakes it before the touch is solved, so
+        // that the hit is shared from the first pass (an island sleeps only as a whole, so an
+        // awake body touching a sleeper has just arrived or just woken).
+        if (sleeping(i) != sleeping(j) && pair_contact(i, j, false)) {
+          wake_island(sleeping(i) ? i : j);
         }
+        if (!pair_contact(i, j)) continue;
+        island_unite(g, h);
+        // Touching, both take the passes of the one with more (a hit on a still body).
+        group_passes_[g] = group_passes_[h] = std::max(group_passes_[g], group_passes_[h]);
       }
     }
   }

@@ -23,6 +23,8 @@ long peak_rss_kb() {
   return u.ru_maxrss;
 }
 
+// (With self-collision too: its candidate pairs come from a sweep and prune, not bones x bones.)
+
 // A chain of n bones, 1 cm each, along +x at a height (no tendons: rigid joints, so that the
 // articulated solver's tree has the root's 6 degrees of freedom).
 std::string chain_xml(int n) {
@@ -43,8 +45,10 @@ TEST(PhysicsScale, AHundredThousandBoneChainStepsInBoundedMemory) {
   const std::shared_ptr<const Rig> rig = test::rig_from(chain_xml(kBones));
   ASSERT_EQ(rig->bone_count(), kBones);
   const long before = peak_rss_kb();
-  {
-    World w(test::physics_settings());
+  for (const bool self_collision : {false, true}) {
+    PhysicsSettings set = test::physics_settings();
+    set.self_collision = self_collision;  // (its pairs by a broad phase too, not bones x bones)
+    World w(set);
     CharacterDef def;
     def.body.translation = Vec3(0.0, 10.0, 0.0);  // clear of the ground
     ASSERT_TRUE(w.add_character(rig, def).ok());
