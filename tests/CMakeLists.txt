@@ -48,7 +48,8 @@ add_dependencies(sinew_export_test sinew)
 add_subdirectory(export)
 
 # Physics: the ragdoll world, checked against physical laws rather than snapshots.
-add_executable(sinew_physics_tests physics/world_test.cpp physics/scene_test.cpp physics/articulation_test.cpp physics/ccd_test.cpp physics/scale_test.cpp)
+add_executable(sinew_physics_tests physics/world_test.cpp physics/scene_test.cpp physics/articulation_test.cpp physics/ccd_test.cpp physics/scale_test.cpp
+               physics/property_test.cpp)
 # (src/physics: the private articulation.hpp and world_impl.hpp, for solver_util.hpp)
 target_include_directories(sinew_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/physics)
 target_link_libraries(sinew_physics_tests PRIVATE sinew_scene GTest::gmock GTest::gtest_main)
@@ -56,7 +57,8 @@ target_compile_definitions(sinew_physics_tests PRIVATE SINEW_MODELS_DIR="${PROJE
                                                   SINEW_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(sinew_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # The same world and scene checks with the articulated character solver (solver_util.hpp).
-add_executable(sinew_physics_articulated_tests physics/world_test.cpp physics/scene_test.cpp physics/ccd_test.cpp physics/scale_test.cpp)
+add_executable(sinew_physics_articulated_tests physics/world_test.cpp physics/scene_test.cpp physics/ccd_test.cpp physics/scale_test.cpp
+               physics/property_test.cpp)
 target_include_directories(sinew_physics_articulated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/physics)
 target_link_libraries(sinew_physics_articulated_tests PRIVATE sinew_scene GTest::gmock GTest::gtest_main)
 target_compile_definitions(sinew_physics_articulated_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"

@@ -1,0 +1,193 @@
+// A property test of the physics (issue 19): random valid worlds (a seeded generator: static
+// boxes, spheres and planes; the bundled models at random places, turns and velocities;
+// projectiles of random shape, size, mass and speed up to 1000 m/s; random hits and tone
+// changes) run for a simulated second with the solver under test, and never produce a non-finite
+// state, a bone length off by more than 0.5 %, or a state hash that differs between two runs.
+//
+// The ranges are conservative values inside the documented ones (docs/format.md; the readers
+// check the same): positions within 4 m of the origin (accepted: 1e6 m), projectile masses 0.01
+// to 100 kg (accepted: 1e-3 to 1e6), sizes 1 cm to 0.3 m (accepted: from 1 mm), speeds up to
+// 1000 m/s (max_speed is 1e4), hits up to 200 N s (accepted: 1e6, which truly runs away).
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <gtest/gtest.h>
+
+#include "sinew/physics/world.hpp"
+#include "solver_util.hpp"
+#include "test_util.hpp"
+
+namespace sinew {
+namespace {
+
+constexpr int kScenes = 10;  // a solver: about 1 s in release, tolerable under ASan
+constexpr int kSteps = 240;  // one simulated second at the default rate
+
+// A small deterministic generator (the standard distributions' algorithms differ by library).
+struct Rng {
+  std::mt19937_64 g;
+  explicit Rng(std::uint64_t seed) : g(seed) {}
+  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(g() >> 11) * 0x1p-53; }
+  int below(int n) { return static_cast<int>(g() % static_cast<std::uint64_t>(n)); }
+  Vec3 vec(double lo, double hi) { return Vec3(uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)); }
+  Vec3 direction() {
+    for (;;) {
+      const Vec3 v = vec(-1.0, 1.0);
+      const double l = glm::length(v);
+      if (l > 0.1 && l <= 1.0) return v / l;
+    }
+  }
+  Quat rotation() { return glm::angleAxis(uniform(0.0, 6.283185307179586), direction()); }
+};
+
+struct Built {
+  World world;
+  std::vector<int> characters;
+  struct Event {
+    int step, character, bone;
+    bool hit;
+    Vec3 impulse;
+    double tone, fade;
+  };
+  std::vector<Event> events;
+  explicit Built(const PhysicsSettings& s) : world(s) {}
+};
+
+const std::vector<std::shared_ptr<const Rig>>& models() {
+  static const std::vector<std::shared_ptr<const Rig>> rigs = [] {
+    std::vector<std::shared_ptr<const Rig>> r;
+    for (const char* m : {"human", "dog", "arm", "centipede"}) {
+      r.push_back(test::load_or_fail(test::models_dir() + "/" + m + ".xml"));
+    }
+    return r;
+  }();
+  return rigs;
+}
+
+// The world of one seed, the same each time it is built.
+void build(std::uint64_t seed, Built& b) {
+  Rng rng(seed);
+  World& w = b.world;
+  for (int k = rng.below(4); k > 0; --k) {
+    w.add_box({Vec3(rng.uniform(-3, 3), rng.uniform(-0.5, 1.5), rng.uniform(-3, 3)), rng.rotation(),
+               rng.vec(0.05, 1.0), rng.uniform(0.0, 1.5)});
+  }
+  for (int k = rng.below(3); k > 0; --k) {
+    w.add_sphere({Vec3(rng.uniform(-3, 3), rng.uniform(-0.5, 1.0), rng.uniform(-3, 3)), rng.uniform(0.05, 1.0),
+                  rng.uniform(0.0, 1.5)});
+  }
+  if (rng.below(2) == 0) {  // a slope under the ground's level, tilted up to 30 degrees
+    const Vec3 n = glm::normalize(Vec3(rng.uniform(-0.5, 0.5), 1.0, rng.uniform(-0.5, 0.5)));
+    w.add_plane({n, rng.uniform(-1.0, -0.01), rng.uniform(0.0, 1.5)});
+  }
+  for (int k = 1 + rng.below(2); k > 0; --k) {
+    CharacterDef def;
+    def.body.translation = Vec3(rng.uniform(-2, 2), rng.uniform(0.03, 2.0), rng.uniform(-2, 2));
+    def.body.rotation = rng.below(2) == 0 ? Quat(1, 0, 0, 0) : rng.rotation();
+    def.velocity = rng.direction() * rng.uniform(0.0, 5.0);
+    def.tone = rng.uniform(0.0, 1.0);
+    def.mode = rng.below(6) == 0 ? Mode::kinematic : Mode::physics;
+    const auto& rig = models()[static_cast<std::size_t>(rng.below(static_cast<int>(models().size())))];
+    Result<int> c = w.add_character(rig, def);
+    if (c) b.characters.push_back(c.value());  // (a rig with two roots is xpbd's only)
+  }
+  for (int k = rng.below(5); k > 0; --k) {
+    BodyDef d;
+    d.kind = rng.below(2) == 0 ? BodyDef::Kind::sphere : BodyDef::Kind::box;
+    d.radius = rng.uniform(0.01, 0.3);
+    d.half = rng.vec(0.01, 0.3);
+    d.mass = std::exp(rng.uniform(std::log(0.01), std::log(100.0)));
+    d.position = Vec3(rng.uniform(-4, 4), rng.uniform(0.3, 3.0), rng.uniform(-4, 4));
+    d.rotation = rng.rotation();
+    // Most aimed at a character's root, from up to 1000 m/s.
+    const double speed = rng.below(3) == 0 ? rng.uniform(0.0, 1000.0) : rng.uniform(0.0, 30.0);
+    Vec3 dir = rng.direction();
+    if (!b.characters.empty() && rng.below(3) != 0) {
+      const Vec3 to = w.bone_center(b.characters[0], 0) - d.position;
+      if (glm::length(to) > 1e-6) dir = glm::normalize(to);
+    }
+    d.velocity = dir * speed;
+    d.angular_velocity = rng.direction() * rng.uniform(0.0, 50.0);
+    d.friction = rng.uniform(0.0, 1.5);
+    d.restitution = rng.uniform(0.0, 1.0);
+    ASSERT_TRUE(w.add_body(d).ok());
+  }
+  for (int k = rng.below(4); k > 0 && !b.characters.empty(); --k) {
+    const int c = b.characters[static_cast<std::size_t>(rng.below(static_cast<int>(b.characters.size())))];
+    const int bone = rng.below(w.skeleton(c).rig().bone_count());
+    const bool hit = rng.below(2) == 0;
+    b.events.push_back({rng.below(kSteps), c, bone, hit, rng.direction() * rng.uniform(0.0, 200.0),
+                        rng.uniform(0.0, 1.0), rng.uniform(0.0, 0.5)});
+  }
+}
+
+bool finite_state(const World& w) {
+  for (int c = 0; c < w.character_count(); ++c) {
+    for (const BoneSegment& s : w.bones(c)) {
+      if (!std::isfinite(glm::dot(s.start, s.start) + glm::dot(s.end, s.end))) return false;
+    }
+  }
+  for (int p = 0; p < w.projectile_count(); ++p) {
+    const auto v = w.projectile(p);
+    if (!std::isfinite(glm::dot(v.position, v.position) + glm::dot(v.velocity, v.velocity) +
+                       glm::dot(v.angular_velocity, v.angular_velocity))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Worst relative error of a bone's length against its rest length (at the character's scale).
+double worst_length_error(const World& w) {
+  double worst = 0.0;
+  for (int c = 0; c < w.character_count(); ++c) {
+    const Rig& r = w.skeleton(c).rig();
+    const double scale = w.character_body(c).scale;
+    for (int b = 0; b < r.bone_count(); ++b) {
+      const double rest = scale * glm::length(r.bone_rest_end[b] - r.bone_rest_start[b]);
+      const BoneSegment& s = w.bones(c)[b];
+      worst = std::max(worst, std::abs(glm::length(s.end - s.start) - rest) / rest);
+    }
+  }
+  return worst;
+}
+
+// Runs seed's world for a second; the state's hash at the end.
+std::uint64_t run(std::uint64_t seed) {
+  Built b(test::physics_settings());
+  build(seed, b);
+  World& w = b.world;
+  for (int step = 0; step < kSteps; ++step) {
+    for (const Built::Event& e : b.events) {
+      if (e.step != step) continue;
+      if (e.hit) {
+        EXPECT_TRUE(w.apply_impulse(e.character, e.bone, w.bone_center(e.character, e.bone), e.impulse).ok());
+      } else {
+        EXPECT_TRUE(w.set_tone(e.character, e.tone, e.fade).ok());
+      }
+    }
+    (void)w.step();  // (a runaway's report is allowed; its state must stay finite)
+    if (!finite_state(w)) {
+      ADD_FAILURE() << "seed " << seed << ": a non-finite state at step " << step;
+      return 0;
+    }
+  }
+  EXPECT_LE(worst_length_error(w), 0.005) << "seed " << seed;
+  return w.state_hash();
+}
+
+TEST(PhysicsProperty, RandomWorldsStayFiniteRigidAndDeterministic) {
+  for (int k = 0; k < kScenes; ++k) {
+    const std::uint64_t seed = 0x5eed0000u + static_cast<std::uint64_t>(k);
+    const std::uint64_t first = run(seed);
+    EXPECT_EQ(first, run(seed)) << "seed " << seed << ": two runs differ";
+  }
+}
+
+}  // namespace
+}  // namespace sinew
