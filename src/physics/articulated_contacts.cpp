@@ -167,10 +167,9 @@ void World::Impl::meet_others(int c) {
   // The kinematic characters, and the articulated ones whose reach boxes meet c's that have not
   // stepped yet (a pair's contacts are solved in the step of whichever of the two steps first).
   others_.assign(kinematic_.begin(), kinematic_.end());
-  const CharacterBox& mine = reach_[chars_[c].box];
-  for (const CharacterBox& box : reach_) {
-    const int o = box.character;
-    if (o == c || glm::any(glm::lessThan(mine.hi, box.lo)) || glm::any(glm::lessThan(box.hi, mine.lo))) continue;
+  const int mine = chars_[c].box;
+  for (int k = 0; k < reach_near_.size(mine); ++k) {  // (the boxes that meet, reach_boxes)
+    const int o = reach_near_.item(mine, k);
     if (!chars_[o].stepped) others_.push_back(o);
   }
 }

@@ -60,6 +60,15 @@ void World::Impl::reach_boxes(double dt) {
     C.box = static_cast<int>(reach_.size());
     reach_.push_back({lo, hi, c});
   }
+  // The pairs of those boxes that meet, by sweep and prune (n log n): each box's list of the
+  // characters it meets, in character order (meet_others).
+  pair_lo_.clear(), pair_hi_.clear(), swept_pairs_.clear();
+  for (const CharacterBox& b : reach_) pair_lo_.push_back(b.lo), pair_hi_.push_back(b.hi);
+  overlapping_pairs(pair_lo_, pair_hi_, sweep_order_, [&](int a, int b) {
+    swept_pairs_.emplace_back(a, reach_[b].character);
+    swept_pairs_.emplace_back(b, reach_[a].character);
+  });
+  reach_near_.build(static_cast<int>(reach_.size()), swept_pairs_);
 }
 
 }  // namespace sinew

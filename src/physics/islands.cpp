@@ -92,31 +92,52 @@ void World::Impl::begin_islands() {
 
 void World::Impl::wake_approached(int c, double dt) {
   // An awake projectile by a sphere about its centre; a kinematic bone by its capsule, grown by
-  // how far its clip moves it this step.
+  // how far its clip moves it this step. Only what comes within its bones' box is tested bone
+  // by bone (the bones times what is near, not times everything).
   Character& C = chars_[c];
   const double margin = settings_.contact_margin;
+  Vec3 lo(1e300), hi(-1e300);
+  for (int bone = 0; bone < C.art->bone_count(); ++bone) {
+    const Vec3 r(C.art->radius(bone) + margin);
+    lo = glm::min(lo, glm::min(C.art->start(bone), C.art->end(bone)) - r);
+    hi = glm::max(hi, glm::max(C.art->start(bone), C.art->end(bone)) + r);
+  }
+  auto near = [&](const Vec3& x, double reach) { return overlap(lo, hi, x - Vec3(reach), x + Vec3(reach)); };
+  std::vector<int>& near_bodies = pair_of_;  // scratch: projectiles, then kinematic bones
+  std::vector<double>& reach = wake_reach_;
+  near_bodies.clear(), reach.clear();
+  for (std::size_t p = 0; p < proj_.size(); ++p) {
+    const int j = proj_[p];
+    const double size = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j];
+    const double r = size + margin + dt * glm::length(b_.v[j]);
+    if (!proj_asleep_[p] && near(b_.x[j], r)) near_bodies.push_back(j), reach.push_back(r);
+  }
+  for (const int o : kinematic_) {
+    const Character& K = chars_[o];
+    for (int kb = 0; kb < K.driver->rig().bone_count(); ++kb) {
+      const int j = K.first + kb;
+      const double moves = glm::length(b_.target_x[j] - b_.x[j]) +
+                           glm::length(rotation_vector(b_.target_q[j] * glm::conjugate(b_.q[j]))) *
+                               b_.half_length[j];
+      const double r = b_.radius[j] + margin + moves;
+      if (near(b_.x[j], b_.half_length[j] + r)) near_bodies.push_back(j), reach.push_back(r);
+    }
+  }
   for (int bone = 0; bone < C.art->bone_count() && C.asleep; ++bone) {
     const Vec3 e0 = C.art->start(bone), e1 = C.art->end(bone);
     const double rad = C.art->radius(bone);
-    for (std::size_t p = 0; p < proj_.size() && C.asleep; ++p) {
-      const int j = proj_[p];
-      if (proj_asleep_[p]) continue;
-      const double size = b_.shape[j] == kBox ? glm::length(b_.half[j]) : b_.radius[j];
-      const Vec3 on = segment_point(e0, e1, b_.x[j]);
-      if (glm::length(on - b_.x[j]) < size + rad + margin + dt * glm::length(b_.v[j])) wake_island(C.first);
-    }
-    for (const int o : kinematic_) {
-      const Character& K = chars_[o];
-      for (int kb = 0; kb < K.driver->rig().bone_count() && C.asleep; ++kb) {
-        const int j = K.first + kb;
+    for (std::size_t k = 0; k < near_bodies.size() && C.asleep; ++k) {
+      const int j = near_bodies[k];
+      double distance;
+      if (owner_[j] < 0) {
+        distance = glm::length(segment_point(e0, e1, b_.x[j]) - b_.x[j]);
+      } else {
         const Vec3 axis = half_axis(j);
         Vec3 c1, c2;
         segments_closest(e0, e1, b_.x[j] - axis, b_.x[j] + axis, c1, c2);
-        const double moves = glm::length(b_.target_x[j] - b_.x[j]) +
-                             glm::length(rotation_vector(b_.target_q[j] * glm::conjugate(b_.q[j]))) *
-                                 b_.half_length[j];
-        if (glm::length(c1 - c2) < b_.radius[j] + rad + margin + moves) wake_island(C.first);
+        distance = glm::length(c1 - c2);
       }
+      if (distance < reach[k] + rad) wake_island(C.first);
     }
   }
 }

@@ -403,6 +403,8 @@ struct World::Impl {
   std::vector<int> pair_of_, sweep_order_;
   NearLists near_proj_, near_bones_, near_self_;  // (articulated) projectiles, others' bones, own
   std::vector<int> near_body_;  // near_bones_' items: their bodies
+  NearLists reach_near_;        // (reach_) the characters whose reach boxes meet each one's
+  std::vector<double> wake_reach_;  // scratch, wake_approached
   // Broad phase, refreshed each substep: bounding boxes of bodies and of groups (a character's
   // bones, or one projectile), m.
   std::vector<Vec3> body_lo_, body_hi_;             // (bodies)
