@@ -38,7 +38,7 @@ Diagnostics check_clip(const ClipDesc& d) {
       if (key.broken) continue;
       const double t = key.time.value, v = key.value.value;
       if (!limits::kTime.contains(t)) {
-        error(key.time.loc, "key time is " + num(t) + "; it must lie in " + limits::kTime.text() + " seconds");
+        error(key.time.loc, "key time is " + num(t) + "; it must lie in " + limits::kTime.text());
       } else if (previous != nullptr && !(t > previous->time.value)) {
         error(key.time.loc, "key time " + num(t) + " is not after the previous key's " +
                                 num(previous->time.value) + "; keys must be in increasing time");
@@ -53,7 +53,7 @@ Diagnostics check_clip(const ClipDesc& d) {
   if (d.duration.value) {
     const double dur = *d.duration.value;
     if (!limits::kTime.contains(dur)) {
-      error(d.duration.loc, "duration is " + num(dur) + "; it must lie in " + limits::kTime.text() + " seconds");
+      error(d.duration.loc, "duration is " + num(dur) + "; it must lie in " + limits::kTime.text());
     } else if (dur < last) {
       error(d.duration.loc, "duration " + num(dur) + " ends before the last key at " + num(last) +
                                 "; lengthen it or remove the later keys");

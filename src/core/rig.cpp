@@ -448,8 +448,8 @@ class Compiler {
         good = false;
       }
       good &= within(m.bulge, limits::kBulge, name + " bulge");
-      good &= within(m.activation_time, limits::kTime, name + " activation_time", " seconds");
-      good &= within(m.deactivation_time, limits::kTime, name + " deactivation_time", " seconds");
+      good &= within(m.activation_time, limits::kTime, name + " activation_time");
+      good &= within(m.deactivation_time, limits::kTime, name + " deactivation_time");
       if (!good || bone < 0 || tendon < 0) continue;
       rig_.muscle_index.add(m.id.value, rig_.muscle_count());
       rig_.muscle_id.push_back(m.id.value);
@@ -463,10 +463,9 @@ class Compiler {
     }
   }
 
-  bool within(const Attr<double>& x, const limits::Range& range, const std::string& what,
-              const char* units = "") {
+  bool within(const Attr<double>& x, const limits::Range& range, const std::string& what) {
     if (range.contains(x.value)) return true;
-    error(x.loc, what + " is " + num_str(x.value) + "; it must lie in " + range.text() + units);
+    error(x.loc, what + " is " + num_str(x.value) + "; it must lie in " + range.text());
     return false;
   }
 

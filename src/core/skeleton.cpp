@@ -87,8 +87,8 @@ Status Skeleton::play(std::shared_ptr<const Clip> clip, double start) {
     }
   }
   if (!limits::kTime.contains(start)) {
-    return Diagnostic{"", {}, "clip start time is " + format_number(start) + " s; it must lie in " +
-                                  limits::kTime.text() + " seconds"};
+    return Diagnostic{"", {}, "clip start time is " + format_number(start) + "; it must lie in " +
+                                  limits::kTime.text()};
   }
   clip_ = std::move(clip);
   time_ = start;

@@ -211,7 +211,7 @@ class Element {
     if (!has(name)) return v;
     if (!(range.contains(v.x) && range.contains(v.y) && range.contains(v.z))) {
       error(r_.value_loc(node_.attribute(name)), std::string(name) + " must be three numbers in " + range.text() +
-                                                     " (half extents, m)");
+                                                     " (half extents)");
       return def;
     }
     return v;
@@ -278,14 +278,14 @@ class Element {
 };
 
 // The ranges of the scene's own settings (the rest are sinew/core/limits.hpp's).
-constexpr limits::Range kDuration{0.0, 3600.0, true};  // s
-constexpr limits::Range kRate{1.0, 1e5};               // steps a second
+constexpr limits::Range kDuration{0.0, 3600.0, true, "s"};
+constexpr limits::Range kRate{1.0, 1e5, false, "steps a second"};
 constexpr limits::Range kSubsteps{1.0, 1000.0};
 constexpr limits::Range kIterations{1.0, 100.0};
-constexpr limits::Range kSlowSpeed{0.0, 1e3};  // m/s
-constexpr limits::Range kReach{-limits::kMaxPosition, limits::kMaxPosition};  // m
+constexpr limits::Range kSlowSpeed{0.0, 1e3, false, "m/s"};
+constexpr limits::Range kReach{-limits::kMaxPosition, limits::kMaxPosition, false, "m"};
 // A <bone radius>, model units: as a skeleton's bone radius.
-constexpr limits::Range kBoneRadius{0.0, limits::kMaxCoordinate, true};
+constexpr limits::Range kBoneRadius{0.0, limits::kMaxCoordinate, true, "model units"};
 const char* const kSpeedUnits = "m/s (the world's max_speed)";
 const char* const kSpinUnits = "degrees/s (the world's max_spin)";
 
@@ -427,6 +427,7 @@ struct Builder {
       SINEW_ASSERT(s.ok());
     }
     scene->character_id.push_back(id);
+    scene->character_loc.push_back(e.loc());  // (for a runaway's place: advance_scene)
     return true;
   }
 
@@ -458,6 +459,7 @@ struct Builder {
       return;
     }
     scene->projectile_id.push_back(id.empty() ? "projectile" + std::to_string(p.value()) : id);
+    scene->projectile_loc.push_back(e.loc());
   }
 
   void event(pugi::xml_node n, const std::string& tag) {

@@ -174,9 +174,9 @@ Result<int> World::Impl::add_body(const BodyDef& d) {
   const bool size_ok = d.kind == BodyDef::Kind::sphere
                            ? size.contains(d.radius)
                            : size.contains(d.half.x) && size.contains(d.half.y) && size.contains(d.half.z);
-  if (!size_ok) return Diagnostic{"", {}, "a projectile's radius or half extents must lie in " + size.text() + " m"};
+  if (!size_ok) return Diagnostic{"", {}, "a projectile's radius or half extents must lie in " + size.text()};
   if (!limits::kMass.contains(d.mass)) {
-    return Diagnostic{"", {}, "a projectile's mass must lie in " + limits::kMass.text() + " kg"};
+    return Diagnostic{"", {}, "a projectile's mass must lie in " + limits::kMass.text()};
   }
   if (!within_reach(d.position)) {
     return Diagnostic{"", {}, "a projectile's position must lie within +-1e6 m on each axis"};

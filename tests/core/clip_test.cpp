@@ -117,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadClip{"no_keys", R"(<animation name="c">
 <track muscle="biceps"/></animation>)", 2, "no keys"},
         BadClip{"negative_time", R"(<animation name="c">
-<track muscle="biceps"><key time="-1" value="0"/></track></animation>)", 2, "key time is -1; it must lie in \\[0, 1000000\\] seconds"},
+<track muscle="biceps"><key time="-1" value="0"/></track></animation>)", 2, "key time is -1; it must lie in \\[0, 1000000\\] s"},
         BadClip{"duration_before_last_key", R"(<animation name="c" duration="1">
 <track muscle="biceps"><key time="0" value="0"/><key time="2" value="1"/></track></animation>)", 1, "before the last key"},
         BadClip{"bad_loop", R"(<animation name="c" loop="yes">

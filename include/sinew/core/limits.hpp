@@ -11,14 +11,16 @@
 
 namespace sinew::limits {
 
-// An interval of accepted values: [lo, hi], or (lo, hi] when lo_open. NaN lies in none.
+// An interval of accepted values: [lo, hi], or (lo, hi] when lo_open, in units. NaN lies in none.
 struct Range {
   double lo = 0.0, hi = 0.0;
   bool lo_open = false;
+  const char* units = "";  // for messages: "s", "kg", ...
   constexpr bool contains(double x) const { return (lo_open ? x > lo : x >= lo) && x <= hi; }
-  // "[lo, hi]" or "(lo, hi]", for messages.
+  // "[lo, hi] units" or "(lo, hi] units", for messages.
   std::string text() const {
-    return std::string(lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) + "]";
+    return std::string(lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) + "]" +
+           (*units != '\0' ? std::string(" ") + units : std::string());
   }
 };
 
@@ -31,7 +33,7 @@ inline constexpr double kMinBoneLength = 1e-9;  // shorter bones have no directi
 inline constexpr Range kBulge{0.0, 1e3};        // radius gain per unit activation
 // Seconds: muscle time constants, key times and clip durations, and in scenes event times, fades
 // and clip starts (1e6 s is 11 days; single-precision glTF times stay exact to a tenth of a second).
-inline constexpr Range kTime{0.0, 1e6};
+inline constexpr Range kTime{0.0, 1e6, false, "s"};
 inline constexpr Range kUnit{0.0, 1.0};  // commands, activations, tone, chain weights, restitution
 
 // --- The body transform (Skeleton::set_body_transform, a scene's <character>) ---
@@ -50,13 +52,13 @@ inline constexpr double kMaxAngle = 1e6;  // degrees, a rotation's angle (sin, c
 inline constexpr double kMaxPosition = 1e6;
 // Kilograms of a projectile: a 1 g pellet to a 1000 t weight. Mass ratios with bones (about
 // 0.01 to 50 kg) stay within 1e9, which the contact solver's effective masses resolve in double.
-inline constexpr Range kMass{1e-3, 1e6};
+inline constexpr Range kMass{1e-3, 1e6, false, "kg"};
 // Metres, a projectile's radius or half extents: from 1 mm (a pellet), so that its inertia
 // (0.4 m r^2 >= 4e-10 kg m^2) and the ratio of its size to the contact margin stay well-posed,
 // to 1 km.
-inline constexpr Range kBodySize{1e-3, 1e3};
+inline constexpr Range kBodySize{1e-3, 1e3, false, "m"};
 // Metres, a static box's half extents or a sphere's radius: 1 mm to the world's reach.
-inline constexpr Range kColliderSize{1e-3, 1e6};
+inline constexpr Range kColliderSize{1e-3, 1e6, false, "m"};
 inline constexpr double kMaxGravity = 1e3;   // m/s^2, the gravity vector's length (100 g)
 inline constexpr double kMaxImpulse = 1e6;   // N s, a hit's length: 1000 t stopped from 1 m/s
 inline constexpr Range kFriction{0.0, 1e3};  // Coulomb coefficients
