@@ -344,8 +344,8 @@ void World::Impl::set_mode(int c, Mode mode) {
 Status World::Impl::set_tone(int c, double value, double seconds) {
   Character& C = chars_.at(c);
   if (!(value >= 0.0 && value <= 1.0)) return Diagnostic{"", {}, "tone must lie in [0, 1]"};
-  if (!(seconds >= 0.0 && std::isfinite(seconds))) {
-    return Diagnostic{"", {}, "a tone fade must last a finite number of seconds >= 0"};
+  if (!limits::kTime.contains(seconds)) {
+    return Diagnostic{"", {}, "a tone fade must last a time in " + limits::kTime.text()};
   }
   C.tone_target = value;
   C.wake = true;

@@ -186,6 +186,8 @@ TEST(ApiRanges, WorldAndSkeletonRefuseOutOfRangeValues) {
   EXPECT_TRUE(w.apply_impulse(c.value(), 1, Vec3(0, 0.5, 0), Vec3(0, 0, 1)));
   EXPECT_FALSE(w.apply_impulse(c.value(), 1, Vec3(0, 0.5, 0), Vec3(0, 0, 1.1e6)));
   EXPECT_FALSE(w.apply_impulse(c.value(), 1, Vec3(0, 2e6, 0), Vec3(0, 0, 1)));
+  EXPECT_FALSE(w.set_tone(c.value(), 0.5, 1.1e6));
+  EXPECT_TRUE(w.set_tone(c.value(), 0.5, 1e6));
 
   Skeleton sk(arm.value());
   BodyTransform body;
