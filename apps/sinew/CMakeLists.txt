@@ -8,7 +8,8 @@ find_package(glfw3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_executable(sinew main.cpp cli.cpp posing.cpp cmd_validate.cpp cmd_info.cpp cmd_pose.cpp cmd_render.cpp
-                     cmd_export.cpp cmd_view.cpp cmd_simulate.cpp render_scene.cpp
+                     cmd_export.cpp cmd_view.cpp cmd_simulate.cpp render_scene.cpp encoder.cpp progress.cpp
+                     signals.cpp work.cpp
                      ${PROJECT_SOURCE_DIR}/apps/viewer/viewer.cpp)
 target_link_libraries(sinew PRIVATE sinew_io sinew_scene sinew_render sinew_headless sinew_viewer_session CLI11::CLI11
                                     nlohmann_json::nlohmann_json glfw PkgConfig::IMGUI PkgConfig::EPOXY ${CMAKE_DL_LIBS})

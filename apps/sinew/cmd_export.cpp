@@ -5,11 +5,13 @@
 #include <filesystem>
 
 #include "posing.hpp"
+#include "progress.hpp"
 #include "render_scene.hpp"
 #include "sinew/io/export.hpp"
 #include "sinew/io/file.hpp"
 #include "sinew/io/text.hpp"
 #include "sinew/io/scene.hpp"
+#include "work.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -19,6 +21,7 @@ struct ExportArgs {
   std::string output;
   std::string start, end;
   std::string character;  // scenes: the character exported, by id
+  bool quiet = false;
 };
 
 enum class Format { gltf, glb, bvh };
@@ -52,6 +55,7 @@ int run_export_scene(const ExportArgs& a, Format format) {
     if (end < start) throw UsageError("--end " + a.end + " comes before --start " + a.start + ": give T0 <= T1");
   }
   if (pose.given("--time")) start = end = number_arg("--time", pose.time, 0.0, 3600.0);
+  const double cap = max_work(pose.cmd, pose.max_work);
   check_output_writable("-o", a.output);
   Result<std::unique_ptr<Scene>> loaded = load_scene(pose.model);
   if (!loaded) throw InputError(loaded.errors());
@@ -72,19 +76,18 @@ int run_export_scene(const ExportArgs& a, Format format) {
   }
   if (end < 0) end = std::max(start, scene.duration);
   const long long frames = frame_count(start, end, fps);
+  check_scene_work(scene, end, cap, pose.given("--time") ? "lower --time" : "lower --end");
   Recording rec(w.skeleton(c).shared_rig(), fps);
   rec.clip = scene.name;
+  Progress progress("step", scene_steps(scene, end), !a.quiet);
   for (long long i = 0; i < frames; ++i) {
     // Frame i at start + i / fps, as `sinew render SCENE.xml` samples, the last clamped to --end;
     // each shows the world after the step that reaches that time, as `sinew simulate --time`.
     const double t = std::min(end, start + static_cast<double>(i) / fps);
-    if (Status st = advance_scene(scene, t); !st) {
-      Diagnostics d = st.errors();
-      for (Diagnostic& x : d) x.file = pose.model;
-      throw InputError(d);
-    }
+    run_scene_to(scene, t, pose.model, progress);
     rec.add(w.character_state(c), w.character_body(c), t);
   }
+  progress.erase();
   Result<std::string> bytes = write_format(rec, format);
   if (!bytes) throw UsageError(bytes.errors().front().message);
   if (Status st = write_file(a.output, bytes.value()); !st) throw std::runtime_error(st.errors().front().message);
@@ -127,8 +130,13 @@ int run_export(const ExportArgs& a) {
     std::snprintf(text, sizeof text, "%.17g", start);
     first_time = text;
   }
-  Skeleton sk = posed_skeleton(pose, first_time);
-  if (animated && end < 0) end = std::max(start, sk.clip()->duration);
+  // The frames after the first, once the clip (and so a defaulted --end) is known.
+  const auto later = [&](const Clip* clip) {
+    if (clip == nullptr) return 0LL;
+    if (end < 0) end = std::max(start, clip->duration);
+    return frame_count(start, end, fps) - 1;
+  };
+  Skeleton sk = posed_skeleton(pose, first_time, later);
   const long long frames = animated ? frame_count(start, end, fps) : 1;
   Recording rec(sk.shared_rig(), fps);
   if (sk.clip() != nullptr) rec.clip = sk.clip()->name;
@@ -175,7 +183,9 @@ Runner add_export(CLI::App& app) {
       ->type_name("T1");
   cmd->add_option("--character", a->character, "Scenes: id of the character to export (default the first)")
       ->type_name("ID");
-  cmd->footer("At most 2e8 element updates and 100000 frames are run; more is refused. "
+  cmd->add_flag("-q,--quiet", a->quiet, "Show no progress bar while a scene runs (one shows only when stderr is a terminal)");
+  cmd->footer("At most 100000 frames, and work up to the cap of --max-work (docs/format.md, \"Work caps\"): "
+              "more is refused before it starts. "
               "With --animation, --time T exports the one frame at T. Without a clip, one frame of "
               "the pose --set, --steps and --dt give. A scene runs at its own physics rate; --fps only samples "
               "it, and each frame shows the world as `sinew simulate --time` at that time. Scenes "

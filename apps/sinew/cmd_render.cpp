@@ -4,15 +4,17 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include <unistd.h>
 
+#include "encoder.hpp"
 #include "headless.hpp"
 #include "posing.hpp"
+#include "progress.hpp"
 #include "render_scene.hpp"
 #include "sinew/core/draw.hpp"
 #include "sinew/render/renderer.hpp"
 #include "sinew/io/file.hpp"
 #include "sinew/io/text.hpp"
+#include "work.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -25,6 +27,7 @@ struct RenderArgs {
   std::string layers;
   std::string start, end;
   bool verbose = false;
+  bool quiet = false;
 };
 
 enum class Output { png, frames, mp4, gif };
@@ -47,55 +50,6 @@ Output output_kind(const std::string& out) {
   return Output::frames;
 }
 
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-// Frames piped to ffmpeg as raw RGB, encoded into the temporary file of a PendingFile that is
-// renamed onto the output when all went well.
-class Encoder {
- public:
-  Encoder(const std::string& out, Output kind, int width, int height, double fps) : out_(out) {
-    char geometry[64];
-    std::snprintf(geometry, sizeof geometry, "-s %dx%d -r %.9g", width, height, fps);
-    const std::string encode = kind == Output::mp4
-                                   ? "-c:v libx264 -pix_fmt yuv420p -crf 20"
-                                   : "-vf 'split[a][b];[a]palettegen[p];[b][p]paletteuse'";
-    const std::string cmd = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 " + std::string(geometry) +
-                            " -i - " + encode + " " + shell_quote(out_.temp_path());
-    pipe_ = ::popen(cmd.c_str(), "w");
-    if (pipe_ == nullptr) throw std::runtime_error("cannot start ffmpeg");
-  }
-  ~Encoder() {
-    if (pipe_ != nullptr) ::pclose(pipe_);
-  }
-  void add(const std::vector<std::uint8_t>& rgb) {
-    if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_) != rgb.size()) throw std::runtime_error("ffmpeg stopped taking frames");
-  }
-  void finish() {
-    const int status = ::pclose(pipe_);
-    pipe_ = nullptr;
-    if (status != 0) throw std::runtime_error(out_.fail("ffmpeg failed to encode it (see its messages above)").errors().front().message);
-    if (Status st = out_.commit(); !st) throw std::runtime_error(st.errors().front().message);
-  }
-
- private:
-  PendingFile out_;
-  std::FILE* pipe_ = nullptr;
-};
-
-// "\rframe 12/90" on a terminal; nothing when stderr is a file or a pipe.
-void progress(long long done, long long total) {
-  static const bool tty = ::isatty(2) != 0;
-  if (!tty || total < 2) return;
-  const int width = 30, filled = static_cast<int>(width * done / total);
-  std::fprintf(stderr, "\r[%s%s] frame %lld/%lld", std::string(filled, '#').c_str(),
-               std::string(width - filled, ' ').c_str(), done, total);
-  if (done == total) std::fprintf(stderr, "\n");
-}
 
 void parse_size(const std::string& text, int& width, int& height) {
   const std::size_t x = text.find('x');
@@ -150,7 +104,8 @@ int run_render(RenderArgs& a) {
     };
     return render_scene({a.pose.model, a.output, kind == Output::frames, kind == Output::png, width, height, options,
                          camera[0], camera[1], camera[2], opt("--time", a.pose.time),
-                         opt("--start", a.start), opt("--end", a.end), opt("--fps", a.pose.fps)});
+                         opt("--start", a.start), opt("--end", a.end), opt("--fps", a.pose.fps),
+                         max_work(a.pose.cmd, a.pose.max_work), !a.quiet});
   }
   const bool sequence = a.pose.cmd->count("--start") > 0 || a.pose.cmd->count("--end") > 0;
   use_bundled_defaults(a.pose, !sequence);
@@ -180,7 +135,7 @@ int run_render(RenderArgs& a) {
   // Fail on an unwritable output before any work.
   check_output_writable("-o", kind == Output::frames ? frame_path(a.output, 0) : a.output);
 
-  Skeleton sk = sequence ? posed_skeleton(a.pose, a.start) : posed_skeleton(a.pose);
+  Skeleton sk = sequence ? posed_skeleton(a.pose, a.start, [&](const Clip*) { return frames - 1; }) : posed_skeleton(a.pose);
   DrawList list;
   build_draw_list(sk.rig(), sk.state(), sk.body_transform(), list);
   // One camera for the whole sequence, framing the first frame.
@@ -193,7 +148,11 @@ int run_render(RenderArgs& a) {
   Result<std::unique_ptr<Renderer>> renderer = Renderer::create();
   if (!renderer) throw std::runtime_error(renderer.errors().front().message);
   std::unique_ptr<Encoder> encoder;
-  if (kind == Output::mp4 || kind == Output::gif) encoder = std::make_unique<Encoder>(a.output, kind, width, height, fps);
+  if (kind == Output::mp4 || kind == Output::gif) {
+    encoder = std::make_unique<Encoder>(a.output, kind == Output::mp4 ? Encoder::Kind::mp4 : Encoder::Kind::gif, width,
+                                        height, fps);
+  }
+  Progress progress("frame", frames > 1 ? frames : 0, !a.quiet);
   for (long long i = 0; i < frames; ++i) {
     if (i > 0) {
       sk.advance_to(std::min(end, start + static_cast<double>(i) / fps));
@@ -207,7 +166,7 @@ int run_render(RenderArgs& a) {
       const std::string path = kind == Output::frames ? frame_path(a.output, i) : a.output;
       if (Status st = write_png(path, width, height, rgb); !st) throw std::runtime_error(st.errors().front().message);
     }
-    progress(i + 1, frames);
+    progress.update(i + 1);
   }
   if (encoder) encoder->finish();
   return kExitOk;
@@ -222,7 +181,8 @@ Runner add_render(CLI::App& app) {
       "Pose a skeleton as `sinew pose` does and draw it headless (OpenGL through EGL, no window "
       "or display needed): muscles as ellipsoids coloured by activation, bones, joints, tendons "
       "and a ground grid, framed by an orbit camera. One frame to a PNG, or a clip from --start "
-      "to --end at --fps to PNG frames, an MP4 or a GIF; a progress bar shows on a terminal. "
+      "to --end at --fps to PNG frames, an MP4 or a GIF (through ffmpeg, kept only when ffmpeg "
+      "succeeded and the video holds every frame); a progress bar shows on a terminal. "
       "With no MODEL it draws the bundled human (waving at 1.25 s unless told otherwise). "
       "Given a scene file instead (docs/format.md, scene files), simulates it and draws its "
       "characters, boxes (static or thrown, as wireframes), static spheres and thrown ones "
@@ -242,6 +202,7 @@ Runner add_render(CLI::App& app) {
   cmd->add_option("--layers", a->layers, "What to draw, of muscles,bones,joints,tendons,grid,shadows (default all)")
       ->type_name("LIST");
   cmd->add_flag("-v,--verbose", a->verbose, "Say which OpenGL renderer drew (GL_RENDERER, GL_VERSION) on stderr");
+  cmd->add_flag("-q,--quiet", a->quiet, "Show no progress bar (one shows only when stderr is a terminal)");
   return [a] { return run_render(*a); };
 }
 

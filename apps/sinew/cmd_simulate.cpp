@@ -10,13 +10,15 @@
 #include "json_out.hpp"
 #include "sinew/io/scene.hpp"
 #include "sinew/io/text.hpp"
+#include "work.hpp"
 
 namespace sinew::cli {
 namespace {
 
 struct SimulateArgs {
-  std::string scene, time, fps, solver;
+  std::string scene, time, fps, solver, max_work;
   bool hash = false;
+  bool quiet = false;
   CLI::App* cmd = nullptr;
 };
 
@@ -106,15 +108,15 @@ int run_simulate(const SimulateArgs& a) {
   if (!a.solver.empty() && !solver) {
     throw UsageError("--solver must be xpbd or articulated, not '" + a.solver + "'");
   }
+  const double cap = max_work(a.cmd, a.max_work);
   Result<std::unique_ptr<Scene>> loaded = load_scene(a.scene, fps, solver);
   if (!loaded) throw InputError(loaded.errors());
   Scene& scene = *loaded.value();
   const double t = timed ? given : scene.duration;
-  const Status s = advance_scene(scene, t);
-  if (!s) {
-    Diagnostics d = s.errors();
-    for (Diagnostic& x : d) x.file = a.scene;
-    throw InputError(d);
+  check_scene_work(scene, t, cap, timed ? "lower --time or --fps" : "give a shorter --time, or lower --fps");
+  {
+    Progress progress("step", scene_steps(scene, t), !a.quiet);
+    run_scene_to(scene, t, a.scene, progress);
   }
   std::string text;
   if (a.hash) {
@@ -155,6 +157,10 @@ Runner add_simulate(CLI::App& app) {
                   "the scene's, else articulated")
       ->type_name("S");
   cmd->add_flag("--hash", a->hash, "Print a hash of the final state instead of the JSON");
+  add_max_work_option(cmd, a->max_work);
+  cmd->add_flag("-q,--quiet", a->quiet, "Show no progress bar (one shows only when stderr is a terminal)");
+  cmd->footer("Work is refused over the cap of --max-work (default 2e8 units): for a scene, steps x substeps "
+              "x iterations x bodies (docs/format.md, \"Work caps\").");
   return [a] { return run_simulate(*a); };
 }
 

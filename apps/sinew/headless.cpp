@@ -105,11 +105,20 @@ std::string HeadlessGl::renderer_name() const {
          reinterpret_cast<const char*>(glGetString(GL_VERSION));
 }
 
+namespace {
+
+// libpng's own handlers print to stderr; sinew reports the failure itself (errors still longjmp).
+void png_quiet_error(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+void png_quiet_warning(png_structp, png_const_charp) {}
+
+}  // namespace
+
 Status write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
   PendingFile out(path);
   Result<std::FILE*> f = out.open();
   if (!f) return f.errors();
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  errno = 0;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_quiet_error, png_quiet_warning);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
   volatile bool ok = png != nullptr && info != nullptr;  // volatile: it outlives a longjmp
   if (ok && setjmp(png_jmpbuf(png)) != 0) ok = false;  // libpng reports errors by longjmp
@@ -124,8 +133,9 @@ Status write_png(const std::string& path, int width, int height, const std::vect
     }
     png_write_end(png, nullptr);
   }
+  const int err = errno != 0 ? errno : EIO;  // a failed write's, before anything else sets it
   png_destroy_write_struct(&png, &info);
-  if (!ok) return out.fail(std::string("the PNG could not be written: ") + std::strerror(errno != 0 ? errno : EIO), errno);
+  if (!ok) return out.fail(std::string("the PNG could not be written: ") + std::strerror(err), err);
   return out.commit();
 }
 

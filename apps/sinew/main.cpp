@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "cli.hpp"
+#include "signals.hpp"
 #include "sinew/io/text.hpp"
 #include "sinew/version.hpp"
 
@@ -28,9 +29,11 @@ int main(int argc, char** argv) {
   using namespace sinew::cli;
   sinew::set_assert_handler(on_assert);
   std::signal(SIGPIPE, SIG_IGN);  // a closed pipe is a write error (exit 1), not a kill
+  install_signal_handlers();       // SIGINT, SIGTERM, SIGHUP: no temporary file left behind
   CLI::App app{"sinew: muscle-driven skeleton animation.\n"
                "Skeletons, clips and physics scenes are XML (docs/format.md). Exit status: 0 success, 2 bad input "
-               "(files, content or arguments), 1 anything else.",
+               "(files, content or arguments, or work over the --max-work cap), 1 anything else; killed by SIGINT, SIGTERM "
+               "or SIGHUP it leaves no temporary or half-written file and dies of that signal (docs/format.md, \"The command line\").",
                "sinew"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "sinew " SINEW_VERSION_STRING);

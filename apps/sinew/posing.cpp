@@ -6,15 +6,26 @@
 
 #include <glm/geometric.hpp>
 
+#include "sinew/core/limits.hpp"
 #include "sinew/io/text.hpp"
 #include "sinew/io/xml.hpp"
+#include "work.hpp"
 
 namespace sinew::cli {
 namespace {
 
-// Updates times the rig's elements (bones, tendons, muscles, clip tracks): a few seconds on one
-// core of the development machine. More is refused rather than left to look hung.
-constexpr double kMaxWork = 2e8;
+// What one update of a skeleton costs, in units of work: 1 + its bones, tendons, muscles and
+// clip tracks.
+long long elements_of(const Rig& rig, const Clip* clip) {
+  return 1LL + rig.bone_count() + rig.tendon_count() + rig.muscle_count() + (clip ? clip->track_count() : 0);
+}
+
+void check_updates(long long updates, long long elements, double cap, const std::string& lower) {
+  check_work(static_cast<double>(updates) * static_cast<double>(elements), cap,
+             std::to_string(updates) + " updates x " + std::to_string(elements) +
+                 " elements: 1 + bones, tendons, muscles and clip tracks",
+             lower);
+}
 
 }  // namespace
 
@@ -36,12 +47,14 @@ void add_pose_options(CLI::App* cmd, PoseArgs& a, bool model_optional) {
       ->type_name("F");
   cmd->add_option("--translate", a.translate, "Body translation (world units)")->type_name("X,Y,Z");
   cmd->add_option("--rotate", a.rotate, "Body rotation: axis and angle in degrees")->type_name("X,Y,Z,DEG");
-  cmd->add_option("--scale", a.scale, "Uniform body scale, in (0, 1e12]")->type_name("S");
+  cmd->add_option("--scale", a.scale, "Uniform body scale, in [0.001, 1000]")->type_name("S");
   cmd->add_option("--steps", a.steps, "Updates to run without a clip (default 1)")->type_name("N");
   cmd->add_option("--dt", a.dt, "Seconds per update without a clip, in [0, 1e6] (default 1/60)")
       ->type_name("S");
-  cmd->footer("At most 2e8 element updates (updates times the rig's bones, tendons, muscles and "
-              "clip tracks) are run; more is refused.");
+  add_max_work_option(cmd, a.max_work);
+  cmd->footer("Work over the cap of --max-work (default 2e8 units; docs/format.md, \"Work caps\") is refused "
+              "before it starts: a skeleton's is its updates x (1 + bones + tendons + muscles + clip tracks), a "
+              "scene's its steps x substeps x iterations x bodies.");
 }
 
 void reject_pose_options_for_scene(const PoseArgs& a, const std::string& how) {
@@ -79,14 +92,14 @@ BodyTransform body_from(const PoseArgs& a) {
     }
     const std::optional<Vec3> axis = safe_normalize(Vec3(r[0], r[1], r[2]));
     if (!axis) throw UsageError("--rotate axis must not be zero");
-    if (!(std::abs(r[3]) <= 1e6)) throw UsageError("--rotate angle must lie in [-1e6, 1e6] degrees");
+    if (!(std::abs(r[3]) <= limits::kMaxAngle)) throw UsageError("--rotate angle must lie in [-1e6, 1e6] degrees");
     body.rotation = axis_angle(*axis, r[3] * kDegToRad);
   }
-  if (a.given("--scale")) body.scale = number_arg("--scale", a.scale, 0.0, 1e12, true);
+  if (a.given("--scale")) body.scale = number_arg("--scale", a.scale, limits::kScale.lo, limits::kScale.hi);
   return body;
 }
 
-Skeleton posed_skeleton(const PoseArgs& a, const std::optional<std::string>& time) {
+Skeleton posed_skeleton(const PoseArgs& a, const std::optional<std::string>& time, const LaterUpdates& later) {
   const bool has_time = time.has_value() || a.given("--time");
   const std::string& time_text = time ? *time : a.time;
   // Arguments first, so that a bad one fails before any file is read.
@@ -99,6 +112,7 @@ Skeleton posed_skeleton(const PoseArgs& a, const std::optional<std::string>& tim
   }
   if (animated && !has_time) throw UsageError("--animation needs --time T (seconds)");
   const BodyTransform body = body_from(a);
+  const double cap = max_work(a.cmd, a.max_work);
   long long updates = 1;
   double dt = 1.0 / 60.0, fps = 60.0, end_time = 0.0;
   if (animated) {
@@ -128,13 +142,9 @@ Skeleton posed_skeleton(const PoseArgs& a, const std::optional<std::string>& tim
     if (!loaded) throw InputError(loaded.errors());
     clip = loaded.value();
   }
-  const int elements = 1 + rig.bone_count() + rig.tendon_count() + rig.muscle_count() +
-                       (clip ? clip->track_count() : 0);
-  if (static_cast<double>(updates) * elements > kMaxWork) {
-    throw UsageError("that is " + std::to_string(updates) + " updates of a rig of " +
-                     std::to_string(elements) + " elements (bones, tendons, muscles, tracks), more "
-                     "than 2e8 element updates; lower " + (animated ? "--time or --fps" : "--steps"));
-  }
+  const long long later_updates = later ? later(clip.get()) : 0;
+  check_updates(updates + later_updates, elements_of(rig, clip.get()), cap,
+                later_updates > 0 ? "lower --start, --end or --fps" : animated ? "lower --time or --fps" : "lower --steps");
   if (clip) {
     if (Status st = sk.play(clip); !st) throw UsageError(st.errors().front().message);
   }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@ struct PoseArgs {
   std::vector<std::string> sets;
   std::string animation;
   std::string time, fps, translate, rotate, scale, steps, dt;
+  std::string max_work;  // --max-work
   CLI::App* cmd = nullptr;
   std::vector<std::string> defaulted;  // options filled in by use_bundled_defaults()
 
@@ -26,7 +28,7 @@ struct PoseArgs {
 };
 
 // Registers MODEL.xml (optional when model_optional), --set, --animation, --time, --fps,
-// --translate, --rotate, --scale, --steps and --dt on cmd.
+// --translate, --rotate, --scale, --steps, --dt and --max-work on cmd.
 void add_pose_options(CLI::App* cmd, PoseArgs& args, bool model_optional = false);
 
 // With no MODEL: the bundled human; with no clip or muscle commands either, it waving (the
@@ -43,8 +45,11 @@ BodyTransform body_from(const PoseArgs& args);
 
 // Loads the model and runs the update loop the options describe: with a clip, a viewer's loop
 // at --fps whose last update lands on --time; otherwise --steps updates of --dt. Throws
-// UsageError or InputError for bad arguments or files.
-// time, when given, stands for --time (as text, checked the same way).
-Skeleton posed_skeleton(const PoseArgs& args, const std::optional<std::string>& time = std::nullopt);
+// UsageError or InputError for bad arguments or files, and UsageError when the work of its
+// updates and of those later (the frames a caller samples after it, given the clip or null) is
+// over the cap. time, when given, stands for --time (as text, checked the same way).
+using LaterUpdates = std::function<long long(const Clip* clip)>;
+Skeleton posed_skeleton(const PoseArgs& args, const std::optional<std::string>& time = std::nullopt,
+                        const LaterUpdates& later = {});
 
 }  // namespace sinew::cli

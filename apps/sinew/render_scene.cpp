@@ -6,8 +6,10 @@
 
 #include "cli.hpp"
 #include "headless.hpp"
+#include "progress.hpp"
 #include "sinew/io/file.hpp"
 #include "sinew/io/scene.hpp"
+#include "work.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -111,14 +113,10 @@ int render_scene(const SceneRenderArgs& a) {
     if (a.fps) fps = number_arg("--fps", a.fps, 0.0, 1e6, true);
   }
   const long long frames = frame_count(start, end, fps);
+  check_scene_work(scene, end, a.max_work, sequence ? "lower --end" : a.time ? "lower --time" : "give a shorter --time");
 
-  auto advance = [&](double t) {
-    if (Status s = advance_scene(scene, t); !s) {
-      Diagnostics d = s.errors();
-      for (Diagnostic& x : d) x.file = a.scene;
-      throw InputError(d);
-    }
-  };
+  Progress progress("step", scene_steps(scene, end), a.progress);
+  const auto advance = [&](double t) { run_scene_to(scene, t, a.scene, progress); };
   advance(start);
   DrawList list, one;
   scene_draw_list(scene, list, one);

@@ -26,6 +26,8 @@ struct SceneRenderArgs {
   const char* start = nullptr; // --start/--end/--fps: many frames (with a frame pattern)
   const char* end = nullptr;
   const char* fps = nullptr;
+  double max_work = 0.0;       // the work cap (work.hpp)
+  bool progress = true;        // a progress bar on a terminal
 };
 
 int render_scene(const SceneRenderArgs& args);

@@ -104,7 +104,7 @@ sinew_cli_test(pose_time_negative EXIT 2 STDERR "--time -1 is out of range"
   ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time -1)
 sinew_cli_test(pose_fps_zero EXIT 2 STDERR "--fps 0 is out of range"
   ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time 1 --fps 0)
-sinew_cli_test(pose_too_many_updates EXIT 2 STDERR "that is 10000000 updates of a rig of [0-9]+ elements .*more than 2e8 element updates; lower --time or --fps"
+sinew_cli_test(pose_too_many_updates EXIT 2 STDERR "that is 9.2e8 units of work \\(10000000 updates x 92 elements: .*more than the work cap of 2e8; lower --time or --fps"
   ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time 1e5 --fps 100)
 sinew_cli_test(pose_time_without_clip EXIT 2 STDERR "give --animation" ARGS pose ${M}/arm.xml --time 1)
 sinew_cli_test(pose_clip_without_time EXIT 2 STDERR "--animation needs --time" ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml)
@@ -247,3 +247,51 @@ sinew_cli_test(export_scene_too_many_frames EXIT 2 STDERR "that is 360001 frames
   ARGS export ${SC} --end 3600 --fps 100 -o x.gltf)
 sinew_cli_test(export_character_without_scene EXIT 2 STDERR "--character picks a character of a scene; '.*arm.xml' is a skeleton"
   ARGS export ${M}/arm.xml --character victim -o x.glb)
+
+set(kWaveArgs ${M}/human.xml --animation ${M}/clips/wave.xml)
+# Work caps (docs/format.md, "Work caps"): estimated before the first step, refused with exit 2
+# over the cap, naming the product and --max-work. The formula is exact at the boundary: cliff
+# for 1 s is 240 steps x 8 substeps x 3 iterations x 27 bodies (1 + 25 bones + 1 box) = 155520.
+sinew_cli_test(work_scene_rate EXIT 2 NO_STDOUT
+  STDERR "that is 1.73e10 units of work \\(360000000 steps x 8 substeps x 3 iterations x 2 bodies\\), more than the work cap of 2e8; .*raise the cap with --max-work N"
+  ARGS simulate ${D}/huge_rate_scene.xml)
+sinew_cli_test(work_scene_passes EXIT 2 NO_STDOUT
+  STDERR "that is 2.25e12 units of work \\(864000 steps x 1000 substeps x 100 iterations x 26 bodies\\)"
+  ARGS simulate ${D}/huge_passes_scene.xml)
+sinew_cli_test(work_scene_export EXIT 2 NO_STDOUT STDERR "that is 6.24e10 units of work \\(24000 steps x 1000 substeps x 100 iterations x 26 bodies\\), more than the work cap of 2e8; lower --end"
+  ARGS export ${D}/huge_passes_scene.xml --end 100 -o ${CMAKE_CURRENT_BINARY_DIR}/never.glb)
+sinew_cli_test(work_scene_render EXIT 2 NO_STDOUT STDERR "that is 1.73e10 units of work .*; give a shorter --time"
+  ARGS render ${D}/huge_rate_scene.xml -o ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+sinew_cli_test(work_scene_at_cap EXIT 0 STDOUT "^[0-9a-f]+\n$" ARGS simulate ${M}/scenes/cliff.xml --time 1 --hash --max-work 155520)
+sinew_cli_test(work_scene_over_cap EXIT 2 NO_STDOUT STDERR "that is 155520 units of work \\(240 steps x 8 substeps x 3 iterations x 27 bodies\\), more than the work cap of 155519; lower --time or --fps"
+  ARGS simulate ${M}/scenes/cliff.xml --time 1 --hash --max-work 155519)
+# A pose: 60 updates of the human with the wave clip, x (1 + 25 bones + 20 tendons + 40 muscles + 6 tracks).
+sinew_cli_test(work_pose_at_cap EXIT 0 STDOUT "\"skeleton\": \"human\"" ARGS pose ${kWaveArgs} --time 1 --max-work 5520)
+sinew_cli_test(work_pose_over_cap EXIT 2 NO_STDOUT STDERR "that is 5520 units of work \\(60 updates x 92 elements: 1 \\+ bones, tendons, muscles and clip tracks\\), more than the work cap of 5519; lower --time or --fps, or raise the cap with --max-work N"
+  ARGS pose ${kWaveArgs} --time 1 --max-work 5519)
+# render and export count the frames they sample after the first: 1 + 30 more at 30 fps.
+sinew_cli_test(work_export_frames EXIT 2 STDERR "\\(31 updates x 92 elements.*lower --start, --end or --fps"
+  ARGS export ${kWaveArgs} --fps 30 --end 1 --max-work 2800 -o ${CMAKE_CURRENT_BINARY_DIR}/never.bvh)
+sinew_cli_test(work_bad_cap EXIT 2 STDERR "--max-work 0 is out of range; give a value in \\[1, 1e\\+18\\]"
+  ARGS simulate ${M}/scenes/cliff.xml --max-work 0)
+sinew_cli_test(work_help EXIT 0 STDOUT "--max-work N.*--quiet.*steps x substeps x iterations x bodies" ARGS simulate --help)
+# The default cap lets every bundled scene run its whole duration, with either solver.
+file(GLOB bundled_scenes CONFIGURE_DEPENDS ${M}/scenes/*.xml)
+foreach(scene ${bundled_scenes})
+  get_filename_component(name ${scene} NAME_WE)
+  foreach(solver articulated xpbd)
+    sinew_cli_test(work_default_${name}_${solver} EXIT 0 STDOUT "^[0-9a-f]+\n$" ARGS simulate ${scene} --solver ${solver} --hash)
+  endforeach()
+endforeach()
+
+# Outputs verified whole (a stand-in ffmpeg fails as real ones do), signals and the progress bar.
+add_executable(sinew_cli_outputs_test outputs_test.cpp)
+target_include_directories(sinew_cli_outputs_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(sinew_cli_outputs_test PRIVATE sinew_io GTest::gmock GTest::gtest_main)
+target_compile_definitions(sinew_cli_outputs_test PRIVATE SINEW_BIN="$<TARGET_FILE:sinew>"
+                                                         SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+                                                         SINEW_FAKE_FFMPEG_DIR="${D}/fake_ffmpeg")
+add_dependencies(sinew_cli_outputs_test sinew)
+gtest_discover_tests(sinew_cli_outputs_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "cli;render" TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0"
+                                RESOURCE_LOCK display)
