@@ -193,6 +193,7 @@ Encoder::Encoder(const std::string& out, Kind kind, int width, int height, doubl
   }
   pid_ = c.pid;
   input_ = c.input;
+  SignalBlock block;  // the reader starts (and stays) with the signals blocked: they go to the main thread
   reader_ = std::thread([this, fd = c.output] { messages_ = read_all(fd); });
 }
 
