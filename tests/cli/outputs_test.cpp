@@ -56,6 +56,9 @@ Outcome run(const std::string& env, const std::string& args, const TempDir& dir)
   return r;
 }
 
+// A folder name of this process's own: test runs of several build trees may share /tmp.
+std::string unique(const std::string& name) { return name + "_" + std::to_string(::getpid()); }
+
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 std::vector<std::string> names_in(const fs::path& dir) {
@@ -88,7 +91,7 @@ void expect_old_output_only(const TempDir& dir, const std::string& name) {
 
 TEST(Video, AnEncoderErrorWithExitStatusZeroFailsTheRender) {
   // ffmpeg on a full disk: "Error writing trailer ... No space left on device", exit status 0.
-  TempDir dir("sinew_video_trailer");
+  TempDir dir(unique("sinew_video_trailer"));
   const Outcome r = render_with_fake("trailer", dir, "v.mp4");
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(has(r.err, "sinew: error: cannot write '" + (dir.path / "v.mp4").string() +
@@ -99,12 +102,12 @@ TEST(Video, AnEncoderErrorWithExitStatusZeroFailsTheRender) {
 }
 
 TEST(Video, ATruncatedFileIsRefusedEvenWhenTheEncoderSaysNothing) {
-  TempDir dir("sinew_video_silent");
+  TempDir dir(unique("sinew_video_silent"));
   const Outcome mp4 = render_with_fake("silent", dir, "v.mp4");
   EXPECT_EQ(mp4.status, 1);
   EXPECT_TRUE(has(mp4.err, "': the video ffmpeg wrote is incomplete: its 'mdat' box is cut off")) << mp4.err;
   expect_old_output_only(dir, "v.mp4");
-  TempDir gifs("sinew_video_silent_gif");
+  TempDir gifs(unique("sinew_video_silent_gif"));
   const Outcome gif = render_with_fake("silent", gifs, "v.gif");
   EXPECT_EQ(gif.status, 1);
   EXPECT_TRUE(has(gif.err, "incomplete: it does not end with the GIF trailer")) << gif.err;
@@ -112,7 +115,7 @@ TEST(Video, ATruncatedFileIsRefusedEvenWhenTheEncoderSaysNothing) {
 }
 
 TEST(Video, NoFileAFailedExitOrMissingFramesFailTheRender) {
-  TempDir dir("sinew_video_modes");
+  TempDir dir(unique("sinew_video_modes"));
   const Outcome none = render_with_fake("nofile", dir, "v.mp4");
   EXPECT_EQ(none.status, 1);
   EXPECT_TRUE(has(none.err, "': ffmpeg wrote no file")) << none.err;
@@ -131,7 +134,7 @@ TEST(Video, NoFileAFailedExitOrMissingFramesFailTheRender) {
 
 TEST(Video, AWholeVideoReplacesTheOldOne) {
   if (!have_ffmpeg()) GTEST_SKIP() << "no ffmpeg";
-  TempDir dir("sinew_video_whole");
+  TempDir dir(unique("sinew_video_whole"));
   for (const std::string name : {"v.mp4", "v.gif"}) {
     std::ofstream(dir.path / name) << "the old video";
     const Outcome r = run("", "render " + kWave + " --start 0 --end 1 --fps 30 --size 160x90 -o " + (dir.path / name).string(), dir);
@@ -213,7 +216,7 @@ void interrupt_render(const std::string& output, int sig, bool whole_group, cons
 
 TEST(Signals, InterruptingAVideoRenderLeavesNothing) {
   if (!have_ffmpeg()) GTEST_SKIP() << "no ffmpeg";
-  TempDir dir("sinew_signal_mp4");
+  TempDir dir(unique("sinew_signal_mp4"));
   interrupt_render("x.mp4", SIGINT, false, dir);
   interrupt_render("x.mp4", SIGTERM, false, dir);
   // Ctrl-C at a terminal signals the encoder too, which then tries to finish the file itself.
@@ -222,7 +225,7 @@ TEST(Signals, InterruptingAVideoRenderLeavesNothing) {
 }
 
 TEST(Signals, InterruptingAFrameSequenceLeavesWholeFramesOnly) {
-  TempDir dir("sinew_signal_frames");
+  TempDir dir(unique("sinew_signal_frames"));
   const Child c = start("render " + kWave + " --start 0 --end 200 --fps 30 --size 320x180 -o " +
                             (dir.path / "f%05d.png").string(), dir);
   ASSERT_TRUE(wait_for_temporary(c, dir.path, true));
@@ -239,7 +242,7 @@ TEST(Signals, InterruptingAFrameSequenceLeavesWholeFramesOnly) {
 }
 
 TEST(Signals, InterruptingASimulationPrintsNothingAndDiesOfTheSignal) {
-  TempDir dir("sinew_signal_simulate");
+  TempDir dir(unique("sinew_signal_simulate"));
   const std::string out = (dir.path / "state.json").string();
   const Child c = start("simulate " + kModels + "/scenes/stairs.xml --solver xpbd --time 3600 --max-work 1e12 > " + out, dir);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
@@ -252,7 +255,7 @@ TEST(Signals, InterruptingASimulationPrintsNothingAndDiesOfTheSignal) {
 // The progress bar: on a terminal only.
 
 TEST(Progress, NoBarReachesAFileOrAPipe) {
-  TempDir dir("sinew_progress_none");
+  TempDir dir(unique("sinew_progress_none"));
   const Outcome sim = run("", "simulate " + kModels + "/scenes/stairs.xml --solver xpbd --time 20 --hash", dir);
   EXPECT_EQ(sim.status, 0);
   EXPECT_EQ(sim.err, "");
