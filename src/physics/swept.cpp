@@ -14,15 +14,6 @@ namespace {
 
 using Kind = SweptShape::Kind;
 
-// -1, 0 or 1 (0 within 1e-9, so that a face square to the direction gives its middle).
-double sign0(double x) { return x > 1e-9 ? 1.0 : (x < -1e-9 ? -1.0 : 0.0); }
-
-// The point of a box farthest along direction d.
-Vec3 box_support(const Vec3& c, const Quat& q, const Vec3& half, const Vec3& d) {
-  const Vec3 l = glm::conjugate(q) * d;
-  return c + q * (Vec3(sign0(l.x), sign0(l.y), sign0(l.z)) * half);
-}
-
 struct Pose {
   Vec3 c;
   Quat q;
@@ -102,6 +93,13 @@ double turn_angle(const Quat& q0, const Quat& q1) {
 }
 
 }  // namespace
+
+Vec3 box_support(const Vec3& c, const Quat& q, const Vec3& half, const Vec3& d) {
+  const Vec3 l = glm::conjugate(q) * d;
+  // (-1, 0 or 1 a component: 0 within 1e-9, so that a face square to d gives its middle)
+  auto s = [](double x) { return x > 1e-9 ? 1.0 : (x < -1e-9 ? -1.0 : 0.0); };
+  return c + q * (Vec3(s(l.x), s(l.y), s(l.z)) * half);
+}
 
 Quat SweptShape::rotation(double t) const {
   if (q0 == q1) return q0;

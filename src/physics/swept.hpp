@@ -29,6 +29,10 @@ struct SweptShape {
   double thickness() const;
 };
 
+// The point of a box (centre c, rotation q) farthest along direction d; a face's middle when d
+// is square to it.
+Vec3 box_support(const Vec3& c, const Quat& q, const Vec3& half, const Vec3& d);
+
 // The first touch of a and b within the interval: t in [0, 1], the unit normal there (from b
 // toward a: a leaves along it), and each shape's point that touches, on its core (a sphere's
 // centre, a capsule's axis, a box's surface; b's on a plane), as world points at t.

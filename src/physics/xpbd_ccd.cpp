@@ -15,16 +15,6 @@
 #include "world_impl.hpp"
 
 namespace sinew {
-namespace {
-
-// The point of a box farthest along d (a face's middle when d is square to it).
-Vec3 box_support(const Vec3& c, const Quat& q, const Vec3& half, const Vec3& d) {
-  const Vec3 l = glm::conjugate(q) * d;
-  auto s = [](double x) { return x > 1e-9 ? 1.0 : (x < -1e-9 ? -1.0 : 0.0); };
-  return c + q * (Vec3(s(l.x), s(l.y), s(l.z)) * half);
-}
-
-}  // namespace
 
 SweptShape World::Impl::swept_shape(int i) const {
   SweptShape s;
