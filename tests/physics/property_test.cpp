@@ -25,7 +25,7 @@
 namespace sinew {
 namespace {
 
-constexpr int kScenes = 10;  // a solver: about 1 s in release, tolerable under ASan
+constexpr int kScenes = 6;  // a solver: 1.3 s in release (xpbd), about 15 s under ASan and UBSan
 constexpr int kSteps = 240;  // one simulated second at the default rate
 
 // A small deterministic generator (the standard distributions' algorithms differ by library).

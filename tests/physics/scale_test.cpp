@@ -48,6 +48,9 @@ TEST(PhysicsScale, AHundredThousandBoneChainStepsInBoundedMemory) {
   for (const bool self_collision : {false, true}) {
     PhysicsSettings set = test::physics_settings();
     set.self_collision = self_collision;  // (its pairs by a broad phase too, not bones x bones)
+    // One substep of one pass: the memory is the point here, and the step's cost stays a few
+    // seconds under the sanitizers.
+    set.substeps = set.iterations = set.min_iterations = 1;
     World w(set);
     CharacterDef def;
     def.body.translation = Vec3(0.0, 10.0, 0.0);  // clear of the ground
