@@ -286,7 +286,7 @@ constexpr limits::Range kSlowSpeed{0.0, 1e3, false, "m/s"};
 constexpr limits::Range kReach{-limits::kMaxPosition, limits::kMaxPosition, false, "m"};
 // A <bone radius>, model units: as a skeleton's bone radius.
 constexpr limits::Range kBoneRadius{0.0, limits::kMaxCoordinate, true, "model units"};
-const char* const kSpeedUnits = "m/s (the world's max_speed)";
+const char* const kSpeedUnits = "m/s (half the world's max_speed)";
 const char* const kSpinUnits = "degrees/s (the world's max_spin)";
 
 const std::vector<std::string> kTags = {"gravity", "ground",     "plane", "box",  "sphere",   "character",
@@ -298,7 +298,7 @@ struct Builder {
   std::unique_ptr<Scene> scene;
   std::vector<std::string> broken;  // characters declared with errors: events naming them are skipped
 
-  double max_speed() const { return scene->world.settings().max_speed; }
+  double max_speed() const { return limits::max_start_speed(scene->world.settings().max_speed); }
   double max_spin_degrees() const { return scene->world.settings().max_spin * kRadToDeg; }
 
   std::string resolve(const std::string& path) const {

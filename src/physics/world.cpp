@@ -181,9 +181,9 @@ Result<int> World::Impl::add_body(const BodyDef& d) {
   if (!within_reach(d.position)) {
     return Diagnostic{"", {}, "a projectile's position must lie within +-1e6 m on each axis"};
   }
-  if (!(glm::length(d.velocity) <= settings_.max_speed) ||
-      !(glm::length(d.angular_velocity) <= settings_.max_spin)) {
-    return Diagnostic{"", {}, "a projectile's speed must be at most max_speed (" + format_number(settings_.max_speed) +
+  const double start_speed = limits::max_start_speed(settings_.max_speed);
+  if (!(glm::length(d.velocity) <= start_speed) || !(glm::length(d.angular_velocity) <= settings_.max_spin)) {
+    return Diagnostic{"", {}, "a projectile's speed must be at most half max_speed (" + format_number(start_speed) +
                                   " m/s) and its spin at most max_spin (" + format_number(settings_.max_spin) + " rad/s)"};
   }
   if (!(std::abs(qn - 1.0) < 1e-6) || !limits::kFriction.contains(d.friction)) {
@@ -231,8 +231,9 @@ Result<int> World::Impl::add_character(std::shared_ptr<const Rig> rig, const Cha
   if (!within_reach(def.body.translation)) {
     return Diagnostic{"", {}, "a character's translation must lie within +-1e6 m on each axis"};
   }
-  if (!(glm::length(def.velocity) <= settings_.max_speed)) {
-    return Diagnostic{"", {}, "a character's speed must be at most max_speed (" + format_number(settings_.max_speed) + " m/s)"};
+  if (!(glm::length(def.velocity) <= limits::max_start_speed(settings_.max_speed))) {
+    return Diagnostic{"", {}, "a character's speed must be at most half max_speed (" +
+                                  format_number(limits::max_start_speed(settings_.max_speed)) + " m/s)"};
   }
   if (!(def.tone >= 0.0 && def.tone <= 1.0)) {
     return Diagnostic{"", {}, "tone must lie in [0, 1]"};

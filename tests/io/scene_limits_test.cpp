@@ -87,8 +87,8 @@ TEST_P(SceneRangeTest, OutsideIsAnErrorAtItsPlaceInsideRunsFinite) {
 }
 
 const PhysicsSettings kSet;
-const std::string kMaxSpeed = format_number(kSet.max_speed);
-const std::string kOverSpeed = format_number(kSet.max_speed * (1 + 1e-9));
+const std::string kMaxSpeed = format_number(limits::max_start_speed(kSet.max_speed));
+const std::string kOverSpeed = format_number(limits::max_start_speed(kSet.max_speed) * (1 + 1e-9));
 const std::string kMaxSpin = format_number(kSet.max_spin * kRadToDeg * (1 - 1e-12));
 const std::string kOverSpin = format_number(kSet.max_spin * kRadToDeg * (1 + 1e-9));
 const std::string kBall = "<projectile radius=\"0.1\" mass=\"1\" position=\"0 3 0\" ";
@@ -166,7 +166,7 @@ TEST(ApiRanges, WorldAndSkeletonRefuseOutOfRangeValues) {
   far.position = Vec3(1e308, 0, 0);
   EXPECT_FALSE(w.add_body(far));
   BodyDef fast = ball;
-  fast.velocity = Vec3(0, 0, w.settings().max_speed * 1.001);
+  fast.velocity = Vec3(0, 0, limits::max_start_speed(w.settings().max_speed) * 1.001);
   EXPECT_FALSE(w.add_body(fast));
   fast.velocity = Vec3(0.0);
   fast.angular_velocity = Vec3(w.settings().max_spin * 1.001, 0, 0);
@@ -178,7 +178,7 @@ TEST(ApiRanges, WorldAndSkeletonRefuseOutOfRangeValues) {
   def.body.translation = Vec3(1e308, 0, 0);
   EXPECT_FALSE(w.add_character(arm.value(), def));
   def.body.translation = Vec3(0, 1, 0);
-  def.velocity = Vec3(w.settings().max_speed * 1.001, 0, 0);
+  def.velocity = Vec3(limits::max_start_speed(w.settings().max_speed) * 1.001, 0, 0);
   EXPECT_FALSE(w.add_character(arm.value(), def));
   def.velocity = Vec3(0.0);
   Result<int> c = w.add_character(arm.value(), def);

@@ -62,8 +62,11 @@ inline constexpr Range kColliderSize{1e-3, 1e6, false, "m"};
 inline constexpr double kMaxGravity = 1e3;   // m/s^2, the gravity vector's length (100 g)
 inline constexpr double kMaxImpulse = 1e6;   // N s, a hit's length: 1000 t stopped from 1 m/s
 inline constexpr Range kFriction{0.0, 1e3};  // Coulomb coefficients
-// Speeds and spins (a character's or projectile's velocity, a projectile's angular velocity) are
-// at most the world's runaway bounds, PhysicsSettings::max_speed and max_spin: a body started
-// faster would be a runaway at its first step.
+// Speeds and spins (a character's or projectile's velocity, a projectile's angular velocity)
+// start within the world's runaway bounds, PhysicsSettings::max_speed and max_spin: a speed at
+// most this share of max_speed (5000 m/s by default, above a rifle bullet's 1000), so that gravity
+// and contacts in its first steps cannot carry a valid body past the bound; a spin at most max_spin.
+inline constexpr double kStartSpeedShare = 0.5;
+constexpr double max_start_speed(double max_speed) { return kStartSpeedShare * max_speed; }
 
 }  // namespace sinew::limits

@@ -149,8 +149,9 @@ class World {
   int add_sphere(const SphereShape& sphere);
 
   // A dynamic sphere or box; returns its projectile index. The definition must lie in the ranges
-  // of sinew/core/limits.hpp (size, mass, position, friction, restitution), its speed and spin
-  // within max_speed and max_spin, its rotation a unit quaternion; others are refused.
+  // of sinew/core/limits.hpp (size, mass, position, friction, restitution), its speed at most
+  // half max_speed (limits::max_start_speed) and its spin at most max_spin, its rotation a unit
+  // quaternion; others are refused.
   Result<int> add_body(const BodyDef& def);
 
   // A character over a rig: its bones become capsules in the rest pose moved by def.body (or the
