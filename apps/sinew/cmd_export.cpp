@@ -42,6 +42,14 @@ Result<std::string> write_format(const Recording& rec, Format format) {
 
 // A physics scene: simulated as `sinew simulate` runs it (advance_scene, at the scene's own step
 // rate), one character's bones and muscles sampled from --start to --end at --fps.
+// A writer's errors are the input's (too many frames, a name BVH cannot hold: exit 2), but an
+// internal one (a non-finite value the writer refused) exits 1, as the JSON writers' do.
+[[noreturn]] void export_failed(const Diagnostics& errors) {
+  const std::string& message = errors.front().message;
+  if (message.rfind("internal error", 0) == 0) throw std::runtime_error(message);
+  throw UsageError(message);
+}
+
 int run_export_scene(const ExportArgs& a, Format format) {
   const PoseArgs& pose = a.pose;
   reject_pose_options_for_scene(pose, "export MODEL.xml to use it");
@@ -89,7 +97,7 @@ int run_export_scene(const ExportArgs& a, Format format) {
   }
   progress.erase();
   Result<std::string> bytes = write_format(rec, format);
-  if (!bytes) throw UsageError(bytes.errors().front().message);
+  if (!bytes) export_failed(bytes.errors());
   if (Status st = write_file(a.output, bytes.value()); !st) throw std::runtime_error(st.errors().front().message);
   std::printf("wrote %s: character '%s' of scene '%s', %s at %g fps, %s\n", a.output.c_str(),
               scene.character_id[c].c_str(), scene.name.c_str(), count(frames, "frame").c_str(), fps,
@@ -147,7 +155,7 @@ int run_export(const ExportArgs& a) {
     rec.add(sk);
   }
   Result<std::string> bytes = write_format(rec, format);
-  if (!bytes) throw UsageError(bytes.errors().front().message);
+  if (!bytes) export_failed(bytes.errors());
   if (Status st = write_file(a.output, bytes.value()); !st) throw std::runtime_error(st.errors().front().message);
   std::printf("wrote %s: %s at %g fps, %s\n", a.output.c_str(), count(frames, "frame").c_str(), fps,
               count(sk.rig().bone_count(), "bone").c_str());
