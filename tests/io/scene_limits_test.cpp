@@ -147,6 +147,25 @@ TEST(SceneRanges, ACharacterThatReachesPastTheWorldIsAnError) {
 }
 
 // The library's entry points refuse what the readers refuse.
+// The fastest accepted start is no runaway: a ball at half max_speed falling under the strongest
+// accepted gravity (1000 m/s^2) stays under max_speed, unreported, over a second of steps.
+TEST(ApiRanges, TheFastestAcceptedStartIsNoRunaway) {
+  PhysicsSettings set;
+  set.gravity = Vec3(0, -limits::kMaxGravity, 0);
+  World w(set);
+  BodyDef ball;
+  ball.position = Vec3(0, 1e5, 0);
+  ball.velocity = Vec3(0, -limits::max_start_speed(set.max_speed), 0);
+  ASSERT_TRUE(w.add_body(ball));
+  for (int i = 0; i < 240; ++i) {
+    const Status s = w.step();
+    ASSERT_TRUE(s) << "step " << i << ": " << all(s.errors());
+  }
+  const double speed = glm::length(w.projectile(0).velocity);
+  EXPECT_GT(speed, limits::max_start_speed(set.max_speed) + 900.0);  // gravity did act
+  EXPECT_LT(speed, set.max_speed);
+}
+
 TEST(ApiRanges, WorldAndSkeletonRefuseOutOfRangeValues) {
   World w;
   BodyDef ball;
