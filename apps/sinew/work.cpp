@@ -38,9 +38,10 @@ std::string short_number(double v) {
 
 }  // namespace
 
-void check_work(double work, double cap, const std::string& product, const std::string& lower) {
+void check_work(double work, double cap, const std::string& product, const std::string& lower,
+                const std::string& file) {
   if (work <= cap) return;
-  throw UsageError("that is " + short_number(work) + " units of work (" + product + "), more than the work cap of " +
+  throw UsageError((file.empty() ? "" : file + ": ") + "that is " + short_number(work) + " units of work (" + product + "), more than the work cap of " +
                    short_number(cap) + "; " + lower + ", or raise the cap with --max-work N");
 }
 
@@ -59,7 +60,7 @@ void check_scene_work(const Scene& scene, double t, double cap, const std::strin
   const double work = static_cast<double>(steps) * s.substeps * s.iterations * static_cast<double>(bodies);
   const std::string product = std::to_string(steps) + " steps x " + std::to_string(s.substeps) + " substeps x " +
                               std::to_string(s.iterations) + " iterations x " + std::to_string(bodies) + " bodies";
-  check_work(work, cap, product, lower + " (or the scene's rate, substeps or iterations)");
+  check_work(work, cap, product, lower + " (or the scene's rate, substeps or iterations)", scene.source);
 }
 
 void run_scene_to(Scene& scene, double t, const std::string& file, Progress& progress) {

@@ -20,9 +20,10 @@ void add_max_work_option(CLI::App* cmd, std::string& text);
 // The cap --max-work gave (text, when cmd has it), else the default; a bad value throws UsageError.
 double max_work(const CLI::App* cmd, const std::string& text);
 
-// Throws UsageError when work exceeds cap: "that is WORK units of work (PRODUCT), more than the
-// work cap of CAP; LOWER, or raise the cap with --max-work N".
-void check_work(double work, double cap, const std::string& product, const std::string& lower);
+// Throws UsageError when work exceeds cap: "[FILE: ]that is WORK units of work (PRODUCT), more
+// than the work cap of CAP; LOWER, or raise the cap with --max-work N", FILE being file when given.
+void check_work(double work, double cap, const std::string& product, const std::string& lower,
+                const std::string& file = "");
 
 // The steps advance_scene takes from time 0 to reach t: floor(t * rate + 1/2).
 long long scene_steps(const Scene& scene, double t);

@@ -263,7 +263,7 @@ sinew_cli_test(work_scene_export EXIT 2 NO_STDOUT STDERR "that is 6.24e10 units 
 sinew_cli_test(work_scene_render EXIT 2 NO_STDOUT STDERR "that is 1.73e10 units of work .*; give a shorter --time"
   ARGS render ${D}/huge_rate_scene.xml -o ${CMAKE_CURRENT_BINARY_DIR}/never.png)
 sinew_cli_test(work_scene_at_cap EXIT 0 STDOUT "^[0-9a-f]+\n$" ARGS simulate ${M}/scenes/cliff.xml --time 1 --hash --max-work 155520)
-sinew_cli_test(work_scene_over_cap EXIT 2 NO_STDOUT STDERR "that is 155520 units of work \\(240 steps x 8 substeps x 3 iterations x 27 bodies\\), more than the work cap of 155519; lower --time or --fps"
+sinew_cli_test(work_scene_over_cap EXIT 2 NO_STDOUT STDERR "cliff.xml: that is 155520 units of work \\(240 steps x 8 substeps x 3 iterations x 27 bodies\\), more than the work cap of 155519; lower --time or --fps"
   ARGS simulate ${M}/scenes/cliff.xml --time 1 --hash --max-work 155519)
 # A pose: 60 updates of the human with the wave clip, x (1 + 25 bones + 20 tendons + 40 muscles + 6 tracks).
 sinew_cli_test(work_pose_at_cap EXIT 0 STDOUT "\"skeleton\": \"human\"" ARGS pose ${kWaveArgs} --time 1 --max-work 5520)
