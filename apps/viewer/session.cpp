@@ -569,6 +569,15 @@ Status Session::apply(const ScriptStep& step) {
     if (in_range(step.value, n)) return {};
     return Diagnostic{"", step.loc, out_of_range(step.action, n, format_number(step.value))};
   };
+  // An error of the session's own (nothing recorded, a file not written) is placed at the step.
+  const auto at_step = [&](Status st) -> Status {
+    if (st) return st;
+    Diagnostics d = st.errors();
+    for (Diagnostic& x : d) {
+      if (x.file.empty() && x.loc.line == 0) x.loc = step.loc;
+    }
+    return d;
+  };
   int m = -1;
   switch (step.action) {
     case Action::contract:
@@ -597,11 +606,11 @@ Status Session::apply(const ScriptStep& step) {
       return {};
     case Action::loop: loop = step.on; return {};
     case Action::record: start_recording(); return {};
-    case Action::physics: return set_physics(step.on);
+    case Action::physics: return at_step(set_physics(step.on));
     case Action::tone:
       if (Status st = range(kTone); !st) return st;
-      return set_tone(step.value);
-    case Action::save: return save_recording(step.file);
+      return at_step(set_tone(step.value));
+    case Action::save: return at_step(save_recording(step.file));
     case Action::click:
     case Action::throw_ball:
     case Action::screenshot:

@@ -446,6 +446,21 @@ TEST(ViewerScript, UnknownStepsAndMissingArgumentsSayHowToWriteThem) {
   EXPECT_EQ(format(e[4]), "s.txt:5:3: error: 'contract' takes 1 or 2 arguments, not 0; write it as '10 contract biceps 0.5'");
 }
 
+// A step the session refuses for its own state (a save with nothing recorded) is an error at
+// the step's line and column, as the parser's are.
+TEST(ViewerScript, ASessionsRefusalIsPlacedAtItsStep) {
+  auto s = open_or_fail(test::models_dir() + "/arm.xml");
+  ASSERT_TRUE(s);
+  Result<std::vector<ScriptStep>> steps = parse_script("0 play\n3   save take.xml\n", "s.txt");
+  ASSERT_TRUE(steps);
+  ASSERT_TRUE(s->apply(steps.value()[0]));
+  const Status st = s->apply(steps.value()[1]);
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.errors().front().loc.line, 2);
+  EXPECT_EQ(st.errors().front().loc.column, 5);
+  EXPECT_NE(st.errors().front().message.find("nothing is being recorded"), std::string::npos);
+}
+
 TEST(ViewerScript, SessionStepsCheckTheirMuscles) {
   auto s = open_or_fail(test::models_dir() + "/arm.xml");
   ASSERT_TRUE(s);
