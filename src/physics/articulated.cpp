@@ -124,7 +124,7 @@ bool World::Impl::articulation_step(int c, double h) {
   before.resize(tendons);
   for (int t = 0; t < tendons; ++t) before[t] = a.flexion(t);
   a.step(h, set, C.drives, C.contacts, C.free);
-  const bool ok = guard_articulation(c, x0, q0);
+  const bool ok = guard_articulation(c, h, x0, q0);
   from_articulation(c);
   if (ok) push_free_bodies(c);  // (an undone step pushed nothing)
   return ok;
@@ -175,12 +175,14 @@ void World::Impl::set_drives(int c) {
   C.art->set_root_drive(root);
 }
 
-bool World::Impl::guard_articulation(int c, const Vec3& x0, const Quat& q0) {
+bool World::Impl::guard_articulation(int c, double h, const Vec3& x0, const Quat& q0) {
   // The bounds of overspeed(), for the whole body (xpbd's guard takes each body alone): a
-  // non-finite step is undone and stopped; a simulated bone faster than max_speed or spinning
-  // faster than max_spin slows the body's simulated motion by the one factor that brings every
-  // bone within both, so that its joints stay as they were; either is reported. An animated bone
-  // may jump (a chain weight of 0 snaps it to the clip), as with xpbd.
+  // non-finite step is undone and stopped; a step that leaves a simulated bone faster than
+  // max_speed or spinning faster than max_spin is undone too (its poses were integrated from the
+  // runaway velocities) and taken again from its start at its velocities slowed by the one
+  // factor that brings every bone within both, so that its joints stay as they were and no bone
+  // moves faster than the bounds; either is reported, and an undone step pushes nothing. An
+  // animated bone may jump (a chain weight of 0 snaps it to the clip), as with xpbd.
   Character& C = chars_[c];
   Articulation& a = *C.art;
   bool ok = true;
@@ -217,10 +219,13 @@ bool World::Impl::guard_articulation(int c, const Vec3& x0, const Quat& q0) {
       rates[t] = u[6 + t] * (C.weight[r.tendon_end[t]] == 0.0 ? 1.0 : factor);
     }
     const double f0 = C.weight[0] == 0.0 ? 1.0 : factor;
-    a.set_velocity(f0 * Vec3(u[0], u[1], u[2]), f0 * Vec3(u[3], u[4], u[5]), rates);
+    const Vec3 v0 = f0 * Vec3(u[0], u[1], u[2]), w0 = f0 * Vec3(u[3], u[4], u[5]);
+    a.set_pose(x0, q0, C.flexion_before);
+    a.set_velocity(v0, w0, rates);
+    a.integrate(h);
   }
   if (!ok || factor < 1.0) note_runaway(C.first + worst, ok ? bound : Runaway::non_finite);
-  return ok;
+  return ok && factor == 1.0;
 }
 
 void World::Impl::push_free_bodies(int c) {

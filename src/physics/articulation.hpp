@@ -197,6 +197,9 @@ class Articulation {
   // each its own. Never for articulations used at the same time on different threads. A copy
   // of either gets its own again; a move hands its set over.
   void share_work(Articulation& other) { work_.share(other.work_); }
+  // The poses from the present velocities over h, as a step ends them (semi-implicit Euler;
+  // prescribed ones exactly): for a step taken again at other velocities (the runaway guard).
+  void integrate(double h);
 
   // The joint-space inertia matrix at the current pose (dof_count()^2, row-major; a fixed
   // root's block is the identity): for tests.
@@ -258,7 +261,6 @@ class Articulation {
   // the new positions.
   void apply_rows(int rows, std::span<FreeBody> bodies);
   void keep_warm(int rows);
-  void integrate(double h);
   // M's diagonal entry k.
   double& diagonal(int k) { return m_[static_cast<std::size_t>(k) * dof_count() + k]; }
 

@@ -454,11 +454,12 @@ Status World::Impl::runaway_status() const {
   // What the guard did (xpbd body by body, the articulated solver the character as a whole).
   std::string done;
   if (b_.articulated[i]) {
-    done = runaway_bound_ == Runaway::non_finite ? "its character's step was undone and its motion stopped"
-                                                 : "its character's motion was slowed within the bounds";
+    done = runaway_bound_ == Runaway::non_finite
+               ? "its character's step was undone and its motion stopped"
+               : "its character's step was taken again with its motion slowed within the bounds";
   } else {
     done = runaway_bound_ == Runaway::non_finite ? "it was stopped at its last finite state"
-                                                 : "its speed was clamped to max_speed";
+                                                 : "its speed and its move were clamped to max_speed";
   }
   return Diagnostic{"", {}, what + " ran away at t = " + format_number(time()) + " s (" + bound +
                                 "); " + done + ". Use smaller velocities or impulses" +

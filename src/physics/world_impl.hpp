@@ -280,7 +280,7 @@ struct World::Impl {
   void substep(double h, double alpha);
   void integrate(double h, double s);
   void derive_velocities(double h);
-  void guard_runaways();  // xpbd's bodies: undone if non-finite, else clamped
+  void guard_runaways(double h);  // xpbd's bodies: undone if non-finite, else clamped
   void gyroscopic(int body, double h);  // a box's spin over a substep, free of torques
   void solve_character(int c, double h, bool springs, bool backward);
   void damp(double h);
@@ -338,8 +338,8 @@ struct World::Impl {
   bool articulation_step(int c, double h);  // false: the step was undone (it ran away)
   void set_drives(int c);  // the muscles' and the root's drives for the step
   // The runaway guard for an articulation's step, from its root pose x0, q0 and flexions before;
-  // false: the step was undone.
-  bool guard_articulation(int c, const Vec3& x0, const Quat& q0);
+  // false: the step was undone (and, if only too fast, taken again slower).
+  bool guard_articulation(int c, double h, const Vec3& x0, const Quat& q0);
   void push_free_bodies(int c);  // what the step gave the projectiles and others it touched
   void from_articulation(int c);
   void prescribe_animated(int c);  // chains of weight 0 follow the clip

@@ -243,7 +243,7 @@ void World::Impl::substep(double h, double s) {
   derive_velocities(h);
   contact_velocities(h);
   damp(h);
-  guard_runaways();
+  guard_runaways(h);
 }
 
 void World::Impl::integrate(double h, double s) {
@@ -274,10 +274,11 @@ void World::Impl::derive_velocities(double h) {
   }
 }
 
-void World::Impl::guard_runaways() {
+void World::Impl::guard_runaways(double h) {
   // Body by body, past the bounds of overspeed(): a non-finite one is stopped at its last state
-  // (reported), a faster one clamped to max_speed (reported if simulated), a faster spin clamped
-  // to max_spin without a report (docs/physics.md, "The runaway guard").
+  // (reported); a faster one clamped to max_speed and, if simulated, its substep's move to
+  // max_speed times h (reported), so that a runaway does not jump; a faster spin clamped to
+  // max_spin without a report (docs/physics.md, "The runaway guard").
   const int count = static_cast<int>(b_.x.size());
   for (int i = 0; i < count; ++i) {
     if (b_.articulated[i]) continue;
@@ -293,7 +294,12 @@ void World::Impl::guard_runaways() {
       b_.v[i] *= o.speed_factor;
       // An animated bone may jump (a switch to kinematic mode snaps it to the clip): only a
       // simulated one running away is an error.
-      if (b_.inv_mass[i] > 0.0) note_runaway(i, Runaway::speed);
+      if (b_.inv_mass[i] > 0.0) {
+        note_runaway(i, Runaway::speed);
+        const Vec3 move = b_.x[i] - b_.x_prev[i];
+        const double most = settings_.max_speed * h, length = glm::length(move);
+        if (length > most) b_.x[i] = b_.x_prev[i] + move * (most / length);
+      }
     }
     if (o.spin) b_.w[i] *= o.spin_factor;
   }

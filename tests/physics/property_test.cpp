@@ -1,15 +1,17 @@
 // A property test of the physics (issue 19): random valid worlds (a seeded generator: static
 // boxes, spheres and planes; the bundled models at random places, turns and velocities;
-// projectiles of random shape, size, mass and speed up to 1000 m/s; random hits and tone
-// changes) run for a simulated second with the solver under test, and never produce a non-finite
-// state, a bone length off by more than 0.5 %, or a state hash that differs between two runs.
+// projectiles of random shape, size, mass and speed; random hits and tone changes) run for a
+// simulated second with the solver under test, and never produce a non-finite state, a bone
+// length off by more than 0.5 %, a bone or projectile that moves farther in a step than
+// max_speed allows, or a state hash that differs between two runs.
 //
-// The ranges are conservative values inside the documented ones (docs/format.md; the readers
-// check the same): positions within 4 m of the origin (accepted: 1e6 m), projectile masses 0.01
-// to 100 kg (accepted: 1e-3 to 1e6), sizes 1 cm to 0.3 m (accepted: from 1 mm), speeds up to
-// 1000 m/s (max_speed is 1e4), hits up to 200 N s (accepted: 1e6, which truly runs away).
-#include <cmath>
+// The ranges are the documented ones (docs/format.md; the readers check the same) except for
+// places and hits: positions within 4 m of the origin (accepted: 1e6 m), projectile masses 1e-3
+// to 1e6 kg, sizes 1 mm to 0.5 m, speeds up to 5000 m/s (half max_speed, the fastest start
+// accepted), hits up to 200 N s (accepted: 1e6, which truly runs away).
+#include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -25,8 +27,14 @@
 namespace sinew {
 namespace {
 
-constexpr int kScenes = 6;  // a solver: 1.3 s in release (xpbd), about 15 s under ASan and UBSan
+constexpr int kScenes = 12;  // a solver, with kRegressions: about 2 s in release (xpbd)
+// Worlds found to fail once, by their k: 18, a centipede hit on a leg by 174 N s at step 3, which
+// truly runs away (its step was once kept after its velocities were slowed: a 600 km jump).
+constexpr int kRegressions[] = {18};
 constexpr int kSteps = 240;  // one simulated second at the default rate
+// No bone or projectile moves farther in a step than max_speed allows (the runaway guard's
+// bound; a little over it for a bone's centre, which a joint's turn carries along an arc).
+constexpr double kMostMove = 1.1;
 
 // A small deterministic generator (the standard distributions' algorithms differ by library).
 struct Rng {
@@ -69,6 +77,9 @@ const std::vector<std::shared_ptr<const Rig>>& models() {
   return rigs;
 }
 
+// Uniform in the logarithm, from lo to hi (> lo > 0): each decade as likely.
+double log_uniform(Rng& rng, double lo, double hi) { return std::exp(rng.uniform(std::log(lo), std::log(hi))); }
+
 // The world of one seed, the same each time it is built.
 void build(std::uint64_t seed, Built& b) {
   Rng rng(seed);
@@ -99,13 +110,13 @@ void build(std::uint64_t seed, Built& b) {
   for (int k = rng.below(5); k > 0; --k) {
     BodyDef d;
     d.kind = rng.below(2) == 0 ? BodyDef::Kind::sphere : BodyDef::Kind::box;
-    d.radius = rng.uniform(0.01, 0.3);
-    d.half = rng.vec(0.01, 0.3);
-    d.mass = std::exp(rng.uniform(std::log(0.01), std::log(100.0)));
+    d.radius = log_uniform(rng, 1e-3, 0.5);
+    d.half = Vec3(log_uniform(rng, 1e-3, 0.5), log_uniform(rng, 1e-3, 0.5), log_uniform(rng, 1e-3, 0.5));
+    d.mass = log_uniform(rng, 1e-3, 1e6);
     d.position = Vec3(rng.uniform(-4, 4), rng.uniform(0.3, 3.0), rng.uniform(-4, 4));
     d.rotation = rng.rotation();
-    // Most aimed at a character's root, from up to 1000 m/s.
-    const double speed = rng.below(3) == 0 ? rng.uniform(0.0, 1000.0) : rng.uniform(0.0, 30.0);
+    // Most aimed at a character's root, a third from up to 5000 m/s.
+    const double speed = rng.below(3) == 0 ? rng.uniform(0.0, 5000.0) : rng.uniform(0.0, 30.0);
     Vec3 dir = rng.direction();
     if (!b.characters.empty() && rng.below(3) != 0) {
       const Vec3 to = w.bone_center(b.characters[0], 0) - d.position;
@@ -157,16 +168,55 @@ double worst_length_error(const World& w) {
   return worst;
 }
 
+// The centres of the simulated characters' bones (a kinematic one follows its driver, and may
+// jump with it), then the projectiles' centres.
+void positions(const World& w, std::vector<Vec3>& out) {
+  out.clear();
+  for (int c = 0; c < w.character_count(); ++c) {
+    if (w.mode(c) != Mode::physics) continue;
+    for (int b = 0; b < w.skeleton(c).rig().bone_count(); ++b) out.push_back(w.bone_center(c, b));
+  }
+  for (int p = 0; p < w.projectile_count(); ++p) out.push_back(w.projectile(p).position);
+}
+
+// The farthest that a bone or a projectile moved in the step, from its centre before.
+struct Jump {
+  double distance = 0.0;
+  std::string what;
+};
+Jump farthest_move(const World& w, const std::vector<Vec3>& before) {
+  std::vector<Vec3> now;
+  positions(w, now);
+  Jump j;
+  std::size_t k = 0;
+  for (int c = 0; c < w.character_count(); ++c) {
+    if (w.mode(c) != Mode::physics) continue;
+    for (int b = 0; b < w.skeleton(c).rig().bone_count(); ++b, ++k) {
+      const double d = glm::length(now[k] - before[k]);
+      if (d > j.distance) j = {d, "bone " + std::to_string(b) + " of character " + std::to_string(c)};
+    }
+  }
+  for (int p = 0; p < w.projectile_count(); ++p, ++k) {
+    const double d = glm::length(now[k] - before[k]);
+    if (d > j.distance) j = {d, "projectile " + std::to_string(p)};
+  }
+  return j;
+}
+
 // Runs seed's world for a second; the state's hash at the end.
 std::uint64_t run(std::uint64_t seed) {
   Built b(test::physics_settings());
   build(seed, b);
   World& w = b.world;
+  std::vector<Vec3> before;
   for (int step = 0; step < kSteps; ++step) {
+    positions(w, before);
     for (const Built::Event& e : b.events) {
       if (e.step != step) continue;
       if (e.hit) {
-        EXPECT_TRUE(w.apply_impulse(e.character, e.bone, w.bone_center(e.character, e.bone), e.impulse).ok());
+        const Status s = w.apply_impulse(e.character, e.bone, w.bone_center(e.character, e.bone), e.impulse);
+        EXPECT_TRUE(s.ok()) << "seed " << seed << ", step " << step << ": "
+                            << (s.ok() ? "" : s.errors().front().message);
       } else {
         EXPECT_TRUE(w.set_tone(e.character, e.tone, e.fade).ok());
       }
@@ -176,13 +226,26 @@ std::uint64_t run(std::uint64_t seed) {
       ADD_FAILURE() << "seed " << seed << ": a non-finite state at step " << step;
       return 0;
     }
+    const double err = worst_length_error(w);
+    if (err > 0.005) {
+      ADD_FAILURE() << "seed " << seed << ": a bone's length off by " << err * 100 << " % at step " << step;
+      return 0;
+    }
+    const Jump j = farthest_move(w, before);
+    if (j.distance > kMostMove * w.settings().max_speed * w.settings().step) {
+      ADD_FAILURE() << "seed " << seed << ": " << j.what << " moved " << j.distance << " m at step " << step
+                    << " (max_speed allows " << w.settings().max_speed * w.settings().step << " m a step)";
+      return 0;
+    }
   }
-  EXPECT_LE(worst_length_error(w), 0.005) << "seed " << seed;
   return w.state_hash();
 }
 
 TEST(PhysicsProperty, RandomWorldsStayFiniteRigidAndDeterministic) {
-  for (int k = 0; k < kScenes; ++k) {
+  std::vector<int> worlds;
+  for (int k = 0; k < kScenes; ++k) worlds.push_back(k);
+  worlds.insert(worlds.end(), std::begin(kRegressions), std::end(kRegressions));
+  for (const int k : worlds) {
     const std::uint64_t seed = 0x5eed0000u + static_cast<std::uint64_t>(k);
     const std::uint64_t first = run(seed);
     EXPECT_EQ(first, run(seed)) << "seed " << seed << ": two runs differ";
