@@ -293,5 +293,6 @@ target_compile_definitions(sinew_cli_outputs_test PRIVATE SINEW_BIN="$<TARGET_FI
                                                          SINEW_FAKE_FFMPEG_DIR="${D}/fake_ffmpeg")
 add_dependencies(sinew_cli_outputs_test sinew)
 gtest_discover_tests(sinew_cli_outputs_test DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS "cli;render" TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0"
-                                RESOURCE_LOCK display)
+                     PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0"
+                                RESOURCE_LOCK display)  # one label: a list here would be split into
+                                                        # words and eat the properties after it
