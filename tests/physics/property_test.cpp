@@ -11,7 +11,6 @@
 // accepted), hits up to 200 N s (accepted: 1e6, which truly runs away).
 #include <algorithm>
 #include <cstdint>
-#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -27,7 +26,9 @@
 namespace sinew {
 namespace {
 
-constexpr int kScenes = 12;  // a solver, with kRegressions: about 2 s in release (xpbd)
+// Worlds a solver, each run twice, and kRegressions (release: 0.8 s articulated, 1.6 s xpbd,
+// which costs more a world; debug with ASan and UBSan: 15 s and 25 s, on a loaded machine).
+constexpr int kScenes = test::kSolver == Solver::articulated ? 20 : 6;
 // Worlds found to fail once, by their k: 18, a centipede hit on a leg by 174 N s at step 3, which
 // truly runs away (its step was once kept after its velocities were slowed: a 600 km jump).
 constexpr int kRegressions[] = {18};
@@ -244,12 +245,35 @@ std::uint64_t run(std::uint64_t seed) {
 TEST(PhysicsProperty, RandomWorldsStayFiniteRigidAndDeterministic) {
   std::vector<int> worlds;
   for (int k = 0; k < kScenes; ++k) worlds.push_back(k);
-  worlds.insert(worlds.end(), std::begin(kRegressions), std::end(kRegressions));
+  for (const int k : kRegressions) {
+    if (k >= kScenes) worlds.push_back(k);
+  }
   for (const int k : worlds) {
     const std::uint64_t seed = 0x5eed0000u + static_cast<std::uint64_t>(k);
     const std::uint64_t first = run(seed);
     EXPECT_EQ(first, run(seed)) << "seed " << seed << ": two runs differ";
   }
+}
+
+// A true runaway (a hit of 1e5 N s on a human's last bone: thousands of times max_speed) is
+// reported, and no bone moves farther in the step than max_speed allows.
+TEST(PhysicsProperty, ARunawayIsReportedAndMovesNoFartherThanTheBound) {
+  World w(test::physics_settings());
+  CharacterDef def;
+  def.body.translation = Vec3(0.0, 0.03, 0.0);
+  const Result<int> c = w.add_character(models()[0], def);
+  ASSERT_TRUE(c.ok());
+  const int bone = w.skeleton(c.value()).rig().bone_count() - 1;
+  std::vector<Vec3> before;
+  positions(w, before);
+  ASSERT_TRUE(w.apply_impulse(c.value(), bone, w.bone_center(c.value(), bone), Vec3(1e5, 0.0, 0.0)).ok());
+  const Status s = w.step();
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.errors().front().message.find("ran away"), std::string::npos) << s.errors().front().message;
+  EXPECT_EQ(w.last_runaway().character, c.value());
+  EXPECT_TRUE(finite_state(w));
+  const Jump j = farthest_move(w, before);
+  EXPECT_LE(j.distance, kMostMove * w.settings().max_speed * w.settings().step) << j.what;
 }
 
 }  // namespace
