@@ -8,7 +8,8 @@
 // The ranges are the documented ones (docs/format.md; the readers check the same) except for
 // places and hits: positions within 4 m of the origin (accepted: 1e6 m), projectile masses 1e-3
 // to 1e6 kg, sizes 1 mm to 0.5 m, speeds up to 5000 m/s (half max_speed, the fastest start
-// accepted), hits up to 200 N s (accepted: 1e6, which truly runs away).
+// accepted), hits up to 200 N s (accepted: 1e6; 200 N s on a centipede's leg already truly
+// runs away, which the guard must report and keep within the bounds).
 #include <algorithm>
 #include <cstdint>
 #include <random>
