@@ -95,6 +95,7 @@ void World::Impl::wake_approached(int c, double dt) {
   // how far its clip moves it this step. Only what comes within its bones' box is tested bone
   // by bone (the bones times what is near, not times everything).
   Character& C = chars_[c];
+  if (!C.asleep) return;  // only a sleeper is woken: an awake character costs nothing here
   const double margin = settings_.contact_margin;
   Vec3 lo(1e300), hi(-1e300);
   for (int bone = 0; bone < C.art->bone_count(); ++bone) {

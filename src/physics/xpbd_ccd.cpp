@@ -99,8 +99,7 @@ void World::Impl::find_swept() {
     if (fast_[i]) pairs.emplace_back(i, -1 - static_cast<int>(boxes_.size() + spheres_.size()));  // planes
   }
   // In a fixed order (by the body, then its other: the planes, the spheres and boxes from the
-  // last, then the bodies), whatever
-  // the sweep's.
+  // last, then the bodies), whatever order the sweep and prune found them in.
   std::sort(pairs.begin(), pairs.end());
   for (const auto& [i, j] : pairs) {
     if (j >= 0 && !fast_[i]) {
@@ -141,7 +140,8 @@ void World::Impl::sweep_pair(int i, int j) {
     }
     return;
   }
-  if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0) return;
+  // Neither moves: nothing to solve, unless one sleeps (its mass set aside), which a touch wakes.
+  if (b_.inv_mass[i] == 0.0 && b_.inv_mass[j] == 0.0 && sleeping(i) == sleeping(j)) return;
   if (owner_[i] >= 0 && owner_[i] == owner_[j] &&
       (!settings_.self_collision || never_collide(chars_[owner_[i]], bone_[i], bone_[j]))) {
     return;

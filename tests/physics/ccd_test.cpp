@@ -104,7 +104,7 @@ TEST(PhysicsCcd, AFastSmallBallDoesNotPassAThinWall) {
     for (int k = 0; k < 60; ++k) ASSERT_TRUE(w.step().ok());
     const auto p = w.projectile(0);
     EXPECT_GT(p.position.x, 0.005 + 0.01 - 1e-3) << speed << " m/s";
-    EXPECT_LT(p.velocity.x, 1e-6) << speed << " m/s";  // stopped, not bounced back
+    EXPECT_NEAR(p.velocity.x, 0.0, 0.01) << speed << " m/s";  // stopped: neither through nor bounced back
     EXPECT_TRUE(finite_world(w));
   }
 }
@@ -136,6 +136,26 @@ TEST(PhysicsCcd, AFastBallPassingByIsNotStopped) {
   for (int k = 0; k < 4; ++k) ASSERT_TRUE(w.step().ok());
   EXPECT_NEAR(w.projectile(0).velocity.x, -1000.0, 1e-9);
   EXPECT_EQ(glm::length(w.bone_velocity(c, 0)), 0.0);
+}
+
+// A kinematic stick swept at 60 m/s through a ball asleep on the ground wakes it and knocks it
+// on: the swept contact wakes a sleeper as a discrete one does (a sleeper's mass is set aside,
+// which once made the pair look like two bodies that never move).
+TEST(PhysicsCcd, AFastKinematicBoneWakesTheSleeperItSweepsThrough) {
+  World w(test::physics_settings());
+  ASSERT_TRUE(w.add_body(ball(0.1, 1.0, Vec3(0.0, 0.1, 0.0), Vec3(0.0))).ok());
+  for (int k = 0; k < 480 && !w.projectile(0).asleep; ++k) ASSERT_TRUE(w.step().ok());
+  ASSERT_TRUE(w.projectile(0).asleep);
+  CharacterDef def;
+  def.mode = Mode::kinematic;
+  def.body.translation = Vec3(-3.0, 0.0, 0.0);
+  def.velocity = Vec3(60.0, 0.0, 0.0);  // 0.25 m a step: past its 3 cm thickness in a substep
+  ASSERT_TRUE(w.add_character(rig_from(kStickXml), def).ok());
+  for (int k = 0; k < 24; ++k) ASSERT_TRUE(w.step().ok());  // it passes x = 0 at step 12
+  const auto p = w.projectile(0);
+  EXPECT_FALSE(p.asleep);
+  EXPECT_GT(p.velocity.x, 1.0);
+  EXPECT_TRUE(finite_world(w));
 }
 
 }  // namespace
