@@ -604,7 +604,7 @@ Result<std::unique_ptr<Scene>> parse_scene(std::string_view text, const std::str
       p.normal = e.vec("normal", p.normal, true, true);
       p.offset = e.number("offset", 0.0, kReach);
       p.friction = e.number("friction", p.friction, limits::kFriction);
-      p.normal = glm::normalize(p.normal);
+      p.normal = safe_normalize(p.normal).value_or(Vec3(0, 1, 0));  // glm's over- and underflows
       e.no_children();
       if (!e.broken()) b.scene->world.add_plane(p);
     } else if (tag == "box") {

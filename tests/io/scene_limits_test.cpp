@@ -146,7 +146,18 @@ TEST(SceneRanges, ACharacterThatReachesPastTheWorldIsAnError) {
   EXPECT_TRUE(w.add_character(rig.value(), def));
 }
 
-// The library's entry points refuse what the readers refuse.
+// A plane's normal is any nonzero finite vector, made unit however large or small its components
+// (normalised naively, 1e308 overflows and 4.9e-324 underflows to a plane that does nothing).
+TEST(SceneRanges, APlaneNormalOfAnyScaleIsMadeUnit) {
+  for (const char* normal : {"1e308 1e308 0", "4.9e-324 0 0", "0 3 4"}) {
+    Result<std::unique_ptr<Scene>> r = read(scene_with(std::string("<plane normal=\"") + normal + "\" offset=\"0\"/>"));
+    ASSERT_TRUE(r) << normal << ":\n" << all(r.errors());
+    ASSERT_EQ(r.value()->world.planes().size(), 1u);
+    const Vec3 n = r.value()->world.planes()[0].normal;
+    EXPECT_NEAR(glm::length(n), 1.0, 1e-12) << normal;
+  }
+}
+
 // The fastest accepted start is no runaway: a ball at half max_speed falling under the strongest
 // accepted gravity (1000 m/s^2) stays under max_speed, unreported, over a second of steps.
 TEST(ApiRanges, TheFastestAcceptedStartIsNoRunaway) {
@@ -166,6 +177,7 @@ TEST(ApiRanges, TheFastestAcceptedStartIsNoRunaway) {
   EXPECT_LT(speed, set.max_speed);
 }
 
+// The library's entry points refuse what the readers refuse.
 TEST(ApiRanges, WorldAndSkeletonRefuseOutOfRangeValues) {
   World w;
   BodyDef ball;
