@@ -43,8 +43,8 @@ struct SweptHit {
   double gap = 0.0;  // m, between the surfaces at t (at most the tolerance; < 0 overlapping)
 };
 
-// The gap between the surfaces of a and b at t (a lower bound for two boxes: b taken as its
-// bounding sphere), with the normal and the core points of SweptHit.
+// The gap between the surfaces of a and b at t (a lower bound for two boxes: the largest
+// separation over the 15 separating axes), with the normal and the core points of SweptHit.
 SweptHit swept_gap(const SweptShape& a, const SweptShape& b, double t);
 
 // m: a bound on how far any point of a moves relative to any of b over the interval (the
