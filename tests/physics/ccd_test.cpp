@@ -15,6 +15,7 @@ namespace {
 
 using test::load_or_fail;
 using test::models_dir;
+using test::ball;
 using test::rig_from;
 
 const char* kStickXml = R"(<skeleton name="stick" version="1">
@@ -26,30 +27,6 @@ PhysicsSettings free_space() {
   s.ground = false;
   s.gravity = Vec3(0.0);
   return s;
-}
-
-bool finite_world(const World& w) {
-  for (int c = 0; c < w.character_count(); ++c) {
-    for (const BoneSegment& b : w.bones(c)) {
-      if (!std::isfinite(b.start.x + b.start.y + b.start.z + b.end.x + b.end.y + b.end.z)) return false;
-    }
-  }
-  for (int p = 0; p < w.projectile_count(); ++p) {
-    const auto v = w.projectile(p);
-    if (!std::isfinite(v.position.x + v.position.y + v.position.z + v.velocity.x + v.velocity.y + v.velocity.z)) {
-      return false;
-    }
-  }
-  return true;
-}
-
-BodyDef ball(double radius, double mass, const Vec3& at, const Vec3& velocity) {
-  BodyDef b;
-  b.radius = radius;
-  b.mass = mass;
-  b.position = at;
-  b.velocity = velocity;
-  return b;
 }
 
 // A 0.4 kg ball at 1000 m/s into a standing human's forearm, in free space (no gravity or ground
@@ -76,7 +53,7 @@ TEST(PhysicsCcd, ABulletIntoAHumanKeepsTheMomentumAndStaysFinite) {
     const Status t = w.step();
     EXPECT_TRUE(t.ok()) << t.errors()[0].message;
   }
-  EXPECT_TRUE(finite_world(w));
+  EXPECT_TRUE(test::all_finite(w));
 }
 
 // On the ground, standing, for a second: finite, no runaway, and the body was pushed.
@@ -90,7 +67,7 @@ TEST(PhysicsCcd, ABulletIntoAStandingHumanPushesItAndNothingRunsAway) {
     const Status t = w.step();
     ASSERT_TRUE(t.ok()) << t.errors()[0].message;
   }
-  EXPECT_TRUE(finite_world(w));
+  EXPECT_TRUE(test::all_finite(w));
   EXPECT_LT(w.bones(c)[0].start.x, -0.05);  // the hit pushed it toward -x
 }
 
@@ -105,7 +82,7 @@ TEST(PhysicsCcd, AFastSmallBallDoesNotPassAThinWall) {
     const auto p = w.projectile(0);
     EXPECT_GT(p.position.x, 0.005 + 0.01 - 1e-3) << speed << " m/s";
     EXPECT_NEAR(p.velocity.x, 0.0, 0.01) << speed << " m/s";  // stopped: neither through nor bounced back
-    EXPECT_TRUE(finite_world(w));
+    EXPECT_TRUE(test::all_finite(w));
   }
 }
 
@@ -123,7 +100,7 @@ TEST(PhysicsCcd, AFastSmallBallDoesNotPassALimbAndPushesIt) {
     EXPECT_GT(p.position.x - stick.x, 0.03 + 0.01 - 2e-3) << speed << " m/s";
     EXPECT_LT(w.bone_velocity(c, 0).x, -0.01 * speed * 0.01 / w.bone_mass(c, 0)) << speed << " m/s";
     EXPECT_LT(glm::length(test::momentum(w) - before), 0.01 * glm::length(before)) << speed << " m/s";
-    EXPECT_TRUE(finite_world(w));
+    EXPECT_TRUE(test::all_finite(w));
   }
 }
 
@@ -155,7 +132,7 @@ TEST(PhysicsCcd, AFastKinematicBoneWakesTheSleeperItSweepsThrough) {
   const auto p = w.projectile(0);
   EXPECT_FALSE(p.asleep);
   EXPECT_GT(p.velocity.x, 1.0);
-  EXPECT_TRUE(finite_world(w));
+  EXPECT_TRUE(test::all_finite(w));
 }
 
 }  // namespace

@@ -139,22 +139,6 @@ void build(std::uint64_t seed, Built& b) {
   }
 }
 
-bool finite_state(const World& w) {
-  for (int c = 0; c < w.character_count(); ++c) {
-    for (const BoneSegment& s : w.bones(c)) {
-      if (!std::isfinite(glm::dot(s.start, s.start) + glm::dot(s.end, s.end))) return false;
-    }
-  }
-  for (int p = 0; p < w.projectile_count(); ++p) {
-    const auto v = w.projectile(p);
-    if (!std::isfinite(glm::dot(v.position, v.position) + glm::dot(v.velocity, v.velocity) +
-                       glm::dot(v.angular_velocity, v.angular_velocity))) {
-      return false;
-    }
-  }
-  return true;
-}
-
 // Worst relative error of a bone's length against its rest length (at the character's scale).
 double worst_length_error(const World& w) {
   double worst = 0.0;
@@ -224,7 +208,7 @@ std::uint64_t run(std::uint64_t seed) {
       }
     }
     (void)w.step();  // (a runaway's report is allowed; its state must stay finite)
-    if (!finite_state(w)) {
+    if (!test::all_finite(w)) {
       ADD_FAILURE() << "seed " << seed << ": a non-finite state at step " << step;
       return 0;
     }
@@ -272,7 +256,7 @@ TEST(PhysicsProperty, ARunawayIsReportedAndMovesNoFartherThanTheBound) {
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.errors().front().message.find("ran away"), std::string::npos) << s.errors().front().message;
   EXPECT_EQ(w.last_runaway().character, c.value());
-  EXPECT_TRUE(finite_state(w));
+  EXPECT_TRUE(test::all_finite(w));
   const Jump j = farthest_move(w, before);
   EXPECT_LE(j.distance, kMostMove * w.settings().max_speed * w.settings().step) << j.what;
 }

@@ -3,6 +3,7 @@
 // so that both solvers meet the same physical checks. And the tests' view of a world's state.
 #pragma once
 
+#include <cmath>
 #include <optional>
 
 #include <glm/geometric.hpp>
@@ -61,6 +62,31 @@ struct WorldAccess {
     return m.steps_ > 0 ? m.group_passes_[m.group_of_[m.chars_.at(c).first]] : 0;
   }
 };
+
+// A sphere projectile of radius (m) and mass (kg) at a position, moving at a velocity.
+inline BodyDef ball(double radius, double mass, const Vec3& position, const Vec3& velocity) {
+  BodyDef d;
+  d.radius = radius;
+  d.mass = mass;
+  d.position = position;
+  d.velocity = velocity;
+  return d;
+}
+
+// Every bone's ends and every projectile's position, velocity and spin are finite.
+inline bool all_finite(const World& w) {
+  const auto finite = [](const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  for (int c = 0; c < w.character_count(); ++c) {
+    for (const BoneSegment& b : w.bones(c)) {
+      if (!finite(b.start) || !finite(b.end)) return false;
+    }
+  }
+  for (int p = 0; p < w.projectile_count(); ++p) {
+    const World::ProjectileView v = w.projectile(p);
+    if (!finite(v.position) || !finite(v.velocity) || !finite(v.angular_velocity)) return false;
+  }
+  return true;
+}
 
 inline Vec3 momentum(const World& w) { return WorldAccess::momentum(w); }
 inline double kinetic_energy(const World& w) { return WorldAccess::kinetic_energy(w); }

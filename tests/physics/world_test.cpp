@@ -756,15 +756,6 @@ PhysicsSettings awake() {
   return s;
 }
 
-BodyDef thrown_ball(double radius, double mass, const Vec3& position, const Vec3& velocity) {
-  BodyDef d;
-  d.radius = radius;
-  d.mass = mass;
-  d.position = position;
-  d.velocity = velocity;
-  return d;
-}
-
 // Angular momentum (kg m^2/s) of every projectile about the origin.
 Vec3 angular_momentum(const World& w) {
   Vec3 l(0.0);
@@ -839,7 +830,7 @@ TEST(PhysicsSpin, AFastThinPlankKeepsItsEnergyAndAngularMomentum) {
 // undo each other exactly.
 TEST(PhysicsSpin, AFreeBallKeepsItsSpin) {
   World w(free_space());
-  BodyDef ball = thrown_ball(0.1, 1.0, Vec3(0.0), Vec3(0.0));
+  BodyDef ball = test::ball(0.1, 1.0, Vec3(0.0), Vec3(0.0));
   ball.angular_velocity = Vec3(0, 7, 0);
   ASSERT_TRUE(w.add_body(ball).ok());
   for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());
@@ -1051,7 +1042,7 @@ TEST(PhysicsBoxes, ARestingStackFallsAsleepOnASlopeAndABallWakesIt) {
   EXPECT_EQ(w.projectile(1).position, high);
   EXPECT_LT(glm::length(low - ramp * Vec3(0, 0.6, 0)), 0.02);  // near where they were put
   // A ball thrown at the upper crate wakes the island, both crates (they slept together).
-  ASSERT_TRUE(w.add_body(thrown_ball(0.05, 2.0, high + Vec3(-1.0, 0.05, 0), Vec3(10, 0, 0))).ok());
+  ASSERT_TRUE(w.add_body(test::ball(0.05, 2.0, high + Vec3(-1.0, 0.05, 0), Vec3(10, 0, 0))).ok());
   for (int k = 0; k < 48; ++k) ASSERT_TRUE(w.step().ok());
   EXPECT_FALSE(w.projectile(1).asleep);
   EXPECT_FALSE(w.projectile(0).asleep);
@@ -1141,7 +1132,7 @@ TEST(PhysicsWorld, ABallHittingASleepingBodyWakesItAndPushesIt) {
   const int c = limp_human_asleep(w);
   ASSERT_TRUE(w.asleep(c));  // crumpled and still
   const Vec3 chest = w.bone_center(c, 2);
-  ASSERT_TRUE(w.add_body(thrown_ball(0.1, 5.0, chest + Vec3(-1.0, 0.15, 0), Vec3(8, 0, 0))).ok());
+  ASSERT_TRUE(w.add_body(test::ball(0.1, 5.0, chest + Vec3(-1.0, 0.15, 0), Vec3(8, 0, 0))).ok());
   double fastest = 0.0;
   for (int k = 0; k < 60; ++k) {
     ASSERT_TRUE(w.step().ok());
@@ -1418,7 +1409,7 @@ TEST(PhysicsPasses, EachCharacterTakesItsOwnPasses) {
 
   // A ball at 5 m/s toward b's chest: b is slow until the step the ball reaches it.
   const Vec3 chest = w.bone_center(b, 2);
-  ASSERT_TRUE(w.add_body(thrown_ball(0.05, 0.5, chest + Vec3(0, 0, -1.0), Vec3(0, 0, 5))).ok());
+  ASSERT_TRUE(w.add_body(test::ball(0.05, 0.5, chest + Vec3(0, 0, -1.0), Vec3(0, 0, 5))).ok());
   int before = 0;
   for (int k = 0; k < 120 && w.projectile(0).velocity.z > 4.5; ++k) {
     ASSERT_TRUE(w.step().ok());
