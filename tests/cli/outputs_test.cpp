@@ -89,6 +89,15 @@ void expect_old_output_only(const TempDir& dir, const std::string& name) {
   EXPECT_EQ(slurp(dir.path / name), "the old video");
 }
 
+// A render to dir/name through the stand-in in mode fails (exit 1), its message holding text,
+// and leaves the old file alone.
+void expect_refused(const std::string& mode, const TempDir& dir, const std::string& name, const std::string& text) {
+  const Outcome r = render_with_fake(mode, dir, name);
+  EXPECT_EQ(r.status, 1) << mode;
+  EXPECT_TRUE(has(r.err, text)) << r.err;
+  expect_old_output_only(dir, name);
+}
+
 TEST(Video, AnEncoderErrorWithExitStatusZeroFailsTheRender) {
   // ffmpeg on a full disk: "Error writing trailer ... No space left on device", exit status 0.
   TempDir dir(unique("sinew_video_trailer"));
@@ -103,33 +112,18 @@ TEST(Video, AnEncoderErrorWithExitStatusZeroFailsTheRender) {
 
 TEST(Video, ATruncatedFileIsRefusedEvenWhenTheEncoderSaysNothing) {
   TempDir dir(unique("sinew_video_silent"));
-  const Outcome mp4 = render_with_fake("silent", dir, "v.mp4");
-  EXPECT_EQ(mp4.status, 1);
-  EXPECT_TRUE(has(mp4.err, "': the video ffmpeg wrote is incomplete: its 'mdat' box is cut off")) << mp4.err;
-  expect_old_output_only(dir, "v.mp4");
+  expect_refused("silent", dir, "v.mp4", "': the video ffmpeg wrote is incomplete: its 'mdat' box is cut off");
   TempDir gifs(unique("sinew_video_silent_gif"));
-  const Outcome gif = render_with_fake("silent", gifs, "v.gif");
-  EXPECT_EQ(gif.status, 1);
-  EXPECT_TRUE(has(gif.err, "incomplete: it does not end with the GIF trailer")) << gif.err;
-  expect_old_output_only(gifs, "v.gif");
+  expect_refused("silent", gifs, "v.gif", "incomplete: it does not end with the GIF trailer");
 }
 
 TEST(Video, NoFileAFailedExitOrMissingFramesFailTheRender) {
   TempDir dir(unique("sinew_video_modes"));
-  const Outcome none = render_with_fake("nofile", dir, "v.mp4");
-  EXPECT_EQ(none.status, 1);
-  EXPECT_TRUE(has(none.err, "': ffmpeg wrote no file")) << none.err;
-  expect_old_output_only(dir, "v.mp4");
-  const Outcome failed = render_with_fake("fail", dir, "v.mp4");
-  EXPECT_EQ(failed.status, 1);
-  EXPECT_TRUE(has(failed.err, "': ffmpeg failed (exit status 1): Conversion failed!")) << failed.err;
-  expect_old_output_only(dir, "v.mp4");
+  expect_refused("nofile", dir, "v.mp4", "': ffmpeg wrote no file");
+  expect_refused("fail", dir, "v.mp4", "': ffmpeg failed (exit status 1): Conversion failed!");
   if (!have_ffmpeg()) GTEST_SKIP() << "no ffmpeg: the frame count is not checked here";
   // A whole, valid video of 2 frames where 31 were sent: only the count tells.
-  const Outcome short_video = render_with_fake("short", dir, "v.mp4");
-  EXPECT_EQ(short_video.status, 1);
-  EXPECT_TRUE(has(short_video.err, "': the video ffmpeg wrote holds 2 frames of the 31 sent")) << short_video.err;
-  expect_old_output_only(dir, "v.mp4");
+  expect_refused("short", dir, "v.mp4", "': the video ffmpeg wrote holds 2 frames of the 31 sent");
 }
 
 TEST(Video, AWholeVideoReplacesTheOldOne) {
