@@ -2,6 +2,7 @@
 add_library(sinew_core
   math.cpp
   diagnostics.cpp
+  joints.cpp
   rig.cpp
   solver.cpp
   clip.cpp

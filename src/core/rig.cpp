@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "sinew/core/limits.hpp"
+#include "joints.hpp"
 
 namespace sinew {
 namespace {
@@ -43,6 +44,10 @@ double angle_between(const Vec3& a, const Vec3& b) {
   return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
+const char* kind_name(DofKind k) {
+  return k == DofKind::bend ? "bend" : k == DofKind::swing ? "swing" : "twist";
+}
+
 std::string line_of(SourceLoc loc) {
   return loc.line > 0 ? " (line " + std::to_string(loc.line) + ")" : "";
 }
@@ -56,9 +61,11 @@ class Compiler {
     rig_.name = d_.name.value;
     bones();
     tendons();
+    assemble_joints(rig_, tendon_desc_, d_.source, errors_);
     muscles();
     if (!errors_.empty()) return errors_;
     straighten();
+    settle_turn_axes(rig_);
     group_muscles_by_tendon();
     muscle_sides();
     return std::shared_ptr<const Rig>(std::make_shared<Rig>(std::move(rig_)));
@@ -223,7 +230,6 @@ class Compiler {
 
   void tendons() {
     std::unordered_map<std::string, SourceLoc> seen;
-    std::map<std::pair<int, int>, const TendonDesc*> pairs;
     for (const TendonDesc& t : d_.tendons) {
       if (t.id.value.empty()) {
         if (!t.broken) error(t.id.loc, "a tendon needs a non-empty id");
@@ -250,24 +256,25 @@ class Compiler {
                              "; a tendon's end bone must be a child of its start bone");
         good = false;
       }
-      if (good) {
-        if (auto [it, fresh] = pairs.emplace(std::pair{s, e}, &t); !fresh) {
-          error(t.loc, "bones '" + t.start.value + "' and '" + t.end.value +
-                           "' are already joined by tendon '" + it->second->id.value + "'" +
-                           line_of(it->second->loc) + "; a bone pair takes at most one tendon");
-          good = false;
-        }
-      }
       good &= check_range(t.origin, 0.0, 1.0, true, false, name + " origin") &&
               attachment_clear_of_joint(t.origin, 1.0 - t.origin.value, name + " origin");
       good &= check_range(t.insertion, 0.0, 1.0, false, true, name + " insertion") &&
               attachment_clear_of_joint(t.insertion, t.insertion.value, name + " insertion");
-      good &= check_range(t.min_angle, 0.0, 180.0, true, true, name + " min_angle");
-      good &= check_range(t.max_angle, 0.0, 180.0, true, true, name + " max_angle");
+      const bool bend = t.kind.value == DofKind::bend;
+      const double lo = bend ? 0.0 : -180.0;  // a joint angle, or a turn from rest either way
+      good &= check_range(t.min_angle, lo, 180.0, true, true, name + " min_angle");
+      good &= check_range(t.max_angle, lo, 180.0, true, true, name + " max_angle");
       if (good && !(t.min_angle.value < t.max_angle.value)) {
         error(t.min_angle.loc, name + " min_angle (" + num_str(t.min_angle.value) +
                                    ") must be less than max_angle (" +
                                    num_str(t.max_angle.value) + ")");
+        good = false;
+      }
+      if (good && !bend && !(t.min_angle.value <= 0.0 && t.max_angle.value >= 0.0)) {
+        error(t.min_angle.value > 0.0 ? t.min_angle.loc : t.max_angle.loc,
+              name + " limits [" + num_str(t.min_angle.value) + ", " + num_str(t.max_angle.value) +
+                  "] leave out its rest pose: a " + kind_name(t.kind.value) +
+                  "'s angles are turns from rest, so min_angle <= 0 <= max_angle");
         good = false;
       }
       std::optional<Vec3> given;
@@ -275,8 +282,77 @@ class Compiler {
         error(t.axis.loc, name + " axis must be a nonzero vector of three finite numbers");
         good = false;
       }
-      if (good && bone_good_[s] && bone_good_[e]) add_tendon(t, s, e, given);
+      if (t.kind.value == DofKind::twist && t.axis.value) {
+        error(t.axis.loc, name + " is a twist, which turns about its end bone '" + t.end.value +
+                              "' itself: remove axis");
+        good = false;
+      }
+      if (t.kind.value == DofKind::swing && !t.axis.value) {
+        error(t.loc, name + " is a swing, which needs the axis it turns about: add axis=\"x y z\" "
+                         "across bone '" + t.end.value + "'");
+        good = false;
+      }
+      if (t.cone.value && !(*t.cone.value > 0.0 && *t.cone.value <= 180.0)) {
+        error(t.cone.loc, name + " cone is " + num_str(*t.cone.value) +
+                              "; it must lie in (0, 180] degrees");
+        good = false;
+      } else if (t.cone.value && t.kind.value == DofKind::twist) {
+        error(t.cone.loc, name + " is a twist; a cone holds a joint's two bends: put cone on "
+                              "one of them");
+        good = false;
+      }
+      if (!(good && bone_good_[s] && bone_good_[e])) continue;
+      if (bend) {
+        add_tendon(t, s, e, given);
+      } else {
+        add_turn(t, s, e, given);
+      }
     }
+  }
+
+  // A swing or a twist: linear in angle, rest 0 (docs/format.md, "Joints").
+  void add_turn(const TendonDesc& t, int s, int e, const std::optional<Vec3>& given) {
+    const Vec3 vn = glm::normalize(rig_.bone_rest_end[e] - rig_.bone_rest_start[e]);
+    Vec3 axis = vn;  // a twist's, until straighten() settles the end bone
+    if (t.kind.value == DofKind::swing) {
+      const double along = glm::dot(*given, vn);
+      if (std::abs(along) > 1.0 - kStraightTolerance) {
+        error(t.axis.loc, "tendon '" + t.id.value + "' axis (" + vec_str(*t.axis.value) +
+                              ") runs along bone '" + t.end.value +
+                              "'; a turn about a bone's own axis is a twist: use kind=\"twist\" "
+                              "without axis");
+        return;
+      }
+      axis = *given;
+    }
+    const double a = (1.0 - t.origin.value) * rig_.bone_length[s];
+    const double b = t.insertion.value * rig_.bone_length[e];
+    const double lo = t.min_angle.value * kDegToRad, hi = t.max_angle.value * kDegToRad;
+    push_tendon(t, s, e, axis, a, b, 0.0, lo, hi, 0.0, hi, lo);
+  }
+
+  void push_tendon(const TendonDesc& t, int s, int e, const Vec3& axis, double a, double b,
+                   double rest, double lo, double hi, double rest_length, double min_length,
+                   double max_length) {
+    const int index = rig_.tendon_count();
+    rig_.tendon_index.add(t.id.value, index);
+    tendon_ok_[t.id.value] = true;
+    tendon_desc_.push_back(&t);
+    rig_.tendon_id.push_back(t.id.value);
+    rig_.tendon_start.push_back(s);
+    rig_.tendon_end.push_back(e);
+    rig_.tendon_kind.push_back(t.kind.value);
+    rig_.tendon_axis.push_back(axis);
+    rig_.tendon_a.push_back(a);
+    rig_.tendon_b.push_back(b);
+    rig_.tendon_origin.push_back(t.origin.value);
+    rig_.tendon_insertion.push_back(t.insertion.value);
+    rig_.tendon_rest_angle.push_back(rest);
+    rig_.tendon_min_angle.push_back(lo);
+    rig_.tendon_max_angle.push_back(hi);
+    rig_.tendon_rest_length.push_back(rest_length);
+    rig_.tendon_min_length.push_back(min_length);
+    rig_.tendon_max_length.push_back(max_length);
   }
 
   void add_tendon(const TendonDesc& t, int s, int e, const std::optional<Vec3>& given) {
@@ -346,24 +422,8 @@ class Compiler {
     const double clamped_rest = std::clamp(rest, lo, hi);
     const double a = (1.0 - t.origin.value) * rig_.bone_length[s];
     const double b = t.insertion.value * rig_.bone_length[e];
-    const int index = rig_.tendon_count();
-    rig_.tendon_index.add(t.id.value, index);
-    tendon_ok_[t.id.value] = true;
-    rig_.bone_tendon[e] = index;
-    rig_.tendon_id.push_back(t.id.value);
-    rig_.tendon_start.push_back(s);
-    rig_.tendon_end.push_back(e);
-    rig_.tendon_axis.push_back(axis);
-    rig_.tendon_a.push_back(a);
-    rig_.tendon_b.push_back(b);
-    rig_.tendon_origin.push_back(t.origin.value);
-    rig_.tendon_insertion.push_back(t.insertion.value);
-    rig_.tendon_rest_angle.push_back(clamped_rest);
-    rig_.tendon_min_angle.push_back(lo);
-    rig_.tendon_max_angle.push_back(hi);
-    rig_.tendon_rest_length.push_back(side_by_angle(a, b, clamped_rest));
-    rig_.tendon_min_length.push_back(side_by_angle(a, b, lo));
-    rig_.tendon_max_length.push_back(side_by_angle(a, b, hi));
+    push_tendon(t, s, e, axis, a, b, clamped_rest, lo, hi, side_by_angle(a, b, clamped_rest),
+                side_by_angle(a, b, lo), side_by_angle(a, b, hi));
   }
 
   bool check_perpendicular(const TendonDesc& t, const Vec3& axis, const Vec3& dir,
@@ -514,6 +574,7 @@ class Compiler {
   std::vector<bool> bone_good_;                             // (bones) geometry known and valid
   std::vector<Quat> straighten_;                            // (bones) turn onto a straight joint
   std::unordered_map<std::string, bool> tendon_ok_;         // declared tendon ids -> compiled
+  std::vector<const TendonDesc*> tendon_desc_;              // (tendons) what each was read from
 };
 
 }  // namespace

@@ -46,6 +46,10 @@ void solve_tendons(const Rig& rig, State& state) {
       net += rig.muscle_sign[m] * state.activation[m];
     }
     state.target[t] = tendon_target(rig, t, net);
+    if (rig.tendon_kind[t] != DofKind::bend) {  // a swing's or twist's target is its flexion
+      state.flexion[t] = state.target[t];
+      continue;
+    }
     // Relaxed (or balanced) muscles hold the rest angle exactly, not its round trip through
     // the law of cosines.
     const double wanted =
@@ -57,14 +61,28 @@ void solve_tendons(const Rig& rig, State& state) {
     // lands on flexion = rest - wanted whatever the earlier path: set it in closed form.
     state.flexion[t] = rig.tendon_rest_angle[t] - wanted;
   }
+  for (std::size_t c = 0; c < rig.cone_bone.size(); ++c) {
+    const int first = rig.bone_dof_start[rig.cone_bone[c]];
+    double& f1 = state.flexion[rig.bone_dofs[first]];
+    double& f2 = state.flexion[rig.bone_dofs[first + 1]];
+    const double swing = std::hypot(f1, f2), cone = rig.cone_angle[c];
+    if (swing > cone) {  // onto the cone's edge, toward the rest pose
+      const double k = cone / swing;
+      f1 *= k;
+      f2 *= k;
+    }
+  }
 }
 
 void update_bones(const Rig& rig, State& state) {
   for (int b = 0; b < rig.bone_count(); ++b) {
     const int p = rig.bone_parent[b];
-    const int t = rig.bone_tendon[b];
     Quat q = p < 0 ? Quat(1, 0, 0, 0) : state.rotation[p];
-    if (t >= 0) q = glm::normalize(q * axis_angle(rig.tendon_axis[t], state.flexion[t]));
+    const int first = rig.bone_dof_start[b];
+    for (int k = first; k < first + rig.bone_dof_count[b]; ++k) {
+      const int t = rig.bone_dofs[k];
+      q = glm::normalize(q * axis_angle(rig.tendon_axis[t], state.flexion[t]));
+    }
     state.rotation[b] = q;
     const Vec3 start = p < 0 ? rig.bone_rest_start[b] : state.end[p];
     state.start[b] = start;

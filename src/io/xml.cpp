@@ -327,13 +327,20 @@ SkeletonDesc read_skeleton_body(Document& doc, pugi::xml_node root, const std::s
       e.no_children();
       desc.bones.push_back(std::move(b));
     } else if (tag == "tendon") {
-      Element e(doc, n, {"id", "start", "end", "axis", "min_angle", "max_angle", "origin", "insertion"});
+      Element e(doc, n, {"id", "start", "end", "kind", "axis", "min_angle", "max_angle", "cone",
+                         "origin", "insertion"});
       TendonDesc t;
       t.loc = e.loc();
       t.id = e.id("id", true);
       t.start = e.id("start", true);
       t.end = e.id("end", true);
+      e.choice(t.kind, "kind", {{"bend", DofKind::bend}, {"swing", DofKind::swing}, {"twist", DofKind::twist}});
+      if (t.kind.value != DofKind::bend) {  // a turn from rest, either way
+        t.min_angle.value = -90.0;
+        t.max_angle.value = 90.0;
+      }
       e.vector(t.axis, "axis", false);
+      e.optional_number(t.cone, "cone");
       e.number(t.min_angle, "min_angle");
       e.number(t.max_angle, "max_angle");
       e.number(t.origin, "origin");

@@ -56,9 +56,12 @@ std::string write_skeleton_xml(const SkeletonDesc& d) {
     set(n, "id", t.id.value);
     set(n, "start", t.start.value);
     set(n, "end", t.end.value);
+    if (t.kind.value == DofKind::swing) set(n, "kind", "swing");
+    if (t.kind.value == DofKind::twist) set(n, "kind", "twist");
     if (t.axis.value) set(n, "axis", vec(*t.axis.value));
     set(n, "min_angle", number(t.min_angle.value));
     set(n, "max_angle", number(t.max_angle.value));
+    if (t.cone.value) set(n, "cone", number(*t.cone.value));
     set(n, "origin", number(t.origin.value));
     set(n, "insertion", number(t.insertion.value));
   }

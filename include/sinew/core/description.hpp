@@ -23,6 +23,10 @@ struct Attr {
 
 enum class MuscleAction { flex, extend };
 enum class Interpolation { linear, step, smooth };
+// A tendon's degree of freedom (docs/format.md, "Joints"): the paper's bend (the law of cosines
+// between the bones), a swing (a second bend, linear in angle, about an axis that need not be
+// square to the start bone) or a twist (about the end bone's own axis, linear in angle).
+enum class DofKind { bend, swing, twist };
 
 struct BoneDesc {
   Attr<std::string> id;
@@ -38,9 +42,11 @@ struct TendonDesc {
   Attr<std::string> id;
   Attr<std::string> start;              // bone id of the parent bone
   Attr<std::string> end;                // bone id of the child bone
-  Attr<std::optional<Vec3>> axis;       // hinge axis in the rest pose, any length > 0
-  Attr<double> min_angle{0.0};          // degrees
-  Attr<double> max_angle{180.0};        // degrees
+  Attr<DofKind> kind{DofKind::bend};
+  Attr<std::optional<Vec3>> axis;       // turning axis in the rest pose, any length > 0
+  Attr<double> min_angle{0.0};          // degrees: a bend's joint angle; a swing's or twist's
+  Attr<double> max_angle{180.0};        // turn from the rest pose (readers default them by kind)
+  Attr<std::optional<double>> cone;     // degrees: the joint's combined swing of its two bends
   Attr<double> origin{0.5};             // fraction along the start bone, from its start, [0, 1)
   Attr<double> insertion{0.5};          // fraction along the end bone, from the joint, (0, 1]
   SourceLoc loc;

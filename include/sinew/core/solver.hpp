@@ -36,10 +36,12 @@ State make_state(const Rig& rig);
 // Moves each activation toward its command over dt seconds (exact first-order response).
 void step_activations(const Rig& rig, State& state, double dt);
 
-// Sets each tendon's target from its muscles and turns it to the target angle (clamped).
+// Sets each tendon's target from its muscles and turns it to the target angle (clamped), then
+// holds each cone's two bends inside it.
 void solve_tendons(const Rig& rig, State& state);
 
-// Forward kinematics: bone rotations and end points from the tendon angles, parents first.
+// Forward kinematics: bone rotations and end points from the tendon angles, parents first; a
+// joint's degrees of freedom turn it in the order of rig.bone_dofs.
 void update_bones(const Rig& rig, State& state);
 
 // One whole update: step_activations, solve_tendons, update_bones.
@@ -48,18 +50,30 @@ void update(const Rig& rig, State& state, double dt);
 // Tendon target length for a net activation (flex minus extend), per the solver rules.
 double tendon_target(const Rig& rig, int tendon, double net);
 
-// Current joint angle of a tendon, radians (180 degrees is straight).
+// Current angle of a tendon, radians: a bend's joint angle between its bones (180 degrees is
+// straight), a swing's or twist's turn from the rest pose.
 inline double joint_angle(const Rig& rig, const State& state, int tendon) {
+  if (rig.tendon_kind[tendon] != DofKind::bend) return state.flexion[tendon];
   return rig.tendon_rest_angle[tendon] - state.flexion[tendon];
 }
 
-// A tendon's flexion limits, radians: flexion is the rest angle less the joint angle, so
-// max_angle bounds it from below and min_angle from above.
+// A tendon's flexion limits, radians. A bend's flexion is the rest angle less the joint angle,
+// so max_angle bounds it from below and min_angle from above; a swing's or twist's flexion is
+// its angle.
 inline double min_flexion(const Rig& rig, int tendon) {
+  if (rig.tendon_kind[tendon] != DofKind::bend) return rig.tendon_min_angle[tendon];
   return rig.tendon_rest_angle[tendon] - rig.tendon_max_angle[tendon];
 }
 inline double max_flexion(const Rig& rig, int tendon) {
+  if (rig.tendon_kind[tendon] != DofKind::bend) return rig.tendon_max_angle[tendon];
   return rig.tendon_rest_angle[tendon] - rig.tendon_min_angle[tendon];
+}
+
+// A joint's rotation relative to its parent bone (both in the rest pose's model frame): the
+// product of its degrees of freedom's turns, identity for a rigid joint or a root.
+inline Quat local_rotation(const Rig& rig, const State& state, int bone) {
+  const int p = rig.bone_parent[bone];
+  return p < 0 ? state.rotation[bone] : glm::normalize(glm::conjugate(state.rotation[p]) * state.rotation[bone]);
 }
 
 // Where a tendon attaches: on its start bone (origin) and its end bone (insertion), model units.
