@@ -9,6 +9,7 @@ add_executable(sinew_tests
   core/skeleton_test.cpp
   core/draw_test.cpp
   core/batch_test.cpp
+  core/joint_test.cpp
   io/file_test.cpp
   io/text_test.cpp
   io/xml_test.cpp
@@ -19,7 +20,8 @@ add_executable(sinew_tests
   viewer/session_test.cpp)
 target_include_directories(sinew_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_tests PRIVATE sinew_io sinew_scene sinew_viewer_session nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
-target_compile_definitions(sinew_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_definitions(sinew_tests PRIVATE SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+                           SINEW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/core/data")
 gtest_discover_tests(sinew_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 add_subdirectory(cli)
@@ -46,10 +48,12 @@ target_compile_definitions(sinew_export_test PRIVATE SINEW_EXE="$<TARGET_FILE:si
 target_link_libraries(sinew_export_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(sinew_export_test sinew)
 add_subdirectory(export)
+# MuJoCo's mj_kinematics against the rotations `sinew pose` reports (tests/mujoco).
+add_subdirectory(mujoco)
 
 # Physics: the ragdoll world, checked against physical laws rather than snapshots.
 add_executable(sinew_physics_tests physics/world_test.cpp physics/scene_test.cpp physics/articulation_test.cpp physics/ccd_test.cpp physics/scale_test.cpp
-               physics/property_test.cpp)
+               physics/property_test.cpp physics/ball_articulated_test.cpp)
 # (src/physics: the private articulation.hpp and world_impl.hpp, for solver_util.hpp)
 target_include_directories(sinew_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/physics)
 target_link_libraries(sinew_physics_tests PRIVATE sinew_scene GTest::gmock GTest::gtest_main)

@@ -35,6 +35,43 @@ inline Diagnostics errors_of(const std::string& xml) {
   return rig ? Diagnostics{} : rig.errors();
 }
 
+// Joints of two and three degrees of freedom: a 3-dof shoulder at a bent rest pose (bend,
+// swing, twist, cone), an elbow whose forearm twists, a 2-dof wrist at a straight joint (two
+// bends, axes given) and a neck that only twists.
+inline const char* kBallXml = R"(<skeleton name="ball" version="1">
+  <bone id="chest" start="0 1.2 0" end="0 1.4 0"/>
+  <bone id="clavicle" parent="chest" end="0.2 1.4 0"/>
+  <bone id="arm" parent="clavicle" end="0.2 1.1 0"/>
+  <bone id="fore" parent="arm" end="0.2 0.9 0.15"/>
+  <bone id="hand" parent="fore" end="0.2 0.84 0.195"/>
+  <bone id="thumb" parent="hand" end="0.23 0.82 0.21"/>
+  <bone id="neck" parent="chest" end="0 1.5 0.01"/>
+  <tendon id="abduction" start="clavicle" end="arm" min_angle="20" max_angle="180" cone="110"/>
+  <tendon id="flexion" start="clavicle" end="arm" kind="swing" axis="1 0 0" min_angle="-50" max_angle="170"/>
+  <tendon id="rotation" start="clavicle" end="arm" kind="twist" min_angle="-80" max_angle="70"/>
+  <tendon id="elbow" start="arm" end="fore" min_angle="30" origin="0.2" insertion="0.3"/>
+  <tendon id="pronation" start="arm" end="fore" kind="twist" min_angle="-85" max_angle="80"/>
+  <tendon id="wrist_flex" start="fore" end="hand" axis="1 0 0" min_angle="100"/>
+  <tendon id="wrist_dev" start="fore" end="hand" axis="0 0.6 0.8" min_angle="140" cone="60"/>
+  <tendon id="neck_turn" start="chest" end="neck" kind="twist" min_angle="-75" max_angle="75"/>
+  <muscle id="adductor" bone="clavicle" tendon="abduction"/>
+  <muscle id="deltoid" bone="arm" tendon="abduction" action="extend"/>
+  <muscle id="front" bone="arm" tendon="flexion" activation_time="0.05"/>
+  <muscle id="back" bone="arm" tendon="flexion" action="extend"/>
+  <muscle id="inward" bone="arm" tendon="rotation"/>
+  <muscle id="outward" bone="arm" tendon="rotation" action="extend"/>
+  <muscle id="biceps" bone="arm" tendon="elbow"/>
+  <muscle id="triceps" bone="arm" tendon="elbow" action="extend"/>
+  <muscle id="pronator" bone="fore" tendon="pronation"/>
+  <muscle id="supinator" bone="fore" tendon="pronation" action="extend"/>
+  <muscle id="wrist_flexor" bone="fore" tendon="wrist_flex"/>
+  <muscle id="wrist_extensor" bone="fore" tendon="wrist_flex" action="extend"/>
+  <muscle id="radial" bone="hand" tendon="wrist_dev"/>
+  <muscle id="ulnar" bone="hand" tendon="wrist_dev" action="extend"/>
+  <muscle id="turn_left" bone="neck" tendon="neck_turn"/>
+  <muscle id="turn_right" bone="neck" tendon="neck_turn" action="extend"/>
+</skeleton>)";
+
 inline std::string models_dir() { return SINEW_MODELS_DIR; }
 
 // A fresh, empty folder under the test's temporary directory, removed with everything in it.

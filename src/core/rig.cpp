@@ -540,9 +540,14 @@ class Compiler {
       const int s = rig_.tendon_start[t], e = rig_.tendon_end[t];
       const Vec3 u = glm::normalize(rig_.bone_rest_end[s] - rig_.bone_rest_start[s]);
       const Vec3 v = glm::normalize(rig_.bone_rest_end[e] - rig_.bone_rest_start[e]);
-      const Vec3 moves = glm::cross(rig_.tendon_axis[t], v);  // d/dflexion of the child direction
+      // d/dflexion of the child direction; a twist moves none, so its pair sits either side of
+      // the end bone along any_perpendicular (math.hpp).
+      const Vec3 moves = rig_.tendon_kind[t] == DofKind::twist ? any_perpendicular(v)
+                                                                : glm::cross(rig_.tendon_axis[t], v);
       Vec3 side = moves;
-      if (b == s) {
+      if (b == s && rig_.tendon_kind[t] == DofKind::twist) {
+        side = moves - glm::dot(moves, u) * u;
+      } else if (b == s) {
         const Vec3 toward_child = v - glm::dot(v, u) * u;
         side = glm::length(toward_child) > 1e-3 ? toward_child : moves - glm::dot(moves, u) * u;
       }

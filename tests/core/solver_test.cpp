@@ -46,7 +46,8 @@ std::vector<std::shared_ptr<const Rig>> all_rigs() {
   std::vector<std::shared_ptr<const Rig>> rigs = {rig_from(kArmXml), rig_from(kChainXml), rig_from(kFoldXml),
                                                   rig_from(nearly_straight("0.00027", "1 0 0")),
                                                   rig_from(nearly_straight("0.00027", "-1 0 0")),
-                                                  rig_from(nearly_straight("-0.00027", "1 0 0"))};
+                                                  rig_from(nearly_straight("-0.00027", "1 0 0")),
+                                                  rig_from(test::kBallXml)};
   for (const std::string& path : test::bundled_models()) rigs.push_back(test::load_or_fail(path));
   return rigs;
 }
@@ -103,8 +104,15 @@ TEST(Solver, EveryTendonSitsAtItsClampedTargetAfterOneUpdate) {
       update(*rig, s, 1.0 / 60);  // activations follow their time constants; tendons must not lag
       for (int t = 0; t < rig->tendon_count(); ++t) {
         const double target = s.target[t];
-        ASSERT_GE(target, rig->tendon_min_length[t] - 1e-12);
-        ASSERT_LE(target, rig->tendon_max_length[t] + 1e-12);
+        const double lo = std::min(rig->tendon_min_length[t], rig->tendon_max_length[t]);
+        const double hi = std::max(rig->tendon_min_length[t], rig->tendon_max_length[t]);
+        ASSERT_GE(target, lo - 1e-12);
+        ASSERT_LE(target, hi + 1e-12);
+        EXPECT_GE(s.flexion[t], min_flexion(*rig, t) - 1e-12);
+        EXPECT_LE(s.flexion[t], max_flexion(*rig, t) + 1e-12);
+        // A bend alone on its joint is measured from the bones; the others' geometry is
+        // tests/core/joint_test.cpp's.
+        if (rig->bone_dof_count[rig->tendon_end[t]] != 1) continue;
         EXPECT_NEAR(tendon_length(*rig, s, t), target, 1e-9) << rig->name << " " << rig->tendon_id[t];
         const double angle = measured_angle(*rig, s, t);
         EXPECT_NEAR(angle, joint_angle(*rig, s, t), 1e-7) << rig->name << " " << rig->tendon_id[t];
@@ -302,6 +310,7 @@ TEST(Solver, FlexorsSitInsideTheBendAndExtensorsOutside) {
       for (int m = 0; m < rig->muscle_count(); ++m)
         if (rig->muscle_tendon[m] == t && rig->muscle_sign[m] > 0) a[m] = 0.5;
       set_activations(*rig, s, a);
+      if (rig->tendon_kind[t] != DofKind::bend) continue;  // a swing or twist has no bend
       const double angle = measured_angle(*rig, s, t);
       if (angle < 0.02 || angle > kPi - 0.02) continue;  // no bend to be inside of
       const Vec3 joint = s.start[rig->tendon_end[t]];
