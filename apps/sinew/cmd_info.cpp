@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli.hpp"
+#include "json_out.hpp"
 #include "sinew/io/file.hpp"
 #include "sinew/io/xml.hpp"
 
@@ -10,6 +11,41 @@ namespace sinew::cli {
 namespace {
 
 constexpr int kMaxIndent = 24;  // deeper levels print their depth instead of more spaces
+
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// A swing's or twist's "lengths" are turns in radians (rig.hpp), printed in degrees.
+double length_unit(const Rig& rig, int t) { return rig.tendon_kind[t] == DofKind::bend ? 1.0 : kRadToDeg; }
+
+// Each joint's degrees of freedom, in the order they turn its bone, and its cone.
+void print_joints(const Rig& rig) {
+  std::printf("\njoints (degrees of freedom in the order they turn the bone; axes in the rest pose; "
+              "angles in degrees):\n");
+  for (int b = 0; b < rig.bone_count(); ++b) {
+    const int n = rig.bone_dof_count[b];
+    if (n == 0) continue;
+    std::string cone;
+    for (std::size_t c = 0; c < rig.cone_bone.size(); ++c) {
+      if (rig.cone_bone[c] == b) cone = ", cone " + format_number(rig.cone_angle[c] * kRadToDeg);
+    }
+    std::printf("  %s (on %s): %d degree%s of freedom%s\n", rig.bone_id[b].c_str(),
+                rig.bone_id[rig.bone_parent[b]].c_str(), n, n == 1 ? "" : "s", cone.c_str());
+    for (int k = 0; k < n; ++k) {
+      const int t = rig.bone_dofs[rig.bone_dof_start[b] + k];
+      const Vec3 a = rig.tendon_axis[t] + Vec3(0.0);
+      const DofKind kind = rig.tendon_kind[t];
+      std::printf("    %d. %s  %s about (%.3g %.3g %.3g)  %s [%.4g, %.4g]%s\n", k + 1, rig.tendon_id[t].c_str(),
+                  kind_name(kind), a.x, a.y, a.z, kind == DofKind::bend ? "joint angle" : "turn",
+                  rig.tendon_min_angle[t] * kRadToDeg, rig.tendon_max_angle[t] * kRadToDeg,
+                  kind == DofKind::bend ? (", rest " + format_number(rig.tendon_rest_angle[t] * kRadToDeg)).c_str()
+                                        : ", rest 0");
+    }
+  }
+}
 
 void print_rig(const Rig& rig, const std::string& path) {
   std::printf("skeleton '%s' (%s): %s, %s, %s\n", escape_controls(rig.name).c_str(), path.c_str(),
@@ -31,23 +67,30 @@ void print_rig(const Rig& rig, const std::string& path) {
     stack.pop_back();
     const int indent = 2 + 2 * std::min(depth, kMaxIndent);
     const std::string deep = depth > kMaxIndent ? "[depth " + std::to_string(depth) + "] " : "";
-    const int t = rig.bone_tendon[b];
-    std::printf("%*s%s%s  %.4g%s%s\n", indent, "", deep.c_str(), rig.bone_id[b].c_str(),
-                rig.bone_length[b], t >= 0 ? "  joint " : "", t >= 0 ? rig.tendon_id[t].c_str() : "");
+    std::string joint;
+    for (int k = 0; k < rig.bone_dof_count[b]; ++k) {
+      joint += (k ? ", " : "  joint ") + rig.tendon_id[rig.bone_dofs[rig.bone_dof_start[b] + k]];
+    }
+    std::printf("%*s%s%s  %.4g%s\n", indent, "", deep.c_str(), rig.bone_id[b].c_str(), rig.bone_length[b],
+                joint.c_str());
     for (int k = child_count[b + 1] - 1; k >= 0; --k)
       stack.emplace_back(children[child_start[b + 1] + k], depth + 1);
   }
 
-  std::printf("\ntendons (angles in degrees, lengths in model units):\n");
+  print_joints(rig);
+
+  std::printf("\ntendons (angles in degrees; a bend's lengths in model units, a swing's or twist's "
+              "\"length\" its turn):\n");
   for (int t = 0; t < rig.tendon_count(); ++t) {
     const Vec3 a = rig.tendon_axis[t] + Vec3(0.0);  // + 0 prints -0 as 0
-    std::printf("  %s: %s -> %s  rest %.4g  limits [%.4g, %.4g]  length rest %.4g range [%.4g, "
+    std::printf("  %s: %s -> %s  %s  rest %.4g  limits [%.4g, %.4g]  length rest %.4g range [%.4g, "
                 "%.4g]  axis (%.3g %.3g %.3g)\n",
                 rig.tendon_id[t].c_str(), rig.bone_id[rig.tendon_start[t]].c_str(),
-                rig.bone_id[rig.tendon_end[t]].c_str(), rig.tendon_rest_angle[t] * kRadToDeg,
-                rig.tendon_min_angle[t] * kRadToDeg, rig.tendon_max_angle[t] * kRadToDeg,
-                rig.tendon_rest_length[t], rig.tendon_min_length[t], rig.tendon_max_length[t], a.x,
-                a.y, a.z);
+                rig.bone_id[rig.tendon_end[t]].c_str(), kind_name(rig.tendon_kind[t]),
+                rig.tendon_rest_angle[t] * kRadToDeg, rig.tendon_min_angle[t] * kRadToDeg,
+                rig.tendon_max_angle[t] * kRadToDeg, length_unit(rig, t) * rig.tendon_rest_length[t],
+                length_unit(rig, t) * rig.tendon_min_length[t], length_unit(rig, t) * rig.tendon_max_length[t],
+                a.x, a.y, a.z);
   }
 
   std::printf("\nmuscles:\n");
@@ -84,8 +127,9 @@ void print_clip(const ClipDesc& clip, const std::string& path) {
 Runner add_info(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
-      "info", "Print a skeleton's bone tree, tendons (rest angle, limits, rest length and range) "
-              "and muscles, or a clip's tracks.");
+      "info", "Print a skeleton's bone tree, its joints' degrees of freedom (kind, axis, limits, "
+              "cone), tendons (kind, rest angle, limits, rest length and range) and muscles, or a "
+              "clip's tracks.");
   cmd->add_option("file", *file, "Skeleton or animation XML file")->required()->type_name("FILE");
   return [file] {
     Result<std::string> text = read_text_file(*file);

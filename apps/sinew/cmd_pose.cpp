@@ -26,19 +26,16 @@ nlohmann::ordered_json pose_json(const Skeleton& sk) {
   nlohmann::ordered_json& bones = out["bones"] = nlohmann::ordered_json::array();
   for (int b = 0; b < rig.bone_count(); ++b) {
     const BoneSegment& seg = sk.bones()[b];
+    const int p = rig.bone_parent[b];
     bones.push_back({{"id", rig.bone_id[b]},
+                     {"parent", p < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(rig.bone_id[p])},
                      {"start", vec(seg.start)},
                      {"end", vec(seg.end)},
-                     {"length", s * rig.bone_length[b]}});
+                     {"length", s * rig.bone_length[b]},
+                     {"rotation", quat_json(json_bone_rotation(rig, sk.state(), sk.body_transform(), b))}});
   }
   nlohmann::ordered_json& tendons = out["tendons"] = nlohmann::ordered_json::array();
-  for (int t = 0; t < rig.tendon_count(); ++t) {
-    tendons.push_back({{"id", rig.tendon_id[t]},
-                       {"length", s * sk.tendon_length(t)},
-                       {"target", s * sk.state().target[t]},
-                       {"rest", s * rig.tendon_rest_length[t]},
-                       {"angle", sk.joint_angle(t) * kRadToDeg}});
-  }
+  for (int t = 0; t < rig.tendon_count(); ++t) tendons.push_back(tendon_json(rig, sk.state(), s, t));
   nlohmann::ordered_json& muscles = out["muscles"] = nlohmann::ordered_json::array();
   for (int m = 0; m < rig.muscle_count(); ++m) {
     const Ellipsoid& e = sk.muscles()[m];
@@ -47,7 +44,7 @@ nlohmann::ordered_json pose_json(const Skeleton& sk) {
                        {"contraction", sk.state().command[m]},
                        {"activation", sk.state().activation[m]},
                        {"center", vec(e.center)},
-                       {"rotation", {e.rotation.w, e.rotation.x, e.rotation.y, e.rotation.z}},
+                       {"rotation", quat_json(e.rotation)},
                        {"radii", vec(e.radii)}});
   }
   return out;
@@ -97,7 +94,8 @@ Runner add_pose(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "pose",
       "Run the update loop and print the pose as JSON (world space; lengths in world units, "
-      "angles in degrees). With --animation the clip plays from 0 to --time at --fps updates a "
+      "angles in degrees; each bone's rotation relative to its parent, and each muscle's, as a "
+      "quaternion [w, x, y, z]; each tendon's kind: bend, swing or twist). With --animation the clip plays from 0 to --time at --fps updates a "
       "second and the last update samples the clip at --time; otherwise --steps updates of --dt "
       "seconds run.");
   add_pose_options(cmd, *a);

@@ -41,21 +41,18 @@ nlohmann::ordered_json character_json(const Scene& scene, int c) {
   nlohmann::ordered_json& bones = out["bones"] = nlohmann::ordered_json::array();
   for (int b = 0; b < rig.bone_count(); ++b) {
     const BoneSegment& seg = w.bones(c)[b];
+    const int p = rig.bone_parent[b];
     bones.push_back({{"id", rig.bone_id[b]},
+                     {"parent", p < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(rig.bone_id[p])},
                      {"start", vec(seg.start)},
                      {"end", vec(seg.end)},
                      {"length", s * rig.bone_length[b]},
+                     {"rotation", quat_json(json_bone_rotation(rig, st, body, b))},
                      {"radius", w.bone_radius(c, b)},
                      {"velocity", vec(w.bone_velocity(c, b))}});
   }
   nlohmann::ordered_json& tendons = out["tendons"] = nlohmann::ordered_json::array();
-  for (int t = 0; t < rig.tendon_count(); ++t) {
-    tendons.push_back({{"id", rig.tendon_id[t]},
-                       {"length", s * tendon_length(rig, st, t)},
-                       {"target", s * st.target[t]},
-                       {"rest", s * rig.tendon_rest_length[t]},
-                       {"angle", joint_angle(rig, st, t) * kRadToDeg}});
-  }
+  for (int t = 0; t < rig.tendon_count(); ++t) tendons.push_back(tendon_json(rig, st, s, t));
   nlohmann::ordered_json& muscles = out["muscles"] = nlohmann::ordered_json::array();
   for (int m = 0; m < rig.muscle_count(); ++m) {
     const Ellipsoid e = muscle_ellipsoid(rig, st, body, m);

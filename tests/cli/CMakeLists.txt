@@ -84,6 +84,13 @@ sinew_cli_test(validate_help EXIT 0 STDOUT "skeleton, animation and scene files.
 # info
 sinew_cli_test(info_human EXIT 0 STDOUT "skeleton 'human'.*bones.*pelvis.*tendons.*rest .*limits.*muscles"
   ARGS info ${M}/human.xml)
+# A ball joint's degrees of freedom, in the order they turn the bone, with axes, limits and cone.
+set(BALL_ARM ${PROJECT_SOURCE_DIR}/tests/export/data/ball_arm.xml)
+sinew_cli_test(info_ball_joints EXIT 0
+  STDOUT "upper_arm  0.3  joint shoulder_abduction, shoulder_flexion, shoulder_rotation\n.*joints \\(.*\n  upper_arm \\(on clavicle\\): 3 degrees of freedom, cone 120\n    1. shoulder_abduction  bend about \\(0 0 -1\\)  joint angle \\[20, 180\\], rest 90\n    2. shoulder_flexion  swing about \\(-1 0 0\\)  turn \\[-60, 170\\], rest 0\n    3. shoulder_rotation  twist about \\(0 -1 0\\)  turn \\[-80, 80\\], rest 0\n  forearm \\(on upper_arm\\): 2 degrees of freedom\n.*tendons .*shoulder_flexion: clavicle -> upper_arm  swing  rest 0  limits \\[-60, 170\\]  length rest 0 range \\[170, -60\\]"
+  ARGS info ${BALL_ARM})
+sinew_cli_test(info_help EXIT 0 STDOUT "degrees of freedom \\(kind, axis, limits, cone\\)" ARGS info --help)
+sinew_cli_test(pose_help_rotation EXIT 0 STDOUT "rotation relative to its parent.*quaternion \\[w, x, y, z\\].*bend, swing or twist" ARGS pose --help)
 sinew_cli_test(info_clip EXIT 0 STDOUT "animation 'wave'" ARGS info ${M}/clips/wave.xml)
 sinew_cli_test(info_bad EXIT 2 STDERR "many_errors.xml:4:" ARGS info ${D}/many_errors.xml)
 
@@ -138,7 +145,8 @@ gtest_discover_tests(sinew_cli_args_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 add_executable(sinew_cli_json_test cli_json_test.cpp)
 target_link_libraries(sinew_cli_json_test PRIVATE sinew_io nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(sinew_cli_json_test PRIVATE SINEW_BIN="$<TARGET_FILE:sinew>"
-                                                      SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+                                                      SINEW_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+                                                      SINEW_BALL_ARM="${BALL_ARM}")
 add_dependencies(sinew_cli_json_test sinew)
 gtest_discover_tests(sinew_cli_json_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 

@@ -19,6 +19,7 @@ namespace sinew {
 namespace {
 
 const std::string kModels = SINEW_MODELS_DIR;
+const std::string kBallArm = SINEW_BALL_ARM;  // tests/export/data/ball_arm.xml
 
 using test::CliRun;
 
@@ -31,6 +32,13 @@ nlohmann::json pose(const std::string& args) {
 }
 
 Vec3 vec(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+Quat quat(const nlohmann::json& j) {  // [w, x, y, z]
+  return Quat(j[0].get<double>(), j[1].get<double>(), j[2].get<double>(), j[3].get<double>());
+}
+double quat_distance(const Quat& a, const Quat& b) {  // q and -q are one rotation
+  return std::min(glm::length(glm::dvec4(a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z)),
+                  glm::length(glm::dvec4(a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z)));
+}
 
 TEST(CliPose, SchemaInDocumentOrder) {
   const CliRun r = run("pose " + kModels + "/arm.xml");
@@ -41,13 +49,16 @@ TEST(CliPose, SchemaInDocumentOrder) {
   EXPECT_EQ(keys, (std::vector<std::string>{"skeleton", "bones", "tendons", "muscles"}));
   std::vector<std::string> bone_keys;
   for (const auto& [k, v] : j["bones"][0].items()) bone_keys.push_back(k);
-  EXPECT_EQ(bone_keys, (std::vector<std::string>{"id", "start", "end", "length"}));
+  EXPECT_EQ(bone_keys, (std::vector<std::string>{"id", "parent", "start", "end", "length", "rotation"}));
+  std::vector<std::string> tendon_keys;
+  for (const auto& [k, v] : j["tendons"][0].items()) tendon_keys.push_back(k);
+  EXPECT_EQ(tendon_keys, (std::vector<std::string>{"id", "kind", "length", "target", "rest", "angle"}));
   const auto rig = load_rig(kModels + "/arm.xml");
   ASSERT_TRUE(rig.ok());
   ASSERT_EQ(j["bones"].size(), static_cast<std::size_t>(rig.value()->bone_count()));
   for (int b = 0; b < rig.value()->bone_count(); ++b) EXPECT_EQ(j["bones"][b]["id"], rig.value()->bone_id[b]);
   for (const char* k : {"id", "start", "end", "length"}) EXPECT_TRUE(j["bones"][0].contains(k)) << k;
-  for (const char* k : {"id", "length", "target", "rest", "angle"}) EXPECT_TRUE(j["tendons"][0].contains(k)) << k;
+  for (const char* k : {"id", "kind", "length", "target", "rest", "angle"}) EXPECT_TRUE(j["tendons"][0].contains(k)) << k;
   for (const char* k : {"id", "bone", "contraction", "activation", "center", "rotation", "radii"})
     EXPECT_TRUE(j["muscles"][0].contains(k)) << k;
   EXPECT_EQ(j["muscles"][0]["rotation"].size(), 4u);
@@ -136,6 +147,86 @@ TEST(CliPose, ZeroStepsIsTheRestPose) {
   for (int b = 0; b < rig.value()->bone_count(); ++b) {
     EXPECT_NEAR(glm::length(vec(rest["bones"][b]["end"]) - rig.value()->bone_rest_end[b]), 0.0, 1e-15);
   }
+}
+
+// The ball-jointed arm: each bone's rotation relative to its parent is the library's
+// local_rotation() (a root's, the body rotation), and composing them from the root down rebuilds
+// every bone's end from its start and rest vector; each tendon reports its kind, and a swing's
+// or twist's length, target and angle are its turn in degrees.
+TEST(CliPose, BallJointRotationsRebuildThePose) {
+  const std::string sets = " --set deltoid=0.6 --set pectoralis=0.8 --set subscapularis=0.9 --set biceps=0.5"
+                           " --set pronator=1 --set wrist_flexor=0.7 --set ulnar_deviator=0.4";
+  const std::string body = " --translate 0.5,-1,2 --rotate 1,2,3,70 --scale 1.5";
+  const nlohmann::json j = pose(kBallArm + sets + body);
+  Result<Skeleton> sk = load_skeleton(kBallArm);
+  ASSERT_TRUE(sk.ok());
+  for (const char* m : {"deltoid=0.6", "pectoralis=0.8", "subscapularis=0.9", "biceps=0.5", "pronator=1",
+                        "wrist_flexor=0.7", "ulnar_deviator=0.4"}) {
+    const std::string s = m;
+    ASSERT_TRUE(sk->contract(s.substr(0, s.find('=')), std::stod(s.substr(s.find('=') + 1))).ok());
+  }
+  const BodyTransform bt{Vec3(0.5, -1, 2), axis_angle(glm::normalize(Vec3(1, 2, 3)), 70 * kDegToRad), 1.5};
+  ASSERT_TRUE(sk->set_body_transform(bt).ok());
+  sk->update(1.0 / 60);
+  const Rig& rig = sk->rig();
+  ASSERT_EQ(j["bones"].size(), static_cast<std::size_t>(rig.bone_count()));
+  std::vector<Quat> world(rig.bone_count());
+  double turned = 0.0;
+  for (int b = 0; b < rig.bone_count(); ++b) {
+    const nlohmann::json& jb = j["bones"][b];
+    const int p = rig.bone_parent[b];
+    EXPECT_EQ(jb["parent"], p < 0 ? nlohmann::json(nullptr) : nlohmann::json(rig.bone_id[p]));
+    const Quat q = quat(jb["rotation"]);
+    EXPECT_NEAR(glm::length(glm::dvec4(q.w, q.x, q.y, q.z)), 1.0, 1e-12) << rig.bone_id[b];
+    const Quat want = p < 0 ? bt.rotation * sk->state().rotation[b] : local_rotation(rig, sk->state(), b);
+    EXPECT_LT(quat_distance(q, want), 1e-12) << rig.bone_id[b];
+    world[b] = p < 0 ? q : world[p] * q;
+    const Vec3 rebuilt = vec(jb["start"]) + world[b] * (1.5 * (rig.bone_rest_end[b] - rig.bone_rest_start[b]));
+    EXPECT_LT(glm::length(rebuilt - vec(jb["end"])), 1e-12) << rig.bone_id[b];
+    if (p >= 0) {
+      EXPECT_LT(glm::length(vec(jb["start"]) - vec(j["bones"][p]["end"])), 1e-12) << rig.bone_id[b];
+      turned = std::max(turned, 2 * std::acos(std::min(1.0, std::abs(q.w))));
+    }
+  }
+  EXPECT_GT(turned, 0.5);  // the commands turn some joint by more than 30 degrees
+  int swings = 0, twists = 0;
+  for (int t = 0; t < rig.tendon_count(); ++t) {
+    const nlohmann::json& jt = j["tendons"][t];
+    const DofKind kind = rig.tendon_kind[t];
+    EXPECT_EQ(jt["kind"], kind == DofKind::bend ? "bend" : kind == DofKind::swing ? "swing" : "twist");
+    if (kind == DofKind::bend) {
+      EXPECT_NEAR(jt["length"].get<double>(), 1.5 * tendon_length(rig, sk->state(), t), 1e-12);
+      EXPECT_NEAR(jt["rest"].get<double>(), 1.5 * rig.tendon_rest_length[t], 1e-12);
+      continue;
+    }
+    (kind == DofKind::swing ? swings : twists) += 1;
+    const double turn = sk->state().flexion[t] * kRadToDeg;
+    EXPECT_NE(turn, 0.0) << rig.tendon_id[t];
+    EXPECT_NEAR(jt["length"].get<double>(), turn, 1e-12);
+    EXPECT_NEAR(jt["angle"].get<double>(), turn, 1e-12);
+    EXPECT_NEAR(jt["target"].get<double>(), sk->state().target[t] * kRadToDeg, 1e-12);
+    EXPECT_EQ(jt["rest"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(swings, 2);
+  EXPECT_EQ(twists, 2);
+}
+
+// A twist alone turns its bone about its own rest direction: the bone's end stays, the child's
+// moves, and the bone's rotation is that turn about that axis.
+TEST(CliPose, TwistTurnsAboutTheBonesOwnAxis) {
+  const nlohmann::json rest = pose(kBallArm + " --steps 0");
+  const nlohmann::json j = pose(kBallArm + " --set pronator=1");
+  const auto rig = load_rig(kBallArm);
+  ASSERT_TRUE(rig.ok());
+  const int forearm = rig.value()->bone_index.find("forearm");
+  const int hand = rig.value()->bone_index.find("hand");
+  const int t = rig.value()->tendon_index.find("pronation");
+  const double turn = rig.value()->tendon_max_angle[t];  // full flexion of the twist: 80 degrees
+  EXPECT_NEAR(j["tendons"][t]["angle"].get<double>(), turn * kRadToDeg, 1e-9);
+  const Vec3 axis = glm::normalize(rig.value()->bone_rest_end[forearm] - rig.value()->bone_rest_start[forearm]);
+  EXPECT_LT(quat_distance(quat(j["bones"][forearm]["rotation"]), axis_angle(axis, turn)), 1e-12);
+  EXPECT_LT(glm::length(vec(j["bones"][forearm]["end"]) - vec(rest["bones"][forearm]["end"])), 1e-12);
+  EXPECT_GT(glm::length(vec(j["bones"][hand]["end"]) - vec(rest["bones"][hand]["end"])), 0.01);
 }
 
 }  // namespace
