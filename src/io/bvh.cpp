@@ -51,9 +51,23 @@ void offset(std::string& out, const std::string& indent, const Vec3& v) {
   out += line;
 }
 
+// Whether bone b's rotation channels are written: the root's and every joint's with a degree of
+// freedom always; a rigid joint's (no degree of freedom) only when it turns off the rest pose in
+// some frame (by more than 1e-9 radians: a ragdoll's may), else it has none (CHANNELS 0).
+bool joint_rotates(const Recording& rec, int b) {
+  const Rig& rig = *rec.rig;
+  if (rig.bone_parent[b] < 0 || rig.bone_dof_count[b] > 0) return true;
+  for (int f = 0; f < rec.frame_count(); ++f) {
+    const Quat q = detail::local_rotation(rec, f, b);
+    if (glm::length(Vec3(q.x, q.y, q.z)) > 0.5e-9) return true;
+  }
+  return false;
+}
+
 // moves: (bones) whether the joint's position is keyed (the root always; a child whose joint
-// gave in physics, see detail::joint_moves).
-void hierarchy(const Recording& rec, const std::vector<char>& moves, int b, int depth, std::string& out) {
+// gave in physics, see detail::joint_moves); rotates: whether its rotation is (joint_rotates).
+void hierarchy(const Recording& rec, const std::vector<char>& moves, const std::vector<char>& rotates, int b,
+               int depth, std::string& out) {
   const Rig& rig = *rec.rig;
   const std::string in(2 * depth, ' ');
   const int p = rig.bone_parent[b];
@@ -62,13 +76,14 @@ void hierarchy(const Recording& rec, const std::vector<char>& moves, int b, int 
   // add the channels to the offset or replace it. A keyed child joint's channels hold its whole
   // local position, equal to OFFSET at rest, as Blender's importer and MotionBuilder read them.
   offset(out, in + "  ", p < 0 ? Vec3(0.0) : rec.body.scale * (rig.bone_rest_start[b] - rig.bone_rest_start[p]));
-  out += in + (moves[b] ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-                        : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
+  const char* position = moves[b] ? " Xposition Yposition Zposition" : "";
+  const char* rotation = rotates[b] ? " Zrotation Xrotation Yrotation" : "";
+  out += in + "  CHANNELS " + std::to_string((moves[b] ? 3 : 0) + (rotates[b] ? 3 : 0)) + position + rotation + "\n";
   bool leaf = true;
   for (int c = b + 1; c < rig.bone_count(); ++c) {
     if (rig.bone_parent[c] == b) {
       leaf = false;
-      hierarchy(rec, moves, c, depth + 1, out);
+      hierarchy(rec, moves, rotates, c, depth + 1, out);
     }
   }
   if (leaf) {
@@ -102,9 +117,12 @@ Result<std::string> export_bvh(const Recording& rec) {
   std::string out = "HIERARCHY\n";
   // Bone order is parents first, so bone 0 is the root and the depth-first order of the joints
   // written is the order of their channels in each frame.
-  std::vector<char> moves(bones, 0);
-  for (int b = 0; b < bones; ++b) moves[b] = rig.bone_parent[b] < 0 || detail::joint_moves(rec, b);
-  hierarchy(rec, moves, 0, 0, out);
+  std::vector<char> moves(bones, 0), rotates(bones, 0);
+  for (int b = 0; b < bones; ++b) {
+    moves[b] = rig.bone_parent[b] < 0 || detail::joint_moves(rec, b);
+    rotates[b] = joint_rotates(rec, b);
+  }
+  hierarchy(rec, moves, rotates, 0, 0, out);
   std::vector<int> order;
   {
     std::vector<int> stack = {0};
@@ -128,6 +146,7 @@ Result<std::string> export_bvh(const Recording& rec) {
         std::snprintf(line, sizeof line, b == 0 ? "%.9g %.9g %.9g" : " %.9g %.9g %.9g", at.x, at.y, at.z);
         out += line;
       }
+      if (!rotates[b]) continue;
       const Vec3 e = nearest_euler(euler_zxy(detail::local_rotation(rec, f, b)) * kRadToDeg, prev[b]);
       prev[b] = e;
       std::snprintf(line, sizeof line, " %.9g %.9g %.9g", e.x, e.y, e.z);

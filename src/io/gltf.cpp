@@ -195,7 +195,11 @@ json sinew_extras(const Recording& rec) {
     for (int i = 0; i < rig.tendon_muscle_count[t]; ++i) {
       muscles.push_back(rig.muscle_id[rig.tendon_muscles[rig.tendon_muscle_start[t] + i]]);
     }
+    const DofKind kind = rig.tendon_kind[t];
+    // A swing's or twist's "lengths" are turns (rig.hpp), written in degrees like its angles.
+    const double unit = kind == DofKind::bend ? 1.0 : kRadToDeg;
     tendons.push_back({{"id", rig.tendon_id[t]},
+                       {"kind", kind == DofKind::bend ? "bend" : kind == DofKind::swing ? "swing" : "twist"},
                        {"start", rig.bone_id[rig.tendon_start[t]]},
                        {"end", rig.bone_id[rig.tendon_end[t]]},
                        {"axis", vec(rig.tendon_axis[t])},
@@ -204,9 +208,9 @@ json sinew_extras(const Recording& rec) {
                        {"rest_angle", rig.tendon_rest_angle[t] * kRadToDeg},
                        {"min_angle", rig.tendon_min_angle[t] * kRadToDeg},
                        {"max_angle", rig.tendon_max_angle[t] * kRadToDeg},
-                       {"rest_length", rig.tendon_rest_length[t]},
-                       {"min_length", rig.tendon_min_length[t]},
-                       {"max_length", rig.tendon_max_length[t]},
+                       {"rest_length", unit * rig.tendon_rest_length[t]},
+                       {"min_length", unit * rig.tendon_min_length[t]},
+                       {"max_length", unit * rig.tendon_max_length[t]},
                        {"muscles", muscles}});
   }
   const BodyTransform& body = rec.body;
@@ -241,10 +245,18 @@ json make_nodes(const Recording& rec, json& roots) {
       roots.push_back(b);
     }
     const int t = rig.bone_tendon[b];
+    json joint = json::array();
+    for (int k = 0; k < rig.bone_dof_count[b]; ++k) joint.push_back(rig.tendon_id[rig.bone_dofs[rig.bone_dof_start[b] + k]]);
+    json cone = nullptr;
+    for (std::size_t c = 0; c < rig.cone_bone.size(); ++c) {
+      if (rig.cone_bone[c] == b) cone = rig.cone_angle[c] * kRadToDeg;
+    }
     n["extras"] = {{"sinew", {{"kind", "bone"},
                               {"length", rig.bone_length[b]},
                               {"tail", vec(rig.bone_rest_end[b] - rig.bone_rest_start[b])},
-                              {"tendon", t < 0 ? json(nullptr) : json(rig.tendon_id[t])}}}};
+                              {"tendon", t < 0 ? json(nullptr) : json(rig.tendon_id[t])},
+                              {"joint", joint},
+                              {"cone", cone}}}};
     nodes.push_back(std::move(n));
   }
   for (int m = 0; m < muscles; ++m) {

@@ -1,6 +1,7 @@
 # Blender imports sinew's .glb and .bvh exports and finds the skeleton's bone names and, at several
-# frames, what `sinew pose` reports for the same play times: bone heads (the joints) in both,
-# leaf bone ends in the BVH, muscle centres and radii in the glTF.
+# frames, what `sinew pose` reports for the same play times: bone heads (the joints) and each
+# bone's rotation (composed from the pose JSON's rotations relative to the parents) in both, leaf
+# bone ends in the BVH, muscle centres and radii in the glTF.
 #   blender -b --factory-startup --python-exit-code 3 --python blender_check.py -- \
 #       SINEW MODEL.xml CLIP.xml OUT_DIR [BODY OPTIONS...]
 # or, for a physics scene, its first character against what `sinew simulate` reports:
@@ -17,6 +18,7 @@ numpy.bool = bool  # Blender 3.4's glTF importer still uses numpy.bool, gone fro
 
 import bpy
 from io_anim_bvh import import_bvh
+from mathutils import Matrix, Quaternion
 
 TOL = 1e-4  # world units
 FPS = 24    # Blender's default frame rate, so frames land on whole numbers
@@ -63,6 +65,39 @@ def expect_heads(label, arm, bones, leaf_tails=False):
             if d > TOL:
                 failures.append(f"{label}: {b['id']} {what} {tuple(got)} != {expected}")
     print(f"{label}: {len(bones)} bones, worst error {worst:.2e}")
+
+
+def world_rotations(bones):
+    """Each bone's world rotation from its rest direction: the product of the pose JSON's
+    rotations (w, x, y, z, each relative to the parent) from the root down."""
+    world = {}
+    for b in bones:  # parents first
+        q = Quaternion(b["rotation"])
+        world[b["id"]] = q if b["parent"] is None else world[b["parent"]] @ q
+    return world
+
+
+def expect_rotations(label, arm, bones, rest_is_posed_root):
+    """Each pose bone's turn from its rest in the world against sinew's: W_b, or for the glTF,
+    whose rest (bind) pose already carries the body rotation of the root, W_b times the inverse of
+    the root's. Both importers turn Y up into Z up: a rotation M becomes C M C^-1."""
+    world = world_rotations(bones)
+    root = next(b for b in bones if b["parent"] is None)["id"]
+    c = Matrix(((1, 0, 0), (0, 0, -1), (0, 1, 0)))
+    worst = 0.0
+    for b in bones:
+        pb = arm.pose.bones[b["id"]]
+        # The glTF importer keeps the body scale in the pose, not the bind: the joints' positions
+        # check the scale, so only the turn is compared here.
+        d = (arm.matrix_world @ pb.matrix @ pb.bone.matrix_local.inverted() @ arm.matrix_world.inverted()).to_3x3()
+        d = d.normalized()
+        w = world[b["id"]] @ world[root].inverted() if rest_is_posed_root else world[b["id"]]
+        want = c @ w.to_matrix() @ c.transposed()
+        err = max(abs(d[i][j] - want[i][j]) for i in range(3) for j in range(3))
+        worst = max(worst, err)
+        if err > TOL:
+            failures.append(f"{label}: {b['id']} turns {[list(r) for r in d]} != {[list(r) for r in want]}")
+    print(f"{label}: {len(bones)} bone rotations, worst matrix error {worst:.2e}")
 
 
 def expect_muscles(label, muscles):
@@ -130,6 +165,8 @@ else:
         bpy.context.scene.frame_set(k)
         expect_heads(f"glb frame {k}", arms[0], poses[k]["bones"])
         expect_muscles(f"glb frame {k}", poses[k]["muscles"])
+        if not scene:  # a scene's ragdoll root turns, and its rest is another frame's
+            expect_rotations(f"glb frame {k}", arms[0], poses[k]["bones"], rest_is_posed_root=True)
 
 reset()
 # Blender 3.4's BVH importer opens with mode 'rU', which Python 3.11 refuses: drop the 'U'.
@@ -142,6 +179,8 @@ else:
     for k in samples:
         bpy.context.scene.frame_set(1 + k)  # BVH frame k at Blender frame frame_start + k
         expect_heads(f"bvh frame {k}", arms[0], poses[k]["bones"], leaf_tails=True)
+        if not scene:  # a scene's frames hold its joints to about 1e-4 already (the heads' bound)
+            expect_rotations(f"bvh frame {k}", arms[0], poses[k]["bones"], rest_is_posed_root=False)
 
 for f in failures:
     print("FAIL:", f)

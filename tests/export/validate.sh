@@ -1,11 +1,24 @@
 #!/usr/bin/env bash
 # Exports every bundled model (its rest pose), every bundled clip (on the model it is written for)
 # and every bundled scene (simulated) as .gltf and .glb, then runs the Khronos validator over them all.
-#   validate.sh SINEW MODELS_DIR NODE_MODULES OUT_DIR
+# Further MODEL.xml CLIP.xml pairs after OUT_DIR are exported too: the model's rest pose and the
+# clip on it.
+#   validate.sh SINEW MODELS_DIR NODE_MODULES OUT_DIR [MODEL.xml CLIP.xml]...
 set -euo pipefail
 sinew=$1 models=$2 modules=$3 out=$4
+shift 4
 rm -rf "$out" && mkdir -p "$out"
 files=()
+while [ $# -ge 2 ]; do
+  name=extra_$(basename "$1" .xml)
+  for ext in gltf glb; do
+    "$sinew" export "$1" -o "$out/$name.$ext" >/dev/null
+    "$sinew" export "$1" --animation "$2" --fps 30 -o "$out/${name}_$(basename "$2" .xml).$ext" >/dev/null
+    files+=("$out/$name.$ext" "$out/${name}_$(basename "$2" .xml).$ext")
+  done
+  shift 2
+done
+[ $# -eq 0 ] || { echo "validate.sh: a model without its clip: $1" >&2; exit 2; }
 for model in "$models"/*.xml; do
   name=$(basename "$model" .xml)
   for ext in gltf glb; do
