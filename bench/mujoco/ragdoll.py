@@ -2,8 +2,9 @@
 """MuJoCo's mj_step on sinew's human as a ragdoll, against sinew's ragdoll step, in one run.
 
 The MJCF is written by build/release/bench/sinew_ragdoll_mjcf from models/human.xml: the same
-25 capsules (radii, density, so masses), 20 hinges with their limits and damping, a free root,
-the ground, gravity and 1/240 s step; MuJoCo's own solver settings otherwise (its defaults).
+capsules (radii, density, so masses), a hinge for each degree of freedom of each joint (a ball
+joint's two or three in its order in one body) with their limits and damping, a free root, the
+ground, gravity and 1/240 s step; MuJoCo's own solver settings otherwise (its defaults).
 Both fall limp from standing for a second: sinew's BM_RagdollStep/1 (both solvers), MuJoCo's
 mj_step from C (bench/mujoco/mj_ragdoll.cpp). Called by run.sh.
   --json OUT     also write the figures as JSON

@@ -1,9 +1,12 @@
 // Writes a sinew rig as the MJCF ragdoll that bench/mujoco/ragdoll.py times in MuJoCo beside
 // sinew's own ragdoll step: the bones' capsules with sinew's radii and density (so the same
-// masses), a free root, a hinge where the rig has a tendon (its axis, its flexion limits, the
-// physics world's joint damping) and none where a joint is welded, a ground plane with the
-// world's friction, gravity along -y and a step of 1/240 s. Bones collide with the ground only,
-// as sinew's bones do by default (no self-collision).
+// masses), a free root, a hinge for each of a joint's degrees of freedom, in the joint's order in
+// its body (MuJoCo turns a body by its joints in order, each axis carried by the earlier ones, as
+// sinew composes a joint; each hinge its tendon's axis, flexion limits and the physics world's
+// joint damping), none where a joint is welded, a ground plane with the world's friction, gravity
+// along -y and a step of 1/240 s. Bones collide with the ground only, as sinew's bones do by
+// default (no self-collision). A joint's cone has no MuJoCo form over two hinges and is left out
+// (its hinges keep their own ranges).
 //   sinew_ragdoll_mjcf MODEL.xml HEIGHT > ragdoll.xml   (HEIGHT: the rest pose's lift, m)
 #include <cstdio>
 #include <cstdlib>
@@ -36,8 +39,6 @@ int main(int argc, char** argv) {
   const sinew::PhysicsSettings world;
   const auto radii = sinew::capsule_radii(r, {}, 1.0);
   if (!radii) return 1;
-  std::vector<int> tendon_of(r.bone_count(), -1);
-  for (int t = 0; t < r.tendon_count(); ++t) tendon_of[r.tendon_end[t]] = t;
   std::printf("<mujoco model=\"%s ragdoll\">\n", r.name.c_str());
   std::printf("  <!-- Written by sinew_ragdoll_mjcf from %s (bench/mujoco/ragdoll.py). -->\n", argv[1]);
   std::printf("  <compiler angle=\"radian\"/>\n");
@@ -56,7 +57,8 @@ int main(int argc, char** argv) {
     vec(r.bone_rest_start[b] - origin);
     std::printf("\">\n");
     if (p < 0) std::printf("%s  <freejoint/>\n", pad.c_str());
-    if (const int t = tendon_of[b]; t >= 0) {
+    for (int k = 0; k < r.bone_dof_count[b]; ++k) {
+      const int t = r.bone_dofs[r.bone_dof_start[b] + k];
       std::printf("%s  <joint name=\"%s\" type=\"hinge\" axis=\"", pad.c_str(), r.tendon_id[t].c_str());
       vec(r.tendon_axis[t]);
       std::printf("\" limited=\"true\" range=\"%.6f %.6f\"/>\n", sinew::min_flexion(r, t),

@@ -10,6 +10,37 @@
 #include "world_impl.hpp"
 
 namespace sinew {
+namespace {
+
+// The rates of a joint of two or three degrees of freedom whose spin relative to its parent is
+// w: w = sum of rate x axis (axes[k], world), solved in the least squares (a two-dof joint's
+// spin may hold a turn it cannot make), slightly damped so that axes in line (gimbal lock) give
+// bounded rates. Returns them in out[0..n).
+void joint_rates(const Vec3* axes, int n, const Vec3& w, double* out) {
+  double g[3][3], rhs[3];
+  double trace = 0.0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) g[i][j] = glm::dot(axes[i], axes[j]);
+    rhs[i] = glm::dot(axes[i], w);
+    trace += g[i][i];
+  }
+  for (int i = 0; i < n; ++i) g[i][i] += 1e-12 * trace;
+  // Gaussian elimination; g is symmetric positive definite, so no pivoting.
+  for (int i = 0; i < n; ++i) {
+    for (int r = i + 1; r < n; ++r) {
+      const double f = g[r][i] / g[i][i];
+      for (int j = i; j < n; ++j) g[r][j] -= f * g[i][j];
+      rhs[r] -= f * rhs[i];
+    }
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double x = rhs[i];
+    for (int j = i + 1; j < n; ++j) x -= g[i][j] * out[j];
+    out[i] = x / g[i][i];
+  }
+}
+
+}  // namespace
 
 void World::Impl::to_articulation(int c) {
   Character& C = chars_[c];
@@ -23,9 +54,20 @@ void World::Impl::to_articulation(int c) {
   for (int t = 0; t < r.tendon_count(); ++t) {
     flex[t] = flexion(c, t);
     const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
-    rates[t] = glm::dot(b_.w[e] - b_.w[p], b_.q[p] * C.axis_start[t]);
+    rates[t] = glm::dot(b_.w[e] - b_.w[p], b_.q[p] * C.axis_start[t]);  // (a hinge's)
   }
   C.art->set_pose(b_.x[i], b_.q[i], flex);
+  // A joint of several degrees of freedom: its rates from its axes as the pose carries them.
+  for (int bone = 1; bone < r.bone_count(); ++bone) {
+    const int n = r.bone_dof_count[bone], first = r.bone_dof_start[bone];
+    if (n < 2) continue;
+    Vec3 axes[3];
+    double u[3];
+    for (int k = 0; k < n; ++k) axes[k] = C.art->dof_axis(r.bone_dofs[first + k]);
+    const int p = C.first + r.bone_parent[bone], e = C.first + bone;
+    joint_rates(axes, n, b_.w[e] - b_.w[p], u);
+    for (int k = 0; k < n; ++k) rates[r.bone_dofs[first + k]] = u[k];
+  }
   C.art->set_velocity(b_.v[i], b_.w[i], rates);
   // The bodies' velocities as the articulation holds them (the joints' share of the motion);
   // their poses stay, equal to its own to rounding, so that a switch does not move a bone.
@@ -216,7 +258,7 @@ bool World::Impl::guard_articulation(int c, double h, const Vec3& x0, const Quat
   } else if (factor < 1.0) {
     const std::span<const double> u = a.velocities();
     for (int t = 0; t < r.tendon_count(); ++t) {
-      rates[t] = u[6 + t] * (C.weight[r.tendon_end[t]] == 0.0 ? 1.0 : factor);
+      rates[t] = a.flexion_rate(t) * (C.weight[r.tendon_end[t]] == 0.0 ? 1.0 : factor);
     }
     const double f0 = C.weight[0] == 0.0 ? 1.0 : factor;
     const Vec3 v0 = f0 * Vec3(u[0], u[1], u[2]), w0 = f0 * Vec3(u[3], u[4], u[5]);

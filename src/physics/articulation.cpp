@@ -57,6 +57,64 @@ std::vector<BoneBody> capsule_bodies(const Rig& r, double scale, std::span<const
   return out;
 }
 
+namespace {
+
+// Each tendon's slot (its degree of freedom less the root's six): the joints in the order their
+// first tendon is declared (by_bone: bone by bone), a joint's degrees of freedom together in the
+// joint's order. Empty when that order puts a joint before a joint above it, whose degrees of
+// freedom the factorisation needs first.
+std::vector<int> joint_slots(const Rig& rig, bool by_bone) {
+  const int n = rig.bone_count();
+  std::vector<int> slot(rig.tendon_count(), -1), last(n, -1);  // last: a bone's chain's slot
+  int next = 0;
+  auto place = [&](int b) {
+    const int first = rig.bone_dof_start[b];
+    for (int i = 0; i < rig.bone_dof_count[b]; ++i) slot[rig.bone_dofs[first + i]] = next++;
+  };
+  if (by_bone) {
+    for (int b = 0; b < n; ++b) place(b);
+  } else {
+    for (int t = 0; t < rig.tendon_count(); ++t) {
+      if (slot[t] < 0) place(rig.tendon_end[t]);
+    }
+  }
+  for (int b = 0; b < n; ++b) {
+    const int p = rig.bone_parent[b];
+    const int above = p < 0 ? -1 : last[p];
+    last[b] = above;
+    if (rig.bone_dof_count[b] == 0) continue;
+    const int first = slot[rig.bone_dofs[rig.bone_dof_start[b]]];
+    if (first <= above) return {};
+    last[b] = first + rig.bone_dof_count[b] - 1;
+  }
+  return slot;
+}
+
+// The tree of degrees of freedom from the slots: each bone's joint's first and count, its chain
+// (the last degree of freedom moving it), and each degree of freedom's parent and bone.
+void joint_tree(const Rig& rig, const std::vector<int>& slot, std::vector<int>& first,
+                std::vector<int>& count, std::vector<int>& chain, std::vector<int>& lambda,
+                std::vector<int>& dof_bone) {
+  const int n = rig.bone_count();
+  first.assign(n, -1);
+  count.assign(n, 0);
+  chain.assign(n, 5);
+  for (int b = 1; b < n; ++b) {
+    chain[b] = chain[rig.bone_parent[b]];
+    count[b] = rig.bone_dof_count[b];
+    if (count[b] == 0) continue;
+    first[b] = 6 + slot[rig.bone_dofs[rig.bone_dof_start[b]]];
+    for (int i = 0; i < count[b]; ++i) {
+      const int k = first[b] + i;
+      lambda[k] = i == 0 ? chain[b] : k - 1;
+      dof_bone[k] = b;
+    }
+    chain[b] = first[b] + count[b] - 1;
+  }
+}
+
+}  // namespace
+
 Result<Articulation> Articulation::build(const Rig& rig, double scale,
                                          std::span<const BoneBody> bodies) {
   const int n = rig.bone_count();
@@ -86,53 +144,47 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
   Articulation a;
   const int tendons = rig.tendon_count();
   a.parent_ = rig.bone_parent;
-  a.dof_.assign(n, -1);
-  a.chain_.assign(n, 5);
   a.weld_.assign(n, Quat(1, 0, 0, 0));
   a.weld_axis_.assign(n, Quat(0, 0, 0, 0));
   a.axis_.resize(tendons);
   a.lo_.resize(tendons);
   a.hi_.resize(tendons);
-  a.lambda_ = {-1, 0, 1, 2, 3, 4};
-  a.dof_bone_.assign(6, -1);
+  a.slot_ = joint_slots(rig, false);
+  if (a.slot_.empty() && tendons > 0) a.slot_ = joint_slots(rig, true);
+  a.lambda_.assign(6 + tendons, -1);
+  for (int k = 1; k < 6; ++k) a.lambda_[k] = k - 1;
+  a.dof_bone_.assign(6 + tendons, -1);
   for (int b = 0; b < n; ++b) {
     a.mass_.push_back(bodies[b].mass);
     a.inertia_.push_back(bodies[b].inertia);
     a.radius_.push_back(bodies[b].radius);
     a.half_.push_back(0.5 * rig.bone_length[b] * scale);
     const int p = rig.bone_parent[b];
-    if (p < 0) continue;
-    a.weld_[b] = glm::conjugate(rig.bone_rest_frame[p]) * rig.bone_rest_frame[b];
-    a.chain_[b] = a.chain_[p];
-    const int t = rig.bone_tendon[b];
-    if (t < 0) continue;
-    a.dof_[b] = 6 + t;
-    a.chain_[b] = 6 + t;
-    a.axis_[t] = glm::conjugate(rig.bone_rest_frame[b]) * rig.tendon_axis[t];
-    a.weld_axis_[b] = a.weld_[b] * Quat(0.0, a.axis_[t].x, a.axis_[t].y, a.axis_[t].z);
-    a.lo_[t] = min_flexion(rig, t);
-    a.hi_[t] = max_flexion(rig, t);
+    if (p >= 0) a.weld_[b] = glm::conjugate(rig.bone_rest_frame[p]) * rig.bone_rest_frame[b];
   }
-  // Degrees of freedom: the root's six, then the tendons', which the rig orders by end bone only
-  // if tendons are declared in bone order; the factorisation needs parents first, so each
-  // tendon's parent degree of freedom must come before it.
-  a.lambda_.resize(6 + tendons, -1);
-  a.dof_bone_.resize(6 + tendons, -1);
-  for (int t = 0; t < tendons; ++t) {
-    const int b = rig.tendon_end[t];
-    a.dof_bone_[6 + t] = b;
-    a.lambda_[6 + t] = a.chain_[a.parent_[b]];
-    if (a.lambda_[6 + t] >= 6 + t) {
-      return Diagnostic{"", {}, "tendon '" + rig.tendon_id[t] +
-                                    "' comes before the tendon of a bone above it: declare "
-                                    "tendons from the root outward"};
+  joint_tree(rig, a.slot_, a.dof_, a.dofs_, a.chain_, a.lambda_, a.dof_bone_);
+  for (int b = 1; b < n; ++b) {
+    for (int i = 0; i < a.dofs_[b]; ++i) {
+      const int t = rig.bone_dofs[rig.bone_dof_start[b] + i], s = a.dof_[b] - 6 + i;
+      a.axis_[s] = glm::conjugate(rig.bone_rest_frame[b]) * rig.tendon_axis[t];
+      a.lo_[s] = min_flexion(rig, t);
+      a.hi_[s] = max_flexion(rig, t);
     }
+    if (a.dofs_[b] == 1) {
+      const Vec3& axis = a.axis_[a.dof_[b] - 6];
+      a.weld_axis_[b] = a.weld_[b] * Quat(0.0, axis.x, axis.y, axis.z);
+    }
+  }
+  for (std::size_t c = 0; c < rig.cone_bone.size(); ++c) {
+    a.cone_slot_.push_back(a.dof_[rig.cone_bone[c]] - 6);
+    a.cone_.push_back(rig.cone_angle[c]);
   }
   const int dofs = 6 + tendons;
   a.theta_.assign(tendons, 0.0);
   a.u_.assign(dofs, 0.0);
   a.x_.assign(n, Vec3(0.0));
-  a.v_ = a.w_ = a.acc_ = a.alpha_ = a.axis_world_ = a.joint_ = a.x_;
+  a.v_ = a.w_ = a.acc_ = a.alpha_ = a.joint_ = a.x_;
+  a.axis_world_.assign(dofs, Vec3(0.0));
   a.q_.assign(n, Quat(1, 0, 0, 0));
   a.rot_.assign(n, glm::dmat3(1.0));
   a.inertia_world_ = a.rot_;
@@ -171,7 +223,7 @@ void Articulation::set_pose(const Vec3& root_center, const Quat& root_rotation,
   SINEW_ASSERT(static_cast<int>(flexion.size()) == tendon_count());
   root_x_ = root_center;
   root_q_ = glm::normalize(root_rotation);
-  std::copy(flexion.begin(), flexion.end(), theta_.begin());
+  for (int t = 0; t < tendon_count(); ++t) theta_[slot_[t]] = flexion[t];
   factored_ = false;
   kinematics();
 }
@@ -183,8 +235,8 @@ void Articulation::set_velocity(const Vec3& root_velocity, const Vec3& root_spin
     u_[k] = fixed_root_ ? 0.0 : root_velocity[k];
     u_[3 + k] = fixed_root_ ? 0.0 : root_spin[k];
   }
-  // rates may be velocities().subspan(6) itself
-  if (rates.data() != u_.data() + 6) std::copy(rates.begin(), rates.end(), u_.begin() + 6);
+  SINEW_ASSERT(rates.empty() || rates.data() != u_.data() + 6);  // (by tendon, not dof order)
+  for (int t = 0; t < tendon_count(); ++t) u_[6 + slot_[t]] = rates[t];
   kinematics();
 }
 
@@ -196,9 +248,10 @@ void Articulation::prescribe_root(bool on, const Vec3& center, const Quat& rotat
 }
 
 void Articulation::prescribe(int tendon, bool on, double flexion) {
-  factored_ = factored_ && prescribed_[6 + tendon] == (on ? 1 : 0);
-  prescribed_[6 + tendon] = on ? 1 : 0;
-  prescribed_theta_[tendon] = flexion;
+  const int s = slot_[tendon];
+  factored_ = factored_ && prescribed_[6 + s] == (on ? 1 : 0);
+  prescribed_[6 + s] = on ? 1 : 0;
+  prescribed_theta_[s] = flexion;
 }
 
 bool Articulation::decouple_prescribed(double* rhs) {
@@ -245,22 +298,26 @@ void Articulation::kinematics() {
     } else {
       const Vec3 rp = half_[p] * rot_[p][0], o = x_[p] + rp;  // from the parent's centre to its end
       const Vec3 wp = w_[p];
-      Quat q;
-      if (dof_[b] >= 0) {  // weld x (cos + sin axis) of half the flexion, in one product
-        const double half = 0.5 * theta_[dof_[b] - 6];
-        q = q_[p] * (std::cos(half) * weld_[b] + std::sin(half) * weld_axis_[b]);
-      } else {
-        q = q_[p] * weld_[b];
-      }
-      q_[b] = q;
-      rot_[b] = glm::mat3_cast(q);
       Vec3 w = wp, alpha = alpha_[p];
-      if (dof_[b] >= 0) {
-        const Vec3 a = rot_[b] * axis_[dof_[b] - 6];  // (the hinge's turn leaves it where it is)
-        const Vec3 rate = u_[dof_[b]] * a;
-        axis_world_[b] = a;
-        w += rate;
-        alpha += glm::cross(wp, rate);
+      if (dofs_[b] > 1) {
+        turn_joint(b, w, alpha);
+      } else {
+        Quat q;
+        if (dof_[b] >= 0) {  // weld x (cos + sin axis) of half the flexion, in one product
+          const double half = 0.5 * theta_[dof_[b] - 6];
+          q = q_[p] * (std::cos(half) * weld_[b] + std::sin(half) * weld_axis_[b]);
+        } else {
+          q = q_[p] * weld_[b];
+        }
+        q_[b] = q;
+        rot_[b] = glm::mat3_cast(q);
+        if (dof_[b] >= 0) {
+          const Vec3 a = rot_[b] * axis_[dof_[b] - 6];  // (the hinge's turn leaves it where it is)
+          const Vec3 rate = u_[dof_[b]] * a;
+          axis_world_[dof_[b]] = a;
+          w += rate;
+          alpha += glm::cross(wp, rate);
+        }
       }
       const Vec3 rc = half_[b] * rot_[b][0];  // from the joint to the bone's centre
       x_[b] = o + rc;
@@ -282,15 +339,34 @@ void Articulation::kinematics() {
   }
 }
 
+void Articulation::turn_joint(int b, Vec3& w, Vec3& alpha) {
+  // Turn by turn, each about its axis in the frame the earlier ones leave: that frame spins at w
+  // so far, which turns the axis (the bias term w x rate).
+  Quat q = q_[parent_[b]] * weld_[b];
+  for (int k = dof_[b]; k < dof_[b] + dofs_[b]; ++k) {
+    const Vec3& local = axis_[k - 6];
+    const Vec3 a = q * local;
+    const Vec3 rate = u_[k] * a;
+    axis_world_[k] = a;
+    alpha += glm::cross(w, rate);
+    w += rate;
+    const double half = 0.5 * theta_[k - 6];
+    q = q * Quat(std::cos(half), std::sin(half) * local);
+  }
+  q_[b] = glm::normalize(q);
+  rot_[b] = glm::mat3_cast(q_[b]);
+}
+
 void Articulation::composite(const Vec3& gravity) {
   const int n = bone_count(), dofs = dof_count();
   const Vec3 ref = root_x_;
   Work& work = *work_;
   if (work.sub_mass_.size() < static_cast<std::size_t>(n)) {  // (a shared Work: the largest tree)
     work.sub_mass_.resize(n);
-    work.sub_first_.resize(n), work.sub_force_.resize(n), work.sub_torque_.resize(n), work.moment_.resize(n);
+    work.sub_first_.resize(n), work.sub_force_.resize(n), work.sub_torque_.resize(n);
     work.sub_inertia_.resize(n);
   }
+  if (work.moment_.size() < static_cast<std::size_t>(dofs)) work.moment_.resize(dofs);
   // Each bone's own inertia and bias wrench (about ref), then summed into its parent: leaves
   // first, so each bone holds its subtree's.
   for (int b = 0; b < n; ++b) {
@@ -324,11 +400,12 @@ void Articulation::composite(const Vec3& gravity) {
   for (int k = 6; k < dofs; ++k) {
     const int b = dof_bone_[k];
     const Vec3 d = joint_[b] - ref;
-    bias_[k] = glm::dot(axis_world_[b], work.sub_torque_[b] - glm::cross(d, work.sub_force_[b]));
+    bias_[k] = glm::dot(axis_world_[k], work.sub_torque_[b] - glm::cross(d, work.sub_force_[b]));
   }
   // M, lower triangle. The root block: mass, first moment and inertia of the whole body. A
-  // hinge's column: the momentum (p, and L about ref) of its subtree turning at a unit rate,
-  // paired with each ancestor degree of freedom's motion.
+  // joint degree of freedom's column: the momentum (p, and L about ref) of its bone's subtree
+  // turning at a unit rate about its axis, paired with each ancestor degree of freedom's motion
+  // (a joint's earlier ones turn the same subtree about the same point).
   // (Entries off the tree's pattern are zero from build() on: nothing here or in factor()
   // writes them.)
   auto at = [&](int row, int col) -> double& { return m_[static_cast<std::size_t>(row) * dofs + col]; };
@@ -343,19 +420,18 @@ void Articulation::composite(const Vec3& gravity) {
   for (int i = 0; i < 3; ++i) {
     for (int k = 0; k <= i; ++k) at(3 + i, 3 + k) = work.sub_inertia_[0][k][i];
   }
-  // (Each hinge's a x d, the moment about ref of its unit turn's velocity, once.)
+  // (Each degree of freedom's a x d, the moment about ref of its unit turn's velocity, once.)
   for (int k = 6; k < dofs; ++k) {
     const int b = dof_bone_[k];
-    work.moment_[b] = glm::cross(axis_world_[b], joint_[b] - ref);
+    work.moment_[k] = glm::cross(axis_world_[k], joint_[b] - ref);
   }
   for (int k = 6; k < dofs; ++k) {
     const int b = dof_bone_[k];
-    const Vec3 a = axis_world_[b], d = joint_[b] - ref;
+    const Vec3 a = axis_world_[k], d = joint_[b] - ref;
     const Vec3 p = glm::cross(a, work.sub_first_[b] - work.sub_mass_[b] * d);
-    const Vec3 L = work.sub_inertia_[b] * a - glm::cross(work.sub_first_[b], work.moment_[b]);
+    const Vec3 L = work.sub_inertia_[b] * a - glm::cross(work.sub_first_[b], work.moment_[k]);
     for (int j = k; j >= 6; j = lambda_[j]) {
-      const int bj = dof_bone_[j];
-      at(k, j) = glm::dot(axis_world_[bj], L) - glm::dot(work.moment_[bj], p);
+      at(k, j) = glm::dot(axis_world_[j], L) - glm::dot(work.moment_[j], p);
     }
     for (int i = 0; i < 3; ++i) at(k, i) = p[i], at(k, 3 + i) = L[i];
   }
@@ -450,8 +526,7 @@ void Articulation::point_jacobian(int bone, const Vec3& p, const Vec3& dir, doub
     for (int k = 0; k < 3; ++k) out[k] += dir[k], out[3 + k] += torque[k];
   }
   for (int j = chain_[bone]; j >= 6; j = lambda_[j]) {
-    const int b = dof_bone_[j];
-    out[j] += glm::dot(axis_world_[b], glm::cross(p - joint_[b], dir));
+    out[j] += glm::dot(axis_world_[j], glm::cross(p - joint_[dof_bone_[j]], dir));
   }
 }
 
@@ -459,7 +534,7 @@ void Articulation::angular_jacobian(int bone, const Vec3& torque, double* out) c
   if (!fixed_root_) {
     for (int k = 0; k < 3; ++k) out[3 + k] += torque[k];
   }
-  for (int j = chain_[bone]; j >= 6; j = lambda_[j]) out[j] += glm::dot(axis_world_[dof_bone_[j]], torque);
+  for (int j = chain_[bone]; j >= 6; j = lambda_[j]) out[j] += glm::dot(axis_world_[j], torque);
 }
 
 void plane_contacts(const Articulation& a, std::span<const PlaneShape> planes,

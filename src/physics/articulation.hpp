@@ -1,7 +1,10 @@
 // A character's skeleton as one articulated rigid body in reduced coordinates: the root bone's
 // pose and velocity (6 degrees of freedom) and one flexion angle a tendon. Each bone is a rigid
-// body joined at its parent's end: a tendon's bone turns about the tendon's hinge axis, the other
-// bones are welded. Joints therefore hold exactly, by construction, with no solver passes.
+// body joined at its parent's end: a bone with a joint turns by its one to three degrees of
+// freedom (rig.bone_dofs, in that order, each axis carried by the parent and the joint's earlier
+// ones, as update_bones() composes them: massless frames between, or several hinges in one body
+// as in MuJoCo), the other bones are welded. Joints therefore hold exactly, by construction, with
+// no solver passes.
 //
 // A step is semi-implicit Euler on the joint-space equations of motion M(q) u' = tau - C(q, u):
 // M by the composite rigid body algorithm, C (velocity products and gravity) by a recursive
@@ -14,7 +17,8 @@
 // (animated) joints, and the root's drive. Contacts and joints near a limit are velocity
 // constraints solved speculatively (a gap may close within the step, no more), as in Box2D
 // (Catto 2013, "Continuous Collision"), by projected Gauss-Seidel on their coupled effective
-// masses, the Delassus matrix J M^-1 J^T.
+// masses, the Delassus matrix J M^-1 J^T. A joint's cone (its first two flexions held to
+// f1^2 + f2^2 <= cone^2) is such a constraint too.
 #pragma once
 
 #include <cstdint>
@@ -126,9 +130,15 @@ class Articulation {
   int bone_count() const { return static_cast<int>(parent_.size()); }
   int tendon_count() const { return static_cast<int>(axis_.size()); }
   int dof_count() const { return static_cast<int>(lambda_.size()); }  // 6 + tendons
+  // A tendon's degree of freedom: its row in mass_matrix() and velocities(). The joints' degrees
+  // of freedom follow the tendons' declaration order, a joint's together in its order
+  // (rig.bone_dofs) where its first is declared (so a hinge-only rig's are the tendons' own), or,
+  // if that puts one before a degree of freedom of a bone above it, bone by bone.
+  int dof(int tendon) const { return 6 + slot_[tendon]; }
 
   // The pose: the root bone's centre (m) and rotation (from its local frame), each tendon's
-  // flexion (rad); velocities: the root centre's (m/s), its spin (rad/s), flexion rates (rad/s).
+  // flexion (rad); velocities: the root centre's (m/s), its spin (rad/s), flexion rates (rad/s),
+  // by tendon.
   void set_pose(const Vec3& root_center, const Quat& root_rotation, std::span<const double> flexion);
   void set_velocity(const Vec3& root_velocity, const Vec3& root_spin, std::span<const double> rates);
   // A fixed root holds its pose whatever acts on it (a chain pinned to the world); its
@@ -171,8 +181,12 @@ class Articulation {
   // gives this articulation; nothing may change it in between.
   FreeBody free_body(int bone);
 
-  double flexion(int tendon) const { return theta_[tendon]; }
-  double flexion_rate(int tendon) const { return u_[6 + tendon]; }
+  double flexion(int tendon) const { return theta_[slot_[tendon]]; }
+  double flexion_rate(int tendon) const { return u_[6 + slot_[tendon]]; }
+  // A tendon's turning axis in the world at the current pose (unit), carried by its joint's
+  // earlier degrees of freedom: a joint's spin relative to its parent is the sum of its rates
+  // times these.
+  Vec3 dof_axis(int tendon) const { return axis_world_[6 + slot_[tendon]]; }
   Vec3 center(int bone) const { return x_[bone]; }
   Quat rotation(int bone) const { return q_[bone]; }
   Vec3 velocity(int bone) const { return v_[bone]; }        // of the centre, m/s
@@ -201,19 +215,22 @@ class Articulation {
   // prescribed ones exactly): for a step taken again at other velocities (the runaway guard).
   void integrate(double h);
 
-  // The joint-space inertia matrix at the current pose (dof_count()^2, row-major; a fixed
-  // root's block is the identity): for tests.
+  // The joint-space inertia matrix at the current pose (dof_count()^2, row-major, in dof()
+  // order; a fixed root's block is the identity): for tests.
   std::vector<double> mass_matrix() const;
-  // The generalized velocities: root velocity, root spin, then the tendons' rates.
+  // The generalized velocities: root velocity, root spin, then the joints' rates in dof() order.
   std::span<const double> velocities() const { return u_; }
 
  private:
   void kinematics();                   // bones' poses, velocities and bias accelerations
+  // kinematics() for bone b of a joint of several degrees of freedom: its rotation, and its
+  // axes' world directions and their share of its spin w and bias acceleration alpha.
+  void turn_joint(int b, Vec3& w, Vec3& alpha);
   void composite(const Vec3& gravity); // subtree inertias, bias forces, M (lower triangle)
   void factor();                       // M -> L^T D L in place
   void solve(double* x) const;         // x <- M^-1 x with the factored M
   void backward(double* x) const;      // x <- L^-T x, M = L^T D L: solve()'s first half
-  void backward_hinge(int k, double* x) const;  // backward()'s step for hinge k (k >= 6)
+  void backward_hinge(int k, double* x) const;  // backward()'s step for joint dof k (k >= 6)
   void backward_root(double* x) const;          // its steps for the root's six, after the hinges'
   // Prescribed degrees of freedom out of M (before factor()): their rows and columns become the
   // identity's, and, given a right-hand side rhs, their velocities move into it (rhs: theirs,
@@ -251,6 +268,7 @@ class Articulation {
   void body_row(int r, const ArticulationContact& c, const FreeBody& body, const Vec3& f,
                 int tree_dofs);
   void limit_rows(int& rows, double h, const ArticulationSettings& set);
+  void cone_rows(int& rows, double h, const ArticulationSettings& set);
   // The rows' supports, y = L^-T J^T and D^-1 y; then A = J M^-1 J^T, the rows' speeds J u
   // with the warm start's multipliers, and projected Gauss-Seidel on the multipliers.
   void half_solve_rows(int rows);
@@ -264,9 +282,11 @@ class Articulation {
   // M's diagonal entry k.
   double& diagonal(int k) { return m_[static_cast<std::size_t>(k) * dof_count() + k]; }
 
-  // Model, (bones) unless marked.
+  // Model, (bones) unless marked. A joint's degrees of freedom are consecutive, first to last in
+  // its order; (slots) is by degree of freedom less the root's six (k - 6).
   std::vector<int> parent_;       // parent bone, -1 for the root (bone 0)
-  std::vector<int> dof_;          // the bone's own hinge degree of freedom, or -1 (welded, root)
+  std::vector<int> dof_;          // its joint's first degree of freedom, or -1 (welded, root)
+  std::vector<int> dofs_;         // its joint's count of them, 0 to 3
   std::vector<int> chain_;        // the last degree of freedom that moves it (5 for the root)
   std::vector<double> mass_;      // kg
   std::vector<Vec3> inertia_;     // kg m^2, local principal
@@ -274,12 +294,15 @@ class Articulation {
   std::vector<double> radius_;    // m
   std::vector<Quat> weld_;        // parent-local to bone-local frame at zero flexion
   std::vector<Quat> weld_axis_;   // a hinge's weld times its axis (a pure quaternion), else 0
-  std::vector<Vec3> axis_;        // (tendons) hinge axis in the end bone's local frame
-  std::vector<double> lo_, hi_;   // (tendons) flexion limits, rad
+  std::vector<Vec3> axis_;        // (slots) turning axis in the end bone's local frame
+  std::vector<double> lo_, hi_;   // (slots) flexion limits, rad
+  std::vector<int> slot_;         // (tendons) its slot: dof(t) - 6
+  std::vector<int> cone_slot_;    // (cones) the slot of the joint's first degree of freedom
+  std::vector<double> cone_;      // (cones) rad
   std::vector<int> lambda_;       // (dofs) parent degree of freedom, -1 for the first
-  std::vector<int> dof_bone_;     // (dofs) the bone a hinge turns, -1 for the root's six
+  std::vector<int> dof_bone_;     // (dofs) the bone a joint's dof turns, -1 for the root's six
 
-  // State: the root's centre and rotation, flexions, generalized velocities (dofs).
+  // State: the root's centre and rotation, flexions (slots), generalized velocities (dofs).
   Vec3 root_x_{0.0};
   Quat root_q_{1, 0, 0, 0};
   std::vector<double> theta_, u_;
@@ -289,7 +312,8 @@ class Articulation {
   std::vector<Vec3> x_, v_, w_, acc_, alpha_;
   std::vector<Quat> q_;
   std::vector<glm::dmat3> rot_, inertia_world_;
-  std::vector<Vec3> axis_world_, joint_;  // (bones) hinge axis and joint point, world
+  std::vector<Vec3> axis_world_;  // (dofs) a joint's turning axis, world (the root's six: 0)
+  std::vector<Vec3> joint_;       // (bones) joint point, world
   std::vector<double> m_;     // (dofs^2) M, then its factors, lower triangle
   std::vector<double> inv_diag_;  // (dofs) 1 / D, by factor()
   std::vector<double> bias_;  // (dofs) C(q, u)
@@ -300,7 +324,7 @@ class Articulation {
   // fills it, so articulations used one after another (share_work()) may share one set.
   struct Work {
     // composite(), (bones)
-    std::vector<Vec3> moment_;  // hinge axis x (joint - root centre)
+    std::vector<Vec3> moment_;  // (dofs) turning axis x (joint - root centre)
     std::vector<double> sub_mass_;
     std::vector<Vec3> sub_first_, sub_force_, sub_torque_;  // m r, bias force and its torque
     std::vector<glm::dmat3> sub_inertia_;
@@ -349,13 +373,13 @@ class Articulation {
   // Last step's multipliers by key, sorted: contacts' (key x 3 + direction) and limits'.
   std::vector<std::pair<std::uint64_t, double>> warm_, warm_next_;
   RootDrive root_drive_;
-  std::vector<char> locked_;  // (tendons) held at a limit this step
+  std::vector<char> locked_;  // (slots) held at a limit this step
   // (dofs) prescribed, and the velocity that reaches the prescribed pose this step; the pose
   std::vector<char> prescribed_;
   std::vector<double> prescribed_u_;
   Vec3 prescribed_x_{0.0};
   Quat prescribed_q_{1, 0, 0, 0};
-  std::vector<double> prescribed_theta_;  // (tendons)
+  std::vector<double> prescribed_theta_;  // (slots)
 };
 
 // Candidate contacts of the bones with the planes, plane by plane: each bone's end, and its start

@@ -47,6 +47,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
   int rows = 0;
   contact_rows(rows, h, set, contacts, bodies, any_prescribed, tree_dofs);
   limit_rows(rows, h, set);
+  cone_rows(rows, h, set);
   half_solve_rows(rows);
   delassus(rows, largest, tree_dofs);
   row_speeds(rows, bodies);
@@ -95,9 +96,9 @@ void Articulation::drive_joints(double h, std::span<const JointDrive> drives) {
     const JointDrive& d = drives[t];
     SINEW_ASSERT(d.stiffness >= 0.0 && d.damping >= 0.0 && d.spring_damping >= 0.0 &&
                  d.flex_max >= 0.0 && d.ext_max >= 0.0);
-    const int k = 6 + t;
-    const double ahead = d.target - (theta_[t] + h * u_[k]);
-    double stiffness = d.stiffness, torque = d.stiffness * (d.target - theta_[t]);
+    const int s = slot_[t], k = 6 + s;
+    const double ahead = d.target - (theta_[s] + h * u_[k]);
+    double stiffness = d.stiffness, torque = d.stiffness * (d.target - theta_[s]);
     double damping = d.damping + d.spring_damping;
     if (d.stiffness * ahead > d.flex_max) stiffness = 0.0, torque = d.flex_max, damping = d.damping;
     if (d.stiffness * ahead < -d.ext_max) stiffness = 0.0, torque = -d.ext_max, damping = d.damping;
@@ -133,7 +134,7 @@ void Articulation::lock_limits(double h, const ArticulationSettings& set) {
   // limit rows, from a hand on the ground to the shoulder, converges slowly.
   std::vector<double>& rhs = bias_;
   locked_.assign(tendon_count(), 0);
-  for (int t = 0; t < tendon_count() && set.limit_lock > 0.0; ++t) {
+  for (int t = 0; t < tendon_count() && set.limit_lock > 0.0; ++t) {  // (t: a slot)
     const int k = 6 + t;
     if (prescribed_[k]) continue;
     const double next = theta_[t] + h * u_[k];
@@ -160,12 +161,12 @@ bool Articulation::hold_prescribed(double h) {
     const Vec3 w = rotation_vector(prescribed_q_ * glm::conjugate(root_q_)) / h;
     for (int k = 0; k < 3; ++k) prescribed_u_[k] = v[k], prescribed_u_[3 + k] = w[k];
   }
-  for (int t = 0; t < tendon_count(); ++t) {
-    prescribed_u_[6 + t] = (prescribed_theta_[t] - theta_[t]) / h;
+  for (int s = 0; s < tendon_count(); ++s) {
+    prescribed_u_[6 + s] = (prescribed_theta_[s] - theta_[s]) / h;
   }
   const bool any_prescribed = decouple_prescribed(bias_.data());
-  for (int t = 0; t < tendon_count() && any_prescribed; ++t) {
-    if (prescribed_[6 + t]) locked_[t] = 1;  // no limit rows either
+  for (int s = 0; s < tendon_count() && any_prescribed; ++s) {
+    if (prescribed_[6 + s]) locked_[s] = 1;  // no limit rows either
   }
   return any_prescribed;
 }
@@ -273,9 +274,11 @@ void Articulation::body_row(int r, const ArticulationContact& c, const FreeBody&
 }
 
 void Articulation::limit_rows(int& rows, double h, const ArticulationSettings& set) {
-  for (int t = 0; t < tendon_count(); ++t) {
+  for (int t = 0; t < tendon_count(); ++t) {  // (t: a slot)
     const int k = 6 + t;
-    if (locked_[t]) continue;
+    // A hinge held by its lock takes no row. A joint of several degrees of freedom does: a
+    // twist's small inertia beside its muscles' stiffness would let the lock's spring give.
+    if (locked_[t] && (prescribed_[k] || dofs_[dof_bone_[k]] == 1)) continue;
     const double next = theta_[t] + h * u_[k];
     for (int side = 0; side < 2; ++side) {
       // Within the margin now or after the free step: the contacts' pushes may turn it further.
@@ -284,6 +287,31 @@ void Articulation::limit_rows(int& rows, double h, const ArticulationSettings& s
       if (std::min(gap, gap_next) > set.limit_margin) continue;
       const std::uint64_t key = ~std::uint64_t{0} - (2 * static_cast<std::uint64_t>(t) + side);
       add_row(rows, gap_speed(gap, h, set), 0.0, -1, k, -1, key)[k] = side == 0 ? 1.0 : -1.0;
+    }
+  }
+}
+
+void Articulation::cone_rows(int& rows, double h, const ArticulationSettings& set) {
+  // A cone's swing s = (f1, f2) stays within |s| <= cone: near its edge (within the limit margin
+  // now or after the free step), one row holds it from passing the edge's tangent where the free
+  // step would cross it (or, leaving the cone, where it is): n . s <= cone, n the unit swing
+  // there, a convex disc's supporting line, so the row never holds it from a point inside.
+  Work& work = *work_;
+  for (std::size_t c = 0; c < cone_.size(); ++c) {
+    const int s1 = cone_slot_[c], k1 = 6 + s1, k2 = k1 + 1;
+    const double f1 = theta_[s1], f2 = theta_[s1 + 1];
+    const double n1 = f1 + h * u_[k1], n2 = f2 + h * u_[k2];
+    const double now = std::hypot(f1, f2), next = std::hypot(n1, n2), far = std::max(now, next);
+    // (At the centre, with no direction, only a cone narrower than the margin is near.)
+    if (cone_[c] - far > set.limit_margin || !(far > 1e-12)) continue;
+    const bool ahead = next >= now;
+    const double e1 = (ahead ? n1 : f1) / far, e2 = (ahead ? n2 : f2) / far;
+    const double gap = cone_[c] - (e1 * f1 + e2 * f2);
+    const std::uint64_t key = ~std::uint64_t{0} - (2 * static_cast<std::uint64_t>(tendon_count()) + c);
+    double* j = add_row(rows, gap_speed(gap, h, set), 0.0, -1, k2, -1, key);
+    j[k1] = -e1, j[k2] = -e2;
+    for (const int k : {k1, k2}) {  // prescribed motion is given: its part moves to the target
+      if (prescribed_[k]) work.row_target_[rows - 1] -= j[k] * prescribed_u_[k], j[k] = 0.0;
     }
   }
 }
@@ -466,8 +494,8 @@ void Articulation::integrate(double h) {
     root_x_ += h * Vec3(u_[0], u_[1], u_[2]);
     turn(root_q_, h * Vec3(u_[3], u_[4], u_[5]));
   }
-  for (int t = 0; t < tendon_count(); ++t) {
-    theta_[t] = prescribed_[6 + t] ? prescribed_theta_[t] : theta_[t] + h * u_[6 + t];
+  for (int s = 0; s < tendon_count(); ++s) {
+    theta_[s] = prescribed_[6 + s] ? prescribed_theta_[s] : theta_[s] + h * u_[6 + s];
   }
   kinematics();
 }

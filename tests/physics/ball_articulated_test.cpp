@@ -1,0 +1,373 @@
+// Joints of two and three degrees of freedom in the articulated solver, against mechanics worked
+// by hand: the core's forward kinematics, a pendulum's period about each degree of freedom alone,
+// energy and momentum kept without drives, drives reaching their targets, and limits and cones
+// holding under a hard push.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "articulation.hpp"
+#include "sinew/core/solver.hpp"
+#include "test_util.hpp"
+
+namespace sinew {
+namespace {
+
+using test::bundled_models;
+using test::load_or_fail;
+using test::rig_from;
+
+Articulation build(const Rig& rig, double density = 1000.0) {
+  const auto radii = capsule_radii(rig, {}, 1.0);
+  EXPECT_TRUE(radii.ok());
+  auto a = Articulation::build(rig, 1.0, capsule_bodies(rig, 1.0, radii.value(), density));
+  EXPECT_TRUE(a.ok());
+  return a.value();
+}
+
+ArticulationSettings weightless() {
+  ArticulationSettings s;
+  s.gravity = Vec3(0.0);
+  return s;
+}
+
+// A chain of ball joints at a bent rest pose: a 3-dof shoulder whose twist is declared before
+// its bend (so its degrees of freedom are not in the tendons' order), an elbow with a twist, and
+// a 2-dof wrist with a cone; limits wide enough that motions below stay clear of them.
+const char* kChainXml = R"(<skeleton name="ball_chain" version="1">
+  <bone id="base" start="0 0 0" end="0.1 0 0" radius="0.03"/>
+  <bone id="upper" parent="base" end="0.1 -0.5 0" radius="0.03"/>
+  <bone id="lower" parent="upper" end="0.1 -0.5 0.4" radius="0.025"/>
+  <bone id="hand" parent="lower" end="0.12 -0.8 0.65" radius="0.02"/>
+  <tendon id="upper_twist" start="base" end="upper" kind="twist" min_angle="-170" max_angle="170"/>
+  <tendon id="upper_bend" start="base" end="upper" min_angle="2" max_angle="178"/>
+  <tendon id="upper_swing" start="base" end="upper" kind="swing" axis="1 0 0" min_angle="-170" max_angle="170"/>
+  <tendon id="elbow" start="upper" end="lower" min_angle="10" max_angle="180"/>
+  <tendon id="forearm" start="upper" end="lower" kind="twist" min_angle="-170" max_angle="170"/>
+  <tendon id="wrist_bend" start="lower" end="hand" min_angle="20" max_angle="180"/>
+  <tendon id="wrist_swing" start="lower" end="hand" kind="swing" axis="0 0.64 0.77" min_angle="-170" max_angle="170" cone="160"/>
+</skeleton>)";
+
+// A thick chain hanging straight from a pivot bone along +x: a 3-dof shoulder (its twist declared
+// first), an elbow that swings and twists, and a wrist of two swings in a cone. Its hanging pose
+// lies well inside every limit, and its bones are thick enough that no twist spins up fast.
+const char* kHangingXml = R"(<skeleton name="ball_hanging" version="1">
+  <bone id="base" start="0 0 0" end="0.1 0 0" radius="0.07"/>
+  <bone id="upper" parent="base" end="0.1 -0.5 0" radius="0.07"/>
+  <bone id="lower" parent="upper" end="0.1 -0.9 0" radius="0.06"/>
+  <bone id="hand" parent="lower" end="0.1 -1.1 0" radius="0.05"/>
+  <tendon id="upper_twist" start="base" end="upper" kind="twist" min_angle="-170" max_angle="170"/>
+  <tendon id="upper_bend" start="base" end="upper" min_angle="10" max_angle="170"/>
+  <tendon id="upper_swing" start="base" end="upper" kind="swing" axis="1 0 0" min_angle="-80" max_angle="80"/>
+  <tendon id="elbow" start="upper" end="lower" kind="swing" axis="1 0 0" min_angle="-150" max_angle="150"/>
+  <tendon id="forearm" start="upper" end="lower" kind="twist" min_angle="-170" max_angle="170"/>
+  <tendon id="wrist_flex" start="lower" end="hand" kind="swing" axis="1 0 0" min_angle="-80" max_angle="80"/>
+  <tendon id="wrist_dev" start="lower" end="hand" kind="swing" axis="0 0 1" min_angle="-80" max_angle="80" cone="75"/>
+</skeleton>)";
+
+// A rod (1 m, 2 cm thick) hanging from a pivot along +x, on a joint with all three kinds: a bend
+// about z (implied by the bent rest pose), a swing about x and a twist about the rod itself.
+const char* kPendulumXml = R"(<skeleton name="ball_pendulum" version="1">
+  <bone id="pivot" start="-0.1 0 0" end="0 0 0"/>
+  <bone id="rod" parent="pivot" end="0 -1 0" radius="0.02"/>
+  <tendon id="bend" start="pivot" end="rod" min_angle="10" max_angle="170"/>
+  <tendon id="swing" start="pivot" end="rod" kind="swing" axis="1 0 0" min_angle="-80" max_angle="80"/>
+  <tendon id="twist" start="pivot" end="rod" kind="twist" min_angle="-90" max_angle="90"/>
+</skeleton>)";
+
+// The same joint with a narrow twist and a 40-degree cone on its swing, for the limits.
+const char* kLimitedXml = R"(<skeleton name="ball_limited" version="1">
+  <bone id="pivot" start="-0.1 0 0" end="0 0 0"/>
+  <bone id="rod" parent="pivot" end="0 -1 0" radius="0.02"/>
+  <tendon id="bend" start="pivot" end="rod" min_angle="10" max_angle="170" cone="40"/>
+  <tendon id="swing" start="pivot" end="rod" kind="swing" axis="1 0 0" min_angle="-80" max_angle="80"/>
+  <tendon id="twist" start="pivot" end="rod" kind="twist" min_angle="-30" max_angle="30"/>
+</skeleton>)";
+
+std::vector<double> random_flexions(const Rig& r, std::mt19937& rng, double share = 1.0) {
+  std::vector<double> f(r.tendon_count());
+  for (int t = 0; t < r.tendon_count(); ++t) {
+    std::uniform_real_distribution<double> in(share * min_flexion(r, t), share * max_flexion(r, t));
+    f[t] = in(rng);
+  }
+  return f;
+}
+
+// With the root where the rest pose puts it, each bone lies and turns as the core's
+// update_bones() puts it for the same flexions, whatever order the tendons were declared in.
+TEST(BallArticulated, PoseRoundTripsWithTheCoresKinematics) {
+  std::vector<std::shared_ptr<const Rig>> rigs{rig_from(kChainXml), rig_from(test::kBallXml)};
+  for (const std::string& path : bundled_models()) rigs.push_back(load_or_fail(path));
+  std::mt19937 rng(7);
+  for (const auto& rig : rigs) {
+    ASSERT_NE(rig, nullptr);
+    const Rig& r = *rig;
+    Articulation a = build(r);
+    const Vec3 root = a.center(0);
+    const Quat turn = a.rotation(0);
+    for (int trial = 0; trial < 20; ++trial) {
+      State s = make_state(r);
+      s.flexion = random_flexions(r, rng);
+      update_bones(r, s);
+      a.set_pose(root, turn, s.flexion);
+      for (int b = 0; b < r.bone_count(); ++b) {
+        ASSERT_LT(glm::length(a.start(b) - s.start[b]), 1e-9) << r.name << " " << r.bone_id[b];
+        ASSERT_LT(glm::length(a.end(b) - s.end[b]), 1e-9) << r.name << " " << r.bone_id[b];
+        const Quat q = a.rotation(b) * glm::conjugate(r.bone_rest_frame[b]);
+        ASSERT_GT(std::abs(glm::dot(q, s.rotation[b])), 1.0 - 1e-12) << r.name << " " << r.bone_id[b];
+      }
+      for (int t = 0; t < r.tendon_count(); ++t) ASSERT_EQ(a.flexion(t), s.flexion[t]);
+    }
+  }
+}
+
+// The joint-space inertia gives the bodies' kinetic energy, u^T M u / 2, in any pose and motion.
+TEST(BallArticulated, JointSpaceInertiaGivesTheBodiesKineticEnergy) {
+  for (const char* xml : {kChainXml, kHangingXml, test::kBallXml}) {
+    const auto rig = rig_from(xml);
+    ASSERT_NE(rig, nullptr);
+    Articulation a = build(*rig);
+    std::mt19937 rng(5);
+    a.set_pose(Vec3(0.2, 1.0, -0.1), glm::normalize(Quat(0.9, 0.2, -0.3, 0.1)), random_flexions(*rig, rng));
+    std::vector<double> rates(a.tendon_count());
+    for (int t = 0; t < a.tendon_count(); ++t) rates[t] = std::sin(1.0 + 3.0 * t);
+    a.set_velocity(Vec3(0.3, -0.2, 0.5), Vec3(0.4, -1.0, 0.7), rates);
+    const std::vector<double> M = a.mass_matrix();
+    const std::span<const double> u = a.velocities();
+    const int n = a.dof_count();
+    double e = 0.0;
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) e += 0.5 * u[i] * M[i * n + j] * u[j];
+    }
+    EXPECT_GT(a.kinetic_energy(), 0.1);
+    EXPECT_NEAR(e, a.kinetic_energy(), 1e-10 * a.kinetic_energy()) << rig->name;
+    for (int t = 0; t < a.tendon_count(); ++t) EXPECT_EQ(u[a.dof(t)], rates[t]);
+  }
+}
+
+// Each degree of freedom's axis is the core's tendon axis carried by the parent and the joint's
+// earlier turns, and a joint spins by the sum of its rates times them.
+TEST(BallArticulated, AJointSpinsAboutItsCarriedAxes) {
+  const auto rig = rig_from(kChainXml);
+  ASSERT_NE(rig, nullptr);
+  const Rig& r = *rig;
+  Articulation a = build(r);
+  std::mt19937 rng(3);
+  a.set_fixed_root(true);
+  a.set_pose(a.center(0), a.rotation(0), random_flexions(r, rng, 0.5));
+  std::vector<double> rates(r.tendon_count());
+  for (int t = 0; t < r.tendon_count(); ++t) rates[t] = 0.3 + 0.1 * t;
+  a.set_velocity(Vec3(0.0), Vec3(0.0), rates);
+  for (int b = 1; b < r.bone_count(); ++b) {
+    Vec3 spin(0.0);
+    for (int k = 0; k < r.bone_dof_count[b]; ++k) {
+      const int t = r.bone_dofs[r.bone_dof_start[b] + k];
+      spin += rates[t] * a.dof_axis(t);
+    }
+    EXPECT_LT(glm::length(a.spin(b) - a.spin(r.bone_parent[b]) - spin), 1e-12) << r.bone_id[b];
+  }
+  // Numerically: the turn over a short time is the spin's.
+  const double dt = 1e-6;
+  std::vector<double> later(r.tendon_count());
+  for (int t = 0; t < r.tendon_count(); ++t) later[t] = a.flexion(t) + dt * rates[t];
+  Articulation b = a;
+  b.set_pose(a.center(0), a.rotation(0), later);
+  for (int bone = 1; bone < r.bone_count(); ++bone) {
+    const Vec3 turned = rotation_vector(b.rotation(bone) * glm::conjugate(a.rotation(bone))) / dt;
+    EXPECT_LT(glm::length(turned - a.spin(bone)), 1e-5) << r.bone_id[bone];
+  }
+}
+
+// The rod pinned at its top swings with the compound pendulum's period about the bend and the
+// swing alone, the other degrees of freedom staying at rest; about its own axis (the twist),
+// gravity has no hold, and a spring K alone gives a torsion pendulum of 2 pi sqrt(I / K).
+TEST(BallArticulated, EachDegreeOfFreedomAloneSwingsWithThePendulumsPeriod) {
+  const auto rig = rig_from(kPendulumXml);
+  ASSERT_NE(rig, nullptr);
+  for (int dof = 0; dof < 3; ++dof) {
+    Articulation a = build(*rig);
+    a.set_fixed_root(true);
+    const double m = a.mass(1), d = 0.5;
+    const double I = dof < 2 ? a.inertia(1).y + m * d * d : a.inertia(1).x;
+    const double K = 0.02;
+    const double period = dof < 2 ? 2.0 * kPi * std::sqrt(I / (m * 9.81 * d)) : 2.0 * kPi * std::sqrt(I / K);
+    std::vector<double> flex(3, 0.0);
+    flex[dof] = 3.0 * kDegToRad;
+    a.set_pose(a.center(0), a.rotation(0), flex);
+    std::vector<JointDrive> drives(3);
+    drives[2].stiffness = dof == 2 ? K : 0.0;
+    const double dt = 1.0 / 240.0;
+    std::vector<double> crossings;  // downward zero crossings, interpolated
+    double last = a.flexion(dof), others = 0.0;
+    for (int k = 1; k <= 240 * 10; ++k) {
+      a.step(dt, ArticulationSettings{}, drives, {});
+      const double now = a.flexion(dof);
+      if (last > 0.0 && now <= 0.0) crossings.push_back((k - 1 + last / (last - now)) * dt);
+      last = now;
+      for (int t = 0; t < 3; ++t) others = std::max(others, t == dof ? 0.0 : std::abs(a.flexion(t)));
+    }
+    ASSERT_GE(crossings.size(), 4u) << dof;
+    const double measured =
+        (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+    EXPECT_NEAR(measured, period, 1e-3 * period) << dof;  // 3 degrees lengthen it by about 2e-4
+    EXPECT_LT(others, 1e-9) << dof;
+  }
+}
+
+// Energy of the hanging chain swinging under gravity from a raised pose, every joint turning
+// (kinetic plus potential), pinned at its base, with no drives: its largest departure from the
+// start over two seconds, relative to its largest kinetic energy.
+double energy_drift(double dt) {
+  const auto rig = rig_from(kHangingXml);
+  const Rig& r = *rig;
+  Articulation a = build(r);
+  a.set_fixed_root(true);
+  std::vector<double> flex(r.tendon_count(), 0.0), rates(r.tendon_count());
+  const double raised[] = {0.2, 0.25, -0.3, 0.2, 0.15, 0.15, 0.25};
+  for (int t = 0; t < r.tendon_count(); ++t) flex[t] = raised[t], rates[t] = 0.5 * std::cos(1.0 + 2.0 * t);
+  a.set_pose(a.center(0), a.rotation(0), flex);
+  a.set_velocity(Vec3(0.0), Vec3(0.0), rates);
+  const ArticulationSettings set;
+  auto energy = [&] {
+    double e = a.kinetic_energy();
+    for (int b = 0; b < a.bone_count(); ++b) e -= a.mass(b) * glm::dot(set.gravity, a.center(b));
+    return e;
+  };
+  const double e0 = energy();
+  double scale = 0.0, worst = 0.0;
+  for (int k = 0; k < static_cast<int>(std::lround(2.0 / dt)); ++k) {
+    a.step(dt, set, {}, {});
+    scale = std::max(scale, a.kinetic_energy());
+    worst = std::max(worst, std::abs(energy() - e0));
+    for (int t = 0; t < r.tendon_count(); ++t) {  // (no limit takes energy away)
+      EXPECT_GT(std::min(a.flexion(t) - min_flexion(r, t), max_flexion(r, t) - a.flexion(t)), 0.1);
+    }
+  }
+  return worst / scale;
+}
+
+// Semi-implicit Euler keeps a system's energy only to first order in the step, so the drift is
+// small and halves with the step, which a wrong inertia or velocity term would not do.
+TEST(BallArticulated, AChainOfBallJointsKeepsItsEnergyWithoutDrives) {
+  const double coarse = energy_drift(1.0 / 240.0), fine = energy_drift(1.0 / 480.0);
+  EXPECT_LT(coarse, 0.04);  // (2.9% measured)
+  EXPECT_LT(fine, 0.6 * coarse);
+}
+
+// In free flight, weightless, the chain tumbling with every joint turning: its momentum and its
+// angular momentum about its centre of mass stay as they were, to first order in the step (a
+// step changes them by its length squared: the velocity-product forces are right), which for
+// this chain swinging about its small root bone is 6% and 10% after a second at 240 Hz.
+struct Flight {
+  double momentum = 0.0, spin = 0.0;  // relative errors after a second
+};
+Flight fly(double dt) {
+  const auto rig = rig_from(kHangingXml);
+  const Rig& r = *rig;
+  Articulation a = build(r);
+  std::mt19937 rng(11);
+  std::vector<double> rates(r.tendon_count());
+  for (int t = 0; t < r.tendon_count(); ++t) rates[t] = 0.3 * std::cos(1.0 + 2.0 * t);
+  a.set_pose(Vec3(0.1, 0.2, 0.3), glm::normalize(Quat(0.9, 0.2, -0.3, 0.1)), random_flexions(r, rng, 0.3));
+  a.set_velocity(Vec3(0.3, -0.2, 0.5), Vec3(0.4, -1.0, 0.7), rates);
+  const Vec3 p0 = a.momentum(), L0 = a.angular_momentum(a.center_of_mass());
+  for (int k = 0; k < static_cast<int>(std::lround(1.0 / dt)); ++k) a.step(dt, weightless(), {}, {});
+  return {glm::length(a.momentum() - p0) / glm::length(p0),
+          glm::length(a.angular_momentum(a.center_of_mass()) - L0) / glm::length(L0)};
+}
+
+// The same chain's momenta after one step of dt from the same start, less the start's.
+Flight one_step(double dt) {
+  const auto rig = rig_from(kHangingXml);
+  const Rig& r = *rig;
+  Articulation a = build(r);
+  std::mt19937 rng(11);
+  std::vector<double> rates(r.tendon_count());
+  for (int t = 0; t < r.tendon_count(); ++t) rates[t] = 0.3 * std::cos(1.0 + 2.0 * t);
+  a.set_pose(Vec3(0.1, 0.2, 0.3), glm::normalize(Quat(0.9, 0.2, -0.3, 0.1)), random_flexions(r, rng, 0.3));
+  a.set_velocity(Vec3(0.3, -0.2, 0.5), Vec3(0.4, -1.0, 0.7), rates);
+  const Vec3 p0 = a.momentum(), L0 = a.angular_momentum(Vec3(0.0));
+  a.step(dt, weightless(), {}, {});
+  return {glm::length(a.momentum() - p0), glm::length(a.angular_momentum(Vec3(0.0)) - L0)};
+}
+
+TEST(BallArticulated, FreeFlightKeepsMomentum) {
+  const Flight coarse = fly(1.0 / 240.0), fine = fly(1.0 / 480.0);
+  EXPECT_LT(coarse.momentum, 0.1);
+  EXPECT_LT(coarse.spin, 0.15);
+  EXPECT_LT(fine.momentum, 0.6 * coarse.momentum);
+  EXPECT_LT(fine.spin, 0.6 * coarse.spin);
+  const Flight longer = one_step(1e-4), shorter = one_step(1e-5);
+  EXPECT_GT(longer.momentum, 50.0 * shorter.momentum);  // (100: second order)
+  EXPECT_GT(longer.spin, 50.0 * shorter.spin);
+}
+
+// Each degree of freedom driven toward a target, weightless and pinned: every kind (bend, swing,
+// twist) reaches its own, all at once, in the rod's joint and along the chain.
+TEST(BallArticulated, DrivesReachTheirTargetsOnEachKind) {
+  for (const char* xml : {kPendulumXml, kChainXml}) {
+    const auto rig = rig_from(xml);
+    ASSERT_NE(rig, nullptr);
+    const Rig& r = *rig;
+    Articulation a = build(r);
+    a.set_fixed_root(true);
+    std::vector<JointDrive> drives(r.tendon_count());
+    for (int t = 0; t < r.tendon_count(); ++t) {
+      drives[t].target = (t % 2 == 0 ? 0.4 : -0.3) * (t % 3 == 0 ? 1.0 : 0.5);
+      drives[t].stiffness = 5.0;
+      drives[t].damping = 2.0;
+    }
+    for (int k = 0; k < 240 * 8; ++k) a.step(1.0 / 240.0, weightless(), drives, {});
+    for (int t = 0; t < r.tendon_count(); ++t) {
+      EXPECT_NEAR(a.flexion(t), drives[t].target, 1e-4) << r.name << " " << r.tendon_id[t];
+    }
+  }
+}
+
+// A hard push past a limit: drives toward far beyond a twist's limit and a cone's edge, and a
+// blow against them. The flexions stay within 0.01 rad (0.6 degrees) of the limits, and the
+// body does press on them (within 0.02 rad, the limit margin): the limits are what holds it.
+TEST(BallArticulated, TwistAndConeLimitsHoldUnderAHardPush) {
+  const auto rig = rig_from(kLimitedXml);
+  ASSERT_NE(rig, nullptr);
+  const Rig& r = *rig;
+  ASSERT_EQ(r.cone_bone.size(), 1u);
+  const double cone = r.cone_angle[0], twist_hi = max_flexion(r, 2);
+  for (const double direction : {1.0, -1.0}) {
+    Articulation a = build(r);
+    a.set_fixed_root(true);
+    std::vector<JointDrive> drives(3);
+    for (int t = 0; t < 3; ++t) drives[t].stiffness = 200.0, drives[t].damping = 1.0;
+    drives[0].target = direction * 1.0;  // the swing toward (1, 1) rad, far past the cone
+    drives[1].target = 1.0;
+    drives[2].target = 2.0;              // past the twist's 30 degrees
+    double worst_cone = 0.0, worst_twist = 0.0, reached_cone = 0.0, reached_twist = 0.0;
+    for (int k = 0; k < 240 * 2; ++k) {
+      if (k == 240) {  // a blow on the rod's end, across it and about its axis
+        a.apply_impulse(1, a.end(1) + Vec3(0.02, 0.0, 0.0), Vec3(direction * 5.0, 0.0, 5.0));
+      }
+      a.step(1.0 / 240.0, weightless(), drives, {});
+      const double swing = std::hypot(a.flexion(0), a.flexion(1));
+      worst_cone = std::max(worst_cone, swing - cone);
+      worst_twist = std::max(worst_twist, a.flexion(2) - twist_hi);
+      reached_cone = std::max(reached_cone, swing);
+      reached_twist = std::max(reached_twist, a.flexion(2));
+    }
+    EXPECT_LT(worst_cone, 0.01) << direction;
+    EXPECT_LT(worst_twist, 0.01) << direction;
+    EXPECT_GT(reached_cone, cone - 0.02) << direction;
+    EXPECT_GT(reached_twist, twist_hi - 0.02) << direction;
+    for (int t = 0; t < 2; ++t) {  // each swing's own limits too
+      EXPECT_GE(a.flexion(t), min_flexion(r, t) - 0.01);
+      EXPECT_LE(a.flexion(t), max_flexion(r, t) + 0.01);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sinew
