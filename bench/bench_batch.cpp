@@ -1,4 +1,4 @@
-// The crowd path (batch.hpp) on the human (25 bones, 20 hinges) and the 70-bone centipede:
+// The crowd path (batch.hpp) on the human and the 70-bone centipede:
 //   K1  one character, ns per update: through batch_update (a block of one) and through
 //       batch_update_one (the character's own records, "one")
 //   K2  1,024 characters: every array fits in cache
@@ -9,11 +9,15 @@
 // against.
 // Single-threaded unless the name says threads:all; those run on every core and are timed by
 // the wall clock, the others by the thread's CPU time (so per-core figures hold on a shared
-// machine). A "joint" is a bone: one transform of the hierarchy a frame.
+// machine). A "joint" is a bone: one transform of the hierarchy a frame; a degree of freedom
+// ("dof") is a tendon: one turn of a joint (a hinge has one, a shoulder three).
+// SINEW_BENCH_MODELS=DIR reads the models from DIR instead of models/ (to time a model not yet
+// bundled under the bundled one's name).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <thread>
@@ -24,7 +28,8 @@
 namespace {
 
 std::shared_ptr<const sinew::Rig> load(const char* name) {
-  auto rig = sinew::load_rig(std::string(SINEW_MODELS_DIR) + "/" + name);
+  const char* dir = std::getenv("SINEW_BENCH_MODELS");
+  auto rig = sinew::load_rig(std::string(dir != nullptr ? dir : SINEW_MODELS_DIR) + "/" + name);
   if (!rig) std::abort();
   return rig.value();
 }
@@ -75,6 +80,7 @@ void report(benchmark::State& bench, const Scene& s, int characters, int threads
   using C = benchmark::Counter;
   bench.counters["ns_per_update"] = C(updates, C::kIsRate | C::kInvert);
   bench.counters["ns_per_joint"] = C(joints * threads, C::kIsRate | C::kInvert);  // per core
+  bench.counters["ns_per_dof"] = C(updates * s.rig.tendons * threads, C::kIsRate | C::kInvert);
   bench.counters["joint_updates_per_s"] = C(joints, C::kIsRate);
   bench.counters["chars_60hz_per_core"] = C(updates / 60.0 / threads, C::kIsRate);
   bench.counters["bytes_per_update"] = static_cast<double>(s.bytes()) / characters;
@@ -122,6 +128,7 @@ void BM_One(benchmark::State& bench, const char* model, Pose pose,
   using C = benchmark::Counter;
   bench.counters["ns_per_update"] = C(updates, C::kIsRate | C::kInvert);
   bench.counters["ns_per_joint"] = C(updates * B, C::kIsRate | C::kInvert);
+  bench.counters["ns_per_dof"] = C(updates * br.tendons, C::kIsRate | C::kInvert);
   bench.counters["joint_updates_per_s"] = C(updates * B, C::kIsRate);
   bench.counters["chars_60hz_per_core"] = C(updates / 60.0, C::kIsRate);
   bench.SetLabel(sinew::batch_isa_name(isa));

@@ -215,15 +215,20 @@ const Dispatch& dispatch_for(BatchIsa isa) {
 }
 
 // Level l of the level kernel's tables: its bones a lane each, their parents' lanes, their
-// floats and their tendons' taps; lane[b] becomes bone b's lane.
+// floats and their tendons' taps, a slot a turn of the joint; lane[b] becomes bone b's lane.
 void level_lanes(const Rig& rig, const std::vector<int>& level, int l, int taps,
                  std::vector<int>& lane, BatchTables& r) {
-  constexpr int L = BatchTables::kLevelLanes;
+  constexpr int L = BatchTables::kLevelLanes, N = BatchTables::kDofFloats;
+  const int slots = r.level_slots;
   r.level_width.push_back(static_cast<int>(level.size()));
   const std::size_t tap0 = r.level_tap_sign.size(), float0 = r.level_float.size();
-  r.level_tap_sign.resize(tap0 + static_cast<std::size_t>(taps) * L, 0.0f);
+  const std::size_t dof0 = r.level_dof_float.size();
+  r.level_tap_sign.resize(tap0 + static_cast<std::size_t>(slots) * taps * L, 0.0f);
   r.level_float.resize(float0 + static_cast<std::size_t>(BatchTables::kLevelFloats) * L, 0.0f);
+  r.level_dof_float.resize(dof0 + static_cast<std::size_t>(slots) * N * L, 0.0f);
   bool same = l > 0;
+  int dofs = 0;
+  std::vector<int> mix(slots, 0), axis(slots, 3);  // BatchTables::level_mix and level_axis
   for (int j = 0; j < static_cast<int>(level.size()); ++j) {
     same = same && lane[r.bone_parent[level[j]]] == j;
   }
@@ -236,31 +241,48 @@ void level_lanes(const Rig& rig, const std::vector<int>& level, int l, int taps,
     r.level_parent_lane.push_back(b >= 0 && r.bone_parent[b] >= 0 ? lane[r.bone_parent[b]] : 0);
     float* f = &r.level_float[float0 + j];
     const auto put = [&](int i, double v) { f[i * L] = static_cast<float>(v); };
-    put(6, 1.0);  // rest frame w, and rest factors that stay finite past the width
-    for (int i = 18; i < 22; ++i) put(i, 1.0);
+    put(6, 1.0);  // rest frame w, so lanes past the width stay finite
+    for (int d = 0; d < slots; ++d) {  // rest factors that stay finite in an empty slot
+      for (int i = 8; i < 12; ++i) r.level_dof_float[dof0 + (d * N + i) * L + j] = 1.0f;
+    }
     if (b < 0) continue;
     lane[b] = j;
     for (int c = 0; c < 3; ++c) {
       put(c, r.bone_offset[3 * b + c]);
       put(3 + c, r.bone_root_start[3 * b + c]);
-      put(30 + c, 2.0 * r.bone_offset[3 * b + c]);  // exact: a power of two
+      put(10 + c, 2.0 * r.bone_offset[3 * b + c]);  // exact: a power of two
     }
     for (int c = 0; c < 4; ++c) put(6 + c, r.bone_rest_frame[4 * b + c]);
-    const int t = r.bone_tendon[b];
-    if (t < 0) continue;
-    for (int c = 0; c < 4; ++c) {
-      put(10 + c, r.tendon_p[4 * t + c]);
-      put(14 + c, r.tendon_q[4 * t + c]);
-      put(18 + c, r.tendon_factor_rest[4 * t + c]);
-      put(22 + c, r.tendon_factor_flex[4 * t + c]);
-      put(26 + c, r.tendon_factor_ext[4 * t + c]);
-    }
-    for (int k = 0; k < rig.tendon_muscle_count[t]; ++k) {
-      const int m = rig.tendon_muscles[rig.tendon_muscle_start[t] + k];
-      r.muscle_tap_slot[m] = static_cast<int>(tap0) + k * L + j;
-      r.level_tap_sign[tap0 + k * L + j] = r.muscle_sign[m];
+    put(13, r.bone_cone[b]);
+    const bool cone = r.bone_cone[b] > 0.0f;
+    dofs = std::max(dofs, r.bone_dof_count[b]);
+    for (int d = 0; d < r.bone_dof_count[b]; ++d) {
+      const int t = r.bone_dofs[r.bone_dof_start[b] + d];
+      float* g = &r.level_dof_float[dof0 + static_cast<std::size_t>(d) * N * L + j];
+      const auto set = [&](int i, float v) { g[i * L] = v; };
+      mix[d] |= (r.tendon_linear[t] ? 2 : 1) | (cone && d < 2 ? (r.tendon_linear[t] ? 4 : 12) : 0);
+      axis[d] = axis[d] == 3 || axis[d] == r.tendon_axis_kind[t] ? r.tendon_axis_kind[t] : -1;
+      for (int c = 0; c < 4; ++c) {
+        set(c, r.tendon_p[4 * t + c]);
+        set(4 + c, r.tendon_q[4 * t + c]);
+        set(8 + c, r.tendon_factor_rest[4 * t + c]);
+        set(12 + c, r.tendon_factor_flex[4 * t + c]);
+        set(16 + c, r.tendon_factor_ext[4 * t + c]);
+      }
+      for (int c = 0; c < 3; ++c) set(20 + c, r.tendon_turn[4 * t + c]), set(23 + c, r.tendon_axis[4 * t + c]);
+      set(26, r.tendon_linear[t] ? 1.0f : 0.0f);
+      for (int k = 0; k < rig.tendon_muscle_count[t]; ++k) {
+        const int m = rig.tendon_muscles[rig.tendon_muscle_start[t] + k];
+        const std::size_t slot = tap0 + static_cast<std::size_t>(d * taps + k) * L + j;
+        r.muscle_tap_slot[m] = static_cast<int>(slot);
+        r.level_tap_sign[slot] = r.muscle_sign[m];
+      }
     }
   }
+  r.level_dofs.push_back(dofs);
+  r.level_mix.insert(r.level_mix.end(), mix.begin(), mix.end());
+  for (int& k : axis) k = k == 3 ? 0 : k;  // a slot of no turns: identity, about any axis
+  r.level_axis.insert(r.level_axis.end(), axis.begin(), axis.end());
 }
 
 // Level l's muscles, a group a vector. A muscle whose side is exactly the negative (or the same)
@@ -348,7 +370,11 @@ void make_levels(const Rig& rig, const std::vector<int>& depth, BatchTables& r) 
   }
   int taps = 1;
   for (int t = 0; t < r.tendons; ++t) taps = std::max(taps, rig.tendon_muscle_count[t]);
-  if (levels * taps * L > BatchTables::kLevelMaxSlots || levels > BatchTables::kLevelMaxLevels) return;
+  r.level_slots = std::max(1, *std::max_element(r.bone_dof_count.begin(), r.bone_dof_count.end()));
+  if (levels * r.level_slots * taps * L > BatchTables::kLevelMaxSlots ||
+      levels > BatchTables::kLevelMaxLevels) {
+    return;
+  }
   r.level_count = levels;
   r.level_taps = taps;
   r.muscle_tap_slot.assign(r.muscles, 0);
@@ -373,6 +399,19 @@ BatchRig make_batch_rig(const Rig& rig) {
   r.muscles = rig.muscle_count();
   r.bone_parent = rig.bone_parent;
   r.bone_tendon = rig.bone_tendon;
+  r.bone_dof_start = rig.bone_dof_start;
+  r.bone_dof_count = rig.bone_dof_count;
+  r.bone_dofs = rig.bone_dofs;
+  r.bone_cone.assign(r.bones, 0.0f);
+  for (std::size_t c = 0; c < rig.cone_bone.size(); ++c) {
+    r.bone_cone[rig.cone_bone[c]] = static_cast<float>(0.5 * rig.cone_angle[c]);
+  }
+  for (int b = 0; b < r.bones; ++b) {
+    const int t = rig.bone_tendon[b];
+    const bool hinge = t >= 0 && rig.bone_dof_count[b] == 1 && rig.tendon_kind[t] == DofKind::bend;
+    r.bone_hinge.push_back(hinge ? 1 : 0);
+    r.hinges_only = r.hinges_only && (t < 0 || hinge);
+  }
   for (int b = 0; b < r.bones; ++b) {
     const Vec3 o = rig.bone_rest_end[b] - rig.bone_rest_start[b];
     const Vec3& s = rig.bone_rest_start[b];
@@ -384,25 +423,38 @@ BatchRig make_batch_rig(const Rig& rig) {
   }
   for (int t = 0; t < r.tendons; ++t) {
     const double a = rig.tendon_a[t], b = rig.tendon_b[t];
-    // The limits as steps from the rest factors, so the kernel interpolates with one multiply-add.
-    const std::array<double, 4> fr = factors(a, b, rig.tendon_rest_length[t]);
+    const bool linear = rig.tendon_kind[t] != DofKind::bend;
+    const Vec3& ax = rig.tendon_axis[t];
+    r.tendon_linear.push_back(linear ? 1 : 0);
+    push(r.tendon_axis, {ax.x, ax.y, ax.z, 0.0});
+    // A swing's or twist's "lengths" are its flexions at full flex and full extension (rig.hpp).
+    if (linear) {
+      push(r.tendon_turn, {0.5 * rig.tendon_min_length[t], 0.5 * rig.tendon_max_length[t], 0.0, 0.0});
+    } else {
+      push(r.tendon_turn, {0.0, 0.0, 0.5 * rig.tendon_rest_angle[t], 0.0});
+    }
+    // The limits as steps from the rest factors, so the kernel interpolates with one multiply-add
+    // (a swing or twist has none: its factors are the finite ones of a rest that does not move).
+    const std::array<double, 4> fr = linear ? std::array<double, 4>{1, 1, 1, 1}
+                                            : factors(a, b, rig.tendon_rest_length[t]);
     push(r.tendon_factor_rest, {fr[0], fr[1], fr[2], fr[3]});
     for (auto [c, v] : {std::pair{rig.tendon_min_length[t], &r.tendon_factor_flex},
                         std::pair{rig.tendon_max_length[t], &r.tendon_factor_ext}}) {
-      const std::array<double, 4> f = factors(a, b, c);
+      const std::array<double, 4> f = linear ? fr : factors(a, b, c);
       push(*v, {f[0] - fr[0], f[1] - fr[1], f[2] - fr[2], f[3] - fr[3]});
     }
     const double h = 0.5 * rig.tendon_rest_angle[t];
     const double inv = 1.0 / (2.0 * std::sqrt(a * b));
     const double cr = std::cos(h) * inv, sr = std::sin(h) * inv;
-    const Vec3& ax = rig.tendon_axis[t];
     push(r.tendon_p, {cr, ax.x * sr, ax.y * sr, ax.z * sr});
     push(r.tendon_q, {sr, -ax.x * cr, -ax.y * cr, -ax.z * cr});
     int kind = -1;  // which coordinate axis, if exactly one: the other components zero as floats
     for (int k = 0; k < 3; ++k) {
       bool only = true;
       for (int j = 0; j < 3; ++j) {
-        if (j != k && (r.tendon_p[4 * t + 1 + j] != 0.0f || r.tendon_q[4 * t + 1 + j] != 0.0f)) only = false;
+        const bool zero = linear ? r.tendon_axis[4 * t + j] == 0.0f
+                                 : r.tendon_p[4 * t + 1 + j] == 0.0f && r.tendon_q[4 * t + 1 + j] == 0.0f;
+        if (j != k && !zero) only = false;
       }
       if (only && kind < 0) kind = k;
     }

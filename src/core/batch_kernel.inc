@@ -156,6 +156,100 @@ template <int N>
   return mul(q, f);
 }
 
+// Joints of several turns (swings, twists, cones; docs/format.md, "Joints"). T is a lane vector
+// or one float: the same steps serve every kernel.
+template <class T>
+inline T tmin(T a, T b) { return a < b ? a : b; }
+template <class T>
+inline T tmax(T a, T b) { return a > b ? a : b; }
+
+// The cosine and sine of half-angles h in [-pi/2, pi/2] (every turn's: flexions lie in
+// [-pi, pi]), to float precision: their Taylor series to the 12th and the 11th power, whose next
+// terms are at most 6e-9 and 6e-8. h = 0 gives 1 and 0 exactly.
+template <class T>
+[[gnu::always_inline]] inline void half_sincos(T h, T& c, T& s) {
+  const T x = h * h;
+  c = 1.0f + x * (-0.5f + x * (1.0f / 24 + x * (-1.0f / 720 + x * (1.0f / 40320 + x * (-1.0f / 3628800 +
+                                                                                     x * (1.0f / 479001600))))));
+  s = h * (1.0f + x * (-1.0f / 6 + x * (1.0f / 120 + x * (-1.0f / 5040 + x * (1.0f / 362880 +
+                                                                             x * (-1.0f / 39916800))))));
+}
+
+// atan(y / x) in [0, pi/2] for x, y >= 0, x + y > 0, to float precision: t = min / max in [0, 1],
+// u = (t - 1) / (t + 1) past tan(pi/8) (atan t = pi/4 + atan u), so |u| <= tan(pi/8), and the
+// series of atan u to the 17th power (the next term at most 3e-9).
+template <class T>
+[[gnu::always_inline]] inline T atan_pos(T y, T x) {
+  const T t = tmin(x, y) / tmax(tmax(x, y), T{} + 1e-30f);
+  const auto far = t > 0.41421356f;
+  const T u = far ? (t - 1.0f) / (t + 1.0f) : t;
+  const T v = u * u;
+  T a = u * (1.0f + v * (-1.0f / 3 + v * (1.0f / 5 + v * (-1.0f / 7 + v * (1.0f / 9 + v * (-1.0f / 11 +
+                         v * (1.0f / 13 + v * (-1.0f / 15 + v * (1.0f / 17)))))))));
+  a = far ? a + 0.78539816f : a;
+  return y > x ? 1.57079633f - a : a;
+}
+
+// Half the flexion of tendon t at net activation net, radians: a swing's or twist's is linear
+// in net between its limits; a bend's is half its rest angle less half its joint angle w, where
+// its four factors give 2 sqrt(ab) cos(w/2) and 2 sqrt(ab) sin(w/2) (0 at rest, exactly).
+[[gnu::always_inline]] inline V half_flexion(const BatchTables& rig, int t, V net) {
+  const V kf = vmin(vmax(net, V{}), splat(1.0f)), ke = vmin(vmax(-net, V{}), splat(1.0f));
+  const float* turn = &rig.tendon_turn[4 * t];
+  if (rig.tendon_linear[t]) return kf * turn[0] + ke * turn[1];
+  const float *fr = &rig.tendon_factor_rest[4 * t], *ff = &rig.tendon_factor_flex[4 * t],
+              *fe = &rig.tendon_factor_ext[4 * t];
+  const auto factor = [&](int i) { return fr[i] + kf * ff[i] + ke * fe[i]; };
+  const V floor = splat(kSqrtFloor);
+  const V ch = vsqrt_floor(vmax(factor(0) * factor(1), floor));
+  const V sh = vsqrt_floor(vmax(factor(2) * factor(3), floor));
+  return net == 0.0f ? V{} : turn[2] - atan_pos(sh, ch);
+}
+
+// q turned by tendon t's half-flexion h: q (cos h, axis sin h), as a signed shuffle of q when the
+// axis is a coordinate axis (flexed's form).
+[[gnu::always_inline]] inline V4 turned(const BatchTables& rig, const V4& q, V h, int t) {
+  V c, s;
+  half_sincos(h, c, s);
+  const float* axis = &rig.tendon_axis[4 * t];
+  const int kind = rig.tendon_axis_kind[t];
+  if (kind >= 0) {
+    const V sa = s * axis[kind];
+    const V4 e = kind == 0   ? V4{-q.x, q.w, q.z, -q.y}
+                 : kind == 1 ? V4{-q.y, -q.z, q.w, q.x}
+                             : V4{-q.z, q.y, -q.x, q.w};
+    return {c * q.w + sa * e.w, c * q.x + sa * e.x, c * q.y + sa * e.y, c * q.z + sa * e.z};
+  }
+  return mul(q, V4{c, s * axis[0], s * axis[1], s * axis[2]});
+}
+
+// q turned by bone b's joint (not a hinge: bone_hinge), its turns in order, net_of(t) giving a
+// tendon's net activation. With a cone, its two bends' half-flexions are first scaled onto it
+// together where they pass it (solve_tendons' rule, in half-angles).
+template <class NetOf>
+[[gnu::always_inline]] inline V4 joint_turned(const BatchTables& rig, int b, V4 q, NetOf net_of) {
+  const int* const dofs = &rig.bone_dofs[rig.bone_dof_start[b]];
+  const int n = rig.bone_dof_count[b];
+  int d = 0;
+  if (const float cone = rig.bone_cone[b]; cone > 0.0f) {
+    const V h0 = half_flexion(rig, dofs[0], net_of(dofs[0]));
+    const V h1 = half_flexion(rig, dofs[1], net_of(dofs[1]));
+    const V r2 = h0 * h0 + h1 * h1;
+    const V k = r2 > cone * cone ? cone / vsqrt(vmax(r2, splat(kSqrtFloor))) : splat(1.0f);
+    q = turned(rig, turned(rig, q, h0 * k, dofs[0]), h1 * k, dofs[1]);
+    d = 2;
+  }
+  for (; d < n; ++d) {
+    const int t = dofs[d];
+    const V net = net_of(t);
+    q = rig.tendon_linear[t] ? turned(rig, q, half_flexion(rig, t, net), t)
+                             : flexed(q, net, &rig.tendon_factor_rest[4 * t], &rig.tendon_factor_flex[4 * t],
+                                      &rig.tendon_factor_ext[4 * t], &rig.tendon_p[4 * t],
+                                      &rig.tendon_q[4 * t], rig.tendon_axis_kind[t]);
+  }
+  return q;
+}
+
 // The first N * VL characters of block `block`, one rig item at a time, VL lanes at once. Lanes
 // past the last character compute on whatever their storage holds and are never read back;
 // lanes from N * VL on are left alone. N is a compile-time count, so the lane loop unrolls
@@ -171,6 +265,7 @@ void update_lanes(const BatchTables& rig, const BatchStep& step, std::size_t blo
 
   const int* __restrict const bone_parent = rig.bone_parent.data();
   const int* __restrict const bone_tendon = rig.bone_tendon.data();
+  const char* __restrict const bone_hinge = rig.bone_hinge.data();
   const float* __restrict const one_offset = rig.one_offset.data();
   const float* __restrict const bone_root_start = rig.bone_root_start.data();
   const float* __restrict const bone_rest_frame = rig.bone_rest_frame.data();
@@ -224,16 +319,22 @@ void update_lanes(const BatchTables& rig, const BatchStep& step, std::size_t blo
         s = load3(end + p * 3 * W + h);
       }
 
-      // The tendon turns this bone by its flexion about its axis, after the parent's turn.
-      if (t >= 0) {
+      // The tendon turns this bone by its flexion about its axis, after the parent's turn (a
+      // joint of several turns: each in order).
+      const auto net_of = [&](int u) {
         V net{};
-        const int first = tendon_muscle_start[t];
-        for (int k = first; k < first + tendon_muscle_count[t]; ++k) {
+        const int first = tendon_muscle_start[u];
+        for (int k = first; k < first + tendon_muscle_count[u]; ++k) {
           const int m = tendon_muscles[k];
           net += muscle_sign[m] * load(act + m * W + h);
         }
-        q = flexed(q, net, &tendon_factor_rest[4 * t], &tendon_factor_flex[4 * t],
+        return net;
+      };
+      if (t >= 0 && bone_hinge[b]) {
+        q = flexed(q, net_of(t), &tendon_factor_rest[4 * t], &tendon_factor_flex[4 * t],
                    &tendon_factor_ext[4 * t], &tendon_p[4 * t], &tendon_q[4 * t], tendon_axis_kind[t]);
+      } else if (t >= 0) {
+        q = joint_turned(rig, b, q, net_of);
       }
 
       const V3 d = rotate_record(q, v);

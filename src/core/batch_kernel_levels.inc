@@ -71,6 +71,101 @@ template <class F>
   first_lanes(n, [&](int j) { base[offset[j]] = lanes[j]; });
 }
 
+// One slot of a level's joints, before any cone: the half-angle h of its swings and twists (and
+// of its bends in a cone) and its bends' flexion quaternions.
+struct SlotTurn {
+  V h;
+  V4 bend;
+};
+
+// Slot d of level l: its net activations from the taps, then only the kinds it holds
+// (BatchTables::level_mix), each as the lane kernel makes it.
+[[gnu::always_inline]] inline SlotTurn slot_turn(const BatchTables& rig, int l, int d, const float* tap) {
+  constexpr int L = BatchTables::kLevelLanes, N = BatchTables::kDofFloats;
+  const int S = rig.level_slots, T = rig.level_taps, mix = rig.level_mix[l * S + d];
+  const float* const g = &rig.level_dof_float[(static_cast<std::size_t>(l) * S + d) * N * L];
+  const auto at = [g](int i) { return load(g + i * L); };
+  V net{};  // a rigid lane, or an empty slot, has no taps: net = 0
+  for (int k = 0; k < T; ++k) {
+    const std::size_t i = ((static_cast<std::size_t>(l) * S + d) * T + k) * L;
+    net += load(&rig.level_tap_sign[i]) * load(&tap[i]);
+  }
+  const V kf = vmin(vmax(net, V{}), splat(1.0f)), ke = vmin(vmax(-net, V{}), splat(1.0f));
+  SlotTurn s{(mix & 2) ? kf * at(20) + ke * at(21) : V{}, {splat(1.0f), V{}, V{}, V{}}};
+  if (!(mix & 1)) return s;
+  const auto factor = [&](int i) { return at(8 + i) + kf * at(12 + i) + ke * at(16 + i); };
+  const V ch = vsqrt(vmax(factor(0) * factor(1), V{}));
+  const V sh = vsqrt(vmax(factor(2) * factor(3), V{}));
+  const auto rest = net == 0.0f;
+  s.bend = {rest ? splat(1.0f) : ch * at(0) + sh * at(4), rest ? V{} : ch * at(1) + sh * at(5),
+            rest ? V{} : ch * at(2) + sh * at(6), rest ? V{} : ch * at(3) + sh * at(7)};
+  if (mix & 8) {  // a bend in a cone: its half-flexion, for the cone
+    const V hb = rest ? V{} : at(22) - atan_pos(sh, ch);
+    s.h = at(26) != 0.0f ? s.h : hb;
+  }
+  return s;
+}
+
+// q times slot d's turn (q null: the turn alone): (cos h, axis sin h) where a half-angle rules
+// (a swing or twist, or any turn in a cone), the bend's quaternion elsewhere; as a signed shuffle
+// of q where every turn of the slot is about the same coordinate axis (BatchTables::level_axis).
+[[gnu::always_inline]] inline V4 times_turn(const BatchTables& rig, int l, int d, const SlotTurn& s,
+                                            V cone, const V4* q) {
+  constexpr int L = BatchTables::kLevelLanes, N = BatchTables::kDofFloats;
+  const int S = rig.level_slots, mix = rig.level_mix[l * S + d], kind = rig.level_axis[l * S + d];
+  const float* const g = &rig.level_dof_float[(static_cast<std::size_t>(l) * S + d) * N * L];
+  const auto at = [g](int i) { return load(g + i * L); };
+  V4 f = s.bend;
+  if (mix & ~1) {
+    V c, sn;
+    half_sincos(s.h, c, sn);
+    const V4 a{c, sn * at(23), sn * at(24), sn * at(25)};
+    if (!(mix & 1)) {
+      f = a;
+    } else {
+      const auto angle = (at(26) != 0.0f) | (d < 2 ? cone > 0.0f : cone < 0.0f);
+      f = {angle ? a.w : f.w, angle ? a.x : f.x, angle ? a.y : f.y, angle ? a.z : f.z};
+    }
+  }
+  if (q == nullptr) return f;
+  if (kind < 0) return mul(*q, f);
+  const V w = f.w, sa = kind == 0 ? f.x : kind == 1 ? f.y : f.z;
+  const V4 e = kind == 0   ? V4{-q->x, q->w, q->z, -q->y}
+               : kind == 1 ? V4{-q->y, -q->z, q->w, q->x}
+                           : V4{-q->z, q->y, -q->x, q->w};
+  return {w * q->w + sa * e.w, w * q->x + sa * e.x, w * q->y + sa * e.y, w * q->z + sa * e.z};
+}
+
+// Level l's joints' turns, a lane a bone, into out (w, x, y, z, L floats each): the product of
+// each joint's turns in order (identity for a rigid bone), a cone first scaling its two
+// half-angles onto its edge where they pass it. A level of hinges takes the hinge kernel's steps
+// exactly.
+[[gnu::always_inline]] inline void level_turns(const BatchTables& rig, int l, const float* tap, float* out) {
+  constexpr int L = BatchTables::kLevelLanes;
+  const int S = rig.level_slots, D = rig.level_dofs[l];
+  const auto put4 = [out](const V4& f) {
+    store(out, f.w), store(out + L, f.x), store(out + 2 * L, f.y), store(out + 3 * L, f.z);
+  };
+  if (D <= 1 && (rig.level_mix[l * S] & ~1) == 0) {  // hinges (and rigid bones)
+    put4(slot_turn(rig, l, 0, tap).bend);
+    return;
+  }
+  SlotTurn s0 = slot_turn(rig, l, 0, tap), s1{}, s2{};
+  if (D > 1) s1 = slot_turn(rig, l, 1, tap);
+  if (D > 2) s2 = slot_turn(rig, l, 2, tap);
+  const V cone = load(&rig.level_float[(static_cast<std::size_t>(l) * BatchTables::kLevelFloats + 13) * L]);
+  if (rig.level_mix[l * S] & 4) {
+    const V r2 = s0.h * s0.h + s1.h * s1.h;
+    const V k = ((cone > 0.0f) & (r2 > cone * cone)) ? cone / vsqrt(vmax(r2, splat(kSqrtFloor))) : splat(1.0f);
+    s0.h *= k;
+    s1.h *= k;
+  }
+  V4 local = times_turn(rig, l, 0, s0, cone, nullptr);
+  if (D > 1) local = times_turn(rig, l, 1, s1, cone, &local);
+  if (D > 2) local = times_turn(rig, l, 2, s2, cone, &local);
+  put4(local);
+}
+
 // The level kernel proper, for either layout (Out: BlockOut or OneOut below). act holds the
 // activations `stride` floats apart (cmd too; cmd null: the activations are given).
 template <int stride, class Out>
@@ -82,12 +177,18 @@ void run_levels(const BatchTables& rig, const BatchStep& step, const float* cmd,
   // Each activation also goes to its tendon's tap slot and its group's slot, so the levels load
   // them as vectors; slots no muscle fills stay zero (their sign is zero too).
   alignas(32) float tap[BatchTables::kLevelMaxSlots], grouped[BatchTables::kLevelMaxSlots];
-  std::memset(tap, 0, sizeof(float) * rig.level_count * T * L);
+  std::memset(tap, 0, sizeof(float) * rig.level_count * rig.level_slots * T * L);
   std::memset(grouped, 0, sizeof(float) * 2 * rig.group_lane.size());
   const int* const tap_slot = rig.muscle_tap_slot.data();
   const int* const group_slot = rig.muscle_group_slot.data();
   if (cmd != nullptr) advance_one<stride>(step, M, cmd, act);
-  for (int m = 0; m < M; ++m) tap[tap_slot[m]] = grouped[group_slot[m]] = act[m * stride];
+  // One scalar store each: vectorised, this loop becomes scatters, which cost AMD's CPUs (Zen 4
+  // and 5) far more than the stores (the empty asm keeps the vectoriser out).
+  for (int m = 0; m < M; ++m) {
+    float a = act[m * stride];
+    __asm__("" : "+x"(a));
+    tap[tap_slot[m]] = grouped[group_slot[m]] = a;
+  }
 
   const V scale = splat(body.s);
   const int levels = rig.level_count;
@@ -95,29 +196,11 @@ void run_levels(const BatchTables& rig, const BatchStep& step, const float* cmd,
     return &rig.level_float[static_cast<std::size_t>(l) * BatchTables::kLevelFloats * L];
   };
 
-  // Three passes, so no long chain waits on another: every tendon's flexion (independent of the
+  // Three passes, so no long chain waits on another: every joint's turn (independent of the
   // hierarchy), then the hierarchy (a permute, a product and a rotation a level), then every
   // muscle (independent of each other once their bones are placed).
   alignas(32) float flexion[BatchTables::kLevelMaxLevels][4][L];
-  for (int l = 0; l < levels; ++l) {
-    const float* const f = level_floats(l);
-    const auto at = [f](int i) { return load(f + i * L); };
-    // As the lane kernel makes them; a rigid lane has no taps, so net = 0.
-    V net{};
-    for (int k = 0; k < T; ++k) {
-      const std::size_t i = (static_cast<std::size_t>(l) * T + k) * L;
-      net += load(&rig.level_tap_sign[i]) * load(&tap[i]);
-    }
-    const V kf = vmin(vmax(net, V{}), splat(1.0f)), ke = vmin(vmax(-net, V{}), splat(1.0f));
-    const auto factor = [&](int i) { return at(18 + i) + kf * at(22 + i) + ke * at(26 + i); };
-    const V ch = vsqrt(vmax(factor(0) * factor(1), V{}));
-    const V sh = vsqrt(vmax(factor(2) * factor(3), V{}));
-    const auto rest = net == 0.0f;
-    store(flexion[l][0], rest ? splat(1.0f) : ch * at(10) + sh * at(14));
-    store(flexion[l][1], rest ? V{} : ch * at(11) + sh * at(15));
-    store(flexion[l][2], rest ? V{} : ch * at(12) + sh * at(16));
-    store(flexion[l][3], rest ? V{} : ch * at(13) + sh * at(17));
-  }
+  for (int l = 0; l < levels; ++l) level_turns(rig, l, tap, flexion[l][0]);
 
   alignas(32) float placed[BatchTables::kLevelMaxLevels][7][L];  // rotation and midpoint a level
   V4 q_above{};  // the level above: rotations and ends, a bone a lane
@@ -143,7 +226,7 @@ void run_levels(const BatchTables& rig, const BatchStep& step, const float* cmd,
     }
     q = mul_short(q, V4{load(flexion[l][0]), load(flexion[l][1]), load(flexion[l][2]),
                         load(flexion[l][3])});
-    const V3 d = rotate2(q, V3{at(0), at(1), at(2)}, V3{at(30), at(31), at(32)});
+    const V3 d = rotate2(q, V3{at(0), at(1), at(2)}, V3{at(10), at(11), at(12)});
     const V3 e{s.x + scale * d.x, s.y + scale * d.y, s.z + scale * d.z};
     out.bones(rig, l, q, e, s);
     if (out.has_muscles) {  // for the muscle pass: q (it turns the sides, kept in the rest frame)

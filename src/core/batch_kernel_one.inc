@@ -84,6 +84,62 @@ template <int stride>
   }
 }
 
+// Bend t's flexion quaternion at net activation net: the lane kernel's steps with net in every
+// lane, no branch on its sign, which follows the commands and would be mispredicted half the time.
+[[gnu::always_inline]] inline F4 bend_one(const BatchTables& rig, int t, float net) {
+  const F4 nets{net, -net, net, -net};
+  const F4 k = vmin4(vmax4(nets), bc(1.0f));  // (kf, ke, kf, ke): one of the two is zero
+  const F4 f = f4(&rig.tendon_factor_rest[4 * t]) + bc(k[0]) * f4(&rig.tendon_factor_flex[4 * t]) +
+               bc(k[1]) * f4(&rig.tendon_factor_ext[4 * t]);
+  // (2 sqrt(ab) cos(w/2), -, 2 sqrt(ab) sin(w/2), -), as the lane kernel's ch and sh.
+  const F4 cs = sqrt4(vmax4(f * sh<1, 0, 3, 2>(f)));
+  const F4 flex = bc(cs[0]) * f4(&rig.tendon_p[4 * t]) + bc(cs[2]) * f4(&rig.tendon_q[4 * t]);
+  // Relaxed (or balanced) muscles hold the rest angle exactly.
+  return nets == 0.0f ? F4{1.0f, 0.0f, 0.0f, 0.0f} : flex;
+}
+
+// Half of tendon t's flexion at net, radians: half_flexion's steps for one character.
+inline float half_flexion_one(const BatchTables& rig, int t, float net) {
+  const float kf = std::min(std::max(net, 0.0f), 1.0f), ke = std::min(std::max(-net, 0.0f), 1.0f);
+  const float* turn = &rig.tendon_turn[4 * t];
+  if (rig.tendon_linear[t]) return kf * turn[0] + ke * turn[1];
+  if (net == 0.0f) return 0.0f;
+  const F4 f = f4(&rig.tendon_factor_rest[4 * t]) + bc(kf) * f4(&rig.tendon_factor_flex[4 * t]) +
+               bc(ke) * f4(&rig.tendon_factor_ext[4 * t]);
+  const F4 cs = sqrt4(vmax4(f * sh<1, 0, 3, 2>(f)));
+  return turn[2] - atan_pos(cs[2], cs[0]);
+}
+
+// q turned by tendon t's half-flexion h: q (cos h, axis sin h).
+inline F4 turned_one(const BatchTables& rig, F4 q, float h, int t) {
+  float c, s;
+  half_sincos(h, c, s);
+  return qmul(q, F4{c, 0.0f, 0.0f, 0.0f} + bc(s) * sh<3, 0, 1, 2>(f4(&rig.tendon_axis[4 * t])));
+}
+
+// q turned by bone b's joint of several turns: joint_turned's steps for one character.
+template <class NetOf>
+inline F4 joint_one(const BatchTables& rig, int b, F4 q, NetOf net_of) {
+  const int* const dofs = &rig.bone_dofs[rig.bone_dof_start[b]];
+  const int n = rig.bone_dof_count[b];
+  int d = 0;
+  if (const float cone = rig.bone_cone[b]; cone > 0.0f) {
+    const float h0 = half_flexion_one(rig, dofs[0], net_of(dofs[0]));
+    const float h1 = half_flexion_one(rig, dofs[1], net_of(dofs[1]));
+    const float r2 = h0 * h0 + h1 * h1;
+    const float k = r2 > cone * cone ? cone / std::sqrt(r2) : 1.0f;
+    q = turned_one(rig, turned_one(rig, q, h0 * k, dofs[0]), h1 * k, dofs[1]);
+    d = 2;
+  }
+  for (; d < n; ++d) {
+    const int t = dofs[d];
+    const float net = net_of(t);
+    q = rig.tendon_linear[t] ? turned_one(rig, q, half_flexion_one(rig, t, net), t)
+                             : qmul(q, bend_one(rig, t, net));
+  }
+  return q;
+}
+
 // One character along its bones (update_one and, for one character's own arrays, the fallback
 // of batch_update_one): CS is the distance between an item's components, W in the block layout
 // and 1 in records; an item's are C * CS apart. cmd null: the activations are given.
@@ -121,24 +177,19 @@ void one_along(const BatchTables& rig, const BatchStep& step, const float* cmd, 
       q = F4{pq[0], pq[CS], pq[2 * CS], pq[3 * CS]};
       s = F4{pe[0], pe[CS], pe[2 * CS], 0.0f};
     }
-    if (t >= 0) {
+    const auto net_of = [&](int u) {
       float net = 0.0f;
-      const int first = rig.tendon_muscle_start[t];
-      for (int k = first; k < first + rig.tendon_muscle_count[t]; ++k) {
+      const int first = rig.tendon_muscle_start[u];
+      for (int k = first; k < first + rig.tendon_muscle_count[u]; ++k) {
         const int m = rig.tendon_muscles[k];
         net += rig.muscle_sign[m] * act[m * CS];
       }
-      // The lane kernel's steps with net in every lane: no branch on its sign, which follows the
-      // commands and would be mispredicted half the time.
-      const F4 nets{net, -net, net, -net};
-      const F4 k = vmin4(vmax4(nets), bc(1.0f));  // (kf, ke, kf, ke): one of the two is zero
-      const F4 f = f4(&rig.tendon_factor_rest[4 * t]) + bc(k[0]) * f4(&rig.tendon_factor_flex[4 * t]) +
-                   bc(k[1]) * f4(&rig.tendon_factor_ext[4 * t]);
-      // (2 sqrt(ab) cos(w/2), -, 2 sqrt(ab) sin(w/2), -), as the lane kernel's ch and sh.
-      const F4 cs = sqrt4(vmax4(f * sh<1, 0, 3, 2>(f)));
-      const F4 flex = bc(cs[0]) * f4(&rig.tendon_p[4 * t]) + bc(cs[2]) * f4(&rig.tendon_q[4 * t]);
-      // Relaxed (or balanced) muscles hold the rest angle exactly.
-      q = qmul(q, nets == 0.0f ? F4{1.0f, 0.0f, 0.0f, 0.0f} : flex);
+      return net;
+    };
+    if (t >= 0 && rig.bone_hinge[b]) {
+      q = qmul(q, bend_one(rig, t, net_of(t)));
+    } else if (t >= 0) {
+      q = joint_one(rig, b, q, net_of);
     }
     const F4Rot turn(q);
     const F4 d = turn.apply(&rig.one_offset[12 * b]);

@@ -30,9 +30,23 @@ struct BatchTables {
   std::vector<float> tendon_p;            // (tendons x 4) w x y z
   std::vector<float> tendon_q;            // (tendons x 4) w x y z
   // 0, 1 or 2 when the tendon's axis is exactly the x, y or z axis (P and Q are zero but there,
-  // as for every bundled tendon): the flexion is then (w, s e_k) and turning q by it takes a
-  // shuffle of q; -1 for any other axis.
+  // as for every bundled tendon; for a swing or twist, the axis): the flexion is then (w, s e_k)
+  // and turning q by it takes a shuffle of q; -1 for any other axis.
   std::vector<int> tendon_axis_kind;      // (tendons)
+  // Joints of several degrees of freedom (docs/format.md, "Joints"): a bone's tendons turn it
+  // one after another, bone_dofs[bone_dof_start[b] + k] for k < bone_dof_count[b], as the rig's.
+  std::vector<int> bone_dof_start, bone_dof_count, bone_dofs;
+  // (bones) 1 when the bone turns by its one bend alone, as every hinge does (the kernels' hinge
+  // path, which they keep exactly as it was); 0 for a rigid bone or a joint of several turns.
+  std::vector<char> bone_hinge;
+  std::vector<float> bone_cone;           // (bones) half the joint's cone angle, radians; 0: none
+  std::vector<char> tendon_linear;        // (tendons) 1: a swing or twist, 0: a bend
+  // (tendons x 4) half-angles, radians: a swing's or twist's flexion at full flex (net 1) and at
+  // full extension (net -1), halved: the flexion is linear between them; a bend's rest angle
+  // halved; 0. (A bend's half-flexion is then rest/2 - atan2(sin w/2, cos w/2), for its cone.)
+  std::vector<float> tendon_turn;
+  std::vector<float> tendon_axis;         // (tendons x 4) the unit axis x y z, 0
+  bool hinges_only = true;                // every bone rigid or a hinge: no ball joints at all
   std::vector<int> tendon_muscle_start;   // (tendons) range into tendon_muscles
   std::vector<int> tendon_muscle_count;   // (tendons)
   std::vector<int> tendon_muscles;        // (muscles) grouped by tendon
@@ -66,26 +80,41 @@ struct BatchTables {
   static constexpr int kLevelLanes = 8;
   bool level_fits = false;
   int level_count = 0, level_taps = 0;  // taps: the most muscles on one tendon
+  // Slots: the most degrees of freedom of one joint (1 for a hinge-only rig); slot d of a lane is
+  // the d-th turn of its bone's joint.
+  int level_slots = 1;
   std::vector<int> level_width;         // (levels)
+  std::vector<int> level_dofs;          // (levels) the most turns of a joint of this level
+  // (levels x slots) what a slot of this level's joints holds, as bits: 1 a bend, 2 a swing or
+  // twist, 4 a turn in a cone (slots 0 and 1), 8 a bend in a cone; a level of hinges (1 in slot
+  // 0, level_dofs <= 1) runs exactly the hinge kernel's steps.
+  std::vector<int> level_mix;
+  // (levels x slots) 0, 1 or 2 when every turn in this slot is about that coordinate axis (either
+  // way: tendon_axis_kind), so turning by it is a signed shuffle; -1 otherwise.
+  std::vector<int> level_axis;
   std::vector<int> level_bone;          // (levels x lanes) bone, -1 past the width
   std::vector<int> level_parent_lane;   // (levels x lanes) the parent's lane in the level above
   std::vector<char> level_parent_same_lane;  // (levels) every live lane's parent is in its lane
   // Where a lane's results go in the block layout: bone * 3 * kBatchLanes (and * 4), or 1 past
   // the width (lane 1 of the block, which holds no character when this kernel runs).
   std::vector<int> level_offset3, level_offset4;  // (levels x lanes)
-  std::vector<float> level_tap_sign;    // (levels x taps x lanes) +1 flex, -1 extend, 0 none
+  std::vector<float> level_tap_sign;    // (levels x slots x taps x lanes) +1 flex, -1 extend, 0 none
   // Where each muscle's activation goes for the kernel to load a level's taps, and a group's
-  // activations, as whole vectors (no gathers): slots of (levels x taps x lanes) and of
+  // activations, as whole vectors (no gathers): slots of (levels x slots x taps x lanes) and of
   // (groups x 2 x lanes) floats.
   std::vector<int> muscle_tap_slot;     // (muscles)
   std::vector<int> muscle_group_slot;   // (muscles)
   static constexpr int kLevelMaxSlots = 2048;  // each kind; a rig needing more has no level kernel
   static constexpr int kLevelMaxLevels = 64;   // nor one deeper than this
-  // (levels x N x lanes) floats: offset (3), root start (3), rest frame (4), P (4), Q (4), the
-  // rest, flex and ext factors (4 each), twice the offset (3); a rigid lane has no taps, so it
-  // holds its rest.
-  static constexpr int kLevelFloats = 33;
+  // (levels x N x lanes) floats: offset (3), root start (3), rest frame (4), twice the offset
+  // (3), half the cone angle (1, 0: none).
+  static constexpr int kLevelFloats = 14;
   std::vector<float> level_float;
+  // (levels x slots x N x lanes) floats, a turn a slot: P (4), Q (4), the rest, flex and ext
+  // factors (4 each), tendon_turn's three half-angles (3), the axis (3), and 1 for a swing or
+  // twist (0 for a bend). A slot with no turn is a bend with no taps: it holds its rest.
+  static constexpr int kDofFloats = 27;
+  std::vector<float> level_dof_float;
   // The muscles grouped by their bone's level, up to kLevelLanes a group, each lane a muscle
   // (its first half) and, in the first group_pairs lanes, its antagonist (the second half: a
   // muscle on the same bone whose side is exactly the negative of the first's, or the same).

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <new>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -695,6 +697,307 @@ TEST(Batch, LayoutIndicesAreDistinctAndInRange) {
   }
   EXPECT_EQ(std::count(hits.begin(), hits.end(), 1), kCharacters * kItems * kComponents);
   EXPECT_EQ(std::count(hits.begin(), hits.end(), 2), 0);
+}
+
+// ---- Joints of two and three degrees of freedom (docs/format.md, "Joints"): swings, twists and
+// cones in every kernel (the lane kernel of a block, the one-character kernels along the bones
+// and a depth at a time) and every instruction set, against the single-skeleton path, and
+// analytically.
+
+// Every kind of joint at once, several on one depth (so a level of the level kernel mixes them):
+// a spine of two swings (one about a coordinate axis, one not) in a cone and a twist; a rigid
+// hip bone; a hip of a bend in a cone, a swing and a twist about a coordinate axis; a knee hinge
+// beside ball joints; a clavicle's bend and swing; a neck that only twists; a shoulder at a bent
+// rest pose (bend in a cone, swing, twist); a head that nods and turns; an elbow with a forearm
+// twist about a slanted bone; a wrist of two bends at a straight joint in a cone; an ankle of two
+// swings in a cone. The shoulder's swing has three muscles.
+const char* kBallsXml = R"(<skeleton name="balls" version="1">
+  <bone id="pelvis" start="0 1 0" end="0 1.1 0"/>
+  <bone id="spine" parent="pelvis" end="0 1.4 0.02"/>
+  <bone id="hip" parent="pelvis" end="0.1 0.95 0"/>
+  <bone id="thigh" parent="hip" end="0.1 0.5 0"/>
+  <bone id="shin" parent="thigh" end="0.1 0.08 -0.04"/>
+  <bone id="foot" parent="shin" end="0.1 0.03 0.12"/>
+  <bone id="clavicle" parent="spine" end="0.2 1.38 0.02"/>
+  <bone id="neck" parent="spine" end="0 1.52 0.03"/>
+  <bone id="arm" parent="clavicle" end="0.2 1.08 0.02"/>
+  <bone id="head" parent="neck" end="0 1.72 0.05"/>
+  <bone id="fore" parent="arm" end="0.2 0.85 0.12"/>
+  <bone id="hand" parent="fore" end="0.2 0.735 0.17"/>
+  <tendon id="spine_flex" start="pelvis" end="spine" kind="swing" axis="1 0 0" min_angle="-30" max_angle="60" cone="50"/>
+  <tendon id="spine_side" start="pelvis" end="spine" kind="swing" axis="0 0 1" min_angle="-40" max_angle="40"/>
+  <tendon id="spine_turn" start="pelvis" end="spine" kind="twist" min_angle="-45" max_angle="45"/>
+  <tendon id="hip_bend" start="hip" end="thigh" min_angle="30" max_angle="180" cone="100"/>
+  <tendon id="hip_swing" start="hip" end="thigh" kind="swing" axis="1 0 0" min_angle="-40" max_angle="120"/>
+  <tendon id="hip_turn" start="hip" end="thigh" kind="twist" min_angle="-45" max_angle="40"/>
+  <tendon id="knee" start="thigh" end="shin" min_angle="40"/>
+  <tendon id="ankle_a" start="shin" end="foot" kind="swing" axis="1 0 0" min_angle="-50" max_angle="30" cone="40"/>
+  <tendon id="ankle_b" start="shin" end="foot" kind="swing" axis="0 1 0" min_angle="-30" max_angle="20"/>
+  <tendon id="clav_lift" start="spine" end="clavicle" min_angle="80" max_angle="130"/>
+  <tendon id="clav_fwd" start="spine" end="clavicle" kind="swing" axis="0 1 0" min_angle="-20" max_angle="25"/>
+  <tendon id="neck_turn" start="spine" end="neck" kind="twist" min_angle="-75" max_angle="75"/>
+  <tendon id="abduction" start="clavicle" end="arm" min_angle="20" max_angle="180" cone="110"/>
+  <tendon id="flexion" start="clavicle" end="arm" kind="swing" axis="1 0 0" min_angle="-50" max_angle="170"/>
+  <tendon id="rotation" start="clavicle" end="arm" kind="twist" min_angle="-80" max_angle="70"/>
+  <tendon id="nod" start="neck" end="head" kind="swing" axis="1 0 0" min_angle="-20" max_angle="25"/>
+  <tendon id="head_turn" start="neck" end="head" kind="twist" min_angle="-40" max_angle="40"/>
+  <tendon id="elbow" start="arm" end="fore" min_angle="30" origin="0.2" insertion="0.3"/>
+  <tendon id="pronation" start="arm" end="fore" kind="twist" min_angle="-85" max_angle="80"/>
+  <tendon id="wrist_flex" start="fore" end="hand" axis="1 0 0" min_angle="100"/>
+  <tendon id="wrist_dev" start="fore" end="hand" axis="0 0.1 0.23" min_angle="140" cone="60"/>
+  <muscle id="front" bone="arm" tendon="flexion" activation_time="0.05"/>
+  <muscle id="front2" bone="clavicle" tendon="flexion" radius="0.03"/>
+  <muscle id="back" bone="arm" tendon="flexion" action="extend"/>
+)";
+
+// Each tendon of kBallsXml but the shoulder's swing gets a flexor on its end bone and an
+// extensor on its start bone.
+std::string balls_xml() {
+  std::string x = kBallsXml;
+  const auto rig = test::rig_from(x + "</skeleton>");
+  if (!rig) return "";
+  for (int t = 0; t < rig->tendon_count(); ++t) {
+    const std::string& id = rig->tendon_id[t];
+    if (id == "flexion") continue;
+    x += "<muscle id=\"" + id + "_f\" bone=\"" + rig->bone_id[rig->tendon_end[t]] + "\" tendon=\"" + id +
+         "\" activation_time=\"0.03\"/>";
+    x += "<muscle id=\"" + id + "_e\" bone=\"" + rig->bone_id[rig->tendon_start[t]] + "\" tendon=\"" + id +
+         "\" action=\"extend\"/>";
+  }
+  return x + "</skeleton>";
+}
+
+// A root with `children` shoulders on it, each a bend in a cone, a swing and a twist: more than 8
+// at one depth leaves the level kernel out.
+std::string ball_star_xml(int children) {
+  std::string x = R"(<skeleton name="ball star" version="1"><bone id="root" start="0 0 0" end="0 1 0"/>)";
+  for (int i = 0; i < children; ++i) {
+    const double a = 2 * kPi * i / children;
+    const std::string id = "c" + std::to_string(i);
+    x += "<bone id=\"" + id + "\" parent=\"root\" end=\"" + std::to_string(0.8 * std::cos(a)) + " 0.6 " +
+         std::to_string(0.8 * std::sin(a)) + "\"/>";
+    x += "<tendon id=\"b" + id + "\" start=\"root\" end=\"" + id + "\" min_angle=\"20\" max_angle=\"175\" cone=\"70\"/>";
+    x += "<tendon id=\"s" + id + "\" start=\"root\" end=\"" + id + "\" kind=\"swing\" axis=\"0 1 0\" min_angle=\"-60\" max_angle=\"80\"/>";
+    x += "<tendon id=\"t" + id + "\" start=\"root\" end=\"" + id + "\" kind=\"twist\" min_angle=\"-50\" max_angle=\"60\"/>";
+    for (const char* t : {"b", "s", "t"}) {
+      x += "<muscle id=\"f" + std::string(t) + id + "\" bone=\"" + id + "\" tendon=\"" + t + id + "\"/>";
+      x += "<muscle id=\"e" + std::string(t) + id + "\" bone=\"" + id + "\" tendon=\"" + t + id + "\" action=\"extend\"/>";
+    }
+  }
+  return x + "</skeleton>";
+}
+
+// A chain of `bones` bones up the y axis, each joint two swings in a cone and a twist: deeper
+// than the level kernel takes.
+std::string ball_chain_xml(int bones) {
+  std::string x = R"(<skeleton name="ball chain" version="1"><bone id="b0" start="0 0 0" end="0 0.1 0"/>)";
+  for (int i = 1; i < bones; ++i) {
+    const std::string id = "b" + std::to_string(i), up = "b" + std::to_string(i - 1);
+    x += "<bone id=\"" + id + "\" parent=\"" + up + "\" end=\"0 " + std::to_string(0.1 * (i + 1)) + " 0\"/>";
+    x += "<tendon id=\"x" + id + "\" start=\"" + up + "\" end=\"" + id + "\" kind=\"swing\" axis=\"1 0 0\" min_angle=\"-20\" max_angle=\"20\" cone=\"15\"/>";
+    x += "<tendon id=\"z" + id + "\" start=\"" + up + "\" end=\"" + id + "\" kind=\"swing\" axis=\"0 0.2 1\" min_angle=\"-20\" max_angle=\"20\"/>";
+    x += "<tendon id=\"t" + id + "\" start=\"" + up + "\" end=\"" + id + "\" kind=\"twist\" min_angle=\"-10\" max_angle=\"10\"/>";
+    for (const char* t : {"x", "z", "t"}) {
+      x += "<muscle id=\"f" + std::string(t) + id + "\" bone=\"" + id + "\" tendon=\"" + t + id + "\"/>";
+      x += "<muscle id=\"e" + std::string(t) + id + "\" bone=\"" + up + "\" tendon=\"" + t + id + "\" action=\"extend\"/>";
+    }
+  }
+  return x + "</skeleton>";
+}
+
+// Random commands and given activations, through batch_update for each instruction set: a full
+// block and a block of one character (the level kernel with the compact pose, a lane pass with
+// the full one), and a full block and a partial one of more than half a block.
+void check_crowd(const Rig& rig, const std::string& where) {
+  const BatchRig br = make_batch_rig(rig);
+  for (BatchIsa isa : {BatchIsa::best, BatchIsa::avx2, BatchIsa::baseline}) {
+    for (int characters : {kBatchLanes + 1, kBatchLanes + 11}) {
+      for (bool given : {false, true}) {
+        SCOPED_TRACE(where + " " + batch_isa_name(isa) + " " + std::to_string(characters) +
+                     (given ? " given activations" : " commands"));
+        std::mt19937 rng(17);
+        Crowd crowd = make_crowd(rig, characters, rng);
+        BatchBuffers buf = make_batch_buffers(br, characters), compact = make_batch_buffers(br, characters);
+        const BatchStep step = make_batch_step(br, 1.0 / 60);
+        for (int i = 0; i < 30; ++i) {
+          random_step(rig, br, crowd, {&buf, &compact}, rng, given, step.dt);
+          BatchInput in = buf.input(crowd.body), in_compact = compact.input(crowd.body);
+          if (given) in.command = in_compact.command = {};
+          batch_update(br, step, characters, in, buf.pose(), 1, isa);
+          batch_update(br, step, characters, in_compact, compact.compact_pose(), 1, isa);
+          if (i % 5 == 4) {
+            expect_same_pose(rig, br, buf, crowd, where, isa);
+            if (::testing::Test::HasFatalFailure()) return;
+          }
+        }
+        const double tol = 1e-5 * model_size(rig);
+        for (int k = 0; k < characters; ++k) {
+          for (int b = 0; b < br.bones; ++b) {
+            ASSERT_LE(glm::length(batch_vec3(compact.bone_end, k, b, br.bones) -
+                                  batch_vec3(buf.bone_end, k, b, br.bones)), 2 * tol * crowd.body[k].scale)
+                << k << " " << rig.bone_id[b];
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(BatchBall, MatchesTheSingleSkeletonPath) {
+  const auto rig = test::rig_from(balls_xml());
+  ASSERT_NE(rig, nullptr);
+  const BatchRig br = make_batch_rig(*rig);
+  EXPECT_FALSE(br.tables->hinges_only);
+  ASSERT_TRUE(br.tables->level_fits);
+  EXPECT_EQ(br.tables->level_slots, 3);
+  check_crowd(*rig, "balls");
+}
+
+TEST(BatchBallOne, MatchesTheSingleSkeletonPath) {
+  const auto rig = test::rig_from(balls_xml());
+  ASSERT_NE(rig, nullptr);
+  check_one(*rig, "balls");
+}
+
+// Ball joints where the level kernel cannot go: wider than a vector, deeper than it takes.
+TEST(BatchBall, RigsTheLevelKernelCannotTakeMatchTheSingleSkeletonPath) {
+  for (const std::string& xml : {ball_star_xml(10), ball_chain_xml(70)}) {
+    const auto rig = test::rig_from(xml);
+    ASSERT_NE(rig, nullptr);
+    EXPECT_FALSE(make_batch_rig(*rig).tables->level_fits) << rig->name;
+    check_one(*rig, rig->name);
+    if (HasFatalFailure()) return;
+    check_crowd(*rig, rig->name);
+    if (HasFatalFailure()) return;
+  }
+}
+
+// One joint, analytically: a bone along +y from the origin turned by `tendons` (given as XML),
+// each pulled fully by an instant flexor or extensor as `sign` says. Returns, for each kernel
+// and instruction set, the batch's rotation of the bone and its end.
+struct Posed {
+  std::string where;
+  Quat rotation;
+  Vec3 end;
+};
+std::vector<Posed> pose_joint(const Rig& rig, const std::vector<double>& sign) {
+  const BatchRig br = make_batch_rig(rig);
+  const BatchStep step = make_batch_step(br, 1.0 / 60);
+  std::vector<Posed> out;
+  const int b = br.bones - 1;
+  const auto pulled = [&](int t) {  // joint_rig's muscles: TENDON_f flexes, TENDON_e extends
+    return rig.muscle_index.find(rig.tendon_id[t] + (sign[t] > 0 ? "_f" : "_e"));
+  };
+  for (BatchIsa isa : {BatchIsa::best, BatchIsa::avx2, BatchIsa::baseline}) {
+    for (int characters : {1, 2, kBatchLanes}) {  // the level kernel, the half and the full block
+      BatchBuffers buf = make_batch_buffers(br, characters);
+      for (int k = 0; k < characters; ++k) {
+        for (int t = 0; t < rig.tendon_count(); ++t) batch_set(buf.command, k, pulled(t), br.muscles, 1.0f);
+      }
+      batch_update(br, step, characters, buf.input(), buf.compact_pose(), 1, isa);
+      for (int k = 0; k < characters; ++k) {
+        out.push_back({std::string(batch_isa_name(isa)) + " crowd of " + std::to_string(characters),
+                       batch_quat(buf.bone_rotation, k, b, br.bones), batch_vec3(buf.bone_end, k, b, br.bones)});
+      }
+    }
+    std::vector<float> command(br.muscles, 0.0f), activation(br.muscles), end(3 * br.bones),
+        rotation(4 * br.bones), center(3 * br.muscles), radius(br.muscles);
+    for (int t = 0; t < rig.tendon_count(); ++t) command[pulled(t)] = 1.0f;
+    batch_update_one(br, step, OneInput{command, activation, {}}, OnePose{{}, end, rotation, center, {}, radius}, isa);
+    out.push_back({std::string(batch_isa_name(isa)) + " one", rec4(rotation, b), rec3(end, b)});
+  }
+  return out;
+}
+
+// A bone up +y from (0, 1, 0) under a root along +y, its joint given as XML tendons, each with a
+// flexor (listed first) and an extensor, all instant.
+std::shared_ptr<const Rig> joint_rig(const std::string& tendons, const std::string& child_end = "0 2 0") {
+  std::string x = R"(<skeleton name="joint" version="1"><bone id="root" start="0 0 0" end="0 1 0"/>)";
+  x += "<bone id=\"child\" parent=\"root\" end=\"" + child_end + "\"/>" + tendons;
+  const auto probe = test::rig_from(x + "</skeleton>");
+  if (!probe) return nullptr;
+  for (const std::string& t : probe->tendon_id) {
+    x += "<muscle id=\"" + t + "_f\" bone=\"child\" tendon=\"" + t + "\"/>";
+    x += "<muscle id=\"" + t + "_e\" bone=\"root\" tendon=\"" + t + "\" action=\"extend\"/>";
+  }
+  return test::rig_from(x + "</skeleton>");
+}
+
+void expect_posed(const std::vector<Posed>& posed, const Quat& rotation, const Vec3& start, const Vec3& offset) {
+  for (const Posed& p : posed) {
+    const Quat r = glm::dot(p.rotation, rotation) < 0.0 ? -p.rotation : p.rotation;
+    EXPECT_LE(quat_distance(r, rotation), 2e-6) << p.where;
+    EXPECT_LE(glm::length(p.end - (start + rotation * offset)), 2e-6) << p.where;
+  }
+}
+
+// Two swings about x and z, both at full flex (60 and 80 degrees), held by a 50-degree cone: both
+// flexions scale by 50 / hypot(60, 80) = 0.5, to 30 and 40 degrees; the turns compose in order.
+TEST(BatchBall, TwoSwingsInAConeScaleOntoItsEdge) {
+  const auto rig = joint_rig(
+      R"(<tendon id="a" start="root" end="child" kind="swing" axis="1 0 0" min_angle="-10" max_angle="60" cone="50"/>
+         <tendon id="b" start="root" end="child" kind="swing" axis="0 0 1" min_angle="-80" max_angle="10"/>)");
+  ASSERT_NE(rig, nullptr);
+  // b pulled by its extensor: -80, scaled to -40.
+  const Quat expected = axis_angle(Vec3(1, 0, 0), 30 * kDegToRad) * axis_angle(Vec3(0, 0, 1), -40 * kDegToRad);
+  expect_posed(pose_joint(*rig, {1, -1}), expected, Vec3(0, 1, 0), Vec3(0, 1, 0));
+  // Inside the cone nothing scales: 10 and -10 (hypot 14 < 50).
+  const Quat inside = axis_angle(Vec3(1, 0, 0), -10 * kDegToRad) * axis_angle(Vec3(0, 0, 1), 10 * kDegToRad);
+  expect_posed(pose_joint(*rig, {-1, 1}), inside, Vec3(0, 1, 0), Vec3(0, 1, 0));
+}
+
+// A bend in a cone: the child bent at rest to 90 degrees (along +x), its bend closing to 30
+// degrees (a flexion of 60) and a swing about the child's own... across axis z' = the bone's
+// normal, at 80: hypot(60, 80) = 100 against a 50-degree cone halves both.
+TEST(BatchBall, ABendInAConeScalesOntoItsEdge) {
+  const auto rig = joint_rig(
+      R"(<tendon id="bend" start="root" end="child" min_angle="30" max_angle="180" cone="50"/>
+         <tendon id="swing" start="root" end="child" kind="swing" axis="0 1 0" min_angle="-80" max_angle="80"/>)",
+      "1 1 0");
+  ASSERT_NE(rig, nullptr);
+  const Vec3 bend_axis = rig->tendon_axis[0];  // implied: across both bones
+  EXPECT_NEAR(std::abs(bend_axis.z), 1.0, 1e-12);
+  EXPECT_NEAR(rig->tendon_rest_angle[0], 90 * kDegToRad, 1e-12);
+  const Quat expected = axis_angle(bend_axis, 30 * kDegToRad) * axis_angle(Vec3(0, 1, 0), 40 * kDegToRad);
+  expect_posed(pose_joint(*rig, {1, 1}), expected, Vec3(0, 1, 0), Vec3(1, 0, 0));
+}
+
+// A twist turns the bone about itself: at full flex (70 degrees) its end stays where it was, its
+// rotation is the turn about its own direction, and a muscle beside it goes round with it.
+TEST(BatchBall, ATwistTurnsTheBoneAboutItself) {
+  const auto rig = joint_rig(R"(<tendon id="turn" start="root" end="child" kind="twist" min_angle="-30" max_angle="70"/>)",
+                             "0.6 1.8 0");
+  ASSERT_NE(rig, nullptr);
+  const Vec3 dir = glm::normalize(Vec3(0.6, 0.8, 0));
+  expect_posed(pose_joint(*rig, {1}), axis_angle(dir, 70 * kDegToRad), Vec3(0, 1, 0), Vec3(0.6, 0.8, 0));
+  expect_posed(pose_joint(*rig, {-1}), axis_angle(dir, -30 * kDegToRad), Vec3(0, 1, 0), Vec3(0.6, 0.8, 0));
+}
+
+// Ball-jointed crowds split over threads give the same bits whatever the thread count.
+TEST(BatchBall, DeterministicWhateverTheThreadCount) {
+  const auto rig = test::rig_from(balls_xml());
+  ASSERT_NE(rig, nullptr);
+  const BatchRig br = make_batch_rig(*rig);
+  constexpr int kCharacters = 301;
+  std::mt19937 rng(3);
+  const Crowd crowd = make_crowd(*rig, kCharacters, rng);
+  std::vector<BatchBuffers> runs;
+  for (int threads : {1, 2, 0}) {
+    BatchBuffers buf = make_batch_buffers(br, kCharacters);
+    std::mt19937 commands(5);
+    const BatchStep step = make_batch_step(br, 1.0 / 60);
+    for (int i = 0; i < 5; ++i) {
+      for (float& c : buf.command) c = static_cast<float>(random_command(commands));
+      batch_update(br, step, kCharacters, buf.input(crowd.body), buf.pose(), threads);
+    }
+    runs.push_back(std::move(buf));
+  }
+  for (std::size_t r = 1; r < runs.size(); ++r) {
+    EXPECT_EQ(std::memcmp(runs[0].bone_rotation.data(), runs[r].bone_rotation.data(),
+                          runs[0].bone_rotation.size() * sizeof(float)), 0) << "run " << r;
+    EXPECT_EQ(std::memcmp(runs[0].muscle_center.data(), runs[r].muscle_center.data(),
+                          runs[0].muscle_center.size() * sizeof(float)), 0) << "run " << r;
+  }
 }
 
 }  // namespace

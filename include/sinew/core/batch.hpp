@@ -2,7 +2,9 @@
 // field is caller-owned float storage laid out as structure-of-arrays blocks of kBatchLanes
 // characters, [block][item][component][lane], so the update runs one rig joint over a block of
 // characters at a time, vectorised. Results match the single-skeleton path (solver.hpp) to float
-// precision: the batch works in float, the single path in double.
+// precision, for every kind of joint (bends, swings, twists, cones: docs/format.md, "Joints"): the
+// batch works in float, the single path in double. Rigs of hinges alone (every joint one bend)
+// take the kernels' hinge steps, bit for bit as before ball joints came.
 #pragma once
 
 #include <cstddef>
