@@ -1,25 +1,73 @@
 #!/usr/bin/env python3
 """MuJoCo's mj_kinematics against sinew's batch update, in one run (called by run.sh).
 
-The MuJoCo model, human20.xml, is sinew's human as an MJCF tree: 25 bodies at the bones' rest
-positions, a hinge joint where sinew has a tendon (20), none where the joint is rigid (5).
-  --regenerate   write bench/mujoco/human20.xml again from models/human.xml
+The MuJoCo model is the human's twin for kinematics, written from the same skeleton file the
+sinew benchmark times (models/human.xml, or DIR/human.xml with --models DIR) into
+build/mujoco/human_kinematics.xml: a body for each bone at its rest start, relative to its
+parent's, and in it a hinge joint for each of its joint's degrees of freedom, in sinew's order
+(bends and swings as written, then the twist), each about sinew's axis, so MuJoCo composes them
+as sinew does; no joint where the joint is rigid.
+  --models DIR   time DIR/human.xml (sinew_bench_batch's SINEW_BENCH_MODELS) instead of models/
+  --bench PATH   the sinew_bench_batch to run (default build/release/bench/sinew_bench_batch)
   --json OUT     also write the figures as JSON
 """
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-MJCF = os.path.join(ROOT, "bench", "mujoco", "human20.xml")
+MJCF = os.path.join(ROOT, "build", "mujoco", "human_kinematics.xml")
 BENCH = os.path.join(ROOT, "build", "release", "bench", "sinew_bench_batch")
 
 
 def vec(s):
     return [float(x) for x in s.split()]
+
+
+def sub(a, b):
+    return [a[i] - b[i] for i in range(3)]
+
+
+def dot(a, b):
+    return sum(a[i] * b[i] for i in range(3))
+
+
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def unit(a):
+    n = math.sqrt(dot(a, a))
+    return [x / n for x in a]
+
+
+def square_to(a, v):
+    """a made square to unit v, normalised."""
+    return unit([a[i] - dot(a, v) * v[i] for i in range(3)])
+
+
+def joint_axes(tendons, bones):
+    """Each tendon's axis as docs/format.md ("Joints") settles it, in the rest pose (the tiny turn
+    of a nearly straight joint's straightening left out: it moves no timing)."""
+    axes = {}
+    for t in tendons:
+        s, e = bones[t.get("start")], bones[t.get("end")]
+        v = unit(sub(e["end"], e["start"]))
+        kind = t.get("kind", "bend")
+        if kind == "twist":
+            axes[t.get("id")] = v
+        elif kind == "swing":
+            axes[t.get("id")] = square_to(vec(t.get("axis")), v)
+        else:
+            u = unit(sub(s["start"], e["start"]))
+            c = cross(u, v)
+            given = t.get("axis")
+            axes[t.get("id")] = square_to(vec(given), u) if given else unit([-x for x in c])
+    return axes
 
 
 def make_mjcf(human_xml):
@@ -31,22 +79,27 @@ def make_mjcf(human_xml):
         start = vec(b.get("start")) if b.get("start") else bones[parent]["end"]
         bones[b.get("id")] = {"parent": parent, "start": start, "end": vec(b.get("end"))}
         order.append(b.get("id"))
-    hinge = {t.get("end"): t for t in root.iter("tendon")}
-    lines = ['<mujoco model="human20">',
-             '  <!-- Written by bench/mujoco/compare.py --regenerate from models/human.xml. -->',
+    tendons = list(root.iter("tendon"))
+    axes = joint_axes(tendons, bones)
+    joints = {}  # bone: its joint's tendons in turning order (bends and swings, then the twist)
+    for twist in (False, True):
+        for t in tendons:
+            if (t.get("kind") == "twist") == twist:
+                joints.setdefault(t.get("end"), []).append(t)
+    lines = ['<mujoco model="human_kinematics">',
+             f'  <!-- Written by bench/mujoco/compare.py from {os.path.relpath(human_xml, ROOT)}. -->',
              '  <worldbody>']
 
     def emit(bid, depth):
         b = bones[bid]
         origin = bones[b["parent"]]["start"] if b["parent"] else [0.0, 0.0, 0.0]
-        pos = [b["start"][i] - origin[i] for i in range(3)]
-        tip = [b["end"][i] - b["start"][i] for i in range(3)]
+        pos = sub(b["start"], origin)
+        tip = sub(b["end"], b["start"])
         pad = "  " * depth
-        f = lambda v: " ".join(f"{x:.4f}" for x in v)
+        f = lambda v: " ".join(f"{x:.6f}" for x in v)
         lines.append(f'{pad}<body name="{bid}" pos="{f(pos)}">')
-        if bid in hinge:
-            axis = hinge[bid].get("axis") or "1 0 0"
-            lines.append(f'{pad}  <joint name="{hinge[bid].get("id")}" type="hinge" axis="{axis}"/>')
+        for t in joints.get(bid, []):
+            lines.append(f'{pad}  <joint name="{t.get("id")}" type="hinge" axis="{f(axes[t.get("id")])}"/>')
         lines.append(f'{pad}  <geom type="capsule" size="0.03" fromto="0 0 0 {f(tip)}"/>')
         for c in order:
             if bones[c]["parent"] == bid:
@@ -57,7 +110,8 @@ def make_mjcf(human_xml):
         if bones[bid]["parent"] is None:
             emit(bid, 2)
     lines += ["  </worldbody>", "</mujoco>", ""]
-    return "\n".join(lines)
+    counts = {"bones": len(order), "dofs": len(tendons), "muscles": len(list(root.iter("muscle")))}
+    return "\n".join(lines), counts
 
 
 def build_harness(name="mj_kinematics"):
@@ -73,10 +127,13 @@ def build_harness(name="mj_kinematics"):
     return out
 
 
-def sinew_figures():
-    run = subprocess.run([BENCH, "--benchmark_filter=^BM_(Batch|One)/K[12]/human(/one)?(/pose:compact)?$",
+def sinew_figures(bench, models):
+    env = dict(os.environ)
+    if models:
+        env["SINEW_BENCH_MODELS"] = models
+    run = subprocess.run([bench, "--benchmark_filter=^BM_(Batch|One)/K[12]/human(/one)?(/pose:compact)?$",
                           "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true",
-                          "--benchmark_format=json"], check=True, capture_output=True, text=True)
+                          "--benchmark_format=json"], check=True, capture_output=True, text=True, env=env)
     data = json.loads(run.stdout)
     out = {}
     for b in data["benchmarks"]:
@@ -89,23 +146,29 @@ def sinew_figures():
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--regenerate", action="store_true")
+    ap.add_argument("--models")
+    ap.add_argument("--bench", default=BENCH)
     ap.add_argument("--json")
     args = ap.parse_args()
-    if args.regenerate:
-        with open(MJCF, "w") as f:
-            f.write(make_mjcf(os.path.join(ROOT, "models", "human.xml")))
+    human = os.path.join(os.path.abspath(args.models) if args.models else os.path.join(ROOT, "models"), "human.xml")
+    mjcf, counts = make_mjcf(human)
+    os.makedirs(os.path.dirname(MJCF), exist_ok=True)
+    with open(MJCF, "w") as f:
+        f.write(mjcf)
     mj = json.loads(subprocess.run([build_harness(), MJCF], check=True, capture_output=True,
                                    text=True).stdout)
-    sinew, context = sinew_figures()
-    print(f"MuJoCo {mj['mujoco']} mj_kinematics, {mj['njnt']} hinges / {mj['nbody'] - 1} bodies: "
-          f"{mj['median_ns']:.0f} ns a character (median of 9)")
+    sinew, context = sinew_figures(args.bench, os.path.abspath(args.models) if args.models else None)
+    print(f"MuJoCo {mj['mujoco']} mj_kinematics, {mj['njnt']} hinges / {mj['nbody'] - 1} bodies "
+          f"({os.path.relpath(MJCF, ROOT)}): {mj['median_ns']:.0f} ns a character (median of 9)")
+    shape = f"{counts['bones']} bones, {counts['dofs']} degrees of freedom, {counts['muscles']} muscles"
     for k in sorted(sinew):
-        print(f"sinew {k} human (25 bones, 20 hinges, 40 muscles): {sinew[k]:.0f} ns a character "
+        per = f", {sinew[k] / counts['dofs']:.2f} ns a degree of freedom" if k.startswith("K2") else ""
+        print(f"sinew {k} human ({shape}): {sinew[k]:.0f} ns a character{per} "
               f"(median of 5); MuJoCo / sinew = {mj['median_ns'] / sinew[k]:.1f}x")
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"mujoco": mj, "sinew_ns_per_update": sinew, "context": context}, f, indent=2)
+            json.dump({"mujoco": mj, "sinew_ns_per_update": sinew, "human": counts,
+                       "model": os.path.relpath(human, ROOT), "context": context}, f, indent=2)
 
 
 if __name__ == "__main__":

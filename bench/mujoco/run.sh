@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# MuJoCo's mj_kinematics on a 20-hinge tree shaped like sinew's human, beside sinew's K1/K2 in
-# the same run, and MuJoCo's mj_step on the human as a ragdoll beside sinew's ragdoll step
+# MuJoCo's mj_kinematics on the human's tree (a hinge a degree of freedom, several in one body
+# for a ball joint), beside sinew's K1/K2 in the same run, and MuJoCo's mj_step on the human as a ragdoll beside sinew's ragdoll step
 # (ragdoll.py); prints both and their ratios. Installs MuJoCo from PyPI into build/mujoco-venv.
 #   bash bench/mujoco/run.sh [--json OUT.json]   (the kinematics figures' JSON)
 set -euo pipefail
