@@ -78,7 +78,7 @@ if(SINEW_BUILD_APPS)
   find_package(PNG REQUIRED)
   # The viewer's logic (no window): sessions, recording, reload, scripts; apps/viewer/viewer.cpp is
   # its GLFW + Dear ImGui front, linked into the sinew tool.
-  add_library(sinew_viewer_session STATIC apps/viewer/session.cpp)
+  add_library(sinew_viewer_session STATIC apps/viewer/session.cpp apps/viewer/joint_view.cpp)
   target_include_directories(sinew_viewer_session PUBLIC apps/viewer)
   target_link_libraries(sinew_viewer_session PUBLIC sinew_io sinew_physics)
 

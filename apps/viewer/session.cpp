@@ -286,6 +286,11 @@ Result<std::unique_ptr<Session>> Session::open(const std::string& model, const s
   return s;
 }
 
+JointView Session::selected_joint() const {
+  if (world_) return joint_view(rig(), world_->character_state(0), world_->character_body(0), selected);
+  return joint_view(rig(), skeleton_.state(), skeleton_.body_transform(), selected);
+}
+
 void Session::refresh() {
   if (!world_) return build_draw_list(skeleton_.rig(), skeleton_.state(), skeleton_.body_transform(), list_);
   build_draw_list(rig(), world_->character_state(0), world_->character_body(0), list_);

@@ -18,6 +18,7 @@
 #include "sinew/core/draw.hpp"
 #include "sinew/physics/world.hpp"
 #include "sinew/core/skeleton.hpp"
+#include "joint_view.hpp"
 
 namespace sinew::viewer {
 
@@ -120,6 +121,9 @@ class Session {
   void release(int muscle);
   void relax_all();  // releases every muscle: back to the clip, or relaxed without one
   int selected = -1;  // a muscle index, or -1
+  // The selected muscle's joint: its degrees of freedom and cone, in the pose shown (the
+  // ragdoll's while physics is on); bone -1 when nothing is selected.
+  JointView selected_joint() const;
 
   Status set_body(const BodyTransform& body);
 

@@ -235,6 +235,25 @@ void App::panel() {
   ImGui::End();
 }
 
+// The selected muscle's joint: each degree of freedom with its world axis, angle and limits, and
+// the cone (drawn as an outline, cone_guides()).
+void joint_panel(const Rig& rig, const JointView& j) {
+  if (j.bone < 0) return;
+  ImGui::TextWrapped("joint %s on %s: %d degree%s of freedom", rig.bone_id[j.bone].c_str(),
+                     j.parent >= 0 ? rig.bone_id[j.parent].c_str() : "(root)", static_cast<int>(j.dofs.size()),
+                     j.dofs.size() == 1 ? "" : "s");
+  static const char* kKinds[] = {"bend", "swing", "twist"};
+  for (const DofView& d : j.dofs) {
+    ImGui::BulletText("%s", rig.tendon_id[d.tendon].c_str());
+    ImGui::Indent();
+    ImGui::TextWrapped("%s %.1f deg in [%.0f, %.0f] (%s), axis (%.2f %.2f %.2f)", kKinds[static_cast<int>(d.kind)],
+                       d.angle, d.min, d.max, d.kind == DofKind::bend ? "joint angle" : "turn from rest", d.axis.x,
+                       d.axis.y, d.axis.z);
+    ImGui::Unindent();
+  }
+  if (j.cone) ImGui::TextWrapped("cone %.0f deg (the blue outline): swing %.1f deg", *j.cone, j.swing);
+}
+
 void App::muscle_panel() {
   Session& s = *session;
   const Rig& rig = s.rig();
@@ -251,7 +270,7 @@ void App::muscle_panel() {
                   rig.muscle_sign[m] > 0 ? "flexor" : "extensor");
       ImGui::Text("command %.3f%s, activation %.3f", s.skeleton().state().command[m],
                   s.skeleton().overridden(m) ? " (held)" : "", s.skeleton().state().activation[m]);
-      ImGui::Text("joint angle %.1f deg", s.skeleton().joint_angle(t) * kRadToDeg);
+      joint_panel(rig, s.selected_joint());
       ImGui::Separator();
     }
     ImGui::BeginChild("muscle list", ImVec2(0, 240), true);
@@ -576,6 +595,7 @@ int run_viewer(const ViewerOptions& o) {
       glfwGetFramebufferSize(app.window, &fw, &fh);
       if (fw > 0 && fh > 0) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        cone_guides(app.session->selected_joint(), app.render.guides);
         app.renderer->draw(app.session->draw_list(), app.camera, fw, fh, app.render);
       }
       ImGui_ImplOpenGL3_NewFrame();

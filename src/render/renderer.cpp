@@ -218,6 +218,33 @@ Blob cast_blob(const Vec3& center, const Quat& rotation, const Vec3& radii, cons
   return blob;
 }
 
+// The lines to draw: tendons, the caller's guides, and a ground grid (at height ground, spaced for
+// a character of radius r) under the character.
+void collect_lines(const DrawList& list, const RenderOptions& options, double r, double ground,
+                   std::vector<LineVertex>& lines) {
+  lines.clear();
+  const auto line = [&lines](const Vec3& a, const Vec3& b, const Vec3& c) {
+    LineVertex va, vb;
+    set(va.position, a), set(va.color, c), set(vb.position, b), set(vb.color, c);
+    lines.push_back(va);
+    lines.push_back(vb);
+  };
+  if (options.layers.tendons) {
+    for (const DrawSegment& t : list.tendons) line(t.a, t.b, Vec3(0.95, 0.80, 0.20));
+  }
+  for (const DrawSegment& s : options.guides) line(s.a, s.b, options.guide_color);
+  if (options.layers.grid && !list.bounds.empty()) {
+    const double step = std::pow(10.0, std::floor(std::log10(r))) / 2;
+    const int n = 12;
+    const double cx = std::round(list.bounds.center().x / step) * step, cz = std::round(list.bounds.center().z / step) * step;
+    for (int i = -n; i <= n; ++i) {
+      const Vec3 c = i == 0 ? Vec3(0.55) : Vec3(0.75);
+      line(Vec3(cx + i * step, ground, cz - n * step), Vec3(cx + i * step, ground, cz + n * step), c);
+      line(Vec3(cx - n * step, ground, cz + i * step), Vec3(cx + n * step, ground, cz + i * step), c);
+    }
+  }
+}
+
 }  // namespace
 
 struct Renderer::Gl {
@@ -408,27 +435,8 @@ void Renderer::draw(const DrawList& list, const OrbitCamera& camera, int width, 
     glDrawElementsInstanced(GL_TRIANGLES, g.sphere_indices, GL_UNSIGNED_INT, nullptr, static_cast<GLsizei>(g.instances.size()));
   }
 
-  // Lines: tendons, and a ground grid under the character.
-  g.lines.clear();
-  const auto line = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
-    LineVertex va, vb;
-    set(va.position, a), set(va.color, c), set(vb.position, b), set(vb.color, c);
-    g.lines.push_back(va);
-    g.lines.push_back(vb);
-  };
-  if (options.layers.tendons) {
-    for (const DrawSegment& t : list.tendons) line(t.a, t.b, Vec3(0.95, 0.80, 0.20));
-  }
-  if (options.layers.grid && !list.bounds.empty()) {
-    const double step = std::pow(10.0, std::floor(std::log10(r))) / 2;
-    const int n = 12;
-    const double cx = std::round(list.bounds.center().x / step) * step, cz = std::round(list.bounds.center().z / step) * step;
-    for (int i = -n; i <= n; ++i) {
-      const Vec3 c = i == 0 ? Vec3(0.55) : Vec3(0.75);
-      line(Vec3(cx + i * step, ground, cz - n * step), Vec3(cx + i * step, ground, cz + n * step), c);
-      line(Vec3(cx - n * step, ground, cz + i * step), Vec3(cx + n * step, ground, cz + i * step), c);
-    }
-  }
+  // Lines: tendons, the guides and the ground grid.
+  collect_lines(list, options, r, ground, g.lines);
   if (!g.lines.empty()) {
     glUseProgram(g.line_program);
     glUniformMatrix4fv(glGetUniformLocation(g.line_program, "view_projection"), 1, GL_FALSE, glm::value_ptr(vp));

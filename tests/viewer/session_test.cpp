@@ -535,5 +535,88 @@ TEST(ViewerScript, AGoodScriptRunsItsSteps) {
   EXPECT_EQ(st.errors().front().message, "'click' needs the window");
 }
 
+// A shoulder with a bend, a swing and a twist held in a cone, as the panel shows it.
+const char* kBallShoulder = R"(<skeleton name="shoulder" version="1">
+  <bone id="clavicle" start="0 1.4 0" end="0.2 1.4 0"/>
+  <bone id="upper" parent="clavicle" end="0.2 1.1 0"/>
+  <tendon id="abduction" start="clavicle" end="upper" min_angle="20" max_angle="180" cone="60"/>
+  <tendon id="flexion" start="clavicle" end="upper" kind="swing" axis="1 0 0" min_angle="-60" max_angle="170"/>
+  <tendon id="rotation" start="clavicle" end="upper" kind="twist" min_angle="-80" max_angle="80"/>
+  <muscle id="latissimus" bone="upper" tendon="abduction"/>
+  <muscle id="pectoralis" bone="upper" tendon="flexion"/>
+  <muscle id="subscapularis" bone="upper" tendon="rotation"/>
+</skeleton>
+)";
+
+TEST(ViewerSession, SelectedJointShowsEachDegreeOfFreedomAndItsCone) {
+  TempDir dir("sinew_viewer_joint");
+  auto s = open_or_fail(dir.write("shoulder.xml", kBallShoulder));
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->selected_joint().bone, -1);  // nothing selected
+  const BodyTransform body{Vec3(1, 0, -2), axis_angle(Vec3(0, 1, 0), 0.6), 2.0};
+  ASSERT_TRUE(s->set_body(body).ok());
+  const Rig& rig = s->rig();
+  s->selected = rig.muscle_index.find("pectoralis");
+  s->set_command(rig.muscle_index.find("latissimus"), 1.0);  // the bend alone: 70 deg, past the cone
+  s->set_command(rig.muscle_index.find("pectoralis"), 0.3);  // the swing: 51 deg asked
+  s->set_command(rig.muscle_index.find("subscapularis"), 0.5);  // the twist: 40 deg
+  s->step(1.0 / 60);
+  const JointView j = s->selected_joint();
+  const State& st = s->skeleton().state();
+  ASSERT_EQ(j.bone, rig.bone_index.find("upper"));
+  EXPECT_EQ(j.parent, rig.bone_index.find("clavicle"));
+  ASSERT_EQ(j.dofs.size(), 3u);
+  const DofKind kinds[] = {DofKind::bend, DofKind::swing, DofKind::twist};
+  const char* ids[] = {"abduction", "flexion", "rotation"};
+  for (int k = 0; k < 3; ++k) {
+    const DofView& d = j.dofs[k];
+    EXPECT_EQ(d.kind, kinds[k]);
+    EXPECT_EQ(rig.tendon_id[d.tendon], ids[k]);
+    EXPECT_NEAR(d.angle, joint_angle(rig, st, d.tendon) * kRadToDeg, 1e-12);
+    EXPECT_NEAR(d.min, rig.tendon_min_angle[d.tendon] * kRadToDeg, 1e-12);
+    EXPECT_NEAR(d.max, rig.tendon_max_angle[d.tendon] * kRadToDeg, 1e-12);
+    EXPECT_NEAR(glm::length(d.axis), 1.0, 1e-12);
+  }
+  EXPECT_NEAR(j.dofs[0].min, 20.0, 1e-12);
+  EXPECT_NEAR(j.dofs[2].max, 80.0, 1e-12);
+  // The bend's axis is carried by the body only (the clavicle does not turn): (0 0 -1) turned.
+  EXPECT_LT(glm::length(j.dofs[0].axis - body.rotation * Vec3(0, 0, -1)), 1e-12);
+  // The twist's axis is the arm's own direction now, in the world.
+  const Vec3 arm = glm::normalize(s->skeleton().bones()[j.bone].end - s->skeleton().bones()[j.bone].start);
+  EXPECT_LT(glm::length(j.dofs[2].axis - arm), 1e-12);
+  // The cone held the two swings on its edge.
+  ASSERT_TRUE(j.cone.has_value());
+  EXPECT_NEAR(*j.cone, 60.0, 1e-12);
+  EXPECT_NEAR(j.swing, 60.0, 1e-9);
+  EXPECT_LT(glm::length(j.apex - s->skeleton().bones()[j.bone].start), 1e-12);
+  // Each outline point is where forward kinematics puts the bone's end with the two swings at
+  // that point of the cone's edge.
+  ASSERT_EQ(j.cone_outline.size(), static_cast<std::size_t>(kConeOutlinePoints));
+  const double cone = 60.0 * kDegToRad;
+  for (int k = 0; k < kConeOutlinePoints; k += 5) {
+    State edge = st;
+    const double phi = 2 * kPi * k / kConeOutlinePoints;
+    edge.flexion[j.dofs[0].tendon] = cone * std::cos(phi);
+    edge.flexion[j.dofs[1].tendon] = cone * std::sin(phi);
+    edge.flexion[j.dofs[2].tendon] = 0.0;
+    update_bones(rig, edge);
+    EXPECT_LT(glm::length(j.cone_outline[k] - body.point(edge.end[j.bone])), 1e-12) << k;
+    EXPECT_NEAR(glm::length(j.cone_outline[k] - j.apex), 2.0 * 0.3, 1e-12);
+  }
+  // Drawn as the loop's 48 edges and 8 spokes from the joint.
+  std::vector<DrawSegment> lines;
+  cone_guides(j, lines);
+  EXPECT_EQ(lines.size(), static_cast<std::size_t>(kConeOutlinePoints + 8));
+  // A hinge has one degree of freedom and no cone, so nothing to draw.
+  auto arm_session = open_or_fail(dir.write("arm.xml", kSlowArm));
+  ASSERT_TRUE(arm_session);
+  arm_session->selected = 0;
+  const JointView hinge = arm_session->selected_joint();
+  ASSERT_EQ(hinge.dofs.size(), 1u);
+  EXPECT_FALSE(hinge.cone.has_value());
+  cone_guides(hinge, lines);
+  EXPECT_TRUE(lines.empty());
+}
+
 }  // namespace
 }  // namespace sinew::viewer

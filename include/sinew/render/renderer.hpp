@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "sinew/core/diagnostics.hpp"
 #include "sinew/core/draw.hpp"
@@ -22,6 +23,10 @@ struct RenderLayers {
 struct RenderOptions {
   RenderLayers layers;
   Vec3 background{0.93, 0.94, 0.96};  // linear RGB in [0, 1]
+  // Extra world-space lines drawn over the character (the viewer's selected joint's cone), in
+  // guide_color, whatever the layers.
+  std::vector<DrawSegment> guides;
+  Vec3 guide_color{0.20, 0.55, 0.95};
 };
 
 class Renderer {
