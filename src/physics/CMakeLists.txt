@@ -8,7 +8,7 @@ target_include_directories(sinew_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The world's stages.
 target_sources(sinew_physics PRIVATE world.cpp character.cpp broad_phase.cpp narrow_phase.cpp islands.cpp xpbd_solver.cpp
                                      xpbd_contacts.cpp xpbd_ccd.cpp swept.cpp runaway.cpp articulated.cpp
-                                     articulated_contacts.cpp)
+                                     articulated_contacts.cpp ball_joint.cpp)
 # The articulated solver.
 target_sources(sinew_physics PRIVATE articulation.cpp articulation_step.cpp)
 # The solvers' small quaternion and vector helpers inline at -O3; sqrt without errno. No

@@ -11,17 +11,20 @@
 
 namespace sinew {
 
-// Torque a muscle gives at full activation: stress * cross section * a lever of a fifth of the
-// mean attachment distance (the paper's tendons have no lever at a straight joint; a fifth gives
-// the knee about 4 cm, near the patellar tendon's).
-void World::Impl::muscle_torques(Character& C) const {
+// Torque a muscle gives at full activation: stress * cross section * lever. A bend's or swing's
+// lever is a fifth of the mean attachment distance (the paper's tendons have no lever at a
+// straight joint; a fifth gives the knee about 4 cm, near the patellar tendon's). A twist's
+// muscles wrap around the end bone and pull across its surface: its lever is that bone's
+// capsule radius (a forearm's pronators and a hip's rotators, 2-5 cm, near anatomy's).
+void World::Impl::muscle_torques(Character& C, std::span<const BoneBody> bodies) const {
   const Rig& r = C.driver->rig();
   const double scale = C.driver->body_transform().scale;
   C.muscle_torque.assign(r.muscle_count(), 0.0);
   for (int m = 0; m < r.muscle_count(); ++m) {
     const int t = r.muscle_tendon[m];
     const double rad = r.muscle_radius[m] * scale;
-    const double lever = 0.1 * (r.tendon_a[t] + r.tendon_b[t]) * scale;
+    const double lever = r.tendon_kind[t] == DofKind::twist ? bodies[r.tendon_end[t]].radius
+                                                             : 0.1 * (r.tendon_a[t] + r.tendon_b[t]) * scale;
     C.muscle_torque[m] = settings_.muscle_stress * kPi * rad * rad * lever;
   }
 }
@@ -36,7 +39,11 @@ void World::Impl::hinge_frames(Character& C) const {
   C.ref_end.resize(r.tendon_count());
   for (int t = 0; t < r.tendon_count(); ++t) {
     C.ref[t] = any_perpendicular(r.tendon_axis[t]);
-    C.mid[t] = r.tendon_rest_angle[t] - 0.5 * (r.tendon_min_angle[t] + r.tendon_max_angle[t]);
+    // The middle of the flexion range (a bend's flexion is its rest angle less its joint angle;
+    // a swing's or twist's is its angle).
+    C.mid[t] = r.tendon_kind[t] == DofKind::bend
+                   ? r.tendon_rest_angle[t] - 0.5 * (r.tendon_min_angle[t] + r.tendon_max_angle[t])
+                   : 0.5 * (r.tendon_min_angle[t] + r.tendon_max_angle[t]);
     const Quat to_start = glm::conjugate(r.bone_rest_frame[r.tendon_start[t]]);
     const Quat to_end = glm::conjugate(r.bone_rest_frame[r.tendon_end[t]]);
     C.axis_start[t] = to_start * r.tendon_axis[t];
@@ -52,6 +59,19 @@ void World::Impl::hinge_frames(Character& C) const {
   for (int b = 0; b < r.bone_count(); ++b) {
     const int p = r.bone_parent[b];
     if (p >= 0) C.weld[b] = glm::conjugate(r.bone_rest_frame[p]) * r.bone_rest_frame[b];
+  }
+  // The joints of two or three degrees of freedom.
+  C.balls.clear();
+  C.ball_of.assign(r.bone_count(), -1);
+  C.slot_of.assign(r.tendon_count(), -1);
+  for (int b = 0; b < r.bone_count(); ++b) {
+    BallJoint j;
+    if (r.bone_parent[b] < 0 || !ball_joint(r, b, j)) continue;
+    C.ball_of[b] = static_cast<int>(C.balls.size());
+    for (int s = 0; s < 3; ++s) {
+      if (j.tendon[s] >= 0) C.slot_of[j.tendon[s]] = s;
+    }
+    C.balls.push_back(j);
   }
 }
 
@@ -238,8 +258,28 @@ glm::dvec2 World::Impl::hinge_cos_sin(int c, int t) const {
 }
 
 double World::Impl::flexion(int c, int t) const {
+  const Character& C = chars_[c];
+  if (C.slot_of[t] >= 0) {
+    const BallJoint& j = C.balls[C.ball_of[C.driver->rig().tendon_end[t]]];
+    return ball_turns(c, j)[C.slot_of[t]];
+  }
   const glm::dvec2 xy = hinge_cos_sin(c, t);
-  return about_mid(std::atan2(xy.y, xy.x), chars_[c].mid[t]);
+  return about_mid(std::atan2(xy.y, xy.x), C.mid[t]);
+}
+
+Quat World::Impl::joint_frame(int c, int bone) const {
+  const Character& C = chars_[c];
+  const Rig& r = C.driver->rig();
+  const int pb = r.bone_parent[bone];
+  return b_.q[C.first + pb] * glm::conjugate(r.bone_rest_frame[pb]);
+}
+
+Turns World::Impl::ball_turns(int c, const BallJoint& j) const {
+  const Character& C = chars_[c];
+  const Rig& r = C.driver->rig();
+  const Quat rel = glm::conjugate(joint_frame(c, j.bone)) * b_.q[C.first + j.bone] *
+                   glm::conjugate(r.bone_rest_frame[j.bone]);
+  return decompose(j, glm::normalize(rel));
 }
 
 bool World::Impl::surely_within_limits(int c, int t) const {
@@ -281,7 +321,18 @@ void World::Impl::write_outputs(int c) {
   }
   const bool articulated = C.art && b_.articulated[C.first];
   for (int t = 0; t < r.tendon_count(); ++t) {
-    s.flexion[t] = articulated ? about_mid(C.art->flexion(t), C.mid[t]) : flexion(c, t);
+    if (articulated) {
+      s.flexion[t] = about_mid(C.art->flexion(t), C.mid[t]);
+    } else if (C.slot_of[t] < 0) {
+      s.flexion[t] = flexion(c, t);
+    }
+  }
+  if (articulated) return;
+  for (const BallJoint& j : C.balls) {  // each joint's turns decomposed once
+    const Turns f = ball_turns(c, j);
+    for (int k = 0; k < 3; ++k) {
+      if (j.tendon[k] >= 0) s.flexion[j.tendon[k]] = f[k];
+    }
   }
 }
 

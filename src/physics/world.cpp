@@ -281,7 +281,7 @@ Result<int> World::Impl::add_character(std::shared_ptr<const Rig> rig, const Cha
     }
     ch.drives.assign(r.tendon_count(), JointDrive{});
   }
-  muscle_torques(ch);
+  muscle_torques(ch, bodies);
   hinge_frames(ch);
 
   const int c = static_cast<int>(chars_.size());

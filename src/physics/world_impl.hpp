@@ -14,6 +14,7 @@
 #include <glm/vec2.hpp>
 
 #include "articulation.hpp"
+#include "ball_joint.hpp"
 #include "body_math.hpp"
 #include "swept.hpp"
 #include "sinew/physics/world.hpp"
@@ -71,6 +72,10 @@ struct World::Impl {
     // parent, end: the child), so that the solver turns each by one body rotation
     std::vector<Vec3> axis_start, axis_end, ref_start, ref_end;
     std::vector<Quat> weld;             // (bones) parent-local to bone-local frame at rest
+    // Joints of two or three degrees of freedom (ball_joint.hpp), each bone's entry in balls
+    // (-1: a rigid joint, a hinge or a root) and each tendon's slot in its joint (-1: a hinge)
+    std::vector<BallJoint> balls;
+    std::vector<int> ball_of, slot_of;
     // (tendons) cos and sin of mid, and the cosine of half the range less 1e-6 rad (-2 for a
     // range of 2 pi or more, which nothing leaves)
     std::vector<double> cos_mid, sin_mid, cos_inside;
@@ -143,8 +148,9 @@ struct World::Impl {
 
   // character.cpp: a character's setup, targets and outputs, and the policies both solvers
   // share.
+  // Each tendon's hinge frames, and the joints of two or three degrees of freedom.
   void hinge_frames(Character& C) const;
-  void muscle_torques(Character& C) const;
+  void muscle_torques(Character& C, std::span<const BoneBody> bodies) const;
   void add_bone_bodies(int c, Character& C, std::span<const BoneBody> bodies);
   void floor_connector_inertia(const Character& C);  // xpbd: see add_character
   void find_no_collide(int c);
@@ -179,7 +185,14 @@ struct World::Impl {
   // Tendon t's raw hinge angle as the arc tangent's arguments: (x, y), its cosine and sine times
   // one length, from the two bones' carried reference vectors.
   glm::dvec2 hinge_cos_sin(int c, int t) const;
+  // Tendon t's flexion, rad: a hinge's from its reference vectors, a ball joint's turn from the
+  // decomposition of its bones' relative rotation (ball_turns).
   double flexion(int c, int t) const;
+  // A ball joint's turns, as its bodies lie now.
+  Turns ball_turns(int c, const BallJoint& j) const;
+  // The rotation taking the rest model frame to the world at bone's joint: its parent's body
+  // rotation from its rest frame (a joint's axes in the world are this times rig's).
+  Quat joint_frame(int c, int bone) const;
   // Whether tendon t's flexion lies surely (by more than 1e-6 rad) inside its limits, without
   // the arc tangent: a pass with no drive to apply needs no angle then.
   bool surely_within_limits(int c, int t) const;
@@ -283,7 +296,13 @@ struct World::Impl {
   void guard_runaways(double h);  // xpbd's bodies: undone if non-finite, else clamped
   void gyroscopic(int body, double h);  // a box's spin over a substep, free of torques
   void solve_character(int c, double h, bool springs, bool backward);
+  // A joint of two or three degrees of freedom in one pass: its limits, cone and lacking turns,
+  // and (with springs) its muscles.
+  void solve_ball(int c, const BallJoint& j, double h, bool springs);
   void damp(double h);
+  // Implicit damping d (N m s/rad) of the rate a . (relative spin of bodies p and e): a hinge's
+  // about its unit axis, a ball joint's turn along its gradient.
+  void damp_turn(int p, int e, const Vec3& a, double d, double h);
   Vec3 inv_inertia_times(int b, const Vec3& v) const {
     // The orientation of the substep's start: XPBD's usual linearisation, and one matrix product.
     return b_.inv_inertia_world[b] * v;

@@ -130,6 +130,10 @@ void World::Impl::solve_character(int c, double h, bool springs, bool backward) 
       angular(p, i, rotvec(b_.q[p] * C.weld[bone] * glm::conjugate(b_.q[i])), 0.0);
       continue;
     }
+    if (C.ball_of[bone] >= 0) {
+      solve_ball(c, C.balls[C.ball_of[bone]], h, springs);
+      continue;
+    }
     // The hinge: the child's copy of the axis lines up with the parent's.
     const Vec3 ap = b_.q[p] * C.axis_start[t], ac = b_.q[i] * C.axis_end[t];
     angular(p, i, glm::cross(ac, ap), 0.0);
@@ -155,6 +159,40 @@ void World::Impl::solve_character(int c, double h, bool springs, bool backward) 
   }
 }
 
+void World::Impl::solve_ball(int c, const BallJoint& j, double h, bool springs) {
+  // The joint's turns from its bones' relative rotation; what it lacks, and what lies past a
+  // limit or the cone, is one hard turn of the child onto the nearest pose it allows.
+  Character& C = chars_[c];
+  const Rig& r = C.driver->rig();
+  const int p = C.first + r.bone_parent[j.bone], i = C.first + j.bone;
+  const Turns f = ball_turns(c, j);
+  const Turns g = nearest_held(j, f);
+  if (g != f) {
+    const Quat goal = joint_frame(c, j.bone) * compose(j, g) * r.bone_rest_frame[j.bone];
+    angular(p, i, rotvec(goal * glm::conjugate(b_.q[i])), 0.0);
+  }
+  if (!springs) return;
+  // The muscles: each turn within its limits pulled toward the driver's, as a hinge's, along its
+  // gradient n |n| (turn_gradients): the XPBD constraint f_k = target, whose correction turns by
+  // err / |n| about n / |n| with compliance and torque scaled to match (a hinge's n is its axis).
+  const Quat frame = joint_frame(c, j.bone);
+  const std::array<Vec3, 3> grad = turn_gradients(j, g);
+  const State& drv = C.driver->state();
+  const double h2 = h * h;
+  for (int k = 0; k < 3; ++k) {
+    const int t = j.tendon[k];
+    if (t < 0 || !(f[k] >= j.lo[k] && f[k] <= j.hi[k])) continue;
+    const double err = drv.flexion[t] - g[k];
+    const double tau = err > 0.0 ? C.drive_flex[t] : C.drive_ext[t];
+    if (tau > 0.0) {
+      const double stiffness = tau / settings_.drive_angle;
+      const Vec3 n = frame * grad[k];
+      const double n2 = glm::dot(n, n);
+      angular(p, i, (err / n2) * n, 1.0 / (stiffness * h2 * n2), tau * h2 * std::sqrt(n2));
+    }
+  }
+}
+
 void World::Impl::velocity_impulse(int b1, const Vec3& r1, int b2, const Vec3& r2, const Vec3& p) {
   if (b2 >= 0 && b_.inv_mass[b2] > 0.0) {
     b_.v[b2] += p * b_.inv_mass[b2];
@@ -173,18 +211,33 @@ void World::Impl::damp(double h) {
     const Rig& r = C.driver->rig();
     for (int t = 0; t < r.tendon_count(); ++t) {
       const int p = C.first + r.tendon_start[t], e = C.first + r.tendon_end[t];
-      const Vec3 a = b_.q[p] * C.axis_start[t];
-      const double w = angular_inv_mass(p, a) + angular_inv_mass(e, a);
-      if (w <= 0.0) continue;
       // Joint friction plus the muscles' own damping (as the articulated solver's drives).
-      const double d = settings_.joint_damping + muscle_damping(C, t);
-      const double rel = glm::dot(b_.w[e] - b_.w[p], a);
-      // Implicit, so that any damping only ever slows the joint: impulse <= what stops it.
-      const double J = -rel * (d * h / (1.0 + d * h * w));
-      b_.w[e] += inv_inertia_times(e, J * a);
-      b_.w[p] -= inv_inertia_times(p, J * a);
+      if (C.slot_of[t] < 0) {
+        damp_turn(p, e, b_.q[p] * C.axis_start[t], settings_.joint_damping + muscle_damping(C, t), h);
+        continue;
+      }
+      // A ball joint's turns, each along its gradient (its rate is the gradient times the
+      // relative spin), once (at its first turn's tendon).
+      if (C.slot_of[t] != 0) continue;
+      const BallJoint& j = C.balls[C.ball_of[r.tendon_end[t]]];
+      const std::array<Vec3, 3> grad = turn_gradients(j, ball_turns(c, j));
+      const Quat frame = joint_frame(c, j.bone);
+      for (int k = 0; k < 3; ++k) {
+        if (j.tendon[k] < 0) continue;
+        damp_turn(p, e, frame * grad[k], settings_.joint_damping + muscle_damping(C, j.tendon[k]), h);
+      }
     }
   }
+}
+
+void World::Impl::damp_turn(int p, int e, const Vec3& a, double d, double h) {
+  const double w = angular_inv_mass(p, a) + angular_inv_mass(e, a);
+  if (w <= 0.0) return;
+  const double rel = glm::dot(b_.w[e] - b_.w[p], a);
+  // Implicit, so that any damping only ever slows the joint: impulse <= what stops it.
+  const double J = -rel * (d * h / (1.0 + d * h * w));
+  b_.w[e] += inv_inertia_times(e, J * a);
+  b_.w[p] -= inv_inertia_times(p, J * a);
 }
 
 void World::Impl::gyroscopic(int i, double h) {
