@@ -53,7 +53,7 @@ add_subdirectory(mujoco)
 
 # Physics: the ragdoll world, checked against physical laws rather than snapshots.
 add_executable(sinew_physics_tests physics/world_test.cpp physics/scene_test.cpp physics/articulation_test.cpp physics/ccd_test.cpp physics/scale_test.cpp
-               physics/property_test.cpp physics/ball_articulated_test.cpp)
+               physics/property_test.cpp physics/ball_articulated_test.cpp physics/ball_xpbd_test.cpp)
 # (src/physics: the private articulation.hpp and world_impl.hpp, for solver_util.hpp)
 target_include_directories(sinew_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/physics)
 target_link_libraries(sinew_physics_tests PRIVATE sinew_scene GTest::gmock GTest::gtest_main)
