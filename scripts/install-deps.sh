@@ -20,7 +20,8 @@ run_packages=(
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth  # the X server the viewer's smoke test runs under
-  # exports and the tools that check them
+  # exports and the tools that check them; python3-venv and python3-pip also put MuJoCo (PyPI)
+  # into the build tree for the cross-check (tests/mujoco/install_mujoco.sh) and bench/mujoco
   libtinygltf-dev blender python3 python3-numpy python3-venv python3-pip
   nodejs  # runs the glTF validator; npm comes with it or from scripts/install-export-tools.sh
   # packaging tests: FetchContent's clone, cpack's .deb (file and dpkg-shlibdeps) and its checks
