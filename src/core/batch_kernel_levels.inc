@@ -186,7 +186,9 @@ void run_levels(const BatchTables& rig, const BatchStep& step, const float* cmd,
   // and 5) far more than the stores (the empty asm keeps the vectoriser out).
   for (int m = 0; m < M; ++m) {
     float a = act[m * stride];
-    __asm__("" : "+x"(a));
+#if defined(__x86_64__) || defined(__i386__)
+    __asm__("" : "+x"(a));  // (the level kernel is x86 only: AVX2's permutes)
+#endif
     tap[tap_slot[m]] = grouped[group_slot[m]] = a;
   }
 
