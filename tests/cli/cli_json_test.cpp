@@ -86,8 +86,24 @@ TEST(CliPose, MatchesTheLibraryPlayingAClip) {
     EXPECT_NEAR(j["muscles"][m]["activation"].get<double>(), sk->state().activation[m], 1e-15);
     EXPECT_NEAR(j["muscles"][m]["contraction"].get<double>(), sk->state().command[m], 1e-15);
   }
-  for (int t = 0; t < sk->rig().tendon_count(); ++t) {
-    EXPECT_NEAR(j["tendons"][t]["length"].get<double>(), j["tendons"][t]["target"].get<double>(), 1e-9);
+  // Every tendon sits at its target, but the two bends of a joint that its cone holds back: those
+  // lie on the cone's edge (docs/format.md, "Joints").
+  const Rig& rig = sk->rig();
+  std::vector<char> held(rig.tendon_count(), 0);
+  for (std::size_t c = 0; c < rig.cone_bone.size(); ++c) {
+    const int first = rig.bone_dof_start[rig.cone_bone[c]];
+    const int t1 = rig.bone_dofs[first], t2 = rig.bone_dofs[first + 1];
+    const double swing = std::hypot(sk->state().flexion[t1], sk->state().flexion[t2]);
+    EXPECT_LE(swing, rig.cone_angle[c] + 1e-12);
+    if (swing > rig.cone_angle[c] - 1e-12) {
+      held[t1] = held[t2] = 1;
+      EXPECT_NEAR(swing, rig.cone_angle[c], 1e-12);
+    }
+  }
+  for (int t = 0; t < rig.tendon_count(); ++t) {
+    if (held[t]) continue;
+    EXPECT_NEAR(j["tendons"][t]["length"].get<double>(), j["tendons"][t]["target"].get<double>(), 1e-9)
+        << rig.tendon_id[t];
   }
 }
 
