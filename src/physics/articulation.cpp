@@ -163,6 +163,14 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
     if (p >= 0) a.weld_[b] = glm::conjugate(rig.bone_rest_frame[p]) * rig.bone_rest_frame[b];
   }
   joint_tree(rig, a.slot_, a.dof_, a.dofs_, a.chain_, a.lambda_, a.dof_bone_);
+  // Each degree of freedom's joint ancestors, listed, so that the loops over a chain read them
+  // side by side rather than one after another from lambda_.
+  a.anc_start_.assign(6 + tendons + 1, 0);
+  for (int k = 0; k < 6 + tendons; ++k) {
+    a.anc_start_[k] = static_cast<int>(a.anc_.size());
+    for (int i = k >= 6 ? a.lambda_[k] : -1; i >= 6; i = a.lambda_[i]) a.anc_.push_back(i);
+  }
+  a.anc_start_[6 + tendons] = static_cast<int>(a.anc_.size());
   for (int b = 1; b < n; ++b) {
     for (int i = 0; i < a.dofs_[b]; ++i) {
       const int t = rig.bone_dofs[rig.bone_dof_start[b] + i], s = a.dof_[b] - 6 + i;
@@ -211,6 +219,7 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
   a.prescribed_.assign(dofs, 0);
   a.prescribed_u_.assign(dofs, 0.0);
   a.prescribed_theta_.assign(tendons, 0.0);
+  a.stiff_.assign(tendons, 0);
   // The rest pose, standing where the rig's model units put it.
   a.root_x_ = 0.5 * (rig.bone_rest_start[0] + rig.bone_rest_end[0]) * scale;
   a.root_q_ = rig.bone_rest_frame[0];
@@ -353,8 +362,8 @@ void Articulation::turn_joint(int b, Vec3& w, Vec3& alpha) {
     const double half = 0.5 * theta_[k - 6];
     q = q * Quat(std::cos(half), std::sin(half) * local);
   }
-  q_[b] = glm::normalize(q);
-  rot_[b] = glm::mat3_cast(q_[b]);
+  q_[b] = q;  // (unit to rounding, as a hinge's: each step composes it afresh from the root's)
+  rot_[b] = glm::mat3_cast(q);
 }
 
 void Articulation::composite(const Vec3& gravity) {
@@ -430,9 +439,8 @@ void Articulation::composite(const Vec3& gravity) {
     const Vec3 a = axis_world_[k], d = joint_[b] - ref;
     const Vec3 p = glm::cross(a, work.sub_first_[b] - work.sub_mass_[b] * d);
     const Vec3 L = work.sub_inertia_[b] * a - glm::cross(work.sub_first_[b], work.moment_[k]);
-    for (int j = k; j >= 6; j = lambda_[j]) {
-      at(k, j) = glm::dot(axis_world_[j], L) - glm::dot(work.moment_[j], p);
-    }
+    at(k, k) = glm::dot(axis_world_[k], L) - glm::dot(work.moment_[k], p);
+    for (const int j : ancestors(k)) at(k, j) = glm::dot(axis_world_[j], L) - glm::dot(work.moment_[j], p);
     for (int i = 0; i < 3; ++i) at(k, i) = p[i], at(k, 3 + i) = L[i];
   }
   // A fixed root: its six rows and columns decouple, with unit mass, and it never moves.
@@ -451,10 +459,12 @@ void Articulation::factor() {
   for (int k = dofs - 1; k >= 0; --k) {
     double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
     const double inv = 1.0 / row_k[k];
-    for (int i = lambda_[k]; i >= 6; i = lambda_[i]) {
+    const std::span<const int> up = ancestors(k);
+    for (std::size_t m = 0; m < up.size(); ++m) {
+      const int i = up[m];
       const double a = row_k[i] * inv;
       double* row_i = &m_[static_cast<std::size_t>(i) * dofs];
-      for (int j = i; j >= 6; j = lambda_[j]) row_i[j] -= a * row_k[j];
+      for (std::size_t q = m; q < up.size(); ++q) row_i[up[q]] -= a * row_k[up[q]];  // (i's chain)
       for (int j = 0; j < 6; ++j) row_i[j] -= a * row_k[j];
       row_k[i] = a;
     }
@@ -487,7 +497,7 @@ void Articulation::backward_hinge(int k, double* x) const {
   if (x[k] == 0.0) return;  // a contact's J^T is zero off its bone's chain
   const double* row_k = &m_[static_cast<std::size_t>(k) * dof_count()];
   const double xk = x[k];
-  for (int i = lambda_[k]; i >= 6; i = lambda_[i]) x[i] -= row_k[i] * xk;
+  for (const int i : ancestors(k)) x[i] -= row_k[i] * xk;
   for (int i = 0; i < 6; ++i) x[i] -= row_k[i] * xk;
 }
 
@@ -510,7 +520,7 @@ void Articulation::solve(double* x) const {
   for (int k = 0; k < dofs; ++k) {
     const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
     double xk = x[k];
-    for (int i = lambda_[k]; i >= 6; i = lambda_[i]) xk -= row_k[i] * x[i];
+    for (const int i : ancestors(k)) xk -= row_k[i] * x[i];
     if (k >= 6) {
       for (int i = 5; i >= 0; --i) xk -= row_k[i] * x[i];
     } else {
@@ -525,7 +535,10 @@ void Articulation::point_jacobian(int bone, const Vec3& p, const Vec3& dir, doub
   if (!fixed_root_) {
     for (int k = 0; k < 3; ++k) out[k] += dir[k], out[3 + k] += torque[k];
   }
-  for (int j = chain_[bone]; j >= 6; j = lambda_[j]) {
+  if (chain_[bone] < 6) return;
+  const Vec3 arm = p - joint_[dof_bone_[chain_[bone]]];
+  out[chain_[bone]] += glm::dot(axis_world_[chain_[bone]], glm::cross(arm, dir));
+  for (const int j : ancestors(chain_[bone])) {
     out[j] += glm::dot(axis_world_[j], glm::cross(p - joint_[dof_bone_[j]], dir));
   }
 }
@@ -534,7 +547,9 @@ void Articulation::angular_jacobian(int bone, const Vec3& torque, double* out) c
   if (!fixed_root_) {
     for (int k = 0; k < 3; ++k) out[3 + k] += torque[k];
   }
-  for (int j = chain_[bone]; j >= 6; j = lambda_[j]) out[j] += glm::dot(axis_world_[j], torque);
+  if (chain_[bone] < 6) return;
+  out[chain_[bone]] += glm::dot(axis_world_[chain_[bone]], torque);
+  for (const int j : ancestors(chain_[bone])) out[j] += glm::dot(axis_world_[j], torque);
 }
 
 void plane_contacts(const Articulation& a, std::span<const PlaneShape> planes,

@@ -300,6 +300,12 @@ class Articulation {
   std::vector<int> cone_slot_;    // (cones) the slot of the joint's first degree of freedom
   std::vector<double> cone_;      // (cones) rad
   std::vector<int> lambda_;       // (dofs) parent degree of freedom, -1 for the first
+  // (dofs) a degree of freedom's joint ancestors (those >= 6), parent first:
+  // anc_[anc_start_[k] .. anc_start_[k + 1]), by ancestors(k)
+  std::vector<int> anc_start_, anc_;
+  std::span<const int> ancestors(int k) const {
+    return {anc_.data() + anc_start_[k], static_cast<std::size_t>(anc_start_[k + 1] - anc_start_[k])};
+  }
   std::vector<int> dof_bone_;     // (dofs) the bone a joint's dof turns, -1 for the root's six
 
   // State: the root's centre and rotation, flexions (slots), generalized velocities (dofs).
@@ -374,6 +380,7 @@ class Articulation {
   std::vector<std::pair<std::uint64_t, double>> warm_, warm_next_;
   RootDrive root_drive_;
   std::vector<char> locked_;  // (slots) held at a limit this step
+  std::vector<char> stiff_;   // (slots) driven this step more stiffly than its inertia holds
   // (dofs) prescribed, and the velocity that reaches the prescribed pose this step; the pose
   std::vector<char> prescribed_;
   std::vector<double> prescribed_u_;

@@ -77,7 +77,7 @@ void Articulation::free_step_rhs(double h) {
   for (int k = 0; k < dofs; ++k) {  // over the tree's pattern: each degree's ancestors
     const double* row = &m_[static_cast<std::size_t>(k) * dofs];
     double mk = m_u[k];  // (only k's descendants, which come after it, add to m_u[k] too)
-    for (int j = lambda_[k]; j >= 6; j = lambda_[j]) mk += row[j] * u_[j], m_u[j] += row[j] * u_[k];
+    for (const int j : ancestors(k)) mk += row[j] * u_[j], m_u[j] += row[j] * u_[k];
     if (k >= 6) {
       for (int j = 5; j >= 0; --j) mk += row[j] * u_[j], m_u[j] += row[j] * u_[k];
     } else {
@@ -92,6 +92,7 @@ void Articulation::drive_joints(double h, std::span<const JointDrive> drives) {
   // Implicit: M (u+ - u) = h (K (target - x - h u+) - c u+), unless the spring would pull harder
   // than its cap, when it pulls with the cap.
   std::vector<double>& rhs = bias_;
+  stiff_.assign(tendon_count(), 0);
   for (int t = 0; t < static_cast<int>(drives.size()); ++t) {
     const JointDrive& d = drives[t];
     SINEW_ASSERT(d.stiffness >= 0.0 && d.damping >= 0.0 && d.spring_damping >= 0.0 &&
@@ -102,6 +103,9 @@ void Articulation::drive_joints(double h, std::span<const JointDrive> drives) {
     double damping = d.damping + d.spring_damping;
     if (d.stiffness * ahead > d.flex_max) stiffness = 0.0, torque = d.flex_max, damping = d.damping;
     if (d.stiffness * ahead < -d.ext_max) stiffness = 0.0, torque = -d.ext_max, damping = d.damping;
+    // (Whether the lock at a limit would give to it: its stiffness over the step outweighs the
+    // inertia, or its torque alone would turn the joint by more than 0.01 rad in the step.)
+    stiff_[s] = h * h * stiffness > diagonal(k) || h * h * std::abs(torque) > 0.01 * diagonal(k) ? 1 : 0;
     diagonal(k) += h * (damping + h * stiffness);
     rhs[k] += h * torque;
   }
@@ -276,9 +280,10 @@ void Articulation::body_row(int r, const ArticulationContact& c, const FreeBody&
 void Articulation::limit_rows(int& rows, double h, const ArticulationSettings& set) {
   for (int t = 0; t < tendon_count(); ++t) {  // (t: a slot)
     const int k = 6 + t;
-    // A hinge held by its lock takes no row. A joint of several degrees of freedom does: a
-    // twist's small inertia beside its muscles' stiffness would let the lock's spring give.
-    if (locked_[t] && (prescribed_[k] || dofs_[dof_bone_[k]] == 1)) continue;
+    // A joint held by its lock takes no row, unless it is a turn of a joint of several degrees
+    // of freedom whose drive the lock's spring would give to (stiff_: a twist's inertia is
+    // small beside its muscles): it takes a row as well.
+    if (locked_[t] && (prescribed_[k] || dofs_[dof_bone_[k]] == 1 || !stiff_[t])) continue;
     const double next = theta_[t] + h * u_[k];
     for (int side = 0; side < 2; ++side) {
       // Within the margin now or after the free step: the contacts' pushes may turn it further.
