@@ -59,15 +59,22 @@ double worst_limit_excess(const World& w, int c) {
   return worst;
 }
 
-// Worst angle between a hinge's axis as carried by its parent and by its child, degrees.
+// Worst angle between a joint's rotation and the one its reported flexions compose (the core's
+// update_bones: its parent's, turned by each degree of freedom in order), degrees: a hinge's
+// tilt off its axis, a ball joint's turn that it lacks.
 double worst_hinge_tilt(const World& w, int c) {
   const Rig& r = w.skeleton(c).rig();
   const State& s = w.character_state(c);
   double worst = 0.0;
-  for (int t = 0; t < r.tendon_count(); ++t) {
-    const Vec3 ap = s.rotation[r.tendon_start[t]] * r.tendon_axis[t];
-    const Vec3 ac = s.rotation[r.tendon_end[t]] * r.tendon_axis[t];
-    worst = std::max(worst, std::acos(std::clamp(glm::dot(ap, ac), -1.0, 1.0)) * kRadToDeg);
+  for (int b = 0; b < r.bone_count(); ++b) {
+    if (r.bone_parent[b] < 0 || r.bone_dof_count[b] == 0) continue;
+    Quat q = s.rotation[r.bone_parent[b]];
+    for (int k = r.bone_dof_start[b]; k < r.bone_dof_start[b] + r.bone_dof_count[b]; ++k) {
+      const int t = r.bone_dofs[k];
+      q = glm::normalize(q * axis_angle(r.tendon_axis[t], s.flexion[t]));
+    }
+    const Quat d = q * glm::conjugate(s.rotation[b]);
+    worst = std::max(worst, 2.0 * std::atan2(glm::length(Vec3(d.x, d.y, d.z)), std::abs(d.w)) * kRadToDeg);
   }
   return worst;
 }
