@@ -2,6 +2,7 @@
 // run in-process, and with closed forms.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -87,7 +88,8 @@ TEST(CliPose, MatchesTheLibraryPlayingAClip) {
     EXPECT_NEAR(j["muscles"][m]["contraction"].get<double>(), sk->state().command[m], 1e-15);
   }
   // Every tendon sits at its target, but the two bends of a joint that its cone holds back: those
-  // lie on the cone's edge (docs/format.md, "Joints").
+  // lie on the cone's edge (docs/format.md, "Joints"). A bend that shares its joint sits at its
+  // target's angle (the law of cosines), not at its length.
   const Rig& rig = sk->rig();
   std::vector<char> held(rig.tendon_count(), 0);
   for (std::size_t c = 0; c < rig.cone_bone.size(); ++c) {
@@ -102,8 +104,14 @@ TEST(CliPose, MatchesTheLibraryPlayingAClip) {
   }
   for (int t = 0; t < rig.tendon_count(); ++t) {
     if (held[t]) continue;
-    EXPECT_NEAR(j["tendons"][t]["length"].get<double>(), j["tendons"][t]["target"].get<double>(), 1e-9)
-        << rig.tendon_id[t];
+    const nlohmann::json& jt = j["tendons"][t];
+    if (rig.tendon_kind[t] == DofKind::bend && rig.bone_dof_count[rig.tendon_end[t]] > 1) {
+      const double a = rig.tendon_a[t], b = rig.tendon_b[t], d = jt["target"].get<double>();
+      const double angle = std::acos(std::clamp((a * a + b * b - d * d) / (2 * a * b), -1.0, 1.0)) * kRadToDeg;
+      EXPECT_NEAR(jt["angle"].get<double>(), angle, 1e-4) << rig.tendon_id[t];
+      continue;
+    }
+    EXPECT_NEAR(jt["length"].get<double>(), jt["target"].get<double>(), 1e-9) << rig.tendon_id[t];
   }
 }
 
