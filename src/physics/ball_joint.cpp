@@ -122,18 +122,23 @@ Turns nearest_held(const BallJoint& j, const Turns& f) {
     lo[a] = j.lo[a] - f[a], hi[a] = j.hi[a] - f[a];
   }
   double best[3] = {0.0, 0.0, 0.0}, best_value = std::numeric_limits<double>::infinity();
-  for (int combo = 0; combo < 27; ++combo) {
+  // First (combo -1) the slots outside their bounds held at the bound each passed, the others
+  // free: taken if it is a minimum (its free slots within their bounds, and no bound slot's
+  // (G d)_k pulling it back inside), as it is unless the free slots run into a bound.
+  int first_state = 0;
+  for (int a = 2; a >= 0; --a) first_state = 3 * first_state + (f[a] < j.lo[a] ? 1 : f[a] > j.hi[a] ? 2 : 0);
+  for (int combo = -1; combo < 27; ++combo) {
     int state[3];  // 0 free, 1 at the lower bound, 2 at the upper
     int free[3], nfree = 0;
     double d[3];
     bool skip = false;
-    for (int a = 0, c = combo; a < 3; ++a, c /= 3) {
+    for (int a = 0, c = combo < 0 ? first_state : combo; a < 3; ++a, c /= 3) {
       state[a] = c % 3;
       if (j.lo[a] == j.hi[a] && state[a] != 1) skip = true;  // a fixed turn: one bound
       if (state[a] == 0) free[nfree++] = a;
       d[a] = state[a] == 1 ? lo[a] : hi[a];
     }
-    if (skip || nfree == 3) continue;  // (all free: d = 0, outside)
+    if (combo >= 0 && (skip || nfree == 3)) continue;  // (all free: d = 0, outside)
     // G_FF d_F = -G_FN d_N, one or two unknowns.
     double rhs[2] = {0.0, 0.0};
     for (int k = 0; k < nfree; ++k) {
@@ -163,6 +168,15 @@ Turns nearest_held(const BallJoint& j, const Turns& f) {
     if (value < best_value) {
       best_value = value;
       for (int a = 0; a < 3; ++a) best[a] = d[a];
+    }
+    if (combo < 0) {  // a minimum: every bound slot's multiplier of the right sign
+      bool minimum = true;
+      for (int a = 0; a < 3; ++a) {
+        const double pull = G[a][0] * d[0] + G[a][1] * d[1] + G[a][2] * d[2];
+        if (j.lo[a] == j.hi[a]) continue;  // a fixed turn pulls either way
+        if ((state[a] == 1 && pull < -1e-12) || (state[a] == 2 && pull > 1e-12)) minimum = false;
+      }
+      if (minimum) break;
     }
   }
   if (!(best_value < std::numeric_limits<double>::infinity())) return held(j, f);
