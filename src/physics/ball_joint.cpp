@@ -56,11 +56,24 @@ double excess(const BallJoint& j, const Turns& f) {
 
 }  // namespace
 
+namespace {
+
+// The turn by an angle about unit axis a from the angle's cosine and sine (no trigonometry):
+// the half angle's by the half-angle formulas, the one of cos(h) >= 0.
+Quat turn_of(const Vec3& a, double c, double s) {
+  const double ch = std::sqrt(std::max(0.5 * (1.0 + c), 0.0));
+  const double sh = ch > 0.5 ? 0.5 * s / ch : std::copysign(std::sqrt(std::max(0.5 * (1.0 - c), 0.0)), s);
+  return Quat(ch, sh * a.x, sh * a.y, sh * a.z);
+}
+
+}  // namespace
+
 Turns decompose(const BallJoint& j, const Quat& rel) {
   // The end bone's direction d = rel v fixes the first two turns: Q(a1, f1) Q(a2, f2) v = d.
   // Q(a2, s) v runs over a circle, p0 + cos s ec + sin s es; a turn about a1 keeps a1 . d, so
   // A cos s + B sin s = C, two solutions s = phi -+ x. Each gives f1, the turn about a1 taking
-  // Q(a2, s) v to d, and f3, the twist about v that is left.
+  // Q(a2, s) v to d, and f3, the twist about v that is left. (The cosines and sines of phi, x,
+  // s and f1 come from the vectors, without trigonometry but the three angles' atan2.)
   const Vec3& a1 = j.axis[0];
   const Vec3& a2 = j.axis[1];
   const Vec3& v = j.axis[2];
@@ -69,18 +82,22 @@ Turns decompose(const BallJoint& j, const Quat& rel) {
   const double A = glm::dot(a1, ec), B = glm::dot(a1, es), ad = glm::dot(a1, d);
   const double C = ad - glm::dot(a1, p0);
   const double rho = std::hypot(A, B);  // > 0: a1 and a2 are not parallel
-  const double phi = std::atan2(B, A);
+  const double cphi = rho > 0.0 ? A / rho : 1.0, sphi = rho > 0.0 ? B / rho : 0.0;
   // (an unreachable direction, |C| > rho, takes the nearest s)
-  const double x = std::acos(rho > 0.0 ? std::clamp(C / rho, -1.0, 1.0) : 0.0);
+  const double cx = rho > 0.0 ? std::clamp(C / rho, -1.0, 1.0) : 0.0;
+  const double sx = std::sqrt(std::max(1.0 - cx * cx, 0.0));
   Turns best{};
   double best_excess = std::numeric_limits<double>::infinity(), best_spread = best_excess;
   for (const double side : {1.0, -1.0}) {
-    const double s = phi + side * x;
-    const Vec3 u = p0 + std::cos(s) * ec + std::sin(s) * es;
-    const double f1 = std::atan2(glm::dot(a1, glm::cross(u, d)), glm::dot(u, d) - glm::dot(a1, u) * ad);
-    const Quat r = glm::conjugate(axis_angle(a1, f1) * axis_angle(a2, s)) * rel;
+    const double cs = cphi * cx - side * sphi * sx, ss = sphi * cx + side * cphi * sx;
+    const Vec3 u = p0 + cs * ec + ss * es;
+    const double y1 = glm::dot(a1, glm::cross(u, d)), x1 = glm::dot(u, d) - glm::dot(a1, u) * ad;
+    const double n1 = std::hypot(x1, y1);
+    const Quat q1 = n1 > 0.0 ? turn_of(a1, x1 / n1, y1 / n1) : Quat(1, 0, 0, 0);
+    const Quat r = glm::conjugate(q1 * turn_of(a2, cs, ss)) * rel;
+    const double f1 = std::atan2(y1, x1), f2 = std::atan2(ss, cs);
     const double f3 = 2.0 * std::atan2(glm::dot(Vec3(r.x, r.y, r.z), v), r.w);
-    const Turns f{about_mid(f1, j.mid[0]), about_mid(s, j.mid[1]), about_mid(f3, j.mid[2])};
+    const Turns f{about_mid(f1, j.mid[0]), about_mid(f2, j.mid[1]), about_mid(f3, j.mid[2])};
     const double e = excess(j, f);
     double spread = 0.0;
     for (int k = 0; k < 3; ++k) spread += std::abs(f[k] - j.mid[k]);

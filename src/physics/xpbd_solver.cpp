@@ -167,7 +167,8 @@ void World::Impl::solve_ball(int c, const BallJoint& j, double h, bool springs) 
   const int p = C.first + r.bone_parent[j.bone], i = C.first + j.bone;
   const Turns f = ball_turns(c, j);
   const Turns g = nearest_held(j, f);
-  if (g != f) {
+  // (A change below 1e-12 rad, a lacking turn's rounding, turns nothing: angular() skips it.)
+  if (std::max({std::abs(g[0] - f[0]), std::abs(g[1] - f[1]), std::abs(g[2] - f[2])}) > 1e-12) {
     const Quat goal = joint_frame(c, j.bone) * compose(j, g) * r.bone_rest_frame[j.bone];
     angular(p, i, rotvec(goal * glm::conjugate(b_.q[i])), 0.0);
   }
