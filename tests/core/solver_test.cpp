@@ -112,7 +112,7 @@ TEST(Solver, EveryTendonSitsAtItsClampedTargetAfterOneUpdate) {
         EXPECT_LE(s.flexion[t], max_flexion(*rig, t) + 1e-12);
         // A bend alone on its joint is measured from the bones; the others' geometry is
         // tests/core/joint_test.cpp's.
-        if (rig->bone_dof_count[rig->tendon_end[t]] != 1) continue;
+        if (rig->tendon_kind[t] != DofKind::bend || rig->bone_dof_count[rig->tendon_end[t]] != 1) continue;
         EXPECT_NEAR(tendon_length(*rig, s, t), target, 1e-9) << rig->name << " " << rig->tendon_id[t];
         const double angle = measured_angle(*rig, s, t);
         EXPECT_NEAR(angle, joint_angle(*rig, s, t), 1e-7) << rig->name << " " << rig->tendon_id[t];
