@@ -46,7 +46,7 @@ def main():
                       f"{ns(run):.0f} | {ns(run) / ns(copy):.2f} |")
     m = mj["mujoco"]
     s = mj["sinew_ns_per_update"]
-    print(f"\nMuJoCo {m['mujoco']} mj_kinematics on bench/mujoco/human20.xml ({m['njnt']} hinges, "
+    print(f"\nMuJoCo {m['mujoco']} mj_kinematics on the human's MJCF twin from compare.py ({m['njnt']} hinges, "
           f"{m['nbody'] - 1} bodies): {m['median_ns']:.0f} ns a character (median of 9 runs of 200,000 "
           f"calls, CPU time); sinew in the same run: " +
           ", ".join(f"{k} {v:.0f} ns ({m['median_ns'] / v:.1f}x faster)" for k, v in sorted(s.items())) + ".")
