@@ -16,8 +16,8 @@ std::string line_of(SourceLoc loc) {
 
 }  // namespace
 
-void assemble_joints(Rig& rig, std::span<const TendonDesc* const> desc, const std::string& source,
-                     Diagnostics& errors) {
+void assemble_joints(Rig& rig, std::span<const TendonDesc* const> desc, std::span<const char> failed,
+                     const std::string& source, Diagnostics& errors) {
   const int nb = rig.bone_count(), nt = rig.tendon_count();
   auto error = [&](SourceLoc loc, std::string message) {
     errors.push_back({source, loc, std::move(message)});
@@ -37,7 +37,7 @@ void assemble_joints(Rig& rig, std::span<const TendonDesc* const> desc, const st
   rig.cone_angle.clear();
   for (int b = 0; b < nb; ++b) {
     std::vector<int>& dofs = joint[b];
-    if (dofs.empty()) {
+    if (dofs.empty() || failed[b]) {
       rig.bone_dof_start[b] = static_cast<int>(rig.bone_dofs.size());
       continue;
     }
@@ -65,13 +65,19 @@ void assemble_joints(Rig& rig, std::span<const TendonDesc* const> desc, const st
       good = false;
     }
     if (good && bends.size() == 2) {
-      const Vec3 a1 = rig.tendon_axis[bends[0]], a2 = rig.tendon_axis[bends[1]];
+      // A swing's axis as it will be settled: square to the child bone.
+      const Vec3 v = glm::normalize(rig.bone_rest_end[b] - rig.bone_rest_start[b]);
+      auto settled = [&](int t) {
+        const Vec3 a = rig.tendon_axis[t];
+        return rig.tendon_kind[t] == DofKind::swing ? glm::normalize(a - glm::dot(a, v) * v) : a;
+      };
+      const Vec3 a1 = settled(bends[0]), a2 = settled(bends[1]);
       if (glm::length(glm::cross(a1, a2)) < kParallelTolerance) {
         const TendonDesc& d = *desc[bends[1]];
         error(d.axis.value ? d.axis.loc : d.loc,
               "tendons '" + desc[bends[0]]->id.value + "' and '" + d.id.value + "' bend joint " +
-                  bone + " about parallel axes, which is one bend twice: give the second an axis "
-                  "across the first (or remove it)");
+                  bone + " about parallel axes, which is one bend twice: make the second a "
+                  "kind=\"swing\" with an axis across the first (or remove it)");
         good = false;
       }
     }
@@ -87,7 +93,7 @@ void assemble_joints(Rig& rig, std::span<const TendonDesc* const> desc, const st
         cone = &d;
       }
     }
-    if (cone && bends.size() != 2) {
+    if (good && cone && bends.size() != 2) {
       error(cone->cone.loc, "tendon '" + cone->id.value + "' gives joint " + bone +
                                 " a cone, but the joint has one bend; a cone holds two bends "
                                 "together: add a second bend or swing, or remove cone");

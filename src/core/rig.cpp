@@ -61,7 +61,8 @@ class Compiler {
     rig_.name = d_.name.value;
     bones();
     tendons();
-    assemble_joints(rig_, tendon_desc_, d_.source, errors_);
+    mark_failed_joints();
+    assemble_joints(rig_, tendon_desc_, joint_failed_, d_.source, errors_);
     muscles();
     if (!errors_.empty()) return errors_;
     straighten();
@@ -310,6 +311,17 @@ class Compiler {
     }
   }
 
+  // Joints with a tendon that did not compile: their joint-wide rules wait until it does.
+  void mark_failed_joints() {
+    joint_failed_.assign(rig_.bone_count(), 0);
+    for (const TendonDesc& t : d_.tendons) {
+      const int e = rig_.bone_index.find(t.end.value);
+      if (e < 0) continue;
+      const int k = rig_.tendon_index.find(t.id.value);
+      if (k < 0 || tendon_desc_[k] != &t) joint_failed_[e] = 1;
+    }
+  }
+
   // A swing or a twist: linear in angle, rest 0 (docs/format.md, "Joints").
   void add_turn(const TendonDesc& t, int s, int e, const std::optional<Vec3>& given) {
     const Vec3 vn = glm::normalize(rig_.bone_rest_end[e] - rig_.bone_rest_start[e]);
@@ -383,8 +395,18 @@ class Compiler {
         // limits allow that: the child and its subtree turn onto the line of the parent (at most
         // 0.06 degrees, see straighten()), so that a turn about the axis moves the joint angle
         // by exactly the turn, whichever side the tiny bend was on.
+        // A joint is straightened for all its bends or for none.
         const double exact = folded ? 0.0 : kPi;
-        if (exact >= lo - kAngleSlack * kDegToRad && exact <= hi + kAngleSlack * kDegToRad) {
+        const bool make = exact >= lo - kAngleSlack * kDegToRad && exact <= hi + kAngleSlack * kDegToRad;
+        const auto [it, fresh] = straight_choice_.emplace(e, std::pair{make, t.id.value});
+        if (!fresh && it->second.first != make) {
+          error(t.loc, name + " and tendon '" + it->second.second + "' bend joint '" + t.end.value +
+                           "', which is " + (folded ? "folded" : "straight") + " at rest, but only " +
+                           (make ? "this one's" : "that one's") + " limits include " +
+                           (folded ? "0" : "180") + " degrees; give both limits that include it, "
+                           "or neither");
+          good = false;
+        } else if (make) {
           straighten_[e] = shortest_arc(vn, folded ? un : -un);
           rest = exact;
         }
@@ -547,6 +569,7 @@ class Compiler {
       Vec3 side = moves;
       if (b == s && rig_.tendon_kind[t] == DofKind::twist) {
         side = moves - glm::dot(moves, u) * u;
+        if (glm::length(side) < 1e-3) side = glm::cross(u, v);  // p along the start bone
       } else if (b == s) {
         const Vec3 toward_child = v - glm::dot(v, u) * u;
         side = glm::length(toward_child) > 1e-3 ? toward_child : moves - glm::dot(moves, u) * u;
@@ -580,6 +603,8 @@ class Compiler {
   std::vector<Quat> straighten_;                            // (bones) turn onto a straight joint
   std::unordered_map<std::string, bool> tendon_ok_;         // declared tendon ids -> compiled
   std::vector<const TendonDesc*> tendon_desc_;              // (tendons) what each was read from
+  std::map<int, std::pair<bool, std::string>> straight_choice_;  // straight joint -> straightened?
+  std::vector<char> joint_failed_;                          // (bones) a tendon ending on it failed
 };
 
 }  // namespace

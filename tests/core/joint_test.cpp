@@ -231,6 +231,27 @@ TEST(Joints, ATwistTurnsABoneAboutItselfAndMovesWhatHangsOffIt) {
     EXPECT_NEAR(glm::length(s.end[b] - s.start[b]), rig->bone_length[b], 1e-12);
 }
 
+// A twist's muscles sit either side of their bone, on the start bone too, even where the end
+// bone's any_perpendicular runs along the start bone (a spine along z, a leg hanging from it).
+TEST(Joints, ATwistsMusclesSitEitherSideOfTheirBone) {
+  const auto rig = test::rig_from(R"(<skeleton name="q" version="1">
+    <bone id="spine" start="0 1 0" end="0 1 1"/>
+    <bone id="leg" parent="spine" end="0 0.5 1"/>
+    <tendon id="turn" start="spine" end="leg" kind="twist"/>
+    <muscle id="in_spine" bone="spine" tendon="turn"/>
+    <muscle id="out_spine" bone="spine" tendon="turn" action="extend"/>
+    <muscle id="in_leg" bone="leg" tendon="turn"/>
+    <muscle id="out_leg" bone="leg" tendon="turn" action="extend"/>
+  </skeleton>)");
+  ASSERT_TRUE(rig);
+  for (int m = 0; m < rig->muscle_count(); ++m) {
+    EXPECT_NEAR(glm::length(rig->muscle_side[m]), 1.0, 1e-12) << rig->muscle_id[m];
+    EXPECT_NEAR(rig->muscle_side[m].x, 0.0, 1e-12) << rig->muscle_id[m];  // square to its bone
+  }
+  EXPECT_LT(glm::dot(rig->muscle_side[0], rig->muscle_side[1]), -0.999);
+  EXPECT_LT(glm::dot(rig->muscle_side[2], rig->muscle_side[3]), -0.999);
+}
+
 TEST(Joints, LocalRotationsComposeToTheBoneRotations) {
   std::mt19937 rng(11);
   const auto rig = test::rig_from(test::kBallXml);
