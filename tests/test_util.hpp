@@ -15,6 +15,7 @@
 
 #include "sinew/core/clip.hpp"
 #include "sinew/core/rig.hpp"
+#include "sinew/core/solver.hpp"
 #include "sinew/io/xml.hpp"
 
 namespace sinew::test {
@@ -71,6 +72,25 @@ inline const char* kBallXml = R"(<skeleton name="ball" version="1">
   <muscle id="turn_left" bone="neck" tendon="neck_turn"/>
   <muscle id="turn_right" bone="neck" tendon="neck_turn" action="extend"/>
 </skeleton>)";
+
+// Poses a state from activations directly (no activation dynamics): tendons, then bones.
+inline void set_activations(const Rig& rig, State& s, const std::vector<double>& a) {
+  s.activation = a;
+  solve_tendons(rig, s);
+  update_bones(rig, s);
+}
+
+// Random activations in [0, 1]: 15% exactly 0 and 15% exactly 1, to reach the limits, straight
+// and folded; the rest uniform.
+inline std::vector<double> random_activations(const Rig& rig, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<double> a(rig.muscle_count());
+  for (double& x : a) {
+    const double r = u(rng);
+    x = r < 0.15 ? 0.0 : r < 0.3 ? 1.0 : u(rng);
+  }
+  return a;
+}
 
 inline std::string models_dir() { return SINEW_MODELS_DIR; }
 

@@ -86,21 +86,7 @@ std::vector<Vec3> documented_pose(const Rig& rig, const std::vector<double>& act
   return end;
 }
 
-std::vector<double> random_activations(const Rig& rig, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<double> a(rig.muscle_count());
-  for (double& x : a) {
-    const double r = u(rng);
-    x = r < 0.15 ? 0.0 : r < 0.3 ? 1.0 : u(rng);
-  }
-  return a;
-}
-
-void pose(const Rig& rig, State& s, const std::vector<double>& a) {
-  s.activation = a;
-  solve_tendons(rig, s);
-  update_bones(rig, s);
-}
+using test::random_activations;
 
 TEST(Joints, AnImplementationFromTheDocsReproducesThePoses) {
   std::mt19937 rng(2026);
@@ -114,7 +100,7 @@ TEST(Joints, AnImplementationFromTheDocsReproducesThePoses) {
     State s = make_state(*rig);
     for (int trial = 0; trial < 300; ++trial) {
       const std::vector<double> a = random_activations(*rig, rng);
-      pose(*rig, s, a);
+      test::set_activations(*rig, s, a);
       const std::vector<Vec3> want = documented_pose(*rig, a);
       for (int b = 0; b < rig->bone_count(); ++b) {
         ASSERT_LT(glm::length(s.end[b] - want[b]), 1e-6 * size) << rig->name << " " << rig->bone_id[b];
@@ -182,7 +168,7 @@ TEST(Joints, ConesHoldTheSwingAndKeepItsDirection) {
   int scaled = 0;
   for (int trial = 0; trial < 500; ++trial) {
     const std::vector<double> a = random_activations(*rig, rng);
-    pose(*rig, s, a);
+    test::set_activations(*rig, s, a);
     for (std::size_t c = 0; c < rig->cone_bone.size(); ++c) {
       const int first = rig->bone_dof_start[rig->cone_bone[c]];
       const int t1 = rig->bone_dofs[first], t2 = rig->bone_dofs[first + 1];
@@ -258,7 +244,7 @@ TEST(Joints, LocalRotationsComposeToTheBoneRotations) {
   ASSERT_TRUE(rig);
   State s = make_state(*rig);
   for (int trial = 0; trial < 100; ++trial) {
-    pose(*rig, s, random_activations(*rig, rng));
+    test::set_activations(*rig, s, random_activations(*rig, rng));
     for (int b = 0; b < rig->bone_count(); ++b) {
       const int p = rig->bone_parent[b];
       const Quat local = local_rotation(*rig, s, b);

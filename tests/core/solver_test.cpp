@@ -14,7 +14,9 @@ namespace {
 
 using test::kArmXml;
 using test::kChainXml;
+using test::random_activations;
 using test::rig_from;
+using test::set_activations;
 
 // A straight rest pose that may fold completely: paths through 0 and 180 degrees.
 const char* kFoldXml = R"(<skeleton name="fold" version="1">
@@ -58,23 +60,6 @@ double measured_angle(const Rig& rig, const State& s, int t) {
   const Vec3 u = s.start[rig.tendon_start[t]] - joint;
   const Vec3 v = s.end[rig.tendon_end[t]] - joint;
   return std::atan2(glm::length(glm::cross(u, v)), glm::dot(u, v));
-}
-
-void set_activations(const Rig& rig, State& s, const std::vector<double>& a) {
-  s.activation = a;
-  solve_tendons(rig, s);
-  update_bones(rig, s);
-}
-
-std::vector<double> random_activations(const Rig& rig, std::mt19937& rng) {
-  // A third of the values sit on the ends (0 or 1) to reach the limits, straight and folded.
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<double> a(rig.muscle_count());
-  for (double& x : a) {
-    const double r = u(rng);
-    x = r < 0.15 ? 0.0 : r < 0.3 ? 1.0 : u(rng);
-  }
-  return a;
 }
 
 double model_size(const Rig& rig) {
