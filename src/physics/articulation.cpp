@@ -183,12 +183,14 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
       a.weld_axis_[b] = a.weld_[b] * Quat(0.0, axis.x, axis.y, axis.z);
     }
   }
+  a.build_balls(rig);
   for (std::size_t c = 0; c < rig.cone_bone.size(); ++c) {
     a.cone_slot_.push_back(a.dof_[rig.cone_bone[c]] - 6);
     a.cone_.push_back(rig.cone_angle[c]);
   }
   const int dofs = 6 + tendons;
   a.theta_.assign(tendons, 0.0);
+  for (Ball& ball : a.balls_) a.ball_from_turns(ball);
   a.u_.assign(dofs, 0.0);
   a.x_.assign(n, Vec3(0.0));
   a.v_ = a.w_ = a.acc_ = a.alpha_ = a.joint_ = a.x_;
@@ -219,6 +221,7 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
   a.prescribed_.assign(dofs, 0);
   a.prescribed_u_.assign(dofs, 0.0);
   a.prescribed_theta_.assign(tendons, 0.0);
+  a.prescribed_turn_.assign(tendons, 0);
   a.stiff_.assign(tendons, 0);
   // The rest pose, standing where the rig's model units put it.
   a.root_x_ = 0.5 * (rig.bone_rest_start[0] + rig.bone_rest_end[0]) * scale;
@@ -233,6 +236,7 @@ void Articulation::set_pose(const Vec3& root_center, const Quat& root_rotation,
   root_x_ = root_center;
   root_q_ = glm::normalize(root_rotation);
   for (int t = 0; t < tendon_count(); ++t) theta_[slot_[t]] = flexion[t];
+  for (Ball& ball : balls_) ball_from_turns(ball);
   factored_ = false;
   kinematics();
 }
@@ -246,6 +250,11 @@ void Articulation::set_velocity(const Vec3& root_velocity, const Vec3& root_spin
   }
   SINEW_ASSERT(rates.empty() || rates.data() != u_.data() + 6);  // (by tendon, not dof order)
   for (int t = 0; t < tendon_count(); ++t) u_[6 + slot_[t]] = rates[t];
+  for (const Ball& ball : balls_) {  // its spin, from the turns' rates along their axes
+    const int k = dof_[ball.bone];
+    const Vec3 spin = u_[k] * ball.carried[0] + u_[k + 1] * ball.carried[1] + u_[k + 2] * ball.carried[2];
+    for (int i = 0; i < 3; ++i) u_[k + i] = spin[i];
+  }
   kinematics();
 }
 
@@ -258,9 +267,16 @@ void Articulation::prescribe_root(bool on, const Vec3& center, const Quat& rotat
 
 void Articulation::prescribe(int tendon, bool on, double flexion) {
   const int s = slot_[tendon];
-  factored_ = factored_ && prescribed_[6 + s] == (on ? 1 : 0);
-  prescribed_[6 + s] = on ? 1 : 0;
+  prescribed_turn_[s] = on ? 1 : 0;
   prescribed_theta_[s] = flexion;
+  // A ball is prescribed whole while any of its turns is: the others held where they are.
+  const int first = ball_slot_[s] < 0 ? s : s - ball_slot_[s] % 3, count = ball_slot_[s] < 0 ? 1 : 3;
+  bool any = false;
+  for (int i = first; i < first + count; ++i) any = any || prescribed_turn_[i];
+  for (int i = first; i < first + count; ++i) {
+    factored_ = factored_ && prescribed_[6 + i] == (any ? 1 : 0);
+    prescribed_[6 + i] = any ? 1 : 0;
+  }
 }
 
 bool Articulation::decouple_prescribed(double* rhs) {
@@ -308,7 +324,9 @@ void Articulation::kinematics() {
       const Vec3 rp = half_[p] * rot_[p][0], o = x_[p] + rp;  // from the parent's centre to its end
       const Vec3 wp = w_[p];
       Vec3 w = wp, alpha = alpha_[p];
-      if (dofs_[b] > 1) {
+      if (dofs_[b] == 3) {
+        ball_kinematics(b, w, alpha);
+      } else if (dofs_[b] > 1) {
         turn_joint(b, w, alpha);
       } else {
         Quat q;
@@ -346,24 +364,6 @@ void Articulation::kinematics() {
       for (int j = 0; j <= i; ++j) out[i][j] = out[j][i] = s0[i] * R[0][j] + s1[i] * R[1][j] + s2[i] * R[2][j];
     }
   }
-}
-
-void Articulation::turn_joint(int b, Vec3& w, Vec3& alpha) {
-  // Turn by turn, each about its axis in the frame the earlier ones leave: that frame spins at w
-  // so far, which turns the axis (the bias term w x rate).
-  Quat q = q_[parent_[b]] * weld_[b];
-  for (int k = dof_[b]; k < dof_[b] + dofs_[b]; ++k) {
-    const Vec3& local = axis_[k - 6];
-    const Vec3 a = q * local;
-    const Vec3 rate = u_[k] * a;
-    axis_world_[k] = a;
-    alpha += glm::cross(w, rate);
-    w += rate;
-    const double half = 0.5 * theta_[k - 6];
-    q = q * Quat(std::cos(half), std::sin(half) * local);
-  }
-  q_[b] = q;  // (unit to rounding, as a hinge's: each step composes it afresh from the root's)
-  rot_[b] = glm::mat3_cast(q);
 }
 
 void Articulation::composite(const Vec3& gravity) {

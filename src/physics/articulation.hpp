@@ -1,10 +1,13 @@
 // A character's skeleton as one articulated rigid body in reduced coordinates: the root bone's
 // pose and velocity (6 degrees of freedom) and one flexion angle a tendon. Each bone is a rigid
-// body joined at its parent's end: a bone with a joint turns by its one to three degrees of
-// freedom (rig.bone_dofs, in that order, each axis carried by the parent and the joint's earlier
-// ones, as update_bones() composes them: massless frames between, or several hinges in one body
-// as in MuJoCo), the other bones are welded. Joints therefore hold exactly, by construction, with
-// no solver passes.
+// body joined at its parent's end: a bone with a joint of one or two degrees of freedom turns by
+// them (rig.bone_dofs, in that order, each axis carried by the parent and the joint's earlier
+// ones, as update_bones() composes them: a massless frame between, as two hinges in one body in
+// MuJoCo); a joint of three is a ball (its rotation a quaternion, its velocities the relative
+// spin along three axes its parent carries, so that no pose of it is singular, as three hinges
+// are where the twist's axis meets the first; its flexions are the rotation decomposed into its
+// turns, ball_joint.hpp); the other bones are welded. Joints therefore hold exactly, by
+// construction, with no solver passes.
 //
 // A step is semi-implicit Euler on the joint-space equations of motion M(q) u' = tau - C(q, u):
 // M by the composite rigid body algorithm, C (velocity products and gravity) by a recursive
@@ -32,6 +35,7 @@
 #include "sinew/core/diagnostics.hpp"
 #include "sinew/core/math.hpp"
 #include "sinew/core/rig.hpp"
+#include "ball_joint.hpp"
 
 namespace sinew {
 
@@ -130,8 +134,9 @@ class Articulation {
   int bone_count() const { return static_cast<int>(parent_.size()); }
   int tendon_count() const { return static_cast<int>(axis_.size()); }
   int dof_count() const { return static_cast<int>(lambda_.size()); }  // 6 + tendons
-  // A tendon's degree of freedom: its row in mass_matrix() and velocities(). The joints' degrees
-  // of freedom follow the tendons' declaration order, a joint's together in its order
+  // A tendon's degree of freedom: its row in mass_matrix() and velocities() (a ball's three rows
+  // are its relative spin along its rest frame's axes, in the order of its tendons' rows).
+  // The joints' degrees of freedom follow the tendons' declaration order, a joint's together in its order
   // (rig.bone_dofs) where its first is declared (so a hinge-only rig's are the tendons' own), or,
   // if that puts one before a degree of freedom of a bone above it, bone by bone.
   int dof(int tendon) const { return 6 + slot_[tendon]; }
@@ -182,11 +187,11 @@ class Articulation {
   FreeBody free_body(int bone);
 
   double flexion(int tendon) const { return theta_[slot_[tendon]]; }
-  double flexion_rate(int tendon) const { return u_[6 + slot_[tendon]]; }
+  double flexion_rate(int tendon) const { return turn_rate(slot_[tendon]); }
   // A tendon's turning axis in the world at the current pose (unit), carried by its joint's
   // earlier degrees of freedom: a joint's spin relative to its parent is the sum of its rates
   // times these.
-  Vec3 dof_axis(int tendon) const { return axis_world_[6 + slot_[tendon]]; }
+  Vec3 dof_axis(int tendon) const;
   Vec3 center(int bone) const { return x_[bone]; }
   Quat rotation(int bone) const { return q_[bone]; }
   Vec3 velocity(int bone) const { return v_[bone]; }        // of the centre, m/s
@@ -226,6 +231,36 @@ class Articulation {
   // kinematics() for bone b of a joint of several degrees of freedom: its rotation, and its
   // axes' world directions and their share of its spin w and bias acceleration alpha.
   void turn_joint(int b, Vec3& w, Vec3& alpha);
+  void ball_kinematics(int b, Vec3& w, Vec3& alpha);  // turn_joint()'s for a ball
+  void build_balls(const Rig& rig);  // build()'s for the balls (balls_, ball_slot_)
+
+  // A joint of three degrees of freedom (articulation_ball.cpp): its end bone, its turns (in
+  // the rest model frame, ball_joint.hpp), its rest frame (bone-local to model), its rotation
+  // relative to its parent's (bone-local rest frame), and the turns' axes as the flexions carry
+  // them and their gradients (bone-local rest frame, by turn).
+  struct Ball {
+    int bone = -1;
+    BallJoint joint;
+    Quat rest{1, 0, 0, 0}, q{1, 0, 0, 0};
+    std::array<Vec3, 3> carried{}, gradient{};
+  };
+  // (slots) The ball a turn belongs to and its place there, -1 for a hinge's.
+  int ball_of(int s) const { return ball_slot_[s]; }
+  // The ball's rotation from flexions (theta_), or its flexions, axes and gradients from its
+  // rotation (nearest the flexions it had: decompose()).
+  void ball_from_turns(Ball& ball);
+  void turns_from_ball(Ball& ball);
+  // A turn's rate (its flexion's), from the velocities u_.
+  double turn_rate(int s) const;
+  // A turn's inertia: M's diagonal entry for a hinge, for a ball's turn the inertia its axis
+  // sees, c^T M c.
+  double turn_inertia(int s) const;
+  // Adds value times the turn's row (d rate / d u) into row, a vector over the dofs.
+  void add_turn_row(int s, double value, double* row) const;
+  // Adds value times the turn's row's outer product into M (an implicit spring on its flexion).
+  void add_turn_stiffness(int s, double value);
+  // The ball's rotation its prescribed turns give it (its others where they are).
+  Quat prescribed_ball(const Ball& ball) const;
   void composite(const Vec3& gravity); // subtree inertias, bias forces, M (lower triangle)
   void factor();                       // M -> L^T D L in place
   void solve(double* x) const;         // x <- M^-1 x with the factored M
@@ -307,8 +342,11 @@ class Articulation {
     return {anc_.data() + anc_start_[k], static_cast<std::size_t>(anc_start_[k + 1] - anc_start_[k])};
   }
   std::vector<int> dof_bone_;     // (dofs) the bone a joint's dof turns, -1 for the root's six
+  std::vector<Ball> balls_;
+  std::vector<int> ball_slot_;    // (slots) 3 x its ball + its place there, or -1
 
-  // State: the root's centre and rotation, flexions (slots), generalized velocities (dofs).
+  // State: the root's centre and rotation, flexions (slots), generalized velocities (dofs); a
+  // ball's rotation (balls_), of which its flexions are derived.
   Vec3 root_x_{0.0};
   Quat root_q_{1, 0, 0, 0};
   std::vector<double> theta_, u_;
@@ -387,6 +425,7 @@ class Articulation {
   Vec3 prescribed_x_{0.0};
   Quat prescribed_q_{1, 0, 0, 0};
   std::vector<double> prescribed_theta_;  // (slots)
+  std::vector<char> prescribed_turn_;     // (slots) prescribed by prescribe()
 };
 
 // Candidate contacts of the bones with the planes, plane by plane: each bone's end, and its start

@@ -97,17 +97,18 @@ void Articulation::drive_joints(double h, std::span<const JointDrive> drives) {
     const JointDrive& d = drives[t];
     SINEW_ASSERT(d.stiffness >= 0.0 && d.damping >= 0.0 && d.spring_damping >= 0.0 &&
                  d.flex_max >= 0.0 && d.ext_max >= 0.0);
-    const int s = slot_[t], k = 6 + s;
-    const double ahead = d.target - (theta_[s] + h * u_[k]);
+    const int s = slot_[t];
+    const double ahead = d.target - (theta_[s] + h * turn_rate(s));
     double stiffness = d.stiffness, torque = d.stiffness * (d.target - theta_[s]);
     double damping = d.damping + d.spring_damping;
     if (d.stiffness * ahead > d.flex_max) stiffness = 0.0, torque = d.flex_max, damping = d.damping;
     if (d.stiffness * ahead < -d.ext_max) stiffness = 0.0, torque = -d.ext_max, damping = d.damping;
     // (Whether the lock at a limit would give to it: its stiffness over the step outweighs the
     // inertia, or its torque alone would turn the joint by more than 0.01 rad in the step.)
-    stiff_[s] = h * h * stiffness > diagonal(k) || h * h * std::abs(torque) > 0.01 * diagonal(k) ? 1 : 0;
-    diagonal(k) += h * (damping + h * stiffness);
-    rhs[k] += h * torque;
+    const double inertia = turn_inertia(s);
+    stiff_[s] = h * h * stiffness > inertia || h * h * std::abs(torque) > 0.01 * inertia ? 1 : 0;
+    add_turn_stiffness(s, h * (damping + h * stiffness));
+    add_turn_row(s, h * torque, rhs.data());
   }
 }
 
@@ -139,9 +140,8 @@ void Articulation::lock_limits(double h, const ArticulationSettings& set) {
   std::vector<double>& rhs = bias_;
   locked_.assign(tendon_count(), 0);
   for (int t = 0; t < tendon_count() && set.limit_lock > 0.0; ++t) {  // (t: a slot)
-    const int k = 6 + t;
-    if (prescribed_[k]) continue;
-    const double next = theta_[t] + h * u_[k];
+    if (prescribed_[6 + t]) continue;
+    const double next = theta_[t] + h * turn_rate(t);
     const int side = std::min(theta_[t], next) <= lo_[t] ? 0 : std::max(theta_[t], next) >= hi_[t] ? 1 : -1;
     if (side < 0) continue;
     const double gap = side == 0 ? theta_[t] - lo_[t] : hi_[t] - theta_[t];
@@ -150,9 +150,9 @@ void Articulation::lock_limits(double h, const ArticulationSettings& set) {
     // inelastic, as contacts are (a rebound off one would keep a body resting on its limits from
     // ever coming to rest).
     const double turn_by = gap >= 0.0 ? -gap : std::min(-set.correction * gap, set.max_push * h);
-    const double stiffness = set.limit_lock * diagonal(k) / (h * h);
-    diagonal(k) += h * h * stiffness;
-    rhs[k] += h * stiffness * (side == 0 ? turn_by : -turn_by);
+    const double stiffness = set.limit_lock * turn_inertia(t) / (h * h);
+    add_turn_stiffness(t, h * h * stiffness);
+    add_turn_row(t, h * stiffness * (side == 0 ? turn_by : -turn_by), rhs.data());
     locked_[t] = 1;
   }
 }
@@ -166,7 +166,13 @@ bool Articulation::hold_prescribed(double h) {
     for (int k = 0; k < 3; ++k) prescribed_u_[k] = v[k], prescribed_u_[3 + k] = w[k];
   }
   for (int s = 0; s < tendon_count(); ++s) {
-    prescribed_u_[6 + s] = (prescribed_theta_[s] - theta_[s]) / h;
+    if (ball_of(s) < 0) prescribed_u_[6 + s] = (prescribed_theta_[s] - theta_[s]) / h;
+  }
+  for (const Ball& ball : balls_) {  // the spin that reaches its rotation in the step
+    const int k = dof_[ball.bone];
+    if (!prescribed_[k]) continue;
+    const Vec3 spin = rotation_vector(prescribed_ball(ball) * glm::conjugate(ball.q)) / h;
+    for (int i = 0; i < 3; ++i) prescribed_u_[k + i] = spin[i];
   }
   const bool any_prescribed = decouple_prescribed(bias_.data());
   for (int s = 0; s < tendon_count() && any_prescribed; ++s) {
@@ -284,14 +290,15 @@ void Articulation::limit_rows(int& rows, double h, const ArticulationSettings& s
     // of freedom whose drive the lock's spring would give to (stiff_: a twist's inertia is
     // small beside its muscles): it takes a row as well.
     if (locked_[t] && (prescribed_[k] || dofs_[dof_bone_[k]] == 1 || !stiff_[t])) continue;
-    const double next = theta_[t] + h * u_[k];
+    const double next = theta_[t] + h * turn_rate(t);
     for (int side = 0; side < 2; ++side) {
       // Within the margin now or after the free step: the contacts' pushes may turn it further.
       const double gap = side == 0 ? theta_[t] - lo_[t] : hi_[t] - theta_[t];
       const double gap_next = side == 0 ? next - lo_[t] : hi_[t] - next;
       if (std::min(gap, gap_next) > set.limit_margin) continue;
       const std::uint64_t key = ~std::uint64_t{0} - (2 * static_cast<std::uint64_t>(t) + side);
-      add_row(rows, gap_speed(gap, h, set), 0.0, -1, k, -1, key)[k] = side == 0 ? 1.0 : -1.0;
+      const int chain = dof_[dof_bone_[k]] + dofs_[dof_bone_[k]] - 1;  // (a ball's last)
+      add_turn_row(t, side == 0 ? 1.0 : -1.0, add_row(rows, gap_speed(gap, h, set), 0.0, -1, chain, -1, key));
     }
   }
 }
@@ -303,9 +310,9 @@ void Articulation::cone_rows(int& rows, double h, const ArticulationSettings& se
   // there, a convex disc's supporting line, so the row never holds it from a point inside.
   Work& work = *work_;
   for (std::size_t c = 0; c < cone_.size(); ++c) {
-    const int s1 = cone_slot_[c], k1 = 6 + s1, k2 = k1 + 1;
+    const int s1 = cone_slot_[c], k1 = 6 + s1, b = dof_bone_[k1], last = dof_[b] + dofs_[b] - 1;
     const double f1 = theta_[s1], f2 = theta_[s1 + 1];
-    const double n1 = f1 + h * u_[k1], n2 = f2 + h * u_[k2];
+    const double n1 = f1 + h * turn_rate(s1), n2 = f2 + h * turn_rate(s1 + 1);
     const double now = std::hypot(f1, f2), next = std::hypot(n1, n2), far = std::max(now, next);
     // (At the centre, with no direction, only a cone narrower than the margin is near.)
     if (cone_[c] - far > set.limit_margin || !(far > 1e-12)) continue;
@@ -313,9 +320,10 @@ void Articulation::cone_rows(int& rows, double h, const ArticulationSettings& se
     const double e1 = (ahead ? n1 : f1) / far, e2 = (ahead ? n2 : f2) / far;
     const double gap = cone_[c] - (e1 * f1 + e2 * f2);
     const std::uint64_t key = ~std::uint64_t{0} - (2 * static_cast<std::uint64_t>(tendon_count()) + c);
-    double* j = add_row(rows, gap_speed(gap, h, set), 0.0, -1, k2, -1, key);
-    j[k1] = -e1, j[k2] = -e2;
-    for (const int k : {k1, k2}) {  // prescribed motion is given: its part moves to the target
+    double* j = add_row(rows, gap_speed(gap, h, set), 0.0, -1, last, -1, key);
+    add_turn_row(s1, -e1, j);
+    add_turn_row(s1 + 1, -e2, j);
+    for (int k = k1; k <= last; ++k) {  // prescribed motion is given: its part moves to the target
       if (prescribed_[k]) work.row_target_[rows - 1] -= j[k] * prescribed_u_[k], j[k] = 0.0;
     }
   }
@@ -500,7 +508,16 @@ void Articulation::integrate(double h) {
     turn(root_q_, h * Vec3(u_[3], u_[4], u_[5]));
   }
   for (int s = 0; s < tendon_count(); ++s) {
-    theta_[s] = prescribed_[6 + s] ? prescribed_theta_[s] : theta_[s] + h * u_[6 + s];
+    if (ball_of(s) < 0) theta_[s] = prescribed_[6 + s] ? prescribed_theta_[s] : theta_[s] + h * u_[6 + s];
+  }
+  for (Ball& ball : balls_) {  // turned by its spin over the step, its flexions read off it
+    const int k = dof_[ball.bone];
+    if (prescribed_[k]) {
+      ball.q = prescribed_ball(ball);
+    } else {
+      turn(ball.q, h * Vec3(u_[k], u_[k + 1], u_[k + 2]));
+    }
+    turns_from_ball(ball);
   }
   kinematics();
 }

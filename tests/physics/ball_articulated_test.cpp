@@ -146,7 +146,12 @@ TEST(BallArticulated, JointSpaceInertiaGivesTheBodiesKineticEnergy) {
     }
     EXPECT_GT(a.kinetic_energy(), 0.1);
     EXPECT_NEAR(e, a.kinetic_energy(), 1e-10 * a.kinetic_energy()) << rig->name;
-    for (int t = 0; t < a.tendon_count(); ++t) EXPECT_EQ(u[a.dof(t)], rates[t]);
+    // A hinge's velocity is its rate; a ball's three are its relative spin, from which its
+    // turns' rates read back.
+    for (int t = 0; t < a.tendon_count(); ++t) {
+      if (rig->bone_dof_count[rig->tendon_end[t]] < 3) EXPECT_EQ(u[a.dof(t)], rates[t]);
+      EXPECT_NEAR(a.flexion_rate(t), rates[t], 1e-12) << rig->tendon_id[t];
+    }
   }
 }
 
