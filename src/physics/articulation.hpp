@@ -250,8 +250,9 @@ class Articulation {
   // rotation (nearest the flexions it had: decompose()).
   void ball_from_turns(Ball& ball);
   void turns_from_ball(Ball& ball);
-  // A turn's rate (its flexion's), from the velocities u_.
-  double turn_rate(int s) const;
+  // A turn's rate (its flexion's), from the velocities u (dofs; u_ by default).
+  double turn_rate(int s, const double* u) const;
+  double turn_rate(int s) const { return turn_rate(s, u_.data()); }
   // A turn's inertia: M's diagonal entry for a hinge, for a ball's turn the inertia its axis
   // sees, c^T M c.
   double turn_inertia(int s) const;
@@ -303,6 +304,12 @@ class Articulation {
   void body_row(int r, const ArticulationContact& c, const FreeBody& body, const Vec3& f,
                 int tree_dofs);
   void limit_rows(int& rows, double h, const ArticulationSettings& set);
+  // After the passes: the turns the rows' impulses would carry past a limit that has no row (a
+  // contact's friction spinning a thin twist) get one, and the rows are solved again, once.
+  void late_limit_rows(int& rows, double h, const ArticulationSettings& set,
+                       std::span<const FreeBody> bodies, double largest, int tree_dofs);
+  // A limit's row, its key by slot and side.
+  void limit_row(int& rows, int t, int side, double gap, double h, const ArticulationSettings& set);
   void cone_rows(int& rows, double h, const ArticulationSettings& set);
   // The rows' supports, y = L^-T J^T and D^-1 y; then A = J M^-1 J^T, the rows' speeds J u
   // with the warm start's multipliers, and projected Gauss-Seidel on the multipliers.
@@ -419,6 +426,7 @@ class Articulation {
   RootDrive root_drive_;
   std::vector<char> locked_;  // (slots) held at a limit this step
   std::vector<char> stiff_;   // (slots) driven this step more stiffly than its inertia holds
+  std::vector<char> limit_row_;  // (slots) has a limit row this step
   // (dofs) prescribed, and the velocity that reaches the prescribed pose this step; the pose
   std::vector<char> prescribed_;
   std::vector<double> prescribed_u_;

@@ -82,11 +82,11 @@ void Articulation::turns_from_ball(Ball& ball) {
   ball_from_turns(ball);  // (its axes and gradients, and q renormalised to the turns)
 }
 
-double Articulation::turn_rate(int s) const {
-  if (ball_slot_[s] < 0) return u_[6 + s];
+double Articulation::turn_rate(int s, const double* u) const {
+  if (ball_slot_[s] < 0) return u[6 + s];
   const Ball& ball = balls_[ball_slot_[s] / 3];
   const int k = dof_[ball.bone];
-  return glm::dot(ball.gradient[ball_slot_[s] % 3], Vec3(u_[k], u_[k + 1], u_[k + 2]));
+  return glm::dot(ball.gradient[ball_slot_[s] % 3], Vec3(u[k], u[k + 1], u[k + 2]));
 }
 
 double Articulation::turn_inertia(int s) const {

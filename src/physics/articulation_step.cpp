@@ -52,6 +52,7 @@ void Articulation::step(double h, const ArticulationSettings& set,
   delassus(rows, largest, tree_dofs);
   row_speeds(rows, bodies);
   gauss_seidel(rows, set.iterations);
+  late_limit_rows(rows, h, set, bodies, largest, tree_dofs);
   if (rows > 0) apply_rows(rows, bodies);
   keep_warm(rows);
   integrate(h);
@@ -284,6 +285,7 @@ void Articulation::body_row(int r, const ArticulationContact& c, const FreeBody&
 }
 
 void Articulation::limit_rows(int& rows, double h, const ArticulationSettings& set) {
+  limit_row_.assign(tendon_count(), 0);
   for (int t = 0; t < tendon_count(); ++t) {  // (t: a slot)
     const int k = 6 + t;
     // A joint held by its lock takes no row, unless it is a turn of a joint of several degrees
@@ -296,11 +298,44 @@ void Articulation::limit_rows(int& rows, double h, const ArticulationSettings& s
       const double gap = side == 0 ? theta_[t] - lo_[t] : hi_[t] - theta_[t];
       const double gap_next = side == 0 ? next - lo_[t] : hi_[t] - next;
       if (std::min(gap, gap_next) > set.limit_margin) continue;
-      const std::uint64_t key = ~std::uint64_t{0} - (2 * static_cast<std::uint64_t>(t) + side);
-      const int chain = dof_[dof_bone_[k]] + dofs_[dof_bone_[k]] - 1;  // (a ball's last)
-      add_turn_row(t, side == 0 ? 1.0 : -1.0, add_row(rows, gap_speed(gap, h, set), 0.0, -1, chain, -1, key));
+      limit_row(rows, t, side, gap, h, set);
     }
   }
+}
+
+void Articulation::limit_row(int& rows, int t, int side, double gap, double h,
+                             const ArticulationSettings& set) {
+  const int k = 6 + t, chain = dof_[dof_bone_[k]] + dofs_[dof_bone_[k]] - 1;  // (a ball's last)
+  const std::uint64_t key = ~std::uint64_t{0} - (2 * static_cast<std::uint64_t>(t) + side);
+  add_turn_row(t, side == 0 ? 1.0 : -1.0, add_row(rows, gap_speed(gap, h, set), 0.0, -1, chain, -1, key));
+  limit_row_[t] = 1;
+}
+
+void Articulation::late_limit_rows(int& rows, double h, const ArticulationSettings& set,
+                                   std::span<const FreeBody> bodies, double largest, int tree_dofs) {
+  if (rows == 0 || set.iterations == 0) return;
+  const int dofs = dof_count();
+  Work& work = *work_;
+  std::vector<double>& du = scratch_;  // the rows' change of the velocities, M^-1 J^T lambda
+  std::fill(du.begin(), du.end(), 0.0);
+  for (int r = 0; r < rows; ++r) {
+    const double* j = &work.row_j_[static_cast<std::size_t>(r) * dofs];
+    const int* support = &work.row_support_[static_cast<std::size_t>(r) * dofs];
+    for (int m = 0; m < work.row_support_size_[r]; ++m) du[support[m]] += j[support[m]] * work.row_lambda_[r];
+  }
+  solve(du.data());
+  const int before = rows;
+  for (int t = 0; t < tendon_count(); ++t) {
+    if (limit_row_[t] || locked_[t] || prescribed_[6 + t]) continue;
+    const double next = theta_[t] + h * (turn_rate(t) + turn_rate(t, du.data()));
+    if (next < lo_[t]) limit_row(rows, t, 0, theta_[t] - lo_[t], h, set);
+    if (next > hi_[t]) limit_row(rows, t, 1, hi_[t] - theta_[t], h, set);
+  }
+  if (rows == before) return;
+  half_solve_rows(rows);
+  delassus(rows, largest, tree_dofs);
+  row_speeds(rows, bodies);
+  gauss_seidel(rows, set.iterations);
 }
 
 void Articulation::cone_rows(int& rows, double h, const ArticulationSettings& set) {
