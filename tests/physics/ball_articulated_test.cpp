@@ -374,5 +374,87 @@ TEST(BallArticulated, TwistAndConeLimitsHoldUnderAHardPush) {
   }
 }
 
+// A shoulder of two swings and a twist whose arm sweeps past the pose where the twist's axis
+// meets the first swing's (the arm along x): three hinges in a row lose a degree of freedom
+// there, and their rates grow without bound as the arm nears it (1 / cos of the second swing).
+// As a ball, the arm swings by unhurried: the body keeps its angular momentum, gains no energy
+// (a turn at its limit, here where a full turn wraps around, is inelastic), and the flexions
+// read off the ball stay finite and within their limits.
+TEST(BallArticulated, AnArmSweepingPastGimbalLockKeepsItsMomentum) {
+  const auto rig = rig_from(R"(<skeleton name="lock" version="1">
+  <bone id="torso" start="0 -0.4 0" end="0 0 0" radius="0.12"/>
+  <bone id="arm" parent="torso" end="0 -0.6 0" radius="0.04"/>
+  <tendon id="flex" start="torso" end="arm" kind="swing" axis="1 0 0" min_angle="-180" max_angle="180"/>
+  <tendon id="abduct" start="torso" end="arm" kind="swing" axis="0 0 1" min_angle="-170" max_angle="170"/>
+  <tendon id="turn" start="torso" end="arm" kind="twist" min_angle="-180" max_angle="180"/>
+</skeleton>)");
+  ASSERT_NE(rig, nullptr);
+  Articulation a = build(*rig);
+  // The arm raised 80 degrees toward +x, spinning about the vertical relative to the torso, so
+  // that it sweeps through x.
+  a.set_pose(a.center(0), a.rotation(0), std::vector<double>{0.0, 80.0 * kDegToRad, 0.0});
+  // (a relative spin about z and a little about y: the rates that give it, from the carried
+  // axes)
+  Vec3 axes[3];
+  for (int t = 0; t < 3; ++t) axes[t] = a.dof_axis(t);
+  const glm::dmat3 W(axes[0], axes[1], axes[2]);
+  const Vec3 r = glm::inverse(W) * Vec3(0.0, 0.3, 2.0);
+  a.set_velocity(Vec3(0.0), Vec3(0.0, -0.2, 0.0), std::vector<double>{r.x, r.y, r.z});
+  const Vec3 L0 = a.angular_momentum(a.center_of_mass());
+  const double e0 = a.kinetic_energy();
+  double nearest = 1.0;  // the least angle between the arm and x, rad
+  for (int k = 0; k < 240; ++k) {
+    a.step(1.0 / 240.0, weightless(), {}, {});
+    const Vec3 arm = glm::normalize(a.end(1) - a.start(1));
+    nearest = std::min(nearest, std::acos(std::min(std::abs(arm.x), 1.0)));
+    for (int t = 0; t < 3; ++t) {
+      ASSERT_TRUE(std::isfinite(a.flexion(t)));
+      EXPECT_GE(a.flexion(t), min_flexion(*rig, t) - 1e-9);
+      EXPECT_LE(a.flexion(t), max_flexion(*rig, t) + 1e-9);
+    }
+  }
+  EXPECT_LT(nearest, 2.0 * kDegToRad);  // it passed through the lock
+  EXPECT_LT(glm::length(a.angular_momentum(a.center_of_mass()) - L0), 0.01 * glm::length(L0));
+  EXPECT_LT(a.kinetic_energy(), 1.01 * e0);
+  EXPECT_GT(a.kinetic_energy(), 0.2 * e0);  // (the torso and arm still tumble)
+}
+
+// A rod hanging from a fixed pivot on a twist limited to 5 degrees, struck on its side by a heavy
+// ball sliding past: the contact's friction spins the rod's small twist inertia hard, which the
+// limit, having no row before the contact's push (the rod at rest, far from it), then stops
+// within the same step.
+TEST(BallArticulated, AContactsFrictionCannotSpinATwistPastItsLimit) {
+  const auto rig = rig_from(R"(<skeleton name="twist" version="1">
+  <bone id="pivot" start="0 0.1 0" end="0 0 0" radius="0.05"/>
+  <bone id="rod" parent="pivot" end="0 -0.6 0" radius="0.05"/>
+  <tendon id="turn" start="pivot" end="rod" kind="twist" min_angle="-5" max_angle="5"/>
+</skeleton>)");
+  ASSERT_NE(rig, nullptr);
+  Articulation a = build(*rig);
+  a.set_fixed_root(true);
+  FreeBody ball;  // 5 kg, 5 cm, pressing on the rod's +x side and sliding along z
+  ball.center = Vec3(0.1, -0.3, 0.0);
+  ball.velocity = Vec3(-2.0, 0.0, 3.0);
+  ball.inv_mass = 1.0 / 5.0;
+  ball.inv_inertia = glm::dmat3(1.0 / (0.4 * 5.0 * 0.05 * 0.05));
+  std::vector<FreeBody> bodies{ball};
+  ArticulationContact c;
+  c.bone = 1;
+  c.point = Vec3(0.05, -0.3, 0.0);
+  c.normal = Vec3(-1, 0, 0);  // (the rod's point is pushed away from the ball)
+  c.gap = 0.0;
+  c.friction = 1.0;
+  c.body = 0;
+  c.other_point = c.point;
+  ArticulationSettings set = weightless();
+  set.iterations = 50;  // (converged: the contact's and the limit's rows are coupled)
+  a.step(1.0 / 240.0, set, {}, {&c, 1}, bodies);
+  EXPECT_GT(glm::length(bodies[0].impulse), 0.5);  // it pushed
+  // Within the limit after the step, or its overrun a speculative row allows: none.
+  EXPECT_GE(a.flexion(0), -5.0 * kDegToRad - 1e-6);
+  EXPECT_LE(a.flexion(0), 5.0 * kDegToRad + 1e-6);
+  EXPECT_GT(std::abs(a.flexion(0)), 4.0 * kDegToRad);  // (it turned to the limit)
+}
+
 }  // namespace
 }  // namespace sinew
