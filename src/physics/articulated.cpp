@@ -57,10 +57,11 @@ void World::Impl::to_articulation(int c) {
     rates[t] = glm::dot(b_.w[e] - b_.w[p], b_.q[p] * C.axis_start[t]);  // (a hinge's)
   }
   C.art->set_pose(b_.x[i], b_.q[i], flex);
-  // A joint of several degrees of freedom: its rates from its axes as the pose carries them.
+  // A joint of two degrees of freedom: its rates from its axes as the pose carries them (a
+  // ball, of three, takes its spin itself, below).
   for (int bone = 1; bone < r.bone_count(); ++bone) {
     const int n = r.bone_dof_count[bone], first = r.bone_dof_start[bone];
-    if (n < 2) continue;
+    if (n != 2) continue;
     Vec3 axes[3];
     double u[3];
     for (int k = 0; k < n; ++k) axes[k] = C.art->dof_axis(r.bone_dofs[first + k]);
@@ -69,6 +70,9 @@ void World::Impl::to_articulation(int c) {
     for (int k = 0; k < n; ++k) rates[r.bone_dofs[first + k]] = u[k];
   }
   C.art->set_velocity(b_.v[i], b_.w[i], rates);
+  for (int bone = 1; bone < r.bone_count(); ++bone) {
+    if (r.bone_dof_count[bone] == 3) C.art->set_joint_spin(bone, b_.w[C.first + bone] - b_.w[C.first + r.bone_parent[bone]]);
+  }
   // The bodies' velocities as the articulation holds them (the joints' share of the motion);
   // their poses stay, equal to its own to rounding, so that a switch does not move a bone.
   for (int bone = 0; bone < C.art->bone_count(); ++bone) {
@@ -256,14 +260,16 @@ bool World::Impl::guard_articulation(int c, double h, const Vec3& x0, const Quat
     a.set_pose(x0, q0, C.flexion_before);
     a.set_velocity(Vec3(0.0), Vec3(0.0), rates);
   } else if (factor < 1.0) {
-    const std::span<const double> u = a.velocities();
+    // The velocities scaled as they are (a ball's spin with them), then the step taken again.
+    std::vector<double>& u = C.velocities;
+    u.assign(a.velocities().begin(), a.velocities().end());
     for (int t = 0; t < r.tendon_count(); ++t) {
-      rates[t] = a.flexion_rate(t) * (C.weight[r.tendon_end[t]] == 0.0 ? 1.0 : factor);
+      u[a.dof(t)] *= C.weight[r.tendon_end[t]] == 0.0 ? 1.0 : factor;
     }
     const double f0 = C.weight[0] == 0.0 ? 1.0 : factor;
-    const Vec3 v0 = f0 * Vec3(u[0], u[1], u[2]), w0 = f0 * Vec3(u[3], u[4], u[5]);
+    for (int k = 0; k < 6; ++k) u[k] *= f0;
     a.set_pose(x0, q0, C.flexion_before);
-    a.set_velocity(v0, w0, rates);
+    a.set_velocities(u);
     a.integrate(h);
   }
   if (!ok || factor < 1.0) note_runaway(C.first + worst, ok ? bound : Runaway::non_finite);

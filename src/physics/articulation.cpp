@@ -258,6 +258,13 @@ void Articulation::set_velocity(const Vec3& root_velocity, const Vec3& root_spin
   kinematics();
 }
 
+void Articulation::set_velocities(std::span<const double> u) {
+  SINEW_ASSERT(static_cast<int>(u.size()) == dof_count());
+  std::copy(u.begin(), u.end(), u_.begin());
+  if (fixed_root_) std::fill(u_.begin(), u_.begin() + 6, 0.0);
+  kinematics();
+}
+
 void Articulation::prescribe_root(bool on, const Vec3& center, const Quat& rotation) {
   factored_ = factored_ && prescribed_[0] == (on ? 1 : 0);
   std::fill(prescribed_.begin(), prescribed_.begin() + 6, on ? 1 : 0);

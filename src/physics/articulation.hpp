@@ -146,6 +146,12 @@ class Articulation {
   // by tendon.
   void set_pose(const Vec3& root_center, const Quat& root_rotation, std::span<const double> flexion);
   void set_velocity(const Vec3& root_velocity, const Vec3& root_spin, std::span<const double> rates);
+  // All the generalized velocities at once, in dof() order (velocities()' own).
+  void set_velocities(std::span<const double> u);
+  // A ball's spin relative to its parent (world, rad/s), in place of what its turns' rates gave
+  // it: exact at any pose, where rates lose what their axes do not span near gimbal lock. A bone
+  // whose joint is not a ball is left as it is.
+  void set_joint_spin(int bone, const Vec3& spin);
   // A fixed root holds its pose whatever acts on it (a chain pinned to the world); its
   // velocities are zeroed.
   void set_fixed_root(bool fixed);
@@ -190,7 +196,7 @@ class Articulation {
   double flexion_rate(int tendon) const { return turn_rate(slot_[tendon]); }
   // A tendon's turning axis in the world at the current pose (unit), carried by its joint's
   // earlier degrees of freedom: a joint's spin relative to its parent is the sum of its rates
-  // times these.
+  // times these (for a ball, while its gradients are not held near gimbal lock).
   Vec3 dof_axis(int tendon) const;
   Vec3 center(int bone) const { return x_[bone]; }
   Quat rotation(int bone) const { return q_[bone]; }
@@ -247,7 +253,8 @@ class Articulation {
   // (slots) The ball a turn belongs to and its place there, -1 for a hinge's.
   int ball_of(int s) const { return ball_slot_[s]; }
   // The ball's rotation from flexions (theta_), or its flexions, axes and gradients from its
-  // rotation (nearest the flexions it had: decompose()).
+  // rotation (decompose(): of its two solutions, the one less past the limits, then nearer the
+  // mids; its rotation is then composed again from them).
   void ball_from_turns(Ball& ball);
   void turns_from_ball(Ball& ball);
   // A turn's rate (its flexion's), from the velocities u (dofs; u_ by default).

@@ -144,4 +144,11 @@ Quat Articulation::prescribed_ball(const Ball& ball) const {
   return glm::normalize(glm::conjugate(ball.rest) * compose(ball.joint, f) * ball.rest);
 }
 
+void Articulation::set_joint_spin(int bone, const Vec3& spin) {
+  if (dofs_[bone] != 3) return;
+  const Vec3 local = glm::conjugate(q_[parent_[bone]] * weld_[bone]) * spin;
+  for (int i = 0; i < 3; ++i) u_[dof_[bone] + i] = local[i];
+  kinematics();
+}
+
 }  // namespace sinew

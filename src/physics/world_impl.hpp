@@ -102,6 +102,7 @@ struct World::Impl {
     std::vector<Vec3> free_predicted;
     std::vector<double> flexion_before;  // (tendons) at the step's start, for a runaway
     std::vector<double> rates;           // (tendons) scratch
+    std::vector<double> velocities;      // (the articulation's dofs) scratch
     bool stepped = false;                // its articulation has stepped in this world step
     int box = -1;                        // its entry in reach_ this step (-1: none)
   };

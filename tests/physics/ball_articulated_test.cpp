@@ -456,5 +456,29 @@ TEST(BallArticulated, AContactsFrictionCannotSpinATwistPastItsLimit) {
   EXPECT_GT(std::abs(a.flexion(0)), 4.0 * kDegToRad);  // (it turned to the limit)
 }
 
+// A ball's spin given whole (as the world hands a body over from the xpbd solver) is exact at
+// any pose; rates along its turns' axes cannot give the part those axes do not span at gimbal
+// lock (the arm along x, where the first turn's axis and the twist's meet).
+TEST(BallArticulated, AJointsSpinGivenWholeIsExactAtGimbalLock) {
+  const auto rig = rig_from(R"(<skeleton name="lock" version="1">
+  <bone id="torso" start="0 -0.4 0" end="0 0 0" radius="0.12"/>
+  <bone id="arm" parent="torso" end="0 -0.6 0" radius="0.04"/>
+  <tendon id="flex" start="torso" end="arm" kind="swing" axis="1 0 0" min_angle="-170" max_angle="170"/>
+  <tendon id="abduct" start="torso" end="arm" kind="swing" axis="0 0 1" min_angle="-170" max_angle="170"/>
+  <tendon id="turn" start="torso" end="arm" kind="twist" min_angle="-170" max_angle="170"/>
+</skeleton>)");
+  ASSERT_NE(rig, nullptr);
+  Articulation a = build(*rig);
+  a.set_pose(Vec3(0.0, 1.0, 0.0), glm::normalize(Quat(0.9, 0.1, 0.3, -0.2)), std::vector<double>{0.3, 90.0 * kDegToRad, -0.2});
+  a.set_velocity(Vec3(0.1, 0.0, 0.0), Vec3(0.0, 0.5, 0.0), std::vector<double>(3, 0.0));
+  const Vec3 rel(0.3, -1.1, 0.7);
+  a.set_joint_spin(1, rel);
+  EXPECT_LT(glm::length(a.spin(1) - a.spin(0) - rel), 1e-12);
+  EXPECT_LT(glm::length(a.spin(0) - Vec3(0.0, 0.5, 0.0)), 1e-12);  // (the root's as given)
+  // The carried axes at the lock span two directions only: the first's and the twist's meet.
+  const Vec3 w1 = a.dof_axis(0), w3 = a.dof_axis(2);
+  EXPECT_GT(std::abs(glm::dot(w1, w3)), 1.0 - 1e-9);
+}
+
 }  // namespace
 }  // namespace sinew
