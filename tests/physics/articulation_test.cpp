@@ -165,14 +165,19 @@ TEST(Articulation, ContactsWithAnotherArticulationMoveItThroughItsTree) {
 // Internal forces cancel: in free flight the centre of mass falls as g t^2 / 2, and without
 // gravity the angular momentum about it holds while the limbs flail. Semi-implicit Euler in
 // joint space keeps neither exactly (its velocity-product forces are explicit): its errors are
-// first order, halving with the step, which a wrong force term would not do.
+// first order, halving with the step, which a wrong force term would not do. The limits the
+// tumbling body strikes are inelastic impacts, events whose timing moves with the step: the
+// errors are bounded with them, and halve without them.
 struct FlightErrors {
   double velocity = 0.0, drop = 0.0, spin = 0.0;  // m/s, m, kg m^2/s
 };
-FlightErrors fly(double dt) {
+FlightErrors fly(double dt, bool limits = true) {
   FlightErrors e;
   const int steps = static_cast<int>(std::lround(1.0 / dt));
-  const ArticulationSettings set;
+  ArticulationSettings set, still = weightless();
+  if (!limits) {
+    for (ArticulationSettings* s : {&set, &still}) s->limit_lock = 0.0, s->limit_margin = -1e300;
+  }
   Tumbling h;
   double total = 0.0;
   for (int b = 0; b < h.a.bone_count(); ++b) total += h.a.mass(b);
@@ -182,16 +187,19 @@ FlightErrors fly(double dt) {
   e.drop = glm::length(h.a.center_of_mass() - (c0 + vc0 + 0.5 * set.gravity));
   Tumbling spin;
   const Vec3 L0 = spin.a.angular_momentum(spin.a.center_of_mass());
-  for (int k = 0; k < steps; ++k) spin.a.step(dt, weightless(), {}, {});
+  for (int k = 0; k < steps; ++k) spin.a.step(dt, still, {}, {});
   e.spin = glm::length(spin.a.angular_momentum(spin.a.center_of_mass()) - L0) / glm::length(L0);
   return e;
 }
 
 TEST(Articulation, FreeFlightKeepsMomentumAndFallsAsGravitySays) {
-  const FlightErrors coarse = fly(1.0 / 240.0), fine = fly(1.0 / 480.0);
-  EXPECT_LT(coarse.velocity, 1e-3 * 9.81);  // after 1 s
-  EXPECT_LT(coarse.drop, 0.01 * 0.5 * 9.81);
-  EXPECT_LT(coarse.spin, 0.01);
+  const FlightErrors held = fly(1.0 / 240.0);  // (its limits struck)
+  EXPECT_LT(held.velocity, 1e-3 * 9.81);  // after 1 s
+  EXPECT_LT(held.drop, 0.01 * 0.5 * 9.81);
+  EXPECT_LT(held.spin, 0.01);
+  const FlightErrors coarse = fly(1.0 / 240.0, false), fine = fly(1.0 / 480.0, false);
+  EXPECT_LT(coarse.velocity, 2e-3 * 9.81);
+  EXPECT_LT(coarse.spin, 0.03);
   EXPECT_LT(fine.velocity, 0.6 * coarse.velocity);
   EXPECT_LT(fine.drop, 0.6 * coarse.drop);
   EXPECT_LT(fine.spin, 0.6 * coarse.spin);
