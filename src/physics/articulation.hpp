@@ -254,7 +254,7 @@ class Articulation {
   int ball_of(int s) const { return ball_slot_[s]; }
   // The ball's rotation from flexions (theta_), or its flexions, axes and gradients from its
   // rotation (decompose(): of its two solutions, the one less past the limits, then nearer the
-  // mids; its rotation is then composed again from them).
+  // flexions it had; its rotation is then composed again from them).
   void ball_from_turns(Ball& ball);
   void turns_from_ball(Ball& ball);
   // A turn's rate (its flexion's), from the velocities u (dofs; u_ by default).

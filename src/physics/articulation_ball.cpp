@@ -77,7 +77,8 @@ void Articulation::ball_from_turns(Ball& ball) {
 
 void Articulation::turns_from_ball(Ball& ball) {
   const int first = dof_[ball.bone] - 6;
-  const Turns f = decompose(ball.joint, ball.rest * ball.q * glm::conjugate(ball.rest));
+  const Turns before{theta_[first], theta_[first + 1], theta_[first + 2]};
+  const Turns f = decompose(ball.joint, ball.rest * ball.q * glm::conjugate(ball.rest), &before);
   for (int i = 0; i < 3; ++i) theta_[first + i] = f[i];
   ball_from_turns(ball);  // (its axes and gradients, and q renormalised to the turns)
 }

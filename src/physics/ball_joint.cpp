@@ -68,7 +68,7 @@ Quat turn_of(const Vec3& a, double c, double s) {
 
 }  // namespace
 
-Turns decompose(const BallJoint& j, const Quat& rel) {
+Turns decompose(const BallJoint& j, const Quat& rel, const Turns* near) {
   // The end bone's direction d = rel v fixes the first two turns: Q(a1, f1) Q(a2, f2) v = d.
   // Q(a2, s) v runs over a circle, p0 + cos s ec + sin s es; a turn about a1 keeps a1 . d, so
   // A cos s + B sin s = C, two solutions s = phi -+ x. Each gives f1, the turn about a1 taking
@@ -100,7 +100,7 @@ Turns decompose(const BallJoint& j, const Quat& rel) {
     const Turns f{about_mid(f1, j.mid[0]), about_mid(f2, j.mid[1]), about_mid(f3, j.mid[2])};
     const double e = excess(j, f);
     double spread = 0.0;
-    for (int k = 0; k < 3; ++k) spread += std::abs(f[k] - j.mid[k]);
+    for (int k = 0; k < 3; ++k) spread += std::abs(f[k] - (near ? (*near)[k] : j.mid[k]));
     if (e < best_excess || (e == best_excess && spread < best_spread)) {
       best = f, best_excess = e, best_spread = spread;
     }

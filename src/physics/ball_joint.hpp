@@ -31,8 +31,9 @@ Quat compose(const BallJoint& j, const Turns& f);
 
 // The turns whose composition is rel (the end bone's rotation relative to its parent's, in the
 // rest model frame), each angle within pi of its slot's mid. Of the two solutions the one with
-// the smaller total excess past the limits and the cone is taken, then the one nearer the mids.
-Turns decompose(const BallJoint& j, const Quat& rel);
+// the smaller total excess past the limits and the cone is taken, then the one nearer the mids
+// (or, given near, nearer those turns: the articulated solver's flexions of the step before).
+Turns decompose(const BallJoint& j, const Quat& rel, const Turns* near = nullptr);
 
 // f held within the joint: each slot clamped to its limits (a lacking turn to 0), then slots 0
 // and 1 scaled onto the cone if they leave it (as the core's solve_tendons does).

@@ -480,5 +480,36 @@ TEST(BallArticulated, AJointsSpinGivenWholeIsExactAtGimbalLock) {
   EXPECT_GT(std::abs(glm::dot(w1, w3)), 1.0 - 1e-9);
 }
 
+// Where both of a ball's decompositions lie within its limits, its flexions follow the one it
+// had: a ball turning steadily moves its flexions steadily, never by a jump to the other
+// solution (here the mids, all 0, are nearer the other one once the turns' sum passes 3 pi / 2).
+TEST(BallArticulated, ItsFlexionsFollowTheSolutionTheyHad) {
+  const auto rig = rig_from(R"(<skeleton name="wide" version="1">
+  <bone id="torso" start="0 -0.4 0" end="0 0 0" radius="0.12"/>
+  <bone id="arm" parent="torso" end="0 -0.6 0" radius="0.04"/>
+  <tendon id="flex" start="torso" end="arm" kind="swing" axis="1 0 0" min_angle="-180" max_angle="180"/>
+  <tendon id="abduct" start="torso" end="arm" kind="swing" axis="0 0 1" min_angle="-170" max_angle="170"/>
+  <tendon id="turn" start="torso" end="arm" kind="twist" min_angle="-180" max_angle="180"/>
+</skeleton>)");
+  ASSERT_NE(rig, nullptr);
+  Articulation a = build(*rig);
+  a.set_fixed_root(true);
+  a.set_pose(a.center(0), a.rotation(0), std::vector<double>{1.2, 1.0, 1.2});
+  a.set_velocity(Vec3(0.0), Vec3(0.0), std::vector<double>{0.6, 0.6, 0.6});
+  std::vector<double> last{1.2, 1.0, 1.2};
+  double sum = 0.0, jump = 0.0;
+  for (int k = 0; k < 240; ++k) {
+    a.step(1.0 / 240.0, weightless(), {}, {});
+    sum = 0.0;
+    for (int t = 0; t < 3; ++t) {
+      jump = std::max(jump, std::abs(a.flexion(t) - last[t]));
+      last[t] = a.flexion(t);
+      sum += std::abs(a.flexion(t));
+    }
+  }
+  EXPECT_GT(sum, 1.5 * kPi);  // (it passed where the mids would take the other solution)
+  EXPECT_LT(jump, 0.05);      // rad in a step
+}
+
 }  // namespace
 }  // namespace sinew
