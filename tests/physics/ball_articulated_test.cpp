@@ -511,5 +511,33 @@ TEST(BallArticulated, ItsFlexionsFollowTheSolutionTheyHad) {
   EXPECT_LT(jump, 0.05);      // rad in a step
 }
 
+// A ball with one of its turns animated is animated whole: the animated turn reaches its
+// flexion at each step's end exactly, and its other turns stay where they were, though gravity
+// pulls the arm, held out level, down; released, gravity takes it again.
+TEST(BallArticulated, ABallWithATurnAnimatedIsAnimatedWhole) {
+  const auto rig = rig_from(R"(<skeleton name="held" version="1">
+  <bone id="torso" start="0 -0.4 0" end="0 0 0" radius="0.12"/>
+  <bone id="arm" parent="torso" end="0 -0.6 0" radius="0.04"/>
+  <tendon id="flex" start="torso" end="arm" kind="swing" axis="1 0 0" min_angle="-170" max_angle="170"/>
+  <tendon id="abduct" start="torso" end="arm" kind="swing" axis="0 0 1" min_angle="-170" max_angle="170"/>
+  <tendon id="turn" start="torso" end="arm" kind="twist" min_angle="-170" max_angle="170"/>
+</skeleton>)");
+  ASSERT_NE(rig, nullptr);
+  Articulation a = build(*rig);
+  a.set_fixed_root(true);
+  const std::vector<double> start{0.2, 80.0 * kDegToRad, 0.3};
+  a.set_pose(a.center(0), a.rotation(0), start);
+  for (int k = 0; k < 120; ++k) {
+    a.prescribe(2, true, 0.3 + 0.005 * k);  // the twist turning, animated
+    a.step(1.0 / 240.0, ArticulationSettings{}, {}, {});
+    EXPECT_NEAR(a.flexion(2), 0.3 + 0.005 * k, 1e-9);
+    EXPECT_NEAR(a.flexion(0), start[0], 1e-9);
+    EXPECT_NEAR(a.flexion(1), start[1], 1e-9);
+  }
+  a.prescribe(2, false);
+  for (int k = 0; k < 60; ++k) a.step(1.0 / 240.0, ArticulationSettings{}, {}, {});
+  EXPECT_GT(std::abs(a.flexion(1) - start[1]), 0.05);  // free again: the arm falls
+}
+
 }  // namespace
 }  // namespace sinew
