@@ -419,41 +419,52 @@ TEST(BallArticulated, AnArmSweepingPastGimbalLockKeepsItsMomentum) {
   EXPECT_GT(a.kinetic_energy(), 0.2 * e0);  // (the torso and arm still tumble)
 }
 
-// A rod hanging from a fixed pivot on a twist limited to 5 degrees, struck on its side by a heavy
-// ball sliding past: the contact's friction spins the rod's small twist inertia hard, which the
-// limit, having no row before the contact's push (the rod at rest, far from it), then stops
-// within the same step.
+// A rod hanging from a fixed pivot on a twist limited to 5 degrees (alone, or the last turn of a
+// ball whose swings are held within 3 degrees), struck on its side by a heavy ball sliding past:
+// the contact's friction spins the rod's small twist inertia hard, which the limit, having no row
+// before the contact's push (the rod at rest, far from it), then stops within the same step.
+// (Without the late limit rows the lone twist ends at 5.06 degrees; the ball's, whose swings
+// share the push, stays within its limit either way.)
 TEST(BallArticulated, AContactsFrictionCannotSpinATwistPastItsLimit) {
-  const auto rig = rig_from(R"(<skeleton name="twist" version="1">
+  for (const char* xml : {R"(<skeleton name="twist" version="1">
   <bone id="pivot" start="0 0.1 0" end="0 0 0" radius="0.05"/>
   <bone id="rod" parent="pivot" end="0 -0.6 0" radius="0.05"/>
   <tendon id="turn" start="pivot" end="rod" kind="twist" min_angle="-5" max_angle="5"/>
-</skeleton>)");
-  ASSERT_NE(rig, nullptr);
-  Articulation a = build(*rig);
-  a.set_fixed_root(true);
-  FreeBody ball;  // 5 kg, 5 cm, pressing on the rod's +x side and sliding along z
-  ball.center = Vec3(0.1, -0.3, 0.0);
-  ball.velocity = Vec3(-2.0, 0.0, 3.0);
-  ball.inv_mass = 1.0 / 5.0;
-  ball.inv_inertia = glm::dmat3(1.0 / (0.4 * 5.0 * 0.05 * 0.05));
-  std::vector<FreeBody> bodies{ball};
-  ArticulationContact c;
-  c.bone = 1;
-  c.point = Vec3(0.05, -0.3, 0.0);
-  c.normal = Vec3(-1, 0, 0);  // (the rod's point is pushed away from the ball)
-  c.gap = 0.0;
-  c.friction = 1.0;
-  c.body = 0;
-  c.other_point = c.point;
-  ArticulationSettings set = weightless();
-  set.iterations = 50;  // (converged: the contact's and the limit's rows are coupled)
-  a.step(1.0 / 240.0, set, {}, {&c, 1}, bodies);
-  EXPECT_GT(glm::length(bodies[0].impulse), 0.5);  // it pushed
-  // Within the limit after the step, or its overrun a speculative row allows: none.
-  EXPECT_GE(a.flexion(0), -5.0 * kDegToRad - 1e-6);
-  EXPECT_LE(a.flexion(0), 5.0 * kDegToRad + 1e-6);
-  EXPECT_GT(std::abs(a.flexion(0)), 4.0 * kDegToRad);  // (it turned to the limit)
+</skeleton>)", R"(<skeleton name="ball" version="1">
+  <bone id="pivot" start="0 0.1 0" end="0 0 0" radius="0.05"/>
+  <bone id="rod" parent="pivot" end="0 -0.6 0" radius="0.05"/>
+  <tendon id="flex" start="pivot" end="rod" kind="swing" axis="1 0 0" min_angle="-3" max_angle="3"/>
+  <tendon id="abduct" start="pivot" end="rod" kind="swing" axis="0 0 1" min_angle="-3" max_angle="3"/>
+  <tendon id="turn" start="pivot" end="rod" kind="twist" min_angle="-5" max_angle="5"/>
+</skeleton>)"}) {
+    const auto rig = rig_from(xml);
+    ASSERT_NE(rig, nullptr);
+    Articulation a = build(*rig);
+    a.set_fixed_root(true);
+    FreeBody ball;  // 5 kg, 5 cm, pressing on the rod's +x side and sliding along z
+    ball.center = Vec3(0.1, -0.3, 0.0);
+    ball.velocity = Vec3(-2.0, 0.0, 3.0);
+    ball.inv_mass = 1.0 / 5.0;
+    ball.inv_inertia = glm::dmat3(1.0 / (0.4 * 5.0 * 0.05 * 0.05));
+    std::vector<FreeBody> bodies{ball};
+    ArticulationContact c;
+    c.bone = 1;
+    c.point = Vec3(0.05, -0.3, 0.0);
+    c.normal = Vec3(-1, 0, 0);  // (the rod's point is pushed away from the ball)
+    c.gap = 0.0;
+    c.friction = 1.0;
+    c.body = 0;
+    c.other_point = c.point;
+    ArticulationSettings set = weightless();
+    set.iterations = 50;  // (converged: the contact's and the limit's rows are coupled)
+    a.step(1.0 / 240.0, set, {}, {&c, 1}, bodies);
+    EXPECT_GT(glm::length(bodies[0].impulse), 0.5) << rig->name;  // it pushed
+    // Within the limit after the step, or its overrun a speculative row allows: none.
+    const int twist = a.tendon_count() - 1;
+    EXPECT_GE(a.flexion(twist), -5.0 * kDegToRad - 1e-6) << rig->name;
+    EXPECT_LE(a.flexion(twist), 5.0 * kDegToRad + 1e-6) << rig->name;
+    EXPECT_GT(std::abs(a.flexion(twist)), 4.0 * kDegToRad) << rig->name;  // (it turned to the limit)
+  }
 }
 
 // A ball's spin given whole (as the world hands a body over from the xpbd solver) is exact at
