@@ -180,6 +180,10 @@ class Articulation {
 
   // An impulse (N s) at a world point on bone b, taking effect at once.
   void apply_impulse(int bone, const Vec3& point, const Vec3& impulse);
+  // The inverse inertia that world point p on bone b sees now, J M^-1 J^T for forces along the
+  // world axes there (its prescribed degrees of freedom held; m/s per N s, symmetric): what
+  // apply_impulse(b, p, j) changes that point's velocity by is this times j.
+  glm::dmat3 point_inverse_mass(int bone, const Vec3& p);
   // Impulses at bones' centres, and angular impulses (N m s), taking effect at once, together.
   struct BoneImpulse {
     int bone = 0;

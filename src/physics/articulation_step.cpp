@@ -401,6 +401,29 @@ void Articulation::half_solve_rows(int rows) {
   }
 }
 
+glm::dmat3 Articulation::point_inverse_mass(int bone, const Vec3& p) {
+  // A row's entries of the Delassus matrix, one row a world axis: y_i^T D^-1 y_j, y = L^-T J^T.
+  factor_now();
+  const int dofs = dof_count();
+  std::vector<double> y(3 * static_cast<std::size_t>(dofs));
+  for (int i = 0; i < 3; ++i) {
+    Vec3 axis(0.0);
+    axis[i] = 1.0;
+    half_solved_jacobian(bone, p, axis, &y[static_cast<std::size_t>(i) * dofs]);
+  }
+  glm::dmat3 out(0.0);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j <= i; ++j) {
+      const double* yi = &y[static_cast<std::size_t>(i) * dofs];
+      const double* yj = &y[static_cast<std::size_t>(j) * dofs];
+      double a = 0.0;
+      for (int k = 0; k < dofs; ++k) a += yi[k] * yj[k] * inv_diag_[k];
+      out[i][j] = out[j][i] = a;
+    }
+  }
+  return out;
+}
+
 void Articulation::delassus(int rows, double largest, int tree_dofs) {
   const int dofs = dof_count();
   Work& work = *work_;

@@ -1,6 +1,8 @@
 // The world's API and its step: the stages in order, each in its own file (world_impl.hpp).
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -63,6 +65,18 @@ Status World::set_chain_weight(int c, int bone, double weight) {
 }
 Status World::apply_impulse(int c, int bone, const Vec3& point, const Vec3& impulse) {
   return impl_->apply_impulse(c, bone, point, impulse);
+}
+
+Result<glm::dmat3> World::point_inverse_mass(int c, int bone, const Vec3& point) {
+  return impl_->point_inverse_mass(c, bone, point);
+}
+Result<double> World::effective_mass(int c, int bone, const Vec3& point, const Vec3& direction) {
+  const std::optional<Vec3> d = safe_normalize(direction);
+  if (!d) return Diagnostic{"", {}, "an effective mass needs a finite, non-zero direction"};
+  Result<glm::dmat3> k = point_inverse_mass(c, bone, point);
+  if (!k) return k.errors();
+  const double inv = glm::dot(*d, k.value() * *d);
+  return inv > 0.0 ? 1.0 / inv : std::numeric_limits<double>::infinity();
 }
 
 Status World::step() {
@@ -400,6 +414,23 @@ Status World::Impl::apply_impulse(int c, int bone, const Vec3& point, const Vec3
   b_.v[i] += impulse * b_.inv_mass[i];
   b_.w[i] += inv_inertia_times(i, glm::cross(point - b_.x[i], impulse));
   return {};
+}
+
+Result<glm::dmat3> World::Impl::point_inverse_mass(int c, int bone, const Vec3& point) {
+  if (c < 0 || c >= character_count()) return Diagnostic{"", {}, "no such character"};
+  Character& C = chars_[c];
+  if (bone < 0 || bone >= C.driver->rig().bone_count()) return Diagnostic{"", {}, "no such bone"};
+  if (!within_reach(point)) return Diagnostic{"", {}, "a point needs to lie within +-1e6 m on each axis"};
+  const int i = C.first + bone;
+  if (b_.inv_mass[i] == 0.0) return glm::dmat3(0.0);  // animated: no impulse moves it
+  if (b_.articulated[i]) {
+    prescribe_animated(c);  // as apply_impulse() would hold them
+    return C.art->point_inverse_mass(bone, point);
+  }
+  // The rigid body's, with the rotation apply_impulse() turns it by: v + j/m, w + I^-1 (r x j).
+  const Vec3 r = point - b_.x[i];
+  const glm::dmat3 cross_r(0.0, r.z, -r.y, -r.z, 0.0, r.x, r.y, -r.x, 0.0);  // [r]x, by columns
+  return glm::dmat3(b_.inv_mass[i]) - cross_r * b_.inv_inertia_world[i] * cross_r;
 }
 
 std::uint64_t World::Impl::state_hash() const {

@@ -117,6 +117,7 @@ struct World::Impl {
   Status set_tone(int c, double value, double seconds);
   Status set_chain_weight(int c, int bone, double weight);
   Status apply_impulse(int c, int bone, const Vec3& point, const Vec3& impulse);
+  Result<glm::dmat3> point_inverse_mass(int c, int bone, const Vec3& point);
   // The step's planes: planes_, then the ground.
   void collect_planes();
   std::uint64_t state_hash() const;

@@ -725,6 +725,45 @@ TEST(PhysicsWorld, AnImpulseAtAPointPushesAndSpins) {
   EXPECT_NEAR(test::momentum(w).z, p0.z, 1e-12);
 }
 
+// A free capsule's effective masses, worked by hand: m at its centre in any direction; at a point
+// on its axis a from the centre, across it, 1 / (1/m + a^2 / I) with I its inertia across (a solid
+// cylinder's, doubled for xpbd); on its surface off the axis, along the tangent that turns it about
+// its own axis, 1 / (1/m + R^2 / I_axis); along the radius to that point, m again. And K j is what
+// apply_impulse() of j there then changes the point's velocity by.
+TEST(PhysicsWorld, APointsEffectiveMassIsAFreeCapsulesWorkedByHand) {
+  World w(free_space());
+  const int c = w.add_character(rig_from(kStickXml), {}).value();
+  const double m = w.bone_mass(c, 0), R = w.bone_radius(c, 0), L = 1.0;
+  const double factor = test::kSolver == Solver::xpbd ? kXpbdInertiaFactor : 1.0;
+  const double across = factor * m * (3.0 * R * R + L * L) / 12.0, axial = factor * 0.5 * m * R * R;
+  const Vec3 x = w.bone_center(c, 0);  // the stick lies along +x
+  const auto mass = [&](const Vec3& p, const Vec3& d) { return w.effective_mass(c, 0, p, d).value(); };
+  for (const Vec3& d : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0.6, -0.8)}) EXPECT_NEAR(mass(x, d), m, 1e-9 * m);
+  const double a = 0.3;
+  EXPECT_NEAR(mass(x + Vec3(a, 0, 0), Vec3(0, 2, 0)), 1.0 / (1.0 / m + a * a / across), 1e-9 * m);
+  EXPECT_NEAR(mass(x + Vec3(a, 0, 0), Vec3(1, 0, 0)), m, 1e-9 * m);  // along the axis: no turn
+  EXPECT_NEAR(mass(x + Vec3(0, R, 0), Vec3(0, 0, 1)), 1.0 / (1.0 / m + R * R / axial), 1e-9 * m);
+  EXPECT_NEAR(mass(x + Vec3(0, R, 0), Vec3(0, 1, 0)), m, 1e-9 * m);
+  // The matrix itself: symmetric, and an impulse's change of the point's velocity.
+  const Vec3 p = x + Vec3(a, R, 0), j(0.3, -0.2, 0.5);
+  const glm::dmat3 K = w.point_inverse_mass(c, 0, p).value();
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(K[i][k], K[k][i], 1e-15);
+  }
+  ASSERT_TRUE(w.apply_impulse(c, 0, p, j).ok());
+  const Vec3 dv = w.bone_velocity(c, 0) + glm::cross(w.bone_angular_velocity(c, 0), p - w.bone_center(c, 0));
+  EXPECT_NEAR(glm::length(dv - K * j), 0.0, 1e-12);
+  // Out of range: an error, not a throw.
+  EXPECT_FALSE(w.point_inverse_mass(c, 1, p).ok());
+  EXPECT_FALSE(w.point_inverse_mass(c + 1, 0, p).ok());
+  EXPECT_FALSE(w.point_inverse_mass(c, 0, Vec3(2e6, 0, 0)).ok());
+  EXPECT_FALSE(w.effective_mass(c, 0, p, Vec3(0.0)).ok());
+  // Animated, nothing moves it: no inverse mass, an infinite effective mass.
+  w.set_mode(c, Mode::kinematic);
+  EXPECT_EQ(w.point_inverse_mass(c, 0, p).value(), glm::dmat3(0.0));
+  EXPECT_TRUE(std::isinf(mass(p, Vec3(0, 1, 0))));
+}
+
 // A hinged bar folding down onto the bar it hangs from: with self-collision it comes to rest on
 // it, radius on radius; without, it swings through.
 double folded_gap(bool self_collision) {

@@ -9,6 +9,8 @@
 #include <span>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
+
 #include "sinew/core/diagnostics.hpp"
 #include "sinew/core/math.hpp"
 #include "sinew/core/rig.hpp"
@@ -186,6 +188,16 @@ class World {
   // +-limits::kMaxPosition), taking effect at once. Bones that are animated
   // (kinematic mode or chain weight 0) are not moved by it.
   Status apply_impulse(int character, int bone, const Vec3& point, const Vec3& impulse);
+  // The inverse inertia K (m/s per N s, symmetric, positive semidefinite) that a world point on
+  // a bone (within +-limits::kMaxPosition) sees now: apply_impulse() there with an impulse j
+  // changes the point's velocity by K j. Through the whole body, as its solver couples it (the
+  // articulated solver: J M^-1 J^T from the joint-space inertia, prescribed degrees of freedom
+  // held; xpbd: the bone's own rigid body, I/m - [r]x I^-1 [r]x, r from its centre); zero for an
+  // animated bone. Fails on a character, bone or point out of range.
+  Result<glm::dmat3> point_inverse_mass(int character, int bone, const Vec3& point);
+  // kg: the effective mass of that point along a direction (non-zero), 1 / (d^T K d) for d the
+  // unit direction; infinite for an animated bone.
+  Result<double> effective_mass(int character, int bone, const Vec3& point, const Vec3& direction);
 
   // One fixed step of settings().step seconds. Returns an error naming the body when a step ran
   // away (a non-finite or faster-than-max_speed velocity); the state stays finite (the body is
