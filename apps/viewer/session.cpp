@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <glm/matrix.hpp>
+
 #include "sinew/io/file.hpp"
 #include "sinew/io/text.hpp"
 #include "sinew/io/xml.hpp"
@@ -352,19 +354,31 @@ void Session::step_world(double dt) {
   const double h = world_->settings().step;
   physics_lag_ = std::min(physics_lag_ + dt, 0.25);  // a stalled frame does not snowball
   for (; physics_lag_ >= h; physics_lag_ -= h) {
-    if (grab_bone_ >= 0) {
-      // A critically damped spring on the grabbed point, scaled by the body's mass.
-      double mass = 0.0;
-      for (int b = 0; b < rig().bone_count(); ++b) mass += world_->bone_mass(0, b);
-      const double k = 40.0, c = 2.0 * std::sqrt(k);  // 1/s^2, 1/s: per kilogram of body
-      const Vec3 p = grab_point();
-      const Vec3 r = p - world_->bone_center(0, grab_bone_);
-      const Vec3 v = world_->bone_velocity(0, grab_bone_) + glm::cross(world_->bone_angular_velocity(0, grab_bone_), r);
-      const Vec3 force = mass * (k * (drag_target_ - p) - c * v);
-      (void)world_->apply_impulse(0, grab_bone_, p, force * h);
-    }
+    if (grab_bone_ >= 0) pull_grab(h);
     if (Status st = world_->step(); !st) notice_ = st.errors().front().message;
   }
+}
+
+void Session::pull_grab(double h) {
+  // A critically damped spring on the grabbed point, its gains scaled by the body's mass, and
+  // implicit: its impulse j is the spring's force over the step at the point's velocity v' and
+  // place p + h v' after it, where v' = v + K j with K the point's inverse inertia through the
+  // body (World::point_inverse_mass). So j = h k e - b v', b = h^2 k + h c, and
+  // (I + b K) v' = v + h k K e. Stable whatever the point weighs: an explicit impulse of these
+  // gains flings a light limb (a forearm on a ball joint), whose effective mass is far below h c.
+  double mass = 0.0;
+  for (int b = 0; b < rig().bone_count(); ++b) mass += world_->bone_mass(0, b);
+  const double k = 40.0 * mass, c = 2.0 * std::sqrt(40.0) * mass;  // N/m, N s/m
+  const Vec3 p = grab_point();
+  Result<glm::dmat3> inv_mass = world_->point_inverse_mass(0, grab_bone_, p);
+  if (!inv_mass) return;
+  const glm::dmat3& K = inv_mass.value();
+  const Vec3 r = p - world_->bone_center(0, grab_bone_);
+  const Vec3 v = world_->bone_velocity(0, grab_bone_) + glm::cross(world_->bone_angular_velocity(0, grab_bone_), r);
+  const Vec3 e = drag_target_ - p;
+  const double b = h * h * k + h * c;
+  const Vec3 after = glm::inverse(glm::dmat3(1.0) + b * K) * (v + h * k * (K * e));  // I + b K >= I
+  (void)world_->apply_impulse(0, grab_bone_, p, h * k * e - b * after);
 }
 
 Status Session::set_physics(bool on) {

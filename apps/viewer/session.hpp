@@ -190,6 +190,7 @@ class Session {
   Vec3 grab_local_{0.0};                  // grab point in the bone's frame, from its centre
   Vec3 drag_target_{0.0};
   void step_world(double dt);
+  void pull_grab(double h);  // the grab's spring, one physics step of h seconds
 };
 
 }  // namespace sinew::viewer
