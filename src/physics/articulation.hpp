@@ -271,6 +271,7 @@ class Articulation {
   void add_turn_row(int s, double value, double* row) const;
   // Adds value times the turn's row's outer product into M (an implicit spring on its flexion).
   void add_turn_stiffness(int s, double value);
+  static Quat local_turn(const Ball& ball, const Turns& f);  // its rotation of turns f
   // The ball's rotation its prescribed turns give it (its others where they are).
   Quat prescribed_ball(const Ball& ball) const;
   void composite(const Vec3& gravity); // subtree inertias, bias forces, M (lower triangle)
@@ -331,6 +332,7 @@ class Articulation {
   // The multipliers' impulses into u_ and the free bodies, kept by key for the next step; then
   // the new positions.
   void apply_rows(int rows, std::span<FreeBody> bodies);
+  void rows_impulse(int rows, std::vector<double>& out);  // out <- J^T lambda (dofs)
   void keep_warm(int rows);
   // M's diagonal entry k.
   double& diagonal(int k) { return m_[static_cast<std::size_t>(k) * dof_count() + k]; }

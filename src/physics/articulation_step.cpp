@@ -314,15 +314,8 @@ void Articulation::limit_row(int& rows, int t, int side, double gap, double h,
 void Articulation::late_limit_rows(int& rows, double h, const ArticulationSettings& set,
                                    std::span<const FreeBody> bodies, double largest, int tree_dofs) {
   if (rows == 0 || set.iterations == 0) return;
-  const int dofs = dof_count();
-  Work& work = *work_;
-  std::vector<double>& du = scratch_;  // the rows' change of the velocities, M^-1 J^T lambda
-  std::fill(du.begin(), du.end(), 0.0);
-  for (int r = 0; r < rows; ++r) {
-    const double* j = &work.row_j_[static_cast<std::size_t>(r) * dofs];
-    const int* support = &work.row_support_[static_cast<std::size_t>(r) * dofs];
-    for (int m = 0; m < work.row_support_size_[r]; ++m) du[support[m]] += j[support[m]] * work.row_lambda_[r];
-  }
+  std::vector<double>& du = scratch_;  // the rows' change of the velocities
+  rows_impulse(rows, du);
   solve(du.data());
   const int before = rows;
   for (int t = 0; t < tendon_count(); ++t) {
@@ -520,17 +513,26 @@ void Articulation::gauss_seidel(int rows, int iterations) {
   }
 }
 
+void Articulation::rows_impulse(int rows, std::vector<double>& out) {
+  const int dofs = dof_count();
+  const Work& work = *work_;
+  std::fill(out.begin(), out.end(), 0.0);
+  for (int r = 0; r < rows; ++r) {
+    if (work.row_lambda_[r] == 0.0) continue;
+    const double* j = &work.row_j_[static_cast<std::size_t>(r) * dofs];
+    const int* support = &work.row_support_[static_cast<std::size_t>(r) * dofs];
+    for (int m = 0; m < work.row_support_size_[r]; ++m) out[support[m]] += j[support[m]] * work.row_lambda_[r];
+  }
+}
+
 void Articulation::apply_rows(int rows, std::span<FreeBody> bodies) {
   // The velocities: u += M^-1 J^T lambda, and the free bodies' share.
   const int dofs = dof_count();
   Work& work = *work_;
   std::vector<double>& impulse = scratch_;
-  std::fill(impulse.begin(), impulse.end(), 0.0);
+  rows_impulse(rows, impulse);
   for (int r = 0; r < rows; ++r) {
     if (work.row_lambda_[r] == 0.0) continue;
-    const double* j = &work.row_j_[static_cast<std::size_t>(r) * dofs];
-    const int* support = &work.row_support_[static_cast<std::size_t>(r) * dofs];
-    for (int m = 0; m < work.row_support_size_[r]; ++m) impulse[support[m]] += j[support[m]] * work.row_lambda_[r];
     if (work.row_body_[r] >= 0 && work.row_counted_[r]) {
       FreeBody& fb = bodies[work.row_body_[r]];
       if (!fb.tree) {
