@@ -89,6 +89,25 @@ const char* kLimitedXml = R"(<skeleton name="ball_limited" version="1">
   <tendon id="twist" start="pivot" end="rod" kind="twist" min_angle="-30" max_angle="30"/>
 </skeleton>)";
 
+// A torso and an arm hanging from it on a shoulder of two swings (about x, then z) and a twist,
+// limited to 170 degrees each way (kWideShoulderXml: the first swing and the twist to 180, so
+// that both of a rotation's decompositions lie within them). Its gimbal lock, where the twist's
+// axis meets the first swing's, is the arm along x.
+const char* kShoulderXml = R"(<skeleton name="shoulder" version="1">
+  <bone id="torso" start="0 -0.4 0" end="0 0 0" radius="0.12"/>
+  <bone id="arm" parent="torso" end="0 -0.6 0" radius="0.04"/>
+  <tendon id="flex" start="torso" end="arm" kind="swing" axis="1 0 0" min_angle="-170" max_angle="170"/>
+  <tendon id="abduct" start="torso" end="arm" kind="swing" axis="0 0 1" min_angle="-170" max_angle="170"/>
+  <tendon id="turn" start="torso" end="arm" kind="twist" min_angle="-170" max_angle="170"/>
+</skeleton>)";
+const char* kWideShoulderXml = R"(<skeleton name="wide_shoulder" version="1">
+  <bone id="torso" start="0 -0.4 0" end="0 0 0" radius="0.12"/>
+  <bone id="arm" parent="torso" end="0 -0.6 0" radius="0.04"/>
+  <tendon id="flex" start="torso" end="arm" kind="swing" axis="1 0 0" min_angle="-180" max_angle="180"/>
+  <tendon id="abduct" start="torso" end="arm" kind="swing" axis="0 0 1" min_angle="-170" max_angle="170"/>
+  <tendon id="turn" start="torso" end="arm" kind="twist" min_angle="-180" max_angle="180"/>
+</skeleton>)";
+
 std::vector<double> random_flexions(const Rig& r, std::mt19937& rng, double share = 1.0) {
   std::vector<double> f(r.tendon_count());
   for (int t = 0; t < r.tendon_count(); ++t) {
@@ -381,13 +400,7 @@ TEST(BallArticulated, TwistAndConeLimitsHoldUnderAHardPush) {
 // (a turn at its limit, here where a full turn wraps around, is inelastic), and the flexions
 // read off the ball stay finite and within their limits.
 TEST(BallArticulated, AnArmSweepingPastGimbalLockKeepsItsMomentum) {
-  const auto rig = rig_from(R"(<skeleton name="lock" version="1">
-  <bone id="torso" start="0 -0.4 0" end="0 0 0" radius="0.12"/>
-  <bone id="arm" parent="torso" end="0 -0.6 0" radius="0.04"/>
-  <tendon id="flex" start="torso" end="arm" kind="swing" axis="1 0 0" min_angle="-180" max_angle="180"/>
-  <tendon id="abduct" start="torso" end="arm" kind="swing" axis="0 0 1" min_angle="-170" max_angle="170"/>
-  <tendon id="turn" start="torso" end="arm" kind="twist" min_angle="-180" max_angle="180"/>
-</skeleton>)");
+  const auto rig = rig_from(kWideShoulderXml);
   ASSERT_NE(rig, nullptr);
   Articulation a = build(*rig);
   // The arm raised 80 degrees toward +x, spinning about the vertical relative to the torso, so
@@ -471,13 +484,7 @@ TEST(BallArticulated, AContactsFrictionCannotSpinATwistPastItsLimit) {
 // any pose; rates along its turns' axes cannot give the part those axes do not span at gimbal
 // lock (the arm along x, where the first turn's axis and the twist's meet).
 TEST(BallArticulated, AJointsSpinGivenWholeIsExactAtGimbalLock) {
-  const auto rig = rig_from(R"(<skeleton name="lock" version="1">
-  <bone id="torso" start="0 -0.4 0" end="0 0 0" radius="0.12"/>
-  <bone id="arm" parent="torso" end="0 -0.6 0" radius="0.04"/>
-  <tendon id="flex" start="torso" end="arm" kind="swing" axis="1 0 0" min_angle="-170" max_angle="170"/>
-  <tendon id="abduct" start="torso" end="arm" kind="swing" axis="0 0 1" min_angle="-170" max_angle="170"/>
-  <tendon id="turn" start="torso" end="arm" kind="twist" min_angle="-170" max_angle="170"/>
-</skeleton>)");
+  const auto rig = rig_from(kShoulderXml);
   ASSERT_NE(rig, nullptr);
   Articulation a = build(*rig);
   a.set_pose(Vec3(0.0, 1.0, 0.0), glm::normalize(Quat(0.9, 0.1, 0.3, -0.2)), std::vector<double>{0.3, 90.0 * kDegToRad, -0.2});
@@ -495,13 +502,7 @@ TEST(BallArticulated, AJointsSpinGivenWholeIsExactAtGimbalLock) {
 // had: a ball turning steadily moves its flexions steadily, never by a jump to the other
 // solution (here the mids, all 0, are nearer the other one once the turns' sum passes 3 pi / 2).
 TEST(BallArticulated, ItsFlexionsFollowTheSolutionTheyHad) {
-  const auto rig = rig_from(R"(<skeleton name="wide" version="1">
-  <bone id="torso" start="0 -0.4 0" end="0 0 0" radius="0.12"/>
-  <bone id="arm" parent="torso" end="0 -0.6 0" radius="0.04"/>
-  <tendon id="flex" start="torso" end="arm" kind="swing" axis="1 0 0" min_angle="-180" max_angle="180"/>
-  <tendon id="abduct" start="torso" end="arm" kind="swing" axis="0 0 1" min_angle="-170" max_angle="170"/>
-  <tendon id="turn" start="torso" end="arm" kind="twist" min_angle="-180" max_angle="180"/>
-</skeleton>)");
+  const auto rig = rig_from(kWideShoulderXml);
   ASSERT_NE(rig, nullptr);
   Articulation a = build(*rig);
   a.set_fixed_root(true);
@@ -526,13 +527,7 @@ TEST(BallArticulated, ItsFlexionsFollowTheSolutionTheyHad) {
 // flexion at each step's end exactly, and its other turns stay where they were, though gravity
 // pulls the arm, held out level, down; released, gravity takes it again.
 TEST(BallArticulated, ABallWithATurnAnimatedIsAnimatedWhole) {
-  const auto rig = rig_from(R"(<skeleton name="held" version="1">
-  <bone id="torso" start="0 -0.4 0" end="0 0 0" radius="0.12"/>
-  <bone id="arm" parent="torso" end="0 -0.6 0" radius="0.04"/>
-  <tendon id="flex" start="torso" end="arm" kind="swing" axis="1 0 0" min_angle="-170" max_angle="170"/>
-  <tendon id="abduct" start="torso" end="arm" kind="swing" axis="0 0 1" min_angle="-170" max_angle="170"/>
-  <tendon id="turn" start="torso" end="arm" kind="twist" min_angle="-170" max_angle="170"/>
-</skeleton>)");
+  const auto rig = rig_from(kShoulderXml);
   ASSERT_NE(rig, nullptr);
   Articulation a = build(*rig);
   a.set_fixed_root(true);
