@@ -14,9 +14,11 @@
     thorax -> withers_x -> scapula_x   (the scapula lies on the side of the chest)
     sacrum -> pelvis_x  -> ilium_x     (ilium_x slopes down and back to the hip joint, like the
                                         real ilium, so the hip can extend behind the vertical)
-  The tail has two hinges: sacrum -> tail_base lifts and lowers it (sagittal), and a 1.5 cm
-  lateral connector tail_pivot makes tail_pivot -> tail a hinge bent 90 deg at rest whose plane
-  holds the tail and the left-right direction, so the tail can wag both ways from the middle.
+  Joints of several degrees of freedom (docs/format.md, "Joints"): the neck bends (a hinge) and
+  turns to either side (a swing about the vertical); the tail lifts at its base (a hinge) and
+  wags and twists at tail_base -> tail (a swing about the vertical and a twist); the shoulders
+  and hips swing the legs fore and aft (hinges) and out to the side (swings about the body's
+  long axis, z: abduction), so the dog can step sideways or pull a leg in under it.
 
   Actions. "flex" always means the solver's sense (theta decreases, the joint closes on the side
   where its angle opens), "extend" the opposite. Muscles are named anatomically, so where the
@@ -36,8 +38,7 @@
   <bone id="neck"       parent="thorax"     end="0 0.78 0.34"/>
   <bone id="head"       parent="neck"       end="0 0.70 0.56"/>      <!-- occiput to the nose -->
   <bone id="tail_base"  parent="sacrum"     end="0 0.55 -0.36"/>
-  <bone id="tail_pivot" parent="tail_base"  end="0.015 0.55 -0.36"/> <!-- lateral wag connector -->
-  <bone id="tail"       parent="tail_pivot" end="0.015 0.44 -0.62"/> <!-- hangs 23 deg below level -->
+  <bone id="tail"       parent="tail_base"  end="0 0.44 -0.62"/>     <!-- hangs 23 deg below level -->
 
   <!-- ============================ forelegs ============================ -->
   <bone id="withers_l"   parent="thorax"      end="0.06 0.56 0.20"/>
@@ -77,19 +78,30 @@
   <tendon id="cervicothoracic"   start="thorax"     end="neck"      min_angle="95"  max_angle="175"/>
   <tendon id="atlanto_occipital" start="neck"       end="head"      min_angle="70"  max_angle="150"/>
   <tendon id="tail_lift"         start="sacrum"     end="tail_base" min_angle="65"  max_angle="150" origin="0"/>
-  <tendon id="tail_wag"          start="tail_pivot" end="tail"      min_angle="50"  max_angle="130" origin="0"/>
+  <!-- swings and twists, linear in angle: "flex" turns right-handed about the axis (toward
+       max_angle). neck_turn about +y turns the head to the dog's left (+x); tail_wag about +y
+       swings the tail's tip to the right (-x); tail_twist turns the tail about its own line;
+       shoulder/hip_abduction about -z (left) / +z (right): "flex" pulls the leg in under the
+       body (adduction), "extend" swings it out (abduction). -->
+  <tendon id="neck_turn"         start="thorax"     end="neck"      kind="swing" axis="0 1 0" min_angle="-50" max_angle="50"/>
+  <tendon id="tail_wag"          start="tail_base"  end="tail"      kind="swing" axis="0 1 0" min_angle="-40" max_angle="40"/>
+  <tendon id="tail_twist"        start="tail_base"  end="tail"      kind="twist" min_angle="-30" max_angle="30"/>
 
   <tendon id="shoulder_l" start="scapula_l"   end="upper_arm_l" min_angle="60"  max_angle="165"/>
+  <tendon id="shoulder_abduction_l" start="scapula_l" end="upper_arm_l" kind="swing" axis="0 0 -1" min_angle="-30" max_angle="10"/>
   <tendon id="elbow_l"    start="upper_arm_l" end="forearm_l"   min_angle="40"  max_angle="165"/>
   <tendon id="carpus_l"   start="forearm_l"   end="front_paw_l" min_angle="125" max_angle="180"/>
   <tendon id="hip_l"      start="ilium_l"     end="thigh_l"     min_angle="75"  max_angle="180" origin="0"/>
+  <tendon id="hip_abduction_l" start="ilium_l" end="thigh_l" kind="swing" axis="0 0 -1" min_angle="-40" max_angle="10"/>
   <tendon id="stifle_l"   start="thigh_l"     end="shin_l"      min_angle="45"  max_angle="165"/>
   <tendon id="hock_l"     start="shin_l"      end="hind_paw_l"  min_angle="45"  max_angle="165"/>
 
   <tendon id="shoulder_r" start="scapula_r"   end="upper_arm_r" min_angle="60"  max_angle="165"/>
+  <tendon id="shoulder_abduction_r" start="scapula_r" end="upper_arm_r" kind="swing" axis="0 0 1" min_angle="-30" max_angle="10"/>
   <tendon id="elbow_r"    start="upper_arm_r" end="forearm_r"   min_angle="40"  max_angle="165"/>
   <tendon id="carpus_r"   start="forearm_r"   end="front_paw_r" min_angle="125" max_angle="180"/>
   <tendon id="hip_r"      start="ilium_r"     end="thigh_r"     min_angle="75"  max_angle="180" origin="0"/>
+  <tendon id="hip_abduction_r" start="ilium_r" end="thigh_r" kind="swing" axis="0 0 1" min_angle="-40" max_angle="10"/>
   <tendon id="stifle_r"   start="thigh_r"     end="shin_r"      min_angle="45"  max_angle="165"/>
   <tendon id="hock_r"     start="shin_r"      end="hind_paw_r"  min_angle="45"  max_angle="165"/>
 
@@ -107,20 +119,28 @@
        intertransversarii wag it to the dog's right ("flex", toward -x) and left ("extend") -->
   <muscle id="tail_depressor" bone="tail_base" tendon="tail_lift" action="flex"   radius="0.03" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="tail_levator"   bone="tail_base" tendon="tail_lift" action="extend" radius="0.03" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
+  <muscle id="brachiocephalicus_l" bone="neck" tendon="neck_turn" action="flex"   radius="0.03" bulge="0.3" activation_time="0.05" deactivation_time="0.1"/>
+  <muscle id="brachiocephalicus_r" bone="neck" tendon="neck_turn" action="extend" radius="0.03" bulge="0.3" activation_time="0.05" deactivation_time="0.1"/>
   <muscle id="tail_wag_r"     bone="tail"      tendon="tail_wag"  action="flex"   radius="0.02" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="tail_wag_l"     bone="tail"      tendon="tail_wag"  action="extend" radius="0.02" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
+  <muscle id="tail_twist_l"   bone="tail"      tendon="tail_twist" action="flex"   radius="0.015" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
+  <muscle id="tail_twist_r"   bone="tail"      tendon="tail_twist" action="extend" radius="0.015" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
 
   <!-- ============================ leg muscles ============================
        shoulder: "flex" swings the humerus back (stance), "extend" reaches forward.
        hip: "flex" brings the thigh forward (swing), "extend" drives it back (stance). -->
   <muscle id="deltoideus_l"        bone="scapula_l"   tendon="shoulder_l" action="flex"   radius="0.04"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="supraspinatus_l"     bone="scapula_l"   tendon="shoulder_l" action="extend" radius="0.04"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
+  <muscle id="pectorals_l"         bone="scapula_l"   tendon="shoulder_abduction_l" action="flex"   radius="0.03"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
+  <muscle id="infraspinatus_l"     bone="upper_arm_l" tendon="shoulder_abduction_l" action="extend" radius="0.03"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="biceps_l"            bone="upper_arm_l" tendon="elbow_l"    action="flex"   radius="0.03"  bulge="0.4" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="triceps_l"           bone="upper_arm_l" tendon="elbow_l"    action="extend" radius="0.04"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="carpal_extensors_l"  bone="forearm_l"   tendon="carpus_l"   action="flex"   radius="0.025" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="carpal_flexors_l"    bone="forearm_l"   tendon="carpus_l"   action="extend" radius="0.025" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="iliopsoas_l"         bone="thigh_l"     tendon="hip_l"      action="flex"   radius="0.04"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="gluteals_l"          bone="thigh_l"     tendon="hip_l"      action="extend" radius="0.045" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
+  <muscle id="adductors_l"         bone="thigh_l"     tendon="hip_abduction_l" action="flex"   radius="0.035" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
+  <muscle id="gluteus_medius_l"    bone="ilium_l"     tendon="hip_abduction_l" action="extend" radius="0.035" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="hamstrings_l"        bone="thigh_l"     tendon="stifle_l"   action="flex"   radius="0.045" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="quadriceps_l"        bone="thigh_l"     tendon="stifle_l"   action="extend" radius="0.05"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="cranial_tibial_l"    bone="shin_l"      tendon="hock_l"     action="flex"   radius="0.025" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
@@ -128,12 +148,16 @@
 
   <muscle id="deltoideus_r"        bone="scapula_r"   tendon="shoulder_r" action="flex"   radius="0.04"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="supraspinatus_r"     bone="scapula_r"   tendon="shoulder_r" action="extend" radius="0.04"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
+  <muscle id="pectorals_r"         bone="scapula_r"   tendon="shoulder_abduction_r" action="flex"   radius="0.03"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
+  <muscle id="infraspinatus_r"     bone="upper_arm_r" tendon="shoulder_abduction_r" action="extend" radius="0.03"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="biceps_r"            bone="upper_arm_r" tendon="elbow_r"    action="flex"   radius="0.03"  bulge="0.4" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="triceps_r"           bone="upper_arm_r" tendon="elbow_r"    action="extend" radius="0.04"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="carpal_extensors_r"  bone="forearm_r"   tendon="carpus_r"   action="flex"   radius="0.025" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="carpal_flexors_r"    bone="forearm_r"   tendon="carpus_r"   action="extend" radius="0.025" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="iliopsoas_r"         bone="thigh_r"     tendon="hip_r"      action="flex"   radius="0.04"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="gluteals_r"          bone="thigh_r"     tendon="hip_r"      action="extend" radius="0.045" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
+  <muscle id="adductors_r"         bone="thigh_r"     tendon="hip_abduction_r" action="flex"   radius="0.035" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
+  <muscle id="gluteus_medius_r"    bone="ilium_r"     tendon="hip_abduction_r" action="extend" radius="0.035" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="hamstrings_r"        bone="thigh_r"     tendon="stifle_r"   action="flex"   radius="0.045" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="quadriceps_r"        bone="thigh_r"     tendon="stifle_r"   action="extend" radius="0.05"  bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>
   <muscle id="cranial_tibial_r"    bone="shin_r"      tendon="hock_r"     action="flex"   radius="0.025" bulge="0.3" activation_time="0.04" deactivation_time="0.08"/>

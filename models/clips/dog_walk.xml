@@ -10,7 +10,8 @@
   The carpus "extend" side (carpal_flexors) folds the paw into line with the forearm during swing;
   see dog.xml for why those names look swapped.
 
-  The tail is carried a little higher than at rest and wags about 20 deg each way twice a stride;
+  The tail is carried a little higher than at rest and wags about 20 deg each way twice a stride
+  (tail_wag is a swing, linear in angle: a command of 0.5 is half its 40 deg limit);
   the head nods 6 deg with each forefoot strike. Roots never move, so the dog walks on the spot (a treadmill).
 -->
 <animation name="dog_walk" duration="1" loop="true">
@@ -241,17 +242,17 @@
   </track>
   <track muscle="tail_wag_l" interpolation="smooth">
     <key time="0" value="0"/>
-    <key time="0.25" value="0.665"/>
+    <key time="0.25" value="0.5"/>
     <key time="0.5" value="0"/>
-    <key time="0.75" value="0.665"/>
+    <key time="0.75" value="0.5"/>
     <key time="1" value="0"/>
   </track>
   <track muscle="tail_wag_r" interpolation="smooth">
-    <key time="0" value="0.649"/>
+    <key time="0" value="0.5"/>
     <key time="0.25" value="0"/>
-    <key time="0.5" value="0.649"/>
+    <key time="0.5" value="0.5"/>
     <key time="0.75" value="0"/>
-    <key time="1" value="0.649"/>
+    <key time="1" value="0.5"/>
   </track>
   <track muscle="rectus_capitis_ventralis" interpolation="smooth">
     <key time="0" value="0"/>

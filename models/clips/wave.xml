@@ -1,80 +1,108 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  sinew clip for models/human.xml: a friendly wave with the left arm, looping every 5 s.
+  sinew clip for models/human.xml: a friendly wave with the left hand, looping every 5 s.
 
-  0.0-0.8 s  raise: shoulder_flexion_l to 155 deg of flexion (theta 25; the arm points up and
-             20 deg forward of vertical, the hand well above the head) with the elbow at 150 deg
-             and the hand in line with the forearm (wrist extensors).
-  1.0-3.4 s  wave three times: the whole arm sways about 15 deg to each side on the frontal-plane
-             shoulder_abduction_l hinge (pectoralis_l tilts the raised arm outward, deltoid_l tilts
-             it in toward the head) while the elbow beats between 130 and 160 deg.
-  3.4-4.4 s  lower the arm, then rest until 5.0 s, so that the loop joins up. A nearly
-             straight joint is sensitive to the last few percent of activation, so latissimus_l
-             (the antagonist) gently pulls the arm home while anterior_deltoid_l lets go.
+  0.0-0.8 s  raise: the left arm goes out to the side and up (shoulder abduction 100 deg,
+             deltoid_l 0.588) a little forward (flexion 20, anterior_deltoid_l 0.118),
+             turned outward 80 deg (infraspinatus_l 0.889) so that the elbow, bent to
+             90 deg (biceps_l 0.421), holds the forearm upright, palm forward.
+  1.0-3.4 s  wave three times: the forearm sways from side to side (elbow 70 to 110 deg) and
+             turns the hand to and fro with it, pronator_teres_l (0.6: 48 deg) and supinator_l
+             (0.55: 47 deg) in turn, while the wrist flicks (radial and ulnar deviation).
+  3.4-4.4 s  lower the arm, then rest until 5.0 s, so that the loop joins up.
 
-  Values are contraction commands: each moves its tendon's length linearly from rest toward its
-  limit, so they are computed from the wanted angles (shoulder 0.947 = theta 25; elbow
-  0.044 / 0.130 / 0.016 = 150 / 130 / 160 deg; sway 0.645 / 0.403 = +-20 deg, which activation lag
-  and the antagonist's slower release turn into about +-15 deg).
-  Near a straight joint small values already give large angles.
+  Values are contraction commands. A swing or twist turns linearly with its command (angle =
+  command x its limit); the elbow is a bend (the law of cosines), so its command is computed
+  from the wanted angle.
 -->
 <animation name="wave" duration="5" loop="true">
-  <!-- raise and hold the left arm (shoulder flexion) -->
-  <track muscle="anterior_deltoid_l" interpolation="smooth">
-    <key time="0" value="0"/>
-    <key time="0.8" value="0.947"/>
-    <key time="3.4" value="0.947"/>
-    <key time="4.4" value="0"/>
-    <key time="5" value="0"/>
-  </track>
-  <!-- the antagonist pulls the arm the last bit of the way down while the flexor lets go -->
-  <track muscle="latissimus_l" interpolation="smooth">
-    <key time="0" value="0"/>
-    <key time="4.3" value="0"/>
-    <key time="4.7" value="0.02"/>
-    <key time="5" value="0"/>
-  </track>
-  <track muscle="wrist_extensors_l" interpolation="smooth">
-    <key time="0" value="0"/>
-    <key time="0.8" value="1"/>
-    <key time="3.4" value="1"/>
-    <key time="4.4" value="0"/>
-    <key time="5" value="0"/>
-  </track>
-  <!-- elbow: bent while raised, beating during the wave -->
-  <track muscle="biceps_l" interpolation="smooth">
-    <key time="0" value="0"/>
-    <key time="0.8" value="0.044"/>
-    <key time="1" value="0.044"/>
-    <key time="1.2" value="0.13"/>
-    <key time="1.6" value="0.016"/>
-    <key time="2" value="0.13"/>
-    <key time="2.4" value="0.016"/>
-    <key time="2.8" value="0.13"/>
-    <key time="3.2" value="0.016"/>
-    <key time="3.4" value="0.044"/>
-    <key time="4.4" value="0"/>
-    <key time="5" value="0"/>
-  </track>
-  <!-- side-to-side sway of the raised arm on the abduction hinge -->
-  <track muscle="pectoralis_l" interpolation="smooth">
-    <key time="0" value="0"/>
-    <key time="1" value="0"/>
-    <key time="1.2" value="0.645"/>
-    <key time="1.6" value="0"/>
-    <key time="2" value="0.645"/>
-    <key time="2.4" value="0"/>
-    <key time="2.8" value="0.645"/>
-    <key time="3.2" value="0"/>
-  </track>
+  <!-- raise and hold the left arm: out to the side, a little forward, turned outward -->
   <track muscle="deltoid_l" interpolation="smooth">
     <key time="0" value="0"/>
+    <key time="0.8" value="0.588"/>
+    <key time="3.4" value="0.588"/>
+    <key time="4.4" value="0"/>
+    <key time="5" value="0"/>
+  </track>
+  <track muscle="anterior_deltoid_l" interpolation="smooth">
+    <key time="0" value="0"/>
+    <key time="0.8" value="0.118"/>
+    <key time="3.4" value="0.118"/>
+    <key time="4.4" value="0"/>
+    <key time="5" value="0"/>
+  </track>
+  <track muscle="infraspinatus_l" interpolation="smooth">
+    <key time="0" value="0"/>
+    <key time="0.8" value="0.889"/>
+    <key time="3.4" value="0.889"/>
+    <key time="4.4" value="0"/>
+    <key time="5" value="0"/>
+  </track>
+  <track muscle="biceps_l" interpolation="smooth">
+    <key time="0" value="0"/>
+    <key time="0.8" value="0.421"/>
+    <key time="1" value="0.421"/>
+    <key time="1.2" value="0.614"/>
+    <key time="1.6" value="0.258"/>
+    <key time="2" value="0.614"/>
+    <key time="2.4" value="0.258"/>
+    <key time="2.8" value="0.614"/>
+    <key time="3.2" value="0.258"/>
+    <key time="3.4" value="0.421"/>
+    <key time="4.4" value="0"/>
+    <key time="5" value="0"/>
+  </track>
+  <!-- the wave: the forearm turns the palm to and fro -->
+  <track muscle="pronator_teres_l" interpolation="smooth">
+    <key time="0" value="0"/>
+    <key time="1" value="0"/>
+    <key time="1.2" value="0.6"/>
+    <key time="1.6" value="0"/>
+    <key time="2" value="0.6"/>
+    <key time="2.4" value="0"/>
+    <key time="2.8" value="0.6"/>
+    <key time="3.2" value="0"/>
+    <key time="5" value="0"/>
+  </track>
+  <track muscle="supinator_l" interpolation="smooth">
+    <key time="0" value="0"/>
     <key time="1.2" value="0"/>
-    <key time="1.6" value="0.403"/>
+    <key time="1.6" value="0.55"/>
     <key time="2" value="0"/>
-    <key time="2.4" value="0.403"/>
+    <key time="2.4" value="0.55"/>
     <key time="2.8" value="0"/>
-    <key time="3.2" value="0.403"/>
+    <key time="3.2" value="0.55"/>
     <key time="3.4" value="0"/>
+    <key time="5" value="0"/>
+  </track>
+  <track muscle="flexor_carpi_radialis_l" interpolation="smooth">
+    <key time="0" value="0"/>
+    <key time="1" value="0"/>
+    <key time="1.2" value="0.8"/>
+    <key time="1.6" value="0"/>
+    <key time="2" value="0.8"/>
+    <key time="2.4" value="0"/>
+    <key time="2.8" value="0.8"/>
+    <key time="3.2" value="0"/>
+    <key time="5" value="0"/>
+  </track>
+  <track muscle="flexor_carpi_ulnaris_l" interpolation="smooth">
+    <key time="0" value="0"/>
+    <key time="1.2" value="0"/>
+    <key time="1.6" value="0.6"/>
+    <key time="2" value="0"/>
+    <key time="2.4" value="0.6"/>
+    <key time="2.8" value="0"/>
+    <key time="3.2" value="0.6"/>
+    <key time="3.4" value="0"/>
+    <key time="5" value="0"/>
+  </track>
+  <!-- the head turns a little toward the hand -->
+  <track muscle="obliquus_capitis_l" interpolation="smooth">
+    <key time="0" value="0"/>
+    <key time="0.8" value="0.375"/>
+    <key time="3.4" value="0.375"/>
+    <key time="4.4" value="0"/>
+    <key time="5" value="0"/>
   </track>
 </animation>

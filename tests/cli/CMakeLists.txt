@@ -111,7 +111,7 @@ sinew_cli_test(pose_time_negative EXIT 2 STDERR "--time -1 is out of range"
   ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time -1)
 sinew_cli_test(pose_fps_zero EXIT 2 STDERR "--fps 0 is out of range"
   ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time 1 --fps 0)
-sinew_cli_test(pose_too_many_updates EXIT 2 STDERR "that is 9.2e8 units of work \\(10000000 updates x 92 elements: .*more than the work cap of 2e8; lower --time or --fps"
+sinew_cli_test(pose_too_many_updates EXIT 2 STDERR "that is 1.54e9 units of work \\(10000000 updates x 154 elements: .*more than the work cap of 2e8; lower --time or --fps"
   ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml --time 1e5 --fps 100)
 sinew_cli_test(pose_time_without_clip EXIT 2 STDERR "give --animation" ARGS pose ${M}/arm.xml --time 1)
 sinew_cli_test(pose_clip_without_time EXIT 2 STDERR "--animation needs --time" ARGS pose ${M}/human.xml --animation ${M}/clips/wave.xml)
@@ -153,7 +153,7 @@ gtest_discover_tests(sinew_cli_json_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 # The README's library example runs and prints what it promises.
 add_test(NAME example.quickstart COMMAND ${CMAKE_COMMAND}
   "-DARGS=$<TARGET_FILE:sinew_quickstart>|${PROJECT_SOURCE_DIR}/models" -DEXIT=0
-  "-DSTDOUT=elbow at 35.0 degrees.*left hand is at height 2\\.[0-9][0-9] m"
+  "-DSTDOUT=elbow at 35.0 degrees.*left hand is at height 1\\.89 m"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
 
 # `sinew render`, headless through EGL on the machine's Mesa.
@@ -195,7 +195,7 @@ sinew_cli_test(export_time_and_range EXIT 2 STDERR "--time exports one frame"
   ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --time 1 --end 2 -o x.bvh)
 sinew_cli_test(export_too_many_frames EXIT 2 STDERR "that is 60000001 frames; at most 100000: lower --fps or shorten --start..--end"
   ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --end 1e6 -o x.bvh)
-sinew_cli_test(export_bvh EXIT 0 STDOUT "wrote .*wave.bvh: 31 frames at 30 fps, 25 bones"
+sinew_cli_test(export_bvh EXIT 0 STDOUT "wrote .*wave.bvh: 31 frames at 30 fps, 21 bones"
   ARGS export ${M}/human.xml --animation ${M}/clips/wave.xml --fps 30 --end 1 -o ${CMAKE_CURRENT_BINARY_DIR}/wave.bvh)
 # A failed export (a clip for another skeleton) leaves neither the file nor a temporary one.
 add_test(NAME cli.export_failure_leaves_no_file COMMAND sh -c
@@ -238,7 +238,7 @@ set_tests_properties(cli.render_scene cli.render_scene_frames PROPERTIES LABELS 
 set(SC ${M}/scenes/cliff.xml)
 sinew_cli_test(export_scene_help EXIT 0 STDOUT "physics scene \\(SCENE.xml\\).*--character.*default the first"
   ARGS export --help)
-sinew_cli_test(export_scene_bvh EXIT 0 STDOUT "wrote .*cliff.bvh: character 'victim' of scene 'cliff', 31 frames at 30 fps, 25 bones"
+sinew_cli_test(export_scene_bvh EXIT 0 STDOUT "wrote .*cliff.bvh: character 'victim' of scene 'cliff', 31 frames at 30 fps, 21 bones"
   ARGS export ${SC} --fps 30 --end 1 -o ${CMAKE_CURRENT_BINARY_DIR}/cliff.bvh)
 sinew_cli_test(export_scene_unknown_character EXIT 2
   STDERR "--character 'vitcim': scene 'cliff' has no such character \\(did you mean 'victim'\\?\\); its characters are 'victim'"
@@ -259,26 +259,26 @@ sinew_cli_test(export_character_without_scene EXIT 2 STDERR "--character picks a
 set(kWaveArgs ${M}/human.xml --animation ${M}/clips/wave.xml)
 # Work caps (docs/format.md, "Work caps"): estimated before the first step, refused with exit 2
 # over the cap, naming the product and --max-work. The formula is exact at the boundary: cliff
-# for 1 s is 240 steps x 8 substeps x 3 iterations x 27 bodies (1 + 25 bones + 1 box) = 155520.
+# for 1 s is 240 steps x 8 substeps x 3 iterations x 23 bodies (1 + 21 bones + 1 box) = 132480.
 sinew_cli_test(work_scene_rate EXIT 2 NO_STDOUT
   STDERR "that is 1.73e10 units of work \\(360000000 steps x 8 substeps x 3 iterations x 2 bodies\\), more than the work cap of 2e8; .*raise the cap with --max-work N"
   ARGS simulate ${D}/huge_rate_scene.xml)
 sinew_cli_test(work_scene_passes EXIT 2 NO_STDOUT
-  STDERR "that is 2.25e12 units of work \\(864000 steps x 1000 substeps x 100 iterations x 26 bodies\\)"
+  STDERR "that is 1.9e12 units of work \\(864000 steps x 1000 substeps x 100 iterations x 22 bodies\\)"
   ARGS simulate ${D}/huge_passes_scene.xml)
-sinew_cli_test(work_scene_export EXIT 2 NO_STDOUT STDERR "that is 6.24e10 units of work \\(24000 steps x 1000 substeps x 100 iterations x 26 bodies\\), more than the work cap of 2e8; lower --end"
+sinew_cli_test(work_scene_export EXIT 2 NO_STDOUT STDERR "that is 5.28e10 units of work \\(24000 steps x 1000 substeps x 100 iterations x 22 bodies\\), more than the work cap of 2e8; lower --end"
   ARGS export ${D}/huge_passes_scene.xml --end 100 -o ${CMAKE_CURRENT_BINARY_DIR}/never.glb)
 sinew_cli_test(work_scene_render EXIT 2 NO_STDOUT STDERR "that is 1.73e10 units of work .*; give a shorter --time"
   ARGS render ${D}/huge_rate_scene.xml -o ${CMAKE_CURRENT_BINARY_DIR}/never.png)
-sinew_cli_test(work_scene_at_cap EXIT 0 STDOUT "^[0-9a-f]+\n$" ARGS simulate ${M}/scenes/cliff.xml --time 1 --hash --max-work 155520)
-sinew_cli_test(work_scene_over_cap EXIT 2 NO_STDOUT STDERR "cliff.xml: that is 155520 units of work \\(240 steps x 8 substeps x 3 iterations x 27 bodies\\), more than the work cap of 155519; lower --time or --fps"
-  ARGS simulate ${M}/scenes/cliff.xml --time 1 --hash --max-work 155519)
-# A pose: 60 updates of the human with the wave clip, x (1 + 25 bones + 20 tendons + 40 muscles + 6 tracks).
-sinew_cli_test(work_pose_at_cap EXIT 0 STDOUT "\"skeleton\": \"human\"" ARGS pose ${kWaveArgs} --time 1 --max-work 5520)
-sinew_cli_test(work_pose_over_cap EXIT 2 NO_STDOUT STDERR "that is 5520 units of work \\(60 updates x 92 elements: 1 \\+ bones, tendons, muscles and clip tracks\\), more than the work cap of 5519; lower --time or --fps, or raise the cap with --max-work N"
-  ARGS pose ${kWaveArgs} --time 1 --max-work 5519)
+sinew_cli_test(work_scene_at_cap EXIT 0 STDOUT "^[0-9a-f]+\n$" ARGS simulate ${M}/scenes/cliff.xml --time 1 --hash --max-work 132480)
+sinew_cli_test(work_scene_over_cap EXIT 2 NO_STDOUT STDERR "cliff.xml: that is 132480 units of work \\(240 steps x 8 substeps x 3 iterations x 23 bodies\\), more than the work cap of 132479; lower --time or --fps"
+  ARGS simulate ${M}/scenes/cliff.xml --time 1 --hash --max-work 132479)
+# A pose: 60 updates of the human with the wave clip, x (1 + 21 bones + 41 tendons + 82 muscles + 9 tracks).
+sinew_cli_test(work_pose_at_cap EXIT 0 STDOUT "\"skeleton\": \"human\"" ARGS pose ${kWaveArgs} --time 1 --max-work 9240)
+sinew_cli_test(work_pose_over_cap EXIT 2 NO_STDOUT STDERR "that is 9240 units of work \\(60 updates x 154 elements: 1 \\+ bones, tendons, muscles and clip tracks\\), more than the work cap of 9239; lower --time or --fps, or raise the cap with --max-work N"
+  ARGS pose ${kWaveArgs} --time 1 --max-work 9239)
 # render and export count the frames they sample after the first: 1 + 30 more at 30 fps.
-sinew_cli_test(work_export_frames EXIT 2 STDERR "\\(31 updates x 92 elements.*lower --start, --end or --fps"
+sinew_cli_test(work_export_frames EXIT 2 STDERR "\\(31 updates x 154 elements.*lower --start, --end or --fps"
   ARGS export ${kWaveArgs} --fps 30 --end 1 --max-work 2800 -o ${CMAKE_CURRENT_BINARY_DIR}/never.bvh)
 sinew_cli_test(work_bad_cap EXIT 2 STDERR "--max-work 0 is out of range; give a value in \\[1, 1e\\+18\\]"
   ARGS simulate ${M}/scenes/cliff.xml --max-work 0)

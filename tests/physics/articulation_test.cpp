@@ -86,7 +86,7 @@ TEST(Articulation, BonesFollowTheCoresKinematicsAndStayJoined) {
 // An impulse changes the momentum by itself and the angular momentum about any point by its
 // moment, whichever bone it strikes: the factorised solve is M^-1 exactly.
 TEST(Articulation, AnImpulseChangesMomentumByItself) {
-  for (const int bone : {0, 4, 9, 19, 24}) {
+  for (const int bone : {0, 4, 9, 15, 20}) {
     Tumbling h;
     const Vec3 about(1.0, -2.0, 0.5);
     const Vec3 p0 = h.a.momentum(), L0 = h.a.angular_momentum(about);
