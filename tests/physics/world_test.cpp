@@ -1132,7 +1132,7 @@ TEST(PhysicsBoxes, ABoardAsleepOnABodyFallsWhenTheBodyIsMovedAway) {
   World w{test::physics_settings()};
   const int c = limp_human_asleep(w);
   ASSERT_TRUE(w.asleep(c));
-  const Vec3 chest = w.bone_center(c, 2);
+  const Vec3 chest = w.bone_center(c, w.skeleton(c).rig().bone_index.find("chest"));
   ASSERT_TRUE(w.add_body(crate(Vec3(0.25, 0.02, 0.25), 1.0, chest + Vec3(0, 0.25, 0), Vec3(0.0))).ok());
   for (int k = 0; k < 240 * 10 && !(w.projectile(0).asleep && w.asleep(c)); ++k) {
     ASSERT_TRUE(w.step().ok());
@@ -1177,7 +1177,7 @@ TEST(PhysicsWorld, ABallHittingASleepingBodyWakesItAndPushesIt) {
   World w{test::physics_settings()};
   const int c = limp_human_asleep(w);
   ASSERT_TRUE(w.asleep(c));  // crumpled and still
-  const Vec3 chest = w.bone_center(c, 2);
+  const Vec3 chest = w.bone_center(c, w.skeleton(c).rig().bone_index.find("chest"));
   ASSERT_TRUE(w.add_body(test::ball(0.1, 5.0, chest + Vec3(-1.0, 0.15, 0), Vec3(8, 0, 0))).ok());
   double fastest = 0.0;
   for (int k = 0; k < 60; ++k) {
