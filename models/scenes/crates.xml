@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  sinew bundled scene: a body thrown level at 4 m/s, 0.3 m up (as in the wall scene, but lower
+  sinew bundled scene: a body thrown level at 4 m/s, 0.15 m up (as in the wall scene, but lower
   and not rising, so that its legs meet the bottom crate too) meets a stack of three crates
   1.6 m ahead instead of a wall. The stack stands still until the hands reach it, is
   pushed over, and the crates tumble off each other and come to rest on the ground beyond,
@@ -9,7 +9,7 @@
   crate may take several seconds to slide off and sleep, so the scene runs 6 s.
 -->
 <scene name="crates" version="1" duration="6">
-  <character id="thrown" model="../human.xml" translate="0 0.3 0" velocity="0 0 4" tone="0.3">
+  <character id="thrown" model="../human.xml" translate="0 0.15 0" velocity="0 0 4" tone="0.3">
     <!-- arms raised forward, to shoulder height -->
     <contract muscle="anterior_deltoid_l" value="0.55"/>
     <contract muscle="anterior_deltoid_r" value="0.55"/>
