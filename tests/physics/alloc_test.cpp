@@ -95,7 +95,9 @@ TEST(PhysicsAllocation, StepsOfTwoCharactersTouchingAllocateNothing) {
   upper.body.translation = Vec3(-1.0, 0.7, 1.2);
   upper.body.rotation = glm::angleAxis(kPi / 2, Vec3(0, 1, 0)) * lower.body.rotation;
   ASSERT_TRUE(w.add_character(human, upper).ok());
-  for (int k = 0; k < 480; ++k) ASSERT_TRUE(w.step().ok());  // the lists find their sizes
+  // The lists find their sizes once the pair has settled (the upper one's arm slides off the
+  // lower one's back and onto the ground within about 5 s).
+  for (int k = 0; k < 240 * 8; ++k) ASSERT_TRUE(w.step().ok());
   g_allocations = 0;
   g_counting = true;
   bool ok = true;
