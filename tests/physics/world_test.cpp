@@ -366,7 +366,9 @@ TEST(PhysicsWorld, ABodyLyingAcrossAnotherRestsOnItWhicheverIsFirst) {
       hi = w.add_character(human(), upper).value();
     }
     double overlap = 0.0, sink = 0.0;
-    for (int k = 0; k < 240 * 4; ++k) {
+    // (6 s: the upper one's arm slides slowly off the lower one's back to the ground, and the
+    // pair sleeps after about 5 s.)
+    for (int k = 0; k < 240 * 6; ++k) {
       ASSERT_TRUE(w.step().ok());
       if (k < 240) continue;  // (landing)
       overlap = std::max(overlap, worst_overlap(w, lo, hi));
