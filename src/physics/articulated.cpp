@@ -162,6 +162,7 @@ bool World::Impl::articulation_step(int c, double h) {
   ArticulationSettings set;
   set.gravity = settings_.gravity;
   set.contact_margin = settings_.contact_margin;
+  set.rolling_friction = settings_.rolling_friction;
   // The state before, for a step that runs away.
   const Vec3 x0 = b_.x[C.first];
   const Quat q0 = b_.q[C.first];

@@ -625,11 +625,13 @@ FreeBody Articulation::free_body(int bone) {
   return out;
 }
 
-void Articulation::half_solved_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const {
+void Articulation::half_solved_jacobian(int bone, const Vec3& p, const Vec3& dir, const Vec3& torque,
+                                        double* out) const {
   SINEW_ASSERT(factored_);
   const int dofs = dof_count();
   std::fill(out, out + dofs, 0.0);
   point_jacobian(bone, p, dir, out);
+  angular_jacobian(bone, torque, out);
   for (int k = 0; k < dofs; ++k) out[k] = prescribed_[k] ? 0.0 : out[k];
   backward(out);
 }

@@ -82,6 +82,9 @@ struct ArticulationSettings {
   double limit_lock = 100.0;
   double correction = 0.2;        // share of a penetration or limit overrun undone a step
   double max_push = 1.0;          // m/s (rad/s for limits): the fastest an overrun is undone
+  // Rolling resistance: a torque against a touching bone's rolling on what it touches, of up to
+  // this times the bone's radius times the contact's normal force (0: none).
+  double rolling_friction = 0.0;
 };
 
 // A contact of a step: a point on a bone's capsule and the unit normal along which it is pushed
@@ -290,9 +293,9 @@ class Articulation {
   // M at the current pose, prescribed degrees of freedom decoupled, factored into m_ (once
   // until the pose or what is prescribed changes): for impulses and another's step.
   void factor_now();
-  // L^-T J^T of a force along dir at p on bone b, with the prescribed degrees of freedom held,
-  // into out (dof_count(), overwritten): a row's half-solve, after factor_now().
-  void half_solved_jacobian(int bone, const Vec3& p, const Vec3& dir, double* out) const;
+  // L^-T J^T of a force along dir at p on bone b and a torque on it, with the prescribed degrees
+  // of freedom held, into out (dof_count(), overwritten): a row's half-solve, after factor_now().
+  void half_solved_jacobian(int bone, const Vec3& p, const Vec3& dir, const Vec3& torque, double* out) const;
 
   // step()'s stages, in order (articulation_step.cpp). The free step: the free bodies' trees
   // factored (returns the largest's dof_count()); bias_ <- M u - h C; the joints' and the root's
@@ -312,9 +315,11 @@ class Articulation {
   void contact_rows(int& rows, double h, const ArticulationSettings& set,
                     std::span<const ArticulationContact> contacts, std::span<FreeBody> bodies,
                     bool any_prescribed, int tree_dofs);
-  // Row r's free body, pushed along f by contact c.
+  // Row r's free body, pushed along f at contact c's other point and turned by torque.
   void body_row(int r, const ArticulationContact& c, const FreeBody& body, const Vec3& f,
-                int tree_dofs);
+                const Vec3& torque, int tree_dofs);
+  // The last row's J, j, with the prescribed degrees of freedom's part moved to its target.
+  void given_motion(double* j, bool any_prescribed);
   void limit_rows(int& rows, double h, const ArticulationSettings& set);
   // After the passes: the turns the rows' impulses would carry past a limit that has no row (a
   // contact's friction spinning a thin twist) get one, and the rows are solved again, once.
@@ -334,6 +339,11 @@ class Articulation {
   void apply_rows(int rows, std::span<FreeBody> bodies);
   void rows_impulse(int rows, std::vector<double>& out);  // out <- J^T lambda (dofs)
   void keep_warm(int rows);
+  // Momentum kept (articulation_momentum.cpp): the momenta before the step, and after the new
+  // positions the root's velocity corrected so that the bodies' momentum and angular momentum
+  // are what gravity, the root's drive and the contacts gave them.
+  void momentum_before();
+  void keep_momentum(double h, const Vec3& gravity);
   // M's diagonal entry k.
   double& diagonal(int k) { return m_[static_cast<std::size_t>(k) * dof_count() + k]; }
 
@@ -437,6 +447,12 @@ class Articulation {
   // Last step's multipliers by key, sorted: contacts' (key x 3 + direction) and limits'.
   std::vector<std::pair<std::uint64_t, double>> warm_, warm_next_;
   RootDrive root_drive_;
+  // A step's momenta before it (about the centre of mass then), and what acted from outside on
+  // the root's six degrees of freedom: the contacts' impulses and the root drive's terms (the
+  // drive's impulse is drive_rhs_ - drive_diag_ x the new velocity).
+  Vec3 momentum0_{0.0}, angular0_{0.0}, com0_{0.0}, root0_{0.0};
+  double outside_[6] = {}, drive_diag_[6] = {}, drive_rhs_[6] = {};
+  bool touches_fixed_ = false;  // a contact row this step with the ground or an immovable body
   std::vector<char> locked_;  // (slots) held at a limit this step
   std::vector<char> stiff_;   // (slots) driven this step more stiffly than its inertia holds
   std::vector<char> limit_row_;  // (slots) has a limit row this step

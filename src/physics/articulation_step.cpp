@@ -32,6 +32,11 @@ void Articulation::step(double h, const ArticulationSettings& set,
   SINEW_ASSERT(h > 0.0 && bone_count() > 0);
   SINEW_ASSERT(drives.empty() || static_cast<int>(drives.size()) == tendon_count());
   factored_ = false;  // (m_ takes this step's drives and limits)
+  if (!fixed_root_) momentum_before();
+  touches_fixed_ = false;
+  std::fill(outside_, outside_ + 6, 0.0);
+  std::fill(drive_diag_, drive_diag_ + 6, 0.0);
+  std::fill(drive_rhs_, drive_rhs_ + 6, 0.0);
   const int tree_dofs = factor_trees(bodies);
   composite(set.gravity);
   free_step_rhs(h);
@@ -56,6 +61,8 @@ void Articulation::step(double h, const ArticulationSettings& set,
   if (rows > 0) apply_rows(rows, bodies);
   keep_warm(rows);
   integrate(h);
+  // Kept while nothing fixed or given takes a share (docs/format.md, "Momentum kept").
+  if (!fixed_root_ && !touches_fixed_ && !any_prescribed) keep_momentum(h, set.gravity);
 }
 
 int Articulation::factor_trees(std::span<FreeBody> bodies) {
@@ -126,11 +133,12 @@ void Articulation::drive_root(double h) {
   const double ahead = ks * glm::length(turn_to - h * w);
   if (ahead > d.max_torque) ks = kd = 0.0, torque = d.max_torque * glm::normalize(turn_to - h * w);
   for (int k = 0; k < 3; ++k) {
-    diagonal(k) += h * (d.damping + h * d.stiffness);
-    rhs[k] += h * d.stiffness * to[k];
-    diagonal(3 + k) += h * (kd + h * ks);
-    rhs[3 + k] += h * torque[k];
+    drive_diag_[k] = h * (d.damping + h * d.stiffness);
+    drive_rhs_[k] = h * d.stiffness * to[k];
+    drive_diag_[3 + k] = h * (kd + h * ks);
+    drive_rhs_[3 + k] = h * torque[k];
   }
+  for (int k = 0; k < 6; ++k) diagonal(k) += drive_diag_[k], rhs[k] += drive_rhs_[k];
 }
 
 void Articulation::lock_limits(double h, const ArticulationSettings& set) {
@@ -238,6 +246,7 @@ void Articulation::contact_rows(int& rows, double h, const ArticulationSettings&
     // other rows' impulses (a limit, another contact) may turn the point toward the surface.
     if (c.gap - h * glm::length(rel) > set.contact_margin) continue;
     const int normal = rows, chain = b >= 0 ? chain_[b] : -1, chain2 = o >= 0 ? chain_[o] : -1;
+    if (o < 0 && (!body || (body->inv_mass == 0.0 && !body->tree))) touches_fixed_ = true;
     const Vec3 t1 = any_perpendicular(c.normal), t2 = glm::cross(c.normal, t1);
     const Vec3 dirs[3] = {c.normal, t1, t2};
     // Friction only where the gap is closed, or closes this step, to within a quarter of the
@@ -250,23 +259,43 @@ void Articulation::contact_rows(int& rows, double h, const ArticulationSettings&
       const double target =
           d == 0 ? (hits ? std::max(gap_speed(c.gap, h, set), c.bounce) : gap_speed(c.gap, h, set)) : 0.0;
       double* j = add_row(rows, target, d == 0 ? 0.0 : c.friction,
-                          d == 0 ? -1 : normal, chain, chain2, 3 * c.key + d);
+                          d == 0 ? -1 : normal, chain, chain2, 4 * c.key + d);
       if (b >= 0) point_jacobian(b, c.point, dirs[d], j);
       if (o >= 0) point_jacobian(o, c.other_point, -dirs[d], j);
-      // Prescribed motion is given: its part of the row's velocity moves to the target.
-      for (int k = 0; k < dofs && any_prescribed; ++k) {
-        if (prescribed_[k] && j[k] != 0.0) work.row_target_[rows - 1] -= j[k] * prescribed_u_[k], j[k] = 0.0;
-      }
-      if (body) body_row(rows - 1, c, *body, -dirs[d], tree_dofs);
+      given_motion(j, any_prescribed);
+      if (body) body_row(rows - 1, c, *body, -dirs[d], Vec3(0.0), tree_dofs);
     }
+    // Rolling resistance, where it rubs: a row against the bone's spin relative to what it
+    // touches, across the normal, along its direction as the step begins.
+    if (directions < 3 || !(set.rolling_friction > 0.0) || b < 0) continue;
+    Vec3 roll = w_[b] - (o >= 0 ? w_[o] : body ? body->spin : Vec3(0.0));
+    roll -= c.normal * glm::dot(roll, c.normal);
+    const double rate = glm::length(roll);
+    if (!(rate > 1e-9)) continue;
+    const Vec3 axis = roll / rate;
+    double* j = add_row(rows, 0.0, set.rolling_friction * radius_[b], normal, chain, chain2, 4 * c.key + 3);
+    angular_jacobian(b, axis, j);
+    if (o >= 0) angular_jacobian(o, -axis, j);
+    given_motion(j, any_prescribed);
+    if (body) body_row(rows - 1, c, *body, Vec3(0.0), -axis, tree_dofs);
+  }
+}
+
+void Articulation::given_motion(double* j, bool any_prescribed) {
+  // Prescribed motion is given: its part of the row's velocity moves to the target.
+  if (!any_prescribed) return;
+  Work& work = *work_;
+  const int rows = static_cast<int>(j - work.row_j_.data()) / dof_count() + 1;
+  for (int k = 0; k < dof_count(); ++k) {
+    if (prescribed_[k] && j[k] != 0.0) work.row_target_[rows - 1] -= j[k] * prescribed_u_[k], j[k] = 0.0;
   }
 }
 
 void Articulation::body_row(int r, const ArticulationContact& c, const FreeBody& body,
-                            const Vec3& f, int tree_dofs) {
+                            const Vec3& f, const Vec3& torque, int tree_dofs) {
   // Its motion counts in the row's speed, and an immovable one takes no push.
   Work& work = *work_;
-  const Vec3 t = glm::cross(c.other_point - body.center, f);
+  const Vec3 t = glm::cross(c.other_point - body.center, f) + torque;
   work.row_body_[r] = c.body;
   work.row_counted_[r] = c.bone >= 0;
   work.row_body_dir_[r] = f;
@@ -279,7 +308,7 @@ void Articulation::body_row(int r, const ArticulationContact& c, const FreeBody&
     if (work.row_z_.size() < static_cast<std::size_t>(rows) * tree_dofs) {
       work.row_z_.resize(static_cast<std::size_t>(std::max(rows, 64)) * tree_dofs);
     }
-    body.tree->half_solved_jacobian(body.tree_bone, c.other_point, f,
+    body.tree->half_solved_jacobian(body.tree_bone, c.other_point, f, torque,
                                     &work.row_z_[static_cast<std::size_t>(r) * tree_dofs]);
   }
 }
@@ -402,7 +431,7 @@ glm::dmat3 Articulation::point_inverse_mass(int bone, const Vec3& p) {
   for (int i = 0; i < 3; ++i) {
     Vec3 axis(0.0);
     axis[i] = 1.0;
-    half_solved_jacobian(bone, p, axis, &y[static_cast<std::size_t>(i) * dofs]);
+    half_solved_jacobian(bone, p, axis, Vec3(0.0), &y[static_cast<std::size_t>(i) * dofs]);
   }
   glm::dmat3 out(0.0);
   for (int i = 0; i < 3; ++i) {
@@ -543,6 +572,7 @@ void Articulation::apply_rows(int rows, std::span<FreeBody> bodies) {
       fb.angular_impulse += work.row_body_arm_[r] * work.row_lambda_[r];
     }
   }
+  for (int k = 0; k < 6; ++k) outside_[k] = impulse[k];  // (what the rows gave the root: from outside)
   solve(impulse.data());
   for (int k = 0; k < dofs; ++k) u_[k] += impulse[k];
 }

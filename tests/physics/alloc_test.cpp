@@ -80,14 +80,16 @@ TEST(PhysicsAllocation, StepsAllocateNothing) {
 }
 
 // A body lying across another (with the articulated solver, the pair's contacts run through the
-// lower one's articulation), kept awake.
+// lower one's articulation), kept awake. Both hold their pose loosely (tone 0.3), so that the pair
+// comes to rest within about 7 s; limp, the lower one's head and the upper one's arms creep on
+// against the joints' damping at 5-15 mm/s for many seconds, reaching new contacts.
 TEST(PhysicsAllocation, StepsOfTwoCharactersTouchingAllocateNothing) {
   PhysicsSettings set = test::physics_settings();
   set.sleep_speed = 0.0;
   World w{set};
   const auto human = test::load_or_fail(test::models_dir() + "/human.xml");
   CharacterDef lower;
-  lower.tone = 0.0;
+  lower.tone = 0.3;
   lower.body.translation = Vec3(0, 0.3, 0);
   lower.body.rotation = Quat(std::sqrt(0.5), std::sqrt(0.5), 0, 0);  // lying along z, face down
   ASSERT_TRUE(w.add_character(human, lower).ok());
@@ -95,8 +97,7 @@ TEST(PhysicsAllocation, StepsOfTwoCharactersTouchingAllocateNothing) {
   upper.body.translation = Vec3(-1.0, 0.7, 1.2);
   upper.body.rotation = glm::angleAxis(kPi / 2, Vec3(0, 1, 0)) * lower.body.rotation;
   ASSERT_TRUE(w.add_character(human, upper).ok());
-  // The lists find their sizes once the pair has settled (the upper one's arm slides off the
-  // lower one's back and onto the ground within about 5 s).
+  // The lists find their sizes once the pair has settled.
   for (int k = 0; k < 240 * 8; ++k) ASSERT_TRUE(w.step().ok());
   g_allocations = 0;
   g_counting = true;

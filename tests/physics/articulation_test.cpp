@@ -164,10 +164,12 @@ TEST(Articulation, ContactsWithAnotherArticulationMoveItThroughItsTree) {
 
 // Internal forces cancel: in free flight the centre of mass falls as g t^2 / 2, and without
 // gravity the angular momentum about it holds while the limbs flail. Semi-implicit Euler in
-// joint space keeps neither exactly (its velocity-product forces are explicit): its errors are
-// first order, halving with the step, which a wrong force term would not do. The limits the
-// tumbling body strikes are inelastic impacts, events whose timing moves with the step: the
-// errors are bounded with them, and halve without them.
+// joint space keeps neither exactly (its velocity-product forces are explicit), so each step
+// ends with the root's velocity corrected to the momenta the outside forces give: they hold to
+// rounding, limits struck or not. The centre's path keeps the integrator's first-order error,
+// halving with the step, which a wrong force term would not do; the limits the tumbling body
+// strikes are inelastic impacts, events whose timing moves with the step, so the halving is
+// measured without them.
 struct FlightErrors {
   double velocity = 0.0, drop = 0.0, spin = 0.0;  // m/s, m, kg m^2/s
 };
@@ -194,15 +196,11 @@ FlightErrors fly(double dt, bool limits = true) {
 
 TEST(Articulation, FreeFlightKeepsMomentumAndFallsAsGravitySays) {
   const FlightErrors held = fly(1.0 / 240.0);  // (its limits struck)
-  EXPECT_LT(held.velocity, 1e-3 * 9.81);  // after 1 s
+  EXPECT_LT(held.velocity, 1e-12 * 9.81);  // after 1 s
+  EXPECT_LT(held.spin, 1e-12);
   EXPECT_LT(held.drop, 0.01 * 0.5 * 9.81);
-  EXPECT_LT(held.spin, 0.01);
   const FlightErrors coarse = fly(1.0 / 240.0, false), fine = fly(1.0 / 480.0, false);
-  EXPECT_LT(coarse.velocity, 2e-3 * 9.81);
-  EXPECT_LT(coarse.spin, 0.03);
-  EXPECT_LT(fine.velocity, 0.6 * coarse.velocity);
   EXPECT_LT(fine.drop, 0.6 * coarse.drop);
-  EXPECT_LT(fine.spin, 0.6 * coarse.spin);
 }
 
 // A rod (1 m, 2 cm thick) on a short pivot bone that points up and right: at rest the rod

@@ -284,13 +284,14 @@ TEST(BallArticulated, AChainOfBallJointsKeepsItsEnergyWithoutDrives) {
 }
 
 // In free flight, weightless, the chain tumbling with every joint turning: its momentum and its
-// angular momentum about its centre of mass stay as they were, to first order in the step (a
-// step changes them by its length squared: the velocity-product forces are right), which for
-// this chain swinging about its small root bone is 6% and 10% after a second at 240 Hz.
+// angular momentum about its centre of mass stay as they were, to rounding (each step ends with
+// the root's velocity corrected for what the step's velocity products got wrong; without it they
+// drifted 6% and 10% in a second at 240 Hz), and its energy to first order in the step: one step
+// changes it by its length squared, so the velocity-product forces are right.
 struct Flight {
-  double momentum = 0.0, spin = 0.0;  // relative errors after a second
+  double momentum = 0.0, spin = 0.0, energy = 0.0;  // relative errors
 };
-Flight fly(double dt) {
+Flight fly(double dt, int steps) {
   const auto rig = rig_from(kHangingXml);
   const Rig& r = *rig;
   Articulation a = build(r);
@@ -300,35 +301,19 @@ Flight fly(double dt) {
   a.set_pose(Vec3(0.1, 0.2, 0.3), glm::normalize(Quat(0.9, 0.2, -0.3, 0.1)), random_flexions(r, rng, 0.3));
   a.set_velocity(Vec3(0.3, -0.2, 0.5), Vec3(0.4, -1.0, 0.7), rates);
   const Vec3 p0 = a.momentum(), L0 = a.angular_momentum(a.center_of_mass());
-  for (int k = 0; k < static_cast<int>(std::lround(1.0 / dt)); ++k) a.step(dt, weightless(), {}, {});
+  const double e0 = a.kinetic_energy();
+  for (int k = 0; k < steps; ++k) a.step(dt, weightless(), {}, {});
   return {glm::length(a.momentum() - p0) / glm::length(p0),
-          glm::length(a.angular_momentum(a.center_of_mass()) - L0) / glm::length(L0)};
-}
-
-// The same chain's momenta after one step of dt from the same start, less the start's.
-Flight one_step(double dt) {
-  const auto rig = rig_from(kHangingXml);
-  const Rig& r = *rig;
-  Articulation a = build(r);
-  std::mt19937 rng(11);
-  std::vector<double> rates(r.tendon_count());
-  for (int t = 0; t < r.tendon_count(); ++t) rates[t] = 0.3 * std::cos(1.0 + 2.0 * t);
-  a.set_pose(Vec3(0.1, 0.2, 0.3), glm::normalize(Quat(0.9, 0.2, -0.3, 0.1)), random_flexions(r, rng, 0.3));
-  a.set_velocity(Vec3(0.3, -0.2, 0.5), Vec3(0.4, -1.0, 0.7), rates);
-  const Vec3 p0 = a.momentum(), L0 = a.angular_momentum(Vec3(0.0));
-  a.step(dt, weightless(), {}, {});
-  return {glm::length(a.momentum() - p0), glm::length(a.angular_momentum(Vec3(0.0)) - L0)};
+          glm::length(a.angular_momentum(a.center_of_mass()) - L0) / glm::length(L0),
+          std::abs(a.kinetic_energy() - e0) / e0};
 }
 
 TEST(BallArticulated, FreeFlightKeepsMomentum) {
-  const Flight coarse = fly(1.0 / 240.0), fine = fly(1.0 / 480.0);
-  EXPECT_LT(coarse.momentum, 0.1);
-  EXPECT_LT(coarse.spin, 0.15);
-  EXPECT_LT(fine.momentum, 0.6 * coarse.momentum);
-  EXPECT_LT(fine.spin, 0.6 * coarse.spin);
-  const Flight longer = one_step(1e-4), shorter = one_step(1e-5);
-  EXPECT_GT(longer.momentum, 50.0 * shorter.momentum);  // (100: second order)
-  EXPECT_GT(longer.spin, 50.0 * shorter.spin);
+  const Flight second = fly(1.0 / 240.0, 240);
+  EXPECT_LT(second.momentum, 1e-12);
+  EXPECT_LT(second.spin, 1e-12);
+  const Flight longer = fly(1e-4, 1), shorter = fly(1e-5, 1);
+  EXPECT_GT(longer.energy, 50.0 * shorter.energy);  // (100: second order)
 }
 
 // Each degree of freedom driven toward a target, weightless and pinned: every kind (bend, swing,

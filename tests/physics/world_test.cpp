@@ -159,6 +159,38 @@ TEST(PhysicsWorld, ABonesRadiusAttributeIsItsCapsule) {
   EXPECT_EQ(w.bone_radius(c, 0), 0.05);  // no muscles, no attribute: the default
 }
 
+// A limp ball-like bone (a capsule 2 cm long, 10 cm thick) sent sliding at 1 m/s: friction
+// sets it rolling, and without rolling resistance it rolls on; with it (the default, 0.2) it
+// stops, after at least the distance the resistance's torque alone allows from the rolling
+// speed (its deceleration is at most rolling_friction x g, m r^2 being below the inertia about
+// the touching point).
+TEST(PhysicsWorld, RollingResistanceStopsARollingBone) {
+  for (const double resistance : {0.0, 0.2}) {
+    SCOPED_TRACE(resistance);
+    PhysicsSettings set = test::physics_settings();
+    set.rolling_friction = resistance;
+    World w(set);
+    CharacterDef def;
+    def.body.translation = Vec3(0, 0.1, 0);
+    def.velocity = Vec3(1, 0, 0);
+    def.radius = {0.1};
+    def.tone = 0.0;  // (alive, the root's drive holds it upright)
+    const int c = w.add_character(rig_from(R"(<skeleton name="ball" version="1">
+  <bone id="ball" start="0 0 0" end="0.02 0 0"/>
+</skeleton>)"), def).value();
+    for (int k = 0; k < 24; ++k) ASSERT_TRUE(w.step().ok());  // sliding, then rolling
+    const double rolling = w.bone_velocity(c, 0).x, from = w.bone_center(c, 0).x;
+    EXPECT_GT(rolling, 0.4);
+    for (int k = 0; k < 240 * 2; ++k) ASSERT_TRUE(w.step().ok());
+    if (resistance == 0.0) {
+      EXPECT_GT(w.bone_velocity(c, 0).x, 0.4);
+    } else {
+      EXPECT_LT(glm::length(w.bone_velocity(c, 0)), 1e-3);
+      EXPECT_GT(w.bone_center(c, 0).x - from, 0.5 * rolling * rolling / (resistance * 9.81));
+    }
+  }
+}
+
 TEST(PhysicsWorld, FreeFallMatchesHalfGTSquared) {
   PhysicsSettings set = test::physics_settings();
   set.ground = false;
@@ -236,7 +268,7 @@ TEST(PhysicsWorld, MomentumIsConservedInAHitInFreeSpace) {
   const Vec3 p0 = test::momentum(w);
   for (int k = 0; k < 240; ++k) ASSERT_TRUE(w.step().ok());
   const Vec3 p1 = test::momentum(w);
-  EXPECT_LT(glm::length(p1 - p0), 0.01 * glm::length(p0));
+  EXPECT_LT(glm::length(p1 - p0), 1e-9 * glm::length(p0));  // (to rounding: both solvers keep it)
   // The hit happened: the body moves along the ball's path.
   EXPECT_GT(w.bone_velocity(c, 2).z, 0.1);
   EXPECT_LT(w.projectile(0).velocity.z, 9.0);
@@ -264,7 +296,8 @@ double worst_overlap(const World& w, int a, int b) {
 }
 
 // Two limp bodies in free space, one thrown side-on into the other: they do not pass through
-// each other, and the hit keeps their momentum.
+// each other, and the hit keeps their momentum, to rounding (each body's own steps too, limbs
+// striking their limits after the hit: docs/format.md, "Momentum kept").
 TEST(PhysicsWorld, ARagdollThrownIntoAnotherPushesItAndKeepsTheMomentum) {
   World w(free_space());
   CharacterDef def;
@@ -280,7 +313,7 @@ TEST(PhysicsWorld, ARagdollThrownIntoAnotherPushesItAndKeepsTheMomentum) {
     ASSERT_TRUE(w.step().ok());
     overlap = std::max(overlap, worst_overlap(w, a, b));
   }
-  EXPECT_LT(glm::length(test::momentum(w) - p0), 0.01 * glm::length(p0));
+  EXPECT_LT(glm::length(test::momentum(w) - p0), 1e-9 * glm::length(p0));
   // The hit pushed b along a's path, and a stayed on its own side.
   double mass_b = 0.0, mass_a = 0.0;
   Vec3 pb(0.0), xa(0.0), xb(0.0);
@@ -1505,6 +1538,7 @@ TEST(PhysicsPasses, SlowStepsFollowTheFullPassesOverSeconds) {
   EXPECT_GT(slow, 240);
   EXPECT_LT(sag, 1e-3);  // m: the pelvis sags no more than with every pass
 }
+
 
 }  // namespace
 }  // namespace sinew

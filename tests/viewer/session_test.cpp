@@ -290,8 +290,8 @@ TEST(ViewerPhysics, SwitchingOnKeepsThePose) {
   const Vec3 root = s->world()->bones(0)[0].start;
   ASSERT_TRUE(s->set_physics(false));
   EXPECT_FALSE(s->physics());
-  const Vec3 placed = s->skeleton().body_transform().translation;
-  EXPECT_LT(std::hypot(placed.x - root.x, placed.z - root.z), 0.5);
+  const Vec3 placed = s->skeleton().body_transform().point(s->skeleton().state().start[0]);
+  EXPECT_LT(glm::length(placed - root), 1e-6);
 }
 
 // A muscle still catching up on its command when physics comes on: the ragdoll starts from the
