@@ -2,8 +2,8 @@
 """MuJoCo's mj_step on sinew's human as a ragdoll, against sinew's ragdoll step, in one run.
 
 The MJCF is written by build/release/bench/sinew_ragdoll_mjcf from models/human.xml: the same
-capsules (radii, density, so masses), a hinge for each degree of freedom of each joint (a ball
-joint's two or three in its order in one body) with their limits and damping, a free root, the
+capsules (radii, density, so masses), a ball joint where a joint has three degrees of freedom and
+a hinge for each of a joint's one or two, with their limits and damping, a free root, the
 ground, gravity and 1/240 s step; MuJoCo's own solver settings otherwise (its defaults).
 Both fall limp from standing for a second: sinew's BM_RagdollStep/1 (both solvers), MuJoCo's
 mj_step from C (bench/mujoco/mj_ragdoll.cpp). Called by run.sh.

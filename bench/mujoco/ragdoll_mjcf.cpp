@@ -1,13 +1,18 @@
 // Writes a sinew rig as the MJCF ragdoll that bench/mujoco/ragdoll.py times in MuJoCo beside
 // sinew's own ragdoll step: the bones' capsules with sinew's radii and density (so the same
-// masses), a free root, a hinge for each of a joint's degrees of freedom, in the joint's order in
-// its body (MuJoCo turns a body by its joints in order, each axis carried by the earlier ones, as
-// sinew composes a joint; each hinge its tendon's axis, flexion limits and the physics world's
-// joint damping), none where a joint is welded, a ground plane with the world's friction, gravity
+// masses), a free root, a ball joint where a joint has three degrees of freedom (as sinew's
+// articulated solver holds it: a rotation, no gimbal lock), a hinge for each of a joint's one or
+// two (MuJoCo turns a body by its joints in order, each axis carried by the earlier ones, as
+// sinew composes a joint; each hinge its tendon's axis and flexion limits), the physics world's
+// joint damping, none where a joint is welded, a ground plane with the world's friction, gravity
 // along -y and a step of 1/240 s. Bones collide with the ground only, as sinew's bones do by
-// default (no self-collision). A joint's cone has no MuJoCo form over two hinges and is left out
-// (its hinges keep their own ranges).
+// default (no self-collision). MuJoCo limits a ball by one bound on its whole rotation angle: it
+// is written as sqrt(swing^2 + twist^2), the swing its cone (or without one, the larger of its two
+// swings' widest limits), the twist its widest; a cone over two hinges has no MuJoCo form and is
+// left out (its hinges keep their own ranges).
 //   sinew_ragdoll_mjcf MODEL.xml HEIGHT > ragdoll.xml   (HEIGHT: the rest pose's lift, m)
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -57,7 +62,22 @@ int main(int argc, char** argv) {
     vec(r.bone_rest_start[b] - origin);
     std::printf("\">\n");
     if (p < 0) std::printf("%s  <freejoint/>\n", pad.c_str());
-    for (int k = 0; k < r.bone_dof_count[b]; ++k) {
+    if (r.bone_dof_count[b] == 3) {
+      // The ball's bound: its widest swing (the cone, if it has one) and twist, combined.
+      double swing = 0.0, twist = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        const int t = r.bone_dofs[r.bone_dof_start[b] + k];
+        const double widest = std::max(std::abs(sinew::min_flexion(r, t)), std::abs(sinew::max_flexion(r, t)));
+        double& into = r.tendon_kind[t] == sinew::DofKind::twist ? twist : swing;
+        into = std::max(into, widest);
+      }
+      for (std::size_t c = 0; c < r.cone_bone.size(); ++c) {
+        if (r.cone_bone[c] == b) swing = r.cone_angle[c];
+      }
+      std::printf("%s  <joint name=\"%s\" type=\"ball\" limited=\"true\" range=\"0 %.6f\"/>\n", pad.c_str(),
+                  r.bone_id[b].c_str(), std::min(std::hypot(swing, twist), 3.14159265358979));
+    }
+    for (int k = 0; k < r.bone_dof_count[b] && r.bone_dof_count[b] < 3; ++k) {
       const int t = r.bone_dofs[r.bone_dof_start[b] + k];
       std::printf("%s  <joint name=\"%s\" type=\"hinge\" axis=\"", pad.c_str(), r.tendon_id[t].c_str());
       vec(r.tendon_axis[t]);

@@ -30,12 +30,11 @@ PhysicsSettings free_space() {
 }
 
 // A 0.4 kg ball at 1000 m/s into a standing human's forearm, in free space (no gravity or ground
-// to add impulses): the step of the hit keeps the total linear momentum to 1 % of the ball's
-// with xpbd (the contact impulses are equal and opposite, and its bodies' momenta add exactly);
-// the articulated solver's impulses are equal and opposite too, but its semi-implicit Euler
-// step turns the limb's joint-space velocity through the hit's large turn of the step, an error
-// of first order in the step (measured 15, 9 and 1.5 N s at 240, 480 and 960 Hz): within 5 %.
-// The state stays finite and nothing runs away.
+// to add impulses): the step of the hit keeps the total linear momentum to rounding with both
+// solvers (the contact impulses are equal and opposite; xpbd's bodies' momenta add exactly, and
+// the articulated step ends with the momentum its impulses gave: docs/format.md, "Momentum
+// kept"; without that, its semi-implicit Euler step through the hit's large turn of the limb
+// erred by 15 N s). The state stays finite and nothing runs away.
 TEST(PhysicsCcd, ABulletIntoAHumanKeepsTheMomentumAndStaysFinite) {
   World w(free_space());
   const int c = w.add_character(load_or_fail(models_dir() + "/human.xml"), {}).value();
@@ -47,8 +46,7 @@ TEST(PhysicsCcd, ABulletIntoAHumanKeepsTheMomentumAndStaysFinite) {
   EXPECT_TRUE(s.ok()) << s.errors()[0].message;
   // The ball met the body this step: it is slower, and the body took the difference.
   EXPECT_GT(w.projectile(0).velocity.x, -900.0);
-  const double share = test::kSolver == Solver::xpbd ? 0.01 : 0.05;
-  EXPECT_LT(glm::length(test::momentum(w) - before), share * 400.0);
+  EXPECT_LT(glm::length(test::momentum(w) - before), 1e-9 * 400.0);
   for (int k = 0; k < 60; ++k) {
     const Status t = w.step();
     EXPECT_TRUE(t.ok()) << t.errors()[0].message;
