@@ -46,7 +46,7 @@ def main():
     mj = json.loads(subprocess.run([build_harness("mj_ragdoll"), mjcf], check=True, capture_output=True,
                                    text=True).stdout)
     sinew = sinew_figures()
-    print(f"MuJoCo {mj['mujoco']} mj_step, human ragdoll ({mj['ngeom'] - 1} capsules, {mj['njnt'] - 1} hinges "
+    print(f"MuJoCo {mj['mujoco']} mj_step, human ragdoll ({mj['ngeom'] - 1} capsules, {mj['njnt'] - 1} joints "
           f"and a free root), a second falling limp: {mj['median_ns'] / 1e3:.1f} us a step (median of 15; "
           f"root {mj['root_start_y']:.2f} m -> {mj['root_end_y']:.2f} m, up to {mj['most_contacts']} contacts)")
     for k in ("xpbd", "articulated"):
