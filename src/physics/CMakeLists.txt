@@ -10,7 +10,8 @@ target_sources(sinew_physics PRIVATE world.cpp character.cpp broad_phase.cpp nar
                                      xpbd_contacts.cpp xpbd_ccd.cpp swept.cpp runaway.cpp articulated.cpp
                                      articulated_contacts.cpp ball_joint.cpp)
 # The articulated solver.
-target_sources(sinew_physics PRIVATE articulation.cpp articulation_ball.cpp articulation_momentum.cpp articulation_step.cpp)
+target_sources(sinew_physics PRIVATE articulation.cpp articulation_ball.cpp articulation_factor.cpp articulation_momentum.cpp
+                                     articulation_step.cpp)
 # The solvers' small quaternion and vector helpers inline at -O3; sqrt without errno. No
 # -ffast-math: the runaway check relies on isfinite.
 target_compile_options(sinew_physics PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3> -fno-math-errno -fno-trapping-math)

@@ -198,7 +198,7 @@ Result<Articulation> Articulation::build(const Rig& rig, double scale,
   a.q_.assign(n, Quat(1, 0, 0, 0));
   a.rot_.assign(n, glm::dmat3(1.0));
   a.inertia_world_ = a.rot_;
-  a.m_.assign(static_cast<std::size_t>(dofs) * dofs, 0.0);
+  a.shape_matrix();
   a.bias_.assign(dofs, 0.0);
   a.inv_diag_.assign(dofs, 0.0);
   a.scratch_.assign(dofs, 0.0);
@@ -284,27 +284,6 @@ void Articulation::prescribe(int tendon, bool on, double flexion) {
     factored_ = factored_ && prescribed_[6 + i] == (any ? 1 : 0);
     prescribed_[6 + i] = any ? 1 : 0;
   }
-}
-
-bool Articulation::decouple_prescribed(double* rhs) {
-  const int dofs = dof_count();
-  bool any = false;
-  for (int k = 0; k < dofs; ++k) {
-    if (!prescribed_[k] || (k < 6 && fixed_root_)) continue;  // (a fixed root is decoupled)
-    any = true;
-    for (int j = 0; j < dofs; ++j) {
-      if (j == k) continue;
-      double& mjk = j > k ? m_[static_cast<std::size_t>(j) * dofs + k] : m_[static_cast<std::size_t>(k) * dofs + j];
-      if (rhs) rhs[j] -= mjk * prescribed_u_[k];
-      mjk = 0.0;
-    }
-  }
-  for (int k = 0; k < dofs && any; ++k) {
-    if (!prescribed_[k] || (k < 6 && fixed_root_)) continue;
-    m_[static_cast<std::size_t>(k) * dofs + k] = 1.0;
-    if (rhs) rhs[k] = prescribed_u_[k];
-  }
-  return any;
 }
 
 void Articulation::set_fixed_root(bool fixed) {
@@ -418,23 +397,21 @@ void Articulation::composite(const Vec3& gravity) {
     const Vec3 d = joint_[b] - ref;
     bias_[k] = glm::dot(axis_world_[k], work.sub_torque_[b] - glm::cross(d, work.sub_force_[b]));
   }
-  // M, lower triangle. The root block: mass, first moment and inertia of the whole body. A
-  // joint degree of freedom's column: the momentum (p, and L about ref) of its bone's subtree
-  // turning at a unit rate about its axis, paired with each ancestor degree of freedom's motion
-  // (a joint's earlier ones turn the same subtree about the same point).
-  // (Entries off the tree's pattern are zero from build() on: nothing here or in factor()
-  // writes them.)
-  auto at = [&](int row, int col) -> double& { return m_[static_cast<std::size_t>(row) * dofs + col]; };
+  // M, lower triangle, into m_'s rows (articulation.hpp). The root block: mass, first moment
+  // and inertia of the whole body. A joint degree of freedom's row: the momentum (p, and L about
+  // ref) of its bone's subtree turning at a unit rate about its axis, paired with each ancestor
+  // degree of freedom's motion (a joint's earlier ones turn the same subtree about the same point).
+  double* root = m_.row(0);  // (the root's six rows, 6 x 6)
   for (int k = 0; k < 3; ++k) {
-    for (int j = 0; j < k; ++j) at(k, j) = 0.0;  // on the pattern, so factor() wrote it
-    at(k, k) = work.sub_mass_[0];
+    for (int j = 0; j < k; ++j) root[6 * k + j] = 0.0;  // on the pattern, so factor() wrote it
+    root[7 * k] = work.sub_mass_[0];
     Vec3 e(0.0);
     e[k] = 1.0;
     const Vec3 spin_p = glm::cross(work.sub_first_[0], e);  // L about ref of a unit root velocity
-    for (int i = 0; i < 3; ++i) at(3 + i, k) = spin_p[i];
+    for (int i = 0; i < 3; ++i) root[6 * (3 + i) + k] = spin_p[i];
   }
   for (int i = 0; i < 3; ++i) {
-    for (int k = 0; k <= i; ++k) at(3 + i, 3 + k) = work.sub_inertia_[0][k][i];
+    for (int k = 0; k <= i; ++k) root[6 * (3 + i) + 3 + k] = work.sub_inertia_[0][k][i];
   }
   // (Each degree of freedom's a x d, the moment about ref of its unit turn's velocity, once.)
   for (int k = 6; k < dofs; ++k) {
@@ -446,94 +423,19 @@ void Articulation::composite(const Vec3& gravity) {
     const Vec3 a = axis_world_[k], d = joint_[b] - ref;
     const Vec3 p = glm::cross(a, work.sub_first_[b] - work.sub_mass_[b] * d);
     const Vec3 L = work.sub_inertia_[b] * a - glm::cross(work.sub_first_[b], work.moment_[k]);
-    at(k, k) = glm::dot(axis_world_[k], L) - glm::dot(work.moment_[k], p);
-    for (const int j : ancestors(k)) at(k, j) = glm::dot(axis_world_[j], L) - glm::dot(work.moment_[j], p);
-    for (int i = 0; i < 3; ++i) at(k, i) = p[i], at(k, 3 + i) = L[i];
+    double* row = m_.row(k);
+    const int depth = m_.depth[k];
+    const int* up = anc_.data() + anc_start_[k];
+    row[0] = glm::dot(axis_world_[k], L) - glm::dot(work.moment_[k], p);
+    for (int m = 0; m < depth; ++m) row[1 + m] = glm::dot(axis_world_[up[m]], L) - glm::dot(work.moment_[up[m]], p);
+    for (int i = 0; i < 3; ++i) row[1 + depth + i] = p[i], row[4 + depth + i] = L[i];
   }
   // A fixed root: its six rows and columns decouple, with unit mass, and it never moves.
   if (fixed_root_) {
-    for (int k = 0; k < dofs; ++k) {
-      for (int j = 0; j < std::min(k + 1, 6); ++j) at(k, j) = k == j ? 1.0 : 0.0;
+    for (int k = 0; k < 6; ++k) {
+      for (int j = 0; j <= k; ++j) root[6 * k + j] = k == j ? 1.0 : 0.0;
     }
-  }
-}
-
-void Articulation::factor() {
-  // L^T D L in place (Featherstone 2005, LTDL): no fill-in beyond the tree's own pattern.
-  // Each hinge's ancestors are hinges (lambda_ from it) and then the root's six, 5 down to 0:
-  // the loops over those run a fixed count, which the compiler unrolls.
-  const int dofs = dof_count();
-  for (int k = dofs - 1; k >= 0; --k) {
-    double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
-    const double inv = 1.0 / row_k[k];
-    const std::span<const int> up = ancestors(k);
-    for (std::size_t m = 0; m < up.size(); ++m) {
-      const int i = up[m];
-      const double a = row_k[i] * inv;
-      double* row_i = &m_[static_cast<std::size_t>(i) * dofs];
-      for (std::size_t q = m; q < up.size(); ++q) row_i[up[q]] -= a * row_k[up[q]];  // (i's chain)
-      for (int j = 0; j < 6; ++j) row_i[j] -= a * row_k[j];
-      row_k[i] = a;
-    }
-    auto root_block = [&](int top) {  // the root's ancestors of k, top down to 0
-#pragma GCC unroll 6
-      for (int i = top; i >= 0; --i) {
-        const double a = row_k[i] * inv;
-        double* row_i = &m_[static_cast<std::size_t>(i) * dofs];
-#pragma GCC unroll 6
-        for (int j = 0; j <= i; ++j) row_i[j] -= a * row_k[j];
-        row_k[i] = a;
-      }
-    };
-    if (k >= 6) {
-      root_block(5);
-    } else {
-      root_block(k - 1);
-    }
-  }
-  for (int k = 0; k < dofs; ++k) inv_diag_[k] = 1.0 / m_[static_cast<std::size_t>(k) * dofs + k];
-}
-
-void Articulation::backward(double* x) const {
-  const int dofs = dof_count();
-  for (int k = dofs - 1; k >= 6; --k) backward_hinge(k, x);
-  backward_root(x);
-}
-
-void Articulation::backward_hinge(int k, double* x) const {
-  if (x[k] == 0.0) return;  // a contact's J^T is zero off its bone's chain
-  const double* row_k = &m_[static_cast<std::size_t>(k) * dof_count()];
-  const double xk = x[k];
-  for (const int i : ancestors(k)) x[i] -= row_k[i] * xk;
-  for (int i = 0; i < 6; ++i) x[i] -= row_k[i] * xk;
-}
-
-void Articulation::backward_root(double* x) const {
-  const int dofs = dof_count();
-#pragma GCC unroll 5
-  for (int k = 5; k >= 1; --k) {
-    if (x[k] == 0.0) continue;
-    const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
-    const double xk = x[k];
-#pragma GCC unroll 5
-    for (int i = 0; i < k; ++i) x[i] -= row_k[i] * xk;
-  }
-}
-
-void Articulation::solve(double* x) const {
-  const int dofs = dof_count();
-  backward(x);
-  for (int k = 0; k < dofs; ++k) x[k] *= inv_diag_[k];
-  for (int k = 0; k < dofs; ++k) {
-    const double* row_k = &m_[static_cast<std::size_t>(k) * dofs];
-    double xk = x[k];
-    for (const int i : ancestors(k)) xk -= row_k[i] * x[i];
-    if (k >= 6) {
-      for (int i = 5; i >= 0; --i) xk -= row_k[i] * x[i];
-    } else {
-      for (int i = k - 1; i >= 0; --i) xk -= row_k[i] * x[i];
-    }
-    x[k] = xk;
+    for (int k = 6; k < dofs; ++k) std::fill(m_.row(k) + 1 + m_.depth[k], m_.row(k) + 7 + m_.depth[k], 0.0);
   }
 }
 
@@ -634,17 +536,6 @@ void Articulation::half_solved_jacobian(int bone, const Vec3& p, const Vec3& dir
   angular_jacobian(bone, torque, out);
   for (int k = 0; k < dofs; ++k) out[k] = prescribed_[k] ? 0.0 : out[k];
   backward(out);
-}
-
-std::vector<double> Articulation::mass_matrix() const {
-  Articulation copy = *this;
-  copy.composite(Vec3(0.0));
-  const int dofs = dof_count();
-  std::vector<double> full(copy.m_);
-  for (int k = 0; k < dofs; ++k) {
-    for (int j = 0; j < k; ++j) full[static_cast<std::size_t>(j) * dofs + k] = full[static_cast<std::size_t>(k) * dofs + j];
-  }
-  return full;
 }
 
 double Articulation::kinetic_energy() const {

@@ -281,7 +281,9 @@ class Articulation {
   void factor();                       // M -> L^T D L in place
   void solve(double* x) const;         // x <- M^-1 x with the factored M
   void backward(double* x) const;      // x <- L^-T x, M = L^T D L: solve()'s first half
-  void backward_hinge(int k, double* x) const;  // backward()'s step for joint dof k (k >= 6)
+  // backward()'s steps for count joint dofs (>= 6): order's, each after its descendants, or
+  // without order all of them, the last first.
+  void backward_hinges(const int* order, int count, double* x) const;
   void backward_root(double* x) const;          // its steps for the root's six, after the hinges'
   // Prescribed degrees of freedom out of M (before factor()): their rows and columns become the
   // identity's, and, given a right-hand side rhs, their velocities move into it (rhs: theirs,
@@ -388,7 +390,26 @@ class Articulation {
   std::vector<glm::dmat3> rot_, inertia_world_;
   std::vector<Vec3> axis_world_;  // (dofs) a joint's turning axis, world (the root's six: 0)
   std::vector<Vec3> joint_;       // (bones) joint point, world
-  std::vector<double> m_;     // (dofs^2) M, then its factors, lower triangle
+  // M, then its factors (factor()), on the tree's pattern alone, each row's entries side by side
+  // in the order factor() and the solves walk them: the root's six rows first (6 x 6, row-major,
+  // their lower triangle), then each joint degree of freedom k's: its diagonal, its joint
+  // ancestors' entries in ancestors(k)'s order, the root's six (0 to 5). An ancestor up[m] of k
+  // has the ancestors up[m+1..), so its row lines up with k's from k's entry 1 + m on, and
+  // factor()'s update of it by k's row is one contiguous run. m_[row x dofs + column] is M's
+  // entry there (either triangle, on the pattern).
+  struct TreeMatrix {
+    std::vector<double> v;
+    std::vector<int> start;  // (dofs) where a row begins in v
+    std::vector<int> depth;  // (dofs) a joint degree of freedom's count of joint ancestors
+    std::vector<int> at;     // (dofs^2) an entry's place in v, by M's dense index; -1 off the pattern
+    double& operator[](std::size_t i) { return v[static_cast<std::size_t>(at[i])]; }
+    double operator[](std::size_t i) const { return v[static_cast<std::size_t>(at[i])]; }
+    double* row(int k) { return v.data() + start[k]; }
+    const double* row(int k) const { return v.data() + start[k]; }
+  };
+  // m_'s shape for this tree (build()'s, after anc_), its entries zero.
+  void shape_matrix();
+  TreeMatrix m_;
   std::vector<double> inv_diag_;  // (dofs) 1 / D, by factor()
   std::vector<double> bias_;  // (dofs) C(q, u)
   std::vector<double> scratch_;  // (dofs)

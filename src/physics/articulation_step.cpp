@@ -82,17 +82,25 @@ void Articulation::free_step_rhs(double h) {
   std::vector<double>& rhs = bias_;  // reused in place: C is needed only here
   std::vector<double>& m_u = scratch_;  // M u, from M's lower triangle
   std::fill(m_u.begin(), m_u.end(), 0.0);
-  for (int k = 0; k < dofs; ++k) {  // over the tree's pattern: each degree's ancestors
-    const double* row = &m_[static_cast<std::size_t>(k) * dofs];
+  for (int k = 0; k < std::min(dofs, 6); ++k) {  // over the tree's pattern (m_'s rows)
+    const double* row = m_.row(k);
     double mk = m_u[k];  // (only k's descendants, which come after it, add to m_u[k] too)
-    for (const int j : ancestors(k)) mk += row[j] * u_[j], m_u[j] += row[j] * u_[k];
-    if (k >= 6) {
-      for (int j = 5; j >= 0; --j) mk += row[j] * u_[j], m_u[j] += row[j] * u_[k];
-    } else {
-      for (int j = k - 1; j >= 0; --j) mk += row[j] * u_[j], m_u[j] += row[j] * u_[k];
-    }
+    for (int j = k - 1; j >= 0; --j) mk += row[j] * u_[j], m_u[j] += row[j] * u_[k];
     m_u[k] = mk + row[k] * u_[k];
   }
+  double root_mu[6];  // (m_u's root six, which every joint's row adds to, summed in registers)
+  for (int j = 0; j < 6; ++j) root_mu[j] = m_u[j];
+  for (int k = 6; k < dofs; ++k) {  // a joint's row: its diagonal, its ancestors, the root's six
+    const double* row = m_.row(k);
+    const int depth = m_.depth[k];
+    const int* up = anc_.data() + anc_start_[k];
+    double mk = m_u[k];
+    for (int m = 0; m < depth; ++m) mk += row[1 + m] * u_[up[m]], m_u[up[m]] += row[1 + m] * u_[k];
+    const double* root = row + 1 + depth;
+    for (int j = 5; j >= 0; --j) mk += root[j] * u_[j], root_mu[j] += root[j] * u_[k];
+    m_u[k] = mk + row[0] * u_[k];
+  }
+  for (int j = 0; j < 6; ++j) m_u[j] = root_mu[j];
   for (int k = 0; k < dofs; ++k) rhs[k] = m_u[k] - h * rhs[k];
 }
 
@@ -416,7 +424,7 @@ void Articulation::half_solve_rows(int rows) {
     // y = L^-T J^T over the support alone (in its order, deepest first: each degree passes its
     // value to its ancestors, which follow it there), and D^-1 y.
     std::copy(j, j + dofs, y);
-    for (int m = 0; m < n - 6; ++m) backward_hinge(support[m], y);
+    backward_hinges(support, std::max(n - 6, 0), y);
     if (n >= 6) backward_root(y);
     std::fill(yd, yd + dofs, 0.0);  // (the entries a dot with another row's support may read)
     for (int m = 0; m < n; ++m) yd[support[m]] = y[support[m]] * inv_d[support[m]];
