@@ -241,6 +241,9 @@ class Articulation {
 
  private:
   void kinematics();                   // bones' poses, velocities and bias accelerations
+  // kinematics()'s velocities and bias accelerations alone, at the poses it left (the same
+  // arithmetic): after a change of the velocities alone (articulation_momentum.cpp).
+  void spin_and_speed();
   // kinematics() for bone b of a joint of several degrees of freedom: its rotation, and its
   // axes' world directions and their share of its spin w and bias acceleration alpha.
   void turn_joint(int b, Vec3& w, Vec3& alpha);
@@ -274,7 +277,7 @@ class Articulation {
   void add_turn_row(int s, double value, double* row) const;
   // Adds value times the turn's row's outer product into M (an implicit spring on its flexion).
   void add_turn_stiffness(int s, double value);
-  static Quat local_turn(const Ball& ball, const Turns& f);  // its rotation of turns f
+  static Quat local_turn(const Ball& ball, const TurnQuats& turns);  // its rotation of those turns
   // The ball's rotation its prescribed turns give it (its others where they are).
   Quat prescribed_ball(const Ball& ball) const;
   void composite(const Vec3& gravity); // subtree inertias, bias forces, M (lower triangle)

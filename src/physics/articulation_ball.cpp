@@ -64,15 +64,15 @@ void Articulation::ball_kinematics(int b, Vec3& w, Vec3& alpha) {
   rot_[b] = glm::mat3_cast(q_[b]);
 }
 
-Quat Articulation::local_turn(const Ball& ball, const Turns& f) {
-  return glm::normalize(glm::conjugate(ball.rest) * compose(ball.joint, f) * ball.rest);
+Quat Articulation::local_turn(const Ball& ball, const TurnQuats& turns) {
+  return glm::normalize(glm::conjugate(ball.rest) * compose(turns) * ball.rest);
 }
 
 void Articulation::ball_from_turns(Ball& ball) {
   const int first = dof_[ball.bone] - 6;
-  const Turns f{theta_[first], theta_[first + 1], theta_[first + 2]};
-  ball.q = local_turn(ball, f);
-  const std::array<Vec3, 3> c = carried_axes(ball.joint, f), g = turn_gradients(ball.joint, f);
+  const TurnQuats turns = turn_quats(ball.joint, {theta_[first], theta_[first + 1], theta_[first + 2]});
+  ball.q = local_turn(ball, turns);
+  const std::array<Vec3, 3> c = carried_axes(ball.joint, turns), g = turn_gradients(c);
   for (int i = 0; i < 3; ++i) {
     ball.carried[i] = glm::conjugate(ball.rest) * c[i];
     ball.gradient[i] = glm::conjugate(ball.rest) * g[i];
@@ -146,7 +146,7 @@ Quat Articulation::prescribed_ball(const Ball& ball) const {
   for (int i = 0; i < 3; ++i) {
     f[i] = prescribed_turn_[first + i] ? prescribed_theta_[first + i] : theta_[first + i];
   }
-  return local_turn(ball, f);
+  return local_turn(ball, turn_quats(ball.joint, f));
 }
 
 void Articulation::set_joint_spin(int bone, const Vec3& spin) {

@@ -46,7 +46,44 @@ void Articulation::keep_momentum(double h, const Vec3& gravity) {
   const Vec3 dw = glm::inverse(inertia) * dl;
   const Vec3 dv = dp / mass - glm::cross(dw, c - root_x_);
   for (int k = 0; k < 3; ++k) u_[k] += dv[k], u_[3 + k] += dw[k];
-  kinematics();
+  spin_and_speed();
+}
+
+void Articulation::spin_and_speed() {
+  for (int b = 0; b < bone_count(); ++b) {
+    const int p = parent_[b];
+    if (p < 0) {
+      v_[b] = Vec3(u_[0], u_[1], u_[2]);
+      w_[b] = Vec3(u_[3], u_[4], u_[5]);
+      acc_[b] = alpha_[b] = Vec3(0.0);
+      continue;
+    }
+    const Vec3 rp = half_[p] * rot_[p][0], wp = w_[p];
+    Vec3 w = wp, alpha = alpha_[p];
+    if (dofs_[b] == 3) {  // as ball_kinematics()
+      Vec3 rel(0.0);
+      for (int i = 0; i < 3; ++i) rel += u_[dof_[b] + i] * axis_world_[dof_[b] + i];
+      alpha += glm::cross(w, rel);
+      w += rel;
+    } else if (dofs_[b] > 1) {  // as turn_joint()
+      for (int k = dof_[b]; k < dof_[b] + dofs_[b]; ++k) {
+        const Vec3 rate = u_[k] * axis_world_[k];
+        alpha += glm::cross(w, rate);
+        w += rate;
+      }
+    } else if (dof_[b] >= 0) {
+      const Vec3 rate = u_[dof_[b]] * axis_world_[dof_[b]];
+      w += rate;
+      alpha += glm::cross(wp, rate);
+    }
+    const Vec3 rc = half_[b] * rot_[b][0];
+    const Vec3 wp_rp = glm::cross(wp, rp), w_rc = glm::cross(w, rc);
+    v_[b] = v_[p] + wp_rp + w_rc;
+    acc_[b] = acc_[p] + glm::cross(alpha_[p], rp) + glm::cross(wp, wp_rp) + glm::cross(alpha, rc) +
+              glm::cross(w, w_rc);
+    w_[b] = w;
+    alpha_[b] = alpha;
+  }
 }
 
 }  // namespace sinew

@@ -232,8 +232,6 @@ double* Articulation::add_row(int& rows, double target, double friction, int nor
 void Articulation::contact_rows(int& rows, double h, const ArticulationSettings& set,
                                 std::span<const ArticulationContact> contacts,
                                 std::span<FreeBody> bodies, bool any_prescribed, int tree_dofs) {
-  const int dofs = dof_count();
-  Work& work = *work_;
   for (const ArticulationContact& c : contacts) {
     const int b = c.bone, o = c.other_bone;
     const FreeBody* body = c.body >= 0 ? &bodies[c.body] : nullptr;

@@ -38,11 +38,11 @@ bool ball_joint(const Rig& rig, int bone, BallJoint& out) {
   return true;
 }
 
-Quat compose(const BallJoint& j, const Turns& f) {
-  Quat q = axis_angle(j.axis[0], f[0]);
-  q = glm::normalize(q * axis_angle(j.axis[1], f[1]));
-  return glm::normalize(q * axis_angle(j.axis[2], f[2]));
+TurnQuats turn_quats(const BallJoint& j, const Turns& f) {
+  return {axis_angle(j.axis[0], f[0]), axis_angle(j.axis[1], f[1]), axis_angle(j.axis[2], f[2])};
 }
+
+Quat compose(const TurnQuats& q) { return glm::normalize(glm::normalize(q[0] * q[1]) * q[2]); }
 
 namespace {
 
@@ -200,14 +200,11 @@ Turns nearest_held(const BallJoint& j, const Turns& f) {
   return held(j, {f[0] + best[0], f[1] + best[1], f[2] + best[2]});
 }
 
-std::array<Vec3, 3> carried_axes(const BallJoint& j, const Turns& f) {
-  const Quat q1 = axis_angle(j.axis[0], f[0]);
-  const Quat q12 = q1 * axis_angle(j.axis[1], f[1]);
-  return {j.axis[0], q1 * j.axis[1], q12 * j.axis[2]};
+std::array<Vec3, 3> carried_axes(const BallJoint& j, const TurnQuats& q) {
+  return {j.axis[0], q[0] * j.axis[1], (q[0] * q[1]) * j.axis[2]};
 }
 
-std::array<Vec3, 3> turn_gradients(const BallJoint& j, const Turns& f) {
-  const std::array<Vec3, 3> w = carried_axes(j, f);
+std::array<Vec3, 3> turn_gradients(const std::array<Vec3, 3>& w) {
   const double det = glm::dot(w[0], glm::cross(w[1], w[2]));
   const double held = std::copysign(std::max(std::abs(det), kGimbalFloor), det);
   return {glm::cross(w[1], w[2]) / held, glm::cross(w[2], w[0]) / held, glm::cross(w[0], w[1]) / held};

@@ -26,8 +26,13 @@ struct BallJoint {
 // Bone b's joint when it has two or three degrees of freedom; false for a rigid joint or a hinge.
 bool ball_joint(const Rig& rig, int bone, BallJoint& out);
 
+// Each slot's turn Q(a_k, f_k), which compose() and carried_axes() share.
+using TurnQuats = std::array<Quat, 3>;
+TurnQuats turn_quats(const BallJoint& j, const Turns& f);
+
 // The relative rotation of turns f: Q(a1, f1) Q(a2, f2) Q(a3, f3).
-Quat compose(const BallJoint& j, const Turns& f);
+Quat compose(const TurnQuats& q);
+inline Quat compose(const BallJoint& j, const Turns& f) { return compose(turn_quats(j, f)); }
 
 // The turns whose composition is rel (the end bone's rotation relative to its parent's, in the
 // rest model frame), each angle within pi of its slot's mid. Of the two solutions the one with
@@ -46,13 +51,19 @@ Turns nearest_held(const BallJoint& j, const Turns& f);
 
 // Each slot's axis as turns f carry it (rest model frame): a_k turned by the slots before it.
 // A small turn of the end bone relative to its parent is sum_k df_k w_k.
-std::array<Vec3, 3> carried_axes(const BallJoint& j, const Turns& f);
+std::array<Vec3, 3> carried_axes(const BallJoint& j, const TurnQuats& q);
+inline std::array<Vec3, 3> carried_axes(const BallJoint& j, const Turns& f) {
+  return carried_axes(j, turn_quats(j, f));
+}
 
 // Each slot's gradient: the dual basis g^k of the carried axes (g^k . w_j = 1 if j = k, else 0),
 // so that turn k changes at g^k . (relative spin), and a torque along g^k works on turn k alone
 // (a muscle's). Near gimbal lock, where the axes are nearly dependent and the gradients grow
 // without bound, their determinant is held at kGimbalFloor in size.
 constexpr double kGimbalFloor = 0.05;
-std::array<Vec3, 3> turn_gradients(const BallJoint& j, const Turns& f);
+std::array<Vec3, 3> turn_gradients(const std::array<Vec3, 3>& carried);
+inline std::array<Vec3, 3> turn_gradients(const BallJoint& j, const Turns& f) {
+  return turn_gradients(carried_axes(j, f));
+}
 
 }  // namespace sinew

@@ -168,7 +168,9 @@ TEST(BallArticulated, JointSpaceInertiaGivesTheBodiesKineticEnergy) {
     // A hinge's velocity is its rate; a ball's three are its relative spin, from which its
     // turns' rates read back.
     for (int t = 0; t < a.tendon_count(); ++t) {
-      if (rig->bone_dof_count[rig->tendon_end[t]] < 3) EXPECT_EQ(u[a.dof(t)], rates[t]);
+      if (rig->bone_dof_count[rig->tendon_end[t]] < 3) {
+        EXPECT_EQ(u[a.dof(t)], rates[t]);
+      }
       EXPECT_NEAR(a.flexion_rate(t), rates[t], 1e-12) << rig->tendon_id[t];
     }
   }

@@ -266,7 +266,9 @@ Push push(int bone, const Vec3& offset, const Vec3& impulse, bool first_twisted 
   const int rotation = h.tendon("rotation"), abduction = h.tendon("abduction"), flexion = h.tendon("flexion");
   Push out;
   EXPECT_TRUE(h.w.apply_impulse(h.c, bone, h.w.bones(h.c)[bone].end + offset, impulse).ok());
-  if (couple) EXPECT_TRUE(h.w.apply_impulse(h.c, bone, h.w.bones(h.c)[bone].end - offset, -impulse).ok());
+  if (couple) {
+    EXPECT_TRUE(h.w.apply_impulse(h.c, bone, h.w.bones(h.c)[bone].end - offset, -impulse).ok());
+  }
   for (int k = 0; k < 240; ++k) {
     EXPECT_TRUE(h.w.step().ok());
     const State& s = h.w.character_state(h.c);
