@@ -410,6 +410,10 @@ class Articulation {
     double* row(int k) { return v.data() + start[k]; }
     const double* row(int k) const { return v.data() + start[k]; }
   };
+  // Entry (k + i, k + j), j <= i, of a ball's 3 x 3 block, its first degree of freedom k: each
+  // of its three is the next one's parent, so row k + i holds k + j i - j places after its diagonal.
+  double& ball_block(int k, int i, int j) { return m_.row(k + i)[i - j]; }
+  double ball_block(int k, int i, int j) const { return m_.row(k + i)[i - j]; }
   // m_'s shape for this tree (build()'s, after anc_), its entries zero.
   void shape_matrix();
   TreeMatrix m_;

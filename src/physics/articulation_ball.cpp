@@ -95,15 +95,14 @@ double Articulation::turn_rate(int s, const double* u) const {
 }
 
 double Articulation::turn_inertia(int s) const {
-  if (ball_slot_[s] < 0) return m_[static_cast<std::size_t>(6 + s) * dof_count() + 6 + s];
+  if (ball_slot_[s] < 0) return m_.row(6 + s)[0];
   const Ball& ball = balls_[ball_slot_[s] / 3];
-  const int k = dof_[ball.bone], dofs = dof_count();
+  const int k = dof_[ball.bone];
   const Vec3& c = ball.carried[ball_slot_[s] % 3];
   double e = 0.0;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
-      const int r = k + std::max(i, j), col = k + std::min(i, j);  // (M's lower triangle)
-      e += c[i] * m_[static_cast<std::size_t>(r) * dofs + col] * c[j];
+      e += c[i] * ball_block(k, std::max(i, j), std::min(i, j)) * c[j];  // (M's lower triangle)
     }
   }
   return e;
@@ -120,16 +119,15 @@ void Articulation::add_turn_row(int s, double value, double* row) const {
 }
 
 void Articulation::add_turn_stiffness(int s, double value) {
-  const int dofs = dof_count();
   if (ball_slot_[s] < 0) {
-    m_[static_cast<std::size_t>(6 + s) * dofs + 6 + s] += value;
+    m_.row(6 + s)[0] += value;
     return;
   }
   const Ball& ball = balls_[ball_slot_[s] / 3];
   const Vec3& g = ball.gradient[ball_slot_[s] % 3];
   const int k = dof_[ball.bone];
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j <= i; ++j) m_[static_cast<std::size_t>(k + i) * dofs + k + j] += value * g[i] * g[j];
+    for (int j = 0; j <= i; ++j) ball_block(k, i, j) += value * g[i] * g[j];
   }
 }
 
