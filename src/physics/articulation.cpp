@@ -293,6 +293,17 @@ void Articulation::set_fixed_root(bool fixed) {
   kinematics();
 }
 
+void Articulation::carry_motion(int b, const Vec3& rp, const Vec3& rc, const Vec3& w, const Vec3& alpha) {
+  const int p = parent_[b];
+  const Vec3 wp = w_[p];
+  const Vec3 wp_rp = glm::cross(wp, rp), w_rc = glm::cross(w, rc);
+  v_[b] = v_[p] + wp_rp + w_rc;
+  acc_[b] = acc_[p] + glm::cross(alpha_[p], rp) + glm::cross(wp, wp_rp) + glm::cross(alpha, rc) +
+            glm::cross(w, w_rc);
+  w_[b] = w;
+  alpha_[b] = alpha;
+}
+
 void Articulation::kinematics() {
   // One forward loop: each bone from its parent. Bias accelerations are those the velocities
   // alone cause (u' = 0): the spin of a moving hinge axis, and centripetal terms.
@@ -335,12 +346,7 @@ void Articulation::kinematics() {
       const Vec3 rc = half_[b] * rot_[b][0];  // from the joint to the bone's centre
       x_[b] = o + rc;
       joint_[b] = o;
-      const Vec3 wp_rp = glm::cross(wp, rp), w_rc = glm::cross(w, rc);
-      v_[b] = v_[p] + wp_rp + w_rc;
-      acc_[b] = acc_[p] + glm::cross(alpha_[p], rp) + glm::cross(wp, wp_rp) + glm::cross(alpha, rc) +
-                glm::cross(w, w_rc);
-      w_[b] = w;
-      alpha_[b] = alpha;
+      carry_motion(b, rp, rc, w, alpha);
     }
     // R diag(I) R^T, symmetric: the columns of R scaled by I, times R^T.
     const glm::dmat3& R = rot_[b];

@@ -244,6 +244,10 @@ class Articulation {
   // kinematics()'s velocities and bias accelerations alone, at the poses it left (the same
   // arithmetic): after a change of the velocities alone (articulation_momentum.cpp).
   void spin_and_speed();
+  // Bone b's velocity, spin and bias accelerations from its parent's, with its spin w and spin
+  // bias alpha through its joint: rp from the parent's centre to its end, rc from the joint to
+  // b's centre (kinematics() and spin_and_speed() both).
+  void carry_motion(int b, const Vec3& rp, const Vec3& rc, const Vec3& w, const Vec3& alpha);
   // kinematics() for bone b of a joint of several degrees of freedom: its rotation, and its
   // axes' world directions and their share of its spin w and bias acceleration alpha.
   void turn_joint(int b, Vec3& w, Vec3& alpha);

@@ -76,13 +76,7 @@ void Articulation::spin_and_speed() {
       w += rate;
       alpha += glm::cross(wp, rate);
     }
-    const Vec3 rc = half_[b] * rot_[b][0];
-    const Vec3 wp_rp = glm::cross(wp, rp), w_rc = glm::cross(w, rc);
-    v_[b] = v_[p] + wp_rp + w_rc;
-    acc_[b] = acc_[p] + glm::cross(alpha_[p], rp) + glm::cross(wp, wp_rp) + glm::cross(alpha, rc) +
-              glm::cross(w, w_rc);
-    w_[b] = w;
-    alpha_[b] = alpha;
+    carry_motion(b, rp, half_[b] * rot_[b][0], w, alpha);
   }
 }
 
